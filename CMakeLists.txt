@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.22)
+project(hexable VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wrestrict positives inside std::string concatenation at -O2
+# (GCC bug 105329); they are not in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+
+option(HEXABLE_FUZZ "Build libFuzzer targets (needs clang++)" OFF)
+option(HEXABLE_BENCH "Build Google Benchmark targets" ON)
+
+# Dependencies: Debian 12 packages only (scripts/install-deps.sh installs them).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
+find_package(CGAL REQUIRED)
+if(HEXABLE_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Where the checked-in data and the shared thesis material live, for tests and claims.
+set(HEXABLE_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
+set(HEXABLE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared")
+
+enable_testing()
+include(GoogleTest)
+
+if(HEXABLE_FUZZ)
+  # The library itself is instrumented for coverage; only fuzz targets get the libFuzzer main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(enumerate)
+add_subdirectory(proofs)
+add_subdirectory(tools)
+add_subdirectory(tests)
+add_subdirectory(fuzz)
+if(HEXABLE_BENCH)
+  add_subdirectory(bench)
+endif()

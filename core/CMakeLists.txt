@@ -1,0 +1,16 @@
+# The core library: no nauty, no CGAL (those stay behind enumerate/ and core/cgal/).
+file(GLOB_RECURSE HEXABLE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER HEXABLE_CORE_SOURCES EXCLUDE REGEX "/core/cgal/")
+add_library(hexable_core STATIC ${HEXABLE_CORE_SOURCES})
+target_include_directories(hexable_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(hexable_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+
+# The one module that includes CGAL (Delaunay tetrahedralisation, mesh generation).
+file(GLOB_RECURSE HEXABLE_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cgal/*.cpp)
+if(HEXABLE_CGAL_SOURCES)
+  add_library(hexable_cgal STATIC ${HEXABLE_CGAL_SOURCES})
+  target_link_libraries(hexable_cgal PUBLIC hexable_core PRIVATE CGAL::CGAL)
+else()
+  add_library(hexable_cgal INTERFACE)
+  target_link_libraries(hexable_cgal INTERFACE hexable_core)
+endif()

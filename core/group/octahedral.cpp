@@ -1,0 +1,211 @@
+#include "core/group/octahedral.h"
+
+#include <cmath>
+
+#include "core/util/error.h"
+
+namespace hexable {
+namespace {
+
+struct Generator {
+  std::array<int, 3> axis;
+  int angle_deg;
+  OctClass cls;
+};
+
+// The numbering of docs/group.md: identity; rotations about x, y, z by +90, 180, -90;
+// +-120 about the four cube diagonals; 180 about the six edge (face-diagonal) axes.
+constexpr std::array<Generator, 24> kGenerators = {{
+    {{0, 0, 0}, 0, OctClass::identity},
+    {{1, 0, 0}, 90, OctClass::face90},     {{1, 0, 0}, 180, OctClass::face180},
+    {{-1, 0, 0}, 90, OctClass::face90},    {{0, 1, 0}, 90, OctClass::face90},
+    {{0, 1, 0}, 180, OctClass::face180},   {{0, -1, 0}, 90, OctClass::face90},
+    {{0, 0, 1}, 90, OctClass::face90},     {{0, 0, 1}, 180, OctClass::face180},
+    {{0, 0, -1}, 90, OctClass::face90},
+    {{1, 1, 1}, 120, OctClass::vertex120}, {{-1, -1, -1}, 120, OctClass::vertex120},
+    {{-1, 1, 1}, 120, OctClass::vertex120}, {{1, -1, -1}, 120, OctClass::vertex120},
+    {{1, -1, 1}, 120, OctClass::vertex120}, {{-1, 1, -1}, 120, OctClass::vertex120},
+    {{1, 1, -1}, 120, OctClass::vertex120}, {{-1, -1, 1}, 120, OctClass::vertex120},
+    {{1, 1, 0}, 180, OctClass::edge180},   {{1, -1, 0}, 180, OctClass::edge180},
+    {{1, 0, 1}, 180, OctClass::edge180},   {{1, 0, -1}, 180, OctClass::edge180},
+    {{0, 1, 1}, 180, OctClass::edge180},   {{0, 1, -1}, 180, OctClass::edge180},
+}};
+
+// Quaternion components of the group are 0, +-1/2, +-sqrt(2)/2, +-1: snap rounding noise.
+double snap(double v) {
+  for (double c : {0.0, 0.5, std::sqrt(0.5), 1.0}) {
+    if (std::abs(std::abs(v) - c) < 1e-9) return std::copysign(c, v) + 0.0;
+  }
+  return v;
+}
+
+struct Tables {
+  std::array<Mat3i, 24> matrix{};
+  std::array<Quat, 24> quat{};
+  std::array<std::array<std::uint8_t, 24>, 24> product{};
+  std::array<std::array<std::int8_t, 24>, 24> lift{};
+  std::array<std::uint8_t, 24> inverse{};
+  std::array<std::array<std::uint8_t, 6>, 24> action{};
+
+  Tables() {
+    for (int g = 0; g < 24; ++g) {
+      const auto& gen = kGenerators[g];
+      const double half = gen.angle_deg * M_PI / 360.0;
+      const double n = std::sqrt(double(gen.axis[0] * gen.axis[0] + gen.axis[1] * gen.axis[1] +
+                                        gen.axis[2] * gen.axis[2]));
+      Quat q{std::cos(half), 0, 0, 0};
+      for (int k = 0; k < 3; ++k) q[k + 1] = n > 0 ? std::sin(half) * gen.axis[k] / n : 0.0;
+      for (double& c : q) c = snap(c);
+      quat[g] = q;
+      const Mat3d m = quat_to_matrix(q);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) matrix[g][i][j] = static_cast<int>(std::lround(m[i][j]));
+    }
+    for (int a = 0; a < 24; ++a) {
+      for (int b = 0; b < 24; ++b) {
+        Mat3i ab{};
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 3; ++k) ab[i][j] += matrix[a][i][k] * matrix[b][k][j];
+        const int c = find(ab);
+        product[a][b] = static_cast<std::uint8_t>(c);
+        const Quat qab = quat_mul(quat[a], quat[b]);
+        double dot = 0;
+        for (int k = 0; k < 4; ++k) dot += qab[k] * quat[c][k];
+        lift[a][b] = dot > 0 ? 1 : -1;
+        if (c == 0) inverse[a] = static_cast<std::uint8_t>(b);
+      }
+      for (int d = 0; d < 6; ++d) {
+        const int axis = d / 2, sign = d % 2 == 0 ? 1 : -1;
+        for (int i = 0; i < 3; ++i)
+          if (matrix[a][i][axis] != 0)
+            action[a][d] = static_cast<std::uint8_t>(make_dir(i, sign * matrix[a][i][axis]));
+      }
+    }
+  }
+
+  int find(const Mat3i& m) const {
+    for (int g = 0; g < 24; ++g)
+      if (matrix[g] == m) return g;
+    throw Error("octahedral group: product left the group (internal error)");
+  }
+};
+
+const Tables& tables() {
+  static const Tables t;
+  return t;
+}
+
+}  // namespace
+
+const char* dir_name(Dir d) {
+  static const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  return names[static_cast<int>(d)];
+}
+
+const char* class_name(OctClass c) {
+  static const char* names[] = {"identity", "face90", "face180", "vertex120", "edge180"};
+  return names[static_cast<int>(c)];
+}
+
+Oct Oct::from_id(int id) {
+  if (id < 0 || id >= order)
+    throw Error("octahedral element id " + std::to_string(id) + " out of range 0..23");
+  return Oct(static_cast<std::uint8_t>(id));
+}
+
+Oct Oct::rot(int axis, int quarter_turns) {
+  if (axis < 0 || axis > 2)
+    throw Error("rot: frame axis " + std::to_string(axis) + " is not 0 (x), 1 (y) or 2 (z)");
+  const int q = ((quarter_turns % 4) + 4) % 4;
+  return q == 0 ? Oct() : Oct(static_cast<std::uint8_t>(1 + 3 * axis + (q - 1)));
+}
+
+const Mat3i& Oct::matrix() const { return tables().matrix[id_]; }
+const Quat& Oct::quaternion() const { return tables().quat[id_]; }
+Oct Oct::operator*(Oct rhs) const { return Oct(tables().product[id_][rhs.id_]); }
+Oct Oct::inverse() const { return Oct(tables().inverse[id_]); }
+OctClass Oct::cls() const { return kGenerators[id_].cls; }
+const std::array<int, 3>& Oct::axis() const { return kGenerators[id_].axis; }
+int Oct::angle_deg() const { return kGenerators[id_].angle_deg; }
+
+int Oct::frame_axis() const {
+  if (!admissible()) throw Error("frame_axis: " + name() + " is compound, not about a frame axis");
+  return id_ == 0 ? -1 : (id_ - 1) / 3;
+}
+
+int Oct::quarter_turns() const {
+  if (!admissible()) throw Error("quarter_turns: " + name() + " is compound");
+  static constexpr int turns[] = {1, 2, -1};
+  return id_ == 0 ? 0 : turns[(id_ - 1) % 3];
+}
+
+Dir Oct::apply(Dir d) const { return static_cast<Dir>(tables().action[id_][static_cast<int>(d)]); }
+
+int lift_sign(Oct a, Oct b) { return tables().lift[a.id()][b.id()]; }
+
+int lift_sign_of_product(std::span<const Oct> factors) {
+  // Fold from the right: q(f_i) * (s q(P)) = s * lift(f_i, P) q(f_i P).
+  int sign = 1;
+  Oct p;
+  for (auto it = factors.rbegin(); it != factors.rend(); ++it) {
+    sign *= lift_sign(*it, p);
+    p = *it * p;
+  }
+  return sign;
+}
+
+Oct closest(const Mat3d& m) {
+  for (const auto& row : m)
+    for (double v : row)
+      if (!std::isfinite(v)) throw Error("closest: matrix has a non-finite entry (NaN or inf)");
+  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                     m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                     m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  if (!(det > 0)) throw Error("closest: matrix is not a rotation (determinant <= 0)");
+  const auto& t = tables();
+  int best = 0;
+  double best_score = -INFINITY;
+  for (int g = 0; g < 24; ++g) {
+    double score = 0;  // trace(g^T m): g has one entry +-1 per row
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (t.matrix[g][i][j] != 0) score += t.matrix[g][i][j] * m[i][j];
+    if (score > best_score) best_score = score, best = g;
+  }
+  return Oct::from_id(best);
+}
+
+Oct closest(const Quat& q) {
+  double scale = 0;
+  for (double v : q) {
+    if (!std::isfinite(v)) throw Error("closest: quaternion has a non-finite entry (NaN or inf)");
+    scale = std::max(scale, std::abs(v));
+  }
+  if (scale == 0) throw Error("closest: quaternion is zero, not a rotation");
+  const auto& t = tables();
+  int best = 0;
+  double best_score = -INFINITY;
+  for (int g = 0; g < 24; ++g) {
+    double dot = 0;  // |<q, q(g)>|, scale-free: the normalisation does not change the argmax
+    for (int k = 0; k < 4; ++k) dot += (q[k] / scale) * t.quat[g][k];
+    if (std::abs(dot) > best_score) best_score = std::abs(dot), best = g;
+  }
+  return Oct::from_id(best);
+}
+
+Mat3d quat_to_matrix(const Quat& q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
+}
+
+Quat quat_mul(const Quat& a, const Quat& b) {
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+}
+
+}  // namespace hexable

@@ -1,0 +1,9 @@
+# All unit and property tests, one executable; folders mirror core/.
+file(GLOB_RECURSE HEXABLE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(hexable_tests ${HEXABLE_TEST_SOURCES})
+target_link_libraries(hexable_tests PRIVATE hexable_proofs GTest::gtest_main rapidcheck rapidcheck_gtest)
+target_compile_definitions(hexable_tests PRIVATE
+  HEXABLE_DATA_DIR="${HEXABLE_DATA_DIR}" HEXABLE_SHARED_DIR="${HEXABLE_SHARED_DIR}"
+  HEXABLE_BINARY="$<TARGET_FILE:hexable>")
+add_dependencies(hexable_tests hexable)
+gtest_discover_tests(hexable_tests DISCOVERY_TIMEOUT 60)
