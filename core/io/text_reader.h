@@ -1,0 +1,42 @@
+// Whitespace-token reader for the ASCII mesh formats (MEDIT, legacy VTK, OVM) that tracks the
+// file name and line number, so every parse error says where it happened ("f.mesh:12: ...").
+#pragma once
+#include <cstdint>
+#include <istream>
+#include <string>
+
+namespace hexable::io {
+
+class TextReader {
+ public:
+  TextReader(std::istream& in, std::string file_name);
+  static TextReader open(const std::string& path);  // throws hexable::Error if unreadable
+
+  // Next whitespace-separated token; `comment` (e.g. '#') starts a comment to end of line.
+  // Returns false at end of file.
+  bool next(std::string& token);
+  std::string token(const char* what);  // next token or error "expected <what>"
+  long long integer(const char* what);  // next token as a whole number or error
+  double real(const char* what);        // next token as a finite-or-not double or error
+  std::string rest_of_line();           // the remainder of the current line, trimmed
+  bool at_end();
+
+  void set_comment_char(char c) { comment_ = c; }
+  int line() const { return line_; }
+  const std::string& file() const { return file_; }
+  [[noreturn]] void fail(const std::string& message) const;  // throws "file:line: message"
+
+ private:
+  int peek_char();
+  int get_char();
+  void skip_space();
+
+  std::istream* in_;
+  std::string file_;
+  int line_ = 1;
+  char comment_ = 0;
+  std::string buffer_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace hexable::io
