@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "core/util/error.h"
+#include "enumerate/svg_drawing.h"
 #include "enumerate/vertex_types.h"
 #include "tools/command.h"
 
@@ -14,7 +15,7 @@ HEXABLE_COMMAND(enumerate, "Enumerate the interior and boundary vertex types; wr
   };
   auto opt = std::make_shared<Options>();
   sub.add_option("--out", opt->out, "Write interior.json and boundary.json into DIR")->required();
-  sub.add_option("--svg", opt->svg, "Also draw every type as DIR/<id>.svg");
+  sub.add_option("--svg", opt->svg, "Also draw every type as DIR/<id>.svg, with the gallery DIR/README.md");
   sub.add_option("--interior-valences", opt->bounds.interior_valences,
                  "Allowed valences of interior hex edges (D)")
       ->capture_default_str()->delimiter(',');
@@ -32,6 +33,13 @@ HEXABLE_COMMAND(enumerate, "Enumerate the interior and boundary vertex types; wr
     std::filesystem::create_directories(opt->out);
     hexable::cli::write_output(opt->out + "/interior.json", hexable::vertex_type_list_json(interior));
     hexable::cli::write_output(opt->out + "/boundary.json", hexable::vertex_type_list_json(boundary));
+    if (!opt->svg.empty()) {
+      std::filesystem::create_directories(opt->svg);
+      for (const auto* list : {&interior, &boundary})
+        for (const auto& e : list->types)
+          hexable::cli::write_output(opt->svg + "/" + e.id + ".svg", en::vertex_type_svg(e, list->kind));
+      hexable::cli::write_output(opt->svg + "/README.md", en::vertex_type_gallery(interior, boundary));
+    }
     std::cout << "interior types: " << interior.types.size() << " (mirror images identified: "
               << en::mirror_identified_count(interior) << ")\n"
               << "boundary types: " << boundary.types.size() << " (mirror images identified: "
