@@ -6,8 +6,8 @@
 // discards discs that are no such prefix of a sphere within the bounds.
 #include <algorithm>
 
-#include "enumerate/growing_link.h"
 #include "enumerate/triangulations.h"
+#include "enumerate/vertex_addition.h"
 
 namespace hexable::enumerate {
 
@@ -29,6 +29,9 @@ bool may_close(const GrowingLink& g, int max_degree) {
 
 std::vector<VertexLink> sphere_triangulations(const ValenceSet& degrees, int max_triangles) {
   const int max_degree = degrees.max();
+  // A vertex that stays on the boundary needs one more triangle later; the last vertex adds at
+  // least 3 triangles.
+  const AdditionBounds bounds{degrees, max_degree - 1, max_triangles - 3};
   std::vector<VertexLink> out;
   LinkLevel level;
   {
@@ -53,41 +56,43 @@ std::vector<VertexLink> sphere_triangulations(const ValenceSet& degrees, int max
         LinkCode c = oriented_code(s, &canonical);
         spheres.try_emplace(std::move(c), GrowingLink{std::move(canonical), {}, {}});
       }
-      // A new vertex on the path boundary[i .. i+m-1] (m - 1 new triangles).
-      for (int i = 0; i < len; ++i)
-        for (int m = 2; m <= len && m - 1 <= max_degree - 1 && tris + (m - 1) + 3 <= max_triangles; ++m) {
-          const int p0 = g.boundary[i], pm = g.boundary[(i + m - 1) % len];
-          if (g.count[p0] + 1 > max_degree - 1 || g.count[pm] + 1 > max_degree - 1) continue;
-          bool ok = true;
-          for (int j = 1; j + 1 < m && ok; ++j) ok = degrees.contains(g.count[g.boundary[(i + j) % len]] + 2);
-          if (!ok) continue;
-          GrowingLink e;
-          e.link = g.link;
-          e.link.num_vertices = n + 1;
-          e.count = g.count;
-          e.count.push_back(m - 1);
-          for (int j = 0; j + 1 < m; ++j) {
-            const int x = g.boundary[(i + j) % len], y = g.boundary[(i + j + 1) % len];
-            e.link.triangles.push_back({y, x, n});
-            ++e.count[x];
-            ++e.count[y];
-          }
-          // New boundary: the old one with the path's inner vertices replaced by the new vertex.
-          for (int j = 0; j < len; ++j) {
-            const int k = (i + m - 1 + j) % len;  // from the path's last vertex round to its first
-            if (j > 0 && j < len - m + 1) e.boundary.push_back(g.boundary[k]);
-            if (j == 0) e.boundary.push_back(g.boundary[k]);
-          }
-          e.boundary.push_back(p0);
-          e.boundary.push_back(n);
-          if (!may_close(e, max_degree)) continue;
-          LinkCode c = oriented_code(e.link);
-          next.try_emplace(std::move(c), std::move(e));
-        }
+      LinkLevel grown;
+      add_vertex_extensions(g, bounds, grown);
+      for (auto& [c, e] : grown)
+        if (may_close(e, max_degree)) next.try_emplace(c, std::move(e));
     }
     level = std::move(next);
   }
   for (auto& [code, g] : spheres) out.push_back(std::move(g.link));
+  return out;
+}
+
+}  // namespace hexable::enumerate
+
+namespace hexable::enumerate {
+
+std::vector<VertexLink> disc_triangulations_by_vertices(const ValenceSet& interior, const ValenceSet& boundary,
+                                                        int max_triangles) {
+  const AdditionBounds bounds{interior, std::max(boundary.max(), interior.max() - 1), max_triangles};
+  std::vector<VertexLink> out;
+  LinkLevel level;
+  {
+    GrowingLink start{VertexLink{3, {{0, 1, 2}}}, {0, 1, 2}, {1, 1, 1}};
+    LinkCode code = oriented_code(start.link);
+    level.emplace(std::move(code), std::move(start));
+  }
+  while (!level.empty()) {
+    LinkLevel next;
+    for (const auto& [code, g] : level) {
+      if (std::all_of(g.boundary.begin(), g.boundary.end(), [&](int x) { return boundary.contains(g.count[x]); })) {
+        VertexLink canonical;
+        oriented_code(g.link, &canonical);
+        out.push_back(std::move(canonical));
+      }
+      add_vertex_extensions(g, bounds, next);
+    }
+    level = std::move(next);
+  }
   return out;
 }
 

@@ -31,4 +31,11 @@ std::vector<VertexLink> sphere_triangulations(const ValenceSet& degrees, int max
 std::vector<VertexLink> disc_triangulations(const ValenceSet& interior, const ValenceSet& boundary,
                                             int max_triangles);
 
+// The same discs by a second, independent construction (used to cross-check the first): vertex
+// by vertex along canonical orderings, as for spheres. A disc is a sphere minus the open star
+// of one vertex, and a canonical ordering may end with any vertex of the outer face, so every
+// disc is reached; its induced prefixes are discs inside it, which the bounds cannot prune.
+std::vector<VertexLink> disc_triangulations_by_vertices(const ValenceSet& interior, const ValenceSet& boundary,
+                                                        int max_triangles);
+
 }  // namespace hexable::enumerate
