@@ -7,3 +7,9 @@ target_compile_definitions(hexable_tests PRIVATE
   HEXABLE_BINARY="$<TARGET_FILE:hexable>")
 add_dependencies(hexable_tests hexable)
 gtest_discover_tests(hexable_tests DISCOVERY_TIMEOUT 60)
+
+# `cmake --build build --target fresh_seeds`: property tests and sampling claims with new seeds.
+add_custom_target(fresh_seeds
+  COMMAND ${CMAKE_COMMAND} -E env HEXABLE_BUILD_DIR=${CMAKE_BINARY_DIR}
+          ${CMAKE_SOURCE_DIR}/scripts/fresh-seeds.sh --no-build
+  DEPENDS hexable hexable_tests USES_TERMINAL)
