@@ -1,5 +1,6 @@
 #include "core/group/octahedral.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/util/error.h"
@@ -31,14 +32,15 @@ constexpr std::array<Generator, 24> kGenerators = {{
     {{0, 1, 1}, 180, OctClass::edge180},   {{0, 1, -1}, 180, OctClass::edge180},
 }};
 
-// Quaternion components of the group are 0, +-1/2, +-sqrt(2)/2, +-1: snap rounding noise.
-double snap(double v) {
-  for (double c : {0.0, 0.5, std::sqrt(0.5), 1.0}) {
-    if (std::abs(std::abs(v) - c) < 1e-9) return std::copysign(c, v) + 0.0;
-  }
-  return v;
+constexpr double kHalfSqrt2 = 0.70710678118654752440;  // cos 45 = sin 45
+
+constexpr Mat3i cross_matrix(const std::array<int, 3>& n) {
+  return {{{0, -n[2], n[1]}, {n[2], 0, -n[0]}, {-n[1], n[0], 0}}};
 }
 
+// The tables are computed at compile time, exactly: every matrix entry is an integer and every
+// quaternion component is 0, +-1/2, +-sqrt(2)/2 or +-1 (Rodrigues' formula specialised to the
+// angles 90, 180 and 120 degrees about integer axes of squared length 1, 2 and 3).
 struct Tables {
   std::array<Mat3i, 24> matrix{};
   std::array<Quat, 24> quat{};
@@ -47,19 +49,34 @@ struct Tables {
   std::array<std::uint8_t, 24> inverse{};
   std::array<std::array<std::uint8_t, 6>, 24> action{};
 
-  Tables() {
+  constexpr Tables() {
     for (int g = 0; g < 24; ++g) {
-      const auto& gen = kGenerators[g];
-      const double half = gen.angle_deg * M_PI / 360.0;
-      const double n = std::sqrt(double(gen.axis[0] * gen.axis[0] + gen.axis[1] * gen.axis[1] +
-                                        gen.axis[2] * gen.axis[2]));
-      Quat q{std::cos(half), 0, 0, 0};
-      for (int k = 0; k < 3; ++k) q[k + 1] = n > 0 ? std::sin(half) * gen.axis[k] / n : 0.0;
-      for (double& c : q) c = snap(c);
-      quat[g] = q;
-      const Mat3d m = quat_to_matrix(q);
+      const auto& n = kGenerators[g].axis;
+      const int len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+      const Mat3i k = cross_matrix(n);
+      Mat3i& m = matrix[g];
+      Quat& q = quat[g];
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) matrix[g][i][j] = static_cast<int>(std::lround(m[i][j]));
+        for (int j = 0; j < 3; ++j) {
+          const int id = i == j, nn = n[i] * n[j];
+          switch (kGenerators[g].angle_deg) {
+            case 0: m[i][j] = id; break;
+            case 90: m[i][j] = k[i][j] + nn; break;               // cos 0, sin 1, |n| = 1
+            case 180: m[i][j] = 2 * nn / len2 - id; break;       // 2 n n^T / |n|^2 - I
+            default: m[i][j] = (k[i][j] + nn - id) / 2; break;   // 120: (-I + [n]x + n n^T)/2
+          }
+        }
+      const double c = kGenerators[g].angle_deg == 0    ? 1.0
+                       : kGenerators[g].angle_deg == 90 ? kHalfSqrt2
+                       : kGenerators[g].angle_deg == 120 ? 0.5
+                                                         : 0.0;  // cos of half the angle
+      const int angle = kGenerators[g].angle_deg;
+      const double s = angle == 0    ? 0.0
+                       : angle == 90 ? kHalfSqrt2
+                       : angle == 120 ? 0.5                        // sin 60 / |n| = sqrt 3 / 2 / sqrt 3
+                       : len2 == 1    ? 1.0                        // 180 about a frame axis
+                                      : kHalfSqrt2;                // 180 about an edge axis, |n| = sqrt 2
+      q = {c, s * n[0], s * n[1], s * n[2]};
     }
     for (int a = 0; a < 24; ++a) {
       for (int b = 0; b < 24; ++b) {
@@ -84,17 +101,15 @@ struct Tables {
     }
   }
 
-  int find(const Mat3i& m) const {
+  constexpr int find(const Mat3i& m) const {
     for (int g = 0; g < 24; ++g)
       if (matrix[g] == m) return g;
-    throw Error("octahedral group: product left the group (internal error)");
+    return -1;  // unreachable: the group is closed (checked by the claim group_closure)
   }
 };
 
-const Tables& tables() {
-  static const Tables t;
-  return t;
-}
+constinit const Tables kTables{};
+constexpr const Tables& tables() { return kTables; }
 
 }  // namespace
 
@@ -201,11 +216,5 @@ Mat3d quat_to_matrix(const Quat& q) {
            {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
 }
 
-Quat quat_mul(const Quat& a, const Quat& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
 
 }  // namespace hexable

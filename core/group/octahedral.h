@@ -88,6 +88,11 @@ Oct closest(const Quat& q);
 
 // Helpers shared by the group and its users.
 Mat3d quat_to_matrix(const Quat& q);  // q must be unit; v -> q v q*
-Quat quat_mul(const Quat& a, const Quat& b);
+constexpr Quat quat_mul(const Quat& a, const Quat& b) {
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+}
 
 }  // namespace hexable
