@@ -3,6 +3,7 @@
 // edge splits of its sphere link (enumerate/sphere_moves.h). Checked for the 11 interior types
 // by breadth-first search over sphere links, which gives a shortest move sequence to each:
 // once with every intermediate link inside valences 3..5, once allowing valence 6.
+#include <algorithm>
 #include <map>
 #include <queue>
 
@@ -20,13 +21,17 @@ LinkCode code_of(const VertexLink& s) {
   return hexable::canonical_link(rot, hexable::MirrorImages::identified).code;
 }
 
-// "3^2 4^3" style valence multiset, with the signature (i,j,k) when all valences are 3..5.
-std::string describe(const VertexLink& s) {
-  std::map<int, int> hist;
+std::vector<int> valences(const VertexLink& s) {
   std::vector<int> val(s.num_vertices, 0);
   for (const auto& t : s.triangles)
     for (int x : t) ++val[x];
-  for (int d : val) ++hist[d];
+  return val;
+}
+
+// The valence multiset, "[3^2 4^3]".
+std::string describe(const VertexLink& s) {
+  std::map<int, int> hist;
+  for (int d : valences(s)) ++hist[d];
   std::string out;
   for (const auto& [d, c] : hist) out += (out.empty() ? "" : " ") + std::to_string(d) + "^" + std::to_string(c);
   return "[" + out + "]";
@@ -49,12 +54,8 @@ std::map<LinkCode, Node> explore(int max_valence, int max_vertices) {
   todo.push(start);
   auto within = [&](const VertexLink& s) {
     if (s.num_vertices > max_vertices) return false;
-    std::vector<int> val(s.num_vertices, 0);
-    for (const auto& t : s.triangles)
-      for (int x : t) ++val[x];
-    for (int d : val)
-      if (d > max_valence) return false;
-    return true;
+    const auto val = valences(s);
+    return *std::max_element(val.begin(), val.end()) <= max_valence;
   };
   while (!todo.empty()) {
     const LinkCode cur = todo.front();

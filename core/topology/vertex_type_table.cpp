@@ -1,5 +1,6 @@
 #include "core/topology/vertex_type_table.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -79,6 +80,12 @@ void VertexTypeTable::build_index(int which, const std::string& file) {
       const int a = e.boundary[k], b = e.boundary[(k + 1) % e.boundary.size()];
       if (a < 0 || a >= rot.num_vertices || rot.first[a] != b)
         throw Error(where + "'boundary' is not the boundary cycle in orientation order");
+    }
+    if (!disc) {
+      std::vector<int> sig;
+      for (int d : list.convention.interior_valences)
+        sig.push_back(static_cast<int>(std::count(e.valence.begin(), e.valence.end(), d)));
+      if (sig != e.signature) throw Error(where + "'signature' does not count the valences of interior_valences");
     }
     Histogram h{};
     if (!histogram_of(rot, index, h)) throw Error(where + "a valence is outside the convention's bounds");

@@ -134,3 +134,19 @@ TEST(VertexTypeTable, Load_errors_name_the_file) {
   }
   std::filesystem::remove_all(dir);
 }
+
+// Near misses of table types (one triangle removed, or an ear added) are where the valence
+// histogram shortcut could go wrong: it must agree with the canonical code.
+RC_GTEST_PROP(VertexTypeTableProperty, Shortcut_agrees_with_code_on_near_misses, ()) {
+  const auto& types = table().boundary().types;
+  const auto& e = types[*rc::gen::inRange<std::size_t>(0, types.size())];
+  VertexLink l = e.link();
+  if (*rc::gen::arbitrary<bool>() && l.triangles.size() > 1) {
+    l.triangles.erase(l.triangles.begin() + *rc::gen::inRange<std::size_t>(0, l.triangles.size()));
+  } else {
+    const std::size_t k = *rc::gen::inRange<std::size_t>(0, e.boundary.size());
+    const int a = e.boundary[k], b = e.boundary[(k + 1) % e.boundary.size()];
+    l.triangles.push_back({b, a, l.num_vertices++});
+  }
+  RC_ASSERT(table().classify_entry(l) == table().classify_by_code(l));
+}
