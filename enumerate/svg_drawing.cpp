@@ -1,6 +1,7 @@
 #include "enumerate/svg_drawing.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -11,16 +12,9 @@ namespace {
 
 constexpr double kSize = 200, kCenter = 100, kRadius = 80;
 
-// The fixed outer cycle: the disc boundary, or for a sphere the triangle (0, 1, 2) of the
-// canonical labelling, which is always a face.
-std::vector<int> outer_cycle(const VertexTypeEntry& e) {
-  if (!e.boundary.empty()) return e.boundary;
-  return {e.triangles.front()[0], e.triangles.front()[1], e.triangles.front()[2]};
-}
-
-// Tutte: every inner vertex at the average of its neighbours, outer cycle on the circle
-// (counter-clockwise in the picture follows the link's orientation).
-std::vector<Eigen::Vector2d> tutte_positions(const VertexTypeEntry& e) {
+// Tutte: every inner vertex at the average of its neighbours, the outer cycle placed
+// counter-clockwise on the circle.
+std::vector<Eigen::Vector2d> tutte_positions(const VertexTypeEntry& e, const std::vector<int>& outer) {
   const int n = static_cast<int>(e.valence.size());
   std::vector<std::set<int>> nb(n);
   for (const auto& t : e.triangles)
@@ -28,7 +22,6 @@ std::vector<Eigen::Vector2d> tutte_positions(const VertexTypeEntry& e) {
       nb[t[i]].insert(t[(i + 1) % 3]);
       nb[t[(i + 1) % 3]].insert(t[i]);
     }
-  const auto outer = outer_cycle(e);
   std::vector<bool> fixed(n, false);
   std::vector<Eigen::Vector2d> pos(n, Eigen::Vector2d::Zero());
   for (std::size_t k = 0; k < outer.size(); ++k) {
@@ -49,6 +42,30 @@ std::vector<Eigen::Vector2d> tutte_positions(const VertexTypeEntry& e) {
   const Eigen::MatrixXd p = A.partialPivLu().solve(b);
   for (int x = 0; x < n; ++x) pos[x] = p.row(x).transpose();
   return pos;
+}
+
+double min_distance(const std::vector<Eigen::Vector2d>& pos) {
+  double m = 1e300;
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    for (std::size_t j = i + 1; j < pos.size(); ++j) m = std::min(m, (pos[i] - pos[j]).norm());
+  return m;
+}
+
+// A disc keeps its boundary on the circle. A sphere is cut open at the triangle whose Tutte
+// drawing crowds its vertices least (the first such in table order).
+std::vector<Eigen::Vector2d> layout(const VertexTypeEntry& e) {
+  if (!e.boundary.empty()) return tutte_positions(e, e.boundary);
+  std::vector<Eigen::Vector2d> best;
+  double best_gap = -1;
+  for (const auto& t : e.triangles) {
+    auto pos = tutte_positions(e, {t[0], t[1], t[2]});
+    const double gap = min_distance(pos);
+    if (gap > best_gap + 1e-9) {
+      best_gap = gap;
+      best = std::move(pos);
+    }
+  }
+  return best;
 }
 
 const char* colour(int valence, bool boundary) {
@@ -83,7 +100,7 @@ std::string caption(const VertexTypeEntry& e) {
 }  // namespace
 
 std::string vertex_type_svg(const VertexTypeEntry& e, VertexKind kind) {
-  const auto pos = tutte_positions(e);
+  const auto pos = layout(e);
   std::set<int> on_boundary(e.boundary.begin(), e.boundary.end());
   char buf[256];
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"200\" height=\"220\" viewBox=\"0 0 200 220\">\n";

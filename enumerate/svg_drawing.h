@@ -1,6 +1,6 @@
 // Pictures of vertex types (thesis Fig. 2.5/2.6): a planar straight-line drawing of the link
 // by Tutte's barycentric embedding. A disc's boundary is fixed on a circle; a sphere is cut
-// open at one triangle, which becomes the outer face. Link vertices are coloured by valence
+// open at the triangle that crowds the drawing least, which becomes the outer face. Link vertices are coloured by valence
 // (interior 3 green, 5 blue as in Fig. 2.5); disc boundary vertices are drawn as squares.
 #pragma once
 #include <string>
