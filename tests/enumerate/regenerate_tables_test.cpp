@@ -53,6 +53,8 @@ TEST(EnumerateCommand, Bad_bounds_give_clear_errors) {
       {"--max-hexahedra 0", "max hexahedra 0"},
       {"--max-hexahedra 99", "above the supported"},
       {"--interior-valences 3,40", "above the supported"},
+      {"--interior-valences ''", "interior valences: the set is empty"},
+      {"--boundary-valences 3,a", "boundary valences: 'a' is not an integer"},
   };
   for (const auto& c : cases) {
     std::string err;
