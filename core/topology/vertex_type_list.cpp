@@ -10,8 +10,6 @@ namespace hexable {
 namespace {
 using nlohmann::ordered_json;
 
-const char* kind_json(VertexKind k) { return vertex_kind_name(k); }
-
 [[noreturn]] void bad(const std::string& file, const std::string& where, const std::string& what) {
   throw Error(file + ": " + where + (where.empty() ? "" : ": ") + what);
 }
@@ -141,7 +139,7 @@ std::string vertex_type_list_json(const VertexTypeList& list) {
   conv["boundary_valences"] = list.convention.boundary_valences;
   conv["max_hexahedra"] = list.convention.max_hexahedra ? ordered_json(*list.convention.max_hexahedra) : ordered_json();
   conv["mirror_images"] = mirror_images_name(list.convention.mirror_images);
-  std::string out = std::string("{\"kind\": \"") + kind_json(list.kind) + "\",\n \"convention\": " +
+  std::string out = std::string("{\"kind\": \"") + vertex_kind_name(list.kind) + "\",\n \"convention\": " +
                     conv.dump() + ",\n \"count\": " + std::to_string(list.types.size()) + ",\n \"types\": [";
   for (std::size_t i = 0; i < list.types.size(); ++i)
     out += (i ? ",\n  " : "\n  ") + entry_json(list, list.types[i]).dump();
