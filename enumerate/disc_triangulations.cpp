@@ -32,8 +32,7 @@ std::vector<VertexLink> disc_triangulations(const ValenceSet& interior, const Va
   // A boundary vertex above max(B) must still become interior, so it needs one more triangle.
   const int cap = std::max(boundary.max(), interior.max() - 1);
   std::vector<VertexLink> out;
-  LinkLevel level;
-  keep(level, GrowingLink{VertexLink{3, {{0, 1, 2}}}, {0, 1, 2}, {1, 1, 1}});
+  LinkLevel level = single_triangle_level();
   for (int t = 1; t <= max_triangles && !level.empty(); ++t) {
     LinkLevel next;
     for (const auto& [code, g] : level) {

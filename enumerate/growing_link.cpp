@@ -13,4 +13,12 @@ LinkCode oriented_code(const VertexLink& link, VertexLink* canonical) {
   return std::move(c.code);
 }
 
+LinkLevel single_triangle_level() {
+  GrowingLink start{VertexLink{3, {{0, 1, 2}}}, {0, 1, 2}, {1, 1, 1}};
+  LinkLevel level;
+  LinkCode code = oriented_code(start.link);
+  level.emplace(std::move(code), std::move(start));
+  return level;
+}
+
 }  // namespace hexable::enumerate

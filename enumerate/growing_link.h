@@ -22,4 +22,7 @@ LinkCode oriented_code(const VertexLink& link, VertexLink* canonical = nullptr);
 // One representative per canonical code.
 using LinkLevel = std::unordered_map<LinkCode, GrowingLink>;
 
+// Where every generator starts: the single triangle (0, 1, 2).
+LinkLevel single_triangle_level();
+
 }  // namespace hexable::enumerate

@@ -33,12 +33,7 @@ std::vector<VertexLink> sphere_triangulations(const ValenceSet& degrees, int max
   // least 3 triangles.
   const AdditionBounds bounds{degrees, max_degree - 1, max_triangles - 3};
   std::vector<VertexLink> out;
-  LinkLevel level;
-  {
-    GrowingLink start{VertexLink{3, {{0, 1, 2}}}, {0, 1, 2}, {1, 1, 1}};
-    LinkCode code = oriented_code(start.link);
-    level.emplace(std::move(code), std::move(start));
-  }
+  LinkLevel level = single_triangle_level();
   LinkLevel spheres;
   while (!level.empty()) {
     LinkLevel next;
@@ -75,12 +70,7 @@ std::vector<VertexLink> disc_triangulations_by_vertices(const ValenceSet& interi
                                                         int max_triangles) {
   const AdditionBounds bounds{interior, std::max(boundary.max(), interior.max() - 1), max_triangles};
   std::vector<VertexLink> out;
-  LinkLevel level;
-  {
-    GrowingLink start{VertexLink{3, {{0, 1, 2}}}, {0, 1, 2}, {1, 1, 1}};
-    LinkCode code = oriented_code(start.link);
-    level.emplace(std::move(code), std::move(start));
-  }
+  LinkLevel level = single_triangle_level();
   while (!level.empty()) {
     LinkLevel next;
     for (const auto& [code, g] : level) {
