@@ -20,6 +20,19 @@ bool adjacent(const VertexLink& link, int a, int b) {
   return false;
 }
 
+// With interior degrees <= 5 and boundary counts <= 3, every term of a final disc's Euler
+// identity  sum_inner (6 - deg) + sum_boundary (3 - t) = 6  is >= 0, and a prefix's inner
+// vertices, and its boundary vertices above max(B) (which must still become inner), are inner
+// in the final disc with a term >= 1. So those terms of a prefix sum to at most 6.
+bool within_euler_budget(const GrowingLink& g, const ValenceSet& boundary) {
+  std::vector<bool> on_boundary(g.count.size(), false);
+  for (int x : g.boundary) on_boundary[x] = true;
+  int sum = 0;
+  for (std::size_t x = 0; x < g.count.size(); ++x)
+    sum += on_boundary[x] ? (g.count[x] > boundary.max() ? 1 : 0) : 6 - g.count[x];
+  return sum <= 6;
+}
+
 void keep(LinkLevel& level, GrowingLink&& g) {
   LinkCode code = oriented_code(g.link);
   level.try_emplace(std::move(code), std::move(g));
@@ -31,6 +44,7 @@ std::vector<VertexLink> disc_triangulations(const ValenceSet& interior, const Va
                                             int max_triangles) {
   // A boundary vertex above max(B) must still become interior, so it needs one more triangle.
   const int cap = std::max(boundary.max(), interior.max() - 1);
+  const bool euler_prune = interior.max() <= 5 && boundary.max() <= 3;
   std::vector<VertexLink> out;
   LinkLevel level = single_triangle_level();
   for (int t = 1; t <= max_triangles && !level.empty(); ++t) {
@@ -56,7 +70,7 @@ std::vector<VertexLink> disc_triangulations(const ValenceSet& interior, const Va
           ++e.count[a];
           ++e.count[b];
           e.count.push_back(1);
-          keep(next, std::move(e));
+          if (!euler_prune || within_euler_budget(e, boundary)) keep(next, std::move(e));
         }
         // Fill the corner a -> b -> d: triangle (a, d, b) makes b interior. Simpliciality
         // forbids a second edge a-d; a boundary of 3 would close a sphere.
@@ -67,7 +81,7 @@ std::vector<VertexLink> disc_triangulations(const ValenceSet& interior, const Va
           ++f.count[a];
           ++f.count[b];
           ++f.count[d];
-          keep(next, std::move(f));
+          if (!euler_prune || within_euler_budget(f, boundary)) keep(next, std::move(f));
         }
       }
     }
