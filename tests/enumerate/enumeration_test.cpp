@@ -1,9 +1,12 @@
 // Bounds checking, nauty certificates and the Theorem 1 moves of enumerate/.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "core/topology/link_rotation.h"
 #include "core/topology/vertex_type_table.h"
 #include "core/util/error.h"
+#include "enumerate/growing_link.h"
 #include "enumerate/nauty_certificate.h"
 #include "enumerate/sphere_moves.h"
 #include "enumerate/triangulations.h"
@@ -112,4 +115,18 @@ TEST(SphereMoves, Collapse_and_split_of_the_octahedron) {
   // The tetrahedron cannot collapse (it would leave 3 vertices).
   const VertexLink tetra{4, {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}}};
   EXPECT_FALSE(en::collapse_edge(tetra, 0, 1).has_value());
+}
+
+// The Euler budget prune (boundary counts <= 3) loses nothing: the unpruned vertex-addition
+// generator finds the same discs.
+TEST(Enumeration, Euler_pruned_shelling_matches_vertex_addition) {
+  for (int h = 4; h <= 9; ++h) {
+    std::set<hexable::LinkCode> a, b;
+    for (const auto& d : en::disc_triangulations(en::ValenceSet({3, 4, 5}), en::ValenceSet({1, 2, 3}), h))
+      a.insert(en::oriented_code(d));
+    for (const auto& d : en::disc_triangulations_by_vertices(en::ValenceSet({3, 4, 5}), en::ValenceSet({1, 2, 3}), h))
+      b.insert(en::oriented_code(d));
+    EXPECT_EQ(a, b) << "H = " << h;
+    EXPECT_FALSE(a.empty());
+  }
 }
