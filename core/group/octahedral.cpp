@@ -78,13 +78,24 @@ struct Tables {
                                       : kHalfSqrt2;                // 180 about an edge axis, |n| = sqrt 2
       q = {c, s * n[0], s * n[1], s * n[2]};
     }
+    // A rotation is determined by the images of +x, +y, +z: composing those images gives
+    // products cheaply enough for compile-time evaluation (clang's step limit included).
+    std::array<std::int8_t, 216> by_images{};
+    for (auto& v : by_images) v = -1;
     for (int a = 0; a < 24; ++a) {
-      for (int b = 0; b < 24; ++b) {
-        Mat3i ab{};
+      for (int d = 0; d < 6; ++d) {
+        const int axis = d / 2, sign = d % 2 == 0 ? 1 : -1;
         for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j)
-            for (int k = 0; k < 3; ++k) ab[i][j] += matrix[a][i][k] * matrix[b][k][j];
-        const int c = find(ab);
+          if (matrix[a][i][axis] != 0)
+            action[a][d] = static_cast<std::uint8_t>(make_dir(i, sign * matrix[a][i][axis]));
+      }
+      by_images[36 * action[a][0] + 6 * action[a][2] + action[a][4]] = static_cast<std::int8_t>(a);
+    }
+    for (int a = 0; a < 24; ++a)
+      for (int b = 0; b < 24; ++b) {
+        int images[3];
+        for (int k = 0; k < 3; ++k) images[k] = action[a][action[b][2 * k]];
+        const int c = by_images[36 * images[0] + 6 * images[1] + images[2]];
         product[a][b] = static_cast<std::uint8_t>(c);
         const Quat qab = quat_mul(quat[a], quat[b]);
         double dot = 0;
@@ -92,19 +103,6 @@ struct Tables {
         lift[a][b] = dot > 0 ? 1 : -1;
         if (c == 0) inverse[a] = static_cast<std::uint8_t>(b);
       }
-      for (int d = 0; d < 6; ++d) {
-        const int axis = d / 2, sign = d % 2 == 0 ? 1 : -1;
-        for (int i = 0; i < 3; ++i)
-          if (matrix[a][i][axis] != 0)
-            action[a][d] = static_cast<std::uint8_t>(make_dir(i, sign * matrix[a][i][axis]));
-      }
-    }
-  }
-
-  constexpr int find(const Mat3i& m) const {
-    for (int g = 0; g < 24; ++g)
-      if (matrix[g] == m) return g;
-    return -1;  // unreachable: the group is closed (checked by the claim group_closure)
   }
 };
 
