@@ -1,0 +1,184 @@
+#include "core/field/edge_type.h"
+
+#include <cmath>
+
+#include "core/util/error.h"
+
+namespace hexable {
+
+namespace {
+
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 unit(Vec3 v) {
+  const double l = std::sqrt(dot(v, v));
+  for (double& x : v) x /= l;
+  return v;
+}
+
+// Twist of the residual rotation W = q_j (q_i q(R_ji))^* about the unit vector u: the angle by
+// which the frame of j turns about u relative to the matched frame of i.
+double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u) {
+  Quat w = quat_mul(qj, quat_conj(quat_mul(qi, r_ji.quaternion())));
+  if (w[0] < 0)
+    for (double& x : w) x = -x;
+  return 2 * std::atan2(w[1] * u[0] + w[2] * u[1] + w[3] * u[2], w[0]);
+}
+
+// Interior angle of tetrahedron t at its edge {a, b}.
+double dihedral(const TetMesh& m, int t, int a, int b) {
+  const Vec3 e = unit(sub(m.points[b], m.points[a]));
+  Vec3 side[2];
+  int n = 0;
+  for (int v : m.tets[t])
+    if (v != a && v != b) {
+      Vec3 s = sub(m.points[v], m.points[a]);
+      const double d = dot(s, e);
+      for (int k = 0; k < 3; ++k) s[k] -= d * e[k];
+      side[n++] = s;
+    }
+  const Vec3 c = cross(side[0], side[1]);
+  return std::atan2(std::sqrt(dot(c, c)), dot(side[0], side[1]));
+}
+
+// The valence v >= min_valence with v == residue (mod 4) nearest to angle / (pi/2).
+int nearest_valence(double angle, int residue, int min_valence) {
+  const double x = angle / (M_PI / 2);
+  int v = ((residue % 4) + 4) % 4;
+  while (v < min_valence) v += 4;
+  while (std::abs(v + 4 - x) < std::abs(v - x)) v += 4;
+  return v;
+}
+
+EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
+  EdgeType t;
+  const int off = m.fan_offset[e], n = m.fan_size(e);
+  t.axis_tet = m.fan_tets[off];
+  t.holonomy = holonomy(m, f, e, 0);
+  t.valence = 4;
+  if (t.holonomy.is_identity()) return t;
+  if (!t.holonomy.admissible()) {
+    t.kind = EdgeKind::compound;
+    t.valence = 0;
+    return t;
+  }
+  t.kind = EdgeKind::admissible;
+  const int axis = t.holonomy.frame_axis(), q = t.holonomy.quarter_turns();
+  const Vec3 ev = sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]);
+  Vec3 chart_e = rotate_inverse(f.frames[t.axis_tet], ev);
+  const int sign = chart_e[axis] >= 0 ? 1 : -1;
+  t.axis = make_dir(axis, sign);
+  // Accumulated angle about the edge: 2 pi minus the residual twists between fan neighbours.
+  const Vec3 u = unit(ev);
+  double angle = 2 * M_PI;
+  for (int k = 0; k < n; ++k) {
+    const int x = m.fan_exit[off + k];
+    const int i = m.fan_tets[off + k], j = m.fan_tets[off + (k + 1) % n];
+    angle -= twist(f.frames[i], f.frames[j], f.matching[m.opposite[x]], u);
+  }
+  // rot(axis, q) is a turn of sign*q quarters about a -> b, i.e. index4 == sign*q (mod 4).
+  t.valence = nearest_valence(angle, 4 - sign * q, 2);
+  t.index4 = 4 - t.valence;
+  return t;
+}
+
+EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
+  EdgeType t;
+  t.boundary = true;
+  const int off = m.fan_offset[e], n = m.fan_size(e);
+  const int first = m.fan_tets[off], last = m.fan_tets[off + n - 1];
+  t.axis_tet = last;
+  t.holonomy = fan_transport(m, f, e, 0, n - 1);
+  const int a = m.edges[e][0], b = m.edges[e][1];
+  const Vec3 ev = sub(m.points[b], m.points[a]);
+  const Dir d = closest_dir(rotate_inverse(f.frames[last], ev));
+  const Dir n0 = closest_dir(rotate_inverse(f.frames[first], m.half_face_normal(m.fan_entry_boundary[e])));
+  const Dir n1 = closest_dir(rotate_inverse(f.frames[last], m.half_face_normal(m.fan_exit[off + n - 1])));
+  const Dir moved = t.holonomy.apply(n0);
+  if (dir_axis(moved) == dir_axis(d) || dir_axis(n1) == dir_axis(d)) {
+    t.kind = EdgeKind::compound;  // a normal axis along the edge: not a boundary-aligned edge
+    return t;
+  }
+  int quarter = 0;  // rotation from the transported normal to the end normal about d
+  if (moved == n1)
+    quarter = 0;
+  else if (dir_axis(moved) == dir_axis(n1))
+    quarter = 2;
+  else
+    quarter = dot(cross(dir_vector(moved), dir_vector(n1)), dir_vector(d)) > 0 ? 1 : -1;
+  const Vec3 u = unit(ev);
+  double angle = 0;
+  for (int k = 0; k < n; ++k) angle += dihedral(m, m.fan_tets[off + k], a, b);
+  for (int k = 0; k + 1 < n; ++k) {
+    const int x = m.fan_exit[off + k];
+    angle -= twist(f.frames[m.fan_tets[off + k]], f.frames[m.fan_tets[off + k + 1]],
+                   f.matching[m.opposite[x]], u);
+  }
+  // The normals of a boundary edge of valence v differ by a turn of (v - 2) quarters.
+  t.valence = nearest_valence(angle, 2 + quarter, 1);
+  t.index4 = 2 - t.valence;
+  if (t.index4 != 0) {
+    t.kind = EdgeKind::admissible;
+    t.axis = d;
+  }
+  return t;
+}
+
+}  // namespace
+
+const char* edge_kind_name(EdgeKind k) {
+  switch (k) {
+    case EdgeKind::regular: return "regular";
+    case EdgeKind::admissible: return "admissible";
+    case EdgeKind::compound: return "compound";
+  }
+  return "?";
+}
+
+Vec3 rotate(const Quat& q, const Vec3& v) {
+  const Quat r = quat_mul(quat_mul(q, {0, v[0], v[1], v[2]}), quat_conj(q));
+  return {r[1], r[2], r[3]};
+}
+Vec3 rotate_inverse(const Quat& q, const Vec3& v) { return rotate(quat_conj(q), v); }
+
+Dir closest_dir(const Vec3& v) {
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(v[k]) > std::abs(v[axis])) axis = k;
+  return make_dir(axis, v[axis] >= 0 ? 1 : -1);
+}
+
+Vec3 dir_vector(Dir d) {
+  Vec3 v = {0, 0, 0};
+  v[dir_axis(d)] = dir_sign(d);
+  return v;
+}
+
+Oct fan_transport(const TetMesh& m, const OctField& f, int e, int from, int to) {
+  Oct r;
+  const int off = m.fan_offset[e], n = m.fan_size(e);
+  for (int k = from; k < to; ++k) r = f.matching[m.fan_exit[off + k % n]] * r;
+  return r;
+}
+
+Oct holonomy(const TetMesh& m, const OctField& f, int e, int start) {
+  if (m.edge_boundary[e]) throw Error(edge_name(e) + ": holonomy of a boundary edge");
+  const int n = m.fan_size(e);
+  return fan_transport(m, f, e, start, start + n);
+}
+
+EdgeType edge_type(const TetMesh& m, const OctField& f, int e) {
+  return m.edge_boundary[e] ? boundary_type(m, f, e) : interior_type(m, f, e);
+}
+
+std::vector<EdgeType> edge_types(const TetMesh& m, const OctField& f) {
+  std::vector<EdgeType> types(m.num_edges());
+#pragma omp parallel for schedule(static)
+  for (int e = 0; e < m.num_edges(); ++e) types[e] = edge_type(m, f, e);
+  return types;
+}
+
+}  // namespace hexable

@@ -1,0 +1,48 @@
+// Edge types of an octahedral field by holonomy (thesis 4.2, 5.1.1 C3). Interior edge e with
+// fan t0, t1, ..., tk (counter-clockwise about its direction a -> b): type(e) = R_k0 ... R_12 R_01
+// in the chart of t0. Identity: regular; a rotation about a frame axis: admissible, with that
+// axis (oriented along a -> b) and index q/4 for q signed quarter turns about it (eq. 5.1);
+// otherwise compound. The holonomy knows the valence only mod 4 (valence 2 and 6 both give a
+// half turn), so the valence is chosen as the one of that residue nearest to the accumulated
+// angle: dihedral angle minus the twists of the frame about the edge between neighbours
+// (thesis 4.2, p. "To detect edge types of high valence"); index = (4 - valence)/4 inside.
+// Boundary edges: the outward normal axis of the first tetrahedron, transported along the open
+// fan, against the normal axis of the last (eq. 5.2): the rotation between them about the edge
+// axis gives the valence mod 4, the angle the valence, index = (2 - valence)/4.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/field/oct_field.h"
+
+namespace hexable {
+
+enum class EdgeKind : std::uint8_t { regular, admissible, compound };
+const char* edge_kind_name(EdgeKind k);
+
+struct EdgeType {
+  EdgeKind kind = EdgeKind::regular;
+  bool boundary = false;
+  int index4 = 0;            // 4 * index (index is a quarter-integer); 0 unless admissible
+  int valence = 0;           // parametric valence (interior 4, boundary 2 when regular); 0 if compound
+  Dir axis = Dir::PosX;      // admissible: frame axis along a -> b in the chart of axis_tet
+  int axis_tet = -1;         // interior: first fan tetrahedron; boundary: last
+  Oct holonomy;              // interior: type(e); boundary: matching product along the open fan
+};
+
+// type(e) starting at fan position `start` (0 .. fan_size-1) of an interior edge.
+Oct holonomy(const TetMesh& m, const OctField& f, int e, int start = 0);
+// Product of the matchings from fan position `from` to `to` (to >= from), mapping the chart of
+// the tetrahedron at `from` to that at `to`.
+Oct fan_transport(const TetMesh& m, const OctField& f, int e, int from, int to);
+
+EdgeType edge_type(const TetMesh& m, const OctField& f, int e);
+std::vector<EdgeType> edge_types(const TetMesh& m, const OctField& f);  // OpenMP, deterministic
+
+// Geometry helpers shared by the field code.
+Vec3 rotate(const Quat& q, const Vec3& v);          // world <- chart: F v
+Vec3 rotate_inverse(const Quat& q, const Vec3& v);  // chart <- world: F^T v
+Dir closest_dir(const Vec3& v);                     // the frame direction with largest |component|
+Vec3 dir_vector(Dir d);
+
+}  // namespace hexable

@@ -1,0 +1,26 @@
+// Seeded random frames for stress tests (thesis 7.4, Fig. 7.19 uses independent uniform random
+// frames per tetrahedron): uniform, smooth (a low-frequency random rotation field), and small
+// perturbations of given frames (e.g. hex-induced ones). All from hexable::Rng, so they
+// reproduce bit for bit.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/group/octahedral.h"
+#include "core/mesh/tet_mesh.h"
+
+namespace hexable {
+
+std::vector<Quat> uniform_random_frames(int num_tets, std::uint64_t seed);
+
+// q(x) = exp(r(x)/2) at each tetrahedron's centroid, r a sum of three random sinusoidal
+// rotation-vector waves of one to two periods across the bounding box, amplitude up to pi.
+std::vector<Quat> smooth_random_frames(const TetMesh& m, std::uint64_t seed);
+
+// Each frame rotated by an independent random rotation of angle at most max_angle (radians).
+std::vector<Quat> perturbed_frames(std::vector<Quat> frames, double max_angle, std::uint64_t seed);
+
+Quat axis_angle_quat(const Vec3& unit_axis, double angle);
+Vec3 tet_centroid(const TetMesh& m, int t);
+
+}  // namespace hexable

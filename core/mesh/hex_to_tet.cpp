@@ -1,0 +1,112 @@
+#include "core/mesh/hex_to_tet.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+
+#include "core/util/error.h"
+
+namespace hexable {
+
+namespace {
+// Faces of a VTK hexahedron, outward for a positively oriented one.
+constexpr int kHexFace[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+Vec3 centre(const std::vector<Vec3>& p, const int* ids, int n) {
+  Vec3 c = {0, 0, 0};
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) c[k] += p[ids[i]][k] / n;
+  return c;
+}
+}  // namespace
+
+Quat matrix_to_quat(const Mat3d& r) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
+  Eigen::Quaterniond q(m);
+  q.normalize();
+  Quat out = {q.w(), q.x(), q.y(), q.z()};
+  if (out[0] < 0)
+    for (double& x : out) x = -x;
+  return out;
+}
+
+Quat hex_frame(const std::vector<Vec3>& p, const std::array<int, 8>& h, int hex_id) {
+  Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
+  // Central differences of the trilinear map: the average of the four hex edges per direction.
+  constexpr int kDirEdges[3][4][2] = {{{0, 1}, {3, 2}, {4, 5}, {7, 6}},
+                                      {{0, 3}, {1, 2}, {4, 7}, {5, 6}},
+                                      {{0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+  for (int d = 0; d < 3; ++d)
+    for (const auto& e : kDirEdges[d])
+      for (int k = 0; k < 3; ++k) j(k, d) += (p[h[e[1]]][k] - p[h[e[0]]][k]) / 4;
+  if (!(j.determinant() > 0))
+    throw Error("h" + std::to_string(hex_id) + ": inverted or degenerate hexahedron (Jacobian " +
+                "determinant at the centre is not positive)");
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Matrix3d r = svd.matrixU() * svd.matrixV().transpose();
+  Mat3d rm;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) rm[a][b] = r(a, b);
+  return matrix_to_quat(rm);
+}
+
+HexSplit split_hexes(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes) {
+  const int nv = static_cast<int>(points.size());
+  for (std::size_t h = 0; h < hexes.size(); ++h)
+    for (int v : hexes[h])
+      if (v < 0 || v >= nv)
+        throw Error("h" + std::to_string(h) + ": vertex id " + std::to_string(v) + " out of range");
+  // Shared face centres: sort the 6 faces of every hexahedron by their vertex set.
+  struct Face {
+    std::array<int, 4> key;
+    int hex, face;
+  };
+  std::vector<Face> faces;
+  faces.reserve(6 * hexes.size());
+  for (int h = 0; h < static_cast<int>(hexes.size()); ++h)
+    for (int f = 0; f < 6; ++f) {
+      Face x{{}, h, f};
+      for (int i = 0; i < 4; ++i) x.key[i] = hexes[h][kHexFace[f][i]];
+      std::sort(x.key.begin(), x.key.end());
+      faces.push_back(x);
+    }
+  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) {
+    return a.key != b.key ? a.key < b.key : a.hex < b.hex;
+  });
+  std::vector<Vec3> pts = points;
+  std::vector<int> face_vertex(6 * hexes.size());
+  for (std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i;
+    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
+    if (j - i > 2)
+      throw Error("h" + std::to_string(faces[i + 2].hex) + ": its quad is shared by more than two hexahedra");
+    const int id = static_cast<int>(pts.size());
+    pts.push_back(centre(points, faces[i].key.data(), 4));
+    for (std::size_t k = i; k < j; ++k) face_vertex[6 * faces[k].hex + faces[k].face] = id;
+    i = j;
+  }
+  HexSplit out;
+  std::vector<std::array<int, 4>> tets;
+  for (int h = 0; h < static_cast<int>(hexes.size()); ++h) {
+    const Quat frame = hex_frame(points, hexes[h], h);
+    const int c = static_cast<int>(pts.size());
+    pts.push_back(centre(points, hexes[h].data(), 8));
+    for (int f = 0; f < 6; ++f)
+      for (int i = 0; i < 4; ++i) {
+        std::array<int, 4> t = {hexes[h][kHexFace[f][i]], hexes[h][kHexFace[f][(i + 1) % 4]],
+                                face_vertex[6 * h + f], c};
+        // The face is outward, so (a, b, face centre) seen from the cell centre is clockwise:
+        // swapping makes the tetrahedron positively oriented for a convex hexahedron.
+        std::swap(t[0], t[1]);
+        tets.push_back(t);
+        out.frames.push_back(frame);
+        out.tet_hex.push_back(h);
+      }
+  }
+  out.mesh = build_tet_mesh(std::move(pts), std::move(tets));
+  return out;
+}
+
+}  // namespace hexable
