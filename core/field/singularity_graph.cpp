@@ -56,7 +56,7 @@ Dir outward_axis(const TetMesh& m, const Star& s, const EdgeType& t, int e, int 
 
 bool same_kind(const EdgeType& a, const EdgeType& b) {
   return a.kind == b.kind && a.boundary == b.boundary && a.index4 == b.index4 &&
-         (a.kind != EdgeKind::compound || a.holonomy.cls() == b.holonomy.cls());
+         (a.kind != EdgeKind::compound || a.boundary || a.holonomy.cls() == b.holonomy.cls());
 }
 
 bool signature_in_table(const SignatureTable& table, int i, int k) {

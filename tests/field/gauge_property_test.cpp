@@ -44,19 +44,18 @@ std::vector<Oct> random_gauge(int n, std::uint64_t seed) {
 }
 
 // The edge type as seen in space: kind, index, and the world direction of its axis.
-void expect_same_type(const TetMesh& m, const OctField& f0, const EdgeType& a, const OctField& f1,
-                      const EdgeType& b, int e) {
+void expect_same_type(const OctField& f0, const EdgeType& a, const OctField& f1, const EdgeType& b) {
   RC_ASSERT(a.kind == b.kind);
   RC_ASSERT(a.index4 == b.index4);
   RC_ASSERT(a.valence == b.valence);
-  RC_ASSERT(a.holonomy.cls() == b.holonomy.cls());
+  // Interior holonomies are conjugated by the start chart; a boundary edge's open-path product
+  // is not a conjugate, only what it does to the normals is invariant.
+  if (!a.boundary) RC_ASSERT(a.holonomy.cls() == b.holonomy.cls());
   if (a.kind == EdgeKind::admissible) {
     const Vec3 wa = rotate(f0.frames[a.axis_tet], dir_vector(a.axis));
     const Vec3 wb = rotate(f1.frames[b.axis_tet], dir_vector(b.axis));
     for (int k = 0; k < 3; ++k) RC_ASSERT(std::abs(wa[k] - wb[k]) < 1e-9);
   }
-  (void)m;
-  (void)e;
 }
 }  // namespace
 
@@ -84,7 +83,7 @@ RC_GTEST_PROP(FieldGauge, Chart_change_leaves_edge_types_and_graph_unchanged, ()
   const OctField f2 = change_gauge(m, c.field, random_gauge(m.num_tets(), seed ^ 99));
   validate(m, f2);
   const FieldGraph g1 = field_singularity_graph(m, c.field), g2 = field_singularity_graph(m, f2);
-  for (int e = 0; e < m.num_edges(); ++e) expect_same_type(m, c.field, g1.types[e], f2, g2.types[e], e);
+  for (int e = 0; e < m.num_edges(); ++e) expect_same_type(c.field, g1.types[e], f2, g2.types[e]);
   RC_ASSERT(g1.arcs.size() == g2.arcs.size());
   for (std::size_t a = 0; a < g1.arcs.size(); ++a) {
     RC_ASSERT(g1.arcs[a].edges == g2.arcs[a].edges);
