@@ -22,12 +22,13 @@ void apply_feature_tags(TetMesh& m, const std::vector<TaggedCell>& cells) {
         break;
       }
       case 3: {
-        const int h = find_boundary_face(m, c.vertices[0], c.vertices[1], c.vertices[2]);
+        const int h = find_face(m, c.vertices[0], c.vertices[1], c.vertices[2]);
         if (h < 0)
           throw Error(c.where + ": feature triangle (" + vert_name(c.vertices[0]) + " " +
                       vert_name(c.vertices[1]) + " " + vert_name(c.vertices[2]) +
-                      ") is not a boundary face of the tet mesh");
+                      ") is not a face of the tet mesh");
         m.tags.half_face[h] = c.tag;
+        if (m.opposite[h] >= 0) m.tags.half_face[m.opposite[h]] = c.tag;
         break;
       }
       default:

@@ -17,8 +17,8 @@ struct TaggedCell {
 };
 
 // Sets m.tags from the cells. Errors name the cell: a segment that is not a mesh edge, a
-// triangle that is not a boundary face (interior feature surfaces are not supported), ids out
-// of range. A later cell overrides an earlier one's tag.
+// triangle that is not a face, ids out of range. Interior feature surfaces (box-embedded HexMe
+// meshes) tag both half-faces. A later cell overrides an earlier one's tag.
 void apply_feature_tags(TetMesh& m, const std::vector<TaggedCell>& cells);
 
 }  // namespace hexable

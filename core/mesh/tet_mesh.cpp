@@ -278,6 +278,20 @@ int find_edge(const TetMesh& m, int a, int b) {
   return -1;
 }
 
+int find_face(const TetMesh& m, int a, int b, int c) {
+  if (a < 0 || a >= m.num_vertices()) return -1;
+  std::array<int, 3> want = {a, b, c};
+  std::sort(want.begin(), want.end());
+  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k)
+    for (int i = 0; i < 4; ++i) {
+      const int h = 4 * m.vert_tets[k] + i;
+      auto f = m.half_face_vertices(h);
+      std::sort(f.begin(), f.end());
+      if (f == want) return m.opposite[h] >= 0 ? std::min(h, m.opposite[h]) : h;
+    }
+  return -1;
+}
+
 int find_boundary_face(const TetMesh& m, int a, int b, int c) {
   if (a < 0 || a >= m.num_vertices()) return -1;
   std::array<int, 3> want = {a, b, c};
@@ -335,8 +349,8 @@ void validate(const TetMesh& m) {
       static_cast<int>(m.tags.half_face.size()) != m.num_half_faces())
     fail("feature tag arrays are not sized to the mesh");
   for (int h = 0; h < m.num_half_faces(); ++h)
-    if (m.tags.half_face[h] >= 0 && m.opposite[h] >= 0)
-      fail(half_face_name(h) + ": surface tag on an interior face");
+    if (m.opposite[h] >= 0 && m.tags.half_face[h] != m.tags.half_face[m.opposite[h]])
+      fail(half_face_name(h) + ": surface tag differs from its opposite's");
 }
 
 }  // namespace hexable

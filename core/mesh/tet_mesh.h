@@ -30,7 +30,7 @@ inline constexpr int kTetEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {
 struct FeatureTags {
   std::vector<int> vertex;     // feature points
   std::vector<int> edge;       // feature curves
-  std::vector<int> half_face;  // feature surfaces (boundary half-faces)
+  std::vector<int> half_face;  // feature surfaces (both half-faces of an interior face)
 };
 
 struct TetMesh {
@@ -84,6 +84,8 @@ void validate(const TetMesh& m);
 int find_edge(const TetMesh& m, int a, int b);
 // The boundary half-face with the given three vertices (any order), or -1.
 int find_boundary_face(const TetMesh& m, int a, int b, int c);
+// A half-face with the given three vertices (any order; the smaller id of a pair), or -1.
+int find_face(const TetMesh& m, int a, int b, int c);
 
 double tet_signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

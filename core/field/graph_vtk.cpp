@@ -1,0 +1,32 @@
+#include "core/field/graph_vtk.h"
+
+#include "core/io/vtk_legacy.h"
+
+namespace hexable {
+
+std::string write_graph_vtk(const TetMesh& m, const FieldGraph& g) {
+  io::VtkLegacy vtk;
+  vtk.title = "hexable field singularity graph";
+  vtk.points.assign(m.points.begin(), m.points.end());
+  io::VtkArray index{"index", 1, {}}, compound{"compound", 1, {}}, boundary{"boundary", 1, {}},
+      cls{"node_class", 1, {}};
+  for (const FieldArc& a : g.arcs) {
+    vtk.add_cell(4, a.vertices);
+    index.values.push_back(a.index4 / 4.0);
+    compound.values.push_back(a.kind == EdgeKind::compound);
+    boundary.values.push_back(a.boundary);
+    cls.values.push_back(-1);
+  }
+  for (const FieldNode& n : g.nodes) {
+    const int v[1] = {n.vertex};
+    vtk.add_cell(1, v);
+    index.values.push_back(0);
+    compound.values.push_back(n.cls == NodeClass::compound);
+    boundary.values.push_back(n.boundary);
+    cls.values.push_back(static_cast<int>(n.cls));
+  }
+  for (auto* a : {&index, &compound, &boundary, &cls}) vtk.cell_data.push_back(std::move(*a));
+  return io::write_vtk_legacy(vtk);
+}
+
+}  // namespace hexable

@@ -1,0 +1,254 @@
+#include "core/mesh/tet_mesh_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/field/oct_field.h"
+#include "core/io/text_reader.h"
+#include "core/mesh/feature_tags.h"
+#include "core/util/error.h"
+
+namespace hexable {
+
+namespace {
+
+std::string extension(const std::string& path) {
+  const auto dot = path.rfind('.');
+  if (dot == std::string::npos) return "";
+  std::string e = path.substr(dot);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+std::vector<Vec3> to_points(const std::vector<std::array<double, 3>>& p) { return {p.begin(), p.end()}; }
+
+// Some gmsh meshes repeat a node (two ids, identical coordinates), which cuts the tetrahedra
+// around it apart. Each repeated point maps to its first id; the copies stay, unused.
+std::vector<int> merge_repeated_points(const std::vector<Vec3>& p, const std::string& file,
+                                       std::vector<std::string>& warnings) {
+  std::vector<int> order(p.size()), to(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) order[i] = static_cast<int>(i), to[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return p[a] != p[b] ? p[a] < p[b] : a < b; });
+  int merged = 0, first = -1;
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (p[order[k]] == p[order[k - 1]]) {
+      to[order[k]] = to[order[k - 1]];
+      if (merged++ == 0) first = order[k];
+    }
+  if (merged > 0)
+    warnings.push_back(file + ": " + std::to_string(merged) + " repeated points merged (first: " +
+                       vert_name(first) + " = " + vert_name(to[first]) + ")");
+  return to;
+}
+
+}  // namespace
+
+void normalise_file_frames(std::vector<Quat>& frames, const std::string& file,
+                           const std::vector<int>& cells, std::vector<std::string>& warnings) {
+  for (int t = 0; t < static_cast<int>(frames.size()); ++t) {
+    try {
+      std::vector<Quat> one = {frames[t]};
+      normalise_frames(one);
+    } catch (const Error&) {
+      const std::string where = cells.empty() ? tet_name(t) : "cell " + std::to_string(cells[t]) + " (" + tet_name(t) + ")";
+      throw Error(file + ": " + where + ": frame quaternion is zero or not finite");
+    }
+  }
+  std::vector<std::string> w;
+  normalise_frames(frames, &w);
+  for (const auto& s : w) warnings.push_back(file + ": " + s);
+}
+
+TetMeshFile tet_mesh_from_vtk(const io::VtkLegacy& vtk, const std::string& file) {
+  TetMeshFile out;
+  std::vector<std::array<int, 4>> tets;
+  std::vector<int> tet_cell;
+  std::vector<TaggedCell> features;
+  const io::VtkArray* ids = vtk.find_cell_data("CellEntityIds");
+  const io::VtkArray* frame = vtk.find_cell_data("frame");
+  if (frame && frame->components != 4)
+    throw Error(file + ": cell array 'frame' has " + std::to_string(frame->components) +
+                " components (expected 4: w x y z)");
+  const std::vector<Vec3> points = to_points(vtk.points);
+  const std::vector<int> to = merge_repeated_points(points, file, out.warnings);
+  int skipped = 0, first_skipped = -1;
+  auto where = [&](int c) {
+    return file + ":" + std::to_string(vtk.cell_lines[c]) + ": cell " + std::to_string(c);
+  };
+  for (int c = 0; c < vtk.num_cells(); ++c) {
+    const auto cell = vtk.cell(c);
+    const int type = vtk.cell_types[c];
+    const int want = type == 10 ? 4 : type == 1 ? 1 : type == 3 ? 2 : type == 5 ? 3 : -1;
+    if (want < 0) {
+      if (skipped++ == 0) first_skipped = c;
+      continue;
+    }
+    if (static_cast<int>(cell.size()) != want)
+      throw Error(where(c) + ": VTK type " + std::to_string(type) + " with " +
+                  std::to_string(cell.size()) + " vertices (expected " + std::to_string(want) + ")");
+    if (type == 10) {
+      tets.push_back({to[cell[0]], to[cell[1]], to[cell[2]], to[cell[3]]});
+      tet_cell.push_back(c);
+      if (frame) {
+        const double* v = frame->values.data() + 4 * static_cast<std::size_t>(c);
+        out.frames.push_back({v[0], v[1], v[2], v[3]});
+      }
+    } else if (ids) {
+      const double tag = ids->values[static_cast<std::size_t>(c) * ids->components];
+      if (!(std::abs(tag) < 1e9) || tag != std::floor(tag))
+        throw Error(where(c) + ": CellEntityIds value is not an integer");
+      TaggedCell f{{}, static_cast<int>(tag), where(c)};
+      for (int v : cell) f.vertices.push_back(to[v]);
+      features.push_back(std::move(f));
+    }
+  }
+  if (skipped > 0)
+    out.warnings.push_back(file + ": " + std::to_string(skipped) +
+                           " cells of other types skipped (first: cell " + std::to_string(first_skipped) +
+                           ", VTK type " + std::to_string(vtk.cell_types[first_skipped]) + ")");
+  if (tets.empty()) throw Error(file + ": no tetrahedra (VTK cell type 10)");
+  std::vector<std::string> w;
+  try {
+    out.mesh = build_tet_mesh(points, std::move(tets), &w);
+  } catch (const Error& e) {
+    throw Error(file + ": " + e.what());
+  }
+  for (const auto& s : w) out.warnings.push_back(file + ": " + s);
+  apply_feature_tags(out.mesh, features);
+  if (frame) normalise_file_frames(out.frames, file, tet_cell, out.warnings);
+  return out;
+}
+
+TetMeshFile tet_mesh_from_medit(const io::Medit& medit, const std::string& file) {
+  TetMeshFile out;
+  const io::MeditElements* tet = medit.find("Tetrahedra");
+  if (!tet || tet->size() == 0) throw Error(file + ": no Tetrahedra section");
+  std::vector<std::array<int, 4>> tets;
+  const std::vector<Vec3> points = to_points(medit.vertices);
+  const std::vector<int> to = merge_repeated_points(points, file, out.warnings);
+  for (int i = 0; i < tet->size(); ++i) {
+    const auto e = tet->element(i);
+    tets.push_back({to[e[0]], to[e[1]], to[e[2]], to[e[3]]});
+  }
+  std::vector<std::string> w;
+  try {
+    out.mesh = build_tet_mesh(points, std::move(tets), &w);
+  } catch (const Error& e) {
+    throw Error(file + ": " + e.what());
+  }
+  for (const auto& s : w) out.warnings.push_back(file + ": " + s);
+  int skipped = 0;
+  std::vector<TaggedCell> features;
+  for (const char* key : {"Edges", "Triangles"}) {
+    const io::MeditElements* sec = medit.find(key);
+    if (!sec) continue;
+    for (int i = 0; i < sec->size(); ++i) {
+      std::vector<int> e;
+      for (int v : sec->element(i)) e.push_back(to[v]);
+      const bool is_edge = sec->nodes == 2;
+      const bool ok = is_edge ? find_edge(out.mesh, e[0], e[1]) >= 0
+                              : find_face(out.mesh, e[0], e[1], e[2]) >= 0;
+      if (!ok) {
+        ++skipped;
+        continue;
+      }
+      features.push_back({e, sec->refs[i],
+                          file + ":" + std::to_string(sec->lines[i]) + ": " + key + " " + std::to_string(i + 1)});
+    }
+  }
+  if (skipped > 0)
+    out.warnings.push_back(file + ": " + std::to_string(skipped) +
+                           " Edges/Triangles that are not mesh edges or faces skipped");
+  apply_feature_tags(out.mesh, features);
+  return out;
+}
+
+TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
+  TetMeshFile out;
+  std::vector<std::array<int, 4>> tets;
+  const auto points = to_points(ovm.vertices);
+  for (int c = 0; c < ovm.polyhedra.size(); ++c) {
+    const auto hfs = ovm.polyhedra[c];
+    const std::string where = file + ":" + std::to_string(ovm.polyhedra.lines[c]) + ": polyhedron " + std::to_string(c);
+    if (hfs.size() != 4) throw Error(where + ": " + std::to_string(hfs.size()) + " faces (not a tetrahedron)");
+    std::array<int, 4> t{};
+    const auto f0 = ovm.halfface_vertices(hfs[0]);
+    if (f0.size() != 3) throw Error(where + ": a face is not a triangle");
+    t = {f0[0], f0[1], f0[2], -1};
+    for (std::size_t k = 1; k < 4; ++k) {
+      const auto f = ovm.halfface_vertices(hfs[k]);
+      if (f.size() != 3) throw Error(where + ": a face is not a triangle");
+      for (int v : f)
+        if (v != t[0] && v != t[1] && v != t[2]) t[3] = v;
+    }
+    if (t[3] < 0) throw Error(where + ": its faces do not span four vertices");
+    // OVM orders half-faces, not tet vertices: orient by geometry, no warning needed.
+    if (tet_signed_volume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0) std::swap(t[2], t[3]);
+    tets.push_back(t);
+  }
+  if (tets.empty()) throw Error(file + ": no polyhedra");
+  try {
+    out.mesh = build_tet_mesh(points, std::move(tets), &out.warnings);
+  } catch (const Error& e) {
+    throw Error(file + ": " + e.what());
+  }
+  return out;
+}
+
+TetMeshFile read_tet_mesh(const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext == ".vtk") return tet_mesh_from_vtk(io::read_vtk_legacy(path), path);
+  if (ext == ".mesh") return tet_mesh_from_medit(io::read_medit(path), path);
+  if (ext == ".ovm") return tet_mesh_from_ovm(io::read_ovm(path), path);
+  throw Error(path + ": unknown tet mesh format (expected .vtk, .mesh or .ovm)");
+}
+
+std::vector<Quat> read_qtn(std::istream& in, const std::string& file, int expected) {
+  io::TextReader r(in, file);
+  r.set_comment_char('#');
+  std::vector<Quat> q;
+  while (!r.at_end()) {
+    if (static_cast<int>(q.size()) == expected) r.fail("more than " + std::to_string(expected) + " quaternions");
+    Quat x{};
+    x[0] = r.real("w");
+    x[1] = r.real("x");
+    x[2] = r.real("y");
+    x[3] = r.real("z");
+    for (double v : x)
+      if (!std::isfinite(v)) r.fail("cell " + std::to_string(q.size()) + ": quaternion is not finite");
+    q.push_back(x);
+  }
+  if (static_cast<int>(q.size()) != expected)
+    throw Error(file + ": " + std::to_string(q.size()) + " quaternions for " + std::to_string(expected) + " tetrahedra");
+  return q;
+}
+
+std::vector<Quat> read_qtn(const std::string& path, int expected) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open");
+  return read_qtn(in, path, expected);
+}
+
+std::string write_qtn(const std::vector<Quat>& frames) {
+  std::ostringstream out;
+  out.precision(17);
+  for (const Quat& q : frames) out << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3] << '\n';
+  return out.str();
+}
+
+std::string write_field_vtk(const TetMesh& m, const std::vector<Quat>& frames) {
+  if (static_cast<int>(frames.size()) != m.num_tets()) throw Error("write_field_vtk: one frame per tetrahedron expected");
+  io::VtkLegacy vtk;
+  vtk.title = "hexable octahedral field";
+  vtk.points.assign(m.points.begin(), m.points.end());
+  for (const auto& t : m.tets) vtk.add_cell(10, t);
+  io::VtkArray a{"frame", 4, {}};
+  a.values.reserve(4 * frames.size());
+  for (const Quat& q : frames) a.values.insert(a.values.end(), q.begin(), q.end());
+  vtk.cell_data.push_back(std::move(a));
+  return io::write_vtk_legacy(vtk);
+}
+
+}  // namespace hexable

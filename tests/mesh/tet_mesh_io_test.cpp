@@ -1,0 +1,141 @@
+// Tet mesh and field files: HexMe VTK with tags, the field format and its FIELD variant, .qtn,
+// MEDIT, OVM, and the bad inputs each must name.
+#include "core/mesh/tet_mesh_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/field/random_field.h"
+#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/hex_to_tet.h"
+#include "core/util/error.h"
+
+using namespace hexable;
+
+namespace {
+TetMeshFile from_vtk_text(const std::string& text, const std::string& name = "t.vtk") {
+  std::istringstream in(text);
+  return tet_mesh_from_vtk(io::read_vtk_legacy(in, name), name);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    from_vtk_text(text);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// One tetrahedron plus a feature triangle, with a 4-component frame array in `data`.
+std::string one_tet(const std::string& data) {
+  return "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n"
+         "0 0 0\n1 0 0\n0 1 0\n0 0 1\nCELLS 2 9\n3 0 2 1\n4 0 1 2 3\nCELL_TYPES 2\n5\n10\nCELL_DATA 2\n" +
+         data;
+}
+}  // namespace
+
+TEST(TetMeshIo, HexMeCubeHasFeatureTags) {
+  const std::string path = std::string(HEXABLE_SHARED_DIR) + "/data/hexme/meshes/s01c_cube.vtk";
+  if (!std::ifstream(path)) GTEST_SKIP() << "shared HexMe meshes absent: " << path;
+  const TetMeshFile f = read_tet_mesh(path);
+  validate(f.mesh);
+  EXPECT_TRUE(f.frames.empty());
+  int points = 0, curves = 0, surfaces = 0;
+  for (int t : f.mesh.tags.vertex) points += t >= 0;
+  for (int t : f.mesh.tags.edge) curves += t >= 0;
+  for (int t : f.mesh.tags.half_face) surfaces += t >= 0;
+  EXPECT_EQ(points, 8);  // the cube's corners
+  EXPECT_GT(curves, 12);
+  int boundary = 0;
+  for (int o : f.mesh.opposite) boundary += o < 0;
+  EXPECT_EQ(surfaces, boundary);  // every boundary triangle lies on a CAD face
+}
+
+TEST(TetMeshIo, FieldRoundTripIsExact) {
+  const HexCells h = hex_grid(2, 1, 1, 0.2, 4);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const auto frames = uniform_random_frames(s.mesh.num_tets(), 11);
+  const TetMeshFile back = from_vtk_text(write_field_vtk(s.mesh, frames));
+  ASSERT_EQ(back.frames.size(), frames.size());
+  EXPECT_EQ(back.mesh.tets, s.mesh.tets);
+  for (std::size_t t = 0; t < frames.size(); ++t)
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(back.frames[t][k], frames[t][k], 1e-15);
+  const auto qtn = write_qtn(frames);
+  std::istringstream in(qtn);
+  const auto q = read_qtn(in, "f.qtn", static_cast<int>(frames.size()));
+  EXPECT_EQ(q, frames);
+}
+
+TEST(TetMeshIo, FrameAsFieldDataAndNonTetCellsIgnored) {
+  const TetMeshFile f = from_vtk_text(one_tet("FIELD FieldData 1\nframe 4 2 double\n9 9 9 9\n0 0 0 2\n"));
+  ASSERT_EQ(f.frames.size(), 1u);
+  EXPECT_EQ(f.frames[0], (Quat{0, 0, 0, 1}));  // normalised, the triangle's 9 9 9 9 ignored
+  ASSERT_EQ(f.warnings.size(), 1u);
+  EXPECT_NE(f.warnings[0].find("normalised"), std::string::npos);
+}
+
+TEST(TetMeshIo, BadFramesNameTheCell) {
+  const std::string nan = error_of(one_tet("SCALARS frame double 4\nLOOKUP_TABLE default\n1 0 0 0\nnan 0 0 0\n"));
+  EXPECT_NE(nan.find("cell 1 (t0)"), std::string::npos) << nan;
+  const std::string zero = error_of(one_tet("SCALARS frame double 4\nLOOKUP_TABLE default\n1 0 0 0\n0 0 0 0\n"));
+  EXPECT_NE(zero.find("t0"), std::string::npos) << zero;
+  const std::string three = error_of(one_tet("SCALARS frame double 3\nLOOKUP_TABLE default\n1 0 0\n0 0 0\n"));
+  EXPECT_NE(three.find("4"), std::string::npos) << three;
+}
+
+TEST(TetMeshIo, QtnErrorsNameFileAndLine) {
+  std::istringstream bad("1 0 0 0\n1 0 x 0\n");
+  try {
+    read_qtn(bad, "f.qtn", 2);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("f.qtn:2"), std::string::npos) << e.what();
+  }
+  std::istringstream few("1 0 0 0\n");
+  EXPECT_THROW(read_qtn(few, "f.qtn", 2), Error);
+  std::istringstream many("1 0 0 0\n1 0 0 0\n");
+  EXPECT_THROW(read_qtn(many, "f.qtn", 1), Error);
+}
+
+TEST(TetMeshIo, MeditAndOvmTets) {
+  std::istringstream medit(
+      "MeshVersionFormatted 2\nDimension 3\nVertices 5\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 -1 0\n"
+      "Tetrahedra 2\n1 2 3 4 1\n1 3 2 5 1\nTriangles 2\n1 2 4 7\n1 2 3 8\nEnd\n");
+  const TetMeshFile m = tet_mesh_from_medit(io::read_medit(medit, "t.mesh"), "t.mesh");
+  validate(m.mesh);
+  EXPECT_EQ(m.mesh.num_tets(), 2);
+  EXPECT_EQ(m.mesh.tags.half_face[find_boundary_face(m.mesh, 0, 1, 3)], 7);
+  const int inner = find_face(m.mesh, 0, 1, 2);  // an interior feature surface: both sides
+  ASSERT_GE(m.mesh.opposite[inner], 0);
+  EXPECT_EQ(m.mesh.tags.half_face[inner], 8);
+  EXPECT_EQ(m.mesh.tags.half_face[m.mesh.opposite[inner]], 8);
+  EXPECT_TRUE(m.warnings.empty());
+  std::istringstream ovm(
+      "OVM ASCII\nVertices\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\nEdges\n6\n0 1\n0 2\n0 3\n1 2\n1 3\n2 3\n"
+      "Faces\n4\n3 0 6 3\n3 2 10 5\n3 4 9 1\n3 6 10 9\nPolyhedra\n1\n4 0 2 4 6\n");
+  const TetMeshFile o = tet_mesh_from_ovm(io::read_ovm(ovm, "t.ovm"), "t.ovm");
+  validate(o.mesh);
+  EXPECT_EQ(o.mesh.num_tets(), 1);
+}
+
+TEST(TetMeshIo, RepeatedPointsAreMergedWithWarning) {
+  // Two tetrahedra on one face whose third vertex is given twice (ids 2 and 5).
+  const TetMeshFile f = from_vtk_text(
+      "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 6 double\n"
+      "0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 -1\n0 1 0\nCELLS 2 10\n4 0 1 2 3\n4 0 5 1 4\nCELL_TYPES 2\n10\n10\n");
+  validate(f.mesh);
+  EXPECT_GE(f.mesh.opposite[find_face(f.mesh, 0, 1, 2)], 0);
+  ASSERT_EQ(f.warnings.size(), 1u);
+  EXPECT_NE(f.warnings[0].find("v5 = v2"), std::string::npos) << f.warnings[0];
+}
+
+TEST(TetMeshIo, NoTetrahedraIsAnError) {
+  const std::string s = error_of(
+      "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 3 double\n0 0 0\n1 0 0\n0 1 0\n"
+      "CELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n5\n");
+  EXPECT_NE(s.find("no tetrahedra"), std::string::npos) << s;
+}

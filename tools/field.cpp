@@ -1,0 +1,126 @@
+// `hexable field FILE`: the edge types and singularity graph of an octahedral field on a tet
+// mesh (thesis 4.2, 7.2.2-7.2.3). Frames come from FILE's `frame` array, a `.qtn` file, or a
+// seeded random field; the report is a short summary or JSON (docs/formats.md for the files).
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/field/graph_vtk.h"
+#include "core/field/random_field.h"
+#include "core/field/singularity_graph.h"
+#include "core/mesh/tet_mesh_io.h"
+#include "core/util/error.h"
+#include "tools/command.h"
+
+namespace {
+
+struct Options {
+  std::string file, qtn, graph_out, field_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
+  std::uint64_t random = 0, smooth = 0;
+  bool json = false;
+};
+
+nlohmann::ordered_json report(const hexable::TetMesh& m, const hexable::FieldGraph& g) {
+  using namespace hexable;
+  std::map<int, int> inner, outer;
+  int compound_inner = 0, compound_outer = 0, boundary_edges = 0;
+  for (int e = 0; e < m.num_edges(); ++e) {
+    const EdgeType& t = g.types[e];
+    boundary_edges += t.boundary;
+    if (t.kind == EdgeKind::compound) ++(t.boundary ? compound_outer : compound_inner);
+    if (t.kind == EdgeKind::admissible) ++(t.boundary ? outer : inner)[t.index4];
+  }
+  auto by_index = [](const std::map<int, int>& c) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::object();
+    for (auto it = c.rbegin(); it != c.rend(); ++it) j[quarter_string(it->first)] = it->second;
+    return j;
+  };
+  int closed = 0;
+  for (const FieldArc& a : g.arcs) closed += a.closed;
+  std::map<NodeClass, int> cls;
+  for (const FieldNode& n : g.nodes) ++cls[n.cls];
+  const int valid = cls[NodeClass::valid], zipper = cls[NodeClass::zipper];
+  return {{"vertices", m.num_vertices()},
+          {"tetrahedra", m.num_tets()},
+          {"edges", m.num_edges()},
+          {"boundary_edges", boundary_edges},
+          {"interior_singular_edges", by_index(inner)},
+          {"boundary_singular_edges", by_index(outer)},
+          {"compound_edges", compound_inner + compound_outer},
+          {"boundary_compound_edges", compound_outer},
+          {"arcs", g.arcs.size()},
+          {"closed_arcs", closed},
+          {"nodes",
+           {{"valid", valid},
+            {"zipper", zipper},
+            {"invalid", static_cast<int>(g.nodes.size()) - valid - zipper},
+            {"turning_point", cls[NodeClass::turning_point]},
+            {"compound", cls[NodeClass::compound]},
+            {"unmatched", cls[NodeClass::unmatched]}}}};
+}
+
+void run(const Options& o) {
+  using namespace hexable;
+  if (o.random && o.smooth) throw Error("--random and --smooth-random exclude each other");
+  TetMeshFile in = read_tet_mesh(o.file);
+  std::string source = "file";
+  std::vector<Quat> frames = in.frames;
+  if (o.random || o.smooth) {
+    frames = o.random ? uniform_random_frames(in.mesh.num_tets(), o.random) : smooth_random_frames(in.mesh, o.smooth);
+    source = o.random ? "random" : "smooth-random";
+  } else if (!o.qtn.empty()) {
+    frames = read_qtn(o.qtn, in.mesh.num_tets());
+    normalise_file_frames(frames, o.qtn, {}, in.warnings);
+    source = "qtn";
+  } else if (frames.empty()) {
+    throw Error(o.file + ": no 'frame' cell array; give --random SEED, --smooth-random SEED or --qtn FILE");
+  }
+  const OctField f = field_from_frames(in.mesh, frames, &in.warnings);
+  const FieldGraph g = field_singularity_graph(in.mesh, f, load_interior_signatures(o.vertex_types));
+  auto j = report(in.mesh, g);
+  nlohmann::ordered_json head = {{"file", o.file}, {"frames", source}};
+  if (o.random || o.smooth) head["seed"] = o.random ? o.random : o.smooth;
+  head.update(j);
+  head["warnings"] = in.warnings;
+  std::vector<std::string> inputs = {o.file};
+  if (!o.qtn.empty()) inputs.push_back(o.qtn);
+  if (!o.graph_out.empty()) cli::write_output(o.graph_out, write_graph_vtk(in.mesh, g), inputs);
+  if (!o.field_out.empty()) cli::write_output(o.field_out, write_field_vtk(in.mesh, f.frames), inputs);
+  if (o.json) {
+    std::cout << head.dump() << "\n";
+    return;
+  }
+  for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
+  std::printf("%s: %d tetrahedra, %d edges (%d on the boundary), frames from %s",
+              o.file.c_str(), in.mesh.num_tets(), in.mesh.num_edges(), head["boundary_edges"].get<int>(), source.c_str());
+  if (head.contains("seed")) std::printf(" (seed %llu)", static_cast<unsigned long long>(head["seed"].get<std::uint64_t>()));
+  std::printf("\n");
+  for (const char* key : {"interior_singular_edges", "boundary_singular_edges"}) {
+    std::printf("  %s:", key);
+    for (const auto& [k, v] : head[key].items()) std::printf(" %s: %d", k.c_str(), v.get<int>());
+    std::printf("\n");
+  }
+  std::printf("  compound edges: %d\n  arcs: %zu (%d closed)\n  nodes: %d valid, %d zipper, %d invalid\n",
+              head["compound_edges"].get<int>(), g.arcs.size(), head["closed_arcs"].get<int>(),
+              head["nodes"]["valid"].get<int>(), head["nodes"]["zipper"].get<int>(),
+              head["nodes"]["invalid"].get<int>());
+}
+
+}  // namespace
+
+HEXABLE_COMMAND(field, "Edge types and singularity graph of an octahedral field on a tet mesh") {
+  auto o = std::make_shared<Options>();
+  sub.add_option("FILE", o->file, "Tet mesh (.vtk, .mesh, .ovm), with or without a 'frame' array")->required();
+  auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)");
+  auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)");
+  auto* q = sub.add_option("--qtn", o->qtn, "Frames from an AlgoHex-style .qtn file (w x y z per cell)");
+  r->excludes(s)->excludes(q);
+  s->excludes(q);
+  sub.add_option("--graph-out", o->graph_out, "Write the singularity graph as legacy VTK");
+  sub.add_option("--field-out", o->field_out, "Write the field (mesh + frame array) as legacy VTK");
+  sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
+  sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.callback([o] { run(*o); });
+}
