@@ -1,0 +1,74 @@
+// `hexable field` end to end: a hex-induced field file written here, read back by the CLI,
+// gives the hex mesh's singular edges, arcs and nodes; missing frames are a clear error.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/hex_to_tet.h"
+#include "core/mesh/tet_mesh_io.h"
+
+using namespace hexable;
+
+namespace {
+struct CliRun {
+  int status;
+  std::string out;
+};
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(HEXABLE_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  return {pclose(p), out};
+}
+std::string temp(const std::string& name) { return testing::TempDir() + "hexable_field_" + name; }
+}  // namespace
+
+TEST(FieldCli, HexInducedFileReproducesTheHexGraph) {
+  const HexCells h = hex_edge_fan(5, 2);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const std::string path = temp("fan5.vtk");
+  std::ofstream(path) << write_field_vtk(s.mesh, s.frames);
+  const CliRun r = run("field " + path + " --json --graph-out " + temp("fan5_graph.vtk"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["tetrahedra"], 10 * 24);
+  EXPECT_EQ(j["interior_singular_edges"]["-1/4"], 2);
+  EXPECT_EQ(j["boundary_singular_edges"]["1/4"], 5 * 2 + 2 * 10);
+  EXPECT_EQ(j["compound_edges"], 0);
+  EXPECT_EQ(j["arcs"], 16);
+  EXPECT_EQ(j["nodes"]["valid"], 12);
+  EXPECT_EQ(j["nodes"]["invalid"], 0);
+  std::ifstream graph(temp("fan5_graph.vtk"));
+  EXPECT_TRUE(graph.good());
+}
+
+TEST(FieldCli, RandomFieldOnHexMePrintsSeedAndKeys) {
+  const std::string mesh = std::string(HEXABLE_SHARED_DIR) + "/data/hexme/meshes/s01c_cube.vtk";
+  if (!std::ifstream(mesh)) GTEST_SKIP() << "shared HexMe meshes absent";
+  const CliRun r = run("field " + mesh + " --random 5 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["seed"], 5);
+  for (const char* k : {"tetrahedra", "edges", "interior_singular_edges", "boundary_singular_edges",
+                        "compound_edges", "arcs", "nodes"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_GT(j["compound_edges"].get<int>(), 0);  // uniform random frames: many compound edges
+  EXPECT_EQ(run("field " + mesh + " --random 5 --json").out, r.out);  // reproducible
+}
+
+TEST(FieldCli, MissingFramesAndOverwriteAreErrors) {
+  const HexCells h = hex_grid(1, 1, 1);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const std::string path = temp("plain.vtk");
+  std::ofstream(path) << write_field_vtk(s.mesh, s.frames);
+  const CliRun self = run("field " + path + " --field-out " + path);
+  EXPECT_NE(self.status, 0);
+  const CliRun missing = run("field " + temp("does_not_exist.vtk"));
+  EXPECT_NE(missing.status, 0);
+  EXPECT_NE(missing.out.find("does_not_exist.vtk"), std::string::npos) << missing.out;
+}
