@@ -1,0 +1,119 @@
+#include "core/mesh/hex_mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "core/mesh/hex_mesh_io.h"
+#include "core/util/error.h"
+
+namespace {
+
+hexable::HexMesh cube() {
+  hexable::HexMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  m.hexes = {{0, 1, 2, 3, 4, 5, 6, 7}};
+  return m;
+}
+
+std::string error_of(const hexable::HexMesh& m) {
+  try {
+    hexable::validate(m);
+  } catch (const hexable::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(HexMesh, CornerNeighboursArePositivelyOriented) {
+  const auto m = cube();
+  for (int c = 0; c < 8; ++c) {
+    const auto& n = hexable::hex_local::kCornerNeighbors[c];
+    double d[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) d[i][k] = m.points[n[i]][k] - m.points[c][k];
+    const double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+                       d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+    EXPECT_EQ(det, 1.0) << "corner " << c;
+  }
+}
+
+TEST(HexMesh, ValidationErrorsNameTheElement) {
+  auto m = cube();
+  EXPECT_EQ(error_of(hexable::HexMesh{m.points, {}}), "the mesh has no hexahedra");
+  m.hexes[0][5] = 8;
+  EXPECT_EQ(error_of(m), "h0: vertex id 8 is out of range 0..7");
+  m.hexes[0][5] = 1;
+  EXPECT_EQ(error_of(m), "h0: vertex v1 repeats (degenerate hexahedron)");
+  // Three cubes on one quad: the cube, its mirror below, and a copy of the mirror.
+  m = cube();
+  for (int i = 0; i < 4; ++i) m.points.push_back({m.points[i][0], m.points[i][1], -1});
+  m.hexes.push_back({8, 9, 10, 11, 0, 1, 2, 3});
+  EXPECT_EQ(error_of(m), "");
+  m.hexes.push_back({8, 9, 10, 11, 0, 1, 2, 3});
+  EXPECT_NE(error_of(m).find("is in more than two hexahedra: h0, h1, h2"), std::string::npos) << error_of(m);
+  // The same neighbour inverted uses the shared quad with the same orientation.
+  m.hexes.pop_back();
+  m.hexes.back() = {0, 1, 2, 3, 8, 9, 10, 11};
+  EXPECT_NE(error_of(m).find("use it with the same orientation"), std::string::npos) << error_of(m);
+}
+
+TEST(HexMesh, UnusedVerticesAreReportedNotFatal) {
+  auto m = cube();
+  m.points.push_back({5, 5, 5});
+  const auto t = hexable::validate(m);
+  EXPECT_EQ(t.unused_vertices, std::vector<int>{8});
+  EXPECT_EQ(t.num_used_vertices(), 8);
+}
+
+TEST(HexMeshIo, EightVertexCellsLabelledTetraAreReadWithOneWarning) {
+  hexable::io::VtkLegacy vtk = hexable::hex_mesh_to_vtk(cube());
+  const int tri[] = {0, 1, 2}, hex[] = {0, 1, 2, 3, 4, 5, 6, 7};
+  vtk.add_cell(5, tri);
+  vtk.add_cell(10, hex);
+  vtk.add_cell(10, hex);
+  std::istringstream in(hexable::io::write_vtk_legacy(vtk));
+  const auto r = hexable::hex_mesh_from_vtk(hexable::io::read_vtk_legacy(in, "m.vtk"), "m.vtk");
+  EXPECT_EQ(r.mesh.hexes.size(), 3u);
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_EQ(r.warnings[0], "m.vtk:17: cell 2 has 8 vertices but VTK type 10 (tetrahedron); read as a hexahedron, as are all 2 such cells");
+  EXPECT_EQ(r.warnings[1], "m.vtk:16: skipped 1 cells that are not hexahedra (1 of type 5), the first is cell 1");
+}
+
+TEST(HexMeshIo, VoxelsAreReordered) {
+  hexable::io::VtkLegacy vtk;
+  vtk.points = cube().points;
+  const int voxel[] = {0, 1, 3, 2, 4, 5, 7, 6};
+  vtk.add_cell(11, voxel);
+  const auto r = hexable::hex_mesh_from_vtk(vtk, "v.vtk");
+  EXPECT_EQ(r.mesh.hexes, cube().hexes);
+}
+
+TEST(HexMeshIo, BadCellsAreErrorsNamingTheLine) {
+  hexable::io::VtkLegacy vtk;
+  vtk.points = cube().points;
+  const int seven[] = {0, 1, 2, 3, 4, 5, 6};
+  vtk.add_cell(12, seven);
+  vtk.cell_lines[0] = 9;
+  EXPECT_THROW(
+      {
+        try {
+          hexable::hex_mesh_from_vtk(vtk, "b.vtk");
+        } catch (const hexable::Error& e) {
+          EXPECT_STREQ(e.what(), "b.vtk:9: cell 0 of VTK type 12 has 7 vertices, not 8");
+          throw;
+        }
+      },
+      hexable::Error);
+  std::istringstream tet(
+      "OVM ASCII\nVertices\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\nEdges\n6\n0 1\n1 2\n2 0\n0 3\n1 3\n2 3\n"
+      "Faces\n4\n3 5 3 1\n3 0 8 7\n3 2 10 9\n3 4 6 11\nPolyhedra\n1\n4 0 2 4 6\n");
+  try {
+    hexable::hex_mesh_from_ovm(hexable::io::read_ovm(tet, "t.ovm"), "t.ovm");
+    ADD_FAILURE() << "a tetrahedron was read as a hexahedron";
+  } catch (const hexable::Error& e) {
+    EXPECT_STREQ(e.what(), "t.ovm:24: polyhedron 0 has 4 faces, not the 6 of a hexahedron");
+  }
+}
+
+}  // namespace
