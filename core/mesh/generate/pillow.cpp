@@ -1,0 +1,135 @@
+#include "core/mesh/generate/pillow.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "core/mesh/vertex_links.h"
+#include "core/util/error.h"
+
+namespace hexable {
+
+namespace {
+
+int find_root(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+int corner_of(const std::array<int, 8>& hex, int v) {
+  return static_cast<int>(std::find(hex.begin(), hex.end(), v) - hex.begin());
+}
+
+bool manifold_links(const HexMesh& mesh, const HexTopology& t) {
+  VertexLink link;
+  for (int v = 0; v < t.num_vertices; ++v) {
+    if (!t.vertex_used[v]) continue;
+    vertex_link(mesh, t, v, link);
+    if (link_shape(link) != (t.vertex_boundary[v] ? LinkShape::disc : LinkShape::sphere)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+HexMesh pillow(const HexMesh& mesh, const std::vector<int>& cells) {
+  const HexTopology t = build_topology(mesh);
+  const int nh = static_cast<int>(mesh.hexes.size());
+  std::vector<char> in_s(nh, 0);
+  for (const int h : cells) {
+    if (h < 0 || h >= nh) throw Error("pillow: h" + std::to_string(h) + " is not a cell of the mesh");
+    in_s[h] = 1;
+  }
+  // Corners (h, c) of S cells, joined across quads interior to S: one group per copy.
+  std::vector<int> parent(8 * static_cast<std::size_t>(nh));
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<char> on_surface(parent.size(), 0);
+  for (int q = 0; q < t.num_quads(); ++q) {
+    const int a = t.quad_hexes[q][0], b = t.quad_hexes[q][1];
+    const bool sa = in_s[a], sb = b >= 0 && in_s[b];
+    if (sa && sb) {
+      for (const int v : t.quad_vertices[q])
+        parent[find_root(parent, 8 * a + corner_of(mesh.hexes[a], v))] = find_root(parent, 8 * b + corner_of(mesh.hexes[b], v));
+    } else if (sa || sb) {
+      const int h = sa ? a : b;
+      for (const int v : t.quad_vertices[q]) on_surface[8 * h + corner_of(mesh.hexes[h], v)] = 1;
+    }
+  }
+  std::vector<char> group_on_surface(parent.size(), 0);
+  for (int h = 0; h < nh; ++h)
+    if (in_s[h])
+      for (int c = 0; c < 8; ++c)
+        if (on_surface[8 * h + c]) group_on_surface[find_root(parent, 8 * h + c)] = 1;
+  HexMesh out = mesh;
+  std::vector<int> copy_of(parent.size(), -1);
+  for (int h = 0; h < nh; ++h) {
+    if (!in_s[h]) continue;
+    std::array<double, 3> centre{};
+    for (const int v : mesh.hexes[h])
+      for (int k = 0; k < 3; ++k) centre[k] += mesh.points[v][k] / 8;
+    for (int c = 0; c < 8; ++c) {
+      const int r = find_root(parent, 8 * h + c);
+      if (!group_on_surface[r]) continue;
+      if (copy_of[r] < 0) {
+        const auto& p = mesh.points[mesh.hexes[h][c]];
+        copy_of[r] = static_cast<int>(out.points.size());
+        out.points.push_back({p[0] + kPillowShrink * (centre[0] - p[0]), p[1] + kPillowShrink * (centre[1] - p[1]),
+                              p[2] + kPillowShrink * (centre[2] - p[2])});
+      }
+      out.hexes[h][c] = copy_of[r];
+    }
+  }
+  // One new cell per surface quad of S: its face (pointing out of S) on the old vertices, the
+  // copies below it, so that the bottom 0-1-2-3 faces the top 4-5-6-7 (VTK orientation).
+  for (int h = 0; h < nh; ++h) {
+    if (!in_s[h]) continue;
+    for (int f = 0; f < 6; ++f) {
+      const int q = t.hex_quads[h][f];
+      const int other = t.quad_hexes[q][0] == h ? t.quad_hexes[q][1] : t.quad_hexes[q][0];
+      if (other >= 0 && in_s[other]) continue;
+      std::array<int, 8> cell{};
+      for (int i = 0; i < 4; ++i) {
+        const int c = hex_local::kFaces[f][i];
+        cell[i] = out.hexes[h][c];
+        cell[i + 4] = mesh.hexes[h][c];
+      }
+      out.hexes.push_back(cell);
+    }
+  }
+  return out;
+}
+
+std::vector<int> random_connected_cells(const HexMesh& mesh, const HexTopology& t, Rng& rng, int size) {
+  const int nh = static_cast<int>(mesh.hexes.size());
+  std::vector<char> in_s(nh, 0);
+  std::vector<int> cells, frontier{rng.below(nh)};
+  while (!frontier.empty() && static_cast<int>(cells.size()) < size) {
+    const int pick = rng.below(static_cast<int>(frontier.size()));
+    const int h = frontier[pick];
+    frontier[pick] = frontier.back();
+    frontier.pop_back();
+    if (in_s[h]) continue;
+    in_s[h] = 1;
+    cells.push_back(h);
+    for (const int q : t.hex_quads[h])
+      for (const int n : t.quad_hexes[q])
+        if (n >= 0 && !in_s[n]) frontier.push_back(n);
+  }
+  std::sort(cells.begin(), cells.end());
+  return cells;
+}
+
+HexMesh random_pillow(const HexMesh& mesh, Rng& rng, int max_size) {
+  const HexTopology t = build_topology(mesh);
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const auto cells = random_connected_cells(mesh, t, rng, 1 + rng.below(max_size));
+    HexMesh out = pillow(mesh, cells);
+    try {
+      if (manifold_links(out, validate(out))) return out;
+    } catch (const Error&) {
+      // A set too thin somewhere for one sheet; draw another.
+    }
+  }
+  return mesh;
+}
+
+}  // namespace hexable
