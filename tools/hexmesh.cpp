@@ -1,0 +1,35 @@
+// `hexable hexmesh FILE`: the topology of a hex mesh (thesis 2.1): sizes, edge valences, the
+// singularity graph, vertex types, eq. 2.3 and eq. 2.4, as a summary or as JSON.
+#include <iostream>
+#include <memory>
+
+#include "core/io/vtk_legacy.h"
+#include "core/mesh/hex_analysis.h"
+#include "core/mesh/hex_mesh_io.h"
+#include "core/mesh/hex_report.h"
+#include "tools/command.h"
+
+HEXABLE_COMMAND(hexmesh, "Analyse a hex mesh (.mesh, .vtk, .ovm): singularity graph, vertex types, eq. 2.3/2.4") {
+  struct Options {
+    std::string file, graph_out;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  sub.add_option("FILE", opt->file, "Hex mesh: MEDIT .mesh, legacy VTK .vtk or OpenVolumeMesh .ovm")->required();
+  sub.add_flag("--json", opt->json, "Print the report as JSON");
+  sub.add_option("--graph-out", opt->graph_out, "Write the singularity graph as legacy VTK lines to this file");
+  sub.callback([opt] {
+    const auto input = hexable::read_hex_mesh(opt->file);
+    const auto analysis = hexable::analyze_hex_mesh(input.mesh);
+    if (!opt->graph_out.empty())
+      hexable::cli::write_output(opt->graph_out,
+                                 hexable::io::write_vtk_legacy(hexable::singularity_graph_vtk(input.mesh, analysis.topo, analysis.graph)),
+                                 {opt->file});
+    if (opt->json) {
+      for (const auto& w : input.warnings) std::cerr << "hexable: warning: " << w << "\n";
+      std::cout << hexable::hex_report_json(analysis, std::nullopt).dump(1) << "\n";
+    } else {
+      std::cout << hexable::hex_report_text(analysis, std::nullopt, input.warnings);
+    }
+  });
+}
