@@ -1,0 +1,107 @@
+// Properties of the hex-mesh topology over seeded random meshes (grids, pillowings, tet splits
+// and compositions; core/cgal/random_hex_mesh.h). Each case logs its seed and recipe.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "core/cgal/random_hex_mesh.h"
+#include "core/mesh/hex_analysis.h"
+#include "core/mesh/hex_mesh_io.h"
+
+namespace {
+
+hexable::RandomHexMesh draw() {
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  hexable::Rng rng(seed);
+  auto r = hexable::random_hex_mesh(rng);
+  RC_LOG() << "seed " << seed << ": " << r.recipe << "\n";
+  return r;
+}
+
+RC_GTEST_PROP(HexProperties, Eq23_vanishes_on_every_generated_mesh, ()) {
+  const auto r = draw();
+  const auto a = hexable::analyze_hex_mesh(r.mesh);
+  RC_ASSERT(a.nonmanifold_vertices.empty());
+  RC_ASSERT(a.hopf_poincare.total() == hexable::Rational(0));
+}
+
+RC_GTEST_PROP(HexProperties, Eq24_equals_the_euler_characteristic_of_each_boundary_component, ()) {
+  const auto r = draw();
+  const auto a = hexable::analyze_hex_mesh(r.mesh);
+  RC_ASSERT(!a.quad_hopf_poincare.empty());
+  int quads = 0;
+  for (const auto& c : a.quad_hopf_poincare) {
+    RC_ASSERT(c.sum == hexable::Rational(c.euler_characteristic));
+    quads += c.quads;
+  }
+  RC_ASSERT(quads == static_cast<int>(a.topo.boundary_quads.size()));
+}
+
+RC_GTEST_PROP(HexProperties, Arcs_partition_the_singular_edges_with_one_index_each, ()) {
+  const auto r = draw();
+  const auto a = hexable::analyze_hex_mesh(r.mesh);
+  const auto& t = a.topo;
+  std::vector<int> seen(t.num_edges(), 0);
+  for (std::size_t i = 0; i < a.graph.arcs.size(); ++i) {
+    const auto& arc = a.graph.arcs[i];
+    RC_ASSERT(arc.vertices.size() == arc.edges.size() + (arc.closed ? 0 : 1));
+    if (!arc.closed) RC_ASSERT(a.graph.is_node[arc.vertices.front()] && a.graph.is_node[arc.vertices.back()]);
+    for (std::size_t k = 0; k < arc.edges.size(); ++k) {
+      const int e = arc.edges[k];
+      ++seen[e];
+      RC_ASSERT(a.graph.edge_arc[e] == static_cast<int>(i));
+      RC_ASSERT(hexable::edge_index_quarters(t, e) == arc.index_quarters);
+      RC_ASSERT(static_cast<bool>(t.edge_boundary[e]) == arc.boundary);
+      // Consecutive vertices of the arc are the ends of its edges.
+      const int u = arc.vertices[k], w = arc.vertices[(k + 1) % arc.vertices.size()];
+      RC_ASSERT(std::minmax(u, w) == std::minmax(t.edge_vertices[e][0], t.edge_vertices[e][1]));
+    }
+  }
+  for (int e = 0; e < t.num_edges(); ++e) RC_ASSERT(seen[e] == (hexable::edge_index_quarters(t, e) != 0 ? 1 : 0));
+}
+
+// Hexahedra up to the labelling of their corners: the sorted vertex ids and the set of faces.
+std::set<std::set<int>> faces_of(const hexable::HexMesh& m) {
+  std::set<std::set<int>> out;
+  for (std::size_t h = 0; h < m.hexes.size(); ++h)
+    for (const auto& f : hexable::hex_local::kFaces) {
+      std::set<int> face;
+      for (const int c : f) face.insert(m.hexes[h][c]);
+      out.insert(face);
+    }
+  return out;
+}
+
+RC_GTEST_PROP(HexProperties, Reading_what_the_writers_wrote_gives_the_same_mesh, ()) {
+  const auto r = draw();
+  std::istringstream vtk_text(hexable::io::write_vtk_legacy(hexable::hex_mesh_to_vtk(r.mesh)));
+  const auto vtk = hexable::hex_mesh_from_vtk(hexable::io::read_vtk_legacy(vtk_text, "w.vtk"), "w.vtk");
+  RC_ASSERT(vtk.mesh.points == r.mesh.points);
+  RC_ASSERT(vtk.mesh.hexes == r.mesh.hexes);
+  RC_ASSERT(vtk.warnings.empty());
+  std::istringstream medit_text(hexable::io::write_medit(hexable::hex_mesh_to_medit(r.mesh)));
+  const auto medit = hexable::hex_mesh_from_medit(hexable::io::read_medit(medit_text, "w.mesh"), "w.mesh");
+  RC_ASSERT(medit.mesh.points == r.mesh.points);
+  RC_ASSERT(medit.mesh.hexes == r.mesh.hexes);
+  // OVM stores cells as faces: the same cells come back, possibly with their corners relabelled
+  // by a rotation of the cube; the topology is then the same.
+  std::istringstream ovm_text(hexable::io::write_ovm(hexable::hex_mesh_to_ovm(r.mesh)));
+  const auto ovm = hexable::hex_mesh_from_ovm(hexable::io::read_ovm(ovm_text, "w.ovm"), "w.ovm");
+  RC_ASSERT(ovm.mesh.points == r.mesh.points);
+  RC_ASSERT(ovm.mesh.hexes.size() == r.mesh.hexes.size());
+  for (std::size_t h = 0; h < r.mesh.hexes.size(); ++h) {
+    auto a = ovm.mesh.hexes[h], b = r.mesh.hexes[h];
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    RC_ASSERT(a == b);
+  }
+  RC_ASSERT(faces_of(ovm.mesh) == faces_of(r.mesh));
+  const auto x = hexable::analyze_hex_mesh(ovm.mesh), y = hexable::analyze_hex_mesh(r.mesh);
+  RC_ASSERT(x.interior_edge_valence == y.interior_edge_valence);
+  RC_ASSERT(x.graph.nodes == y.graph.nodes);
+}
+
+}  // namespace
