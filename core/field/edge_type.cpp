@@ -94,11 +94,15 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
   t.holonomy = fan_transport(m, f, e, 0, n - 1);
   const int a = m.edges[e][0], b = m.edges[e][1];
   const Vec3 ev = sub(m.points[b], m.points[a]);
-  const Dir d = closest_dir(rotate_inverse(f.frames[last], ev));
   const Dir n0 = closest_dir(rotate_inverse(f.frames[first], m.half_face_normal(m.fan_entry_boundary[e])));
   const Dir n1 = closest_dir(rotate_inverse(f.frames[last], m.half_face_normal(m.fan_exit[off + n - 1])));
+  // The edge lies in the boundary, so its axis is the one nearest to it among those orthogonal
+  // to the end normal axis.
+  Vec3 chart_e = rotate_inverse(f.frames[last], ev);
+  chart_e[dir_axis(n1)] = 0;
+  const Dir d = closest_dir(chart_e);
   const Dir moved = t.holonomy.apply(n0);
-  if (dir_axis(moved) == dir_axis(d) || dir_axis(n1) == dir_axis(d)) {
+  if (dir_axis(moved) == dir_axis(d)) {
     t.kind = EdgeKind::compound;  // a normal axis along the edge: not a boundary-aligned edge
     return t;
   }

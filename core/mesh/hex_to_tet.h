@@ -12,10 +12,18 @@
 
 namespace hexable {
 
+// Tetrahedron 24 h + 4 f + i of a split lies on face f (VTK order: bottom, top, front, right,
+// back, left) of hexahedron h; that face's outward parametric axis:
+inline constexpr Dir kHexFaceNormal[6] = {Dir::NegZ, Dir::PosZ, Dir::NegY, Dir::PosX, Dir::PosY, Dir::NegX};
+
 struct HexSplit {
   TetMesh mesh;             // vertices: hex vertices first (same ids), then face and cell centres
   std::vector<Quat> frames;  // per tetrahedron
   std::vector<int> tet_hex;  // per tetrahedron, its hexahedron
+  // Per half-face: the hex mesh's own transition (thesis 4.3, eq. 4.3) from the parametric chart
+  // of one hexahedron (corner 0 at the origin, 0->1, 0->3, 0->4 the unit axes) to that of its
+  // neighbour across a quad, exact from the combinatorics; the identity inside a hexahedron.
+  std::vector<Oct> matching;
 };
 
 // The rotation closest to the Jacobian of the trilinear map at the hexahedron's centre (polar

@@ -68,3 +68,13 @@ TEST(EdgeType, AdmissibleAxisIsAlongTheEdge) {
   const Vec3 world = rotate(f.frames[t.axis_tet], dir_vector(t.axis));
   EXPECT_GT(world[2], 0.99);  // the edge runs along +z
 }
+
+TEST(EdgeType, CombinatorialMatchingsAgreeWithDerivedOnMildMeshes) {
+  for (const HexCells& h : {hex_grid(2, 2, 2, 0.2, 8), hex_edge_fan(3, 2), hex_edge_fan(7, 1)}) {
+    const HexSplit s = split_hexes(h.points, h.hexes);
+    const OctField derived = field_from_frames(s.mesh, s.frames);
+    OctField given{s.frames, s.matching};
+    validate(s.mesh, given);
+    EXPECT_EQ(given.matching, derived.matching);
+  }
+}
