@@ -72,3 +72,29 @@ TEST(FieldCli, MissingFramesAndOverwriteAreErrors) {
   EXPECT_NE(missing.status, 0);
   EXPECT_NE(missing.out.find("does_not_exist.vtk"), std::string::npos) << missing.out;
 }
+
+TEST(FieldCli, Hex2tetFieldMatchesHexmeshReport) {
+  // The hand-made hex meshes of data/meshes: valence-3 and valence-5 interior edges.
+  for (const std::string name : {"valence3_edge.vtk", "valence5_edge.ovm"}) {
+    SCOPED_TRACE(name);
+    const std::string hex = std::string(HEXABLE_DATA_DIR) + "/meshes/" + name;
+    const std::string tets = temp("h2t_" + name + ".vtk");
+    std::remove(tets.c_str());
+    ASSERT_EQ(run("hex2tet " + hex + " -o " + tets).status, 0);
+    const auto field = nlohmann::json::parse(run("field " + tets + " --json").out);
+    const auto hexmesh = nlohmann::json::parse(run("hexmesh " + hex + " --json").out);
+    int inner = 0, outer = 0;
+    for (const auto& [val, n] : hexmesh["interior_edge_valence"].items())
+      if (val != "4") inner += n.get<int>();
+    for (const auto& [val, n] : hexmesh["boundary_edge_valence"].items())
+      if (val != "2") outer += n.get<int>();
+    int field_inner = 0, field_outer = 0;
+    for (const auto& [k, n] : field["interior_singular_edges"].items()) field_inner += n.get<int>();
+    for (const auto& [k, n] : field["boundary_singular_edges"].items()) field_outer += n.get<int>();
+    EXPECT_EQ(field_inner, inner);
+    EXPECT_EQ(field_outer, outer);
+    EXPECT_EQ(field["arcs"], hexmesh["singular_arcs"]["open"].get<int>() + hexmesh["singular_arcs"]["closed"].get<int>());
+    EXPECT_EQ(field["nodes"]["valid"], hexmesh["singular_nodes"]);
+    EXPECT_NE(run("hex2tet " + hex + " -o " + hex).status, 0);  // never overwrites its input
+  }
+}
