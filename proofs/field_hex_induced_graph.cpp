@@ -41,7 +41,7 @@ std::vector<ArcKey> hex_arcs(const HexTopology& topo, const SingularityGraph& g,
 std::vector<ArcKey> field_arcs(const FieldGraph& g) {
   std::vector<ArcKey> arcs;
   for (const FieldArc& a : g.arcs) {
-    std::vector<int> edges = a.edges;
+    std::vector<int> edges(g.edges(a).begin(), g.edges(a).end());
     std::sort(edges.begin(), edges.end());
     arcs.emplace_back(edges, a.index4, a.closed);
   }

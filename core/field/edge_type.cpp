@@ -22,10 +22,15 @@ Vec3 unit(Vec3 v) {
 // Twist of the residual rotation W = q_j (q_i q(R_ji))^* about the unit vector u: the angle by
 // which the frame of j turns about u relative to the matched frame of i.
 double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u) {
-  Quat w = quat_mul(qj, quat_conj(quat_mul(qi, r_ji.quaternion())));
-  if (w[0] < 0)
-    for (double& x : w) x = -x;
-  return 2 * std::atan2(w[1] * u[0] + w[2] * u[1] + w[3] * u[2], w[0]);
+  // W = q_j a^* with a = q_i q(R_ji); only its scalar part and its vector part along u matter.
+  const Quat a = quat_mul(qi, r_ji.quaternion());
+  double w = qj[0] * a[0] + qj[1] * a[1] + qj[2] * a[2] + qj[3] * a[3];
+  const Vec3 v = {a[0] * qj[1] - qj[0] * a[1] - (qj[2] * a[3] - qj[3] * a[2]),
+                  a[0] * qj[2] - qj[0] * a[2] - (qj[3] * a[1] - qj[1] * a[3]),
+                  a[0] * qj[3] - qj[0] * a[3] - (qj[1] * a[2] - qj[2] * a[1])};
+  double along = v[0] * u[0] + v[1] * u[1] + v[2] * u[2];
+  if (w < 0) w = -w, along = -along;
+  return 2 * std::atan2(along, w);
 }
 
 // Interior angle of tetrahedron t at its edge {a, b}.

@@ -11,7 +11,7 @@ std::string write_graph_vtk(const TetMesh& m, const FieldGraph& g) {
   io::VtkArray index{"index", 1, {}}, compound{"compound", 1, {}}, boundary{"boundary", 1, {}},
       cls{"node_class", 1, {}};
   for (const FieldArc& a : g.arcs) {
-    vtk.add_cell(4, a.vertices);
+    vtk.add_cell(4, g.vertices(a));
     index.values.push_back(a.index4 / 4.0);
     compound.values.push_back(a.kind == EdgeKind::compound);
     boundary.values.push_back(a.boundary);

@@ -18,9 +18,9 @@ struct Star {
   std::vector<int> tets;
   std::vector<Oct> transport;
   Oct to_chart(int t) const {
-    for (std::size_t k = 0; k < tets.size(); ++k)
-      if (tets[k] == t) return transport[k];
-    throw Error(tet_name(t) + " is not in the vertex star");
+    const auto it = std::lower_bound(tets.begin(), tets.end(), t);
+    if (it == tets.end() || *it != t) throw Error(tet_name(t) + " is not in the vertex star");
+    return transport[it - tets.begin()];
   }
 };
 
@@ -38,7 +38,8 @@ Star star_charts(const TetMesh& m, const OctField& f, int v) {
       if (m.tets[t][i] == v) continue;  // the face opposite v does not contain v
       const int o = m.opposite[4 * t + i];
       if (o < 0) continue;
-      const int k2 = static_cast<int>(std::find(s.tets.begin(), s.tets.end(), o / 4) - s.tets.begin());
+      // Star tetrahedra are in ascending order (build_vertex_stars).
+      const int k2 = static_cast<int>(std::lower_bound(s.tets.begin(), s.tets.end(), o / 4) - s.tets.begin());
       if (seen[k2]) continue;
       seen[k2] = 1;
       s.transport[k2] = f.matching[4 * t + i] * s.transport[k];
@@ -112,6 +113,10 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
   for (int e = 0; e < ne; ++e)
     if (g.types[e].kind != EdgeKind::regular) inc[fill[m.edges[e][0]]++] = e, inc[fill[m.edges[e][1]]++] = e;
 
+  const int singular = inc_offset[nv] / 2;
+  g.arcs.reserve(singular);
+  g.arc_edges.reserve(singular);
+  g.arc_vertices.reserve(2 * static_cast<std::size_t>(singular));
   // Pass-through vertices (interior points of arcs) and nodes.
   std::vector<char> pass(nv, 0);
   for (int v = 0; v < nv; ++v) {
@@ -127,11 +132,10 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
       else if (t.index4 == -1) ++minus;
       else ++other;
     }
-    std::vector<Dir> out;
-    const bool all_admissible = compound == 0;
-    if (all_admissible && (n == 2 || n == 3)) {
+    std::array<Dir, 3> out{};
+    if (compound == 0 && (n == 2 || n == 3)) {
       const Star s = star_charts(m, f, v);
-      for (int k = 0; k < n; ++k) out.push_back(outward_axis(m, s, g.types[ev[k]], ev[k], v));
+      for (int k = 0; k < n; ++k) out[k] = outward_axis(m, s, g.types[ev[k]], ev[k], v);
     }
     const EdgeType *t0 = &g.types[ev[0]], *t1 = n > 1 ? &g.types[ev[1]] : nullptr;
     if (n == 2 && same_kind(*t0, *t1) && (t0->kind == EdgeKind::compound || out[0] == opposite_dir(out[1]))) {
@@ -178,6 +182,8 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
     const int id = static_cast<int>(g.arcs.size());
     FieldArc arc;
     arc.kind = g.types[e0].kind, arc.index4 = g.types[e0].index4, arc.boundary = g.types[e0].boundary;
+    arc.first_edge = static_cast<int>(g.arc_edges.size());
+    arc.first_vertex = static_cast<int>(g.arc_vertices.size());
     // Back up to the start: from e0's first vertex against the arc until a node or e0 again.
     int e = e0, v = m.edges[e0][0];
     while (pass[v]) {
@@ -188,17 +194,18 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
     }
     arc.closed = pass[v] && next_edge(v, e) == e0;
     if (arc.closed) e = e0, v = m.edges[e0][0];
-    arc.vertices.push_back(v);
+    g.arc_vertices.push_back(v);
     for (;;) {
-      arc.edges.push_back(e);
+      g.arc_edges.push_back(e);
       g.edge_arc[e] = id;
       v = other_end(e, v);
-      arc.vertices.push_back(v);
+      g.arc_vertices.push_back(v);
       if (!pass[v]) break;
       e = next_edge(v, e);
       if (g.edge_arc[e] == id) break;
     }
-    g.arcs.push_back(std::move(arc));
+    arc.num_edges = static_cast<int>(g.arc_edges.size()) - arc.first_edge;
+    g.arcs.push_back(arc);
   }
   return g;
 }

@@ -19,6 +19,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,12 @@ namespace hexable {
 enum class NodeClass : std::uint8_t { valid, zipper, turning_point, compound, unmatched };
 const char* node_class_name(NodeClass c);
 
+// Arcs keep their edges and vertices in the graph's flat arrays (a random field on a million
+// tetrahedra has about as many arcs, and one allocation each would dominate the run time).
 struct FieldArc {
-  std::vector<int> edges;     // in order along the arc
-  std::vector<int> vertices;  // edges.size() + 1 vertices (first == last when closed)
+  int first_edge = 0, num_edges = 0;  // FieldGraph::arc_edges[first_edge ..], in order along the arc
+  int first_vertex = 0;               // FieldGraph::arc_vertices[first_vertex ..], num_edges + 1
+                                      // of them (first == last when closed)
   EdgeKind kind = EdgeKind::admissible;
   int index4 = 0;
   bool boundary = false;
@@ -52,7 +56,15 @@ struct FieldGraph {
   std::vector<EdgeType> types;  // per edge
   std::vector<int> edge_arc;    // per edge: its arc, or -1 if regular
   std::vector<FieldArc> arcs;
+  std::vector<int> arc_edges, arc_vertices;
   std::vector<FieldNode> nodes;
+
+  std::span<const int> edges(const FieldArc& a) const {
+    return {arc_edges.data() + a.first_edge, static_cast<std::size_t>(a.num_edges)};
+  }
+  std::span<const int> vertices(const FieldArc& a) const {
+    return {arc_vertices.data() + a.first_vertex, static_cast<std::size_t>(a.num_edges + 1)};
+  }
 };
 
 // Interior vertex type signatures (i, j, k) of data/vertex_types/interior.json; if the table is

@@ -103,10 +103,11 @@ void build_opposites(TetMesh& m) {
     std::size_t j = i;
     while (j < keys.size() && keys[j].v == keys[i].v) ++j;
     const auto& v = keys[i].v;
-    const std::string face = "face (" + vert_name(v[0]) + " " + vert_name(v[1]) + " " +
-                             vert_name(v[2]) + ")";
+    auto face_name = [&] {
+      return "face (" + vert_name(v[0]) + " " + vert_name(v[1]) + " " + vert_name(v[2]) + ")";
+    };
     if (j - i > 2)
-      throw Error("non-manifold " + face + ": shared by " + tet_name(keys[i].h / 4) + ", " +
+      throw Error("non-manifold " + face_name() + ": shared by " + tet_name(keys[i].h / 4) + ", " +
                   tet_name(keys[i + 1].h / 4) + " and " + tet_name(keys[i + 2].h / 4));
     if (j - i == 2) {
       const int h0 = keys[i].h, h1 = keys[i + 1].h;
@@ -115,7 +116,7 @@ void build_opposites(TetMesh& m) {
       auto a = m.half_face_vertices(h0), b = m.half_face_vertices(h1);
       std::rotate(b.begin(), std::find(b.begin(), b.end(), a[0]), b.end());
       if (b[1] == a[1])
-        throw Error(face + ": " + tet_name(h0 / 4) + " and " + tet_name(h1 / 4) +
+        throw Error(face_name() + ": " + tet_name(h0 / 4) + " and " + tet_name(h1 / 4) +
                     " lie on the same side of it (overlapping tetrahedra)");
       m.opposite[h0] = h1;
       m.opposite[h1] = h0;

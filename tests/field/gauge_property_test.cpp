@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
+
 #include "core/field/oct_field.h"
 #include "core/field/random_field.h"
 #include "core/field/singularity_graph.h"
@@ -86,7 +88,7 @@ RC_GTEST_PROP(FieldGauge, Chart_change_leaves_edge_types_and_graph_unchanged, ()
   for (int e = 0; e < m.num_edges(); ++e) expect_same_type(c.field, g1.types[e], f2, g2.types[e]);
   RC_ASSERT(g1.arcs.size() == g2.arcs.size());
   for (std::size_t a = 0; a < g1.arcs.size(); ++a) {
-    RC_ASSERT(g1.arcs[a].edges == g2.arcs[a].edges);
+    RC_ASSERT(std::ranges::equal(g1.edges(g1.arcs[a]), g2.edges(g2.arcs[a])));
     RC_ASSERT(g1.arcs[a].index4 == g2.arcs[a].index4);
   }
   RC_ASSERT(g1.nodes.size() == g2.nodes.size());

@@ -23,14 +23,14 @@ TEST(FieldGraph, EdgeFanHasOneInteriorArcAndCornerArcs) {
     int interior = 0, boundary = 0;
     for (const FieldArc& a : g.arcs) {
       EXPECT_FALSE(a.closed);
-      EXPECT_EQ(a.vertices.size(), a.edges.size() + 1);
+      EXPECT_EQ(g.vertices(a).size(), g.edges(a).size() + 1);
       if (a.boundary) {
         ++boundary;
         EXPECT_EQ(a.index4, 1);  // convex edges, hex valence 1
       } else {
         ++interior;
         EXPECT_EQ(a.index4, 4 - v);
-        EXPECT_EQ(a.edges.size(), 2u);  // through the middle centre vertex
+        EXPECT_EQ(g.edges(a).size(), 2u);  // through the middle centre vertex
       }
     }
     EXPECT_EQ(interior, 1);
