@@ -5,7 +5,14 @@ namespace hexable {
 HexAnalysis analyze_hex_mesh(const HexMesh& mesh) {
   HexAnalysis a;
   a.topo = build_topology(mesh);
-  const HexTopology& t = a.topo;
+  analyze_topology(mesh, a.topo, a);
+  return a;
+}
+
+void analyze_topology(const HexMesh& mesh, const HexTopology& t, HexAnalysis& a) {
+  a.interior_edge_valence.clear();
+  a.boundary_edge_valence.clear();
+  a.nonmanifold_vertices.clear();
   for (int e = 0; e < t.num_edges(); ++e)
     ++(t.edge_boundary[e] ? a.boundary_edge_valence : a.interior_edge_valence)[t.edge_valence[e]];
   a.link_shapes.assign(t.num_vertices, LinkShape::other);
@@ -26,7 +33,6 @@ HexAnalysis analyze_hex_mesh(const HexMesh& mesh) {
   a.graph = singularity_graph(t, a.nonmanifold);
   a.hopf_poincare = hex_hopf_poincare(t, a.graph);
   a.quad_hopf_poincare = quad_hopf_poincare(t);
-  return a;
 }
 
 }  // namespace hexable

@@ -25,5 +25,8 @@ struct HexAnalysis {
 
 // Throws hexable::Error (via build_topology) for invalid meshes.
 HexAnalysis analyze_hex_mesh(const HexMesh& mesh);
+// Everything but `topo`, from a topology already built for `mesh` (no copy of it): for callers
+// that keep the topology themselves, and for the benchmark.
+void analyze_topology(const HexMesh& mesh, const HexTopology& topo, HexAnalysis& out);
 
 }  // namespace hexable

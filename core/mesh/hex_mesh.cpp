@@ -86,6 +86,9 @@ std::string quad_name(const std::array<int, 4>& q) {
 void build_quads(const HexMesh& mesh, HexTopology& t) {
   const int nh = static_cast<int>(mesh.hexes.size());
   t.hex_quads.assign(nh, {-1, -1, -1, -1, -1, -1});
+  // About 3 quads per hexahedron plus the boundary; reserving avoids regrowing huge arrays.
+  t.quad_vertices.reserve(3 * static_cast<std::size_t>(nh) + nh / 2);
+  t.quad_hexes.reserve(3 * static_cast<std::size_t>(nh) + nh / 2);
   std::vector<int> shared;
   for (int h = 0; h < nh; ++h) {
     const auto& hex = mesh.hexes[h];
@@ -125,6 +128,8 @@ void build_quads(const HexMesh& mesh, HexTopology& t) {
 void build_edges(const HexMesh& mesh, HexTopology& t) {
   const int nh = static_cast<int>(mesh.hexes.size());
   t.hex_edges.assign(nh, {});
+  t.edge_vertices.reserve(3 * static_cast<std::size_t>(t.num_vertices) + nh / 2);
+  t.edge_valence.reserve(3 * static_cast<std::size_t>(t.num_vertices) + nh / 2);
   std::vector<std::pair<int, int>> out;  // (other vertex, hex) for edges from v to a larger id
   for (int v = 0; v < t.num_vertices; ++v) {
     out.clear();

@@ -1,7 +1,6 @@
 #include "core/mesh/vertex_links.h"
 
 #include <algorithm>
-#include <numeric>
 #include <vector>
 
 namespace hexable {
@@ -27,7 +26,7 @@ void vertex_link(const HexMesh& mesh, const HexTopology& topo, int v, VertexLink
 
 namespace {
 
-int find_root(std::vector<int>& parent, int x) {
+int find_root(int* parent, int x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
   return x;
 }
@@ -48,34 +47,51 @@ int before(const std::array<int, 3>& tri, int x) {
 LinkShape link_shape(const VertexLink& link) {
   const int nv = link.num_vertices, nt = static_cast<int>(link.triangles.size());
   if (nv == 0 || nt == 0) return LinkShape::other;
-  // Links are small: a dense table of the triangle on the left of each directed edge a->b.
-  thread_local std::vector<int> left, parent, around, first;
-  left.assign(static_cast<std::size_t>(nv) * nv, -1);
-  parent.resize(nv);
-  std::iota(parent.begin(), parent.end(), 0);
-  around.assign(nv, 0);
-  first.assign(nv, -1);
+  // The triangle on the left of each directed edge a->b: a dense table on the stack for links
+  // of up to kSmall vertices (all practically relevant ones), a sorted list beyond.
+  constexpr int kSmall = 24;
+  int table[kSmall * kSmall];
+  thread_local std::vector<std::pair<long long, int>> sorted;
+  thread_local std::vector<int> per_vertex;
+  const bool small = nv <= kSmall;
+  if (small) std::fill(table, table + nv * nv, -1);
+  sorted.clear();
+  per_vertex.assign(3 * static_cast<std::size_t>(nv), -1);
+  int* parent = per_vertex.data();
+  int* around = parent + nv;
+  int* first = around + nv;
+  for (int x = 0; x < nv; ++x) parent[x] = x, around[x] = 0;
+  const auto key = [nv](int a, int b) { return static_cast<long long>(a) * nv + b; };
   for (int t = 0; t < nt; ++t) {
     const auto& tri = link.triangles[t];
     for (int k = 0; k < 3; ++k) {
       const int a = tri[k], b = tri[(k + 1) % 3];
       if (a < 0 || a >= nv || b < 0 || b >= nv || a == b) return LinkShape::other;
-      int& slot = left[static_cast<std::size_t>(a) * nv + b];
-      if (slot >= 0) return LinkShape::other;  // two triangles on one side of an edge
-      slot = t;
+      if (small) {
+        if (table[a * nv + b] >= 0) return LinkShape::other;  // two triangles on one side of an edge
+        table[a * nv + b] = t;
+      } else {
+        sorted.emplace_back(key(a, b), t);
+      }
       ++around[a];
       if (first[a] < 0) first[a] = t;
       parent[find_root(parent, a)] = find_root(parent, b);
     }
   }
-  const auto triangle_with = [&](int a, int b) { return left[static_cast<std::size_t>(a) * nv + b]; };
-  int directed = 0, boundary = 0;
-  for (int a = 0; a < nv; ++a)
-    for (int b = 0; b < nv; ++b)
-      if (triangle_with(a, b) >= 0) {
-        ++directed;
-        if (triangle_with(b, a) < 0) ++boundary;
-      }
+  if (!small) {
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t i = 1; i < sorted.size(); ++i)
+      if (sorted[i].first == sorted[i - 1].first) return LinkShape::other;
+  }
+  const auto triangle_with = [&](int a, int b) {
+    if (small) return table[a * nv + b];
+    const auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(key(a, b), -1));
+    return it != sorted.end() && it->first == key(a, b) ? it->second : -1;
+  };
+  const int directed = 3 * nt;
+  int boundary = 0;
+  for (const auto& tri : link.triangles)
+    for (int k = 0; k < 3; ++k) boundary += triangle_with(tri[(k + 1) % 3], tri[k]) < 0;
   for (int x = 0; x < nv; ++x) {
     if (around[x] == 0 || find_root(parent, x) != find_root(parent, 0)) return LinkShape::other;
     // Walk the fan of x forwards from one of its triangles, then backwards if it is open: it
