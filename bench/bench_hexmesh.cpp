@@ -1,6 +1,6 @@
 // Hex-mesh topology on a pillowed 100^3 grid (about 1.05M hexahedra; docs/performance.md):
-// building the connectivity, and the analysis of `hexable hexmesh` (vertex links and their
-// shapes, singularity graph, eq. 2.3 and eq. 2.4) on one core.
+// building the connectivity, and the analysis of `hexable hexmesh` (vertex links, their shapes
+// and types from data/vertex_types/, singularity graph, eq. 2.3 and eq. 2.4) on one core.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -28,6 +28,11 @@ const hexable::HexMesh& pillowed_grid() {
   return mesh;
 }
 
+const hexable::VertexTypeTable& table() {
+  static const auto t = hexable::VertexTypeTable::load(HEXABLE_DATA_DIR "/vertex_types");
+  return t;
+}
+
 void BM_BuildTopology(benchmark::State& state) {
   const auto& mesh = pillowed_grid();
   for (auto _ : state) benchmark::DoNotOptimize(hexable::build_topology(mesh));
@@ -40,7 +45,7 @@ void BM_AnalyseTopology(benchmark::State& state) {
   const auto topo = hexable::build_topology(mesh);
   hexable::HexAnalysis a;
   for (auto _ : state) {
-    hexable::analyze_topology(mesh, topo, a);
+    hexable::analyze_topology(mesh, topo, &table(), a);
     benchmark::DoNotOptimize(a.hopf_poincare);
   }
   const std::size_t nodes = a.graph.nodes.size();

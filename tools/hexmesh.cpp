@@ -11,25 +11,28 @@
 
 HEXABLE_COMMAND(hexmesh, "Analyse a hex mesh (.mesh, .vtk, .ovm): singularity graph, vertex types, eq. 2.3/2.4") {
   struct Options {
-    std::string file, graph_out;
+    std::string file, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
   sub.add_option("FILE", opt->file, "Hex mesh: MEDIT .mesh, legacy VTK .vtk or OpenVolumeMesh .ovm")->required();
   sub.add_flag("--json", opt->json, "Print the report as JSON");
   sub.add_option("--graph-out", opt->graph_out, "Write the singularity graph as legacy VTK lines to this file");
+  sub.add_option("--types", opt->types, "Folder with the vertex type tables interior.json and boundary.json")
+      ->capture_default_str();
   sub.callback([opt] {
+    const auto table = hexable::VertexTypeTable::load(opt->types);
     const auto input = hexable::read_hex_mesh(opt->file);
-    const auto analysis = hexable::analyze_hex_mesh(input.mesh);
+    const auto analysis = hexable::analyze_hex_mesh(input.mesh, &table);
     if (!opt->graph_out.empty())
       hexable::cli::write_output(opt->graph_out,
                                  hexable::io::write_vtk_legacy(hexable::singularity_graph_vtk(input.mesh, analysis.topo, analysis.graph)),
                                  {opt->file});
     if (opt->json) {
       for (const auto& w : input.warnings) std::cerr << "hexable: warning: " << w << "\n";
-      std::cout << hexable::hex_report_json(analysis, std::nullopt).dump(1) << "\n";
+      std::cout << hexable::hex_report_json(analysis).dump(1) << "\n";
     } else {
-      std::cout << hexable::hex_report_text(analysis, std::nullopt, input.warnings);
+      std::cout << hexable::hex_report_text(analysis, input.warnings);
     }
   });
 }

@@ -22,7 +22,8 @@ std::string histogram_text(const std::map<int, int>& h) {
 
 }  // namespace
 
-nlohmann::ordered_json hex_report_json(const HexAnalysis& a, const std::optional<VertexTypeCounts>& types) {
+nlohmann::ordered_json hex_report_json(const HexAnalysis& a) {
+  const auto& types = a.vertex_types;
   const HexTopology& t = a.topo;
   nlohmann::ordered_json j;
   j["vertices"] = t.num_used_vertices();
@@ -52,8 +53,8 @@ nlohmann::ordered_json hex_report_json(const HexAnalysis& a, const std::optional
   return j;
 }
 
-std::string hex_report_text(const HexAnalysis& a, const std::optional<VertexTypeCounts>& types,
-                            const std::vector<std::string>& warnings) {
+std::string hex_report_text(const HexAnalysis& a, const std::vector<std::string>& warnings) {
+  const auto& types = a.vertex_types;
   const HexTopology& t = a.topo;
   std::ostringstream s;
   for (const auto& w : warnings) s << "warning: " << w << "\n";

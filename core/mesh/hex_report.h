@@ -1,5 +1,5 @@
 // The report of `hexable hexmesh`: the JSON whose keys later checks parse (issue 4) and the short
-// readable summary. Built from a HexAnalysis and, optionally, the vertex-type counts.
+// readable summary, from a HexAnalysis (vertex types only if it was made with a table).
 #pragma once
 #include <map>
 #include <nlohmann/json.hpp>
@@ -11,18 +11,10 @@
 
 namespace hexable {
 
-// Vertex-type counts by table id, plus the vertices outside the tables (non-manifold ones
-// included).
-struct VertexTypeCounts {
-  std::map<std::string, int> by_type;
-  int outside = 0;
-};
-
-nlohmann::ordered_json hex_report_json(const HexAnalysis& a, const std::optional<VertexTypeCounts>& types);
+nlohmann::ordered_json hex_report_json(const HexAnalysis& a);
 
 // A few lines: sizes, edge valences, singularity graph, eq. 2.3 and 2.4, non-manifold vertices
 // (listed by id), the most frequent vertex types, and `warnings` from the reader.
-std::string hex_report_text(const HexAnalysis& a, const std::optional<VertexTypeCounts>& types,
-                            const std::vector<std::string>& warnings);
+std::string hex_report_text(const HexAnalysis& a, const std::vector<std::string>& warnings);
 
 }  // namespace hexable

@@ -44,9 +44,9 @@ int before(const std::array<int, 3>& tri, int x) {
 
 }  // namespace
 
-LinkShape link_shape(const VertexLink& link) {
+LinkKind link_kind(const VertexLink& link) {
   const int nv = link.num_vertices, nt = static_cast<int>(link.triangles.size());
-  if (nv == 0 || nt == 0) return LinkShape::other;
+  if (nv == 0 || nt == 0) return LinkKind::other;
   // The triangle on the left of each directed edge a->b: a dense table on the stack for links
   // of up to kSmall vertices (all practically relevant ones), a sorted list beyond.
   constexpr int kSmall = 24;
@@ -66,9 +66,9 @@ LinkShape link_shape(const VertexLink& link) {
     const auto& tri = link.triangles[t];
     for (int k = 0; k < 3; ++k) {
       const int a = tri[k], b = tri[(k + 1) % 3];
-      if (a < 0 || a >= nv || b < 0 || b >= nv || a == b) return LinkShape::other;
+      if (a < 0 || a >= nv || b < 0 || b >= nv || a == b) return LinkKind::other;
       if (small) {
-        if (table[a * nv + b] >= 0) return LinkShape::other;  // two triangles on one side of an edge
+        if (table[a * nv + b] >= 0) return LinkKind::other;  // two triangles on one side of an edge
         table[a * nv + b] = t;
       } else {
         sorted.emplace_back(key(a, b), t);
@@ -81,7 +81,7 @@ LinkShape link_shape(const VertexLink& link) {
   if (!small) {
     std::sort(sorted.begin(), sorted.end());
     for (std::size_t i = 1; i < sorted.size(); ++i)
-      if (sorted[i].first == sorted[i - 1].first) return LinkShape::other;
+      if (sorted[i].first == sorted[i - 1].first) return LinkKind::other;
   }
   const auto triangle_with = [&](int a, int b) {
     if (small) return table[a * nv + b];
@@ -93,7 +93,7 @@ LinkShape link_shape(const VertexLink& link) {
   for (const auto& tri : link.triangles)
     for (int k = 0; k < 3; ++k) boundary += triangle_with(tri[(k + 1) % 3], tri[k]) < 0;
   for (int x = 0; x < nv; ++x) {
-    if (around[x] == 0 || find_root(parent, x) != find_root(parent, 0)) return LinkShape::other;
+    if (around[x] == 0 || find_root(parent, x) != find_root(parent, 0)) return LinkKind::other;
     // Walk the fan of x forwards from one of its triangles, then backwards if it is open: it
     // must reach all triangles at x (one cycle or one path).
     const int start = first[x];
@@ -107,21 +107,21 @@ LinkShape link_shape(const VertexLink& link) {
       }
       if (next == start) break;
       ++seen, t = next;
-      if (seen > around[x]) return LinkShape::other;
+      if (seen > around[x]) return LinkKind::other;
     }
     if (open)
       for (int t = start;;) {
         const int prev = triangle_with(after(link.triangles[t], x), x);
         if (prev < 0) break;
         ++seen, t = prev;
-        if (seen > around[x]) return LinkShape::other;
+        if (seen > around[x]) return LinkKind::other;
       }
-    if (seen != around[x]) return LinkShape::other;
+    if (seen != around[x]) return LinkKind::other;
   }
   const int edges = (directed + boundary) / 2;  // interior edges twice, boundary edges once
   const int euler = nv - edges + nt;
-  if (boundary == 0) return euler == 2 ? LinkShape::sphere : LinkShape::other;
-  return euler == 1 ? LinkShape::disc : LinkShape::other;
+  if (boundary == 0) return euler == 2 ? LinkKind::sphere : LinkKind::other;
+  return euler == 1 ? LinkKind::disc : LinkKind::other;
 }
 
 }  // namespace hexable

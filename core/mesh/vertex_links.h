@@ -11,7 +11,7 @@
 
 namespace hexable {
 
-enum class LinkShape { sphere, disc, other };
+enum class LinkKind { sphere, disc, other };
 
 // Fills `link` (reusing its storage) with the link of vertex v; v must be used by a hexahedron.
 void vertex_link(const HexMesh& mesh, const HexTopology& topo, int v, VertexLink& link);
@@ -19,6 +19,6 @@ void vertex_link(const HexMesh& mesh, const HexTopology& topo, int v, VertexLink
 // Sphere: connected, closed, every link vertex's triangles form one cycle, Euler characteristic
 // 2. Disc: connected, non-empty boundary, every link vertex's triangles form one cycle or one
 // path, Euler characteristic 1. Everything else is `other`.
-LinkShape link_shape(const VertexLink& link);
+LinkKind link_kind(const VertexLink& link);
 
 }  // namespace hexable

@@ -10,6 +10,7 @@
 #include "core/cgal/random_hex_mesh.h"
 #include "core/mesh/hex_analysis.h"
 #include "core/mesh/hex_mesh_io.h"
+#include "core/mesh/vertex_type_bounds.h"
 
 namespace {
 
@@ -61,6 +62,48 @@ RC_GTEST_PROP(HexProperties, Arcs_partition_the_singular_edges_with_one_index_ea
     }
   }
   for (int e = 0; e < t.num_edges(); ++e) RC_ASSERT(seen[e] == (hexable::edge_index_quarters(t, e) != 0 ? 1 : 0));
+}
+
+const hexable::VertexTypeTable& table() {
+  static const auto t = hexable::VertexTypeTable::load(HEXABLE_DATA_DIR "/vertex_types");
+  return t;
+}
+
+RC_GTEST_PROP(HexProperties, Every_vertex_within_the_bounds_is_found_in_the_tables, ()) {
+  const auto r = draw();
+  const auto a = hexable::analyze_hex_mesh(r.mesh, &table());
+  const auto& t = a.topo;
+  int within = 0;
+  for (int v = 0; v < t.num_vertices; ++v) {
+    if (!t.vertex_used[v] || a.nonmanifold[v]) continue;
+    const bool in = hexable::within_table_bounds(t, v, table());
+    within += in;
+    RC_ASSERT(in == (a.vertex_type[v] != nullptr));
+    if (!in) continue;
+    // The type agrees with the vertex: interior types for interior vertices, its hexahedra.
+    RC_ASSERT(a.vertex_type[v]->boundary.empty() == !t.vertex_boundary[v]);
+    RC_ASSERT(a.vertex_type[v]->num_hexahedra == t.hex_valence(v));
+  }
+  int counted = 0;
+  for (const auto& [id, n] : a.vertex_types->by_type) counted += n;
+  RC_ASSERT(counted == within);
+  RC_ASSERT(counted + a.vertex_types->outside == t.num_used_vertices());
+  RC_TAG(within == t.num_used_vertices() ? "all vertices in the tables" : "some vertices outside");
+}
+
+// Reflecting x -> -x and relabelling each hexahedron to stay positively oriented mirrors every
+// vertex link: each vertex gets the mirror image of its type (mirror_of in the tables).
+RC_GTEST_PROP(HexProperties, The_mirrored_mesh_has_the_mirrored_vertex_types, ()) {
+  const auto r = draw();
+  hexable::HexMesh mirrored = r.mesh;
+  for (auto& p : mirrored.points) p[0] = -p[0];
+  for (auto& h : mirrored.hexes) h = {h[1], h[0], h[3], h[2], h[5], h[4], h[7], h[6]};
+  const auto a = hexable::analyze_hex_mesh(r.mesh, &table());
+  const auto b = hexable::analyze_hex_mesh(mirrored, &table());
+  for (int v = 0; v < a.topo.num_vertices; ++v) {
+    RC_ASSERT((a.vertex_type[v] == nullptr) == (b.vertex_type[v] == nullptr));
+    if (a.vertex_type[v]) RC_ASSERT(b.vertex_type[v]->id == a.vertex_type[v]->mirror_of);
+  }
 }
 
 // Hexahedra up to the labelling of their corners: the sorted vertex ids and the set of faces.

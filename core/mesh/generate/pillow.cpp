@@ -24,7 +24,7 @@ bool manifold_links(const HexMesh& mesh, const HexTopology& t) {
   for (int v = 0; v < t.num_vertices; ++v) {
     if (!t.vertex_used[v]) continue;
     vertex_link(mesh, t, v, link);
-    if (link_shape(link) != (t.vertex_boundary[v] ? LinkShape::disc : LinkShape::sphere)) return false;
+    if (link_kind(link) != (t.vertex_boundary[v] ? LinkKind::disc : LinkKind::sphere)) return false;
   }
   return true;
 }
