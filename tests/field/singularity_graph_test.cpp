@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/field/oct_field.h"
 #include "core/mesh/hex_fixtures.h"
 #include "core/mesh/hex_to_tet.h"
@@ -56,4 +59,98 @@ TEST(FieldGraph, QuarterStrings) {
   EXPECT_EQ(quarter_string(-4), "-1");
   EXPECT_EQ(quarter_string(-5), "-5/4");
   EXPECT_EQ(quarter_string(0), "0");
+}
+
+namespace {
+// A single cube split into 24 tets with identity frames and a cut: the half-faces of the given
+// faces (all in the plane x = y) whose outward normal points to +x-y carry `r`, their opposites
+// r^-1. Singular edges appear exactly on the boundary of the cut.
+struct CutField {
+  HexSplit split;
+  OctField field;
+  int centre = -1, top = -1, bottom = -1;
+};
+
+int vertex_at(const TetMesh& m, Vec3 p) {
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (std::abs(m.points[v][0] - p[0]) + std::abs(m.points[v][1] - p[1]) + std::abs(m.points[v][2] - p[2]) < 1e-12)
+      return v;
+  return -1;
+}
+
+CutField cut_field(const std::vector<std::array<Vec3, 3>>& faces, Oct r) {
+  const HexCells h = hex_grid(1, 1, 1);
+  CutField c{split_hexes(h.points, h.hexes), {}};
+  const TetMesh& m = c.split.mesh;
+  c.field = field_from_frames(m, std::vector<Quat>(m.num_tets(), Quat{1, 0, 0, 0}));
+  for (const auto& f : faces) {
+    int h0 = find_face(m, vertex_at(m, f[0]), vertex_at(m, f[1]), vertex_at(m, f[2]));
+    EXPECT_GE(h0, 0);
+    const Vec3 n = m.half_face_normal(h0);
+    if (n[0] - n[1] < 0) h0 = m.opposite[h0];
+    c.field.matching[h0] = r;
+    c.field.matching[m.opposite[h0]] = r.inverse();
+  }
+  validate(m, c.field);
+  c.centre = vertex_at(m, {0.5, 0.5, 0.5});
+  c.top = vertex_at(m, {0.5, 0.5, 1});
+  c.bottom = vertex_at(m, {0.5, 0.5, 0});
+  return c;
+}
+}  // namespace
+
+TEST(FieldGraph, OppositeArcsLeavingTogetherMakeAZipperNode) {
+  // One cut face between the edge centre->top and the edge centre->corner (1,1,1): two arcs of
+  // opposite index leave the centre, both upwards along the frame's z axis (thesis 7.2.3).
+  const CutField c = cut_field({{Vec3{0.5, 0.5, 0.5}, Vec3{0.5, 0.5, 1}, Vec3{1, 1, 1}}}, Oct::rot(2, 1));
+  const FieldGraph g = field_singularity_graph(c.split.mesh, c.field);
+  const TetMesh& m = c.split.mesh;
+  const EdgeType& up = g.types[find_edge(m, c.centre, c.top)];
+  const EdgeType& diagonal = g.types[find_edge(m, c.centre, vertex_at(m, {1, 1, 1}))];
+  ASSERT_EQ(up.kind, EdgeKind::admissible);
+  ASSERT_EQ(diagonal.kind, EdgeKind::admissible);
+  EXPECT_EQ(up.index4, -diagonal.index4);
+  EXPECT_EQ(std::abs(up.index4), 1);
+  const auto node = std::find_if(g.nodes.begin(), g.nodes.end(), [&](const FieldNode& n) { return n.vertex == c.centre; });
+  ASSERT_NE(node, g.nodes.end());
+  EXPECT_EQ(node->cls, NodeClass::zipper);
+  EXPECT_EQ(node->plus, 1);
+  EXPECT_EQ(node->minus, 1);
+}
+
+TEST(FieldGraph, StraightArcPassesThroughTheCentre) {
+  // A strip of cut faces from the top face centre down to the bottom one: one arc through the
+  // cell centre, whose two edges have the same index and a continuing axis.
+  const Vec3 centre{0.5, 0.5, 0.5};
+  const CutField c = cut_field({{centre, Vec3{0.5, 0.5, 1}, Vec3{1, 1, 1}},
+                                {centre, Vec3{1, 1, 1}, Vec3{1, 1, 0}},
+                                {centre, Vec3{1, 1, 0}, Vec3{0.5, 0.5, 0}}},
+                               Oct::rot(2, 1));
+  const FieldGraph g = field_singularity_graph(c.split.mesh, c.field);
+  const TetMesh& m = c.split.mesh;
+  const int up = find_edge(m, c.centre, c.top), down = find_edge(m, c.centre, c.bottom);
+  EXPECT_EQ(g.types[up].kind, EdgeKind::admissible);
+  EXPECT_EQ(g.types[up].index4, g.types[down].index4);
+  EXPECT_GE(g.edge_arc[up], 0);
+  EXPECT_EQ(g.edge_arc[up], g.edge_arc[down]);
+  for (const FieldNode& n : g.nodes) EXPECT_NE(n.vertex, c.centre);
+  // The edges inside the strip cross it twice in opposite directions: regular.
+  EXPECT_EQ(g.types[find_edge(m, c.centre, vertex_at(m, {1, 1, 1}))].kind, EdgeKind::regular);
+}
+
+TEST(FieldGraph, CompoundCutGivesCompoundArcAndNodes) {
+  // Exactly two compound edges at the centre chain into one compound arc (compound monodromy
+  // has no frame axis to test continuity with); its ends on the boundary are compound nodes.
+  const CutField c = cut_field({{Vec3{0.5, 0.5, 0.5}, Vec3{0.5, 0.5, 1}, Vec3{1, 1, 1}}}, Oct::from_id(12));
+  ASSERT_FALSE(Oct::from_id(12).admissible());
+  const FieldGraph g = field_singularity_graph(c.split.mesh, c.field);
+  const TetMesh& m = c.split.mesh;
+  const int up = find_edge(m, c.centre, c.top), diagonal = find_edge(m, c.centre, vertex_at(m, {1, 1, 1}));
+  EXPECT_EQ(g.types[up].kind, EdgeKind::compound);
+  EXPECT_EQ(g.types[diagonal].kind, EdgeKind::compound);
+  EXPECT_EQ(g.edge_arc[up], g.edge_arc[diagonal]);
+  EXPECT_EQ(g.arcs[g.edge_arc[up]].kind, EdgeKind::compound);
+  const auto node = std::find_if(g.nodes.begin(), g.nodes.end(), [&](const FieldNode& n) { return n.vertex == c.top; });
+  ASSERT_NE(node, g.nodes.end());
+  EXPECT_EQ(node->cls, NodeClass::compound);
 }
