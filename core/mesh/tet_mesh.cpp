@@ -294,18 +294,8 @@ int find_face(const TetMesh& m, int a, int b, int c) {
 }
 
 int find_boundary_face(const TetMesh& m, int a, int b, int c) {
-  if (a < 0 || a >= m.num_vertices()) return -1;
-  std::array<int, 3> want = {a, b, c};
-  std::sort(want.begin(), want.end());
-  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k)
-    for (int i = 0; i < 4; ++i) {
-      const int h = 4 * m.vert_tets[k] + i;
-      if (m.opposite[h] >= 0) continue;
-      auto f = m.half_face_vertices(h);
-      std::sort(f.begin(), f.end());
-      if (f == want) return h;
-    }
-  return -1;
+  const int h = find_face(m, a, b, c);
+  return h >= 0 && m.opposite[h] < 0 ? h : -1;
 }
 
 void validate(const TetMesh& m) {

@@ -43,6 +43,20 @@ std::vector<int> merge_repeated_points(const std::vector<Vec3>& p, const std::st
   return to;
 }
 
+// build_tet_mesh() with the file name on its errors and warnings.
+TetMesh build_from_file(const std::vector<Vec3>& points, std::vector<std::array<int, 4>> tets,
+                        const std::string& file, std::vector<std::string>& warnings) {
+  std::vector<std::string> w;
+  TetMesh m;
+  try {
+    m = build_tet_mesh(points, std::move(tets), &w);
+  } catch (const Error& e) {
+    throw Error(file + ": " + e.what());
+  }
+  for (const auto& s : w) warnings.push_back(file + ": " + s);
+  return m;
+}
+
 }  // namespace
 
 void normalise_file_frames(std::vector<Quat>& frames, const std::string& file,
@@ -109,13 +123,7 @@ TetMeshFile tet_mesh_from_vtk(const io::VtkLegacy& vtk, const std::string& file)
                            " cells of other types skipped (first: cell " + std::to_string(first_skipped) +
                            ", VTK type " + std::to_string(vtk.cell_types[first_skipped]) + ")");
   if (tets.empty()) throw Error(file + ": no tetrahedra (VTK cell type 10)");
-  std::vector<std::string> w;
-  try {
-    out.mesh = build_tet_mesh(points, std::move(tets), &w);
-  } catch (const Error& e) {
-    throw Error(file + ": " + e.what());
-  }
-  for (const auto& s : w) out.warnings.push_back(file + ": " + s);
+  out.mesh = build_from_file(points, std::move(tets), file, out.warnings);
   apply_feature_tags(out.mesh, features);
   if (frame) normalise_file_frames(out.frames, file, tet_cell, out.warnings);
   return out;
@@ -132,13 +140,7 @@ TetMeshFile tet_mesh_from_medit(const io::Medit& medit, const std::string& file)
     const auto e = tet->element(i);
     tets.push_back({to[e[0]], to[e[1]], to[e[2]], to[e[3]]});
   }
-  std::vector<std::string> w;
-  try {
-    out.mesh = build_tet_mesh(points, std::move(tets), &w);
-  } catch (const Error& e) {
-    throw Error(file + ": " + e.what());
-  }
-  for (const auto& s : w) out.warnings.push_back(file + ": " + s);
+  out.mesh = build_from_file(points, std::move(tets), file, out.warnings);
   int skipped = 0;
   std::vector<TaggedCell> features;
   for (const char* key : {"Edges", "Triangles"}) {
@@ -189,11 +191,7 @@ TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
     tets.push_back(t);
   }
   if (tets.empty()) throw Error(file + ": no polyhedra");
-  try {
-    out.mesh = build_tet_mesh(points, std::move(tets), &out.warnings);
-  } catch (const Error& e) {
-    throw Error(file + ": " + e.what());
-  }
+  out.mesh = build_from_file(points, std::move(tets), file, out.warnings);
   return out;
 }
 
