@@ -85,8 +85,8 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
     angle -= twist(f.frames[i], f.frames[j], f.matching[m.opposite[x]], u);
   }
   // rot(axis, q) is a turn of sign*q quarters about a -> b, i.e. index4 == sign*q (mod 4).
-  t.valence = nearest_valence(angle, 4 - sign * q, 2);
-  t.index4 = 4 - t.valence;
+  t.valence = static_cast<std::int16_t>(nearest_valence(angle, 4 - sign * q, 2));
+  t.index4 = static_cast<std::int16_t>(4 - t.valence);
   return t;
 }
 
@@ -127,8 +127,8 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
                    f.matching[m.opposite[x]], u);
   }
   // The normals of a boundary edge of valence v differ by a turn of (v - 2) quarters.
-  t.valence = nearest_valence(angle, 2 + quarter, 1);
-  t.index4 = 2 - t.valence;
+  t.valence = static_cast<std::int16_t>(nearest_valence(angle, 2 + quarter, 1));
+  t.index4 = static_cast<std::int16_t>(2 - t.valence);
   if (t.index4 != 0) {
     t.kind = EdgeKind::admissible;
     t.axis = d;

@@ -20,14 +20,15 @@ namespace hexable {
 enum class EdgeKind : std::uint8_t { regular, admissible, compound };
 const char* edge_kind_name(EdgeKind k);
 
+// 12 bytes: a million-tet field has over a million of these, read at random by the graph.
 struct EdgeType {
   EdgeKind kind = EdgeKind::regular;
   bool boundary = false;
-  int index4 = 0;            // 4 * index (index is a quarter-integer); 0 unless admissible
-  int valence = 0;           // parametric valence (interior 4, boundary 2 when regular); 0 if compound
   Dir axis = Dir::PosX;      // admissible: frame axis along a -> b in the chart of axis_tet
-  int axis_tet = -1;         // interior: first fan tetrahedron; boundary: last
   Oct holonomy;              // interior: type(e); boundary: matching product along the open fan
+  std::int16_t index4 = 0;   // 4 * index (index is a quarter-integer); 0 unless admissible
+  std::int16_t valence = 0;  // parametric valence (interior 4, boundary 2 when regular); 0 if compound
+  int axis_tet = -1;         // interior: first fan tetrahedron; boundary: last
 };
 
 // type(e) starting at fan position `start` (0 .. fan_size-1) of an interior edge.

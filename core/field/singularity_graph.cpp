@@ -104,10 +104,26 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
   FieldGraph g;
   g.types = edge_types(m, f);
   const int nv = m.num_vertices(), ne = m.num_edges();
-  // Singular edges incident to each vertex (CSR).
+  // Singular edges incident to each vertex (CSR), and per-vertex counts by kind, gathered in
+  // one pass over the edges (the per-vertex loop then reads no edge types at random).
+  struct Counts {
+    std::uint16_t compound = 0, boundary = 0, plus = 0, minus = 0, other = 0;
+  };
+  std::vector<Counts> counts(nv);
   std::vector<int> inc_offset(nv + 1, 0);
-  for (int e = 0; e < ne; ++e)
-    if (g.types[e].kind != EdgeKind::regular) ++inc_offset[m.edges[e][0] + 1], ++inc_offset[m.edges[e][1] + 1];
+  for (int e = 0; e < ne; ++e) {
+    const EdgeType& t = g.types[e];
+    if (t.kind == EdgeKind::regular) continue;
+    for (int v : m.edges[e]) {
+      ++inc_offset[v + 1];
+      Counts& c = counts[v];
+      if (t.kind == EdgeKind::compound) ++c.compound;
+      else if (t.boundary) ++c.boundary;
+      else if (t.index4 == 1) ++c.plus;
+      else if (t.index4 == -1) ++c.minus;
+      else ++c.other;
+    }
+  }
   for (int v = 0; v < nv; ++v) inc_offset[v + 1] += inc_offset[v];
   std::vector<int> inc(inc_offset[nv]), fill(inc_offset.begin(), inc_offset.end() - 1);
   for (int e = 0; e < ne; ++e)
@@ -123,15 +139,8 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
     const int n = inc_offset[v + 1] - inc_offset[v];
     if (n == 0) continue;
     const int* ev = inc.data() + inc_offset[v];
-    int compound = 0, plus = 0, minus = 0, other = 0, bnd = 0;
-    for (int k = 0; k < n; ++k) {
-      const EdgeType& t = g.types[ev[k]];
-      if (t.kind == EdgeKind::compound) ++compound;
-      else if (t.boundary) ++bnd;
-      else if (t.index4 == 1) ++plus;
-      else if (t.index4 == -1) ++minus;
-      else ++other;
-    }
+    const Counts& c = counts[v];
+    const int compound = c.compound, plus = c.plus, minus = c.minus, other = c.other, bnd = c.boundary;
     std::array<Dir, 3> out{};
     if (compound == 0 && (n == 2 || n == 3)) {
       const Star s = star_charts(m, f, v);
