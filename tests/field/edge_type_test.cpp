@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <omp.h>
+
+#include "core/field/random_field.h"
 
 #include "core/field/oct_field.h"
 #include "core/mesh/hex_fixtures.h"
@@ -76,5 +79,24 @@ TEST(EdgeType, CombinatorialMatchingsAgreeWithDerivedOnMildMeshes) {
     OctField given{s.frames, s.matching};
     validate(s.mesh, given);
     EXPECT_EQ(given.matching, derived.matching);
+  }
+}
+
+TEST(EdgeType, SameResultForAnyThreadCount) {
+  const HexCells h = hex_grid(4, 3, 3, 0.2, 6);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const OctField f = field_from_frames(s.mesh, uniform_random_frames(s.mesh.num_tets(), 17));
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto one = edge_types(s.mesh, f);
+  omp_set_num_threads(3);
+  const auto three = edge_types(s.mesh, f);
+  omp_set_num_threads(before);
+  ASSERT_EQ(one.size(), three.size());
+  for (std::size_t e = 0; e < one.size(); ++e) {
+    EXPECT_EQ(one[e].kind, three[e].kind);
+    EXPECT_EQ(one[e].index4, three[e].index4);
+    EXPECT_EQ(one[e].holonomy, three[e].holonomy);
+    EXPECT_EQ(one[e].axis, three[e].axis);
   }
 }

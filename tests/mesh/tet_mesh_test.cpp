@@ -68,6 +68,14 @@ TEST(TetMesh, BadInputNamesElement) {
   EXPECT_NE(error_of(p, {}).find("empty"), std::string::npos);
 }
 
+TEST(TetMesh, TetsSharingOnlyAnEdgeAreANonManifoldEdge) {
+  // Two tetrahedra on the edge v0 v1 that share no face: two fans around one edge.
+  const std::string s = error_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0.1}, {0, 0.1, 1}, {0, -1, -0.1}, {0, -0.1, -1}},
+                                 {{0, 1, 2, 3}, {0, 1, 4, 5}});
+  EXPECT_NE(s.find("e0 (v0 v1)"), std::string::npos) << s;
+  EXPECT_NE(s.find("non-manifold edge"), std::string::npos) << s;
+}
+
 TEST(TetMesh, OverlappingTetsOnOneSideRejected) {
   auto p = unit_tet_points();
   p.push_back({0.1, 0.1, 2});
