@@ -1,5 +1,6 @@
 #include "core/field/edge_type.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/util/error.h"
@@ -19,10 +20,33 @@ Vec3 unit(Vec3 v) {
   return v;
 }
 
-// Twist of the residual rotation W = q_j (q_i q(R_ji))^* about the unit vector u: the angle by
-// which the frame of j turns about u relative to the matched frame of i.
-double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u) {
-  // W = q_j a^* with a = q_i q(R_ji); only its scalar part and its vector part along u matter.
+// The sum of twist angles, each 2 atan2(s, w) with w >= 0, with a single atan2: the product of
+// the complex numbers w + i s, normalised, with the turns it makes around the origin counted
+// (each factor turns it by at most pi/2, so a crossing of the negative real axis is a change of
+// sign of the imaginary part while the real part is negative).
+class TwistSum {
+ public:
+  void add(double w, double s) {
+    if (w == 0 && s == 0) return;  // no twist defined: counted as 0, like atan2(0, 0)
+    const double re = re_ * w - im_ * s, im = re_ * s + im_ * w;
+    if (re < 0) {
+      if (im_ >= 0 && im < 0) ++turns_;
+      else if (im_ < 0 && im >= 0) --turns_;
+    }
+    const double inv = 1 / std::max(std::abs(re), std::abs(im));
+    re_ = re * inv, im_ = im * inv;
+  }
+  double angle() const { return 2 * (std::atan2(im_, re_) + 2 * M_PI * turns_); }
+
+ private:
+  double re_ = 1, im_ = 0;
+  int turns_ = 0;
+};
+
+// Twist about the unit vector u of the residual rotation W = q_j (q_i q(R_ji))^*, the turn of
+// the frame of j relative to the matched frame of i, added to `sum`.
+void add_twist(TwistSum& sum, const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u) {
+  // Only the scalar part of W and its vector part along u matter.
   const Quat a = quat_mul(qi, r_ji.quaternion());
   double w = qj[0] * a[0] + qj[1] * a[1] + qj[2] * a[2] + qj[3] * a[3];
   const Vec3 v = {a[0] * qj[1] - qj[0] * a[1] - (qj[2] * a[3] - qj[3] * a[2]),
@@ -30,7 +54,7 @@ double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u) {
                   a[0] * qj[3] - qj[0] * a[3] - (qj[1] * a[2] - qj[2] * a[1])};
   double along = v[0] * u[0] + v[1] * u[1] + v[2] * u[2];
   if (w < 0) w = -w, along = -along;
-  return 2 * std::atan2(along, w);
+  sum.add(w, along);
 }
 
 // Interior angle of tetrahedron t at its edge {a, b}.
@@ -78,12 +102,13 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   t.axis = make_dir(axis, sign);
   // Accumulated angle about the edge: 2 pi minus the residual twists between fan neighbours.
   const Vec3 u = unit(ev);
-  double angle = 2 * M_PI;
+  TwistSum twists;
   for (int k = 0; k < n; ++k) {
     const int x = m.fan_exit[off + k];
     const int i = m.fan_tets[off + k], j = m.fan_tets[off + (k + 1) % n];
-    angle -= twist(f.frames[i], f.frames[j], f.matching[m.opposite[x]], u);
+    add_twist(twists, f.frames[i], f.frames[j], f.matching[m.opposite[x]], u);
   }
+  const double angle = 2 * M_PI - twists.angle();
   // rot(axis, q) is a turn of sign*q quarters about a -> b, i.e. index4 == sign*q (mod 4).
   t.valence = static_cast<std::int16_t>(nearest_valence(angle, 4 - sign * q, 2));
   t.index4 = static_cast<std::int16_t>(4 - t.valence);
@@ -121,11 +146,13 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
   const Vec3 u = unit(ev);
   double angle = 0;
   for (int k = 0; k < n; ++k) angle += dihedral(m, m.fan_tets[off + k], a, b);
+  TwistSum twists;
   for (int k = 0; k + 1 < n; ++k) {
     const int x = m.fan_exit[off + k];
-    angle -= twist(f.frames[m.fan_tets[off + k]], f.frames[m.fan_tets[off + k + 1]],
-                   f.matching[m.opposite[x]], u);
+    add_twist(twists, f.frames[m.fan_tets[off + k]], f.frames[m.fan_tets[off + k + 1]],
+              f.matching[m.opposite[x]], u);
   }
+  angle -= twists.angle();
   // The normals of a boundary edge of valence v differ by a turn of (v - 2) quarters.
   t.valence = static_cast<std::int16_t>(nearest_valence(angle, 2 + quarter, 1));
   t.index4 = static_cast<std::int16_t>(2 - t.valence);
