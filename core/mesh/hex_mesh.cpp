@@ -178,6 +178,20 @@ void build_boundary(const HexMesh& mesh, HexTopology& t) {
 
 }  // namespace
 
+double corner_volume(const HexMesh& mesh, int h) {
+  const auto& hex = mesh.hexes[h];
+  double volume = 0;
+  for (int c = 0; c < 8; ++c) {
+    const auto& o = mesh.points[hex[c]];
+    double d[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) d[i][k] = mesh.points[hex[kCornerNeighbors[c][i]]][k] - o[k];
+    volume += d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+              d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+  }
+  return volume;
+}
+
 HexTopology build_topology(const HexMesh& mesh) {
   check_elements(mesh);
   HexTopology t;

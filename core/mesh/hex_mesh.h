@@ -54,6 +54,10 @@ struct HexTopology {
   int hex_valence(int v) const { return vertex_hex_offsets[v + 1] - vertex_hex_offsets[v]; }
 };
 
+// Sum over the 8 corners of det(n1 - c, n2 - c, n3 - c) for the corner frames of
+// hex_local::kCornerNeighbors: positive for a positively oriented (VTK order) hexahedron.
+double corner_volume(const HexMesh& mesh, int h);
+
 // Builds the connectivity. Throws hexable::Error naming the element for an empty mesh, a vertex
 // id out of range (`h3: vertex id 12 is out of range 0..9`), a hexahedron with a repeated vertex,
 // a quad in more than two hexahedra, and a quad used twice with the same orientation (the

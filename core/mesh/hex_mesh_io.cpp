@@ -129,6 +129,12 @@ HexMeshInput hex_mesh_from_ovm(const io::Ovm& ovm, const std::string& file_name)
     }
     in.mesh.hexes.push_back(h);
   }
+  // Whether cells' half-faces point out or in is not stated by the format; read as pointing out,
+  // a mesh with negative total corner volume was written the other way and is relabelled.
+  double volume = 0;
+  for (int h = 0; h < static_cast<int>(in.mesh.hexes.size()); ++h) volume += corner_volume(in.mesh, h);
+  if (volume < 0)
+    for (auto& h : in.mesh.hexes) h = {h[1], h[0], h[3], h[2], h[5], h[4], h[7], h[6]};
   return in;
 }
 

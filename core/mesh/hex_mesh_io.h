@@ -25,8 +25,9 @@ HexMeshInput read_hex_mesh(const std::string& path);
 // one warning. A type 11/12 cell without 8 vertices is an error naming its line.
 HexMeshInput hex_mesh_from_vtk(const io::VtkLegacy& vtk, const std::string& file_name);
 HexMeshInput hex_mesh_from_medit(const io::Medit& medit, const std::string& file_name);
-// OVM: every polyhedron must be 6 quad half-faces (pointing out of the cell) closing up to a
-// hexahedron; other polyhedra are errors naming the cell and its line.
+// OVM: every polyhedron must be 6 quad half-faces closing up to a hexahedron; other polyhedra
+// are errors naming the cell and its line. Half-faces are read as pointing out of their cell;
+// if the mesh then has a negative total volume they pointed in, and every cell is relabelled.
 HexMeshInput hex_mesh_from_ovm(const io::Ovm& ovm, const std::string& file_name);
 
 io::VtkLegacy hex_mesh_to_vtk(const HexMesh& mesh);

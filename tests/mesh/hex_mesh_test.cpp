@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "core/mesh/hex_mesh_io.h"
@@ -25,17 +26,12 @@ std::string error_of(const hexable::HexMesh& m) {
   return "";
 }
 
-TEST(HexMesh, CornerNeighboursArePositivelyOriented) {
-  const auto m = cube();
-  for (int c = 0; c < 8; ++c) {
-    const auto& n = hexable::hex_local::kCornerNeighbors[c];
-    double d[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) d[i][k] = m.points[n[i]][k] - m.points[c][k];
-    const double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
-                       d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
-    EXPECT_EQ(det, 1.0) << "corner " << c;
-  }
+TEST(HexMesh, CornerFramesOfTheUnitCubeArePositive) {
+  // Each of the 8 corner frames of the unit cube is the identity up to a rotation: det 1.
+  EXPECT_EQ(hexable::corner_volume(cube(), 0), 8.0);
+  auto flipped = cube();
+  flipped.hexes[0] = {1, 0, 3, 2, 5, 4, 7, 6};
+  EXPECT_EQ(hexable::corner_volume(flipped, 0), -8.0);
 }
 
 TEST(HexMesh, ValidationErrorsNameTheElement) {
@@ -87,6 +83,25 @@ TEST(HexMeshIo, VoxelsAreReordered) {
   vtk.add_cell(11, voxel);
   const auto r = hexable::hex_mesh_from_vtk(vtk, "v.vtk");
   EXPECT_EQ(r.mesh.hexes, cube().hexes);
+}
+
+TEST(HexMeshIo, OvmCellsWithInwardHalfFacesAreReadPositively) {
+  const auto path = std::string(HEXABLE_DATA_DIR) + "/meshes/valence5_edge.ovm";
+  const auto out = hexable::hex_mesh_from_ovm(hexable::io::read_ovm(path), path);
+  auto inward = hexable::io::read_ovm(path);
+  for (auto& hf : inward.polyhedra.items) hf ^= 1;
+  const auto in = hexable::hex_mesh_from_ovm(inward, path);
+  ASSERT_EQ(in.mesh.hexes.size(), out.mesh.hexes.size());
+  for (std::size_t h = 0; h < in.mesh.hexes.size(); ++h) {
+    auto a = in.mesh.hexes[h], b = out.mesh.hexes[h];
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b) << "h" << h;
+  }
+  // Both read positively oriented.
+  EXPECT_GT(hexable::corner_volume(in.mesh, 0), 0);
+  EXPECT_GT(hexable::corner_volume(out.mesh, 0), 0);
+  hexable::validate(in.mesh);
 }
 
 TEST(HexMeshIo, BadCellsAreErrorsNamingTheLine) {
