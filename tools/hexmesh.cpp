@@ -23,16 +23,15 @@ HEXABLE_COMMAND(hexmesh, "Analyse a hex mesh (.mesh, .vtk, .ovm): singularity gr
   sub.callback([opt] {
     const auto table = hexable::VertexTypeTable::load(opt->types);
     const auto input = hexable::read_hex_mesh(opt->file);
+    for (const auto& w : input.warnings) std::cerr << "hexable: warning: " << w << "\n";
     const auto analysis = hexable::analyze_hex_mesh(input.mesh, &table);
     if (!opt->graph_out.empty())
       hexable::cli::write_output(opt->graph_out,
                                  hexable::io::write_vtk_legacy(hexable::singularity_graph_vtk(input.mesh, analysis.topo, analysis.graph)),
                                  {opt->file});
-    if (opt->json) {
-      for (const auto& w : input.warnings) std::cerr << "hexable: warning: " << w << "\n";
+    if (opt->json)
       std::cout << hexable::hex_report_json(analysis).dump(1) << "\n";
-    } else {
-      std::cout << hexable::hex_report_text(analysis, input.warnings);
-    }
+    else
+      std::cout << hexable::hex_report_text(analysis);
   });
 }

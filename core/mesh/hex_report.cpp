@@ -53,11 +53,10 @@ nlohmann::ordered_json hex_report_json(const HexAnalysis& a) {
   return j;
 }
 
-std::string hex_report_text(const HexAnalysis& a, const std::vector<std::string>& warnings) {
+std::string hex_report_text(const HexAnalysis& a) {
   const auto& types = a.vertex_types;
   const HexTopology& t = a.topo;
   std::ostringstream s;
-  for (const auto& w : warnings) s << "warning: " << w << "\n";
   s << t.hex_quads.size() << " hexahedra, " << t.num_used_vertices() << " vertices, " << t.num_quads() << " faces ("
     << t.boundary_quads.size() << " on the boundary), " << t.num_edges() << " edges\n";
   if (!t.unused_vertices.empty()) s << t.unused_vertices.size() << " vertices are not used by any hexahedron\n";

@@ -14,7 +14,7 @@ namespace hexable {
 nlohmann::ordered_json hex_report_json(const HexAnalysis& a);
 
 // A few lines: sizes, edge valences, singularity graph, eq. 2.3 and 2.4, non-manifold vertices
-// (listed by id), the most frequent vertex types, and `warnings` from the reader.
-std::string hex_report_text(const HexAnalysis& a, const std::vector<std::string>& warnings);
+// (listed by id) and the most frequent vertex types.
+std::string hex_report_text(const HexAnalysis& a);
 
 }  // namespace hexable

@@ -1,0 +1,99 @@
+// `hexable hexmesh` end to end: the JSON keys later checks parse, the summary, the graph
+// output, and clear errors.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/io/vtk_legacy.h"
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out;
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = std::string(HEXABLE_BINARY) + " hexmesh " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  return {pclose(p), out};
+}
+
+std::string mesh(const std::string& name) { return std::string(HEXABLE_DATA_DIR) + "/meshes/" + name; }
+
+TEST(HexmeshCli, JsonHasTheIssueKeys) {
+  const auto r = run(mesh("valence3_edge.vtk") + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["vertices"], 14);
+  EXPECT_EQ(j["hexahedra"], 3);
+  EXPECT_EQ(j["faces"], 15);
+  EXPECT_EQ(j["edges"], 25);
+  EXPECT_EQ(j["boundary_faces"], 12);
+  EXPECT_EQ(j["interior_edge_valence"], nlohmann::json({{"3", 1}}));
+  EXPECT_EQ(j["boundary_edge_valence"], nlohmann::json({{"1", 15}, {"2", 9}}));
+  EXPECT_EQ(j["nonmanifold_vertices"], 0);
+  EXPECT_EQ(j["singular_nodes"], 8);
+  EXPECT_EQ(j["singular_arcs"], nlohmann::json({{"open", 10}, {"closed", 0}}));
+  int typed = 0;
+  for (const auto& [id, n] : j["vertex_types"].items()) typed += n.get<int>();
+  EXPECT_EQ(typed, 14);
+  EXPECT_EQ(j["vertex_types"]["outside"], 0);
+  EXPECT_EQ(j["hopf_poincare"], nlohmann::json({{"total", "0"}, {"node_terms", "5/2"}, {"arc_terms", "-5/2"}}));
+  EXPECT_EQ(j["quad_hopf_poincare"],
+            nlohmann::json::parse(R"([{"component": 0, "sum": "2", "euler_characteristic": 2}])"));
+}
+
+TEST(HexmeshCli, SummaryListsNonManifoldVertices) {
+  const auto r = run(mesh("pinched_vertex.vtk"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("1 non-manifold vertices (link neither sphere nor disc): v6"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("total -1/2 (does not vanish)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("need not vanish"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("outside the tables 1"), std::string::npos) << r.out;
+}
+
+TEST(HexmeshCli, GraphOutIsReadableVtkAndNeverOverwritesTheInput) {
+  const auto dir = std::filesystem::temp_directory_path() / "hexable_hexmesh_cli_test";
+  std::filesystem::create_directories(dir);
+  const auto graph = (dir / "graph.vtk").string();
+  std::filesystem::remove(graph);
+  ASSERT_EQ(run(mesh("valence5_edge.ovm") + " --graph-out " + graph).status, 0);
+  const auto g = hexable::io::read_vtk_legacy(graph);
+  EXPECT_EQ(g.num_cells(), 1 + 5 + 20);  // the inner edge, 5 vertical tip edges, 20 decagon edges
+  ASSERT_NE(g.find_cell_data("index"), nullptr);
+  int negative = 0;
+  for (const double x : g.find_cell_data("index")->values) negative += x == -0.25;
+  EXPECT_EQ(negative, 1);
+  const auto input = mesh("single_cube.mesh");
+  EXPECT_NE(run(input + " --graph-out " + input).status, 0);
+  std::ifstream still(input);
+  std::string first;
+  std::getline(still, first);
+  EXPECT_EQ(first, "MeshVersionFormatted 2");
+}
+
+TEST(HexmeshCli, ErrorsAreClear) {
+  auto r = run("/nonexistent/x.mesh");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("/nonexistent/x.mesh: cannot open file"), std::string::npos) << r.out;
+  r = run(mesh("valence3_edge.vtk") + "x");
+  EXPECT_NE(r.out.find("unknown hex mesh format"), std::string::npos) << r.out;
+  const auto tets = std::string(HEXABLE_SHARED_DIR) + "/data/hexme/meshes/n01c_cross_cyls_sr.vtk";
+  if (std::filesystem::exists(tets)) {
+    r = run(tets);
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.out.find("skipped 3411 cells that are not hexahedra"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the mesh has no hexahedra"), std::string::npos) << r.out;
+  }
+}
+
+}  // namespace
