@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/util/error.h"
+#include "tests/support/error_of.h"
 
 namespace {
 
@@ -14,12 +15,7 @@ hexable::io::Ovm parse(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const hexable::Error& e) {
-    return e.what();
-  }
-  return "";
+  return hexable::testing::error_of([&] { parse(text); });
 }
 
 // One tetrahedron 0123: faces are listed with outward half-faces 2f.

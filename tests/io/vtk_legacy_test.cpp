@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/util/error.h"
+#include "tests/support/error_of.h"
 
 namespace {
 
@@ -17,12 +18,7 @@ hexable::io::VtkLegacy parse(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const hexable::Error& e) {
-    return e.what();
-  }
-  return "";
+  return hexable::testing::error_of([&] { parse(text); });
 }
 
 const char* kHeader = "# vtk DataFile Version 2.0\ntitle\nASCII\nDATASET UNSTRUCTURED_GRID\n";

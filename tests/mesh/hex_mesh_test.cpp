@@ -7,6 +7,7 @@
 
 #include "core/mesh/hex_mesh_io.h"
 #include "core/util/error.h"
+#include "tests/support/error_of.h"
 
 namespace {
 
@@ -18,12 +19,7 @@ hexable::HexMesh cube() {
 }
 
 std::string error_of(const hexable::HexMesh& m) {
-  try {
-    hexable::validate(m);
-  } catch (const hexable::Error& e) {
-    return e.what();
-  }
-  return "";
+  return hexable::testing::error_of([&] { hexable::validate(m); });
 }
 
 TEST(HexMesh, CornerFramesOfTheUnitCubeArePositive) {
@@ -110,25 +106,13 @@ TEST(HexMeshIo, BadCellsAreErrorsNamingTheLine) {
   const int seven[] = {0, 1, 2, 3, 4, 5, 6};
   vtk.add_cell(12, seven);
   vtk.cell_lines[0] = 9;
-  EXPECT_THROW(
-      {
-        try {
-          hexable::hex_mesh_from_vtk(vtk, "b.vtk");
-        } catch (const hexable::Error& e) {
-          EXPECT_STREQ(e.what(), "b.vtk:9: cell 0 of VTK type 12 has 7 vertices, not 8");
-          throw;
-        }
-      },
-      hexable::Error);
+  EXPECT_EQ(hexable::testing::error_of([&] { hexable::hex_mesh_from_vtk(vtk, "b.vtk"); }),
+            "b.vtk:9: cell 0 of VTK type 12 has 7 vertices, not 8");
   std::istringstream tet(
       "OVM ASCII\nVertices\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\nEdges\n6\n0 1\n1 2\n2 0\n0 3\n1 3\n2 3\n"
       "Faces\n4\n3 5 3 1\n3 0 8 7\n3 2 10 9\n3 4 6 11\nPolyhedra\n1\n4 0 2 4 6\n");
-  try {
-    hexable::hex_mesh_from_ovm(hexable::io::read_ovm(tet, "t.ovm"), "t.ovm");
-    ADD_FAILURE() << "a tetrahedron was read as a hexahedron";
-  } catch (const hexable::Error& e) {
-    EXPECT_STREQ(e.what(), "t.ovm:24: polyhedron 0 has 4 faces, not the 6 of a hexahedron");
-  }
+  EXPECT_EQ(hexable::testing::error_of([&] { hexable::hex_mesh_from_ovm(hexable::io::read_ovm(tet, "t.ovm"), "t.ovm"); }),
+            "t.ovm:24: polyhedron 0 has 4 faces, not the 6 of a hexahedron");
 }
 
 }  // namespace
