@@ -31,7 +31,6 @@ nlohmann::ordered_json hex_report_json(const HexAnalysis& a) {
   j["faces"] = t.num_quads();
   j["edges"] = t.num_edges();
   j["boundary_faces"] = t.boundary_quads.size();
-  j["unused_vertices"] = t.unused_vertices.size();
   j["interior_edge_valence"] = histogram(a.interior_edge_valence);
   j["boundary_edge_valence"] = histogram(a.boundary_edge_valence);
   j["nonmanifold_vertices"] = a.nonmanifold_vertices.size();

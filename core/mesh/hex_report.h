@@ -1,5 +1,6 @@
-// The report of `hexable hexmesh`: the JSON whose keys later checks parse (issue 4) and the short
-// readable summary, from a HexAnalysis (vertex types only if it was made with a table).
+// The report of `hexable hexmesh`: the JSON with exactly the keys later checks parse (issue 4)
+// and the short readable summary, from a HexAnalysis (vertex types only if it was made with a
+// table).
 #pragma once
 #include <map>
 #include <nlohmann/json.hpp>
