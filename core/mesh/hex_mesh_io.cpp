@@ -32,6 +32,14 @@ HexMeshInput read_hex_mesh(const std::string& path) {
   throw Error(path + ": unknown hex mesh format (expected .mesh, .vtk or .ovm)");
 }
 
+std::string hex_mesh_file_text(const HexMesh& mesh, const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext == ".mesh") return io::write_medit(hex_mesh_to_medit(mesh));
+  if (ext == ".vtk") return io::write_vtk_legacy(hex_mesh_to_vtk(mesh));
+  if (ext == ".ovm") return io::write_ovm(hex_mesh_to_ovm(mesh));
+  throw Error(path + ": unknown hex mesh format (expected .mesh, .vtk or .ovm)");
+}
+
 HexMeshInput hex_mesh_from_vtk(const io::VtkLegacy& vtk, const std::string& file_name) {
   HexMeshInput in;
   in.mesh.points = vtk.points;

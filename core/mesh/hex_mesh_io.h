@@ -30,6 +30,9 @@ HexMeshInput hex_mesh_from_medit(const io::Medit& medit, const std::string& file
 // if the mesh then has a negative total volume they pointed in, and every cell is relabelled.
 HexMeshInput hex_mesh_from_ovm(const io::Ovm& ovm, const std::string& file_name);
 
+// The file text for `path`, by its extension (.vtk, .mesh, .ovm); hexable::Error otherwise.
+std::string hex_mesh_file_text(const HexMesh& mesh, const std::string& path);
+
 io::VtkLegacy hex_mesh_to_vtk(const HexMesh& mesh);
 io::Medit hex_mesh_to_medit(const HexMesh& mesh);
 io::Ovm hex_mesh_to_ovm(const HexMesh& mesh);  // throws like build_topology()

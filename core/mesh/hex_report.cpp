@@ -61,8 +61,11 @@ std::string hex_report_text(const HexAnalysis& a) {
   if (!t.unused_vertices.empty()) s << t.unused_vertices.size() << " vertices are not used by any hexahedron\n";
   s << "interior edge valences: " << histogram_text(a.interior_edge_valence) << "\n";
   s << "boundary edge valences: " << histogram_text(a.boundary_edge_valence) << "\n";
-  s << "singularity graph: " << a.graph.nodes.size() << " nodes, " << a.graph.num_open_arcs() << " open arcs, "
-    << a.graph.num_closed_arcs() << " closed arcs\n";
+  const auto boundary_nodes = std::count_if(a.graph.nodes.begin(), a.graph.nodes.end(), [&](int v) { return t.vertex_boundary[v]; });
+  const auto interior_arcs = std::count_if(a.graph.arcs.begin(), a.graph.arcs.end(), [](const SingularArc& arc) { return !arc.boundary; });
+  s << "singularity graph: " << a.graph.nodes.size() << " nodes (" << boundary_nodes << " on the boundary), "
+    << a.graph.num_open_arcs() << " open and " << a.graph.num_closed_arcs() << " closed arcs (" << interior_arcs
+    << " interior, " << a.graph.arcs.size() - interior_arcs << " on the boundary)\n";
   const auto& hp = a.hopf_poincare;
   s << "eq. 2.3: nodes " << hp.node_terms.str() << ", arcs " << hp.arc_terms.str() << ", total " << hp.total().str()
     << (hp.total().is_zero() ? " (holds)" : " (does not vanish)") << "\n";

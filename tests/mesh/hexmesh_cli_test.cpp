@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -79,6 +80,23 @@ TEST(HexmeshCli, GraphOutIsReadableVtkAndNeverOverwritesTheInput) {
   std::string first;
   std::getline(still, first);
   EXPECT_EQ(first, "MeshVersionFormatted 2");
+}
+
+TEST(HexmeshCli, GeneratedMeshesSatisfyEq23) {
+  const auto dir = std::filesystem::temp_directory_path() / "hexable_hexmesh_cli_test";
+  std::filesystem::create_directories(dir);
+  for (const std::string kind : {"grid", "pillow", "tet-split", "random"}) {
+    const auto file = (dir / (kind + ".ovm")).string();
+    std::filesystem::remove(file);
+    const std::string gen = std::string(HEXABLE_BINARY) + " hexgen --kind " + kind + " --size 6 --seed 11 -o " + file + " 2>&1";
+    ASSERT_EQ(std::system(gen.c_str()), 0) << gen;
+    const auto r = run(file + " --json");
+    ASSERT_EQ(r.status, 0) << kind << ": " << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["hopf_poincare"]["total"], "0") << kind;
+    EXPECT_EQ(j["nonmanifold_vertices"], 0) << kind;
+    for (const auto& c : j["quad_hopf_poincare"]) EXPECT_EQ(c["sum"], std::to_string(c["euler_characteristic"].get<int>())) << kind;
+  }
 }
 
 TEST(HexmeshCli, ErrorsAreClear) {

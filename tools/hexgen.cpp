@@ -1,0 +1,48 @@
+// `hexable hexgen`: write one of the seeded random hex meshes the properties and claims use
+// (docs/hexmesh.md), to look at it or feed it to `hexable hexmesh`.
+#include <iostream>
+#include <memory>
+
+#include "core/cgal/random_hex_mesh.h"
+#include "core/mesh/generate/grid.h"
+#include "core/mesh/generate/pillow.h"
+#include "core/mesh/hex_mesh_io.h"
+#include "core/util/error.h"
+#include "tools/command.h"
+
+HEXABLE_COMMAND(hexgen, "Write a seeded random hex mesh (grid, pillowed grid, tet split, random mix)") {
+  struct Options {
+    std::string kind = "random", out;
+    std::uint64_t seed = 1;
+    int size = 8;
+  };
+  auto opt = std::make_shared<Options>();
+  sub.add_option("--kind", opt->kind, "grid, pillow (a pillowed grid), tet-split, or random (the test mix)")
+      ->capture_default_str();
+  sub.add_option("--seed", opt->seed, "Seed (printed)")->capture_default_str();
+  sub.add_option("--size", opt->size, "Grid cells per axis (grid, pillow) or Delaunay points (tet-split)")
+      ->capture_default_str();
+  sub.add_option("-o,--out", opt->out, "Output file: .vtk, .mesh or .ovm")->required();
+  sub.callback([opt] {
+    if (opt->size < 1 || opt->size > 200) throw hexable::Error("--size must be within 1..200");
+    hexable::Rng rng(opt->seed);
+    hexable::RandomHexMesh r;
+    if (opt->kind == "grid") {
+      r = {hexable::structured_grid(opt->size, opt->size, opt->size), "grid"};
+    } else if (opt->kind == "pillow") {
+      const auto grid = hexable::structured_grid(opt->size, opt->size, opt->size);
+      r = {hexable::random_pillow(grid, rng, opt->size * opt->size), "pillowed grid"};
+    } else if (opt->kind == "tet-split") {
+      if (opt->size < 4) throw hexable::Error("--size must be at least 4 points for tet-split");
+      r = {hexable::random_tet_split(rng, opt->size), "tet split"};
+    } else if (opt->kind == "random") {
+      r = hexable::random_hex_mesh(rng);
+    } else {
+      throw hexable::Error("unknown --kind '" + opt->kind + "' (grid, pillow, tet-split, random)");
+    }
+    hexable::validate(r.mesh);
+    hexable::cli::write_output(opt->out, hexable::hex_mesh_file_text(r.mesh, opt->out));
+    std::cerr << "hexable hexgen: seed " << opt->seed << ", " << r.recipe << ", " << r.mesh.hexes.size()
+              << " hexahedra -> " << opt->out << "\n";
+  });
+}
