@@ -24,8 +24,9 @@ RandomHexMesh random_hex_mesh(Rng& rng) {
     r.mesh = random_tet_split(rng, n);
     r.recipe = "split of the Delaunay mesh of " + std::to_string(n) + " points";
   }
-  const int pillows = recipe == 0 ? 0 : recipe == 2 ? 2 : recipe == 4 ? 1 : recipe == 1 ? 1 : 0;
-  for (int i = 0; i < pillows; ++i) {
+  // Recipes 0-2: a grid pillowed 0, 1 or 2 times; 3-4: a tet split pillowed 0 or 1 times.
+  constexpr int kPillows[5] = {0, 1, 2, 0, 1};
+  for (int i = 0; i < kPillows[recipe]; ++i) {
     const std::size_t before = r.mesh.hexes.size();
     r.mesh = random_pillow(r.mesh, rng, 12);
     r.recipe += ", pillow (" + std::to_string(r.mesh.hexes.size() - before) + " new cells)";

@@ -1,6 +1,7 @@
 #include "core/mesh/hex_mesh_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 
 #include "core/util/error.h"
