@@ -55,6 +55,28 @@ TEST(Generators, PillowingTheWholeGridAlongItsBoundary) {
   EXPECT_EQ(t.boundary_quads.size(), 24u);
 }
 
+TEST(Generators, PillowableClosureFillsCellsMeetingAlongAnEdge) {
+  const auto grid = hexable::structured_grid(2, 2, 1);  // cells 0 1 / 2 3; 0 and 3 share an edge
+  const auto t = hexable::build_topology(grid);
+  EXPECT_EQ(hexable::pillowable_closure(grid, t, {0, 3}), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(hexable::pillowable_closure(grid, t, {0, 1}), (std::vector<int>{0, 1}));  // already fine
+  const auto m = hexable::pillow(grid, hexable::pillowable_closure(grid, t, {0, 3}));
+  const auto a = hexable::analyze_hex_mesh(m);
+  EXPECT_TRUE(a.nonmanifold_vertices.empty());
+  EXPECT_TRUE(a.hopf_poincare.total().is_zero());
+}
+
+TEST(Generators, RandomPillowsOfLargerGridsSucceed) {
+  const std::uint64_t seed = 17;
+  hexable::Rng rng(seed);
+  const auto grid = hexable::structured_grid(12, 12, 12);
+  for (int i = 0; i < 5; ++i) {
+    const auto m = hexable::random_pillow(grid, rng, 400);
+    EXPECT_GT(m.hexes.size(), grid.hexes.size()) << "seed " << seed << " try " << i << " found no pillowable set";
+    EXPECT_NO_THROW(hexable::validate(m)) << "seed " << seed << " try " << i;
+  }
+}
+
 TEST(Generators, TetSplitOfADelaunayMesh) {
   hexable::Rng rng(7);
   std::vector<std::array<double, 3>> pts(30);

@@ -98,6 +98,80 @@ HexMesh pillow(const HexMesh& mesh, const std::vector<int>& cells) {
   return out;
 }
 
+std::vector<int> pillowable_closure(const HexMesh& mesh, const HexTopology& t, std::vector<int> cells) {
+  const int nh = static_cast<int>(mesh.hexes.size());
+  std::vector<char> in_s(nh, 0);
+  for (const int h : cells) in_s[h] = 1;
+  // The two faces of each local edge.
+  int edge_faces[12][2];
+  for (int k = 0; k < 12; ++k)
+    for (int f = 0, n = 0; f < 6; ++f) {
+      int hits = 0;
+      for (const int c : hex_local::kFaces[f]) hits += c == hex_local::kEdges[k][0] || c == hex_local::kEdges[k][1];
+      if (hits == 2) edge_faces[k][n++] = f;
+    }
+  const auto outside_s = [&](int h, int f) {
+    const int q = t.hex_quads[h][f];
+    const int other = t.quad_hexes[q][0] == h ? t.quad_hexes[q][1] : t.quad_hexes[q][0];
+    return other < 0 || !in_s[other];
+  };
+  std::vector<int> star, parent;
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<char> touched(t.num_vertices, 0);
+    for (int h = 0; h < nh; ++h)
+      if (in_s[h])
+        for (const int v : mesh.hexes[h]) touched[v] = 1;
+    const auto add_all = [&](const std::vector<int>& hexes) {
+      for (const int h : hexes)
+        if (!in_s[h]) in_s[h] = 1, changed = true;
+    };
+    // Around an edge, the S cells are one contiguous fan iff at most two of their faces at the
+    // edge separate them from the rest (or from the outside).
+    for (int e = 0; e < t.num_edges(); ++e) {
+      const int a = t.edge_vertices[e][0], b = t.edge_vertices[e][1];
+      if (!touched[a] || !touched[b]) continue;
+      star.clear();
+      int cuts = 0;
+      for (int i = t.vertex_hex_offsets[a]; i < t.vertex_hex_offsets[a + 1]; ++i) {
+        const int h = t.vertex_hexes[i];
+        const auto& hex = mesh.hexes[h];
+        const int k = static_cast<int>(std::find(t.hex_edges[h].begin(), t.hex_edges[h].end(), e) - t.hex_edges[h].begin());
+        if (k == 12 || std::find(hex.begin(), hex.end(), b) == hex.end()) continue;
+        star.push_back(h);
+        if (in_s[h]) cuts += outside_s(h, edge_faces[k][0]) + outside_s(h, edge_faces[k][1]);
+      }
+      if (cuts > 2) add_all(star);
+    }
+    // Around a vertex, the S cells must form one group joined across quads inside S.
+    for (int v = 0; v < t.num_vertices; ++v) {
+      if (!touched[v]) continue;
+      star.assign(t.vertex_hexes.begin() + t.vertex_hex_offsets[v], t.vertex_hexes.begin() + t.vertex_hex_offsets[v + 1]);
+      parent.resize(star.size());
+      std::iota(parent.begin(), parent.end(), 0);
+      int groups = 0;
+      for (std::size_t i = 0; i < star.size(); ++i) groups += in_s[star[i]];
+      for (std::size_t i = 0; i < star.size(); ++i) {
+        if (!in_s[star[i]]) continue;
+        for (const int q : t.hex_quads[star[i]]) {
+          const int other = t.quad_hexes[q][0] == star[i] ? t.quad_hexes[q][1] : t.quad_hexes[q][0];
+          const auto j = std::find(star.begin(), star.end(), other) - star.begin();
+          if (other < 0 || !in_s[other] || j == static_cast<long>(star.size()) ||
+              std::find(t.quad_vertices[q].begin(), t.quad_vertices[q].end(), v) == t.quad_vertices[q].end())
+            continue;
+          const int ri = find_root(parent, static_cast<int>(i)), rj = find_root(parent, static_cast<int>(j));
+          if (ri != rj) parent[ri] = rj, --groups;
+        }
+      }
+      if (groups > 1) add_all(star);
+    }
+  }
+  cells.clear();
+  for (int h = 0; h < nh; ++h)
+    if (in_s[h]) cells.push_back(h);
+  return cells;
+}
+
 std::vector<int> random_connected_cells(const HexMesh& mesh, const HexTopology& t, Rng& rng, int size) {
   const int nh = static_cast<int>(mesh.hexes.size());
   std::vector<char> in_s(nh, 0);
@@ -121,7 +195,7 @@ std::vector<int> random_connected_cells(const HexMesh& mesh, const HexTopology& 
 HexMesh random_pillow(const HexMesh& mesh, Rng& rng, int max_size) {
   const HexTopology t = build_topology(mesh);
   for (int attempt = 0; attempt < 20; ++attempt) {
-    const auto cells = random_connected_cells(mesh, t, rng, 1 + rng.below(max_size));
+    const auto cells = pillowable_closure(mesh, t, random_connected_cells(mesh, t, rng, 1 + rng.below(max_size)));
     HexMesh out = pillow(mesh, cells);
     try {
       if (manifold_links(out, validate(out))) return out;

@@ -15,11 +15,17 @@ namespace hexable {
 // invalid: callers validate it (random_pillow() retries).
 HexMesh pillow(const HexMesh& mesh, const std::vector<int>& cells);
 
+// `cells` grown until around every edge its cells form one contiguous fan and around every
+// vertex one group joined across quads (adding the whole star where that fails), which is
+// what pillow() needs to give a valid mesh. Sorted.
+std::vector<int> pillowable_closure(const HexMesh& mesh, const HexTopology& topo, std::vector<int> cells);
+
 // A random face-connected set of about `size` cells grown from a random seed cell.
 std::vector<int> random_connected_cells(const HexMesh& mesh, const HexTopology& topo, Rng& rng, int size);
 
-// Pillows a random connected set of 1..max_size cells; retries with new sets until the result
-// passes validate() and has only sphere/disc vertex links; returns the input if no try succeeds.
+// Pillows the pillowable closure of a random connected set of 1..max_size cells; retries with
+// new sets until the result passes validate() and has only sphere/disc vertex links; returns the
+// input if no try succeeds.
 HexMesh random_pillow(const HexMesh& mesh, Rng& rng, int max_size);
 
 // The new inner vertices are placed towards the centroid of their S cells by this fraction.
