@@ -1,6 +1,7 @@
 #include "core/mesh/hex_mesh_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 
 #include "core/util/error.h"
@@ -29,6 +30,14 @@ HexMeshInput read_hex_mesh(const std::string& path) {
   if (ext == ".mesh") return hex_mesh_from_medit(io::read_medit(path), path);
   if (ext == ".vtk") return hex_mesh_from_vtk(io::read_vtk_legacy(path), path);
   if (ext == ".ovm") return hex_mesh_from_ovm(io::read_ovm(path), path);
+  throw Error(path + ": unknown hex mesh format (expected .mesh, .vtk or .ovm)");
+}
+
+std::string hex_mesh_file_text(const HexMesh& mesh, const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext == ".mesh") return io::write_medit(hex_mesh_to_medit(mesh));
+  if (ext == ".vtk") return io::write_vtk_legacy(hex_mesh_to_vtk(mesh));
+  if (ext == ".ovm") return io::write_ovm(hex_mesh_to_ovm(mesh));
   throw Error(path + ": unknown hex mesh format (expected .mesh, .vtk or .ovm)");
 }
 
@@ -129,6 +138,12 @@ HexMeshInput hex_mesh_from_ovm(const io::Ovm& ovm, const std::string& file_name)
     }
     in.mesh.hexes.push_back(h);
   }
+  // Whether cells' half-faces point out or in is not stated by the format; read as pointing out,
+  // a mesh with negative total corner volume was written the other way and is relabelled.
+  double volume = 0;
+  for (int h = 0; h < static_cast<int>(in.mesh.hexes.size()); ++h) volume += corner_volume(in.mesh, h);
+  if (volume < 0)
+    for (auto& h : in.mesh.hexes) h = {h[1], h[0], h[3], h[2], h[5], h[4], h[7], h[6]};
   return in;
 }
 

@@ -31,7 +31,6 @@ nlohmann::ordered_json hex_report_json(const HexAnalysis& a) {
   j["faces"] = t.num_quads();
   j["edges"] = t.num_edges();
   j["boundary_faces"] = t.boundary_quads.size();
-  j["unused_vertices"] = t.unused_vertices.size();
   j["interior_edge_valence"] = histogram(a.interior_edge_valence);
   j["boundary_edge_valence"] = histogram(a.boundary_edge_valence);
   j["nonmanifold_vertices"] = a.nonmanifold_vertices.size();
@@ -53,18 +52,20 @@ nlohmann::ordered_json hex_report_json(const HexAnalysis& a) {
   return j;
 }
 
-std::string hex_report_text(const HexAnalysis& a, const std::vector<std::string>& warnings) {
+std::string hex_report_text(const HexAnalysis& a) {
   const auto& types = a.vertex_types;
   const HexTopology& t = a.topo;
   std::ostringstream s;
-  for (const auto& w : warnings) s << "warning: " << w << "\n";
   s << t.hex_quads.size() << " hexahedra, " << t.num_used_vertices() << " vertices, " << t.num_quads() << " faces ("
     << t.boundary_quads.size() << " on the boundary), " << t.num_edges() << " edges\n";
   if (!t.unused_vertices.empty()) s << t.unused_vertices.size() << " vertices are not used by any hexahedron\n";
   s << "interior edge valences: " << histogram_text(a.interior_edge_valence) << "\n";
   s << "boundary edge valences: " << histogram_text(a.boundary_edge_valence) << "\n";
-  s << "singularity graph: " << a.graph.nodes.size() << " nodes, " << a.graph.num_open_arcs() << " open arcs, "
-    << a.graph.num_closed_arcs() << " closed arcs\n";
+  const auto boundary_nodes = std::count_if(a.graph.nodes.begin(), a.graph.nodes.end(), [&](int v) { return t.vertex_boundary[v]; });
+  const auto interior_arcs = std::count_if(a.graph.arcs.begin(), a.graph.arcs.end(), [](const SingularArc& arc) { return !arc.boundary; });
+  s << "singularity graph: " << a.graph.nodes.size() << " nodes (" << boundary_nodes << " on the boundary), "
+    << a.graph.num_open_arcs() << " open and " << a.graph.num_closed_arcs() << " closed arcs (" << interior_arcs
+    << " interior, " << a.graph.arcs.size() - interior_arcs << " on the boundary)\n";
   const auto& hp = a.hopf_poincare;
   s << "eq. 2.3: nodes " << hp.node_terms.str() << ", arcs " << hp.arc_terms.str() << ", total " << hp.total().str()
     << (hp.total().is_zero() ? " (holds)" : " (does not vanish)") << "\n";
