@@ -37,7 +37,8 @@ std::vector<VertexLink> sphere_triangulations(const ValenceSet& degrees, int max
   LinkLevel spheres;
   while (!level.empty()) {
     LinkLevel next;
-    for (const auto& [code, g] : level) {
+    for (const auto& entry : level) {
+      const GrowingLink& g = entry.second;  // not a structured binding: clang 14 cannot capture one
       const int len = static_cast<int>(g.boundary.size());
       const int n = g.link.num_vertices;
       const int tris = static_cast<int>(g.link.triangles.size());
@@ -73,7 +74,8 @@ std::vector<VertexLink> disc_triangulations_by_vertices(const ValenceSet& interi
   LinkLevel level = single_triangle_level();
   while (!level.empty()) {
     LinkLevel next;
-    for (const auto& [code, g] : level) {
+    for (const auto& entry : level) {
+      const GrowingLink& g = entry.second;
       if (std::all_of(g.boundary.begin(), g.boundary.end(), [&](int x) { return boundary.contains(g.count[x]); })) {
         VertexLink canonical;
         oriented_code(g.link, &canonical);

@@ -10,7 +10,7 @@ namespace hexable::enumerate {
 
 namespace {
 
-constexpr double kSize = 200, kCenter = 100, kRadius = 80;
+constexpr double kCenter = 100, kRadius = 80;  // in a 200-wide picture
 
 // Tutte: every inner vertex at the average of its neighbours, the outer cycle placed
 // counter-clockwise on the circle.

@@ -11,8 +11,7 @@
 
 namespace hexable::io {
 
-TextReader::TextReader(std::istream& in, std::string file_name)
-    : in_(&in), file_(std::move(file_name)) {
+TextReader::TextReader(std::istream& in, std::string file_name) : file_(std::move(file_name)) {
   // Read everything once: the formats are small enough and it makes peeking trivial.
   std::ostringstream ss;
   ss << in.rdbuf();

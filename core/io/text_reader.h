@@ -31,7 +31,6 @@ class TextReader {
   int get_char();
   void skip_space();
 
-  std::istream* in_;
   std::string file_;
   int line_ = 1;
   char comment_ = 0;
