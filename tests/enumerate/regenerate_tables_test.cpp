@@ -7,27 +7,20 @@
 #include <fstream>
 #include <sstream>
 
-namespace {
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+#include "tests/support/cli_run.h"
 
-// Runs the hexable binary; returns its exit status and stores stderr in `err`.
+namespace {
+// Runs the hexable binary; returns its exit status and stores its messages in `err`.
 int run(const std::string& args, std::string& err) {
-  const auto log = std::filesystem::temp_directory_path() / "hexable_enumerate_test.err";
-  const std::string cmd = std::string(HEXABLE_BINARY) + " " + args + " >/dev/null 2>" + log.string();
-  const int status = std::system(cmd.c_str());
-  err = slurp(log);
-  std::filesystem::remove(log);
-  return status;
+  const auto r = hexable::test::run_hexable(args);
+  err = r.text();
+  return r.status;
 }
+using hexable::test::slurp;
 }  // namespace
 
 TEST(EnumerateCommand, Regenerates_the_checked_in_tables_byte_identically) {
-  const auto dir = std::filesystem::temp_directory_path() / "hexable_enumerate_regen";
+  const auto dir = hexable::test::scratch_dir("regen");
   std::filesystem::remove_all(dir);
   std::string err;
   ASSERT_EQ(run("enumerate --out " + dir.string(), err), 0) << err;
@@ -41,7 +34,7 @@ TEST(EnumerateCommand, Regenerates_the_checked_in_tables_byte_identically) {
 }
 
 TEST(EnumerateCommand, Bad_bounds_give_clear_errors) {
-  const auto dir = std::filesystem::temp_directory_path() / "hexable_enumerate_bad";
+  const auto dir = hexable::test::scratch_dir("bad");
   const std::string out = " --out " + dir.string();
   struct Case {
     std::string args, message;

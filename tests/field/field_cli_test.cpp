@@ -9,23 +9,14 @@
 #include "core/mesh/hex_fixtures.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/mesh/tet_mesh_io.h"
+#include "tests/support/cli_run.h"
 
 using namespace hexable;
 
 namespace {
-struct CliRun {
-  int status;
-  std::string out;
-};
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(HEXABLE_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  return {pclose(p), out};
-}
-std::string temp(const std::string& name) { return testing::TempDir() + "hexable_field_" + name; }
+using hexable::test::CliRun;
+CliRun run(const std::string& args) { return hexable::test::run_hexable(args); }
+std::string temp(const std::string& name) { return (hexable::test::scratch_dir() / name).string(); }
 }  // namespace
 
 TEST(FieldCli, HexInducedFileReproducesTheHexGraph) {
@@ -34,7 +25,7 @@ TEST(FieldCli, HexInducedFileReproducesTheHexGraph) {
   const std::string path = temp("fan5.vtk");
   std::ofstream(path) << write_field_vtk(s.mesh, s.frames);
   const CliRun r = run("field " + path + " --json --graph-out " + temp("fan5_graph.vtk"));
-  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_EQ(r.status, 0) << r.text();
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["tetrahedra"], 10 * 24);
   EXPECT_EQ(j["interior_singular_edges"]["-1/4"], 2);
@@ -51,7 +42,7 @@ TEST(FieldCli, RandomFieldOnHexMePrintsSeedAndKeys) {
   const std::string mesh = std::string(HEXABLE_SHARED_DIR) + "/data/hexme/meshes/s01c_cube.vtk";
   if (!std::ifstream(mesh)) GTEST_SKIP() << "shared HexMe meshes absent";
   const CliRun r = run("field " + mesh + " --random 5 --json");
-  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_EQ(r.status, 0) << r.text();
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["seed"], 5);
   for (const char* k : {"tetrahedra", "edges", "interior_singular_edges", "boundary_singular_edges",
@@ -70,7 +61,7 @@ TEST(FieldCli, MissingFramesAndOverwriteAreErrors) {
   EXPECT_NE(self.status, 0);
   const CliRun missing = run("field " + temp("does_not_exist.vtk"));
   EXPECT_NE(missing.status, 0);
-  EXPECT_NE(missing.out.find("does_not_exist.vtk"), std::string::npos) << missing.out;
+  EXPECT_NE(missing.text().find("does_not_exist.vtk"), std::string::npos) << missing.text();
 }
 
 TEST(FieldCli, Hex2tetFieldMatchesHexmeshReport) {

@@ -11,28 +11,19 @@
 #include <string>
 
 #include "core/io/vtk_legacy.h"
+#include "tests/support/cli_run.h"
 
 namespace {
 
-struct Run {
-  int status;
-  std::string out;
-};
+using hexable::test::CliRun;
 
-Run run(const std::string& args) {
-  const std::string cmd = std::string(HEXABLE_BINARY) + " hexmesh " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  return {pclose(p), out};
-}
+CliRun run(const std::string& args) { return hexable::test::run_hexable("hexmesh " + args); }
 
 std::string mesh(const std::string& name) { return std::string(HEXABLE_DATA_DIR) + "/meshes/" + name; }
 
 TEST(HexmeshCli, JsonHasTheIssueKeys) {
   const auto r = run(mesh("valence3_edge.vtk") + " --json");
-  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_EQ(r.status, 0) << r.text();
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["vertices"], 14);
   EXPECT_EQ(j["hexahedra"], 3);
@@ -55,15 +46,15 @@ TEST(HexmeshCli, JsonHasTheIssueKeys) {
 
 TEST(HexmeshCli, SummaryListsNonManifoldVertices) {
   const auto r = run(mesh("pinched_vertex.vtk"));
-  ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("1 non-manifold vertices (link neither sphere nor disc): v6"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("total -1/2 (does not vanish)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("need not vanish"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("outside the tables 1"), std::string::npos) << r.out;
+  ASSERT_EQ(r.status, 0) << r.text();
+  EXPECT_NE(r.text().find("1 non-manifold vertices (link neither sphere nor disc): v6"), std::string::npos) << r.text();
+  EXPECT_NE(r.text().find("total -1/2 (does not vanish)"), std::string::npos) << r.text();
+  EXPECT_NE(r.text().find("need not vanish"), std::string::npos) << r.text();
+  EXPECT_NE(r.text().find("outside the tables 1"), std::string::npos) << r.text();
 }
 
 TEST(HexmeshCli, GraphOutIsReadableVtkAndNeverOverwritesTheInput) {
-  const auto dir = std::filesystem::temp_directory_path() / "hexable_hexmesh_cli_test";
+  const auto dir = hexable::test::scratch_dir();
   std::filesystem::create_directories(dir);
   const auto graph = (dir / "graph.vtk").string();
   std::filesystem::remove(graph);
@@ -83,15 +74,15 @@ TEST(HexmeshCli, GraphOutIsReadableVtkAndNeverOverwritesTheInput) {
 }
 
 TEST(HexmeshCli, GeneratedMeshesSatisfyEq23) {
-  const auto dir = std::filesystem::temp_directory_path() / "hexable_hexmesh_cli_test";
+  const auto dir = hexable::test::scratch_dir();
   std::filesystem::create_directories(dir);
   for (const std::string kind : {"grid", "pillow", "tet-split", "random"}) {
     const auto file = (dir / (kind + ".ovm")).string();
     std::filesystem::remove(file);
-    const std::string gen = std::string(HEXABLE_BINARY) + " hexgen --kind " + kind + " --size 6 --seed 11 -o " + file + " 2>&1";
-    ASSERT_EQ(std::system(gen.c_str()), 0) << gen;
+    const auto gen = hexable::test::run_hexable("hexgen --kind " + kind + " --size 6 --seed 11 -o " + file);
+    ASSERT_EQ(gen.status, 0) << gen.text();
     const auto r = run(file + " --json");
-    ASSERT_EQ(r.status, 0) << kind << ": " << r.out;
+    ASSERT_EQ(r.status, 0) << kind << ": " << r.text();
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["hopf_poincare"]["total"], "0") << kind;
     EXPECT_EQ(j["nonmanifold_vertices"], 0) << kind;
@@ -102,15 +93,15 @@ TEST(HexmeshCli, GeneratedMeshesSatisfyEq23) {
 TEST(HexmeshCli, ErrorsAreClear) {
   auto r = run("/nonexistent/x.mesh");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("/nonexistent/x.mesh: cannot open file"), std::string::npos) << r.out;
+  EXPECT_NE(r.text().find("/nonexistent/x.mesh: cannot open file"), std::string::npos) << r.text();
   r = run(mesh("valence3_edge.vtk") + "x");
-  EXPECT_NE(r.out.find("unknown hex mesh format"), std::string::npos) << r.out;
+  EXPECT_NE(r.text().find("unknown hex mesh format"), std::string::npos) << r.text();
   const auto tets = std::string(HEXABLE_SHARED_DIR) + "/data/hexme/meshes/n01c_cross_cyls_sr.vtk";
   if (std::filesystem::exists(tets)) {
     r = run(tets);
     EXPECT_NE(r.status, 0);
-    EXPECT_NE(r.out.find("skipped 3411 cells that are not hexahedra"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("the mesh has no hexahedra"), std::string::npos) << r.out;
+    EXPECT_NE(r.text().find("skipped 3411 cells that are not hexahedra"), std::string::npos) << r.text();
+    EXPECT_NE(r.text().find("the mesh has no hexahedra"), std::string::npos) << r.text();
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/util/error.h"
 #include "core/util/random.h"
+#include "tests/support/cli_run.h"
 
 using hexable::VertexLink;
 using hexable::VertexTypeTable;
@@ -101,7 +102,7 @@ RC_GTEST_PROP(VertexTypeTableProperty, Classify_accepts_any_input_and_agrees_wit
 }
 
 TEST(VertexTypeTable, Load_errors_name_the_file) {
-  const auto dir = std::filesystem::temp_directory_path() / "hexable_vertex_type_table_test";
+  const auto dir = hexable::test::scratch_dir();
   std::filesystem::create_directories(dir);
   const std::string d = dir.string();
   std::filesystem::remove(dir / "interior.json");
