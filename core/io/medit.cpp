@@ -6,7 +6,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "core/io/token_stream.h"
+#include "core/io/text_reader.h"
 #include "core/util/error.h"
 
 namespace hexable::io {
@@ -25,7 +25,7 @@ bool starts_keyword(const std::string& t) {
   return !t.empty() && std::isalpha(static_cast<unsigned char>(t[0])) && t != "nan" && t != "inf";
 }
 
-int vertex_id(TokenStream& ts, long long num_vertices, const std::string& what) {
+int vertex_id(TextReader& ts, long long num_vertices, const std::string& what) {
   const long long id = ts.integer("a vertex id");
   if (id < 1 || id > num_vertices)
     ts.fail(what + ": vertex id " + std::to_string(id) + " is outside 1.." + std::to_string(num_vertices));
@@ -53,9 +53,8 @@ Medit read_medit(const std::string& path) {
 }
 
 Medit read_medit(std::istream& in, const std::string& file_name) {
-  TextReader reader(in, file_name);
-  reader.set_comment_char('#');
-  TokenStream ts(reader);
+  TextReader ts(in, file_name);
+  ts.set_comment_char('#');
   Medit m;
   std::string key;
   if (!ts.next(key) || key != "MeshVersionFormatted")

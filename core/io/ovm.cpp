@@ -6,7 +6,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "core/io/token_stream.h"
+#include "core/io/text_reader.h"
 #include "core/util/error.h"
 
 namespace hexable::io {
@@ -41,19 +41,19 @@ bool is_property_keyword(const std::string& t) {
   return std::any_of(std::begin(keys), std::end(keys), [&](const char* k) { return t == k; });
 }
 
-void expect(TokenStream& ts, const char* keyword) {
+void expect(TextReader& ts, const char* keyword) {
   const std::string t = ts.token(keyword);
   if (t != keyword) ts.fail(std::string("expected ") + keyword + ", found '" + t + "'");
 }
 
-int id_below(TokenStream& ts, long long limit, const char* what) {
+int id_below(TextReader& ts, long long limit, const char* what) {
   const long long id = ts.integer(what);
   if (id < 0 || id >= limit)
     ts.fail(std::string(what) + " " + std::to_string(id) + " is outside 0.." + std::to_string(limit - 1));
   return static_cast<int>(id);
 }
 
-void read_records(TokenStream& ts, OvmRecords& out, long long limit, const char* what) {
+void read_records(TextReader& ts, OvmRecords& out, long long limit, const char* what) {
   const long long n = ts.count("the number of records");
   std::vector<int> record;
   for (long long i = 0; i < n; ++i) {
@@ -66,7 +66,7 @@ void read_records(TokenStream& ts, OvmRecords& out, long long limit, const char*
 }
 
 // The name is quoted and may contain spaces: "corner vertices".
-std::string quoted_name(TokenStream& ts) {
+std::string quoted_name(TextReader& ts) {
   std::string name = ts.token("a quoted property name");
   if (name.front() != '"') ts.fail("expected a quoted property name, found '" + name + "'");
   while (name.size() < 2 || name.back() != '"') name += " " + ts.token("the end of the property name");
@@ -82,9 +82,8 @@ Ovm read_ovm(const std::string& path) {
 }
 
 Ovm read_ovm(std::istream& in, const std::string& file_name) {
-  TextReader reader(in, file_name);
-  reader.set_comment_char('#');
-  TokenStream ts(reader);
+  TextReader ts(in, file_name);
+  ts.set_comment_char('#');
   Ovm m;
   std::string t;
   if (!ts.next(t) || t != "OVM") ts.fail("not an OpenVolumeMesh file (expected 'OVM ASCII')");

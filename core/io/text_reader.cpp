@@ -48,6 +48,11 @@ void TextReader::skip_space() {
 }
 
 bool TextReader::next(std::string& token) {
+  if (pending_) {
+    token = std::move(*pending_);
+    pending_.reset();
+    return true;
+  }
   skip_space();
   token.clear();
   while (peek_char() >= 0 && !std::isspace(peek_char()) && !(comment_ && peek_char() == comment_))
@@ -55,7 +60,14 @@ bool TextReader::next(std::string& token) {
   return !token.empty();
 }
 
+bool TextReader::peek(std::string& token) {
+  if (!next(token)) return false;
+  pending_ = token;
+  return true;
+}
+
 bool TextReader::at_end() {
+  if (pending_) return false;
   skip_space();
   return peek_char() < 0;
 }
@@ -66,21 +78,31 @@ std::string TextReader::token(const char* what) {
   return t;
 }
 
-long long TextReader::integer(const char* what) {
-  const std::string t = token(what);
+bool TextReader::is_integer(const std::string& t) {
+  if (t.empty()) return false;
   errno = 0;
   char* end = nullptr;
-  const long long v = std::strtoll(t.c_str(), &end, 10);
-  if (errno != 0 || end != t.c_str() + t.size())
-    fail(std::string("expected ") + what + " (an integer), found '" + t + "'");
-  return v;
+  std::strtoll(t.c_str(), &end, 10);
+  return errno == 0 && end == t.c_str() + t.size();
+}
+
+long long TextReader::integer(const char* what) {
+  const std::string t = token(what);
+  if (!is_integer(t)) fail(std::string("expected ") + what + " (an integer), found '" + t + "'");
+  return std::strtoll(t.c_str(), nullptr, 10);
+}
+
+long long TextReader::count(const char* what) {
+  const long long n = integer(what);
+  if (n < 0 || n >= (1ll << 31)) fail(std::string(what) + " " + std::to_string(n) + " is out of range");
+  return n;
 }
 
 double TextReader::real(const char* what) {
   const std::string t = token(what);
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size())
+  if (t.empty() || end != t.c_str() + t.size())
     fail(std::string("expected ") + what + " (a number), found '" + t + "'");
   return v;
 }

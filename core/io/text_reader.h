@@ -1,8 +1,10 @@
 // Whitespace-token reader for the ASCII mesh formats (MEDIT, legacy VTK, OVM) that tracks the
 // file name and line number, so every parse error says where it happened ("f.mesh:12: ...").
+// One token of look-ahead serves the grammars with optional parts (`SCALARS ... [ncomp]`).
 #pragma once
 #include <cstdint>
 #include <istream>
+#include <optional>
 #include <string>
 
 namespace hexable::io {
@@ -15,9 +17,13 @@ class TextReader {
   // Next whitespace-separated token; `comment` (e.g. '#') starts a comment to end of line.
   // Returns false at end of file.
   bool next(std::string& token);
+  bool peek(std::string& token);               // the next token without consuming it
+  void unget(std::string token) { pending_ = std::move(token); }
   std::string token(const char* what);  // next token or error "expected <what>"
   long long integer(const char* what);  // next token as a whole number or error
+  long long count(const char* what);    // a non-negative integer below 2^31 or error
   double real(const char* what);        // next token as a finite-or-not double or error
+  static bool is_integer(const std::string& t);
   std::string rest_of_line();           // the remainder of the current line, trimmed
   bool at_end();
 
@@ -36,6 +42,7 @@ class TextReader {
   char comment_ = 0;
   std::string buffer_;
   std::size_t pos_ = 0;
+  std::optional<std::string> pending_;
 };
 
 }  // namespace hexable::io

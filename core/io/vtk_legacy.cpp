@@ -8,7 +8,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "core/io/token_stream.h"
+#include "core/io/text_reader.h"
 #include "core/util/error.h"
 
 namespace hexable::io {
@@ -43,7 +43,7 @@ bool is_attribute_keyword(const std::string& k) {
 
 class Parser {
  public:
-  Parser(TokenStream& ts, VtkLegacy& out) : ts_(ts), out_(out) {}
+  Parser(TextReader& ts, VtkLegacy& out) : ts_(ts), out_(out) {}
 
   void run() {
     expect("DATASET");
@@ -164,7 +164,7 @@ class Parser {
     if (key == "SCALARS") {
       // `SCALARS name type [ncomp]` is always followed by `LOOKUP_TABLE name` (VTK file formats).
       std::string t = ts_.token("LOOKUP_TABLE");
-      if (TokenStream::is_integer(t)) {
+      if (TextReader::is_integer(t)) {
         ts_.unget(t);
         a.components = static_cast<int>(ts_.count("the number of components"));
         t = ts_.token("LOOKUP_TABLE");
@@ -226,12 +226,12 @@ class Parser {
     for (int c = 0; c < out_.num_cells(); ++c)
       for (const int v : out_.cell(c))
         if (v < 0 || v >= np)
-          throw Error(ts_.reader().file() + ":" + std::to_string(out_.cell_lines[c]) + ": cell " +
+          throw Error(ts_.file() + ":" + std::to_string(out_.cell_lines[c]) + ": cell " +
                       std::to_string(c) + " has vertex id " + std::to_string(v) + " but there are " +
                       std::to_string(np) + " points");
   }
 
-  TokenStream& ts_;
+  TextReader& ts_;
   VtkLegacy& out_;
   long long points_declared_ = -1, cells_declared_ = -1;
   std::vector<VtkArray>* target_ = nullptr;
@@ -267,8 +267,7 @@ VtkLegacy read_vtk_legacy(std::istream& in, const std::string& file_name) {
     throw Error(file_name + ":3: only ASCII legacy VTK is supported, found '" + trim(encoding) + "'");
   std::stringstream body;
   body << "\n\n\n" << in.rdbuf();
-  TextReader reader(body, file_name);
-  TokenStream ts(reader);
+  TextReader ts(body, file_name);
   VtkLegacy out;
   out.title = trim(title);
   Parser(ts, out).run();
