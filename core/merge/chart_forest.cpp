@@ -1,0 +1,119 @@
+#include "core/merge/chart_forest.h"
+
+namespace hexable {
+
+namespace {
+
+constexpr std::uint32_t kAll = (1u << 24) - 1;
+
+std::uint8_t dir_bit(Dir d) { return static_cast<std::uint8_t>(1u << static_cast<int>(d)); }
+
+std::uint8_t move_dirs(std::uint8_t dirs, Oct g) {
+  std::uint8_t out = 0;
+  for (int d = 0; d < 6; ++d)
+    if (dirs & (1u << d)) out |= dir_bit(g.apply(static_cast<Dir>(d)));
+  return out;
+}
+
+}  // namespace
+
+std::uint32_t conjugate_mask(std::uint32_t mask, Oct g) {
+  if (mask == kAll) return kAll;
+  std::uint32_t out = 0;
+  const Oct gi = g.inverse();
+  for (int id = 0; id < Oct::order; ++id)
+    if (mask & (1u << id)) out |= oct_bit(g * Oct::from_id(id) * gi);
+  return out;
+}
+
+std::uint32_t stabilizer_of_dirs(std::uint8_t dirs) {
+  static const auto table = [] {
+    std::vector<std::uint32_t> t(64, 0);
+    for (int s = 0; s < 64; ++s)
+      for (int id = 0; id < Oct::order; ++id) {
+        const Oct g = Oct::from_id(id);
+        bool ok = true;
+        for (int d = 0; d < 6; ++d)
+          if ((s & (1 << d)) && g.apply(static_cast<Dir>(d)) != static_cast<Dir>(d)) ok = false;
+        if (ok) t[s] |= 1u << id;
+      }
+    return t;
+  }();
+  return table[dirs & 63];
+}
+
+std::uint32_t centralizer(Oct h) {
+  std::uint32_t out = 0;
+  for (int id = 0; id < Oct::order; ++id) {
+    const Oct g = Oct::from_id(id);
+    if (g * h == h * g) out |= 1u << id;
+  }
+  return out;
+}
+
+ChartForest::ChartForest(const MergeProblem& p) {
+  const int n = p.mesh.num_tets();
+  parent_.resize(n);
+  size_.assign(n, 1);
+  rel_.assign(n, Oct::identity());
+  dirs_.assign(n, 0);
+  cent_.assign(n, kAll);
+  anchored_.assign(n, 0);
+  charts_ = n;
+  for (int t = 0; t < n; ++t) {
+    parent_[t] = t;
+    if (p.tet_edge[t] >= 0) dirs_[t] |= dir_bit(kEdgeAxis);
+    if (p.tet_boundary[t] >= 0) {
+      dirs_[t] |= dir_bit(kNormalAxis);
+      anchored_[t] = 1;
+    }
+  }
+}
+
+ChartForest::Found ChartForest::find(int t) {
+  // Walk to the root, then compress: X_t = rel_t * X_parent.
+  int r = t;
+  while (parent_[r] != r) r = parent_[r];
+  if (t == r) return {r, Oct::identity()};
+  Oct x;
+  std::vector<int>& chain = chain_;
+  chain.clear();
+  for (int s = t; s != r; s = parent_[s]) chain.push_back(s);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    x = rel_[*it] * x;
+    rel_[*it] = x;
+    parent_[*it] = r;
+  }
+  return {r, rel_[t]};
+}
+
+void ChartForest::assign(int i, int j, Oct r) {
+  const Found a = find(i), b = find(j);
+  if (a.root == b.root) {
+    cent_[a.root] &= centralizer(b.x.inverse() * r * a.x);
+    return;
+  }
+  // y: chart of root(j) -> chart of root(i).
+  const Oct y = a.x.inverse() * r.inverse() * b.x;
+  int top = a.root, low = b.root;
+  Oct low_rel = y.inverse();  // transport top -> low
+  if (size_[low] > size_[top]) {
+    std::swap(top, low);
+    low_rel = y;
+  }
+  parent_[low] = top;
+  rel_[low] = low_rel;
+  size_[top] += size_[low];
+  const Oct to_top = low_rel.inverse();
+  dirs_[top] |= move_dirs(dirs_[low], to_top);
+  cent_[top] &= conjugate_mask(cent_[low], to_top);
+  anchored_[top] = anchored_[top] || anchored_[low];
+  --charts_;
+}
+
+std::uint32_t ChartForest::gauge_at(int t) {
+  const Found f = find(t);
+  return conjugate_mask(stabilizer_of_dirs(dirs_[f.root]) & cent_[f.root], f.x);
+}
+
+}  // namespace hexable

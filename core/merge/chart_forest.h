@@ -1,0 +1,53 @@
+// Charts of chart merging (thesis 5.1.3): tetrahedra joined by determined matchings, as a
+// union-find forest whose links carry the transport between charts. Each chart keeps the
+// residual gauge group of 5.1.2 in the chart of its root: the rotations that fix every aligned
+// axis of its tetrahedra (singular edge +u, boundary normal +v, moved into the root chart) and
+// commute with the holonomy of every dual cycle closed inside it. Merging chart B into chart A
+// through an undetermined matching R is then free up to that group: R and g R (g in the group
+// of B at the merged tetrahedron) give gauge-equivalent solutions, so one representative per
+// coset suffices (the "arbitrary choice" of constrained chart merging, eqs. 5.10-5.11).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/group/octahedral.h"
+#include "core/merge/merge_problem.h"
+
+namespace hexable {
+
+class ChartForest {
+ public:
+  ChartForest() = default;
+  explicit ChartForest(const MergeProblem& p);
+
+  struct Found {
+    int root;
+    Oct x;  // transport from the root chart to the tetrahedron's chart
+  };
+  Found find(int t);
+  // Records matching r from the chart of tetrahedron i to that of j.
+  void assign(int i, int j, Oct r);
+  // The residual gauge group of a chart, as a mask over Oct, in the chart of tetrahedron t.
+  std::uint32_t gauge_at(int t);
+  int num_charts() const { return charts_; }
+  // Whether the chart contains a boundary tetrahedron (the roots of the volume forest, Alg. 4).
+  bool anchored(int t) { return anchored_[find(t).root]; }
+
+ private:
+  std::vector<int> parent_, size_;
+  std::vector<Oct> rel_;             // transport from the parent's chart to this one
+  std::vector<std::uint8_t> dirs_;   // per root: aligned axes in its chart (bit per Dir)
+  std::vector<std::uint32_t> cent_;  // per root: elements commuting with its cycle holonomies
+  std::vector<char> anchored_;      // per root
+  int charts_ = 0;
+  std::vector<int> chain_;  // scratch of find()
+};
+
+// g M g^-1 for every element of a mask.
+std::uint32_t conjugate_mask(std::uint32_t mask, Oct g);
+// Elements fixing every Dir in a 6-bit set.
+std::uint32_t stabilizer_of_dirs(std::uint8_t dirs);
+// Elements commuting with h.
+std::uint32_t centralizer(Oct h);
+
+}  // namespace hexable

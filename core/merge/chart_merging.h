@@ -1,0 +1,49 @@
+// DetermineMatchings (thesis 5.1.3, Algorithms 1-4): matchings satisfying eqs. 5.6-5.9, or
+// INFEASIBLE. The solver is a propagation search over the matchings of the interior faces:
+//  - chart-zippering (eq. 5.12) and constrained chart-merging (eqs. 5.10-5.11, 5.13) are one
+//    rule: a constraint with one undetermined matching restricts it to the values that satisfy
+//    it (a single value is then forced);
+//  - a matching between two charts whose allowed values fall into one coset of the residual
+//    gauge group of either chart (chart_forest.h) is set to a representative without loss of
+//    generality: unconstrained merging (identity into a free chart), merging singular tubes along
+//    tangent continuity and sector constraints, decidable corners and patches;
+//  - candidates are taken in the order of Algorithms 2-4: singular edge fans, tangent
+//    continuity and sector paths (MergeSingularArcCharts), boundary edge fans
+//    (MergeBoundaryCharts), node paths and the dual spanning forest grown from the boundary
+//    (MergeVolumeChart);
+//  - when no such step is left, the undetermined matching with the fewest representatives is
+//    branched on (FindBestPatch, 4 or 24 candidates), with backtracking; the search is therefore
+//    exhaustive and a solution is found whenever one exists.
+// Every returned solution passes check_matchings().
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/merge/merge_problem.h"
+
+namespace hexable {
+
+enum class MergeStatus : std::uint8_t { feasible, infeasible, search_limit };
+const char* merge_status_name(MergeStatus s);
+
+struct MergeOptions {
+  long max_branches = 200000;  // search_limit beyond this many branch points
+  // Permutes the candidate order within each phase (order independence property); 0 keeps it.
+  std::uint64_t shuffle_seed = 0;
+  std::function<void(const std::string&)> progress;  // long runs report here
+};
+
+struct MergeResult {
+  MergeStatus status = MergeStatus::infeasible;
+  std::vector<Oct> matching;       // per half-face, when feasible
+  long branches = 0;               // branch points opened
+  long backtracks = 0;
+  long forced = 0, chosen = 0;     // matchings fixed by propagation / by gauge choice
+  std::vector<Violation> unmet;    // when infeasible: the constraints that failed, located
+};
+
+MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& options = {});
+
+}  // namespace hexable
