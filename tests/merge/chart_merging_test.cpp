@@ -2,6 +2,8 @@
 
 #include "core/merge/chart_merging.h"
 #include "core/merge/from_hex.h"
+#include "core/merge/frames.h"
+#include "core/merge/verify_graph.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_fixtures.h"
@@ -64,6 +66,27 @@ TEST(ChartMerging, Hex_inputs_are_feasible_and_checked) {
     ASSERT_EQ(r.status, MergeStatus::feasible) << "valence " << valence;
     EXPECT_TRUE(check_matchings(in.problem, r.matching).empty()) << "valence " << valence;
     EXPECT_EQ(r.branches, 0);
+  }
+}
+
+}  // namespace
+}  // namespace hexable
+
+namespace hexable {
+namespace {
+
+TEST(MergeFrames, Eigen_frames_reproduce_the_hex_graph) {
+  for (int valence : {3, 5}) {
+    const HexMergeInput in = merge_problem_from_hex(edge_fan(valence, 2));
+    const MergeResult r = determine_matchings(in.problem);
+    ASSERT_EQ(r.status, MergeStatus::feasible);
+    FrameStats stats;
+    OctField f{eigen_frames(in.problem, r.matching, {}, &stats), r.matching};
+    const GraphCheck g = verify_graph(in.problem, f);
+    EXPECT_TRUE(g.matches) << "valence " << valence << ": " << g.num_mismatches << " mismatches, first "
+                           << (g.mismatches.empty() ? "" : g.mismatches[0]) << ", alignment " << g.max_alignment_deg;
+    OctField s{smooth_frames(in.problem, r.matching, 50), r.matching};
+    EXPECT_TRUE(verify_graph(in.problem, s).matches) << "Algorithm 5, valence " << valence;
   }
 }
 
