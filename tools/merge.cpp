@@ -1,0 +1,86 @@
+// `hexable merge INPUT --from-hex`: chart merging (thesis 5.1), an octahedral field with the
+// singularity graph of a hex mesh; the matchings are checked against eqs. 5.6-5.9 and the field's
+// graph against the prescribed one on every run. INFEASIBLE is a normal answer (exit 0).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/merge/from_hex.h"
+#include "core/merge/merge_pipeline.h"
+#include "core/mesh/hex_mesh_io.h"
+#include "core/mesh/tet_mesh_io.h"
+#include "core/util/error.h"
+#include "tools/command.h"
+
+namespace {
+
+struct Options {
+  std::string input, out;
+  bool from_hex = false, json = false, averaging = false;
+  long max_branches = 200000;
+};
+
+void run(const Options& o) {
+  using namespace hexable;
+  if (!o.from_hex)
+    throw Error(o.input + ": only --from-hex inputs are supported so far (libSCOF .ovm and graph JSON are not)");
+  const HexMeshInput hex = read_hex_mesh(o.input);
+  const HexMergeInput in = merge_problem_from_hex(hex.mesh);
+  const MergeProblem& p = in.problem;
+  MergeOptions mo;
+  mo.max_branches = o.max_branches;
+  if (p.mesh.num_tets() > 200000) mo.progress = [](const std::string& s) { std::fprintf(stderr, "hexable: %s\n", s.c_str()); };
+  const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen);
+  const bool feasible = r.matchings.status == MergeStatus::feasible;
+  nlohmann::ordered_json j = {{"input", o.input},
+                              {"feasible", feasible},
+                              {"status", merge_status_name(r.matchings.status)},
+                              {"graph_matches", feasible && r.graph.matches},
+                              {"tetrahedra", p.mesh.num_tets()},
+                              {"splits", 0},
+                              {"singular_edges", r.graph.singular_edges},
+                              {"node_constraints", p.nodes.size()},
+                              {"branches", r.matchings.branches},
+                              {"backtracks", r.matchings.backtracks},
+                              {"constraints_violated", r.violations.size()},
+                              {"seconds", {{"matchings", r.seconds_matchings}, {"frames", r.seconds_frames}}}};
+  if (feasible) {
+    j["frames"] = {{"method", o.averaging ? "averaging (Algorithm 5)" : "eigen (5.14)"},
+                   {"energy", r.frame_stats.energy},
+                   {"max_alignment_deg", r.graph.max_alignment_deg}};
+    j["graph_mismatches"] = r.graph.mismatches;
+  } else {
+    nlohmann::ordered_json unmet = nlohmann::ordered_json::array();
+    for (const Violation& v : r.matchings.unmet) unmet.push_back({{"constraint", v.constraint}, {"detail", v.detail}});
+    j["unmet"] = unmet;
+  }
+  j["warnings"] = hex.warnings;
+  if (!o.out.empty() && feasible) cli::write_output(o.out, write_field_vtk(p.mesh, r.field.frames), {o.input});
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  for (const auto& w : hex.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
+  std::printf("%s: %d tetrahedra, %d singular edges, %zu node constraints\n", o.input.c_str(), p.mesh.num_tets(),
+              r.graph.singular_edges, p.nodes.size());
+  std::printf("  matchings: %s (%ld branches, %.3f s)\n", merge_status_name(r.matchings.status), r.matchings.branches,
+              r.seconds_matchings);
+  for (const Violation& v : r.matchings.unmet) std::printf("    unmet: %s: %s\n", v.constraint.c_str(), v.detail.c_str());
+  if (feasible)
+    std::printf("  frames: %.3f s, graph %s (%d mismatches), max alignment error %.2g deg\n", r.seconds_frames,
+                r.graph.matches ? "matches" : "DIFFERS", r.graph.num_mismatches, r.graph.max_alignment_deg);
+}
+
+}  // namespace
+
+HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed singularity graph (thesis 5.1)") {
+  auto o = std::make_shared<Options>();
+  sub.add_option("INPUT", o->input, "Hex mesh (.vtk, .mesh, .ovm) with --from-hex")->required();
+  sub.add_flag("--from-hex", o->from_hex, "INPUT is a hex mesh: its 24-tet split with its singularity graph");
+  sub.add_option("-o,--out", o->out, "Write the field (tet mesh + frame array) as legacy VTK");
+  sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.add_flag("--averaging", o->averaging, "Frames by Algorithm 5 (iterative averaging) instead of eigen relaxation");
+  sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points");
+  sub.callback([o] { run(*o); });
+}
