@@ -7,6 +7,7 @@
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 
 namespace hexable {
 namespace {
@@ -88,6 +89,87 @@ TEST(MergeFrames, Eigen_frames_reproduce_the_hex_graph) {
     OctField s{smooth_frames(in.problem, r.matching, 50), r.matching};
     EXPECT_TRUE(verify_graph(in.problem, s).matches) << "Algorithm 5, valence " << valence;
   }
+}
+
+}  // namespace
+}  // namespace hexable
+
+namespace hexable {
+namespace {
+
+// True if some gauge g (g_t fixing the aligned axes of t) maps matchings a to b:
+// b_h = g_j a_h g_i^-1 on every interior half-face (one mesh component).
+bool gauge_equivalent(const MergeProblem& p, const std::vector<Oct>& a, const std::vector<Oct>& b) {
+  const TetMesh& m = p.mesh;
+  for (int id = 0; id < Oct::order; ++id) {
+    std::vector<int> g(m.num_tets(), -1);
+    g[0] = id;
+    std::vector<int> queue{0};
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      const int t = queue[k];
+      for (int i = 0; i < 4; ++i) {
+        const int h = 4 * t + i, o = m.opposite[h];
+        if (o < 0 || g[o / 4] >= 0) continue;
+        g[o / 4] = (b[h] * Oct::from_id(g[t]) * a[h].inverse()).id();
+        queue.push_back(o / 4);
+      }
+    }
+    bool ok = true;
+    for (int h = 0; ok && h < m.num_half_faces(); ++h) {
+      const int o = m.opposite[h];
+      if (o >= 0) ok = b[h] == Oct::from_id(g[o / 4]) * a[h] * Oct::from_id(g[h / 4]).inverse();
+    }
+    for (int t = 0; ok && t < m.num_tets(); ++t) {
+      const Oct x = Oct::from_id(g[t]);
+      if (p.tet_edge[t] >= 0) ok = x.apply(kEdgeAxis) == kEdgeAxis;
+      if (ok && p.tet_boundary[t] >= 0) ok = x.apply(kNormalAxis) == kNormalAxis;
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
+TEST(ChartMerging, Result_is_independent_of_the_candidate_order_up_to_gauge) {
+  for (int valence : {3, 5, 6}) {
+    const HexMergeInput in = merge_problem_from_hex(edge_fan(valence, 2));
+    const MergeResult base = determine_matchings(in.problem);
+    ASSERT_EQ(base.status, MergeStatus::feasible);
+    EXPECT_TRUE(gauge_equivalent(in.problem, in.reference, base.matching)) << "valence " << valence;
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      MergeOptions o;
+      o.shuffle_seed = seed;
+      const MergeResult r = determine_matchings(in.problem, o);
+      ASSERT_EQ(r.status, MergeStatus::feasible) << "shuffle seed " << seed;
+      EXPECT_TRUE(check_matchings(in.problem, r.matching).empty());
+      EXPECT_TRUE(gauge_equivalent(in.problem, base.matching, r.matching))
+          << "valence " << valence << ", shuffle seed " << seed;
+    }
+  }
+}
+
+// A node type with no compatible field (the inset of 5.1.3): the edge indices of a cube, so the
+// edge terms are those of a hex mesh, but one corner sector prescribed at 270 degrees.
+TEST(ChartMerging, Inconsistent_corner_sector_is_infeasible_and_located) {
+  HexMergeInput in = merge_problem_from_hex(structured_grid(1, 1, 1));
+  NodeConstraint* sector = nullptr;
+  for (NodeConstraint& c : in.problem.nodes)
+    if (c.kind == NodeKind::sector && !sector) sector = &c;
+  ASSERT_NE(sector, nullptr);
+  sector->sector_quarters = 3;
+  sector->elements[0].target = Oct::rot(2, -3).apply(Dir::PosX);
+  EXPECT_FALSE(check_matchings(in.problem, in.reference).empty());
+  const MergeResult r = determine_matchings(in.problem);
+  EXPECT_EQ(r.status, MergeStatus::infeasible);
+  ASSERT_FALSE(r.unmet.empty());
+  bool located = false;
+  const int v = sector->centre;
+  for (const Violation& u : r.unmet) {
+    located = located || u.constraint == "sector at " + vert_name(v);
+    for (int e = 0; e < in.problem.mesh.num_edges(); ++e)
+      if (u.constraint == "edge " + edge_name(e) && (in.problem.mesh.edges[e][0] == v || in.problem.mesh.edges[e][1] == v))
+        located = true;
+  }
+  EXPECT_TRUE(located) << "first unmet: " << r.unmet[0].constraint;
 }
 
 }  // namespace
