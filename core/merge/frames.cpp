@@ -197,7 +197,7 @@ std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& m
   // neighbours moved into chart i (q_j Q_ij, sign-corrected by the dot product), projected.
   std::vector<Quat> next(q.size());
   for (int it = 0; it < iterations; ++it) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m.num_tets() > 20000)
     for (int t = 0; t < m.num_tets(); ++t) {
       Quat acc = q[t];
       for (int i = 0; i < 4; ++i) {
