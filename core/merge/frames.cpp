@@ -279,8 +279,8 @@ std::vector<Quat> eigen_frames(const MergeProblem& p, const std::vector<Oct>& ma
   for (int t = 0; t < n; ++t)
     for (int c = 0; c < 4; ++c) x[4 * t + c] = init[t][c];
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
-  cg.setTolerance(1e-6);
-  cg.setMaxIterations(400);
+  cg.setTolerance(1e-4);
+  cg.setMaxIterations(150);
   cg.compute(k);
   int cg_iter = 0;
   for (int it = 0; it < o.eigen_iterations; ++it) {

@@ -22,7 +22,7 @@ namespace hexable {
 
 struct FrameOptions {
   double alignment_weight = 10;  // omega_a
-  int eigen_iterations = 4;      // inverse iteration steps
+  int eigen_iterations = 2;      // inverse iteration steps
   int smoothing_iterations = 30;  // Algorithm 5 sweeps (initialisation)
 };
 
