@@ -1,5 +1,5 @@
-// `hexable merge INPUT --from-hex`: chart merging (thesis 5.1), an octahedral field with the
-// singularity graph of a hex mesh; the matchings are checked against eqs. 5.6-5.9 and the field's
+// `hexable merge INPUT [--from-hex]`: chart merging (thesis 5.1), an octahedral field with the
+// singularity graph of a hex mesh or of a libSCOF input; the matchings are checked against eqs. 5.6-5.9 and the field's
 // graph against the prescribed one on every run. INFEASIBLE is a normal answer (exit 0).
 #include <cstdio>
 #include <iostream>
@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/merge/from_hex.h"
+#include "core/merge/libscof.h"
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/hex_mesh_io.h"
 #include "core/mesh/tet_mesh_io.h"
@@ -16,18 +17,24 @@
 namespace {
 
 struct Options {
-  std::string input, out;
+  std::string input, out, libscof_out;
   bool from_hex = false, json = false, averaging = false;
   long max_branches = 200000;
 };
 
 void run(const Options& o) {
   using namespace hexable;
-  if (!o.from_hex)
-    throw Error(o.input + ": only --from-hex inputs are supported so far (libSCOF .ovm and graph JSON are not)");
-  const HexMeshInput hex = read_hex_mesh(o.input);
-  const HexMergeInput in = merge_problem_from_hex(hex.mesh);
-  const MergeProblem& p = in.problem;
+  HexMeshInput hex;
+  MergeProblem p;
+  if (o.from_hex) {
+    hex = read_hex_mesh(o.input);
+    p = merge_problem_from_hex(hex.mesh).problem;
+  } else if (o.input.size() > 4 && o.input.substr(o.input.size() - 4) == ".ovm") {
+    p = read_libscof(o.input);
+  } else {
+    throw Error(o.input + ": give a libSCOF .ovm file, or a hex mesh with --from-hex (graph JSON is not supported yet)");
+  }
+  if (!o.libscof_out.empty()) cli::write_output(o.libscof_out, write_libscof(p), {o.input});
   MergeOptions mo;
   mo.max_branches = o.max_branches;
   if (p.mesh.num_tets() > 200000) mo.progress = [](const std::string& s) { std::fprintf(stderr, "hexable: %s\n", s.c_str()); };
@@ -76,7 +83,8 @@ void run(const Options& o) {
 
 HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed singularity graph (thesis 5.1)") {
   auto o = std::make_shared<Options>();
-  sub.add_option("INPUT", o->input, "Hex mesh (.vtk, .mesh, .ovm) with --from-hex")->required();
+  sub.add_option("INPUT", o->input, "libSCOF .ovm tet mesh with constraints, or a hex mesh (.vtk, .mesh, .ovm) with --from-hex")->required();
+  sub.add_option("--write-libscof", o->libscof_out, "Write the constraint problem in the libSCOF OVM format");
   sub.add_flag("--from-hex", o->from_hex, "INPUT is a hex mesh: its 24-tet split with its singularity graph");
   sub.add_option("-o,--out", o->out, "Write the field (tet mesh + frame array) as legacy VTK");
   sub.add_flag("--json", o->json, "Print a JSON report");

@@ -1,0 +1,61 @@
+// `hexable merge` end to end: --from-hex on a checked-in hex mesh, the libSCOF file it writes
+// merged again, the field file read back by `hexable field`, and errors for bad inputs.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out;
+};
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(HEXABLE_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  return {pclose(p), out};
+}
+std::string temp(const std::string& name) { return testing::TempDir() + "hexable_merge_" + name; }
+
+TEST(MergeCli, From_hex_then_libscof_gives_the_same_verified_result) {
+  const std::string mesh = std::string(HEXABLE_DATA_DIR) + "/meshes/valence5_edge.ovm";
+  const std::string scof = temp("v5.ovm"), field = temp("v5_field.vtk");
+  std::remove(scof.c_str());
+  std::remove(field.c_str());
+  const CliRun a = run("merge " + mesh + " --from-hex --json --write-libscof " + scof + " -o " + field);
+  ASSERT_EQ(a.status, 0) << a.out;
+  const auto ja = nlohmann::json::parse(a.out);
+  for (const char* key : {"feasible", "graph_matches", "tetrahedra", "splits", "branches", "constraints_violated", "seconds"})
+    EXPECT_TRUE(ja.contains(key)) << key;
+  EXPECT_TRUE(ja["feasible"].get<bool>());
+  EXPECT_TRUE(ja["graph_matches"].get<bool>());
+  EXPECT_EQ(ja["constraints_violated"].get<int>(), 0);
+  const CliRun b = run("merge " + scof + " --json");
+  ASSERT_EQ(b.status, 0) << b.out;
+  const auto jb = nlohmann::json::parse(b.out);
+  EXPECT_TRUE(jb["feasible"].get<bool>());
+  EXPECT_TRUE(jb["graph_matches"].get<bool>());
+  EXPECT_EQ(jb["tetrahedra"], ja["tetrahedra"]);
+  EXPECT_EQ(jb["singular_edges"], ja["singular_edges"]);
+  const CliRun f = run("field " + field + " --json");
+  ASSERT_EQ(f.status, 0) << f.out;
+  const auto jf = nlohmann::json::parse(f.out);
+  EXPECT_EQ(jf["interior_singular_edges"]["-1/4"].get<int>(), 1) << f.out;
+  EXPECT_EQ(jf["compound_edges"].get<int>(), 0);
+}
+
+TEST(MergeCli, Bad_inputs_are_errors) {
+  const CliRun a = run("merge " + std::string(HEXABLE_DATA_DIR) + "/meshes/single_cube.mesh");
+  EXPECT_NE(a.status, 0);
+  EXPECT_NE(a.out.find("--from-hex"), std::string::npos) << a.out;
+  const CliRun b = run("merge " + temp("missing.ovm"));
+  EXPECT_NE(b.status, 0);
+  EXPECT_NE(b.out.find("missing.ovm"), std::string::npos) << b.out;
+}
+
+}  // namespace
