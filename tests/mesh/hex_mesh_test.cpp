@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "core/mesh/hex_mesh_io.h"
 #include "core/util/error.h"
+#include "tests/support/error_of.h"
 
 namespace {
 
@@ -17,25 +19,15 @@ hexable::HexMesh cube() {
 }
 
 std::string error_of(const hexable::HexMesh& m) {
-  try {
-    hexable::validate(m);
-  } catch (const hexable::Error& e) {
-    return e.what();
-  }
-  return "";
+  return hexable::testing::error_of([&] { hexable::validate(m); });
 }
 
-TEST(HexMesh, CornerNeighboursArePositivelyOriented) {
-  const auto m = cube();
-  for (int c = 0; c < 8; ++c) {
-    const auto& n = hexable::hex_local::kCornerNeighbors[c];
-    double d[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) d[i][k] = m.points[n[i]][k] - m.points[c][k];
-    const double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
-                       d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
-    EXPECT_EQ(det, 1.0) << "corner " << c;
-  }
+TEST(HexMesh, CornerFramesOfTheUnitCubeArePositive) {
+  // Each of the 8 corner frames of the unit cube is the identity up to a rotation: det 1.
+  EXPECT_EQ(hexable::corner_volume(cube(), 0), 8.0);
+  auto flipped = cube();
+  flipped.hexes[0] = {1, 0, 3, 2, 5, 4, 7, 6};
+  EXPECT_EQ(hexable::corner_volume(flipped, 0), -8.0);
 }
 
 TEST(HexMesh, ValidationErrorsNameTheElement) {
@@ -89,31 +81,38 @@ TEST(HexMeshIo, VoxelsAreReordered) {
   EXPECT_EQ(r.mesh.hexes, cube().hexes);
 }
 
+TEST(HexMeshIo, OvmCellsWithInwardHalfFacesAreReadPositively) {
+  const auto path = std::string(HEXABLE_DATA_DIR) + "/meshes/valence5_edge.ovm";
+  const auto out = hexable::hex_mesh_from_ovm(hexable::io::read_ovm(path), path);
+  auto inward = hexable::io::read_ovm(path);
+  for (auto& hf : inward.polyhedra.items) hf ^= 1;
+  const auto in = hexable::hex_mesh_from_ovm(inward, path);
+  ASSERT_EQ(in.mesh.hexes.size(), out.mesh.hexes.size());
+  for (std::size_t h = 0; h < in.mesh.hexes.size(); ++h) {
+    auto a = in.mesh.hexes[h], b = out.mesh.hexes[h];
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b) << "h" << h;
+  }
+  // Both read positively oriented.
+  EXPECT_GT(hexable::corner_volume(in.mesh, 0), 0);
+  EXPECT_GT(hexable::corner_volume(out.mesh, 0), 0);
+  hexable::validate(in.mesh);
+}
+
 TEST(HexMeshIo, BadCellsAreErrorsNamingTheLine) {
   hexable::io::VtkLegacy vtk;
   vtk.points = cube().points;
   const int seven[] = {0, 1, 2, 3, 4, 5, 6};
   vtk.add_cell(12, seven);
   vtk.cell_lines[0] = 9;
-  EXPECT_THROW(
-      {
-        try {
-          hexable::hex_mesh_from_vtk(vtk, "b.vtk");
-        } catch (const hexable::Error& e) {
-          EXPECT_STREQ(e.what(), "b.vtk:9: cell 0 of VTK type 12 has 7 vertices, not 8");
-          throw;
-        }
-      },
-      hexable::Error);
+  EXPECT_EQ(hexable::testing::error_of([&] { hexable::hex_mesh_from_vtk(vtk, "b.vtk"); }),
+            "b.vtk:9: cell 0 of VTK type 12 has 7 vertices, not 8");
   std::istringstream tet(
       "OVM ASCII\nVertices\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\nEdges\n6\n0 1\n1 2\n2 0\n0 3\n1 3\n2 3\n"
       "Faces\n4\n3 5 3 1\n3 0 8 7\n3 2 10 9\n3 4 6 11\nPolyhedra\n1\n4 0 2 4 6\n");
-  try {
-    hexable::hex_mesh_from_ovm(hexable::io::read_ovm(tet, "t.ovm"), "t.ovm");
-    ADD_FAILURE() << "a tetrahedron was read as a hexahedron";
-  } catch (const hexable::Error& e) {
-    EXPECT_STREQ(e.what(), "t.ovm:24: polyhedron 0 has 4 faces, not the 6 of a hexahedron");
-  }
+  EXPECT_EQ(hexable::testing::error_of([&] { hexable::hex_mesh_from_ovm(hexable::io::read_ovm(tet, "t.ovm"), "t.ovm"); }),
+            "t.ovm:24: polyhedron 0 has 4 faces, not the 6 of a hexahedron");
 }
 
 }  // namespace
