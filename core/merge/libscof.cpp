@@ -165,7 +165,9 @@ MergeProblem read_libscof_text(const std::string& text, const std::string& file)
     if (x < 0 || x >= static_cast<long>(hf_cell.size()) || hf_cell[x] < 0)
       throw Error(where + ": half-face " + std::to_string(x) + " is not a half-face of a polyhedron");
     const auto v = ovm.halfface_vertices(static_cast<int>(x));
-    return mine.at({hf_cell[x], sorted_face({v[0], v[1], v[2]})});
+    const auto it = v.size() == 3 ? mine.find({hf_cell[x], sorted_face({v[0], v[1], v[2]})}) : mine.end();
+    if (it == mine.end()) throw Error(where + ": half-face " + std::to_string(x) + " is not a triangle of its tetrahedron");
+    return it->second;
   };
   auto read_path = [&](Tokens& t, int& start) {
     const long n = t.next();
@@ -246,6 +248,7 @@ MergeProblem read_libscof_text(const std::string& text, const std::string& file)
       c.centre = vertex(sv);
       c.far = {vertex(sv), vertex(sv)};
       const double angle = sa.next_double();
+      if (!(angle > 0 && angle <= 3600)) throw Error(sa.where + ": angle " + std::to_string(angle) + " out of range");
       const int k = static_cast<int>(angle / 90 + 0.5);
       if (k < 1 || std::abs(angle - 90 * k) > 1e-6) throw Error(sa.where + ": angle " + std::to_string(angle) + " is not k * 90");
       c.sector_quarters = k;
