@@ -1,0 +1,176 @@
+#include <gtest/gtest.h>
+
+#include "core/merge/chart_merging.h"
+#include "core/merge/from_hex.h"
+#include "core/merge/frames.h"
+#include "core/merge/verify_graph.h"
+#include "core/mesh/generate/grid.h"
+#include "core/mesh/generate/pillow.h"
+#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
+
+namespace hexable {
+namespace {
+
+std::string describe(const std::vector<Violation>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size() && i < 5; ++i) s += v[i].constraint + ": " + v[i].detail + "; ";
+  return s + std::to_string(v.size()) + " violations";
+}
+
+// Pillowings of part of the centre block of a 4x4x4 grid: interior nodes of several types.
+HexMesh pillowed(int cells) {
+  const std::vector<int> block = {21, 22, 25, 26, 37, 38, 41, 42};
+  return pillow(structured_grid(4, 4, 4), std::vector<int>(block.begin(), block.begin() + cells));
+}
+
+HexMesh edge_fan(int valence, int layers) {
+  const HexCells c = hex_edge_fan(valence, layers);
+  return {c.points, c.hexes};
+}
+
+TEST(FromHex, Reference_satisfies_the_constraint_system) {
+  for (int cells : {1, 3, 8}) {
+    const HexMergeInput in = merge_problem_from_hex(pillowed(cells));
+    const auto viol = check_matchings(in.problem, in.reference);
+    EXPECT_TRUE(viol.empty()) << cells << " pillowed cells: " << describe(viol);
+  }
+}
+
+TEST(FromHex, Grid_corner_sectors_are_quarter_turns) {
+  const HexMergeInput in = merge_problem_from_hex(structured_grid(1, 1, 1));
+  int sectors = 0;
+  for (const NodeConstraint& c : in.problem.nodes)
+    if (c.kind == NodeKind::sector) {
+      ++sectors;
+      EXPECT_EQ(c.sector_quarters, 1) << "sector at " << vert_name(c.centre);
+    }
+  EXPECT_EQ(sectors, 24);
+}
+
+TEST(ChartMerging, Checker_rejects_a_changed_matching) {
+  const HexMergeInput in = merge_problem_from_hex(edge_fan(5, 1));
+  std::vector<Oct> bad = in.reference;
+  for (int h = 0; h < in.problem.mesh.num_half_faces(); ++h)
+    if (in.problem.mesh.opposite[h] > h) {
+      bad[h] = Oct::rot(2, 1) * bad[h];
+      bad[in.problem.mesh.opposite[h]] = bad[h].inverse();
+      break;
+    }
+  EXPECT_FALSE(check_matchings(in.problem, bad).empty());
+}
+
+TEST(ChartMerging, Hex_inputs_are_feasible_and_checked) {
+  for (int valence = 3; valence <= 6; ++valence) {
+    const HexMergeInput in = merge_problem_from_hex(edge_fan(valence, 2));
+    const MergeResult r = determine_matchings(in.problem);
+    ASSERT_EQ(r.status, MergeStatus::feasible) << "valence " << valence;
+    EXPECT_TRUE(check_matchings(in.problem, r.matching).empty()) << "valence " << valence;
+    EXPECT_EQ(r.branches, 0);
+  }
+}
+
+}  // namespace
+}  // namespace hexable
+
+namespace hexable {
+namespace {
+
+TEST(MergeFrames, Eigen_frames_reproduce_the_hex_graph) {
+  for (int valence : {3, 5}) {
+    const HexMergeInput in = merge_problem_from_hex(edge_fan(valence, 2));
+    const MergeResult r = determine_matchings(in.problem);
+    ASSERT_EQ(r.status, MergeStatus::feasible);
+    FrameStats stats;
+    OctField f{eigen_frames(in.problem, r.matching, {}, &stats), r.matching};
+    const GraphCheck g = verify_graph(in.problem, f);
+    EXPECT_TRUE(g.matches) << "valence " << valence << ": " << g.num_mismatches << " mismatches, first "
+                           << (g.mismatches.empty() ? "" : g.mismatches[0]) << ", alignment " << g.max_alignment_deg;
+    OctField s{smooth_frames(in.problem, r.matching, 50), r.matching};
+    EXPECT_TRUE(verify_graph(in.problem, s).matches) << "Algorithm 5, valence " << valence;
+  }
+}
+
+}  // namespace
+}  // namespace hexable
+
+namespace hexable {
+namespace {
+
+// True if some gauge g (g_t fixing the aligned axes of t) maps matchings a to b:
+// b_h = g_j a_h g_i^-1 on every interior half-face (one mesh component).
+bool gauge_equivalent(const MergeProblem& p, const std::vector<Oct>& a, const std::vector<Oct>& b) {
+  const TetMesh& m = p.mesh;
+  for (int id = 0; id < Oct::order; ++id) {
+    std::vector<int> g(m.num_tets(), -1);
+    g[0] = id;
+    std::vector<int> queue{0};
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      const int t = queue[k];
+      for (int i = 0; i < 4; ++i) {
+        const int h = 4 * t + i, o = m.opposite[h];
+        if (o < 0 || g[o / 4] >= 0) continue;
+        g[o / 4] = (b[h] * Oct::from_id(g[t]) * a[h].inverse()).id();
+        queue.push_back(o / 4);
+      }
+    }
+    bool ok = true;
+    for (int h = 0; ok && h < m.num_half_faces(); ++h) {
+      const int o = m.opposite[h];
+      if (o >= 0) ok = b[h] == Oct::from_id(g[o / 4]) * a[h] * Oct::from_id(g[h / 4]).inverse();
+    }
+    for (int t = 0; ok && t < m.num_tets(); ++t) {
+      const Oct x = Oct::from_id(g[t]);
+      if (p.tet_edge[t] >= 0) ok = x.apply(kEdgeAxis) == kEdgeAxis;
+      if (ok && p.tet_boundary[t] >= 0) ok = x.apply(kNormalAxis) == kNormalAxis;
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
+TEST(ChartMerging, Result_is_independent_of_the_candidate_order_up_to_gauge) {
+  for (int valence : {3, 5, 6}) {
+    const HexMergeInput in = merge_problem_from_hex(edge_fan(valence, 2));
+    const MergeResult base = determine_matchings(in.problem);
+    ASSERT_EQ(base.status, MergeStatus::feasible);
+    EXPECT_TRUE(gauge_equivalent(in.problem, in.reference, base.matching)) << "valence " << valence;
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      MergeOptions o;
+      o.shuffle_seed = seed;
+      const MergeResult r = determine_matchings(in.problem, o);
+      ASSERT_EQ(r.status, MergeStatus::feasible) << "shuffle seed " << seed;
+      EXPECT_TRUE(check_matchings(in.problem, r.matching).empty());
+      EXPECT_TRUE(gauge_equivalent(in.problem, base.matching, r.matching))
+          << "valence " << valence << ", shuffle seed " << seed;
+    }
+  }
+}
+
+// A node type with no compatible field (the inset of 5.1.3): the edge indices of a cube, so the
+// edge terms are those of a hex mesh, but one corner sector prescribed at 270 degrees.
+TEST(ChartMerging, Inconsistent_corner_sector_is_infeasible_and_located) {
+  HexMergeInput in = merge_problem_from_hex(structured_grid(1, 1, 1));
+  NodeConstraint* sector = nullptr;
+  for (NodeConstraint& c : in.problem.nodes)
+    if (c.kind == NodeKind::sector && !sector) sector = &c;
+  ASSERT_NE(sector, nullptr);
+  sector->sector_quarters = 3;
+  sector->elements[0].target = Oct::rot(2, -3).apply(Dir::PosX);
+  EXPECT_FALSE(check_matchings(in.problem, in.reference).empty());
+  const MergeResult r = determine_matchings(in.problem);
+  EXPECT_EQ(r.status, MergeStatus::infeasible);
+  ASSERT_FALSE(r.unmet.empty());
+  bool located = false;
+  const int v = sector->centre;
+  for (const Violation& u : r.unmet) {
+    located = located || u.constraint == "sector at " + vert_name(v);
+    for (int e = 0; e < in.problem.mesh.num_edges(); ++e)
+      if (u.constraint == "edge " + edge_name(e) && (in.problem.mesh.edges[e][0] == v || in.problem.mesh.edges[e][1] == v))
+        located = true;
+  }
+  EXPECT_TRUE(located) << "first unmet: " << r.unmet[0].constraint;
+}
+
+}  // namespace
+}  // namespace hexable
