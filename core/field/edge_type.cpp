@@ -19,6 +19,8 @@ Vec3 unit(Vec3 v) {
   return v;
 }
 
+}  // namespace
+
 // Twist of the residual rotation W = q_j (q_i q(R_ji))^* about the unit vector u: the angle by
 // which the frame of j turns about u relative to the matched frame of i.
 double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u) {
@@ -57,6 +59,8 @@ int nearest_valence(double angle, int residue, int min_valence) {
   while (std::abs(v + 4 - x) < std::abs(v - x)) v += 4;
   return v;
 }
+
+namespace {
 
 EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   EdgeType t;

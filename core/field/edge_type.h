@@ -42,7 +42,14 @@ std::vector<EdgeType> edge_types(const TetMesh& m, const OctField& f);  // OpenM
 // Geometry helpers shared by the field code.
 Vec3 rotate(const Quat& q, const Vec3& v);          // world <- chart: F v
 Vec3 rotate_inverse(const Quat& q, const Vec3& v);  // chart <- world: F^T v
-Dir closest_dir(const Vec3& v);                     // the frame direction with largest |component|
+Dir closest_dir(const Vec3& v);
+// Angle pieces of the valence computation, shared with the sector code of core/operations/:
+// the twist of the frame of j about the unit vector u relative to the matched frame of i
+// (r_ji the matching from j to i), the interior angle of tetrahedron t at its edge {a, b}, and
+// the valence v >= min_valence with v == residue (mod 4) nearest to angle / (pi/2).
+double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u);
+double dihedral(const TetMesh& m, int t, int a, int b);
+int nearest_valence(double angle, int residue, int min_valence);                     // the frame direction with largest |component|
 Vec3 dir_vector(Dir d);
 
 }  // namespace hexable

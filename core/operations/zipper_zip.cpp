@@ -1,0 +1,118 @@
+#include "core/operations/zipper_zip.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/operations/arc_zip.h"
+#include "core/operations/meshability.h"
+
+namespace hexable {
+
+namespace {
+
+// The half-face on the triangle whose outward vertex order is a cyclic shift of (a, b, c).
+int oriented_face(const TetMesh& m, int a, int b, int c) {
+  const int h = find_face(m, a, b, c);
+  if (h < 0) return -1;
+  for (int x : {h, m.opposite[h]}) {
+    if (x < 0) continue;
+    const auto v = m.half_face_vertices(x);
+    for (int r = 0; r < 3; ++r)
+      if (v[r] == a && v[(r + 1) % 3] == b && v[(r + 2) % 3] == c) return x;
+  }
+  return -1;
+}
+
+double dist(const TetMesh& m, int a, int b) {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) s += (m.points[a][k] - m.points[b][k]) * (m.points[a][k] - m.points[b][k]);
+  return std::sqrt(s);
+}
+
+// The vertices of an arc of g, starting at p (reversed if it ends there).
+std::vector<int> arc_from(const FieldGraph& g, const FieldArc& a, int p) {
+  const auto v = g.vertices(a);
+  std::vector<int> out(v.begin(), v.end());
+  if (out.front() != p) std::reverse(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+RepairOutcome zip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g, int p, int max_triangles) {
+  RepairOutcome out;
+  std::vector<std::vector<int>> arcs;
+  for (const FieldArc& a : g.arcs) {
+    if (a.closed || a.boundary) continue;
+    const auto v = g.vertices(a);
+    if (v.front() == p || v.back() == p) arcs.push_back(arc_from(g, a, p));
+  }
+  if (arcs.size() != 2) {
+    out.reason = vert_name(p) + ": " + std::to_string(arcs.size()) + " interior arcs end here, a fundamental zipper node has 2";
+    return out;
+  }
+  const std::vector<int>& A = arcs[0];
+  const std::vector<int>& B = arcs[1];
+  std::vector<int> disk;
+  int h = oriented_face(m, p, A[1], B[1]);
+  if (h < 0) {
+    out.reason = vert_name(p) + ": its two arcs do not span a triangle at the node";
+    return out;
+  }
+  disk.push_back(h);
+  std::size_t i = 1, j = 1;
+  const std::size_t n = A.size() - 1, k = B.size() - 1;
+  while ((i < n || j < k) && static_cast<int>(disk.size()) < max_triangles) {
+    if (i < n && j < k && A[i + 1] == B[j + 1]) {  // the arcs meet again: close the strip
+      h = oriented_face(m, B[j], A[i], A[i + 1]);
+      if (h < 0) break;
+      disk.push_back(h);
+      i = n, j = k;
+      break;
+    }
+    const int ha = i < n ? oriented_face(m, B[j], A[i], A[i + 1]) : -1;
+    const int hb = j < k ? oriented_face(m, B[j], A[i], B[j + 1]) : -1;
+    if (ha < 0 && hb < 0) break;
+    const bool take_a = ha >= 0 && (hb < 0 || dist(m, A[i + 1], B[j]) <= dist(m, A[i], B[j + 1]));
+    disk.push_back(take_a ? ha : hb);
+    (take_a ? i : j) += 1;
+  }
+  if (i < n || j < k) {
+    out.reason = vert_name(p) + ": no strip of triangles between its arcs (stopped after " +
+                 std::to_string(disk.size()) + " triangles)";
+    return out;
+  }
+  for (int x : disk)
+    if (!m.tags.half_face.empty() && m.tags.half_face[x] >= 0) {
+      out.reason = vert_name(p) + ": the strip between its arcs crosses feature face " + half_face_name(x);
+      return out;
+    }
+  std::vector<Oct> saved;
+  for (int x : disk) saved.push_back(f.matching[x]);
+  const TwistOutcome z = zip_arc(m, f, disk, find_edge(m, p, B[1]));
+  if (!z.ok) {
+    out.reason = vert_name(p) + ": " + z.failure;
+    return out;
+  }
+  bool good = true;
+  for (int e : z.changed_edges) {
+    const EdgeType t = edge_type(m, f, e);
+    good = good && edge_defect(m, f, e, t) == EdgeDefect::none;
+  }
+  for (const auto* arc : {&A, &B})
+    for (std::size_t q = 0; q + 1 < arc->size(); ++q)
+      good = good && edge_type(m, f, find_edge(m, (*arc)[q], (*arc)[q + 1])).kind == EdgeKind::regular;
+  if (!good) {
+    for (std::size_t q = 0; q < disk.size(); ++q) {
+      f.matching[disk[q]] = saved[q];
+      f.matching[m.opposite[disk[q]]] = saved[q].inverse();
+    }
+    out.reason = vert_name(p) + ": zipping its arcs leaves a non-meshable or singular edge";
+    return out;
+  }
+  out.repaired = true;
+  out.changed_edges = z.changed_edges;
+  return out;
+}
+
+}  // namespace hexable

@@ -1,0 +1,19 @@
+// Zipper node repair by zipping, strategy S1 (thesis 7.2.3, 7.3.3 "Zipping", Fig. 7.13a): the two
+// arcs A1 (+1/4) and A2 (-1/4) leaving a fundamental zipper node p are zipped together entirely,
+// so that both become regular. The disk D is a strip of mesh triangles between the arcs, grown
+// greedily from the triangle (p, a1, b1): at the front edge (a_i, b_j) the next triangle adds
+// a_{i+1} or b_{j+1} (the shorter new edge when both exist). It ends where the arcs meet again
+// or where both end (typically on the boundary: the closing edge then lies on the boundary and
+// the twist, about the normal axis for arcs ending orthogonally, leaves it regular). The zip is
+// kept only when A1, A2 end regular and every other edge of dD stays meshable; otherwise the
+// field is restored and the reason reported (no strip of triangles between the arcs, a singular
+// edge inside it, a feature face in it, or a remainder that is not meshable).
+#pragma once
+#include "core/field/singularity_graph.h"
+#include "core/operations/repair_outcome.h"
+
+namespace hexable {
+
+RepairOutcome zip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g, int p, int max_triangles = 400);
+
+}  // namespace hexable

@@ -1,0 +1,122 @@
+// `hexable repair FILE`: the frame field correction of thesis 7.4.1 (core/operations/
+// correction_driver.h) on a tet mesh with a field from the file or a seeded random one; counts
+// of non-meshable elements before and after, the operations done, the time. Progress on stderr.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/field/random_field.h"
+#include "core/io/vtk_legacy.h"
+#include "core/mesh/tet_mesh_io.h"
+#include "core/operations/correction_driver.h"
+#include "core/util/error.h"
+#include "tools/command.h"
+
+namespace {
+
+struct Options {
+  std::string file, out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
+  std::uint64_t random = 0, smooth = 0;
+  int rounds = 4, smoothing = 0;
+  bool json = false, quiet = false;
+};
+
+nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
+  return {{"non_meshable_edges", c.non_meshable_edges},
+          {"non_meshable_vertices", c.non_meshable_vertices},
+          {"zipper_nodes", c.zipper_nodes},
+          {"compound_edges", c.compound_edges},
+          {"polar_wedges", c.polar_wedges}};
+}
+
+// The repaired field: frames and, per tetrahedron, the matching ids of its four half-faces
+// (docs/formats.md, "Repaired fields"), since the repair lives in the matchings.
+std::string write_repaired_vtk(const hexable::TetMesh& m, const hexable::OctField& f) {
+  hexable::io::VtkLegacy vtk;
+  vtk.title = "hexable repaired octahedral field";
+  vtk.points.assign(m.points.begin(), m.points.end());
+  for (const auto& t : m.tets) vtk.add_cell(10, t);
+  hexable::io::VtkArray frames{"frame", 4, {}}, matching{"matching", 4, {}};
+  for (const auto& q : f.frames) frames.values.insert(frames.values.end(), q.begin(), q.end());
+  for (const auto& r : f.matching) matching.values.push_back(r.id());
+  vtk.cell_data.push_back(std::move(frames));
+  vtk.cell_data.push_back(std::move(matching));
+  return hexable::io::write_vtk_legacy(vtk);
+}
+
+void run(const Options& o) {
+  using namespace hexable;
+  if (o.random && o.smooth) throw Error("--random and --smooth-random exclude each other");
+  if (o.rounds < 1) throw Error("--rounds must be at least 1");
+  if (o.smoothing < 0) throw Error("--smoothing must not be negative");
+  TetMeshFile in = read_tet_mesh(o.file);
+  std::vector<Quat> frames = in.frames;
+  if (o.random || o.smooth) {
+    frames = o.random ? uniform_random_frames(in.mesh.num_tets(), o.random) : smooth_random_frames(in.mesh, o.smooth);
+    if (!o.quiet)
+      std::fprintf(stderr, "hexable repair: %s random field, seed %llu\n", o.random ? "uniform" : "smooth",
+                   static_cast<unsigned long long>(o.random ? o.random : o.smooth));
+  } else if (frames.empty()) {
+    throw Error(o.file + ": no 'frame' cell array; give --random SEED or --smooth-random SEED");
+  }
+  for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
+  OctField f = field_from_frames(in.mesh, frames);
+  CorrectionOptions opt;
+  opt.max_rounds = o.rounds;
+  opt.smoothing_iterations = o.smoothing;
+  if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
+  const auto t0 = std::chrono::steady_clock::now();
+  const CorrectionReport r = correct_field(in.mesh, f, load_interior_signatures(o.vertex_types), opt);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  validate(in.mesh, f);
+  if (!o.out.empty()) cli::write_output(o.out, write_repaired_vtk(in.mesh, f), {o.file});
+  nlohmann::ordered_json ops = nlohmann::ordered_json::object(), fails = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : r.operations) ops[k] = v;
+  for (const auto& [k, v] : r.failures) fails[k] = v;
+  nlohmann::ordered_json j = {{"file", o.file}, {"tetrahedra", in.mesh.num_tets()}};
+  if (o.random || o.smooth) {
+    j["frames"] = o.random ? "random" : "smooth-random";
+    j["seed"] = o.random ? o.random : o.smooth;
+  } else {
+    j["frames"] = "file";
+  }
+  j["before"] = counts_json(r.before);
+  j["after"] = counts_json(r.after);
+  j["operations"] = ops;
+  j["failures"] = fails;
+  j["failure_examples"] = r.first_reasons;
+  j["rounds"] = r.rounds;
+  j["seconds"] = seconds;
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::printf("%s: %d tetrahedra, %d rounds, %.2f s\n", o.file.c_str(), in.mesh.num_tets(), r.rounds, seconds);
+  for (const char* side : {"before", "after"})
+    std::printf("  %-6s %d non-meshable edges, %d non-meshable vertices, %d zipper nodes, %d compound edges\n", side,
+                j[side]["non_meshable_edges"].get<int>(), j[side]["non_meshable_vertices"].get<int>(),
+                j[side]["zipper_nodes"].get<int>(), j[side]["compound_edges"].get<int>());
+  std::printf("  operations:");
+  for (const auto& [k, v] : r.operations) std::printf(" %s %d", k.c_str(), v);
+  std::printf("\n");
+}
+
+}  // namespace
+
+HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field (thesis 7.4.1)") {
+  auto o = std::make_shared<Options>();
+  sub.add_option("FILE", o->file, "Tet mesh (.vtk, .mesh, .ovm), with a 'frame' array unless a random field is asked")
+      ->required();
+  auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)");
+  auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)");
+  r->excludes(s);
+  sub.add_option("-o,--output", o->out, "Write the repaired field (frames + matchings) as legacy VTK");
+  sub.add_option("--rounds", o->rounds, "Maximum rounds of steps (1)-(5) (default 4)");
+  sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");
+  sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
+  sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.add_flag("--quiet", o->quiet, "No progress on stderr");
+  sub.callback([o] { run(*o); });
+}
