@@ -29,17 +29,17 @@ std::string counts_line(const MeshabilityCounts& c) {
          std::to_string(c.compound_edges) + " compound edges";
 }
 
-// Step (1): split every compound interior edge, open every polar sector wedge.
+// Step (1): split every compound (or otherwise non-meshable) edge, open every polar sector wedge.
 int meshable_edges(const TetMesh& m, OctField& f, const Meshability& now, Run& run) {
   int done = 0;
   for (int e = 0; e < m.num_edges(); ++e) {
-    if (now.edge[e] != EdgeDefect::polar_wedge && (now.edge[e] != EdgeDefect::compound || m.edge_boundary[e])) continue;
+    if (now.edge[e] == EdgeDefect::none) continue;
     // An earlier repair this round may have changed the edge: look again.
     const EdgeDefect d = edge_defect(m, f, e, edge_type(m, f, e));
     if (d != now.edge[e]) continue;
-    const bool compound = d == EdgeDefect::compound;
-    const char* op = compound ? "split" : "polar_wedge";
-    const RepairOutcome o = compound ? split_compound_edge(m, f, e) : repair_polar_wedge(m, f, e);
+    const bool split = d != EdgeDefect::polar_wedge;
+    const char* op = split ? "split" : "polar_wedge";
+    const RepairOutcome o = split ? split_edge(m, f, e) : repair_polar_wedge(m, f, e);
     if (o.repaired) {
       ++done;
       ++run.r.operations[op];
@@ -85,7 +85,7 @@ CorrectionReport correct_field(const TetMesh& m, OctField& f, const SignatureTab
     ++r.rounds;
     const int split = meshable_edges(m, f, now, run);
     run.say("round " + std::to_string(r.rounds) + " step (1): " + std::to_string(split) +
-            " compound edges split or polar wedges opened");
+            " edges split or polar wedges opened");
     if (split) now = check_meshability(m, f, table);
     run.say("round " + std::to_string(r.rounds) + " steps (2)-(4): not implemented, " +
             std::to_string(now.counts.non_meshable_vertices - now.counts.zipper_nodes) +

@@ -1,8 +1,7 @@
 // The frame field correction of thesis 7.4.1, steps (1)-(5) in that order, without the
 // geometric relocation and remeshing of 7.4.2:
-//  (1) meshable edges: compound interior edges are split (compound_split.h), polar sector wedges
-//      opened (polar_wedge.h); the collapse alternative [LLX+12] and compound boundary edges are
-//      not implemented;
+//  (1) meshable edges: compound edges are split (compound_split.h), polar sector wedges opened
+//      (polar_wedge.h); the collapse alternative [LLX+12] is not implemented;
 //  (2) feature-feature polar sectors, (3) singular node decomposition and (4) constrained polar
 //      sectors: not implemented -- the driver counts the vertices they would treat and reports
 //      them as skipped rather than pretending;

@@ -1,12 +1,12 @@
 // Polar sector wedge repair (thesis 7.3.2, 7.4.1 step 1): an edge with a sector of valence 0
 // between two feature faces (edge_sectors.h) gets an index 1/4 arc unzipped into the wedge. The
 // disk is one non-feature triangle inside the sector (the thesis's splitting guarantees one);
-// its two other edges become the unzipped arc. The twist is a quarter turn about a frame axis
-// of the triangle's chart; all six are tried (the thesis's rot(u, pi/2), u the aligned axis,
-// is among them) and the first one kept that leaves the edge without defect and the two other
-// edges meshable of index +-1/4. Those other edges must be interior, regular and off feature
-// curves. Applied edge by edge: a wedge along a long feature arc gets one small arc per edge
-// (the thesis unzips one arc along the whole wedge; the zigzag this leaves is for 7.4.2).
+// its two other edges become the unzipped arc. The twist is searched by triangle_twist.h (the
+// thesis's rot(u, pi/2), u the aligned axis, is among the candidates); kept only when it
+// removes the wedge without adding non-meshable edges on the triangle. Applied edge by edge:
+// a wedge along a long feature arc gets one small arc per edge (the thesis unzips one arc
+// along the whole wedge; the zigzag this leaves is for 7.4.2). A wedge of a single tetrahedron
+// has no triangle inside and would need the edge split of the thesis, not implemented.
 #pragma once
 #include "core/field/oct_field.h"
 #include "core/operations/repair_outcome.h"

@@ -100,12 +100,14 @@ TEST(CompoundSplit, SplitsAnInteriorCompoundEdgeIntoAdmissibleOnes) {
   const int e1 = find_edge(m, vertex_at(m, {1.5, 1.5, 1.5}), vertex_at(m, {1.5, 1.5, 2}));
   ASSERT_EQ(edge_type(m, f, e1).kind, EdgeKind::compound);
   const int before = check_meshability(m, f, kTable).counts.compound_edges;
-  const RepairOutcome o = split_compound_edge(m, f, e1);
+  const RepairOutcome o = split_edge(m, f, e1);
   ASSERT_TRUE(o.repaired) << o.reason;
   validate(m, f);
   EXPECT_EQ(edge_type(m, f, e1).kind, EdgeKind::admissible);
   EXPECT_EQ(check_meshability(m, f, kTable).counts.compound_edges, before - 1);
-  EXPECT_FALSE(split_compound_edge(m, f, e1).repaired);  // no longer compound: says so
+  const RepairOutcome again = split_edge(m, f, e1);
+  EXPECT_FALSE(again.repaired);
+  EXPECT_NE(again.reason.find("is meshable"), std::string::npos) << again.reason;
 }
 
 TEST(ZipperZip, ZipsTheArcsOfAFundamentalZipperNodeToTheBoundary) {
