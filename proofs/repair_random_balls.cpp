@@ -29,7 +29,7 @@ HEXABLE_CLAIM(repair_random_balls,
               "thesis 7.4.1, Fig. 7.19", true) {
   using namespace hexable;
   const SignatureTable table = load_interior_signatures(ctx.data_dir + "/vertex_types/interior.json");
-  for (double h : {0.45, 0.35}) {
+  for (double h : {0.3, 0.2, 0.15}) {
     DomainMeshOptions o;
     o.cell_size = h;
     o.seed = 1;
