@@ -1,6 +1,8 @@
 // The random-field stress test of thesis 7.4 (Fig. 7.19) on CGAL tet meshes of the unit ball,
-// run with the correction as implemented here (core/operations/correction_driver.h: steps (1)
-// compound splits and (5) S1 zipping; steps (2)-(4) and the collapse are not implemented). What
+// run with the correction as implemented here (core/operations/correction_driver.h: step (1)
+// splits and wedge repairs, a restricted step (3) -- only on the smallest ball, it costs seconds
+// on the others -- and step (5) S1 zipping; steps (2), (4), S2, S3 and the collapse are not
+// implemented). What
 // is checked is what this implementation guarantees: the field stays consistent
 // (R_ji = R_ij^-1), the numbers of compound and of non-meshable edges never grow, and the
 // driver's final counts are those of a fresh check. The thesis's result -- zero non-meshable
@@ -38,7 +40,9 @@ HEXABLE_CLAIM(repair_random_balls,
     for (std::uint64_t k = 0; k < 2; ++k) {
       const std::uint64_t seed = ctx.seed + k;
       OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
-      const CorrectionReport r = correct_field(m, f, table);
+      CorrectionOptions opt;
+      opt.decompose_candidates = h > 0.25 ? 4 : 0;  // step (3) costs seconds on the larger balls
+      const CorrectionReport r = correct_field(m, f, table, opt);
       const std::string where = "ball h=" + std::to_string(h).substr(0, 4) + " (" + std::to_string(m.num_tets()) +
                                 " tets), random seed " + std::to_string(seed);
       try {
@@ -51,7 +55,9 @@ HEXABLE_CLAIM(repair_random_balls,
       v.check(r.after.non_meshable_edges <= r.before.non_meshable_edges, where + ": non-meshable edges grew");
       v.check(r.after == check_meshability(m, f, table).counts, where + ": final counts differ from a fresh check");
       v.note(where + ": before " + line(r.before) + "; after " + line(r.after) + "; " +
-             std::to_string(r.operations.at("split")) + " splits, " + std::to_string(r.operations.at("zip")) + " zips");
+             std::to_string(r.operations.at("split")) + " splits, " + std::to_string(r.operations.at("decompose")) +
+             " detachments" + (opt.decompose_candidates ? "" : " (step 3 off)") + ", " +
+             std::to_string(r.operations.at("zip")) + " zips");
     }
   }
 }

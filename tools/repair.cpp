@@ -19,7 +19,7 @@ namespace {
 struct Options {
   std::string file, out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
   std::uint64_t random = 0, smooth = 0;
-  int rounds = 4, smoothing = 0;
+  int rounds = 4, smoothing = 0, decompose = 4;
   bool json = false, quiet = false;
 };
 
@@ -51,6 +51,7 @@ void run(const Options& o) {
   if (o.random && o.smooth) throw Error("--random and --smooth-random exclude each other");
   if (o.rounds < 1) throw Error("--rounds must be at least 1");
   if (o.smoothing < 0) throw Error("--smoothing must not be negative");
+  if (o.decompose < 0) throw Error("--decompose-candidates must not be negative");
   TetMeshFile in = read_tet_mesh(o.file);
   std::vector<Quat> frames = in.frames;
   if (o.random || o.smooth) {
@@ -66,6 +67,7 @@ void run(const Options& o) {
   CorrectionOptions opt;
   opt.max_rounds = o.rounds;
   opt.smoothing_iterations = o.smoothing;
+  opt.decompose_candidates = o.decompose;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const auto t0 = std::chrono::steady_clock::now();
   const CorrectionReport r = correct_field(in.mesh, f, load_interior_signatures(o.vertex_types), opt);
@@ -115,6 +117,8 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_option("-o,--output", o->out, "Write the repaired field (frames + matchings) as legacy VTK");
   sub.add_option("--rounds", o->rounds, "Maximum rounds of steps (1)-(5) (default 4)");
   sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");
+  sub.add_option("--decompose-candidates", o->decompose,
+                 "Step (3): arc detachments tried per non-meshable vertex, 0 skips it (default 4)");
   sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");

@@ -4,6 +4,7 @@
 
 #include "core/operations/compound_split.h"
 #include "core/operations/frame_smoothing.h"
+#include "core/operations/node_decomposition.h"
 #include "core/operations/polar_wedge.h"
 #include "core/operations/zipper_zip.h"
 
@@ -50,6 +51,23 @@ int meshable_edges(const TetMesh& m, OctField& f, const Meshability& now, Run& r
   return done;
 }
 
+// Step (3): non-meshable vertices other than zipper nodes, in id order, by detaching arcs.
+int decompose_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, const Meshability& now, Run& run) {
+  std::vector<char> zipper(m.num_vertices(), 0);
+  for (const FieldNode& n : now.graph.nodes) zipper[n.vertex] = n.cls == NodeClass::zipper;
+  int done = 0;
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    if (now.vertex_ok[v] || zipper[v]) continue;
+    const RepairOutcome o = detach_singular_arc(m, f, v, table, run.o.decompose_candidates);
+    if (o.repaired)
+      ++done;
+    else
+      run.failed("decompose", o.reason);
+  }
+  run.r.operations["decompose"] += done;
+  return done;
+}
+
 // Step (5): zipper nodes by S1; a node is skipped when an earlier zip this round changed one of
 // the edges at it (its arcs in the graph are then out of date).
 int zipper_nodes(const TetMesh& m, OctField& f, const Meshability& now, Run& run) {
@@ -87,13 +105,16 @@ CorrectionReport correct_field(const TetMesh& m, OctField& f, const SignatureTab
     run.say("round " + std::to_string(r.rounds) + " step (1): " + std::to_string(split) +
             " edges split or polar wedges opened");
     if (split) now = check_meshability(m, f, table);
-    run.say("round " + std::to_string(r.rounds) + " steps (2)-(4): not implemented, " +
+    const int decomposed = options.decompose_candidates > 0 ? decompose_nodes(m, f, table, now, run) : 0;
+    if (decomposed) now = check_meshability(m, f, table);
+    run.say("round " + std::to_string(r.rounds) + " step (3): " + std::to_string(decomposed) +
+            " arcs detached from nodes; steps (2) and (4): not implemented, " +
             std::to_string(now.counts.non_meshable_vertices - now.counts.zipper_nodes) +
             " non-meshable vertices other than zipper nodes left");
     const int zipped = zipper_nodes(m, f, now, run);
     run.say("round " + std::to_string(r.rounds) + " step (5): " + std::to_string(zipped) + " zipper nodes zipped");
     if (zipped) now = check_meshability(m, f, table);
-    if (split + zipped == 0) break;
+    if (split + decomposed + zipped == 0) break;
   }
   if (options.smoothing_iterations > 0) {
     smooth_frames_fixed_matchings(m, f, options.smoothing_iterations);

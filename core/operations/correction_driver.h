@@ -2,13 +2,14 @@
 // geometric relocation and remeshing of 7.4.2:
 //  (1) meshable edges: compound edges are split (compound_split.h), polar sector wedges opened
 //      (polar_wedge.h); the collapse alternative [LLX+12] is not implemented;
-//  (2) feature-feature polar sectors, (3) singular node decomposition and (4) constrained polar
-//      sectors: not implemented -- the driver counts the vertices they would treat and reports
-//      them as skipped rather than pretending;
+//  (2) feature-feature polar sectors: not implemented;
+//  (3) singular node decomposition: arcs detached from non-meshable vertices other than zipper
+//      nodes (node_decomposition.h, a restricted form); detaching zipper nodes not implemented;
+//  (4) constrained polar sectors: not implemented;
 //  (5) zipper nodes: strategy S1, zipping the two arcs entirely (zipper_zip.h); S2 and S3 are not
 //      implemented.
 // Then, if asked, Algorithm 5 re-optimises the frames with the new matchings fixed. Rounds
-// repeat (1) and (5) until a round repairs nothing. Feature tags constrain the operations: no
+// repeat (1), (3) and (5) until a round repairs nothing. Feature tags constrain the operations: no
 // disk contains a feature face, and split edges avoid feature curves. Deterministic: elements
 // are visited in id order, one thread.
 #pragma once
@@ -24,6 +25,7 @@ namespace hexable {
 struct CorrectionOptions {
   int max_rounds = 4;
   int smoothing_iterations = 0;  // Algorithm 5 sweeps after the topological steps
+  int decompose_candidates = 4;  // step (3): detachments tried per vertex; 0 skips the step
   std::function<void(const std::string&)> progress;  // one line per step, may be empty
 };
 

@@ -17,6 +17,18 @@ std::array<int, 3> half_face_edges(const TetMesh& m, int h) {
   return out;
 }
 
+int oriented_half_face(const TetMesh& m, int a, int b, int c) {
+  const int h = find_face(m, a, b, c);
+  if (h < 0) return -1;
+  for (int x : {h, m.opposite[h]}) {
+    if (x < 0) continue;
+    const auto v = m.half_face_vertices(x);
+    for (int r = 0; r < 3; ++r)
+      if (v[r] == a && v[(r + 1) % 3] == b && v[(r + 2) % 3] == c) return x;
+  }
+  return -1;
+}
+
 namespace {
 
 // (edge, disk index) pairs sorted by edge: the disk faces around each edge.

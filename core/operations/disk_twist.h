@@ -35,6 +35,10 @@ void apply_disk_section(const TetMesh& m, OctField& f, const DiskSection& s);
 
 // Edges with exactly one face of the disk in their fan (the disk boundary dD), sorted.
 std::vector<int> disk_boundary_edges(const TetMesh& m, const std::vector<int>& disk);
+// The half-face on triangle {a, b, c} whose outward vertex order is a cyclic shift of (a, b, c),
+// or -1 (no such face, or that side is the boundary). Disks built triangle by triangle with a
+// consistent vertex order are oriented from one side.
+int oriented_half_face(const TetMesh& m, int a, int b, int c);
 // The three edges of half-face h.
 std::array<int, 3> half_face_edges(const TetMesh& m, int h);
 

@@ -10,19 +10,6 @@ namespace hexable {
 
 namespace {
 
-// The half-face on the triangle whose outward vertex order is a cyclic shift of (a, b, c).
-int oriented_face(const TetMesh& m, int a, int b, int c) {
-  const int h = find_face(m, a, b, c);
-  if (h < 0) return -1;
-  for (int x : {h, m.opposite[h]}) {
-    if (x < 0) continue;
-    const auto v = m.half_face_vertices(x);
-    for (int r = 0; r < 3; ++r)
-      if (v[r] == a && v[(r + 1) % 3] == b && v[(r + 2) % 3] == c) return x;
-  }
-  return -1;
-}
-
 double dist(const TetMesh& m, int a, int b) {
   double s = 0;
   for (int k = 0; k < 3; ++k) s += (m.points[a][k] - m.points[b][k]) * (m.points[a][k] - m.points[b][k]);
@@ -54,7 +41,7 @@ RepairOutcome zip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g
   const std::vector<int>& A = arcs[0];
   const std::vector<int>& B = arcs[1];
   std::vector<int> disk;
-  int h = oriented_face(m, p, A[1], B[1]);
+  int h = oriented_half_face(m, p, A[1], B[1]);
   if (h < 0) {
     out.reason = vert_name(p) + ": its two arcs do not span a triangle at the node";
     return out;
@@ -64,14 +51,14 @@ RepairOutcome zip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g
   const std::size_t n = A.size() - 1, k = B.size() - 1;
   while ((i < n || j < k) && static_cast<int>(disk.size()) < max_triangles) {
     if (i < n && j < k && A[i + 1] == B[j + 1]) {  // the arcs meet again: close the strip
-      h = oriented_face(m, B[j], A[i], A[i + 1]);
+      h = oriented_half_face(m, B[j], A[i], A[i + 1]);
       if (h < 0) break;
       disk.push_back(h);
       i = n, j = k;
       break;
     }
-    const int ha = i < n ? oriented_face(m, B[j], A[i], A[i + 1]) : -1;
-    const int hb = j < k ? oriented_face(m, B[j], A[i], B[j + 1]) : -1;
+    const int ha = i < n ? oriented_half_face(m, B[j], A[i], A[i + 1]) : -1;
+    const int hb = j < k ? oriented_half_face(m, B[j], A[i], B[j + 1]) : -1;
     if (ha < 0 && hb < 0) break;
     const bool take_a = ha >= 0 && (hb < 0 || dist(m, A[i + 1], B[j]) <= dist(m, A[i], B[j + 1]));
     disk.push_back(take_a ? ha : hb);
