@@ -57,6 +57,14 @@ void add_twist(TwistSum& sum, const Quat& qi, const Quat& qj, Oct r_ji, const Ve
   sum.add(w, along);
 }
 
+}  // namespace
+
+double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u) {
+  TwistSum s;
+  add_twist(s, qi, qj, r_ji, u);
+  return s.angle();
+}
+
 // Interior angle of tetrahedron t at its edge {a, b}.
 double dihedral(const TetMesh& m, int t, int a, int b) {
   const Vec3 e = unit(sub(m.points[b], m.points[a]));
@@ -81,6 +89,8 @@ int nearest_valence(double angle, int residue, int min_valence) {
   while (std::abs(v + 4 - x) < std::abs(v - x)) v += 4;
   return v;
 }
+
+namespace {
 
 EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   EdgeType t;
