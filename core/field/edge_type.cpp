@@ -105,11 +105,23 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
     return t;
   }
   t.kind = EdgeKind::admissible;
-  const int axis = t.holonomy.frame_axis(), q = t.holonomy.quarter_turns();
+  const int q = t.holonomy.quarter_turns();
   const Vec3 ev = sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]);
-  Vec3 chart_e = rotate_inverse(f.frames[t.axis_tet], ev);
-  const int sign = chart_e[axis] >= 0 ? 1 : -1;
-  t.axis = make_dir(axis, sign);
+  // The rotation axis is known in every fan chart (transported by the matchings), but whether
+  // it points along a -> b, and so the sign of the index, is a question about the frame's
+  // alignment with the edge, undecided for arcs that are not flow aligned (thesis 7.2.2, D2).
+  // Decide it in the fan tetrahedron where the axis is best aligned with the edge, so the answer
+  // is a property of the field and not of which tetrahedron happens to start the fan.
+  Dir d = make_dir(t.holonomy.frame_axis(), 1);
+  double best = -1, aligned = 0;
+  for (int k = 0; k < n; ++k) {
+    const int tk = m.fan_tets[off + k];
+    const double a = dot(rotate_inverse(f.frames[tk], ev), dir_vector(d));
+    if (std::abs(a) > best) best = std::abs(a), aligned = a, t.axis_tet = tk, t.axis = d;
+    d = f.matching[m.fan_exit[off + k]].apply(d);
+  }
+  const int sign = aligned >= 0 ? 1 : -1;
+  if (sign < 0) t.axis = make_dir(dir_axis(t.axis), -dir_sign(t.axis));
   // Accumulated angle about the edge: 2 pi minus the residual twists between fan neighbours.
   const Vec3 u = unit(ev);
   TwistSum twists;
