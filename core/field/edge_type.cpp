@@ -92,6 +92,17 @@ int nearest_valence(double angle, int residue, int min_valence) {
 
 namespace {
 
+// The frame axis d of the chart with frame q, in world coordinates: a signed column of the
+// rotation matrix of q (cheaper than rotating a vector into the chart).
+Vec3 world_axis(const Quat& q, Dir d) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3], s = dir_sign(d);
+  switch (dir_axis(d)) {
+    case 0: return {s * (1 - 2 * (y * y + z * z)), s * 2 * (x * y + w * z), s * 2 * (x * z - w * y)};
+    case 1: return {s * 2 * (x * y - w * z), s * (1 - 2 * (x * x + z * z)), s * 2 * (y * z + w * x)};
+    default: return {s * 2 * (x * z + w * y), s * 2 * (y * z - w * x), s * (1 - 2 * (x * x + y * y))};
+  }
+}
+
 EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   EdgeType t;
   const int off = m.fan_offset[e], n = m.fan_size(e);
@@ -116,7 +127,7 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   double best = -1, aligned = 0;
   for (int k = 0; k < n; ++k) {
     const int tk = m.fan_tets[off + k];
-    const double a = dot(rotate_inverse(f.frames[tk], ev), dir_vector(d));
+    const double a = dot(ev, world_axis(f.frames[tk], d));
     if (std::abs(a) > best) best = std::abs(a), aligned = a, t.axis_tet = tk, t.axis = d;
     d = f.matching[m.fan_exit[off + k]].apply(d);
   }
