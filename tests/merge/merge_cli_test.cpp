@@ -6,21 +6,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/support/cli_run.h"
+
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out;
-};
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(HEXABLE_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  return {pclose(p), out};
-}
-std::string temp(const std::string& name) { return testing::TempDir() + "hexable_merge_" + name; }
+using hexable::test::CliRun;
+CliRun run(const std::string& args) { return hexable::test::run_hexable(args); }
+std::string temp(const std::string& name) { return (hexable::test::scratch_dir() / name).string(); }
 
 TEST(MergeCli, From_hex_then_libscof_gives_the_same_verified_result) {
   const std::string mesh = std::string(HEXABLE_DATA_DIR) + "/meshes/valence5_edge.ovm";
@@ -28,7 +20,7 @@ TEST(MergeCli, From_hex_then_libscof_gives_the_same_verified_result) {
   std::remove(scof.c_str());
   std::remove(field.c_str());
   const CliRun a = run("merge " + mesh + " --from-hex --json --write-libscof " + scof + " -o " + field);
-  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(a.status, 0) << a.text();
   const auto ja = nlohmann::json::parse(a.out);
   for (const char* key : {"feasible", "graph_matches", "tetrahedra", "splits", "branches", "constraints_violated", "seconds"})
     EXPECT_TRUE(ja.contains(key)) << key;
@@ -36,26 +28,26 @@ TEST(MergeCli, From_hex_then_libscof_gives_the_same_verified_result) {
   EXPECT_TRUE(ja["graph_matches"].get<bool>());
   EXPECT_EQ(ja["constraints_violated"].get<int>(), 0);
   const CliRun b = run("merge " + scof + " --json");
-  ASSERT_EQ(b.status, 0) << b.out;
+  ASSERT_EQ(b.status, 0) << b.text();
   const auto jb = nlohmann::json::parse(b.out);
   EXPECT_TRUE(jb["feasible"].get<bool>());
   EXPECT_TRUE(jb["graph_matches"].get<bool>());
   EXPECT_EQ(jb["tetrahedra"], ja["tetrahedra"]);
   EXPECT_EQ(jb["singular_edges"], ja["singular_edges"]);
   const CliRun f = run("field " + field + " --json");
-  ASSERT_EQ(f.status, 0) << f.out;
+  ASSERT_EQ(f.status, 0) << f.text();
   const auto jf = nlohmann::json::parse(f.out);
-  EXPECT_EQ(jf["interior_singular_edges"]["-1/4"].get<int>(), 1) << f.out;
+  EXPECT_EQ(jf["interior_singular_edges"]["-1/4"].get<int>(), 1) << f.text();
   EXPECT_EQ(jf["compound_edges"].get<int>(), 0);
 }
 
 TEST(MergeCli, Bad_inputs_are_errors) {
   const CliRun a = run("merge " + std::string(HEXABLE_DATA_DIR) + "/meshes/single_cube.mesh");
   EXPECT_NE(a.status, 0);
-  EXPECT_NE(a.out.find("--from-hex"), std::string::npos) << a.out;
+  EXPECT_NE(a.text().find("--from-hex"), std::string::npos) << a.text();
   const CliRun b = run("merge " + temp("missing.ovm"));
   EXPECT_NE(b.status, 0);
-  EXPECT_NE(b.out.find("missing.ovm"), std::string::npos) << b.out;
+  EXPECT_NE(b.text().find("missing.ovm"), std::string::npos) << b.text();
 }
 
 }  // namespace

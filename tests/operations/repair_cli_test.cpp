@@ -10,23 +10,20 @@
 #include "core/mesh/hex_fixtures.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/mesh/tet_mesh_io.h"
+#include "tests/support/cli_run.h"
 
 namespace {
 
 using namespace hexable;
 
-std::string temp(const std::string& name) { return testing::TempDir() + "hexable_repair_" + name; }
+std::string temp(const std::string& name) { return (hexable::test::scratch_dir() / name).string(); }
 
-// Runs hexable with `args`; stdout and stderr go to files, returned with the exit status.
+// Runs hexable with `args`; returns the exit status, with stdout and stderr.
 int hexable_run(const std::string& args, std::string& out, std::string& err) {
-  const std::string o = temp("stdout.txt"), e = temp("stderr.txt");
-  const int status = std::system((std::string(HEXABLE_BINARY) + " " + args + " >" + o + " 2>" + e).c_str());
-  std::stringstream so, se;
-  so << std::ifstream(o).rdbuf();
-  se << std::ifstream(e).rdbuf();
-  out = so.str();
-  err = se.str();
-  return status;
+  const auto r = hexable::test::run_hexable(args);
+  out = r.out;
+  err = r.err;
+  return r.status;
 }
 
 std::string grid_file() {
