@@ -11,7 +11,9 @@
 #include <cmath>
 #include <map>
 
+#include "core/mesh/tet_mesh.h"  // kTetFace: the outward faces of a positive tet
 #include "core/util/error.h"
+#include "core/util/vec3.h"
 
 namespace hexable {
 namespace {
@@ -29,18 +31,6 @@ K::FT torus_function(const Point& p) {
   const double ring = std::sqrt(p.x() * p.x() + p.y() * p.y()) - 1.0;
   return ring * ring + p.z() * p.z() - 0.4 * 0.4;
 }
-
-double orient(const std::array<double, 3>& a, const std::array<double, 3>& b,
-              const std::array<double, 3>& c, const std::array<double, 3>& d) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-         u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
-
-// The four faces of a positively oriented tet, each oriented outward.
-constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 
 // The even permutation of t that puts its smallest id first (orientation is kept).
 std::array<int, 4> canonical_rotation(std::array<int, 4> t) {
@@ -112,7 +102,7 @@ TetSoup mesh_simple_domain(SimpleDomain domain, const DomainMeshOptions& options
       const auto& p = c->vertex(i)->point();
       t[i] = index.at({p.x(), p.y(), p.z()});
     }
-    if (orient(out.points[t[0]], out.points[t[1]], out.points[t[2]], out.points[t[3]]) < 0)
+    if (orient3d(out.points[t[0]], out.points[t[1]], out.points[t[2]], out.points[t[3]]) < 0)
       std::swap(t[2], t[3]);
     out.tets.push_back(canonical_rotation(t));
   }
@@ -120,7 +110,7 @@ TetSoup mesh_simple_domain(SimpleDomain domain, const DomainMeshOptions& options
   // Boundary = faces of exactly one tet, kept with that tet's outward orientation.
   std::map<std::array<int, 3>, std::pair<int, std::array<int, 3>>> faces;
   for (const auto& t : out.tets)
-    for (const auto& f : kFaces) {
+    for (const auto& f : kTetFace) {
       const std::array<int, 3> tri{t[f[0]], t[f[1]], t[f[2]]};
       auto& entry = faces[sorted(tri)];
       entry.first++;
@@ -138,9 +128,9 @@ std::string validate_tet_soup(const TetSoup& mesh) {
     const auto& t = mesh.tets[i];
     for (int v : t)
       if (v < 0 || v >= n) return "t" + std::to_string(i) + ": vertex id out of range";
-    if (!(orient(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]) > 0))
+    if (!(orient3d(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]) > 0))
       return "t" + std::to_string(i) + ": not positively oriented";
-    for (const auto& f : kFaces) face_count[sorted({t[f[0]], t[f[1]], t[f[2]]})]++;
+    for (const auto& f : kTetFace) face_count[sorted({t[f[0]], t[f[1]], t[f[2]]})]++;
   }
   std::size_t boundary = 0;
   for (const auto& [f, count] : face_count) {

@@ -9,17 +9,6 @@ namespace hexable {
 
 namespace {
 
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 unit(Vec3 v) {
-  const double l = std::sqrt(dot(v, v));
-  for (double& x : v) x /= l;
-  return v;
-}
-
 // The sum of twist angles, each 2 atan2(s, w) with w >= 0, with a single atan2: the product of
 // the complex numbers w + i s, normalised, with the turns it makes around the origin counted
 // (each factor turns it by at most pi/2, so a crossing of the negative real axis is a change of

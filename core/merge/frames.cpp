@@ -21,20 +21,12 @@ Quat normalized(const Quat& q) {
   const double n = std::sqrt(dot4(q, q));
   return n > 0 ? scale(q, 1 / n) : Quat{1, 0, 0, 0};
 }
-Vec3 unit3(Vec3 v) {
-  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  for (double& x : v) x /= n;
-  return v;
-}
-Vec3 cross3(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 
 // The world direction of a tetrahedron's singular edge (its +u) and boundary normal (its +v).
 Vec3 edge_direction(const MergeProblem& p, int t) {
   const auto& e = p.mesh.edges[p.tet_edge[t]];
   const Vec3 &a = p.mesh.points[e[0]], &b = p.mesh.points[e[1]];
-  return unit3({b[0] - a[0], b[1] - a[1], b[2] - a[2]});
+  return unit({b[0] - a[0], b[1] - a[1], b[2] - a[2]});
 }
 
 // 4x4 matrix of q -> a * q (left) or q -> q * a (right), by columns of the basis.
@@ -73,7 +65,7 @@ Quat project_alignment(const MergeProblem& p, int t, const Quat& q) {
   const bool edge = p.tet_edge[t] >= 0, normal = p.tet_boundary[t] >= 0;
   if (!edge && !normal) return normalized(q);
   if (edge && normal) {
-    const Vec3 u = edge_direction(p, t), v = p.mesh.half_face_normal(p.tet_boundary[t]), w = cross3(u, v);
+    const Vec3 u = edge_direction(p, t), v = p.mesh.half_face_normal(p.tet_boundary[t]), w = cross(u, v);
     Mat3d r;
     for (int k = 0; k < 3; ++k) r[k] = {u[k], v[k], w[k]};
     Quat out = matrix_to_quat(r);
@@ -85,7 +77,7 @@ Quat project_alignment(const MergeProblem& p, int t, const Quat& q) {
   a[dir_axis(axis)] = 1;
   // q0: the shortest rotation taking a to d; then keep the rotation about a (5.15).
   const double c = a[0] * d[0] + a[1] * d[1] + a[2] * d[2];
-  const Vec3 x = cross3(a, d);
+  const Vec3 x = cross(a, d);
   Quat q0 = c > -1 + 1e-12 ? normalized({1 + c, x[0], x[1], x[2]}) : Quat{0, 0, 0, 1};
   if (c <= -1 + 1e-12 && dir_axis(axis) == 2) q0 = {0, 1, 0, 0};
   Quat r = quat_mul(quat_conj(q0), q);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <map>
 
+#include "core/io/file_extension.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -12,21 +13,12 @@ namespace {
 
 constexpr int kVtkTetra = 10, kVtkVoxel = 11, kVtkHexahedron = 12;
 
-std::string extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string e = path.substr(dot);
-  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 std::string at(const std::string& file, int line) { return file + ":" + std::to_string(line); }
 
 }  // namespace
 
 HexMeshInput read_hex_mesh(const std::string& path) {
-  const std::string ext = extension(path);
+  const std::string ext = io::file_extension(path);
   if (ext == ".mesh") return hex_mesh_from_medit(io::read_medit(path), path);
   if (ext == ".vtk") return hex_mesh_from_vtk(io::read_vtk_legacy(path), path);
   if (ext == ".ovm") return hex_mesh_from_ovm(io::read_ovm(path), path);
@@ -34,7 +26,7 @@ HexMeshInput read_hex_mesh(const std::string& path) {
 }
 
 std::string hex_mesh_file_text(const HexMesh& mesh, const std::string& path) {
-  const std::string ext = extension(path);
+  const std::string ext = io::file_extension(path);
   if (ext == ".mesh") return io::write_medit(hex_mesh_to_medit(mesh));
   if (ext == ".vtk") return io::write_vtk_legacy(hex_mesh_to_vtk(mesh));
   if (ext == ".ovm") return io::write_ovm(hex_mesh_to_ovm(mesh));

@@ -224,11 +224,7 @@ void build_fans(TetMesh& m) {
 }  // namespace
 
 double tet_signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-          u[2] * (v[0] * w[1] - v[1] * w[0])) / 6.0;
+  return orient3d(a, b, c, d) / 6.0;
 }
 
 std::array<int, 3> TetMesh::half_face_vertices(int h) const {
@@ -240,12 +236,7 @@ std::array<int, 3> TetMesh::half_face_vertices(int h) const {
 Vec3 TetMesh::half_face_normal(int h) const {
   const auto f = half_face_vertices(h);
   const Vec3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  Vec3 n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  for (double& x : n) x /= l;
-  return n;
+  return unit(cross(sub(b, a), sub(c, a)));
 }
 
 TetMesh build_tet_mesh(std::vector<Vec3> points, std::vector<std::array<int, 4>> tets,

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-namespace hexable {
+#include "core/util/vec3.h"
 
-using Vec3 = std::array<double, 3>;
+namespace hexable {
 
 // Element names used in every message: t12 (tetrahedron), e7 (edge), v5 (vertex), f9 (half-face).
 inline std::string tet_name(int t) { return "t" + std::to_string(t); }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/field/oct_field.h"
+#include "core/io/file_extension.h"
 #include "core/io/text_reader.h"
 #include "core/mesh/feature_tags.h"
 #include "core/util/error.h"
@@ -13,14 +14,6 @@
 namespace hexable {
 
 namespace {
-
-std::string extension(const std::string& path) {
-  const auto dot = path.rfind('.');
-  if (dot == std::string::npos) return "";
-  std::string e = path.substr(dot);
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 
 std::vector<Vec3> to_points(const std::vector<std::array<double, 3>>& p) { return {p.begin(), p.end()}; }
 
@@ -196,7 +189,7 @@ TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
 }
 
 TetMeshFile read_tet_mesh(const std::string& path) {
-  const std::string ext = extension(path);
+  const std::string ext = io::file_extension(path);
   if (ext == ".vtk") return tet_mesh_from_vtk(io::read_vtk_legacy(path), path);
   if (ext == ".mesh") return tet_mesh_from_medit(io::read_medit(path), path);
   if (ext == ".ovm") return tet_mesh_from_ovm(io::read_ovm(path), path);

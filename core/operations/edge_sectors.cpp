@@ -49,7 +49,7 @@ EdgeSector sector(const TetMesh& m, const OctField& f, int e, int first, int cou
     quarter = 2;
   else {
     const Vec3 p = dir_vector(moved), q = dir_vector(n1), w = dir_vector(d);
-    const double c = (p[1] * q[2] - p[2] * q[1]) * w[0] + (p[2] * q[0] - p[0] * q[2]) * w[1] + (p[0] * q[1] - p[1] * q[0]) * w[2];
+    const double c = dot(cross(p, q), w);
     quarter = c > 0 ? 1 : -1;
   }
   s.valence = nearest_valence(angle, 2 + quarter, 0);

@@ -16,8 +16,8 @@ Quat normalised(Quat q) {
 
 // The smallest rotation taking unit vector a onto unit vector b (both in world space).
 Quat rotation_between(const Vec3& a, const Vec3& b) {
-  const double c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  const Vec3 x = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  const double c = dot(a, b);
+  const Vec3 x = cross(a, b);
   if (c < -1 + 1e-12) {  // opposite: a half turn about any axis orthogonal to a
     const Vec3 o = std::abs(a[0]) < 0.9 ? Vec3{0, -a[2], a[1]} : Vec3{-a[2], 0, a[0]};
     return normalised({0, o[0], o[1], o[2]});

@@ -4,17 +4,12 @@
 #include <map>
 
 #include "core/util/error.h"
+#include "core/util/vec3.h"
 
 namespace hexable {
 
 namespace {
 
-double orientation(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
-                   const std::array<double, 3>& d) {
-  double u[3], v[3], w[3];
-  for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k], w[k] = d[k] - a[k];
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
 
 // For corner i of a positively oriented tet 0123, the other corners (j, k, l) in an order of the
 // same orientation (an even permutation of 0123).
@@ -47,7 +42,7 @@ HexMesh split_tets_into_hexes(const std::vector<std::array<double, 3>>& points, 
     auto tet = tets[t];
     for (const int v : tet)
       if (v < 0 || v >= np) throw Error("t" + std::to_string(t) + ": vertex id " + std::to_string(v) + " is out of range");
-    const double o = orientation(points[tet[0]], points[tet[1]], points[tet[2]], points[tet[3]]);
+    const double o = orient3d(points[tet[0]], points[tet[1]], points[tet[2]], points[tet[3]]);
     if (!(o != 0)) throw Error("t" + std::to_string(t) + ": degenerate tetrahedron");
     if (o < 0) std::swap(tet[2], tet[3]);
     const int cell = static_cast<int>(m.points.size());
