@@ -2,37 +2,60 @@
 // singularity graph of a hex mesh or of a libSCOF input; the matchings are checked against eqs. 5.6-5.9 and the field's
 // graph against the prescribed one on every run. INFEASIBLE is a normal answer (exit 0).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "core/merge/from_hex.h"
+#include "core/merge/graph_json.h"
 #include "core/merge/libscof.h"
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/hex_mesh_io.h"
 #include "core/mesh/tet_mesh_io.h"
+#include "core/topology/vertex_type_table.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 
 namespace {
 
 struct Options {
-  std::string input, out, libscof_out;
+  std::string input, out, libscof_out, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
   bool from_hex = false, json = false, averaging = false;
   long max_branches = 200000;
 };
+
+// The graph JSON of a hex mesh and its tet mesh beside it (docs/formats.md, "Graph JSON").
+void write_hex_graph(const std::string& path, const hexable::MergeProblem& p, const hexable::HexMesh& hex,
+                     const std::string& types, const std::string& input) {
+  using namespace hexable;
+  const std::filesystem::path json(path);
+  if (json.extension() != ".json") throw Error(path + ": the graph file must end in .json");
+  const std::filesystem::path mesh = std::filesystem::path(json).replace_extension(".vtk");
+  const std::string text = write_graph_json(p, hex_graph_nodes(hex, VertexTypeTable::load(types)), mesh.filename().string());
+  cli::write_output(mesh.string(), write_tet_mesh_vtk(p.mesh), {input});
+  cli::write_output(path, text, {input});
+}
 
 void run(const Options& o) {
   using namespace hexable;
   HexMeshInput hex;
   MergeProblem p;
+  auto ends_with = [&](const std::string& ext) {
+    return o.input.size() > ext.size() && o.input.compare(o.input.size() - ext.size(), ext.size(), ext) == 0;
+  };
+  if (!o.graph_out.empty() && !o.from_hex) throw Error("--write-graph needs --from-hex (the graph of a hex mesh)");
   if (o.from_hex) {
     hex = read_hex_mesh(o.input);
-    p = merge_problem_from_hex(hex.mesh).problem;
-  } else if (o.input.size() > 4 && o.input.substr(o.input.size() - 4) == ".ovm") {
+    const HexMergeInput in = merge_problem_from_hex(hex.mesh);
+    p = in.problem;
+    if (!o.graph_out.empty()) write_hex_graph(o.graph_out, in.problem, hex.mesh, o.types, o.input);
+  } else if (ends_with(".ovm")) {
     p = read_libscof(o.input);
+  } else if (ends_with(".json")) {
+    p = read_graph_json(o.input, VertexTypeTable::load(o.types)).problem;
   } else {
-    throw Error(o.input + ": give a libSCOF .ovm file, or a hex mesh with --from-hex (graph JSON is not supported yet)");
+    throw Error(o.input + ": give a libSCOF .ovm file, a graph .json file, or a hex mesh with --from-hex");
   }
   if (!o.libscof_out.empty()) cli::write_output(o.libscof_out, write_libscof(p), {o.input});
   MergeOptions mo;
@@ -83,8 +106,10 @@ void run(const Options& o) {
 
 HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed singularity graph (thesis 5.1)") {
   auto o = std::make_shared<Options>();
-  sub.add_option("INPUT", o->input, "libSCOF .ovm tet mesh with constraints, or a hex mesh (.vtk, .mesh, .ovm) with --from-hex")->required();
+  sub.add_option("INPUT", o->input, "libSCOF .ovm tet mesh with constraints, graph .json, or a hex mesh (.vtk, .mesh, .ovm) with --from-hex")->required();
   sub.add_option("--write-libscof", o->libscof_out, "Write the constraint problem in the libSCOF OVM format");
+  sub.add_option("--write-graph", o->graph_out, "With --from-hex: write the graph JSON (and its tet mesh, same stem, .vtk)");
+  sub.add_option("--types", o->types, "Folder with the vertex type tables (graph JSON input and --write-graph)");
   sub.add_flag("--from-hex", o->from_hex, "INPUT is a hex mesh: its 24-tet split with its singularity graph");
   sub.add_option("-o,--out", o->out, "Write the field (tet mesh + frame array) as legacy VTK");
   sub.add_flag("--json", o->json, "Print a JSON report");
