@@ -7,10 +7,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/cgal/random_hex_mesh.h"
 #include "core/merge/from_hex.h"
 #include "core/merge/graph_json.h"
 #include "core/merge/merge_pipeline.h"
+#include "core/mesh/generate/grid.h"
+#include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_fixtures.h"
 #include "core/mesh/hex_mesh_io.h"
 #include "core/util/error.h"
@@ -77,22 +78,27 @@ TEST(GraphJson, Derived_node_constraints_hold_for_the_hex_matchings) {
   for (int s = 0; s < 16; ++s) expect_reference_satisfies(small_case(rng.fork()));
 }
 
-TEST(GraphJson, Derived_node_constraints_hold_on_random_hex_meshes_with_interior_nodes) {
+// A 5x5x5 grid with a random box of cells away from the boundary pillowed: interior nodes at
+// the box corners (and boundary-free arcs along its edges), with non-degenerate geometry.
+TEST(GraphJson, Derived_node_constraints_hold_on_pillowed_boxes) {
   Rng rng(7);
-  int nodes = 0;
+  int interior_nodes = 0;
   for (int s = 0; s < 6; ++s) {
     const std::uint64_t seed = rng.fork();
     Rng r(seed);
-    const RandomHexMesh rm = random_hex_mesh(r);
-    const Case c{rm.mesh, "seed " + std::to_string(seed) + ": " + rm.recipe};
-    try {
-      nodes += static_cast<int>(hex_graph_nodes(c.hex, table()).size());
-      expect_reference_satisfies(c);
-    } catch (const Error& e) {
-      ADD_FAILURE() << c.name << ": " << e.what();
-    }
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) lo[a] = 1 + r.below(2), hi[a] = lo[a] + 1 + r.below(4 - lo[a]);
+    const HexMesh grid = structured_grid(5, 5, 5);
+    std::vector<int> box;
+    for (int k = lo[2]; k < hi[2]; ++k)
+      for (int j = lo[1]; j < hi[1]; ++j)
+        for (int i = lo[0]; i < hi[0]; ++i) box.push_back(i + 5 * (j + 5 * k));
+    const HexMesh hex = pillow(grid, box);
+    for (const GraphNode& n : hex_graph_nodes(hex, table())) interior_nodes += n.type[0] == 'I';
+    expect_reference_satisfies({hex, "seed " + std::to_string(seed) + ": pillowed box of " +
+                                         std::to_string(box.size()) + " cells in a 5x5x5 grid"});
   }
-  EXPECT_GT(nodes, 0);
+  EXPECT_GE(interior_nodes, 6 * 8);
 }
 
 // Per edge: the conjugacy class of the fan product, which a change of gauge keeps.
