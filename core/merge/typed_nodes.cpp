@@ -201,27 +201,19 @@ class Matcher {
   long steps_ = 0;
 };
 
-NodeConstraint make(NodeKind kind, int v, std::vector<int> far, int common, std::vector<AxisElement> els) {
-  NodeConstraint c;
-  c.kind = kind;
-  c.centre = v;
-  c.far = std::move(far);
-  c.common_tet = common;
-  c.elements = std::move(els);
-  return c;
-}
-
 // The sector counter-clockwise from boundary edge a to b, k quarter turns (eq. 5.9), in the
 // canonical targets of docs/formats.md: normal +z, b +x, a rot(z, -k) (+x).
 NodeConstraint sector(const TetMesh& m, int v, const StarEdge& a, const StarEdge& b, int k) {
   const SectorWalk w = sector_walk(m, v, a.far, b.far);
-  NodeConstraint c = make(NodeKind::sector, v, {a.far, b.far}, w.t1,
-                          {{w.t0, w.path, a.axis, Oct::rot(2, -k).apply(Dir::PosX)},
-                           {w.t0, w.path, kNormalAxis, Dir::PosZ},
-                           {w.t1, {}, b.axis, Dir::PosX},
-                           {w.t1, {}, kNormalAxis, Dir::PosZ}});
-  c.sector_quarters = k;
-  return c;
+  return {.kind = NodeKind::sector,
+          .centre = v,
+          .far = {a.far, b.far},
+          .common_tet = w.t1,
+          .sector_quarters = k,
+          .elements = {{w.t0, w.path, a.axis, Oct::rot(2, -k).apply(Dir::PosX)},
+                       {w.t0, w.path, kNormalAxis, Dir::PosZ},
+                       {w.t1, {}, b.axis, Dir::PosX},
+                       {w.t1, {}, kNormalAxis, Dir::PosZ}}};
 }
 
 // Two axes whose angle the type fixes: edge a (common chart: its tube) and edge b or the normal.
@@ -233,12 +225,13 @@ NodeConstraint pair(const MergeProblem& p, int v, const StarEdge& a, Dir ta, con
   if (b) {
     const bool tangent = ta == neg(tb);
     if (tangent) ea.target = Dir::PosX;
-    return make(tangent ? NodeKind::tangent : NodeKind::star, v, {a.far, b->far}, a.tube,
-                {ea, {b->tube, tree.path_to_root(b->tube), b->axis, tangent ? Dir::NegX : tb}});
+    return {.kind = tangent ? NodeKind::tangent : NodeKind::star, .centre = v, .far = {a.far, b->far},
+            .common_tet = a.tube, .elements = {ea, {b->tube, tree.path_to_root(b->tube), b->axis, tangent ? Dir::NegX : tb}}};
   }
   for (int t : tree.tets)
     if (p.tet_boundary[t] >= 0 && m.tets[t][p.tet_boundary[t] % 4] != v)
-      return make(NodeKind::normal, v, {a.far}, a.tube, {ea, {t, tree.path_to_root(t), kNormalAxis, tb}});
+      return {.kind = NodeKind::normal, .centre = v, .far = {a.far}, .common_tet = a.tube,
+              .elements = {ea, {t, tree.path_to_root(t), kNormalAxis, tb}}};
   throw Error(where + ": " + vert_name(v) + " has no boundary face in its star");
 }
 
@@ -293,7 +286,8 @@ NodeConstraint corner(const MergeProblem& p, int v, const StarEdge* sx[3], const
                   "; the geometry around the node does not show the corner");
     els.push_back({from, best_path, sx[i]->axis, target[i]});
   }
-  return make(NodeKind::corner, v, {sx[0]->far, sx[1]->far, sx[2]->far}, common, els);
+  return {.kind = NodeKind::corner, .centre = v, .far = {sx[0]->far, sx[1]->far, sx[2]->far}, .common_tet = common,
+          .elements = els};
 }
 
 }  // namespace
