@@ -186,6 +186,21 @@ TEST(GraphJson, Bad_edges_name_the_entry) {
   EXPECT_NE(error_of(path).find("edges[1]: index \"1/3\" is not a quarter-integer"), std::string::npos);
 }
 
+// One pillowed cell: eight I01 and eight I06 nodes inside. The matchings found from the graph
+// file satisfy the constraints --from-hex reads off the hexahedra (a solution of that system
+// too, so the same field up to gauge); --from-hex itself exceeds 20000 branches here.
+TEST(GraphJson, Matchings_of_a_pillowed_cell_satisfy_the_from_hex_constraints) {
+  const HexMesh grid = structured_grid(3, 3, 3);
+  const HexMesh hex = pillow(grid, {1 + 3 * (1 + 3 * 1)});
+  const HexMergeInput in = merge_problem_from_hex(hex);
+  const GraphInput g = read_graph_json(write_graph(in, hex, "pc"), table());
+  const MergeRun b = run_merge(g.problem);
+  ASSERT_EQ(b.matchings.status, MergeStatus::feasible) << first(b.matchings.unmet);
+  EXPECT_TRUE(b.violations.empty()) << first(b.violations);
+  const std::vector<Violation> bad = check_matchings(in.problem, b.matchings.matching);
+  EXPECT_TRUE(bad.empty()) << bad.size() << " from-hex constraints fail, " << first(bad);
+}
+
 TEST(GraphJsonCli, Write_graph_then_merge_it) {
   const auto dir = test::scratch_dir();
   const HexCells c = hex_edge_fan(5, 2);
