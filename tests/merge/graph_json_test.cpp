@@ -14,6 +14,7 @@
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_fixtures.h"
 #include "core/mesh/hex_mesh_io.h"
+#include "core/mesh/singularity_graph.h"
 #include "core/util/error.h"
 #include "core/util/random.h"
 #include "tests/support/cli_run.h"
@@ -199,6 +200,46 @@ TEST(GraphJson, Matchings_of_a_pillowed_cell_satisfy_the_from_hex_constraints) {
   EXPECT_TRUE(b.violations.empty()) << first(b.violations);
   const std::vector<Violation> bad = check_matchings(in.problem, b.matchings.matching);
   EXPECT_TRUE(bad.empty()) << bad.size() << " from-hex constraints fail, " << first(bad);
+}
+
+// Any tet mesh carrying the graph will do: the Kuhn split of a grid (6 tetrahedra per cube, on
+// the cube vertices only) has tetrahedra with two boundary faces, so the reader splits it (5.1),
+// and the corners and sectors come from the geometry of this mesh, not of a 24-split.
+TEST(GraphJson, A_coarse_tet_mesh_of_a_grid_is_split_and_merges_to_its_graph) {
+  const int n = 2;
+  const HexMesh hex = structured_grid(n, n, n);
+  auto id = [&](int i, int j, int k) { return i + (n + 1) * (j + (n + 1) * k); };
+  std::vector<std::array<int, 4>> tets;
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& pm : perms) {
+          int c[3] = {i, j, k};
+          std::array<int, 4> t{id(i, j, k), 0, 0, 0};
+          for (int s = 0; s < 3; ++s) ++c[pm[s]], t[s + 1] = id(c[0], c[1], c[2]);
+          tets.push_back(t);
+        }
+  const TetMesh m = build_tet_mesh(hex.points, tets);
+  const HexTopology topo = build_topology(hex);
+  nlohmann::json edges = nlohmann::json::array(), nodes = nlohmann::json::array();
+  for (int e = 0; e < topo.num_edges(); ++e)
+    if (edge_index_quarters(topo, e) != 0)
+      edges.push_back({{"v", {topo.edge_vertices[e][0], topo.edge_vertices[e][1]}}, {"index", "1/4"}});
+  for (const GraphNode& x : hex_graph_nodes(hex, table())) nodes.push_back({{"v", x.vertex}, {"type", x.type}});
+  EXPECT_EQ(nodes.size(), 8u);
+  const auto dir = test::scratch_dir();
+  write_text(dir / "kuhn.vtk", write_tet_mesh_vtk(m));
+  const nlohmann::json doc = {{"format", "hexable-graph"}, {"version", 1}, {"mesh", "kuhn.vtk"},
+                              {"edges", edges}, {"nodes", nodes}};
+  write_text(dir / "kuhn.json", doc.dump());
+  const GraphInput g = read_graph_json((dir / "kuhn.json").string(), table());
+  EXPECT_GT(g.splits, 0);
+  const MergeRun r = run_merge(g.problem);
+  ASSERT_EQ(r.matchings.status, MergeStatus::feasible) << first(r.matchings.unmet);
+  EXPECT_TRUE(r.violations.empty()) << first(r.violations);
+  EXPECT_TRUE(r.graph.matches) << r.graph.num_mismatches << " mismatches";
+  EXPECT_GE(r.graph.singular_edges, static_cast<int>(edges.size()));  // split arcs have more edges
 }
 
 TEST(GraphJsonCli, Write_graph_then_merge_it) {
