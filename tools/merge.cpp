@@ -53,7 +53,9 @@ void run(const Options& o) {
   } else if (ends_with(".ovm")) {
     p = read_libscof(o.input);
   } else if (ends_with(".json")) {
-    p = read_graph_json(o.input, VertexTypeTable::load(o.types)).problem;
+    GraphInput g = read_graph_json(o.input, VertexTypeTable::load(o.types));
+    p = std::move(g.problem);
+    hex.warnings = std::move(g.warnings);  // of the tet mesh file, reported like a hex mesh's
   } else {
     throw Error(o.input + ": give a libSCOF .ovm file, a graph .json file, or a hex mesh with --from-hex");
   }
