@@ -146,10 +146,11 @@ class Matcher {
   bool run() { return assign(0); }
   const std::vector<int>& match() const { return match_; }
   const std::vector<int>& slot() const { return slot_; }
+  bool gave_up() const { return steps_ > kMaxSteps; }
 
  private:
   bool assign(int i) {
-    if (++steps_ > 2000000) return false;
+    if (++steps_ > kMaxSteps) return false;
     if (i == static_cast<int>(ls_.size())) return boundary_order_fits();
     for (int s = 0; s < static_cast<int>(se_.size()); ++s) {
       if (used_[s] || se_[s].boundary != ls_[i].boundary || se_[s].index4 != ls_[i].index4) continue;
@@ -199,6 +200,7 @@ class Matcher {
   std::vector<int> slot_, match_;
   std::vector<char> used_;
   long steps_ = 0;
+  static constexpr long kMaxSteps = 2000000;
 };
 
 // The sector counter-clockwise from boundary edge a to b, k quarter turns (eq. 5.9), in the
@@ -306,9 +308,11 @@ void add_type_constraints(MergeProblem& p, int v, const VertexTypeEntry& type, c
   const std::vector<int> ring = boundary ? ring_singular_fars(m, v, se) : std::vector<int>{};
   Matcher matcher(type, ls, se, ring);
   if (!matcher.run())
-    throw Error(at + ": no assignment of its singular edges to the type's fits the geometry (the type's "
-                "all-singular triangles must be empty, positively oriented spherical triangles of edge "
-                "directions, and the boundary order must agree)");
+    throw Error(at + (matcher.gave_up()
+                          ? ": the search over assignments of its singular edges to the type's gave up"
+                          : ": no assignment of its singular edges to the type's fits the geometry (the type's "
+                            "all-singular triangles must be empty, positively oriented spherical triangles of edge "
+                            "directions, and the boundary order must agree)"));
   const std::vector<int>& match = matcher.match();
   const std::vector<int>& slot = matcher.slot();
   auto edge_of = [&](int x) { return &se[match[slot[x]]]; };
