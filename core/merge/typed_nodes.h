@@ -15,9 +15,11 @@
 //    singular edges (I02, I05: a straight arc) or exactly one interior singular edge at the
 //    boundary, the angle between them (or with the normal) read off the developed link, a
 //    relation that no dual path in the star can change.
-// Not derived: the relations of four or more interior singular edges spanning no all-singular
-// triangle (type I07, and boundary nodes with two or more interior singular edges outside the
-// corners); such nodes get their corners and sectors only.
+// Not derived (the system is then weaker than the type, never stronger): the relations of
+// interior singular edges that no all-singular triangle covers when there are more than two
+// (type I07, one boundary type), and the tie of interior singular edges to the normal at boundary
+// nodes with two or more of them (from_hex.cpp's star constraints have it); such nodes get their
+// corners and sectors only.
 #pragma once
 #include <string>
 
