@@ -44,7 +44,8 @@ void BM_CorrectSmoothRandomField(benchmark::State& state) {
   CorrectionReport r;
   for (auto _ : state) {
     OctField f = start;
-    r = correct_field(m, f, table());
+    TetMesh mesh = m;
+    r = correct_field(mesh, f, table());
     benchmark::DoNotOptimize(f);
   }
   state.counters["tets"] = m.num_tets();

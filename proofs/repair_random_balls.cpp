@@ -39,21 +39,22 @@ HEXABLE_CLAIM(repair_random_balls,
     const TetMesh m = build_tet_mesh(soup.points, soup.tets);
     for (std::uint64_t k = 0; k < 2; ++k) {
       const std::uint64_t seed = ctx.seed + k;
-      OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+      TetMesh mk = m;  // the correction edits the mesh (step 1)
+      OctField f = field_from_frames(mk, uniform_random_frames(mk.num_tets(), seed));
       CorrectionOptions opt;
       opt.decompose_candidates = h > 0.25 ? 4 : 0;  // step (3) costs seconds on the larger balls
-      const CorrectionReport r = correct_field(m, f, table, opt);
+      const CorrectionReport r = correct_field(mk, f, table, opt);
       const std::string where = "ball h=" + std::to_string(h).substr(0, 4) + " (" + std::to_string(m.num_tets()) +
                                 " tets), random seed " + std::to_string(seed);
       try {
-        validate(m, f);
+        validate(mk, f);
         v.check(true, "");
       } catch (const std::exception& e) {
         v.fail(where + ": " + e.what());
       }
       v.check(r.after.compound_edges <= r.before.compound_edges, where + ": compound edges grew");
       v.check(r.after.non_meshable_edges <= r.before.non_meshable_edges, where + ": non-meshable edges grew");
-      v.check(r.after == check_meshability(m, f, table).counts, where + ": final counts differ from a fresh check");
+      v.check(r.after == check_meshability(mk, f, table).counts, where + ": final counts differ from a fresh check");
       v.note(where + ": before " + line(r.before) + "; after " + line(r.after) + "; " +
              std::to_string(r.operations.at("split")) + " splits, " + std::to_string(r.operations.at("decompose")) +
              " detachments" + (opt.decompose_candidates ? "" : " (step 3 off)") + ", " +

@@ -1,14 +1,17 @@
 // `hexable repair FILE`: the frame field correction of thesis 7.4.1 (core/operations/
 // correction_driver.h) on a tet mesh with a field from the file or a seeded random one; counts
 // of non-meshable elements before and after, the operations done, the time. Progress on stderr.
+// Step (1) edits the mesh (collapses, splits), so `-o` writes the edited mesh with its field.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <span>
 #include <nlohmann/json.hpp>
 
 #include "core/field/random_field.h"
 #include "core/io/vtk_legacy.h"
+#include "core/mesh/tet_edit.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/operations/correction_driver.h"
 #include "core/util/error.h"
@@ -31,18 +34,38 @@ nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
           {"polar_wedges", c.polar_wedges}};
 }
 
-// The repaired field: frames and, per tetrahedron, the matching ids of its four half-faces
-// (docs/formats.md, "Repaired fields"), since the repair lives in the matchings.
-std::string write_repaired_vtk(const hexable::TetMesh& m, const hexable::OctField& f) {
+// The repaired mesh and field: the tetrahedra (edited by step 1) with frames and, per
+// tetrahedron, the matching ids of its four half-faces, then the feature cells with their
+// CellEntityIds (docs/formats.md, "Repaired fields"), since the repair lives in the matchings
+// and the mesh. Unused vertices (left by collapses) are dropped first.
+std::string write_repaired_vtk(hexable::TetMesh m, const hexable::OctField& f) {
+  hexable::compact_unused_vertices(m);
   hexable::io::VtkLegacy vtk;
   vtk.title = "hexable repaired octahedral field";
   vtk.points.assign(m.points.begin(), m.points.end());
-  for (const auto& t : m.tets) vtk.add_cell(10, t);
-  hexable::io::VtkArray frames{"frame", 4, {}}, matching{"matching", 4, {}};
-  for (const auto& q : f.frames) frames.values.insert(frames.values.end(), q.begin(), q.end());
-  for (const auto& r : f.matching) matching.values.push_back(r.id());
+  hexable::io::VtkArray frames{"frame", 4, {}}, matching{"matching", 4, {}}, ids{"CellEntityIds", 1, {}};
+  for (int t = 0; t < m.num_tets(); ++t) {
+    vtk.add_cell(10, m.tets[t]);
+    frames.values.insert(frames.values.end(), f.frames[t].begin(), f.frames[t].end());
+    for (int i = 0; i < 4; ++i) matching.values.push_back(f.matching[4 * t + i].id());
+    ids.values.push_back(0);
+  }
+  auto feature = [&](int type, std::span<const int> v, int tag) {
+    vtk.add_cell(type, v);
+    frames.values.insert(frames.values.end(), {1, 0, 0, 0});  // ignored on non-tetrahedra
+    matching.values.insert(matching.values.end(), {0, 0, 0, 0});
+    ids.values.push_back(tag);
+  };
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (m.tags.vertex[v] >= 0) feature(1, std::array<int, 1>{v}, m.tags.vertex[v]);
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (m.tags.edge[e] >= 0) feature(3, m.edges[e], m.tags.edge[e]);
+  for (int h = 0; h < m.num_half_faces(); ++h)
+    if (m.tags.half_face[h] >= 0 && (m.opposite[h] < 0 || h < m.opposite[h]))
+      feature(5, m.half_face_vertices(h), m.tags.half_face[h]);
   vtk.cell_data.push_back(std::move(frames));
   vtk.cell_data.push_back(std::move(matching));
+  vtk.cell_data.push_back(std::move(ids));
   return hexable::io::write_vtk_legacy(vtk);
 }
 
@@ -69,15 +92,17 @@ void run(const Options& o) {
   opt.smoothing_iterations = o.smoothing;
   opt.decompose_candidates = o.decompose;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
+  const int tets_before = in.mesh.num_tets();
   const auto t0 = std::chrono::steady_clock::now();
   const CorrectionReport r = correct_field(in.mesh, f, load_interior_signatures(o.vertex_types), opt);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  validate(in.mesh);
   validate(in.mesh, f);
   if (!o.out.empty()) cli::write_output(o.out, write_repaired_vtk(in.mesh, f), {o.file});
   nlohmann::ordered_json ops = nlohmann::ordered_json::object(), fails = nlohmann::ordered_json::object();
   for (const auto& [k, v] : r.operations) ops[k] = v;
   for (const auto& [k, v] : r.failures) fails[k] = v;
-  nlohmann::ordered_json j = {{"file", o.file}, {"tetrahedra", in.mesh.num_tets()}};
+  nlohmann::ordered_json j = {{"file", o.file}, {"tetrahedra", tets_before}, {"tetrahedra_after", in.mesh.num_tets()}};
   if (o.random || o.smooth) {
     j["frames"] = o.random ? "random" : "smooth-random";
     j["seed"] = o.random ? o.random : o.smooth;
@@ -95,7 +120,8 @@ void run(const Options& o) {
     std::cout << j.dump() << "\n";
     return;
   }
-  std::printf("%s: %d tetrahedra, %d rounds, %.2f s\n", o.file.c_str(), in.mesh.num_tets(), r.rounds, seconds);
+  std::printf("%s: %d tetrahedra (%d after), %d rounds, %.2f s\n", o.file.c_str(), tets_before, in.mesh.num_tets(),
+              r.rounds, seconds);
   for (const char* side : {"before", "after"})
     std::printf("  %-6s %d non-meshable edges, %d non-meshable vertices, %d zipper nodes, %d compound edges\n", side,
                 j[side]["non_meshable_edges"].get<int>(), j[side]["non_meshable_vertices"].get<int>(),
@@ -114,7 +140,7 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)");
   auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)");
   r->excludes(s);
-  sub.add_option("-o,--output", o->out, "Write the repaired field (frames + matchings) as legacy VTK");
+  sub.add_option("-o,--output", o->out, "Write the repaired mesh and field (frames, matchings, feature cells) as legacy VTK");
   sub.add_option("--rounds", o->rounds, "Maximum rounds of steps (1)-(5) (default 4)");
   sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");
   sub.add_option("--decompose-candidates", o->decompose,

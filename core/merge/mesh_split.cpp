@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "core/mesh/tet_edit.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -71,16 +72,7 @@ SplitResult split_for_merging(const SplitInput& in, int max_rounds) {
       const int a = k.first, b = k.second, mid = static_cast<int>(points.size());
       points.push_back({(points[a][0] + points[b][0]) / 2, (points[a][1] + points[b][1]) / 2,
                         (points[a][2] + points[b][2]) / 2});
-      const std::size_t n = tets.size();
-      for (std::size_t t = 0; t < n; ++t) {
-        auto& tv = tets[t];
-        const auto ia = std::find(tv.begin(), tv.end(), a), ib = std::find(tv.begin(), tv.end(), b);
-        if (ia == tv.end() || ib == tv.end()) continue;
-        std::array<int, 4> other = tv;
-        other[ia - tv.begin()] = mid;  // replacing one vertex in place keeps the orientation
-        tv[ib - tv.begin()] = mid;
-        tets.push_back(other);
-      }
+      split_tets_at_edge(tets, a, b, mid);
       const auto it = index.find(k);
       if (it != index.end()) {
         index[key(a, mid)] = it->second;

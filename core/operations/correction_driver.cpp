@@ -2,7 +2,11 @@
 
 #include <algorithm>
 
+#include "core/mesh/tet_edit.h"
 #include "core/operations/compound_split.h"
+#include "core/operations/edge_collapse.h"
+#include "core/operations/edge_sectors.h"
+#include "core/operations/feature_polar.h"
 #include "core/operations/frame_smoothing.h"
 #include "core/operations/node_decomposition.h"
 #include "core/operations/polar_wedge.h"
@@ -30,7 +34,110 @@ std::string counts_line(const MeshabilityCounts& c) {
          std::to_string(c.compound_edges) + " compound edges";
 }
 
-// Step (1): split every compound (or otherwise non-meshable) edge, open every polar sector wedge.
+int edge_defects(const TetMesh& m, const OctField& f, const std::vector<int>& edges) {
+  int d = 0;
+  for (int e : edges) d += edge_defect(m, f, e, edge_type(m, f, e)) != EdgeDefect::none;
+  return d;
+}
+
+std::vector<int> edges_at(const TetMesh& m, std::initializer_list<int> vs) {
+  std::vector<int> out;
+  for (int v : vs)
+    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
+      for (int e : m.tet_edges[m.vert_tets[k]])
+        if (m.edges[e][0] == v || m.edges[e][1] == v) out.push_back(e);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// Step (1a): interior compound edges collapsed where the conditions of edge_collapse.h allow
+// (7.4.1: "the invalid vertex number will be decreased by one upon success"), in batches of
+// collapses with disjoint regions (one rebuild each). A collapse is kept only when the edges at
+// the merged vertex have fewer defects than those at both ends before; edges touching the
+// boundary are left to the split of step (1b).
+int collapse_compound_edges(TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, Run& run) {
+  int done = 0;
+  for (int pass = 0; pass < 8; ++pass) {
+    std::vector<char> used(m.num_vertices(), 0);
+    std::vector<Collapse> batch;
+    std::vector<int> before;
+    for (int e = 0; e < m.num_edges(); ++e) {
+      if (now.edge[e] != EdgeDefect::compound) continue;
+      const int a = m.edges[e][0], b = m.edges[e][1];
+      if (m.vertex_boundary[a] || m.vertex_boundary[b]) continue;
+      std::string why;
+      for (int remove : {a, b}) {
+        const Collapse c{e, remove};
+        const std::vector<int> region = collapse_region(m, c);
+        if (std::any_of(region.begin(), region.end(), [&](int v) { return used[v]; })) {
+          why.clear();  // deferred to the next pass
+          break;
+        }
+        why = collapse_field_refusal(m, f, c);
+        if (!why.empty()) continue;
+        for (int v : region) used[v] = 1;
+        batch.push_back(c);
+        before.push_back(edge_defects(m, f, edges_at(m, {a, b})));
+        break;
+      }
+      if (!why.empty() && pass == 0) run.failed("collapse", why);
+    }
+    if (batch.empty()) break;
+    const TetMesh m0 = m;
+    const OctField f0 = f;
+    collapse_mesh_edges(m, f, batch);
+    std::vector<Collapse> kept;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const int b = m0.edges[batch[i].edge][0] == batch[i].remove ? m0.edges[batch[i].edge][1] : m0.edges[batch[i].edge][0];
+      if (edge_defects(m, f, edges_at(m, {b})) < before[i])
+        kept.push_back(batch[i]);
+      else
+        run.failed("collapse", edge_name(batch[i].edge) + ": the merged vertex " + vert_name(b) +
+                                   " would have as many edge defects as both ends had");
+    }
+    if (kept.size() != batch.size()) {
+      m = m0;
+      f = f0;
+      if (!kept.empty()) collapse_mesh_edges(m, f, kept);
+    }
+    done += static_cast<int>(kept.size());
+    run.r.operations["collapse"] += static_cast<int>(kept.size());
+    now = check_meshability(m, f, table);
+    if (kept.empty()) break;
+  }
+  return done;
+}
+
+// Step (1b): polar sector wedges of a single tetrahedron (a, b, c, d) have no triangle inside;
+// splitting the opposite edge {c, d} makes one, (a, b, mid), for the wedge repair of step (1c).
+int split_single_tet_wedges(TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, Run& run) {
+  std::vector<int> to_split;
+  for (int e = 0; e < m.num_edges(); ++e) {
+    if (now.edge[e] != EdgeDefect::polar_wedge) continue;
+    const int off = m.fan_offset[e], n = m.fan_size(e);
+    for (const EdgeSector& s : edge_sectors(m, f, e)) {
+      if (!s.aligned || s.valence != 0 || s.count != 1) continue;
+      const int t = m.fan_tets[off + s.first % n];
+      std::vector<int> cd;
+      for (int x : m.tets[t])
+        if (x != m.edges[e][0] && x != m.edges[e][1]) cd.push_back(x);
+      to_split.push_back(find_edge(m, cd[0], cd[1]));
+    }
+  }
+  if (to_split.empty()) return 0;
+  std::sort(to_split.begin(), to_split.end());
+  to_split.erase(std::unique(to_split.begin(), to_split.end()), to_split.end());
+  TetEdit edit = split_edges(m, to_split);
+  f = transfer_field(f, edit);
+  m = std::move(edit.mesh);
+  run.r.operations["wedge_split"] += static_cast<int>(to_split.size());
+  now = check_meshability(m, f, table);
+  return static_cast<int>(to_split.size());
+}
+
+// Step (1c): split every remaining non-meshable edge (compound_split.h), open every polar sector
+// wedge with a triangle inside (polar_wedge.h).
 int meshable_edges(const TetMesh& m, OctField& f, const Meshability& now, Run& run) {
   int done = 0;
   for (int e = 0; e < m.num_edges(); ++e) {
@@ -48,6 +155,31 @@ int meshable_edges(const TetMesh& m, OctField& f, const Meshability& now, Run& r
       run.failed(op, o.reason);
     }
   }
+  return done;
+}
+
+// Step (2): feature-feature polar sectors (feature_polar.h), at vertices on feature curves in id
+// order; twice at most per vertex (an interior feature surface has a sector on each side).
+int feature_polar(TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, Run& run, int& left) {
+  std::vector<char> on_curve(m.num_vertices(), 0);
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (m.tags.edge[e] >= 0) on_curve[m.edges[e][0]] = on_curve[m.edges[e][1]] = 1;
+  int done = 0;
+  left = 0;
+  for (int v = 0; v < static_cast<int>(on_curve.size()); ++v) {
+    if (!on_curve[v]) continue;
+    for (int k = 0; k < 2 && feature_polar_sectors(m, f, v) > 0; ++k) {
+      const RepairOutcome o = repair_feature_polar_sector(m, f, v);
+      if (!o.repaired) {
+        run.failed("feature_polar", o.reason);
+        break;
+      }
+      ++done;
+    }
+    left += feature_polar_sectors(m, f, v);
+  }
+  run.r.operations["feature_polar"] += done;
+  if (done) now = check_meshability(m, f, table);
   return done;
 }
 
@@ -89,10 +221,10 @@ int zipper_nodes(const TetMesh& m, OctField& f, const Meshability& now, Run& run
 
 }  // namespace
 
-CorrectionReport correct_field(const TetMesh& m, OctField& f, const SignatureTable& table,
+CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& table,
                                const CorrectionOptions& options) {
   CorrectionReport r;
-  for (const char* k : {"split", "collapse", "polar_wedge", "feature_polar", "decompose", "constrained_polar",
+  for (const char* k : {"split", "collapse", "wedge_split", "polar_wedge", "feature_polar", "decompose", "constrained_polar",
                         "zip", "unzip", "polar_sector", "smoothing_sweeps"})
     r.operations[k] = 0;
   Run run{r, options};
@@ -101,20 +233,27 @@ CorrectionReport correct_field(const TetMesh& m, OctField& f, const SignatureTab
   run.say("before: " + counts_line(r.before));
   for (r.rounds = 0; r.rounds < options.max_rounds;) {
     ++r.rounds;
+    const int collapsed = options.collapse ? collapse_compound_edges(m, f, table, now, run) : 0;
+    const int wedge_splits = options.split_wedges ? split_single_tet_wedges(m, f, table, now, run) : 0;
     const int split = meshable_edges(m, f, now, run);
-    run.say("round " + std::to_string(r.rounds) + " step (1): " + std::to_string(split) +
-            " edges split or polar wedges opened");
     if (split) now = check_meshability(m, f, table);
+    run.say("round " + std::to_string(r.rounds) + " step (1): " + std::to_string(collapsed) +
+            " compound edges collapsed, " + std::to_string(wedge_splits) + " single-tetrahedron wedges split, " +
+            std::to_string(split) + " edges split or polar wedges opened");
+    int polar_left = 0;
+    const int polar = options.feature_polar ? feature_polar(m, f, table, now, run, polar_left) : 0;
+    run.say("round " + std::to_string(r.rounds) + " step (2): " + std::to_string(polar) +
+            " feature-feature polar sectors opened, " + std::to_string(polar_left) + " left");
     const int decomposed = options.decompose_candidates > 0 ? decompose_nodes(m, f, table, now, run) : 0;
     if (decomposed) now = check_meshability(m, f, table);
     run.say("round " + std::to_string(r.rounds) + " step (3): " + std::to_string(decomposed) +
-            " arcs detached from nodes; steps (2) and (4): not implemented, " +
+            " arcs detached from nodes; step (4): not implemented, " +
             std::to_string(now.counts.non_meshable_vertices - now.counts.zipper_nodes) +
             " non-meshable vertices other than zipper nodes left");
     const int zipped = zipper_nodes(m, f, now, run);
     run.say("round " + std::to_string(r.rounds) + " step (5): " + std::to_string(zipped) + " zipper nodes zipped");
     if (zipped) now = check_meshability(m, f, table);
-    if (split + decomposed + zipped == 0) break;
+    if (collapsed + split + polar + decomposed + zipped == 0) break;
   }
   if (options.smoothing_iterations > 0) {
     smooth_frames_fixed_matchings(m, f, options.smoothing_iterations);

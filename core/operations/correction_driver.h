@@ -1,17 +1,21 @@
 // The frame field correction of thesis 7.4.1, steps (1)-(5) in that order, without the
 // geometric relocation and remeshing of 7.4.2:
-//  (1) meshable edges: compound edges are split (compound_split.h), polar sector wedges opened
-//      (polar_wedge.h); the collapse alternative [LLX+12] is not implemented;
-//  (2) feature-feature polar sectors: not implemented;
+//  (1) meshable edges: interior compound edges are collapsed where the collapse conditions
+//      allow (edge_collapse.h, [LLX+12]; in batches of disjoint collapses, each kept only when
+//      the merged vertex has fewer edge defects than both ends had), the others and every edge
+//      touching the boundary are split into admissible ones (compound_split.h, [JHW+14]);
+//      polar sector wedges of a single tetrahedron get the mesh split that puts a triangle
+//      inside them, then every wedge is opened (polar_wedge.h);
+//  (2) feature-feature polar sectors: opened by unzipping a -1/4 arc into them (feature_polar.h);
 //  (3) singular node decomposition: arcs detached from non-meshable vertices other than zipper
 //      nodes (node_decomposition.h, a restricted form); detaching zipper nodes not implemented;
 //  (4) constrained polar sectors: not implemented;
 //  (5) zipper nodes: strategy S1, zipping the two arcs entirely (zipper_zip.h); S2 and S3 are not
 //      implemented.
 // Then, if asked, Algorithm 5 re-optimises the frames with the new matchings fixed. Rounds
-// repeat (1), (3) and (5) until a round repairs nothing. Feature tags constrain the operations: no
-// disk contains a feature face, and split edges avoid feature curves. Deterministic: elements
-// are visited in id order, one thread.
+// repeat the steps until a round repairs nothing. Feature tags constrain the operations: no
+// disk contains a feature face, split edges avoid feature curves, collapses keep to the
+// features (tet_edit.h). Deterministic: elements are visited in id order, one thread.
 #pragma once
 #include <functional>
 #include <map>
@@ -26,6 +30,9 @@ struct CorrectionOptions {
   int max_rounds = 4;
   int smoothing_iterations = 0;  // Algorithm 5 sweeps after the topological steps
   int decompose_candidates = 4;  // step (3): detachments tried per vertex; 0 skips the step
+  bool collapse = true;          // step (1): collapse interior compound edges before splitting
+  bool split_wedges = true;      // step (1): split single-tetrahedron polar wedges, then open them
+  bool feature_polar = true;     // step (2): open feature-feature polar sectors
   std::function<void(const std::string&)> progress;  // one line per step, may be empty
 };
 
@@ -37,7 +44,11 @@ struct CorrectionReport {
   int rounds = 0;
 };
 
-CorrectionReport correct_field(const TetMesh& m, OctField& f, const SignatureTable& table,
+// The mesh is changed by step (1) (edge collapses and splits, core/mesh/tet_edit.h): `m` (with
+// its feature tags, m.tags) and `f` are replaced by the edited mesh and the transferred field.
+// Vertex ids stay valid (a collapsed vertex is left unused until compact_unused_vertices());
+// tetrahedron, edge and half-face ids change.
+CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& table,
                                const CorrectionOptions& options = {});
 
 }  // namespace hexable

@@ -132,7 +132,7 @@ TEST(ZipperZip, ReportsWhyANodeWithoutAStripCannotBeZipped) {
 
 TEST(CorrectionDriver, RemovesTheCompoundEdgesOfACompoundCutAndCountsOperations) {
   Cut z = cut(4, {Vec3{1.5, 1.5, 1.5}, Vec3{1.5, 1.5, 2}, Vec3{2, 2, 2}}, Oct::from_id(12));
-  const TetMesh& m = z.split.mesh;
+  TetMesh& m = z.split.mesh;
   std::vector<std::string> lines;
   CorrectionOptions o;
   o.progress = [&](const std::string& s) { lines.push_back(s); };

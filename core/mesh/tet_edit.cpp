@@ -1,0 +1,346 @@
+#include "core/mesh/tet_edit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/util/error.h"
+
+namespace hexable {
+
+namespace {
+
+using Pair = std::pair<int, int>;
+Pair pair_of(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+// The tetrahedra being edited, with the provenance of each and of its four half-faces.
+struct Draft {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 4>> tets;
+  std::vector<int> source;
+  std::vector<std::array<FaceSource, 4>> faces;
+  std::vector<int> vertex_tag;
+  std::map<Pair, int> edge_tag;  // curve tags by vertex pair
+};
+
+Draft draft_of(const TetMesh& m) {
+  Draft d{m.points, m.tets, {}, {}, m.tags.vertex, {}};
+  d.source.resize(m.num_tets());
+  d.faces.resize(m.num_tets());
+  for (int t = 0; t < m.num_tets(); ++t) {
+    d.source[t] = t;
+    for (int i = 0; i < 4; ++i) d.faces[t][i] = {4 * t + i, -1};
+  }
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (m.tags.edge[e] >= 0) d.edge_tag[pair_of(m.edges[e][0], m.edges[e][1])] = m.tags.edge[e];
+  return d;
+}
+
+TetEdit rebuild(const TetMesh& m, Draft d) {
+  std::vector<std::string> warnings;
+  TetEdit out;
+  out.mesh = build_tet_mesh(std::move(d.points), std::move(d.tets), &warnings);
+  // The edits keep every tetrahedron positively oriented, so build_tet_mesh() reorders none and
+  // the local face indices of the provenance stay right.
+  if (!warnings.empty()) throw Error("tet edit: " + warnings.front());
+  TetMesh& n = out.mesh;
+  out.tet_source = std::move(d.source);
+  out.face_source.resize(n.num_half_faces());
+  for (int t = 0; t < n.num_tets(); ++t)
+    for (int i = 0; i < 4; ++i) {
+      const FaceSource s = d.faces[t][i];
+      out.face_source[4 * t + i] = s;
+      n.tags.half_face[4 * t + i] = s.half_face >= 0 ? m.tags.half_face[s.half_face] : -1;
+    }
+  n.tags.vertex = std::move(d.vertex_tag);
+  n.tags.vertex.resize(n.num_vertices(), -1);
+  for (int e = 0; e < n.num_edges(); ++e) {
+    const auto it = d.edge_tag.find(pair_of(n.edges[e][0], n.edges[e][1]));
+    if (it != d.edge_tag.end()) n.tags.edge[e] = it->second;
+  }
+  return out;
+}
+
+template <class T>
+std::vector<T> sorted_unique(std::vector<T> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+template <class T>
+std::size_t common(const std::vector<T>& x, const std::vector<T>& y) {
+  std::vector<T> both;
+  std::set_intersection(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(both));
+  return both.size();
+}
+
+// The link of vertex v as sorted vertex, edge and triangle lists; the boundary is coned to the
+// virtual vertex `omega`.
+struct Link {
+  std::vector<int> vertices;
+  std::vector<Pair> edges;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+Link vertex_link(const TetMesh& m, int v, int omega) {
+  Link l;
+  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
+    const int t = m.vert_tets[k];
+    const int i = static_cast<int>(std::find(m.tets[t].begin(), m.tets[t].end(), v) - m.tets[t].begin());
+    auto f = m.half_face_vertices(4 * t + i);
+    for (int x : f) l.vertices.push_back(x);
+    for (int j = 0; j < 3; ++j) l.edges.push_back(pair_of(f[j], f[(j + 1) % 3]));
+    std::sort(f.begin(), f.end());
+    l.triangles.push_back(f);
+    for (int j = 0; j < 4; ++j) {
+      if (j == i || m.opposite[4 * t + j] >= 0) continue;
+      // A boundary face (v, x, y): the cone adds omega, (x, omega), (y, omega), (x, y, omega).
+      std::array<int, 3> g = {omega, -1, -1};
+      int s = 1;
+      for (int x : m.half_face_vertices(4 * t + j))
+        if (x != v) g[s++] = x;
+      l.vertices.push_back(omega);
+      l.edges.push_back(pair_of(g[1], omega));
+      l.edges.push_back(pair_of(g[2], omega));
+      std::sort(g.begin(), g.end());
+      l.triangles.push_back(g);
+    }
+  }
+  l.vertices = sorted_unique(std::move(l.vertices));
+  l.edges = sorted_unique(std::move(l.edges));
+  l.triangles = sorted_unique(std::move(l.triangles));
+  return l;
+}
+
+// |Lk(ab)|: the third vertices of the faces containing e and the opposite edges of its
+// tetrahedra, n of each for a fan of n; an open fan adds one vertex, omega, and the edges
+// (c, omega) of its two boundary faces.
+std::size_t edge_link_vertices(const TetMesh& m, int e) { return m.fan_size(e) + 2 * m.edge_boundary[e]; }
+std::size_t edge_link_edges(const TetMesh& m, int e) { return m.fan_size(e) + 2 * m.edge_boundary[e]; }
+
+double longest_edge(const std::array<Vec3, 4>& p) {
+  double l = 0;
+  for (const auto& e : kTetEdge) l = std::max(l, norm(sub(p[e[1]], p[e[0]])));
+  return l;
+}
+
+bool tagged(const std::vector<int>& tags, int i) { return tags[i] >= 0; }
+
+}  // namespace
+
+void split_tets_at_edge(std::vector<std::array<int, 4>>& tets, int a, int b, int mid, std::vector<int>* twin_of) {
+  const std::size_t n = tets.size();
+  for (std::size_t t = 0; t < n; ++t) {
+    auto& tv = tets[t];
+    const auto ia = std::find(tv.begin(), tv.end(), a), ib = std::find(tv.begin(), tv.end(), b);
+    if (ia == tv.end() || ib == tv.end()) continue;
+    std::array<int, 4> twin = tv;
+    twin[ia - tv.begin()] = mid;
+    tv[ib - tv.begin()] = mid;
+    tets.push_back(twin);
+    if (twin_of) twin_of->push_back(static_cast<int>(t));
+  }
+}
+
+TetEdit split_edges(const TetMesh& m, const std::vector<int>& edges) {
+  Draft d = draft_of(m);
+  std::vector<int> mids;
+  for (int e : edges) {
+    if (e < 0 || e >= m.num_edges()) throw Error("edge split: " + edge_name(e) + " out of range");
+    const int a = m.edges[e][0], b = m.edges[e][1], mid = static_cast<int>(d.points.size());
+    const Vec3 &pa = d.points[a], &pb = d.points[b];
+    d.points.push_back({(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2});
+    const std::size_t first = d.tets.size();
+    std::vector<int> twin_of;
+    split_tets_at_edge(d.tets, a, b, mid, &twin_of);
+    if (twin_of.empty()) throw Error("edge split: " + edge_name(e) + " was already split");
+    for (std::size_t k = 0; k < twin_of.size(); ++k) {
+      const int t = twin_of[k], twin = static_cast<int>(first + k);
+      d.source.push_back(d.source[t]);
+      d.faces.push_back(d.faces[t]);
+      // The new inner face {mid, c, d}: opposite a in the slot half, opposite b in the twin.
+      for (int i = 0; i < 4; ++i) {
+        if (d.tets[t][i] == a) d.faces[t][i] = {};
+        if (d.tets[twin][i] == b) d.faces[twin][i] = {};
+      }
+    }
+    const auto it = d.edge_tag.find(pair_of(a, b));
+    if (it != d.edge_tag.end()) {
+      const int tag = it->second;
+      d.edge_tag.erase(it);
+      d.edge_tag[pair_of(a, mid)] = tag;
+      d.edge_tag[pair_of(mid, b)] = tag;
+    }
+    mids.push_back(mid);
+  }
+  TetEdit out = rebuild(m, std::move(d));
+  out.new_vertices = std::move(mids);
+  return out;
+}
+
+std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
+  const int e = c.edge;
+  if (e < 0 || e >= m.num_edges()) return edge_name(e) + " out of range";
+  const int a = c.remove, b = m.edges[e][0] == a ? m.edges[e][1] : m.edges[e][0];
+  const std::string what = edge_name(e) + " (" + vert_name(a) + " into " + vert_name(b) + "): ";
+  if (m.edges[e][0] != a && m.edges[e][1] != a) return what + vert_name(a) + " is not an end of the edge";
+  if (tagged(m.tags.vertex, a)) return what + vert_name(a) + " is a feature point";
+  if (m.vertex_boundary[a] && !m.edge_boundary[e]) return what + "a boundary vertex would move into the interior";
+  // Feature curves and surfaces at a.
+  std::vector<int> curve_tags, surface_tags, fan_surface_tags;
+  int curve_edges = 0;
+  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k) {
+    const int t = m.vert_tets[k];
+    for (int x : m.tet_edges[t])
+      if ((m.edges[x][0] == a || m.edges[x][1] == a) && tagged(m.tags.edge, x)) curve_tags.push_back(x);
+    for (int i = 0; i < 4; ++i)
+      if (m.tets[t][i] != a && tagged(m.tags.half_face, 4 * t + i)) surface_tags.push_back(m.tags.half_face[4 * t + i]);
+  }
+  curve_tags = sorted_unique(std::move(curve_tags));
+  curve_edges = static_cast<int>(curve_tags.size());
+  if (curve_edges > 0) {
+    if (!tagged(m.tags.edge, e)) return what + vert_name(a) + " is on a feature curve and the edge is not";
+    if (curve_edges != 2) return what + vert_name(a) + " is an end or a junction of feature curves";
+    for (int x : curve_tags)
+      if (m.tags.edge[x] != m.tags.edge[e]) return what + vert_name(a) + " is where two feature curves meet";
+  }
+  const int off = m.fan_offset[e], n = m.fan_size(e);
+  for (int k = 0; k < n; ++k) {
+    const int x = m.fan_exit[off + k];
+    if (tagged(m.tags.half_face, x)) fan_surface_tags.push_back(m.tags.half_face[x]);
+  }
+  if (m.edge_boundary[e]) fan_surface_tags.push_back(m.tags.half_face[m.fan_entry_boundary[e]]);
+  surface_tags = sorted_unique(std::move(surface_tags));
+  fan_surface_tags = sorted_unique(std::move(fan_surface_tags));
+  for (int s : surface_tags)
+    if (!std::binary_search(fan_surface_tags.begin(), fan_surface_tags.end(), s))
+      return what + vert_name(a) + " is on feature surface " + std::to_string(s) + " and the edge is not";
+  // Merged faces and edges of each tetrahedron of the fan.
+  for (int k = 0; k < n; ++k) {
+    const int t = m.fan_tets[off + k];
+    int ha = -1, hb = -1;  // the faces opposite b (containing a) and opposite a
+    for (int i = 0; i < 4; ++i) {
+      if (m.tets[t][i] == b) ha = 4 * t + i;
+      if (m.tets[t][i] == a) hb = 4 * t + i;
+    }
+    if (m.opposite[ha] < 0 || m.opposite[hb] < 0)
+      return what + "merged faces of " + tet_name(t) + " disagree: one is on the boundary";
+    if (m.tags.half_face[ha] != m.tags.half_face[hb])
+      return what + "merged faces of " + tet_name(t) + " carry different surface tags";
+    for (int x : m.tets[t]) {
+      if (x == a || x == b) continue;
+      const int ea = find_edge(m, a, x), eb = find_edge(m, b, x);
+      if (tagged(m.tags.edge, ea) && tagged(m.tags.edge, eb))
+        return what + "merged edges " + edge_name(ea) + " and " + edge_name(eb) + " are both on feature curves";
+    }
+  }
+  // Link condition.
+  const int omega = m.num_vertices();
+  const Link la = vertex_link(m, a, omega), lb = vertex_link(m, b, omega);
+  if (common(la.vertices, lb.vertices) != edge_link_vertices(m, e) ||
+      common(la.edges, lb.edges) != edge_link_edges(m, e) ||
+      common(la.triangles, lb.triangles) != 0)
+    return what + "the link condition fails (the collapse would pinch the mesh)";
+  // Orientation of the tetrahedra that stay.
+  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k) {
+    const int t = m.vert_tets[k];
+    if (std::find(m.tets[t].begin(), m.tets[t].end(), b) != m.tets[t].end()) continue;
+    std::array<Vec3, 4> p;
+    for (int i = 0; i < 4; ++i) p[i] = m.points[m.tets[t][i] == a ? b : m.tets[t][i]];
+    const double l = longest_edge(p);
+    if (!(tet_signed_volume(p[0], p[1], p[2], p[3]) > 1e-12 * l * l * l))
+      return what + tet_name(t) + " would be inverted or flat";
+  }
+  return {};
+}
+
+std::vector<int> collapse_region(const TetMesh& m, const Collapse& c) {
+  std::vector<int> out;
+  for (int v : m.edges[c.edge])
+    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
+      for (int x : m.tets[m.vert_tets[k]]) out.push_back(x);
+  return sorted_unique(std::move(out));
+}
+
+TetEdit collapse_edges(const TetMesh& m, const std::vector<Collapse>& collapses) {
+  std::vector<char> used(m.num_vertices(), 0), deleted(m.num_tets(), 0);
+  std::vector<int> target(m.num_vertices());
+  for (int v = 0; v < m.num_vertices(); ++v) target[v] = v;
+  Draft d = draft_of(m);
+  for (const Collapse& c : collapses) {
+    const std::string why = collapse_refusal(m, c);
+    if (!why.empty()) throw Error("edge collapse: " + why);
+    for (int v : collapse_region(m, c)) {
+      if (used[v]) throw Error("edge collapse: " + edge_name(c.edge) + " overlaps an earlier collapse at " + vert_name(v));
+      used[v] = 1;
+    }
+    const int a = c.remove, b = m.edges[c.edge][0] == a ? m.edges[c.edge][1] : m.edges[c.edge][0];
+    target[a] = b;
+    const int off = m.fan_offset[c.edge];
+    for (int k = 0; k < m.fan_size(c.edge); ++k) {
+      const int t = m.fan_tets[off + k];
+      deleted[t] = 1;
+      int ha = -1, hb = -1;
+      for (int i = 0; i < 4; ++i) {
+        if (m.tets[t][i] == b) ha = 4 * t + i;
+        if (m.tets[t][i] == a) hb = 4 * t + i;
+      }
+      // The neighbours across the merged faces now face each other through t.
+      const int na = m.opposite[ha], nb = m.opposite[hb];
+      d.faces[na / 4][na % 4].through = hb;
+      d.faces[nb / 4][nb % 4].through = ha;
+    }
+  }
+  Draft out{d.points, {}, {}, {}, d.vertex_tag, {}};
+  for (int t = 0; t < m.num_tets(); ++t) {
+    if (deleted[t]) continue;
+    std::array<int, 4> tv = m.tets[t];
+    for (int& x : tv) x = target[x];
+    out.tets.push_back(tv);
+    out.source.push_back(t);
+    out.faces.push_back(d.faces[t]);
+  }
+  for (const auto& [p, tag] : d.edge_tag) {
+    const Pair q = pair_of(target[p.first], target[p.second]);
+    if (q.first != q.second) out.edge_tag[q] = tag;  // merged edges: at most one of them is tagged
+  }
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (target[v] != v) out.vertex_tag[v] = -1;
+  return rebuild(m, std::move(out));
+}
+
+std::vector<int> compact_unused_vertices(TetMesh& m) {
+  std::vector<int> map(m.num_vertices(), -1);
+  for (const auto& t : m.tets)
+    for (int v : t) map[v] = 0;
+  std::vector<Vec3> points;
+  std::vector<int> vertex_tag;
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (map[v] == 0) {
+      map[v] = static_cast<int>(points.size());
+      points.push_back(m.points[v]);
+      vertex_tag.push_back(m.tags.vertex[v]);
+    }
+  if (static_cast<int>(points.size()) == m.num_vertices()) {
+    for (int v = 0; v < m.num_vertices(); ++v) map[v] = v;
+    return map;
+  }
+  std::vector<std::array<int, 4>> tets = m.tets;
+  for (auto& t : tets)
+    for (int& v : t) v = map[v];
+  std::map<Pair, int> edge_tag;
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (m.tags.edge[e] >= 0) edge_tag[pair_of(map[m.edges[e][0]], map[m.edges[e][1]])] = m.tags.edge[e];
+  const std::vector<int> face_tag = m.tags.half_face;
+  m = build_tet_mesh(std::move(points), std::move(tets));
+  m.tags.vertex = std::move(vertex_tag);
+  m.tags.half_face = face_tag;  // tetrahedra keep their order and their vertex order
+  for (int e = 0; e < m.num_edges(); ++e) {
+    const auto it = edge_tag.find(pair_of(m.edges[e][0], m.edges[e][1]));
+    if (it != edge_tag.end()) m.tags.edge[e] = it->second;
+  }
+  return map;
+}
+
+}  // namespace hexable

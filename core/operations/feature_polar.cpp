@@ -1,0 +1,224 @@
+#include "core/operations/feature_polar.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/field/edge_type.h"
+#include "core/mesh/tet_edit.h"
+#include "core/operations/disk_twist.h"
+#include "core/operations/edge_collapse.h"
+#include "core/operations/meshability.h"
+
+namespace hexable {
+
+namespace {
+
+bool surface_face(const TetMesh& m, int h) { return m.opposite[h] < 0 || m.tags.half_face[h] >= 0; }
+
+bool curve_edge(const TetMesh& m, int a, int b) {
+  const int e = find_edge(m, a, b);
+  return e >= 0 && m.tags.edge[e] >= 0;
+}
+
+// The outward vertex order of h rotated to start at v.
+std::array<int, 3> from_vertex(const TetMesh& m, int h, int v) {
+  auto f = m.half_face_vertices(h);
+  std::rotate(f.begin(), std::find(f.begin(), f.end(), v), f.end());
+  return f;
+}
+
+double angle_at(const TetMesh& m, int v, int p, int q) {
+  const Vec3 a = sub(m.points[p], m.points[v]), b = sub(m.points[q], m.points[v]);
+  return std::atan2(norm(cross(a, b)), dot(a, b));
+}
+
+// The face of tetrahedron t other than `cur` that contains v and x.
+int other_face(const TetMesh& m, int t, int cur, int v, int x) {
+  for (int i = 0; i < 4; ++i) {
+    const int h = 4 * t + i, y = m.tets[t][i];
+    if (h != cur && y != v && y != x) return h;
+  }
+  return -1;
+}
+
+Vec3 in_plane(Vec3 d, Dir normal) {
+  d[dir_axis(normal)] = 0;
+  return d;
+}
+
+FeatureSector walk_sector(const TetMesh& m, const OctField& f, int v, int h0) {
+  FeatureSector s;
+  s.faces.push_back(h0);
+  const auto first = from_vertex(m, h0, v);
+  const Vec3 normal = m.half_face_normal(h0);
+  double angle = angle_at(m, v, first[1], first[2]);
+  Oct r = Oct::identity();
+  int h = h0, x = first[2];
+  for (int steps = 0; !curve_edge(m, v, x) && steps < 64; ++steps) {
+    // Around {v, x} on this side to the next surface face.
+    int t = h / 4, cur = h;
+    for (int guard = 0; guard < 64; ++guard) {
+      const int g = other_face(m, t, cur, v, x);
+      if (surface_face(m, g)) {
+        h = g;
+        break;
+      }
+      const int o = m.opposite[g];
+      r = f.matching[g] * r;
+      angle -= twist(f.frames[t], f.frames[o / 4], f.matching[o], normal);
+      t = o / 4;
+      cur = o;
+    }
+    s.faces.push_back(h);
+    const auto tri = from_vertex(m, h, v);
+    angle += angle_at(m, v, tri[1], tri[2]);
+    x = tri[2];
+  }
+  const int t0 = h0 / 4, t1 = h / 4;
+  const Dir n0 = closest_dir(rotate_inverse(f.frames[t0], m.half_face_normal(h0)));
+  const Dir n1 = closest_dir(rotate_inverse(f.frames[t1], m.half_face_normal(h)));
+  const Dir d0 = closest_dir(in_plane(rotate_inverse(f.frames[t0], sub(m.points[first[1]], m.points[v])), n0));
+  const Dir d1 = closest_dir(in_plane(rotate_inverse(f.frames[t1], sub(m.points[x], m.points[v])), n1));
+  const Dir moved = r.apply(d0);
+  if (dir_axis(moved) == dir_axis(n1) || dir_axis(d0) == dir_axis(n0)) {
+    s.aligned = false;
+    return s;
+  }
+  int quarter = 0;
+  if (moved == d1)
+    quarter = 0;
+  else if (dir_axis(moved) == dir_axis(d1))
+    quarter = 2;
+  else
+    quarter = dot(cross(dir_vector(moved), dir_vector(d1)), dir_vector(n1)) > 0 ? 1 : 3;
+  s.valence = nearest_valence(angle, quarter, 0);
+  return s;
+}
+
+void set_face(const TetMesh& m, OctField& f, int h, Oct r) {
+  f.matching[h] = r;
+  f.matching[m.opposite[h]] = r.inverse();
+}
+
+bool off_features(const TetMesh& m, int y) {
+  if (m.vertex_boundary[y] || m.tags.vertex[y] >= 0) return false;
+  for (int k = m.vert_offset[y]; k < m.vert_offset[y + 1]; ++k) {
+    const int t = m.vert_tets[k];
+    for (int i = 0; i < 4; ++i)
+      if (m.tets[t][i] != y && m.tags.half_face[4 * t + i] >= 0) return false;
+    for (int e : m.tet_edges[t])
+      if ((m.edges[e][0] == y || m.edges[e][1] == y) && m.tags.edge[e] >= 0) return false;
+  }
+  return true;
+}
+
+int defects(const TetMesh& m, const OctField& f, const std::array<int, 3>& edges) {
+  int d = 0;
+  for (int e : edges) d += edge_defect(m, f, e, edge_type(m, f, e)) != EdgeDefect::none;
+  return d;
+}
+
+// The twist of one triangle (v, x, y) inside the polar sector `s` that opens it; false if none.
+bool twist_inside(const TetMesh& m, OctField& f, int v, const FeatureSector& s, RepairOutcome& out) {
+  const int polar = feature_polar_sectors(m, f, v);
+  int tried = 0, best_h = -1, best_score = -1;
+  Oct best_r;
+  for (std::size_t i = 1; i < s.faces.size(); ++i) {
+    const int x = from_vertex(m, s.faces[i], v)[1];  // the inner edge {v, x_i}
+    const int e = find_edge(m, v, x);
+    if (edge_type(m, f, e).kind != EdgeKind::regular) continue;
+    for (int k = m.fan_offset[e]; k < m.fan_offset[e + 1]; ++k) {
+      const int h = m.fan_exit[k];
+      if (surface_face(m, h)) continue;
+      const auto tri = m.half_face_vertices(h);
+      int y = -1;
+      for (int z : tri)
+        if (z != v && z != x) y = z;
+      if (!off_features(m, y)) continue;
+      ++tried;
+      const std::array<int, 3> edges = half_face_edges(m, h);
+      const Oct saved = f.matching[h];
+      for (int id = 1; id < Oct::order; ++id) {
+        set_face(m, f, h, saved * Oct::from_id(id).inverse());
+        if (feature_polar_sectors(m, f, v) < polar && defects(m, f, edges) == 0) {
+          const EdgeType arc = edge_type(m, f, find_edge(m, v, y));
+          const int score = arc.kind == EdgeKind::admissible && arc.index4 == -1 ? 1 : 0;
+          if (score > best_score) best_score = score, best_h = h, best_r = f.matching[h];
+        }
+        set_face(m, f, h, saved);
+      }
+    }
+  }
+  if (best_h < 0) {
+    out.reason = vert_name(v) + ": " +
+                 (tried == 0 ? std::string("no non-feature triangle on a regular edge inside the polar sector with its "
+                                           "third vertex off the features")
+                             : std::to_string(tried) + " triangles tried, no twist opens the sector with meshable edges");
+    return false;
+  }
+  set_face(m, f, best_h, best_r);
+  for (int e : half_face_edges(m, best_h)) out.changed_edges.push_back(e);
+  return true;
+}
+
+}  // namespace
+
+std::vector<FeatureSector> feature_sectors(const TetMesh& m, const OctField& f, int v) {
+  std::vector<FeatureSector> out;
+  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
+    const int t = m.vert_tets[k];
+    for (int i = 0; i < 4; ++i) {
+      const int h = 4 * t + i;
+      if (m.tets[t][i] == v || !surface_face(m, h)) continue;
+      if (curve_edge(m, v, from_vertex(m, h, v)[1])) out.push_back(walk_sector(m, f, v, h));
+    }
+  }
+  return out;
+}
+
+int feature_polar_sectors(const TetMesh& m, const OctField& f, int v) {
+  int n = 0;
+  for (const FeatureSector& s : feature_sectors(m, f, v)) n += s.aligned && s.valence == 0;
+  return n;
+}
+
+RepairOutcome repair_feature_polar_sector(TetMesh& m, OctField& f, int v) {
+  RepairOutcome out;
+  if (v < 0 || v >= m.num_vertices()) {
+    out.reason = vert_name(v) + " out of range";
+    return out;
+  }
+  auto polar = [&] {
+    for (const FeatureSector& s : feature_sectors(m, f, v))
+      if (s.aligned && s.valence == 0) return s;
+    return FeatureSector{};
+  };
+  FeatureSector s = polar();
+  if (s.faces.empty()) {
+    out.reason = vert_name(v) + " has no feature-feature polar sector";
+    return out;
+  }
+  const TetMesh m0 = m;
+  const OctField f0 = f;
+  if (s.faces.size() == 1) {
+    // No inner edge: split the outer edge of the single triangle to make one.
+    const auto tri = from_vertex(m, s.faces[0], v);
+    split_mesh_edge(m, f, find_edge(m, tri[1], tri[2]));
+    s = polar();
+    if (s.faces.size() < 2) {
+      m = m0;
+      f = f0;
+      out.reason = vert_name(v) + ": the split did not give the polar sector an inner edge";
+      return out;
+    }
+  }
+  if (!twist_inside(m, f, v, s, out)) {
+    m = m0;
+    f = f0;
+    return out;
+  }
+  out.repaired = true;
+  return out;
+}
+
+}  // namespace hexable

@@ -1,0 +1,137 @@
+// Edge split and collapse on tet meshes with feature tags (core/mesh/tet_edit.h): each collapse
+// condition refuses the case it is for, with a reason naming it; allowed edits rebuild a valid
+// mesh; the raw split is the one chart merging uses (core/merge/mesh_split.cpp).
+#include <gtest/gtest.h>
+
+#include "core/field/oct_field.h"
+#include "core/mesh/tet_edit.h"
+#include "core/operations/edge_collapse.h"
+#include "tests/operations/feature_cube.h"
+
+namespace {
+
+using namespace hexable;
+using hexable::test::feature_cube;
+using hexable::test::vertex_at;
+
+OctField regular_field(const HexSplit& s) { return field_from_frames(s.mesh, s.frames); }
+
+std::string refusal(const TetMesh& m, const Vec3& a, const Vec3& b) {
+  const int va = vertex_at(m, a), vb = vertex_at(m, b);
+  const int e = find_edge(m, va, vb);
+  EXPECT_GE(e, 0) << "no edge between the points";
+  return collapse_refusal(m, {e, va});
+}
+
+}  // namespace
+
+TEST(TetEdit, RawSplitCutsEveryFanTetrahedronInTwoKeepingOrientation) {
+  std::vector<std::array<int, 4>> tets = {{0, 1, 2, 3}, {0, 1, 3, 4}, {2, 3, 4, 5}};
+  std::vector<int> twin_of;
+  split_tets_at_edge(tets, 0, 1, 9, &twin_of);
+  ASSERT_EQ(tets.size(), 5u);
+  EXPECT_EQ(twin_of, (std::vector<int>{0, 1}));
+  EXPECT_EQ(tets[0], (std::array<int, 4>{0, 9, 2, 3}));
+  EXPECT_EQ(tets[3], (std::array<int, 4>{9, 1, 2, 3}));
+  EXPECT_EQ(tets[2], (std::array<int, 4>{2, 3, 4, 5}));
+}
+
+TEST(TetEdit, SplitKeepsTagsOnHalvesAndLeavesInnerFacesUntagged) {
+  const HexSplit s = feature_cube(1);
+  const TetMesh& m = s.mesh;
+  const int a = vertex_at(m, {0, 0, 0}), b = vertex_at(m, {1, 0, 0});
+  const int e = find_edge(m, a, b);
+  ASSERT_GE(m.tags.edge[e], 0);
+  const TetEdit edit = split_edges(m, {e});
+  const TetMesh& n = edit.mesh;
+  validate(n);
+  const int mid = edit.new_vertices[0];
+  EXPECT_EQ(n.num_tets(), m.num_tets() + m.fan_size(e));
+  EXPECT_EQ(n.tags.edge[find_edge(n, a, mid)], m.tags.edge[e]);
+  EXPECT_EQ(n.tags.edge[find_edge(n, mid, b)], m.tags.edge[e]);
+  EXPECT_EQ(n.tags.vertex[mid], -1);
+  int inner = 0;
+  for (int h = 0; h < n.num_half_faces(); ++h)
+    if (edit.face_source[h].half_face < 0) {
+      ++inner;
+      EXPECT_EQ(n.tags.half_face[h], -1);
+      EXPECT_GE(n.opposite[h], 0);
+    }
+  EXPECT_EQ(inner, 2 * m.fan_size(e));
+  for (int h = 0; h < n.num_half_faces(); ++h)
+    if (n.opposite[h] < 0) EXPECT_GT(n.tags.half_face[h], 0) << half_face_name(h);
+}
+
+TEST(TetEdit, CollapseRefusesTheOnlyTetrahedronByTheLinkCondition) {
+  const TetMesh m = build_tet_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2, 3}});
+  const std::string why = collapse_refusal(m, {find_edge(m, 0, 1), 0});
+  EXPECT_NE(why.find("link condition"), std::string::npos) << why;
+}
+
+TEST(TetEdit, CollapseRefusesFeaturePointsBoundaryToInteriorAndCrossingCurves) {
+  const HexSplit s = feature_cube(2);
+  const TetMesh& m = s.mesh;
+  EXPECT_NE(refusal(m, {0, 0, 0}, {1, 0, 0}).find("feature point"), std::string::npos);
+  // A face centre of the boundary into the centre of its hexahedron.
+  EXPECT_NE(refusal(m, {0.5, 0.5, 0}, {0.5, 0.5, 0.5}).find("into the interior"), std::string::npos);
+  // A vertex on a cube edge (a feature curve) into a face centre, across the curve.
+  EXPECT_NE(refusal(m, {1, 0, 0}, {0.5, 0.5, 0}).find("feature curve"), std::string::npos);
+  // A vertex inside a cube side into the centre of an adjacent hexahedron.
+  EXPECT_NE(refusal(m, {1, 1, 0}, {0.5, 0.5, 0.5}).find("into the interior"), std::string::npos);
+}
+
+TEST(TetEdit, CollapseRefusesLeavingAnInteriorFeatureSurface) {
+  const HexSplit s = feature_cube(2, 0, 1);
+  const TetMesh& m = s.mesh;
+  // (1, 1, 1) lies on the interior plane x == 1; the centre (0.5, 0.5, 0.5) does not.
+  const std::string why = refusal(m, {1, 1, 1}, {0.5, 0.5, 0.5});
+  EXPECT_NE(why.find("feature surface 7"), std::string::npos) << why;
+  // Within the plane: the face centre (1, 0.5, 0.5) is on it too.
+  const std::string within = refusal(m, {1, 1, 1}, {1, 0.5, 0.5});
+  EXPECT_EQ(within.find("feature surface"), std::string::npos) << within;
+}
+
+TEST(TetEdit, InteriorCollapseRebuildsAValidMeshAndLeavesTheVertexUnused) {
+  const HexSplit s = feature_cube(2);
+  TetMesh m = s.mesh;
+  OctField f = regular_field(s);
+  const int a = vertex_at(m, {0.5, 0.5, 0.5}), b = vertex_at(m, {1, 0.5, 0.5});
+  const int e = find_edge(m, a, b);
+  const int fan = m.fan_size(e);
+  const RepairOutcome o = collapse_mesh_edge(m, f, {e, a});
+  ASSERT_TRUE(o.repaired) << o.reason;
+  validate_mesh_and_field(m, f);
+  EXPECT_EQ(m.num_tets(), s.mesh.num_tets() - fan);
+  EXPECT_EQ(m.vert_offset[a + 1] - m.vert_offset[a], 0);
+  const int before = m.num_vertices();
+  const std::vector<int> map = compact_unused_vertices(m);
+  EXPECT_EQ(map[a], -1);
+  EXPECT_EQ(m.num_vertices(), before - 1);
+  validate(m);
+  EXPECT_EQ(m.tags.vertex[map[vertex_at(s.mesh, {0, 0, 0})]], s.mesh.tags.vertex[vertex_at(s.mesh, {0, 0, 0})]);
+}
+
+TEST(TetEdit, CollapseAlongAFeatureCurveKeepsTheCurve) {
+  const HexSplit s = feature_cube(2);
+  TetMesh m = s.mesh;
+  OctField f = regular_field(s);
+  const int a = vertex_at(m, {1, 0, 0}), b = vertex_at(m, {2, 0, 0});
+  const int curve = m.tags.edge[find_edge(m, a, b)];
+  const RepairOutcome o = collapse_mesh_edge(m, f, {find_edge(m, a, b), a});
+  if (!o.repaired) {
+    // Only the geometry may refuse here: the feature conditions allow a collapse along a curve.
+    EXPECT_EQ(o.reason.find("feature"), std::string::npos) << o.reason;
+    return;
+  }
+  validate_mesh_and_field(m, f);
+  const int c = vertex_at(m, {0, 0, 0});
+  EXPECT_EQ(m.tags.edge[find_edge(m, c, b)], curve);
+}
+
+TEST(TetEdit, CollapseOfAFlatteningEdgeIsRefused) {
+  const HexSplit s = feature_cube(2);
+  const TetMesh& m = s.mesh;
+  // An interior hex vertex into a cell centre: tetrahedra on the far faces flip or flatten.
+  const std::string why = refusal(m, {1, 1, 1}, {0.5, 0.5, 0.5});
+  EXPECT_NE(why.find("inverted or flat"), std::string::npos) << why;
+}

@@ -1,0 +1,123 @@
+// Mesh-changing edits with a field (core/operations/edge_collapse.h), property-tested on a split
+// 2x2x2 hex grid with feature tags (tests/operations/feature_cube.h) and random fields (hex-induced
+// frames perturbed, smooth random, uniform random; core/field/random_field.h): after every split
+// and every collapse the mesh, field and features are valid (validate_mesh_and_field), a refused
+// collapse leaves them untouched, and the singularity graph away from the operation is unchanged.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "core/field/edge_type.h"
+#include "core/field/random_field.h"
+#include "core/operations/edge_collapse.h"
+#include "tests/operations/feature_cube.h"
+
+namespace {
+
+using namespace hexable;
+
+const HexSplit& cube() {
+  static const HexSplit s = test::feature_cube(2, 0.15);
+  return s;
+}
+
+OctField random_field(const HexSplit& s, int kind, std::uint64_t seed) {
+  const TetMesh& m = s.mesh;
+  switch (kind) {
+    case 0:
+      return field_from_frames(m, perturbed_frames(s.frames, 0.6, seed));
+    case 1:
+      return field_from_frames(m, smooth_random_frames(m, seed));
+    default:
+      return field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+  }
+}
+
+using Pair = std::pair<int, int>;
+Pair pair_of(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+std::map<Pair, EdgeType> types_by_pair(const TetMesh& m, const OctField& f) {
+  std::map<Pair, EdgeType> out;
+  const std::vector<EdgeType> t = edge_types(m, f);
+  for (int e = 0; e < m.num_edges(); ++e) out[pair_of(m.edges[e][0], m.edges[e][1])] = t[e];
+  return out;
+}
+
+bool same_type(const EdgeType& x, const EdgeType& y) {
+  return x.kind == y.kind && x.index4 == y.index4 && x.valence == y.valence && x.boundary == y.boundary;
+}
+
+}  // namespace
+
+RC_GTEST_PROP(EdgeEdits, Edge_split_keeps_a_valid_mesh_and_field, ()) {
+  const HexSplit& s = cube();
+  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
+  TetMesh m = s.mesh;
+  OctField f = random_field(s, *rc::gen::inRange(0, 3), seed);
+  const auto before = types_by_pair(m, f);
+  const int e = *rc::gen::inRange(0, m.num_edges());
+  const int a = m.edges[e][0], b = m.edges[e][1];
+  const RepairOutcome o = split_mesh_edge(m, f, e);
+  RC_ASSERT(o.repaired);
+  validate_mesh_and_field(m, f);
+  const int mid = m.num_vertices() - 1;
+  const auto after = types_by_pair(m, f);
+  // {a, b} becomes two edges, and each face of its fan gets an edge {mid, c}.
+  RC_ASSERT(after.size() == before.size() + 1 + static_cast<std::size_t>(s.mesh.fan_size(e)) +
+                                (s.mesh.edge_boundary[e] ? 1 : 0));
+  for (const auto& [p, t] : before) {
+    if (p == pair_of(a, b)) {
+      RC_ASSERT(same_type(after.at(pair_of(a, mid)), t));
+      RC_ASSERT(same_type(after.at(pair_of(mid, b)), t));
+    } else {
+      RC_ASSERT(same_type(after.at(p), t));
+    }
+  }
+  for (const auto& [p, t] : after)
+    if ((p.first == mid || p.second == mid) && p != pair_of(a, mid) && p != pair_of(mid, b))
+      RC_ASSERT(t.kind == EdgeKind::regular);
+}
+
+RC_GTEST_PROP(EdgeEdits, Edge_collapse_keeps_a_valid_mesh_and_field, ()) {
+  const HexSplit& s = cube();
+  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
+  TetMesh m = s.mesh;
+  OctField f = random_field(s, *rc::gen::inRange(0, 3), seed);
+  const int e = *rc::gen::inRange(0, m.num_edges());
+  const int a = m.edges[e][*rc::gen::inRange(0, 2)], b = m.edges[e][0] == a ? m.edges[e][1] : m.edges[e][0];
+  const OctField f0 = f;
+  const auto before = types_by_pair(m, f);
+  std::vector<char> near(m.num_vertices(), 0);  // the vertices of the star of a
+  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k)
+    for (int x : m.tets[m.vert_tets[k]]) near[x] = 1;
+  const RepairOutcome o = collapse_mesh_edge(m, f, {e, a});
+  if (!o.repaired) {
+    RC_ASSERT(!o.reason.empty());
+    RC_ASSERT(m.tets == s.mesh.tets);
+    RC_ASSERT(f.matching == f0.matching);
+    RC_TAG("refused");
+    return;
+  }
+  RC_TAG("collapsed");
+  validate_mesh_and_field(m, f);
+  const auto after = types_by_pair(m, f);
+  for (const auto& [p, t] : before) {
+    if (p == pair_of(a, b)) continue;
+    const Pair q = pair_of(p.first == a ? b : p.first, p.second == a ? b : p.second);
+    const EdgeType& u = after.at(q);
+    if (q != p && before.count(q)) {
+      // Merged edges {a, c} and {b, c}: the type of the singular one of the two.
+      const EdgeType& other = before.at(q);
+      const EdgeKind k = t.kind != EdgeKind::regular ? t.kind : other.kind;
+      if (!t.boundary && !other.boundary && !u.boundary) RC_ASSERT(u.kind == k);
+      continue;
+    }
+    if (!near[p.first] && !near[p.second]) {
+      RC_ASSERT(same_type(u, t));  // away from the operation: untouched
+    } else if (!t.boundary) {
+      RC_ASSERT(u.kind == t.kind);  // in the star of a: the same holonomy class
+    }
+  }
+}
