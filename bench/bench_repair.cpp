@@ -10,6 +10,7 @@
 #include "core/mesh/hex_fixtures.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/operations/correction_driver.h"
+#include "core/operations/edge_collapse.h"
 
 namespace {
 using namespace hexable;
@@ -53,6 +54,51 @@ void BM_CorrectSmoothRandomField(benchmark::State& state) {
   state.counters["after_bad_vertices"] = r.after.non_meshable_vertices;
 }
 BENCHMARK(BM_CorrectSmoothRandomField)->Arg(6)->Arg(10)->Arg(23)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// One mesh edit with its field transfer (core/operations/edge_collapse.h): the rebuild of the
+// whole mesh dominates, so the time grows with the mesh, not the edit. The driver batches
+// disjoint collapses into one rebuild.
+void BM_EdgeSplitWithField(benchmark::State& state) {
+  const TetMesh& m0 = grid(static_cast<int>(state.range(0))).mesh;
+  const OctField f0 = field_from_frames(m0, smooth_random_frames(m0, 7));
+  const int e = m0.num_edges() / 2;
+  for (auto _ : state) {
+    TetMesh m = m0;
+    OctField f = f0;
+    benchmark::DoNotOptimize(split_mesh_edge(m, f, e));
+  }
+  state.counters["tets"] = m0.num_tets();
+}
+BENCHMARK(BM_EdgeSplitWithField)->Arg(6)->Arg(10)->Arg(23)->Unit(benchmark::kMillisecond);
+
+void BM_EdgeCollapseWithField(benchmark::State& state) {
+  const HexSplit& s = grid(static_cast<int>(state.range(0)));
+  const TetMesh& m0 = s.mesh;
+  const OctField f0 = field_from_frames(m0, s.frames);
+  // The first interior hex edge whose collapse is allowed.
+  Collapse c;
+  for (int e = 0; e < m0.num_edges() && c.edge < 0; ++e)
+    if (!m0.edge_boundary[e] && collapse_field_refusal(m0, f0, {e, m0.edges[e][0]}).empty()) c = {e, m0.edges[e][0]};
+  for (auto _ : state) {
+    TetMesh m = m0;
+    OctField f = f0;
+    benchmark::DoNotOptimize(collapse_mesh_edge(m, f, c));
+  }
+  state.counters["tets"] = m0.num_tets();
+}
+BENCHMARK(BM_EdgeCollapseWithField)->Arg(6)->Arg(10)->Arg(23)->Unit(benchmark::kMillisecond);
+
+void BM_CollapseConditions(benchmark::State& state) {
+  const HexSplit& s = grid(static_cast<int>(state.range(0)));
+  const OctField f = field_from_frames(s.mesh, s.frames);
+  for (auto _ : state) {
+    int allowed = 0;
+    for (int e = 0; e < s.mesh.num_edges(); ++e) allowed += collapse_field_refusal(s.mesh, f, {e, s.mesh.edges[e][0]}).empty();
+    benchmark::DoNotOptimize(allowed);
+  }
+  state.counters["edges"] = s.mesh.num_edges();
+}
+BENCHMARK(BM_CollapseConditions)->Arg(6)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -188,21 +188,19 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
   if (tagged(m.tags.vertex, a)) return what + vert_name(a) + " is a feature point";
   if (m.vertex_boundary[a] && !m.edge_boundary[e]) return what + "a boundary vertex would move into the interior";
   // Feature curves and surfaces at a.
-  std::vector<int> curve_tags, surface_tags, fan_surface_tags;
-  int curve_edges = 0;
+  std::vector<int> curve_edges, surface_tags, fan_surface_tags;
   for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k) {
     const int t = m.vert_tets[k];
     for (int x : m.tet_edges[t])
-      if ((m.edges[x][0] == a || m.edges[x][1] == a) && tagged(m.tags.edge, x)) curve_tags.push_back(x);
+      if ((m.edges[x][0] == a || m.edges[x][1] == a) && tagged(m.tags.edge, x)) curve_edges.push_back(x);
     for (int i = 0; i < 4; ++i)
       if (m.tets[t][i] != a && tagged(m.tags.half_face, 4 * t + i)) surface_tags.push_back(m.tags.half_face[4 * t + i]);
   }
-  curve_tags = sorted_unique(std::move(curve_tags));
-  curve_edges = static_cast<int>(curve_tags.size());
-  if (curve_edges > 0) {
+  curve_edges = sorted_unique(std::move(curve_edges));
+  if (!curve_edges.empty()) {
     if (!tagged(m.tags.edge, e)) return what + vert_name(a) + " is on a feature curve and the edge is not";
-    if (curve_edges != 2) return what + vert_name(a) + " is an end or a junction of feature curves";
-    for (int x : curve_tags)
+    if (curve_edges.size() != 2) return what + vert_name(a) + " is an end or a junction of feature curves";
+    for (int x : curve_edges)
       if (m.tags.edge[x] != m.tags.edge[e]) return what + vert_name(a) + " is where two feature curves meet";
   }
   const int off = m.fan_offset[e], n = m.fan_size(e);
@@ -216,6 +214,13 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
   for (int s : surface_tags)
     if (!std::binary_search(fan_surface_tags.begin(), fan_surface_tags.end(), s))
       return what + vert_name(a) + " is on feature surface " + std::to_string(s) + " and the edge is not";
+  // Link condition.
+  const int omega = m.num_vertices();
+  const Link la = vertex_link(m, a, omega), lb = vertex_link(m, b, omega);
+  if (common(la.vertices, lb.vertices) != edge_link_vertices(m, e) ||
+      common(la.edges, lb.edges) != edge_link_edges(m, e) ||
+      common(la.triangles, lb.triangles) != 0)
+    return what + "the link condition fails (the collapse would pinch the mesh)";
   // Merged faces and edges of each tetrahedron of the fan.
   for (int k = 0; k < n; ++k) {
     const int t = m.fan_tets[off + k];
@@ -235,13 +240,6 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
         return what + "merged edges " + edge_name(ea) + " and " + edge_name(eb) + " are both on feature curves";
     }
   }
-  // Link condition.
-  const int omega = m.num_vertices();
-  const Link la = vertex_link(m, a, omega), lb = vertex_link(m, b, omega);
-  if (common(la.vertices, lb.vertices) != edge_link_vertices(m, e) ||
-      common(la.edges, lb.edges) != edge_link_edges(m, e) ||
-      common(la.triangles, lb.triangles) != 0)
-    return what + "the link condition fails (the collapse would pinch the mesh)";
   // Orientation of the tetrahedra that stay.
   for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k) {
     const int t = m.vert_tets[k];

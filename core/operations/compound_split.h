@@ -1,5 +1,6 @@
 // Splitting a compound singular edge into two admissible ones (thesis 7.3.2 after [JHW+14];
-// 7.4.1 step 1). Every compound monodromy is a product of two admissible ones, so unzipping an
+// 7.4.1 step 1; the driver collapses interior compound edges first, edge_collapse.h, and splits
+// those the collapse conditions refuse and those touching the boundary). Every compound monodromy is a product of two admissible ones, so unzipping an
 // admissible arc out of the compound edge e1 across one incident triangle (the disk D; its
 // other two edges e2, e3 become the unzipped arc through the triangle's third vertex) leaves e1
 // admissible (triangle_twist.h does the search and keeps the field's non-meshable edge count

@@ -57,8 +57,8 @@ RepairOutcome split_mesh_edge(TetMesh& m, OctField& f, int e) {
 }
 
 std::string collapse_field_refusal(const TetMesh& m, const OctField& f, const Collapse& c) {
-  std::string why = collapse_refusal(m, c);
-  if (!why.empty()) return why;
+  if (c.edge < 0 || c.edge >= m.num_edges() || (m.edges[c.edge][0] != c.remove && m.edges[c.edge][1] != c.remove))
+    return collapse_refusal(m, c);  // names the bad argument
   const int a = c.remove, b = kept_end(m, c), off = m.fan_offset[c.edge];
   std::vector<int> third;
   for (int k = 0; k < m.fan_size(c.edge); ++k)
@@ -72,7 +72,7 @@ std::string collapse_field_refusal(const TetMesh& m, const OctField& f, const Co
       return edge_name(c.edge) + " (" + vert_name(a) + " into " + vert_name(b) + "): merged edges " + edge_name(ea) +
              " and " + edge_name(eb) + " are both singular (their matchings disagree)";
   }
-  return {};
+  return collapse_refusal(m, c);
 }
 
 RepairOutcome collapse_mesh_edge(TetMesh& m, OctField& f, const Collapse& c) {

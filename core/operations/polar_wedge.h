@@ -6,7 +6,8 @@
 // removes the wedge without adding non-meshable edges on the triangle. Applied edge by edge:
 // a wedge along a long feature arc gets one small arc per edge (the thesis unzips one arc
 // along the whole wedge; the zigzag this leaves is for 7.4.2). A wedge of a single tetrahedron
-// has no triangle inside and would need the edge split of the thesis, not implemented.
+// has no triangle inside: the driver's step (1) first splits its edge opposite the wedge edge
+// (core/mesh/tet_edit.h), which makes one, as the thesis's splitting does.
 #pragma once
 #include "core/field/oct_field.h"
 #include "core/operations/repair_outcome.h"

@@ -45,6 +45,14 @@ std::map<Pair, EdgeType> types_by_pair(const TetMesh& m, const OctField& f) {
   return out;
 }
 
+// Interior edges: the conjugacy class of the holonomy (admissible or compound, angle).
+std::map<Pair, OctClass> classes_by_pair(const TetMesh& m, const OctField& f) {
+  std::map<Pair, OctClass> out;
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (!m.edge_boundary[e]) out[pair_of(m.edges[e][0], m.edges[e][1])] = holonomy(m, f, e).cls();
+  return out;
+}
+
 bool same_type(const EdgeType& x, const EdgeType& y) {
   return x.kind == y.kind && x.index4 == y.index4 && x.valence == y.valence && x.boundary == y.boundary;
 }
@@ -70,7 +78,10 @@ RC_GTEST_PROP(EdgeEdits, Edge_split_keeps_a_valid_mesh_and_field, ()) {
   for (const auto& [p, t] : before) {
     if (p == pair_of(a, b)) {
       RC_ASSERT(same_type(after.at(pair_of(a, mid)), t));
-      RC_ASSERT(same_type(after.at(pair_of(mid, b)), t));
+      // {mid, b} is stored from b (ids increase along edges), the reverse of {a, b}; the type of
+      // a boundary edge under a field that is not boundary aligned depends on that direction
+      // (its edge axis is read in the last chart of the fan), so only interior ones compare.
+      if (!t.boundary) RC_ASSERT(same_type(after.at(pair_of(mid, b)), t));
     } else {
       RC_ASSERT(same_type(after.at(p), t));
     }
@@ -89,6 +100,7 @@ RC_GTEST_PROP(EdgeEdits, Edge_collapse_keeps_a_valid_mesh_and_field, ()) {
   const int a = m.edges[e][*rc::gen::inRange(0, 2)], b = m.edges[e][0] == a ? m.edges[e][1] : m.edges[e][0];
   const OctField f0 = f;
   const auto before = types_by_pair(m, f);
+  const auto before_class = classes_by_pair(m, f);
   std::vector<char> near(m.num_vertices(), 0);  // the vertices of the star of a
   for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k)
     for (int x : m.tets[m.vert_tets[k]]) near[x] = 1;
@@ -103,21 +115,27 @@ RC_GTEST_PROP(EdgeEdits, Edge_collapse_keeps_a_valid_mesh_and_field, ()) {
   RC_TAG("collapsed");
   validate_mesh_and_field(m, f);
   const auto after = types_by_pair(m, f);
+  const auto after_class = classes_by_pair(m, f);
   for (const auto& [p, t] : before) {
     if (p == pair_of(a, b)) continue;
     const Pair q = pair_of(p.first == a ? b : p.first, p.second == a ? b : p.second);
     const EdgeType& u = after.at(q);
+    const int other_end = p.first == b ? p.second : p.second == b ? p.first : -1;
+    if (other_end >= 0 && before.count(pair_of(a, other_end))) continue;  // {b, c} merged: checked from {a, c}
     if (q != p && before.count(q)) {
-      // Merged edges {a, c} and {b, c}: the type of the singular one of the two.
-      const EdgeType& other = before.at(q);
-      const EdgeKind k = t.kind != EdgeKind::regular ? t.kind : other.kind;
-      if (!t.boundary && !other.boundary && !u.boundary) RC_ASSERT(u.kind == k);
+      // Merged edges {a, c} and {b, c}: the holonomy class of the singular one of the two.
+      if (!t.boundary && !before.at(q).boundary && !u.boundary) {
+        const OctClass k = before_class.at(p) != OctClass::identity ? before_class.at(p) : before_class.at(q);
+        RC_ASSERT(after_class.at(q) == k);
+      }
       continue;
     }
     if (!near[p.first] && !near[p.second]) {
       RC_ASSERT(same_type(u, t));  // away from the operation: untouched
     } else if (!t.boundary) {
-      RC_ASSERT(u.kind == t.kind);  // in the star of a: the same holonomy class
+      // In the star of a the holonomy class is kept (the valence, read from dihedral angles,
+      // may change with the moved vertex, and with it the index of a regular holonomy).
+      RC_ASSERT(after_class.at(q) == before_class.at(p));
     }
   }
 }

@@ -6,6 +6,7 @@
 // inner edge) and the driver's step (2) too.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/operations/correction_driver.h"
@@ -89,8 +90,16 @@ TEST(FeaturePolar, DriverStepTwoOpensIt) {
   CorrectionOptions o;
   o.decompose_candidates = 0;
   o.max_rounds = 1;
+  std::vector<std::string> lines;
+  o.progress = [&](const std::string& s) { lines.push_back(s); };
   const CorrectionReport r = correct_field(z.m, z.f, kTable, o);
   validate_mesh_and_field(z.m, z.f);
   EXPECT_EQ(r.operations.at("feature_polar"), 1);
-  EXPECT_EQ(feature_polar_sectors(z.m, z.f, z.v), 0);
+  // Step (5) may zip the arc made here back into the sector (S1 on the zipper node it leaves at
+  // y): the count left is read right after step (2).
+  const auto step2 = std::find_if(lines.begin(), lines.end(), [](const std::string& s) {
+    return s.find("step (2)") != std::string::npos;
+  });
+  ASSERT_NE(step2, lines.end());
+  EXPECT_NE(step2->find("1 feature-feature polar sectors opened, 0 left"), std::string::npos) << *step2;
 }

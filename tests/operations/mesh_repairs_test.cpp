@@ -4,6 +4,8 @@
 // sector wedge of a single tetrahedron before opening it.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/field/edge_type.h"
 #include "core/operations/correction_driver.h"
 #include "core/operations/disk_twist.h"
@@ -20,17 +22,24 @@ using hexable::test::vertex_at;
 
 const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
-// The strip between the boundary y == 0 and the line x == 2 in the plane y == 2, twisted by a
-// compound element: the line becomes a compound arc.
-struct CompoundArc {
-  StripGrid g{1, 0, 2};
-  TetMesh m = g.mesh();
-  OctField f = field_from_frames(m, g.split.frames);
-  CompoundArc() {
-    const std::vector<int> disk = g.strip(0, 2);
-    const DiskSection s = disk_section(m, f, disk, 0, Oct::from_id(12));
-    EXPECT_TRUE(s.failure.empty()) << s.failure;
-    apply_disk_section(m, f, s);
+// Two triangles (c, f, p) and (c, p, g) of the hexahedron [1, 2]^3 of a 4x4x4 split grid (c its
+// centre, f and g the centres of its faces z == 2 and x == 2, p = (2, 2, 2)), twisted by a
+// compound element: the four edges of the disk boundary become compound, the inner {c, p} stays
+// regular.
+struct CompoundDisk {
+  HexSplit s = [] {
+    const HexCells h = hex_grid(4, 4, 4);
+    return split_hexes(h.points, h.hexes);
+  }();
+  TetMesh m = s.mesh;
+  OctField f = field_from_frames(m, s.frames);
+  int c = vertex_at(m, {1.5, 1.5, 1.5}), fz = vertex_at(m, {1.5, 1.5, 2}), p = vertex_at(m, {2, 2, 2}),
+      gx = vertex_at(m, {2, 1.5, 1.5});
+  CompoundDisk() {
+    const std::vector<int> disk = {oriented_half_face(m, c, fz, p), oriented_half_face(m, c, p, gx)};
+    const DiskSection d = disk_section(m, f, disk, 0, Oct::from_id(12));
+    EXPECT_TRUE(d.failure.empty()) << d.failure;
+    apply_disk_section(m, f, d);
   }
 };
 
@@ -43,18 +52,19 @@ int compound_edges(const TetMesh& m, const OctField& f) {
 }  // namespace
 
 TEST(MeshRepairs, CollapsingACompoundEdgeShortensItsArc) {
-  CompoundArc c;
-  const int a = vertex_at(c.m, {2, 2, 1}), b = vertex_at(c.m, {2, 2, 2});
-  const int e = find_edge(c.m, a, b);
-  ASSERT_EQ(edge_type(c.m, c.f, e).kind, EdgeKind::compound);
-  const int before = compound_edges(c.m, c.f);
-  const RepairOutcome o = collapse_mesh_edge(c.m, c.f, {e, a});
+  CompoundDisk z;
+  const int e = find_edge(z.m, z.c, z.fz);
+  ASSERT_EQ(edge_type(z.m, z.f, e).kind, EdgeKind::compound);
+  ASSERT_EQ(compound_edges(z.m, z.f), 4);
+  const RepairOutcome o = collapse_mesh_edge(z.m, z.f, {e, z.c});
   ASSERT_TRUE(o.repaired) << o.reason;
-  validate_mesh_and_field(c.m, c.f);
-  EXPECT_EQ(compound_edges(c.m, c.f), before - 1);
-  // The arc now runs (2, 2, 0) - b - (2, 2, 3): the edge from the lower end was merged into b.
-  EXPECT_EQ(edge_type(c.m, c.f, find_edge(c.m, vertex_at(c.m, {2, 2, 0}), b)).kind, EdgeKind::compound);
-  EXPECT_EQ(find_edge(c.m, a, b), -1);
+  validate_mesh_and_field(z.m, z.f);
+  // {c, f} is gone, {c, p} (regular) and {f, p} (compound) merged into a compound {f, p}, and
+  // {c, g} became {f, g}: the closed compound arc f - p - g - f is one edge shorter.
+  EXPECT_EQ(compound_edges(z.m, z.f), 3);
+  EXPECT_EQ(edge_type(z.m, z.f, find_edge(z.m, z.fz, z.p)).kind, EdgeKind::compound);
+  EXPECT_EQ(edge_type(z.m, z.f, find_edge(z.m, z.fz, z.gx)).kind, EdgeKind::compound);
+  EXPECT_EQ(find_edge(z.m, z.c, z.fz), -1);
 }
 
 TEST(MeshRepairs, CollapseRefusesToFuseTwoSingularEdges) {
@@ -77,46 +87,44 @@ TEST(MeshRepairs, CollapseRefusesToFuseTwoSingularEdges) {
 }
 
 TEST(MeshRepairs, DriverCollapsesInteriorCompoundEdgesAndSplitsTheRest) {
-  CompoundArc c;
+  CompoundDisk z;
   CorrectionOptions o;
   o.decompose_candidates = 0;
-  const CorrectionReport r = correct_field(c.m, c.f, kTable, o);
-  validate_mesh_and_field(c.m, c.f);
+  o.max_rounds = 1;
+  const CorrectionReport r = correct_field(z.m, z.f, kTable, o);
+  validate_mesh_and_field(z.m, z.f);
   EXPECT_GE(r.operations.at("collapse"), 1);
+  EXPECT_EQ(r.before.compound_edges, 4);
   EXPECT_LT(r.after.compound_edges, r.before.compound_edges);
-  EXPECT_EQ(r.after, check_meshability(c.m, c.f, kTable).counts);
+  EXPECT_EQ(r.after, check_meshability(z.m, z.f, kTable).counts);
   // A collapsed vertex is left unused: vertex ids stay valid.
-  EXPECT_EQ(c.m.num_vertices(), c.g.mesh().num_vertices());
+  EXPECT_EQ(z.m.num_vertices(), z.s.mesh.num_vertices());
 }
 
 TEST(MeshRepairs, SingleTetrahedronWedgeIsSplitAndOpened) {
   const HexCells h = hex_grid(2, 2, 2, 0.3, 3);
   TetMesh m = split_hexes(h.points, h.hexes).mesh;
-  // The thinnest interior dihedral angle at an interior edge: both faces of that tetrahedron at
-  // the edge become feature faces, a wedge of one tetrahedron; a constant field makes it polar.
-  int best_t = -1, best_k = -1;
-  double best = 1e9;
-  for (int t = 0; t < m.num_tets(); ++t)
-    for (int k = 0; k < 6; ++k) {
-      const int e = m.tet_edges[t][k];
-      if (m.edge_boundary[e]) continue;
-      const int a = m.tets[t][kTetEdge[k][0]], b = m.tets[t][kTetEdge[k][1]];
-      bool interior_faces = true;
-      for (int i = 0; i < 4; ++i)
-        if (m.tets[t][i] != a && m.tets[t][i] != b) interior_faces = interior_faces && m.opposite[4 * t + i] >= 0;
-      const double d = dihedral(m, t, a, b);
-      if (interior_faces && d < best) best = d, best_t = t, best_k = k;
-    }
-  ASSERT_LT(best, 0.7);  // well below pi/4
-  const int a = m.tets[best_t][kTetEdge[best_k][0]], b = m.tets[best_t][kTetEdge[best_k][1]];
-  for (int i = 0; i < 4; ++i)
-    if (m.tets[best_t][i] != a && m.tets[best_t][i] != b) {
-      m.tags.half_face[4 * best_t + i] = 7;
-      m.tags.half_face[m.opposite[4 * best_t + i]] = 7;
-    }
+  // A thin tetrahedron at an interior edge: both its faces at the edge become feature faces, a
+  // wedge of one tetrahedron; under a constant field the first one found that reads as a polar
+  // wedge is taken.
   OctField f = field_from_frames(m, std::vector<Quat>(m.num_tets(), Quat{1, 0, 0, 0}));
-  const int e = find_edge(m, a, b);
-  ASSERT_EQ(edge_defect(m, f, e, edge_type(m, f, e)), EdgeDefect::polar_wedge);
+  int a = -1, b = -1;
+  for (int t = 0; t < m.num_tets() && a < 0; ++t)
+    for (int k = 0; k < 6 && a < 0; ++k) {
+      const int e = m.tet_edges[t][k], x = m.tets[t][kTetEdge[k][0]], y = m.tets[t][kTetEdge[k][1]];
+      if (m.edge_boundary[e] || dihedral(m, t, x, y) > M_PI / 4) continue;
+      std::vector<int> faces;
+      for (int i = 0; i < 4; ++i)
+        if (m.tets[t][i] != x && m.tets[t][i] != y) faces.push_back(4 * t + i);
+      if (m.opposite[faces[0]] < 0 || m.opposite[faces[1]] < 0) continue;
+      for (int h : faces) m.tags.half_face[h] = m.tags.half_face[m.opposite[h]] = 7;
+      if (edge_defect(m, f, e, edge_type(m, f, e)) == EdgeDefect::polar_wedge) {
+        a = x, b = y;
+      } else {
+        for (int h : faces) m.tags.half_face[h] = m.tags.half_face[m.opposite[h]] = -1;
+      }
+    }
+  ASSERT_GE(a, 0) << "no thin tetrahedron makes a polar wedge";
   CorrectionOptions o;
   o.decompose_candidates = 0;
   o.max_rounds = 1;
