@@ -308,6 +308,14 @@ TetEdit collapse_edges(const TetMesh& m, const std::vector<Collapse>& collapses)
   return rebuild(m, std::move(out));
 }
 
+std::vector<int> vertex_edges(const TetMesh& m, int v) {
+  std::vector<int> out;
+  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
+    for (int e : m.tet_edges[m.vert_tets[k]])
+      if (m.edges[e][0] == v || m.edges[e][1] == v) out.push_back(e);
+  return sorted_unique(std::move(out));
+}
+
 std::vector<int> compact_unused_vertices(TetMesh& m) {
   std::vector<int> map(m.num_vertices(), -1);
   for (const auto& t : m.tets)

@@ -70,6 +70,9 @@ std::vector<int> collapse_region(const TetMesh& m, const Collapse& c);
 // otherwise, naming the edge).
 TetEdit collapse_edges(const TetMesh& m, const std::vector<Collapse>& collapses);
 
+// The edges at v, sorted (from its star).
+std::vector<int> vertex_edges(const TetMesh& m, int v);
+
 // Drops vertices no tetrahedron uses and renumbers the others in order (tags kept); returns the
 // old -> new map (-1 for a dropped vertex).
 std::vector<int> compact_unused_vertices(TetMesh& m);

@@ -34,18 +34,9 @@ std::string counts_line(const MeshabilityCounts& c) {
          std::to_string(c.compound_edges) + " compound edges";
 }
 
-int edge_defects(const TetMesh& m, const OctField& f, const std::vector<int>& edges) {
-  int d = 0;
-  for (int e : edges) d += edge_defect(m, f, e, edge_type(m, f, e)) != EdgeDefect::none;
-  return d;
-}
-
-std::vector<int> edges_at(const TetMesh& m, std::initializer_list<int> vs) {
-  std::vector<int> out;
-  for (int v : vs)
-    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
-      for (int e : m.tet_edges[m.vert_tets[k]])
-        if (m.edges[e][0] == v || m.edges[e][1] == v) out.push_back(e);
+std::vector<int> edges_at(const TetMesh& m, int a, int b) {
+  std::vector<int> out = vertex_edges(m, a), at_b = vertex_edges(m, b);
+  out.insert(out.end(), at_b.begin(), at_b.end());
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
@@ -78,7 +69,7 @@ int collapse_compound_edges(TetMesh& m, OctField& f, const SignatureTable& table
         if (!why.empty()) continue;
         for (int v : region) used[v] = 1;
         batch.push_back(c);
-        before.push_back(edge_defects(m, f, edges_at(m, {a, b})));
+        before.push_back(count_edge_defects(m, f, edges_at(m, a, b)));
         break;
       }
       if (!why.empty() && pass == 0) run.failed("collapse", why);
@@ -90,7 +81,7 @@ int collapse_compound_edges(TetMesh& m, OctField& f, const SignatureTable& table
     std::vector<Collapse> kept;
     for (std::size_t i = 0; i < batch.size(); ++i) {
       const int b = m0.edges[batch[i].edge][0] == batch[i].remove ? m0.edges[batch[i].edge][1] : m0.edges[batch[i].edge][0];
-      if (edge_defects(m, f, edges_at(m, {b})) < before[i])
+      if (count_edge_defects(m, f, vertex_edges(m, b)) < before[i])
         kept.push_back(batch[i]);
       else
         run.failed("collapse", edge_name(batch[i].edge) + ": the merged vertex " + vert_name(b) +

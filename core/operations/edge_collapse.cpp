@@ -4,21 +4,12 @@
 #include <cmath>
 
 #include "core/field/edge_type.h"
+#include "core/operations/meshability.h"
 #include "core/util/error.h"
 
 namespace hexable {
 
 namespace {
-
-std::vector<int> edges_at(const TetMesh& m, int v) {
-  std::vector<int> out;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
-    for (int e : m.tet_edges[m.vert_tets[k]])
-      if (m.edges[e][0] == v || m.edges[e][1] == v) out.push_back(e);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
 
 bool singular(const TetMesh& m, const OctField& f, int e) { return edge_type(m, f, e).kind != EdgeKind::regular; }
 
@@ -27,6 +18,12 @@ int kept_end(const TetMesh& m, const Collapse& c) {
 }
 
 }  // namespace
+
+int count_edge_defects(const TetMesh& m, const OctField& f, std::span<const int> edges) {
+  int d = 0;
+  for (int e : edges) d += edge_defect(m, f, e, edge_type(m, f, e)) != EdgeDefect::none;
+  return d;
+}
 
 OctField transfer_field(const OctField& f, const TetEdit& edit) {
   const TetMesh& n = edit.mesh;
@@ -52,7 +49,7 @@ RepairOutcome split_mesh_edge(TetMesh& m, OctField& f, int e) {
   f = transfer_field(f, edit);
   m = std::move(edit.mesh);
   out.repaired = true;
-  out.changed_edges = edges_at(m, edit.new_vertices[0]);
+  out.changed_edges = vertex_edges(m, edit.new_vertices[0]);
   return out;
 }
 
@@ -82,7 +79,7 @@ RepairOutcome collapse_mesh_edge(TetMesh& m, OctField& f, const Collapse& c) {
   const int b = kept_end(m, c);
   collapse_mesh_edges(m, f, {c});
   out.repaired = true;
-  out.changed_edges = edges_at(m, b);
+  out.changed_edges = vertex_edges(m, b);
   return out;
 }
 

@@ -17,6 +17,7 @@
 // edge then has the type of the singular one of the two (or is regular), and the singularity
 // graph away from the collapsed edge is unchanged; the node at b gathers the arcs of a and b.
 #pragma once
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ std::string collapse_field_refusal(const TetMesh& m, const OctField& f, const Co
 RepairOutcome collapse_mesh_edge(TetMesh& m, OctField& f, const Collapse& c);
 // Several collapses at once, each allowed and with disjoint regions (collapse_region()).
 void collapse_mesh_edges(TetMesh& m, OctField& f, const std::vector<Collapse>& collapses);
+
+// The number of the given edges with a defect of the meshability check (meshability.h): how
+// the repairs that edit the mesh accept a candidate.
+int count_edge_defects(const TetMesh& m, const OctField& f, std::span<const int> edges);
 
 // The invariants every edit keeps, for tests and tools (throws hexable::Error naming the first
 // violation): validate(m) (opposite half-faces mutual and reversed, edge fans closed, positive

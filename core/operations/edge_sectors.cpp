@@ -42,21 +42,18 @@ EdgeSector sector(const TetMesh& m, const OctField& f, int e, int first, int cou
     s.aligned = false;
     return s;
   }
-  int quarter = 0;
-  if (moved == n1)
-    quarter = 0;
-  else if (dir_axis(moved) == dir_axis(n1))
-    quarter = 2;
-  else {
-    const Vec3 p = dir_vector(moved), q = dir_vector(n1), w = dir_vector(d);
-    const double c = dot(cross(p, q), w);
-    quarter = c > 0 ? 1 : -1;
-  }
+  const int quarter = quarter_turns(moved, n1, d);
   s.valence = nearest_valence(angle, 2 + quarter, 0);
   return s;
 }
 
 }  // namespace
+
+int quarter_turns(Dir from, Dir to, Dir about) {
+  if (from == to) return 0;
+  if (dir_axis(from) == dir_axis(to)) return 2;
+  return dot(cross(dir_vector(from), dir_vector(to)), dir_vector(about)) > 0 ? 1 : -1;
+}
 
 std::vector<EdgeSector> edge_sectors(const TetMesh& m, const OctField& f, int e) {
   const int off = m.fan_offset[e], n = m.fan_size(e);

@@ -7,11 +7,14 @@
 #include "core/mesh/tet_edit.h"
 #include "core/operations/disk_twist.h"
 #include "core/operations/edge_collapse.h"
+#include "core/operations/edge_sectors.h"
 #include "core/operations/meshability.h"
 
 namespace hexable {
 
 namespace {
+
+bool is_polar(const FeatureSector& s) { return s.aligned && s.valence == 0; }
 
 bool surface_face(const TetMesh& m, int h) { return m.opposite[h] < 0 || m.tags.half_face[h] >= 0; }
 
@@ -84,14 +87,7 @@ FeatureSector walk_sector(const TetMesh& m, const OctField& f, int v, int h0) {
     s.aligned = false;
     return s;
   }
-  int quarter = 0;
-  if (moved == d1)
-    quarter = 0;
-  else if (dir_axis(moved) == dir_axis(d1))
-    quarter = 2;
-  else
-    quarter = dot(cross(dir_vector(moved), dir_vector(d1)), dir_vector(n1)) > 0 ? 1 : 3;
-  s.valence = nearest_valence(angle, quarter, 0);
+  s.valence = nearest_valence(angle, quarter_turns(moved, d1, n1), 0);
   return s;
 }
 
@@ -110,12 +106,6 @@ bool off_features(const TetMesh& m, int y) {
       if ((m.edges[e][0] == y || m.edges[e][1] == y) && m.tags.edge[e] >= 0) return false;
   }
   return true;
-}
-
-int defects(const TetMesh& m, const OctField& f, const std::array<int, 3>& edges) {
-  int d = 0;
-  for (int e : edges) d += edge_defect(m, f, e, edge_type(m, f, e)) != EdgeDefect::none;
-  return d;
 }
 
 // The twist of one triangle (v, x, y) inside the polar sector `s` that opens it; false if none.
@@ -140,7 +130,7 @@ bool twist_inside(const TetMesh& m, OctField& f, int v, const FeatureSector& s, 
       const Oct saved = f.matching[h];
       for (int id = 1; id < Oct::order; ++id) {
         set_face(m, f, h, saved * Oct::from_id(id).inverse());
-        if (feature_polar_sectors(m, f, v) < polar && defects(m, f, edges) == 0) {
+        if (feature_polar_sectors(m, f, v) < polar && count_edge_defects(m, f, edges) == 0) {
           const EdgeType arc = edge_type(m, f, find_edge(m, v, y));
           const int score = arc.kind == EdgeKind::admissible && arc.index4 == -1 ? 1 : 0;
           if (score > best_score) best_score = score, best_h = h, best_r = f.matching[h];
@@ -177,9 +167,8 @@ std::vector<FeatureSector> feature_sectors(const TetMesh& m, const OctField& f, 
 }
 
 int feature_polar_sectors(const TetMesh& m, const OctField& f, int v) {
-  int n = 0;
-  for (const FeatureSector& s : feature_sectors(m, f, v)) n += s.aligned && s.valence == 0;
-  return n;
+  const std::vector<FeatureSector> all = feature_sectors(m, f, v);
+  return static_cast<int>(std::count_if(all.begin(), all.end(), is_polar));
 }
 
 RepairOutcome repair_feature_polar_sector(TetMesh& m, OctField& f, int v) {
@@ -188,12 +177,12 @@ RepairOutcome repair_feature_polar_sector(TetMesh& m, OctField& f, int v) {
     out.reason = vert_name(v) + " out of range";
     return out;
   }
-  auto polar = [&] {
+  auto first_polar = [&] {
     for (const FeatureSector& s : feature_sectors(m, f, v))
-      if (s.aligned && s.valence == 0) return s;
+      if (is_polar(s)) return s;
     return FeatureSector{};
   };
-  FeatureSector s = polar();
+  FeatureSector s = first_polar();
   if (s.faces.empty()) {
     out.reason = vert_name(v) + " has no feature-feature polar sector";
     return out;
@@ -204,7 +193,7 @@ RepairOutcome repair_feature_polar_sector(TetMesh& m, OctField& f, int v) {
     // No inner edge: split the outer edge of the single triangle to make one.
     const auto tri = from_vertex(m, s.faces[0], v);
     split_mesh_edge(m, f, find_edge(m, tri[1], tri[2]));
-    s = polar();
+    s = first_polar();
     if (s.faces.size() < 2) {
       m = m0;
       f = f0;

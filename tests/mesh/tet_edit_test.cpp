@@ -58,8 +58,11 @@ TEST(TetEdit, SplitKeepsTagsOnHalvesAndLeavesInnerFacesUntagged) {
       EXPECT_GE(n.opposite[h], 0);
     }
   EXPECT_EQ(inner, 2 * m.fan_size(e));
-  for (int h = 0; h < n.num_half_faces(); ++h)
-    if (n.opposite[h] < 0) EXPECT_GT(n.tags.half_face[h], 0) << half_face_name(h);
+  for (int h = 0; h < n.num_half_faces(); ++h) {
+    if (n.opposite[h] < 0) {
+      EXPECT_GT(n.tags.half_face[h], 0) << half_face_name(h);
+    }
+  }
 }
 
 TEST(TetEdit, CollapseRefusesTheOnlyTetrahedronByTheLinkCondition) {

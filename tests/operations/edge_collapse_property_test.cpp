@@ -11,6 +11,7 @@
 
 #include "core/field/edge_type.h"
 #include "core/field/random_field.h"
+#include "core/field/singularity_graph.h"
 #include "core/operations/edge_collapse.h"
 #include "tests/operations/feature_cube.h"
 
@@ -53,6 +54,14 @@ std::map<Pair, OctClass> classes_by_pair(const TetMesh& m, const OctField& f) {
   return out;
 }
 
+// Interior singular nodes by vertex: their class in the field's singularity graph.
+std::map<int, NodeClass> interior_nodes(const TetMesh& m, const OctField& f) {
+  std::map<int, NodeClass> out;
+  for (const FieldNode& n : field_singularity_graph(m, f).nodes)
+    if (!n.boundary) out[n.vertex] = n.cls;
+  return out;
+}
+
 bool same_type(const EdgeType& x, const EdgeType& y) {
   return x.kind == y.kind && x.index4 == y.index4 && x.valence == y.valence && x.boundary == y.boundary;
 }
@@ -65,6 +74,7 @@ RC_GTEST_PROP(EdgeEdits, Edge_split_keeps_a_valid_mesh_and_field, ()) {
   TetMesh m = s.mesh;
   OctField f = random_field(s, *rc::gen::inRange(0, 3), seed);
   const auto before = types_by_pair(m, f);
+  const auto nodes_before = interior_nodes(m, f);
   const int e = *rc::gen::inRange(0, m.num_edges());
   const int a = m.edges[e][0], b = m.edges[e][1];
   const RepairOutcome o = split_mesh_edge(m, f, e);
@@ -89,6 +99,10 @@ RC_GTEST_PROP(EdgeEdits, Edge_split_keeps_a_valid_mesh_and_field, ()) {
   for (const auto& [p, t] : after)
     if ((p.first == mid || p.second == mid) && p != pair_of(a, mid) && p != pair_of(mid, b))
       RC_ASSERT(t.kind == EdgeKind::regular);
+  // The interior nodes of the singularity graph, with their classes, are those of before (the
+  // new vertex lies on the split edge's arc, or on no arc). Splits of boundary edges may change
+  // the boundary types at b (see above), so only interior splits compare.
+  if (!s.mesh.edge_boundary[e]) RC_ASSERT(interior_nodes(m, f) == nodes_before);
 }
 
 RC_GTEST_PROP(EdgeEdits, Edge_collapse_keeps_a_valid_mesh_and_field, ()) {

@@ -2,6 +2,7 @@
 // repaired file (frames + matchings) written and readable, and inputs never overwritten.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "core/mesh/hex_fixtures.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/mesh/tet_mesh_io.h"
+#include "tests/operations/feature_cube.h"
 #include "tests/support/cli_run.h"
 
 namespace {
@@ -53,8 +55,53 @@ TEST(RepairCli, JsonHasTheCountsBeforeAndAfterAndTheOperations) {
   EXPECT_LE(j["after"]["non_meshable_edges"], j["before"]["non_meshable_edges"]);
   EXPECT_NE(err.find("seed 3"), std::string::npos) << err;  // progress on stderr
   const TetMeshFile back = read_tet_mesh(out_vtk);
-  EXPECT_EQ(back.mesh.num_tets(), 8 * 24);
-  EXPECT_EQ(back.frames.size(), 8u * 24u);
+  EXPECT_EQ(j["tetrahedra"], 8 * 24);
+  EXPECT_EQ(back.mesh.num_tets(), j["tetrahedra_after"].get<int>());  // step (1) may edit the mesh
+  EXPECT_EQ(back.frames.size(), static_cast<std::size_t>(back.mesh.num_tets()));
+}
+
+TEST(RepairCli, WritesTheEditedMeshWithItsFeatureCells) {
+  // The feature cube with a curve turning by 45 degrees on its bottom side (a feature-feature
+  // polar sector, whose repair splits the mesh), written with feature cells and CellEntityIds.
+  HexSplit s = hexable::test::feature_cube(2);
+  TetMesh& m = s.mesh;
+  const int v = hexable::test::vertex_at(m, {1, 1, 0});
+  m.tags.edge[find_edge(m, v, hexable::test::vertex_at(m, {2, 1, 0}))] = 50;
+  m.tags.edge[find_edge(m, v, hexable::test::vertex_at(m, {1.5, 1.5, 0}))] = 51;
+  io::VtkLegacy vtk;
+  vtk.points.assign(m.points.begin(), m.points.end());
+  io::VtkArray frame{"frame", 4, {}}, ids{"CellEntityIds", 1, {}};
+  auto cell = [&](int type, std::span<const int> c, int tag) {
+    vtk.add_cell(type, c);
+    frame.values.insert(frame.values.end(), {std::cos(M_PI / 36), 0, 0, std::sin(M_PI / 36)});
+    ids.values.push_back(tag);
+  };
+  for (const auto& t : m.tets) cell(10, t, 0);
+  int faces = 0, curves = 0, points = 0;
+  for (int x = 0; x < m.num_vertices(); ++x)
+    if (m.tags.vertex[x] >= 0) cell(1, std::array<int, 1>{x}, m.tags.vertex[x]), ++points;
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (m.tags.edge[e] >= 0) cell(3, m.edges[e], m.tags.edge[e]), ++curves;
+  for (int h = 0; h < m.num_half_faces(); ++h)
+    if (m.tags.half_face[h] >= 0) cell(5, m.half_face_vertices(h), m.tags.half_face[h]), ++faces;
+  vtk.cell_data = {frame, ids};
+  const std::string in = temp("vee.vtk"), out_vtk = temp("vee_repaired.vtk");
+  std::remove(out_vtk.c_str());
+  std::ofstream(in) << io::write_vtk_legacy(vtk);
+  std::string out, err;
+  ASSERT_EQ(hexable_run("repair " + in + " --rounds 1 --decompose-candidates 0 --json -o " + out_vtk, out, err), 0) << err;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_GE(j["operations"]["feature_polar"].get<int>(), 1);
+  const TetMeshFile back = read_tet_mesh(out_vtk);
+  EXPECT_EQ(back.mesh.num_tets(), j["tetrahedra_after"].get<int>());
+  EXPECT_GT(back.mesh.num_tets(), m.num_tets());  // the split of the one-triangle sector
+  int back_faces = 0, back_curves = 0, back_points = 0;
+  for (int h = 0; h < back.mesh.num_half_faces(); ++h) back_faces += back.mesh.tags.half_face[h] >= 0;
+  for (int e = 0; e < back.mesh.num_edges(); ++e) back_curves += back.mesh.tags.edge[e] >= 0;
+  for (int x = 0; x < back.mesh.num_vertices(); ++x) back_points += back.mesh.tags.vertex[x] >= 0;
+  EXPECT_EQ(back_points, points);
+  EXPECT_GE(back_curves, curves);  // a split curve edge gives two
+  EXPECT_GT(back_faces, faces);    // the split boundary triangles give two each
 }
 
 TEST(RepairCli, RefusesToOverwriteItsInputAndNeedsFrames) {
