@@ -5,10 +5,12 @@
 // a polar sector, which the repair opens (after the split that gives the one-triangle sector an
 // inner edge) and the driver's step (2) too.
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "core/field/random_field.h"
 #include "core/operations/correction_driver.h"
 #include "core/operations/edge_collapse.h"
 #include "core/operations/feature_polar.h"
@@ -102,4 +104,35 @@ TEST(FeaturePolar, DriverStepTwoOpensIt) {
   });
   ASSERT_NE(step2, lines.end());
   EXPECT_NE(step2->find("1 feature-feature polar sectors opened, 0 left"), std::string::npos) << *step2;
+}
+
+// On random fields (perturbed hex-induced, smooth, uniform) over the jittered feature cube, every vertex with a polar
+// sector gets it opened (one fewer there, mesh and field valid) or a reason with the input
+// untouched.
+RC_GTEST_PROP(FeaturePolar, Feature_polar_repair_opens_the_sector_or_says_why, ()) {
+  static const HexSplit cube = feature_cube(2, 0.15);
+  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
+  const int kind = *rc::gen::inRange(0, 3);
+  TetMesh m = cube.mesh;
+  OctField f = field_from_frames(m, kind == 0   ? perturbed_frames(cube.frames, 1.2, seed)
+                                    : kind == 1 ? smooth_random_frames(m, seed)
+                                                : uniform_random_frames(m.num_tets(), seed));
+  std::vector<int> polar;
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (feature_polar_sectors(m, f, v) > 0) polar.push_back(v);
+  RC_PRE(!polar.empty());
+  const int v = *rc::gen::elementOf(polar);
+  const int before = feature_polar_sectors(m, f, v);
+  const OctField f0 = f;
+  const RepairOutcome o = repair_feature_polar_sector(m, f, v);
+  if (!o.repaired) {
+    RC_TAG("refused");
+    RC_ASSERT(!o.reason.empty());
+    RC_ASSERT(m.tets == cube.mesh.tets);
+    RC_ASSERT(f.matching == f0.matching);
+    return;
+  }
+  RC_TAG("repaired");
+  validate_mesh_and_field(m, f);
+  RC_ASSERT(feature_polar_sectors(m, f, v) < before);
 }
