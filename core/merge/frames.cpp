@@ -7,6 +7,7 @@
 
 #include "core/field/oct_field.h"
 #include "core/mesh/hex_to_tet.h"
+#include "core/operations/frame_smoothing.h"
 
 namespace hexable {
 
@@ -112,12 +113,19 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
       }
     }
   }
+  // One sign per interior face, on the lift of its lower half-face; the other half-face gets the
+  // conjugate. (The table lift of R^-1 is -conj(q(R)) for half turns, so signing both half-faces'
+  // own table lifts alike would break the pairing q_ji = q_ij^*.)
   auto lift = [&](int h, int s) {
-    const Quat& r = matching[h].quaternion();
-    return s < 0 ? scale(r, -1) : r;
+    const int o = m.opposite[h];
+    const Quat& r = matching[std::min(h, o)].quaternion();
+    const Quat l = s < 0 ? scale(r, -1) : r;
+    return h < o ? l : quat_conj(l);
   };
-  // Zippering of the signs around interior edges (5.1.4: the first component of the lifted
-  // holonomy must be positive); signs left open by global cycles are set positive.
+  // Zippering of the signs around interior edges (5.1.4): the last open sign of a fan makes its
+  // lifted holonomy (cos pi S, sin pi S u); signs left open by global cycles are set positive.
+  // Boundary edges have open fans and no constraint (signing them as closed fans would impose
+  // holonomies that do not exist and break the interior ones).
   std::vector<std::vector<int>> face_edges(m.num_half_faces());
   for (int t = 0; t < m.num_tets(); ++t)
     for (int k = 0; k < 6; ++k)
@@ -131,6 +139,7 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
     while (!work.empty()) {
       const int e = work.front();
       work.pop_front();
+      if (m.edge_boundary[e]) continue;  // open fans: no holonomy to sign
       const int off = m.fan_offset[e], n = m.fan_size(e);
       int open = -1, count = 0;
       for (int k = 0; k < n; ++k)
@@ -163,7 +172,8 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
   return lifts;
 }
 
-std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& matching, int iterations) {
+std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& matching, int iterations,
+                                const std::vector<Quat>& lifts) {
   const TetMesh& m = p.mesh;
   std::vector<Quat> q(m.num_tets(), Quat{1, 0, 0, 0});
   // Initial frames: transported along a spanning forest (q_j = q_i Q_ij^-1), projected.
@@ -180,29 +190,13 @@ std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& m
         const int h = 4 * t + i, o = m.opposite[h];
         if (o < 0 || seen[o / 4]) continue;
         seen[o / 4] = 1;
-        q[o / 4] = project_alignment(p, o / 4, quat_mul(q[t], quat_conj(matching[h].quaternion())));
+        q[o / 4] = project_alignment(p, o / 4, quat_mul(q[t], quat_conj(lifts.empty() ? matching[h].quaternion() : lifts[h])));
         bfs.push_back(o / 4);
       }
     }
   }
-  // Algorithm 5 (Jacobi form, deterministic for any thread count): q_i <- q_i + sum of the
-  // neighbours moved into chart i (q_j Q_ij, sign-corrected by the dot product), projected.
-  std::vector<Quat> next(q.size());
-  for (int it = 0; it < iterations; ++it) {
-#pragma omp parallel for schedule(static) if (m.num_tets() > 20000)
-    for (int t = 0; t < m.num_tets(); ++t) {
-      Quat acc = q[t];
-      for (int i = 0; i < 4; ++i) {
-        const int h = 4 * t + i, o = m.opposite[h];
-        if (o < 0) continue;
-        Quat x = quat_mul(q[o / 4], matching[h].quaternion());
-        if (dot4(x, q[t]) < 0) x = scale(x, -1);
-        for (int k = 0; k < 4; ++k) acc[k] += x[k];
-      }
-      next[t] = project_alignment(p, t, acc);
-    }
-    q.swap(next);
-  }
+  locally_aligned_smooth_field(
+      m, matching, q, iterations, [&p](int t, const Quat& x) { return project_alignment(p, t, x); }, lifts);
   return q;
 }
 
@@ -244,30 +238,9 @@ std::vector<Quat> eigen_frames(const MergeProblem& p, const std::vector<Oct>& ma
   Eigen::SparseMatrix<double> k(4 * n, 4 * n);
   k.setFromTriplets(trip.begin(), trip.end());
   for (int i = 0; i < 4 * n; ++i) k.coeffRef(i, i) += 1e-9;
-  // Inverse iteration from the averaged field.
-  std::vector<Quat> init = smooth_frames(p, matching, o.smoothing_iterations);
-  // Align the initial signs with the lifts along the spanning forest used by signed_lifts.
+  // Inverse iteration from the averaged field (its signs already follow the lifts).
+  const std::vector<Quat> init = smooth_frames(p, matching, o.smoothing_iterations, lifts);
   Eigen::VectorXd x(4 * n);
-  {
-    std::vector<char> seen(n, 0);
-    for (int s = 0; s < n; ++s) {
-      if (seen[s]) continue;
-      seen[s] = 1;
-      std::deque<int> bfs{s};
-      while (!bfs.empty()) {
-        const int t = bfs.front();
-        bfs.pop_front();
-        for (int i = 0; i < 4; ++i) {
-          const int h = 4 * t + i, oo = m.opposite[h];
-          if (oo < 0 || seen[oo / 4]) continue;
-          seen[oo / 4] = 1;
-          const Quat pred = quat_mul(init[t], quat_conj(lifts[h]));
-          if (dot4(pred, init[oo / 4]) < 0) init[oo / 4] = scale(init[oo / 4], -1);
-          bfs.push_back(oo / 4);
-        }
-      }
-    }
-  }
   for (int t = 0; t < n; ++t)
     for (int c = 0; c < 4; ++c) x[4 * t + c] = init[t][c];
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;

@@ -7,12 +7,24 @@
 //    constraints relaxed to sum |q_i|^2 = n: the eigenvector of the smallest eigenvalue, found by
 //    inverse iteration (Eigen conjugate gradients), then normalised and projected onto the
 //    alignment constraints (q_a = Q diag(1,1,0,0) Q^-1 q).
-//  - The lifts are signed so that every dual cycle around an interior edge lifts to the rotation
-//    of its holonomy with positive first component (the double-cover correction of 5.1.4), by
-//    zippering the signs with lift_sign_of_product-style products around edge fans.
-//  - smooth_frames: Algorithm 5 (LocallyAlignedSmoothField), iterative averaging of the
-//    neighbours' frames moved into each chart, sign-corrected per neighbour by the dot product,
-//    with projection; also the initialisation of the inverse iteration.
+//  - The lifts are signed (the double-cover correction of 5.1.4) so that the lifted holonomy of
+//    every interior edge of index S, in the chart of its first fan tetrahedron, is the lift of
+//    the rotation by 2 pi S about u, (cos pi S, sin pi S u): zippering of the signs around edge
+//    fans, one sign per face (the two half-faces carry conjugate lifts). For |S| <= 1/4 this is
+//    the thesis' rule "positive first component"; for S = -1/2 and -3/4 (valence 6, 7) it picks
+//    the winding the thesis rule would miss. Limit: a lift knows the rotation only mod 720
+//    degrees, i.e. S mod 2, so index -1 (valence 8) lifts like +1 (the holonomy is the identity,
+//    and edge types by holonomy read the edge as regular), -5/4 (valence 9) like 3/4 and -3/2
+//    (valence 10) like 1/2: the smoothest frames then take the shorter winding and verify_graph
+//    reports the edge. Chart-merging inputs (libSCOF: index >= -1/4 inside) never have them.
+//  - smooth_frames: Algorithm 5 (LocallyAlignedSmoothField, core/operations/frame_smoothing.h)
+//    with the projection above, from frames transported along a spanning forest. With the
+//    signed lifts it is the initialisation of the inverse iteration (same energy, same winding);
+//    without (FrameMethod::averaging, the thesis' per-neighbour sign), each neighbour's sign is
+//    the nearest one, which finds the winding of valences 3-5 but not reliably of 6 and 7 (a
+//    half turn has two nearest windings; -3/4 is reached as +1/4). With signed lifts alone the
+//    averaging stalls in local minima of the projected iteration (a boundary edge of the
+//    valence-5 fan reads -1/4), so the eigen relaxation is the method for high valences.
 #pragma once
 #include <vector>
 
@@ -38,7 +50,9 @@ Quat project_alignment(const MergeProblem& p, int t, const Quat& q);
 // Quaternion lifts of the matchings per half-face, signed by zippering as above.
 std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& matching);
 
-std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& matching, int iterations);
+// lifts: signed_lifts(p, matching), or empty for the nearest sign per neighbour.
+std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& matching, int iterations,
+                                const std::vector<Quat>& lifts = {});
 std::vector<Quat> eigen_frames(const MergeProblem& p, const std::vector<Oct>& matching,
                                const FrameOptions& options = {}, FrameStats* stats = nullptr);
 

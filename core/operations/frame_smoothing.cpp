@@ -8,8 +8,10 @@ namespace hexable {
 
 namespace {
 
+double dot4(const Quat& a, const Quat& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]; }
+
 Quat normalised(Quat q) {
-  const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const double l = std::sqrt(dot4(q, q));
   for (double& x : q) x /= l;
   return q;
 }
@@ -31,29 +33,40 @@ bool constrained_face(const TetMesh& m, int h) {
 
 }  // namespace
 
-void smooth_frames_fixed_matchings(const TetMesh& m, OctField& f, int iterations) {
+void locally_aligned_smooth_field(const TetMesh& m, const std::vector<Oct>& matching, std::vector<Quat>& frames,
+                                  int iterations, const FrameProjection& project, const std::vector<Quat>& lifts) {
+  const bool signed_lifts = !lifts.empty();
   for (int it = 0; it < iterations; ++it)
     for (int t = 0; t < m.num_tets(); ++t) {
-      Quat q = f.frames[t];
+      const Quat q = frames[t];
       Quat sum = q;
       for (int l = 0; l < 4; ++l) {
         const int h = 4 * t + l, o = m.opposite[h];
         if (o < 0) continue;
-        Quat e = quat_mul(f.frames[o / 4], f.matching[h].quaternion());
-        const double d = e[0] * q[0] + e[1] * q[1] + e[2] * q[2] + e[3] * q[3];
-        for (int k = 0; k < 4; ++k) sum[k] += d < 0 ? -e[k] : e[k];
+        const Quat e = quat_mul(frames[o / 4], signed_lifts ? lifts[h] : matching[h].quaternion());
+        const double s = !signed_lifts && dot4(e, q) < 0 ? -1 : 1;
+        for (int k = 0; k < 4; ++k) sum[k] += s * e[k];
       }
-      if (sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2] + sum[3] * sum[3] < 1e-24) continue;
-      q = normalised(sum);
-      for (int l = 0; l < 4; ++l) {
-        const int h = 4 * t + l;
-        if (!constrained_face(m, h)) continue;
-        const Vec3 n = m.half_face_normal(h);
-        const Dir d = closest_dir(rotate_inverse(q, n));
-        q = normalised(quat_mul(rotation_between(rotate(q, dir_vector(d)), n), q));
-      }
-      f.frames[t] = q;
+      if (dot4(sum, sum) < 1e-24) continue;
+      frames[t] = project(t, normalised(sum));
     }
+}
+
+Quat project_to_constrained_faces(const TetMesh& m, int t, const Quat& q0) {
+  Quat q = q0;
+  for (int l = 0; l < 4; ++l) {
+    const int h = 4 * t + l;
+    if (!constrained_face(m, h)) continue;
+    const Vec3 n = m.half_face_normal(h);
+    const Dir d = closest_dir(rotate_inverse(q, n));
+    q = normalised(quat_mul(rotation_between(rotate(q, dir_vector(d)), n), q));
+  }
+  return q;
+}
+
+void smooth_frames_fixed_matchings(const TetMesh& m, OctField& f, int iterations) {
+  locally_aligned_smooth_field(m, f.matching, f.frames, iterations,
+                               [&m](int t, const Quat& q) { return project_to_constrained_faces(m, t, q); });
 }
 
 }  // namespace hexable
