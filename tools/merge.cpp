@@ -11,6 +11,7 @@
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/hex_mesh_io.h"
 #include "core/mesh/tet_mesh_io.h"
+#include "core/topology/vertex_type_table.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 
@@ -20,7 +21,72 @@ struct Options {
   std::string input, out, libscof_out;
   bool from_hex = false, json = false, averaging = false;
   long max_branches = 200000;
+  std::string types = HEXABLE_DATA_DIR "/vertex_types";
 };
+
+// The answer: precheck failures (before solving), or the matchings, frames and graph check.
+void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, const std::vector<std::string>& warnings) {
+  using namespace hexable;
+  const bool feasible = r.feasible();
+  auto issues = [](const std::vector<PrecheckIssue>& list) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (const PrecheckIssue& i : list) a.push_back({{"check", i.check}, {"where", i.where}, {"detail", i.detail}});
+    return a;
+  };
+  nlohmann::ordered_json j = {{"input", o.input},
+                              {"feasible", feasible},
+                              {"status", r.precheck_failed ? "precheck" : merge_status_name(r.matchings.status)},
+                              {"graph_matches", feasible && r.graph.matches},
+                              {"tetrahedra", r.precheck_failed ? input_tets : r.problem.mesh.num_tets()},
+                              {"input_tetrahedra", input_tets},
+                              {"splits", r.splits},
+                              {"precheck", issues(r.precheck.failures)},
+                              {"precheck_unchecked", issues(r.precheck.unchecked)},
+                              {"eq_2_3", r.precheck.eq_2_3.str()}};
+  if (!r.precheck_failed) {
+    j["singular_edges"] = r.graph.singular_edges;
+    j["node_constraints"] = r.problem.nodes.size();
+    j["branches"] = r.matchings.branches;
+    j["backtracks"] = r.matchings.backtracks;
+    j["constraints_violated"] = r.violations.size();
+    j["seconds"] = {{"matchings", r.seconds_matchings}, {"frames", r.seconds_frames}};
+  }
+  if (feasible) {
+    j["frames"] = {{"method", o.averaging ? "averaging (Algorithm 5)" : "eigen (5.14)"},
+                   {"energy", r.frame_stats.energy},
+                   {"cg_iterations", r.frame_stats.cg_iterations},
+                   {"max_alignment_deg", r.graph.max_alignment_deg}};
+    j["graph_mismatches"] = r.graph.mismatches;
+  } else if (!r.precheck_failed) {
+    nlohmann::ordered_json unmet = nlohmann::ordered_json::array();
+    for (const Violation& v : r.matchings.unmet) unmet.push_back({{"constraint", v.constraint}, {"detail", v.detail}});
+    j["unmet"] = unmet;
+  }
+  j["warnings"] = warnings;
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  for (const auto& w : warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
+  std::printf("%s: %d tetrahedra, %d splits (thesis 5.1), eq. 2.3 sum %s\n", o.input.c_str(), input_tets, r.splits,
+              r.precheck.eq_2_3.str().c_str());
+  for (const PrecheckIssue& i : r.precheck.unchecked)
+    std::printf("  precheck: not checked: %s: %s\n", i.where.c_str(), i.detail.c_str());
+  if (r.precheck_failed) {
+    std::printf("  precheck: FAILED, not solved (%zu problems)\n", r.precheck.failures.size());
+    for (const PrecheckIssue& i : r.precheck.failures)
+      std::printf("    %s at %s: %s\n", i.check.c_str(), i.where.c_str(), i.detail.c_str());
+    return;
+  }
+  std::printf("  solved on %d tetrahedra, %d singular edges, %zu node constraints\n", r.problem.mesh.num_tets(),
+              r.graph.singular_edges, r.problem.nodes.size());
+  std::printf("  matchings: %s (%ld branches, %.3f s)\n", merge_status_name(r.matchings.status), r.matchings.branches,
+              r.seconds_matchings);
+  for (const Violation& v : r.matchings.unmet) std::printf("    unmet: %s: %s\n", v.constraint.c_str(), v.detail.c_str());
+  if (feasible)
+    std::printf("  frames: %.3f s, graph %s (%d mismatches), max alignment error %.2g deg\n", r.seconds_frames,
+                r.graph.matches ? "matches" : "DIFFERS", r.graph.num_mismatches, r.graph.max_alignment_deg);
+}
 
 void run(const Options& o) {
   using namespace hexable;
@@ -38,45 +104,10 @@ void run(const Options& o) {
   MergeOptions mo;
   mo.max_branches = o.max_branches;
   if (p.mesh.num_tets() > 200000) mo.progress = [](const std::string& s) { std::fprintf(stderr, "hexable: %s\n", s.c_str()); };
-  const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen);
-  const bool feasible = r.matchings.status == MergeStatus::feasible;
-  nlohmann::ordered_json j = {{"input", o.input},
-                              {"feasible", feasible},
-                              {"status", merge_status_name(r.matchings.status)},
-                              {"graph_matches", feasible && r.graph.matches},
-                              {"tetrahedra", p.mesh.num_tets()},
-                              {"splits", 0},
-                              {"singular_edges", r.graph.singular_edges},
-                              {"node_constraints", p.nodes.size()},
-                              {"branches", r.matchings.branches},
-                              {"backtracks", r.matchings.backtracks},
-                              {"constraints_violated", r.violations.size()},
-                              {"seconds", {{"matchings", r.seconds_matchings}, {"frames", r.seconds_frames}}}};
-  if (feasible) {
-    j["frames"] = {{"method", o.averaging ? "averaging (Algorithm 5)" : "eigen (5.14)"},
-                   {"energy", r.frame_stats.energy},
-                   {"max_alignment_deg", r.graph.max_alignment_deg}};
-    j["graph_mismatches"] = r.graph.mismatches;
-  } else {
-    nlohmann::ordered_json unmet = nlohmann::ordered_json::array();
-    for (const Violation& v : r.matchings.unmet) unmet.push_back({{"constraint", v.constraint}, {"detail", v.detail}});
-    j["unmet"] = unmet;
-  }
-  j["warnings"] = hex.warnings;
-  if (!o.out.empty() && feasible) cli::write_output(o.out, write_field_vtk(p.mesh, r.field.frames), {o.input});
-  if (o.json) {
-    std::cout << j.dump() << "\n";
-    return;
-  }
-  for (const auto& w : hex.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
-  std::printf("%s: %d tetrahedra, %d singular edges, %zu node constraints\n", o.input.c_str(), p.mesh.num_tets(),
-              r.graph.singular_edges, p.nodes.size());
-  std::printf("  matchings: %s (%ld branches, %.3f s)\n", merge_status_name(r.matchings.status), r.matchings.branches,
-              r.seconds_matchings);
-  for (const Violation& v : r.matchings.unmet) std::printf("    unmet: %s: %s\n", v.constraint.c_str(), v.detail.c_str());
-  if (feasible)
-    std::printf("  frames: %.3f s, graph %s (%d mismatches), max alignment error %.2g deg\n", r.seconds_frames,
-                r.graph.matches ? "matches" : "DIFFERS", r.graph.num_mismatches, r.graph.max_alignment_deg);
+  const VertexTypeTable table = VertexTypeTable::load(o.types);
+  const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen, &table);
+  print_report(o, r, p.mesh.num_tets(), hex.warnings);
+  if (!o.out.empty() && r.feasible()) cli::write_output(o.out, write_field_vtk(r.problem.mesh, r.field.frames), {o.input});
 }
 
 }  // namespace
@@ -89,6 +120,7 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
   sub.add_option("-o,--out", o->out, "Write the field (tet mesh + frame array) as legacy VTK");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--averaging", o->averaging, "Frames by Algorithm 5 (iterative averaging) instead of eigen relaxation");
+  sub.add_option("--types", o->types, "Folder with the vertex type tables (interior.json, boundary.json) for the precheck");
   sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points");
   sub.callback([o] { run(*o); });
 }

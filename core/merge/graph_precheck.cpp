@@ -120,7 +120,7 @@ PrecheckResult precheck_graph(const MergeProblem& p, const VertexTypeTable& tabl
         r.unchecked.push_back(std::move(issue));
       }
     }
-    const Rational term = bnd ? Rational(4 - t, 16) : Rational(8 - t, 8);
+    const Rational term = bnd ? Rational(4 - t, 8) : Rational(8 - t, 8);
     r.eq_2_3 += term;
     discrepancy[v] = term - half_indices;
   }

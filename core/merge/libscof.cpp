@@ -1,4 +1,5 @@
 #include "core/merge/libscof.h"
+#include "core/merge/mesh_split.h"
 
 #include <algorithm>
 #include <fstream>
@@ -61,6 +62,20 @@ struct Writer {
 };
 
 }  // namespace
+
+NodeConstraint sector_constraint(const TetMesh& m, int centre, int x0, int x1, int quarters) {
+  NodeConstraint c;
+  c.kind = NodeKind::sector;
+  c.centre = centre;
+  c.far = {x0, x1};
+  c.sector_quarters = quarters;
+  const SectorWalk w = sector_walk(m, centre, x0, x1);
+  c.common_tet = w.t1;
+  const Dir d0 = outgoing(m, centre, x0), d1 = outgoing(m, centre, x1);
+  c.elements = {{w.t0, w.path, d0, Oct::rot(2, -quarters).apply(Dir::PosX)}, {w.t0, w.path, kNormalAxis, Dir::PosZ},
+                {w.t1, {}, d1, Dir::PosX}, {w.t1, {}, kNormalAxis, Dir::PosZ}};
+  return c;
+}
 
 std::string write_libscof(const MergeProblem& p) {
   Writer w(p);
@@ -194,7 +209,6 @@ MergeProblem read_libscof_text(const std::string& text, const std::string& file)
       throw Error(tv.where + ": edge " + std::to_string(e) + " has value " + std::to_string(q));
     p.index4[me] = static_cast<int>(q);
   }
-  assign_alignment(p);
   auto prop = [&](const char* name) {
     const io::OvmProperty* x = ovm.find_property("MProp", name);
     return Tokens{x, file + ":" + (x ? std::to_string(x->line) : std::string("?")) + ": " + name};
@@ -251,13 +265,7 @@ MergeProblem read_libscof_text(const std::string& text, const std::string& file)
       if (!(angle > 0 && angle <= 3600)) throw Error(sa.where + ": angle " + std::to_string(angle) + " out of range");
       const int k = static_cast<int>(angle / 90 + 0.5);
       if (k < 1 || std::abs(angle - 90 * k) > 1e-6) throw Error(sa.where + ": angle " + std::to_string(angle) + " is not k * 90");
-      c.sector_quarters = k;
-      const SectorWalk w = sector_walk(m, c.centre, c.far[0], c.far[1]);
-      c.common_tet = w.t1;
-      const Dir d0 = outgoing(m, c.centre, c.far[0]), d1 = outgoing(m, c.centre, c.far[1]);
-      c.elements = {{w.t0, w.path, d0, Oct::rot(2, -k).apply(Dir::PosX)}, {w.t0, w.path, kNormalAxis, Dir::PosZ},
-                    {w.t1, {}, d1, Dir::PosX}, {w.t1, {}, kNormalAxis, Dir::PosZ}};
-      p.nodes.push_back(std::move(c));
+      p.nodes.push_back(sector_constraint(m, c.centre, c.far[0], c.far[1], k));
     }
   }
   Tokens st = prop("hexable_star_constraints");
@@ -286,7 +294,12 @@ MergeProblem read_libscof_text(const std::string& text, const std::string& file)
       p.nodes.push_back(std::move(c));
     }
   }
-  validate(p);
+  // Inputs that need the mesh splits of 5.1 are aligned and validated after the splits
+  // (split_problem, core/merge/mesh_split.h).
+  if (first_split_conflict(m, p.index4) < 0) {
+    assign_alignment(p);
+    validate(p);
+  }
   return p;
 }
 

@@ -13,6 +13,11 @@
 namespace hexable {
 
 std::string write_libscof(const MergeProblem& p);
+
+// The sector constraint (eq. 5.9) from boundary edge centre-x0 counter-clockwise to centre-x1
+// with an angle of `quarters` quarter turns: its elements and dual path (sector_walk) follow
+// from these alone, as libSCOF stores them.
+NodeConstraint sector_constraint(const TetMesh& m, int centre, int x0, int x1, int quarters);
 // Errors name the file and the property (and entry) at fault.
 MergeProblem read_libscof(const std::string& path);
 MergeProblem read_libscof_text(const std::string& text, const std::string& file_name);

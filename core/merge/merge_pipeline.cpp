@@ -2,10 +2,25 @@
 
 #include <chrono>
 
+#include "core/merge/mesh_split.h"
+
 namespace hexable {
 
-MergeRun run_merge(const MergeProblem& p, const MergeOptions& options, FrameMethod method) {
+MergeRun run_merge(const MergeProblem& input, const MergeOptions& options, FrameMethod method,
+                   const VertexTypeTable* table) {
   MergeRun r;
+  if (table) {
+    r.precheck = precheck_graph(input, *table);
+    if (!r.precheck.ok()) {
+      r.precheck_failed = true;
+      r.matchings.status = MergeStatus::infeasible;
+      return r;
+    }
+  }
+  SplitProblem split = split_problem(input);
+  r.problem = std::move(split.problem);
+  r.splits = split.splits;
+  const MergeProblem& p = r.problem;
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   r.matchings = determine_matchings(p, options);
