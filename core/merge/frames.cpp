@@ -126,12 +126,11 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
   // lifted holonomy (cos pi S, sin pi S u); signs left open by global cycles are set positive.
   // Boundary edges have open fans and no constraint (signing them as closed fans would impose
   // holonomies that do not exist and break the interior ones).
-  std::vector<std::vector<int>> face_edges(m.num_half_faces());
-  for (int t = 0; t < m.num_tets(); ++t)
-    for (int k = 0; k < 6; ++k)
-      for (int i = 0; i < 4; ++i)
-        if (kTetEdge[k][0] != i && kTetEdge[k][1] != i) face_edges[4 * t + i].push_back(m.tet_edges[t][k]);
   std::deque<int> work;
+  auto push_face_edges = [&](int h) {  // the three edges of half-face h (not at vertex h % 4)
+    for (int k = 0; k < 6; ++k)
+      if (kTetEdge[k][0] != h % 4 && kTetEdge[k][1] != h % 4) work.push_back(m.tet_edges[h / 4][k]);
+  };
   for (int e = 0; e < m.num_edges(); ++e)
     if (!m.edge_boundary[e]) work.push_back(e);
   int next_free = 0;
@@ -157,14 +156,12 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
       const Quat target{std::cos(ang), std::sin(ang), 0, 0};
       const int h = m.fan_exit[off + open];
       set(h, dot4(prod, target) >= 0 ? 1 : -1);
-      for (int x : face_edges[h]) work.push_back(x);
-      if (m.opposite[h] >= 0)
-        for (int x : face_edges[m.opposite[h]]) work.push_back(x);
+      push_face_edges(h);
     }
     while (next_free < m.num_half_faces() && (sign[next_free] != 0 || m.opposite[next_free] < 0)) ++next_free;
     if (next_free >= m.num_half_faces()) break;
     set(next_free, 1);
-    for (int x : face_edges[next_free]) work.push_back(x);
+    push_face_edges(next_free);
   }
   std::vector<Quat> lifts(m.num_half_faces(), Quat{1, 0, 0, 0});
   for (int h = 0; h < m.num_half_faces(); ++h)
@@ -235,17 +232,20 @@ std::vector<Quat> eigen_frames(const MergeProblem& p, const std::vector<Oct>& ma
           for (int k = 0; k < 4; ++k) ata[r][c] += a[k][r] * a[k][c];
       block(t, t, ata, o.alignment_weight);
     }
-  Eigen::SparseMatrix<double> k(4 * n, 4 * n);
+  for (int t = 0; t < n; ++t) block(t, t, id, 1e-9);
+  // Row-major: Eigen then runs the product in CG's iterations on all OpenMP threads, each row
+  // on one thread (the same sums for any thread count).
+  using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+  SpMat k(4 * n, 4 * n);
   k.setFromTriplets(trip.begin(), trip.end());
-  for (int i = 0; i < 4 * n; ++i) k.coeffRef(i, i) += 1e-9;
   // Inverse iteration from the averaged field (its signs already follow the lifts).
   const std::vector<Quat> init = smooth_frames(p, matching, o.smoothing_iterations, lifts);
   Eigen::VectorXd x(4 * n);
   for (int t = 0; t < n; ++t)
     for (int c = 0; c < 4; ++c) x[4 * t + c] = init[t][c];
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
+  Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper> cg;
   cg.setTolerance(1e-4);
-  cg.setMaxIterations(150);
+  cg.setMaxIterations(o.cg_iterations);
   cg.compute(k);
   int cg_iter = 0;
   for (int it = 0; it < o.eigen_iterations; ++it) {

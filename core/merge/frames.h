@@ -35,6 +35,7 @@ namespace hexable {
 struct FrameOptions {
   double alignment_weight = 10;  // omega_a
   int eigen_iterations = 2;      // inverse iteration steps
+  int cg_iterations = 60;        // per step (docs/performance.md: energies within 1e-5 of 150)
   int smoothing_iterations = 30;  // Algorithm 5 sweeps (initialisation)
 };
 
