@@ -4,6 +4,8 @@
 #include <map>
 #include <set>
 
+#include "core/util/error.h"
+
 namespace hexable {
 
 namespace {
@@ -43,6 +45,8 @@ std::string describe(const Multiset& s) {
 
 PrecheckResult precheck_graph(const MergeProblem& p, const VertexTypeTable& table) {
   const TetMesh& m = p.mesh;
+  if (static_cast<int>(p.index4.size()) != m.num_edges())
+    throw Error("merge problem: " + std::to_string(p.index4.size()) + " edge indices for " + std::to_string(m.num_edges()) + " edges");
   PrecheckResult r;
   const int nv = m.num_vertices();
   std::vector<std::vector<int>> star(nv);  // singular edges at each vertex

@@ -299,6 +299,8 @@ MergeProblem read_libscof_text(const std::string& text, const std::string& file)
   if (first_split_conflict(m, p.index4) < 0) {
     assign_alignment(p);
     validate(p);
+  } else {
+    validate_paths(p);
   }
   return p;
 }
