@@ -105,6 +105,29 @@ TEST(GraphPrecheck, Impossible_node_is_located) {
   EXPECT_TRUE(found) << describe(r);
 }
 
+TEST(GraphPrecheck, Interior_arc_through_a_boundary_vertex_is_located) {
+  MergeProblem p = merge_problem_from_hex(structured_grid(2, 2, 1)).problem;
+  const TetMesh& m = p.mesh;
+  int v = -1;  // the middle of the bottom face
+  for (int x = 0; x < m.num_vertices(); ++x)
+    if (m.points[x] == Vec3{1, 1, 0}) v = x;
+  ASSERT_GE(v, 0);
+  ASSERT_TRUE(m.vertex_boundary[v]);
+  int marked = 0;
+  for (int e = 0; e < m.num_edges() && marked < 2; ++e) {
+    const int a = m.edges[e][0], b = m.edges[e][1];
+    if ((a == v || b == v) && !m.vertex_boundary[a == v ? b : a]) {
+      p.index4[e] = 1;
+      ++marked;
+    }
+  }
+  ASSERT_EQ(marked, 2);
+  const PrecheckResult r = precheck_graph(p, table());
+  bool found = false;
+  for (const PrecheckIssue& i : r.failures) found = found || (i.check == "boundary" && i.where.rfind(vert_name(v) + " ", 0) == 0);
+  EXPECT_TRUE(found) << describe(r);
+}
+
 TEST(GraphPrecheck, Cli_answers_a_broken_graph_before_solving) {
   MergeProblem p = fan(5, 2);
   const auto [v, upper] = arc_middle(p);
