@@ -1,6 +1,8 @@
 // `hexable merge INPUT [--from-hex]`: chart merging (thesis 5.1), an octahedral field with the
-// singularity graph of a hex mesh or of a libSCOF input; the matchings are checked against eqs. 5.6-5.9 and the field's
-// graph against the prescribed one on every run. INFEASIBLE is a normal answer (exit 0).
+// singularity graph of a hex mesh or of a libSCOF input. The graph is prechecked (tangent
+// continuity, boundary, node types, eq. 2.3) and the mesh split (5.1) before solving; the
+// matchings are checked against eqs. 5.6-5.9 and the field's graph against the prescribed one
+// on every run. A failed precheck and INFEASIBLE are normal answers (exit 0).
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -25,7 +27,8 @@ struct Options {
 };
 
 // The answer: precheck failures (before solving), or the matchings, frames and graph check.
-void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, const std::vector<std::string>& warnings) {
+void print_report(const Options& o, const hexable::MergeRun& r, int input_tets,
+                  const std::vector<std::string>& warnings) {
   using namespace hexable;
   const bool feasible = r.feasible();
   auto issues = [](const std::vector<PrecheckIssue>& list) {
@@ -107,7 +110,8 @@ void run(const Options& o) {
   const VertexTypeTable table = VertexTypeTable::load(o.types);
   const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen, &table);
   print_report(o, r, p.mesh.num_tets(), hex.warnings);
-  if (!o.out.empty() && r.feasible()) cli::write_output(o.out, write_field_vtk(r.problem.mesh, r.field.frames), {o.input});
+  if (!o.out.empty() && r.feasible())
+    cli::write_output(o.out, write_field_vtk(r.problem.mesh, r.field.frames), {o.input});
 }
 
 }  // namespace
@@ -120,7 +124,8 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
   sub.add_option("-o,--out", o->out, "Write the field (tet mesh + frame array) as legacy VTK");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--averaging", o->averaging, "Frames by Algorithm 5 (iterative averaging) instead of eigen relaxation");
-  sub.add_option("--types", o->types, "Folder with the vertex type tables (interior.json, boundary.json) for the precheck");
+  sub.add_option("--types", o->types,
+                 "Folder with the vertex type tables (interior.json, boundary.json) for the precheck");
   sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points");
   sub.callback([o] { run(*o); });
 }

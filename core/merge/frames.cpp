@@ -187,7 +187,8 @@ std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& m
         const int h = 4 * t + i, o = m.opposite[h];
         if (o < 0 || seen[o / 4]) continue;
         seen[o / 4] = 1;
-        q[o / 4] = project_alignment(p, o / 4, quat_mul(q[t], quat_conj(lifts.empty() ? matching[h].quaternion() : lifts[h])));
+        q[o / 4] =
+            project_alignment(p, o / 4, quat_mul(q[t], quat_conj(lifts.empty() ? matching[h].quaternion() : lifts[h])));
         bfs.push_back(o / 4);
       }
     }

@@ -33,15 +33,15 @@
 namespace hexable {
 
 struct FrameOptions {
-  double alignment_weight = 10;  // omega_a
-  int eigen_iterations = 2;      // inverse iteration steps
-  int cg_iterations = 60;        // per step (docs/performance.md: energies within 1e-5 of 150)
+  double alignment_weight = 10;   // omega_a
+  int eigen_iterations = 2;       // inverse iteration steps
+  int cg_iterations = 60;         // per step (docs/performance.md: energies within 1e-5 of 150)
   int smoothing_iterations = 30;  // Algorithm 5 sweeps (initialisation)
 };
 
 struct FrameStats {
-  double energy = 0;               // (5.14) of the result, unit frames
-  double max_alignment_deg = 0;    // largest angle between an aligned axis and its direction
+  double energy = 0;             // (5.14) of the result, unit frames
+  double max_alignment_deg = 0;  // largest angle between an aligned axis and its direction
   int cg_iterations = 0;
 };
 

@@ -46,7 +46,8 @@ std::string describe(const Multiset& s) {
 PrecheckResult precheck_graph(const MergeProblem& p, const VertexTypeTable& table) {
   const TetMesh& m = p.mesh;
   if (static_cast<int>(p.index4.size()) != m.num_edges())
-    throw Error("merge problem: " + std::to_string(p.index4.size()) + " edge indices for " + std::to_string(m.num_edges()) + " edges");
+    throw Error("merge problem: " + std::to_string(p.index4.size()) + " edge indices for " +
+                std::to_string(m.num_edges()) + " edges");
   PrecheckResult r;
   const int nv = m.num_vertices();
   std::vector<std::vector<int>> star(nv);  // singular edges at each vertex
@@ -97,7 +98,8 @@ PrecheckResult precheck_graph(const MergeProblem& p, const VertexTypeTable& tabl
       s.push_back({rim, q});
       sum_v += val;
       euler -= rim ? 3 - val : 6 - val;
-      in_bounds = in_bounds && contains(rim ? list.convention.boundary_valences : list.convention.interior_valences, val);
+      in_bounds =
+          in_bounds && contains(rim ? list.convention.boundary_valences : list.convention.interior_valences, val);
       half_indices += Rational(q, 8);
     }
     std::sort(s.begin(), s.end());
@@ -163,8 +165,8 @@ PrecheckResult precheck_graph(const MergeProblem& p, const VertexTypeTable& tabl
     int listed = 0;
     for (int v = 0; v < nv && listed < 20; ++v)
       if (!discrepancy[v].is_zero()) terms += (listed++ ? ", " : "") + vert_name(v) + " " + discrepancy[v].str();
-    r.failures.push_back({"eq. 2.3", "graph",
-                          "sum " + r.eq_2_3.str() + " != 0; vertex terms minus half their edge indices: " + terms});
+    r.failures.push_back(
+        {"eq. 2.3", "graph", "sum " + r.eq_2_3.str() + " != 0; vertex terms minus half their edge indices: " + terms});
   }
   return r;
 }

@@ -27,8 +27,8 @@
 namespace hexable {
 
 struct PrecheckIssue {
-  std::string check;   // "tangent continuity", "boundary", "node type", "eq. 2.3"
-  std::string where;   // "v12", "v12 (e4, e9)"
+  std::string check;  // "tangent continuity", "boundary", "node type", "eq. 2.3"
+  std::string where;  // "v12", "v12 (e4, e9)"
   std::string detail;
 };
 

@@ -14,10 +14,10 @@
 namespace hexable {
 
 struct MergeRun {
-  MergeProblem problem;               // the problem solved: the input after the mesh splits
+  MergeProblem problem;  // the problem solved: the input after the mesh splits
   int splits = 0;
-  bool precheck_failed = false;       // then nothing else was run
-  PrecheckResult precheck;            // when a table was given
+  bool precheck_failed = false;  // then nothing else was run
+  PrecheckResult precheck;       // when a table was given
   MergeResult matchings;
   std::vector<Violation> violations;  // of the returned matchings (empty unless a bug)
   OctField field;                     // frames + matchings on problem.mesh, when feasible

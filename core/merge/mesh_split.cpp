@@ -31,8 +31,8 @@ std::pair<std::vector<int>, std::vector<int>> conflict(const TetMesh& m, const s
   if (faces.size() >= 2) return {faces[0], faces[1]};
   if (edges.size() == 1 && faces.size() == 1) {
     const auto& f = faces[0];
-    const bool contains = std::find(f.begin(), f.end(), edges[0][0]) != f.end() &&
-                          std::find(f.begin(), f.end(), edges[0][1]) != f.end();
+    const bool contains =
+        std::find(f.begin(), f.end(), edges[0][0]) != f.end() && std::find(f.begin(), f.end(), edges[0][1]) != f.end();
     const int ge = find_edge(m, edges[0][0], edges[0][1]);
     if (!contains || !m.edge_boundary[ge]) return {edges[0], faces[0]};
   }
@@ -79,8 +79,8 @@ SplitResult split_for_merging(const SplitInput& in, int max_rounds) {
     std::vector<std::array<int, 4>> tets = m.tets;
     for (const Key& k : to_split) {
       const int a = k.first, b = k.second, mid = static_cast<int>(points.size());
-      points.push_back({(points[a][0] + points[b][0]) / 2, (points[a][1] + points[b][1]) / 2,
-                        (points[a][2] + points[b][2]) / 2});
+      points.push_back(
+          {(points[a][0] + points[b][0]) / 2, (points[a][1] + points[b][1]) / 2, (points[a][2] + points[b][2]) / 2});
       const std::size_t n = tets.size();
       for (std::size_t t = 0; t < n; ++t) {
         auto& tv = tets[t];
@@ -148,9 +148,10 @@ class Rerouter {
     // The j-th edge element belongs to far[j] when the far ends list the edge elements (corners,
     // tangent continuity, sectors, stars); a normal element shares the piece of the edge element
     // before it with the same tetrahedron and path (the [e, n] pairs of sectors).
-    const bool far_per_edge = static_cast<std::size_t>(std::count_if(c.elements.begin(), c.elements.end(), [](const AxisElement& el) {
-                                return dir_axis(el.axis) == dir_axis(kEdgeAxis);
-                              })) == c.far.size();
+    const bool far_per_edge =
+        static_cast<std::size_t>(std::count_if(c.elements.begin(), c.elements.end(), [](const AxisElement& el) {
+          return dir_axis(el.axis) == dir_axis(kEdgeAxis);
+        })) == c.far.size();
     for (std::size_t i = 0, j = 0; i < c.elements.size(); ++i)
       if (dir_axis(c.elements[i].axis) == dir_axis(kEdgeAxis))
         out.elements[i].tet = edge_piece(c, c.elements[i].tet, far_per_edge ? c.far[j++] : -1, name);
@@ -189,7 +190,8 @@ class Rerouter {
         if (std::find(c.far.begin(), c.far.end(), x) != c.far.end()) named.push_back(x);
       ends = named;
     }
-    if (ends.size() != 1) throw Error(name + ": " + tet_name(t) + " has no single singular edge at the centre to split");
+    if (ends.size() != 1)
+      throw Error(name + ": " + tet_name(t) + " has no single singular edge at the centre to split");
     const int far = piece(c.centre, ends[0]);
     // Prefer a piece with a boundary face (then containing the edge): boundary edge elements
     // come in pairs with the normal of the same tetrahedron.
@@ -204,7 +206,8 @@ class Rerouter {
   int normal_piece(int centre, int t, const std::string& name) const {
     int best = -1;
     for (int x : children_[t])
-      if (now_.tet_boundary[x] >= 0 && (best < 0 || (has_vertex(now_.mesh, x, centre) && !has_vertex(now_.mesh, best, centre))))
+      if (now_.tet_boundary[x] >= 0 &&
+          (best < 0 || (has_vertex(now_.mesh, x, centre) && !has_vertex(now_.mesh, best, centre))))
         best = x;
     if (best < 0) throw Error(name + ": no piece of " + tet_name(t) + " has its boundary face");
     return best;
@@ -251,13 +254,15 @@ class Rerouter {
     int cur = from;
     for (int h : old_path) {
       const int next = old_.mesh.opposite[h] / 4;
-      cur = walk(t, cur, [&](int x) { return crossing(x, next) >= 0; }, out, name);
+      cur = walk(
+          t, cur, [&](int x) { return crossing(x, next) >= 0; }, out, name);
       const int c = crossing(cur, next);
       out.push_back(c);
       cur = now_.mesh.opposite[c] / 4;
       t = next;
     }
-    walk(t, cur, [&](int x) { return x == common; }, out, name);
+    walk(
+        t, cur, [&](int x) { return x == common; }, out, name);
     return out;
   }
 
@@ -276,7 +281,8 @@ void validate_paths(const MergeProblem& p) {
   const TetMesh& m = p.mesh;
   for (std::size_t i = 0; i < p.nodes.size(); ++i) {
     const NodeConstraint& c = p.nodes[i];
-    const std::string name = std::string(node_kind_name(c.kind)) + " " + std::to_string(i) + " at " + vert_name(c.centre);
+    const std::string name =
+        std::string(node_kind_name(c.kind)) + " " + std::to_string(i) + " at " + vert_name(c.centre);
     if (c.centre < 0 || c.centre >= m.num_vertices()) throw Error(name + ": centre out of range");
     if (c.common_tet < 0 || c.common_tet >= m.num_tets()) throw Error(name + ": common tetrahedron out of range");
     for (int f : c.far)
@@ -289,14 +295,16 @@ void validate_paths(const MergeProblem& p) {
       } catch (const Error& err) {
         throw Error(name + ": " + err.what());
       }
-      if (end != c.common_tet) throw Error(name + ": the path from " + tet_name(el.tet) + " does not end at " + tet_name(c.common_tet));
+      if (end != c.common_tet)
+        throw Error(name + ": the path from " + tet_name(el.tet) + " does not end at " + tet_name(c.common_tet));
     }
   }
 }
 
 SplitProblem split_problem(const MergeProblem& p) {
   SplitProblem out;
-  if (static_cast<int>(p.index4.size()) != p.mesh.num_edges()) throw Error("merge problem: edge indices do not match the edges");
+  if (static_cast<int>(p.index4.size()) != p.mesh.num_edges())
+    throw Error("merge problem: edge indices do not match the edges");
   validate_paths(p);
   if (first_split_conflict(p.mesh, p.index4) < 0) {
     out.problem = p;
@@ -313,7 +321,8 @@ SplitProblem split_problem(const MergeProblem& p) {
   const Rerouter r(p, s, q);
   for (std::size_t i = 0; i < p.nodes.size(); ++i) {
     const NodeConstraint& c = p.nodes[i];
-    q.nodes.push_back(r.reroute(c, std::string(node_kind_name(c.kind)) + " " + std::to_string(i) + " at " + vert_name(c.centre)));
+    q.nodes.push_back(
+        r.reroute(c, std::string(node_kind_name(c.kind)) + " " + std::to_string(i) + " at " + vert_name(c.centre)));
   }
   validate(q);
   return out;

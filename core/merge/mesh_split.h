@@ -31,7 +31,7 @@ struct SplitResult {
   TetMesh mesh;
   std::vector<int> index4;
   int splits = 0;
-  std::vector<int> tet_parent;              // per tetrahedron: the input tetrahedron it is part of
+  std::vector<int> tet_parent;                  // per tetrahedron: the input tetrahedron it is part of
   std::vector<std::array<int, 3>> split_edges;  // in order: {a, b, new midpoint vertex}
 };
 

@@ -54,7 +54,8 @@ TEST(MergeFrames, Eigen_frames_have_the_prescribed_valence_up_to_7) {
       ASSERT_EQ(r.matchings.status, MergeStatus::feasible);
       EXPECT_TRUE(r.violations.empty());
       EXPECT_TRUE(r.graph.matches) << "valence " << valence << ", " << layers << " layers: " << r.graph.num_mismatches
-                                   << " mismatches, first " << (r.graph.mismatches.empty() ? "" : r.graph.mismatches[0]);
+                                   << " mismatches, first "
+                                   << (r.graph.mismatches.empty() ? "" : r.graph.mismatches[0]);
     }
 }
 

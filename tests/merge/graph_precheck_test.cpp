@@ -1,13 +1,14 @@
 // The up-front checks of a prescribed graph (core/merge/graph_precheck.h): hex-induced graphs
 // pass with eq. 2.3 = 0, hand-broken ones are reported at the vertex that breaks them, and
 // `hexable merge` answers a broken libSCOF input before solving.
+#include "core/merge/graph_precheck.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "core/merge/from_hex.h"
-#include "core/merge/graph_precheck.h"
 #include "core/merge/libscof.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
@@ -52,7 +53,9 @@ TEST(GraphPrecheck, Hex_induced_graphs_pass_with_eq_2_3_zero) {
   const std::vector<int> block = {21, 22, 25, 26, 37, 38, 41, 42};
   for (int cells : {1, 8})
     cases.push_back({"pillow " + std::to_string(cells),
-                     merge_problem_from_hex(pillow(structured_grid(4, 4, 4), std::vector<int>(block.begin(), block.begin() + cells))).problem});
+                     merge_problem_from_hex(
+                         pillow(structured_grid(4, 4, 4), std::vector<int>(block.begin(), block.begin() + cells)))
+                         .problem});
   for (const auto& [name, p] : cases) {
     const PrecheckResult r = precheck_graph(p, table());
     EXPECT_TRUE(r.ok()) << name << ": " << describe(r);
@@ -124,7 +127,8 @@ TEST(GraphPrecheck, Interior_arc_through_a_boundary_vertex_is_located) {
   ASSERT_EQ(marked, 2);
   const PrecheckResult r = precheck_graph(p, table());
   bool found = false;
-  for (const PrecheckIssue& i : r.failures) found = found || (i.check == "boundary" && i.where.rfind(vert_name(v) + " ", 0) == 0);
+  for (const PrecheckIssue& i : r.failures)
+    found = found || (i.check == "boundary" && i.where.rfind(vert_name(v) + " ", 0) == 0);
   EXPECT_TRUE(found) << describe(r);
 }
 

@@ -27,6 +27,9 @@ TEST(MergeCli, From_hex_then_libscof_gives_the_same_verified_result) {
   EXPECT_TRUE(ja["feasible"].get<bool>());
   EXPECT_TRUE(ja["graph_matches"].get<bool>());
   EXPECT_EQ(ja["constraints_violated"].get<int>(), 0);
+  EXPECT_EQ(ja["splits"].get<int>(), 0);  // 24 tetrahedra per hexahedron meet the split conditions
+  EXPECT_TRUE(ja["precheck"].empty()) << a.out;
+  EXPECT_EQ(ja["eq_2_3"], "0");
   const CliRun b = run("merge " + scof + " --json");
   ASSERT_EQ(b.status, 0) << b.text();
   const auto jb = nlohmann::json::parse(b.out);

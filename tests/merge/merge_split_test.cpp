@@ -32,7 +32,10 @@ MergeProblem kuhn_cube() {
   MergeProblem p;
   p.mesh = build_tet_mesh(pts, tets);
   p.index4.assign(p.mesh.num_edges(), 0);
-  auto cube_edge = [](int a, int b) { const int x = a ^ b; return x == 1 || x == 2 || x == 4; };
+  auto cube_edge = [](int a, int b) {
+    const int x = a ^ b;
+    return x == 1 || x == 2 || x == 4;
+  };
   for (int e = 0; e < p.mesh.num_edges(); ++e)
     if (cube_edge(p.mesh.edges[e][0], p.mesh.edges[e][1])) p.index4[e] = 1;
   for (int c = 0; c < 8; ++c) {
@@ -60,7 +63,9 @@ TEST(MergeSplit, Kuhn_cube_needs_splits_and_is_solved_after_them) {
   EXPECT_EQ(first_split_conflict(r.problem.mesh, r.problem.index4), -1);
   EXPECT_EQ(r.problem.nodes.size(), raw.nodes.size());
   ASSERT_TRUE(r.feasible()) << merge_status_name(r.matchings.status) << ", first unmet: "
-                            << (r.matchings.unmet.empty() ? "" : r.matchings.unmet[0].constraint + ": " + r.matchings.unmet[0].detail);
+                            << (r.matchings.unmet.empty()
+                                    ? ""
+                                    : r.matchings.unmet[0].constraint + ": " + r.matchings.unmet[0].detail);
   EXPECT_TRUE(r.violations.empty());
   EXPECT_TRUE(r.graph.matches) << r.graph.num_mismatches << " mismatches, first "
                                << (r.graph.mismatches.empty() ? "" : r.graph.mismatches[0]);
