@@ -15,8 +15,9 @@
 //    the winding the thesis rule would miss. Limit: a lift knows the rotation only mod 720
 //    degrees, i.e. S mod 2, so index -1 (valence 8) lifts like +1 (the holonomy is the identity,
 //    and edge types by holonomy read the edge as regular), -5/4 (valence 9) like 3/4 and -3/2
-//    (valence 10) like 1/2: the smoothest frames then take the shorter winding and verify_graph
-//    reports the edge. Chart-merging inputs (libSCOF: index >= -1/4 inside) never have them.
+//    (valence 10) like 1/2, and the relaxed frames need not wind the long way (measured on edge
+//    fans: valence 9 reads -1/4 on one arc edge, 10 reads +1/2); verify_graph reports the edge
+//    (docs/formats.md). libSCOF inputs (index >= -1/4 inside) never have them.
 //  - smooth_frames: Algorithm 5 (LocallyAlignedSmoothField, core/operations/frame_smoothing.h)
 //    with the projection above, from frames transported along a spanning forest. With the
 //    signed lifts it is the initialisation of the inverse iteration (same energy, same winding);
