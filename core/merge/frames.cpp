@@ -7,6 +7,7 @@
 
 #include "core/field/oct_field.h"
 #include "core/mesh/hex_to_tet.h"
+#include "core/operations/frame_smoothing.h"
 
 namespace hexable {
 
@@ -112,18 +113,24 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
       }
     }
   }
+  // One sign per interior face, on the lift of its lower half-face; the other half-face gets the
+  // conjugate. (The table lift of R^-1 is -conj(q(R)) for half turns, so signing both half-faces'
+  // own table lifts alike would break the pairing q_ji = q_ij^*.)
   auto lift = [&](int h, int s) {
-    const Quat& r = matching[h].quaternion();
-    return s < 0 ? scale(r, -1) : r;
+    const int o = m.opposite[h];
+    const Quat& r = matching[std::min(h, o)].quaternion();
+    const Quat l = s < 0 ? scale(r, -1) : r;
+    return h < o ? l : quat_conj(l);
   };
-  // Zippering of the signs around interior edges (5.1.4: the first component of the lifted
-  // holonomy must be positive); signs left open by global cycles are set positive.
-  std::vector<std::vector<int>> face_edges(m.num_half_faces());
-  for (int t = 0; t < m.num_tets(); ++t)
-    for (int k = 0; k < 6; ++k)
-      for (int i = 0; i < 4; ++i)
-        if (kTetEdge[k][0] != i && kTetEdge[k][1] != i) face_edges[4 * t + i].push_back(m.tet_edges[t][k]);
+  // Zippering of the signs around interior edges (5.1.4): the last open sign of a fan makes its
+  // lifted holonomy (cos pi S, sin pi S u); signs left open by global cycles are set positive.
+  // Boundary edges have open fans and no constraint (signing them as closed fans would impose
+  // holonomies that do not exist and break the interior ones).
   std::deque<int> work;
+  auto push_face_edges = [&](int h) {  // the three edges of half-face h (not at vertex h % 4)
+    for (int k = 0; k < 6; ++k)
+      if (kTetEdge[k][0] != h % 4 && kTetEdge[k][1] != h % 4) work.push_back(m.tet_edges[h / 4][k]);
+  };
   for (int e = 0; e < m.num_edges(); ++e)
     if (!m.edge_boundary[e]) work.push_back(e);
   int next_free = 0;
@@ -131,6 +138,7 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
     while (!work.empty()) {
       const int e = work.front();
       work.pop_front();
+      if (m.edge_boundary[e]) continue;  // open fans: no holonomy to sign
       const int off = m.fan_offset[e], n = m.fan_size(e);
       int open = -1, count = 0;
       for (int k = 0; k < n; ++k)
@@ -148,14 +156,12 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
       const Quat target{std::cos(ang), std::sin(ang), 0, 0};
       const int h = m.fan_exit[off + open];
       set(h, dot4(prod, target) >= 0 ? 1 : -1);
-      for (int x : face_edges[h]) work.push_back(x);
-      if (m.opposite[h] >= 0)
-        for (int x : face_edges[m.opposite[h]]) work.push_back(x);
+      push_face_edges(h);
     }
     while (next_free < m.num_half_faces() && (sign[next_free] != 0 || m.opposite[next_free] < 0)) ++next_free;
     if (next_free >= m.num_half_faces()) break;
     set(next_free, 1);
-    for (int x : face_edges[next_free]) work.push_back(x);
+    push_face_edges(next_free);
   }
   std::vector<Quat> lifts(m.num_half_faces(), Quat{1, 0, 0, 0});
   for (int h = 0; h < m.num_half_faces(); ++h)
@@ -163,7 +169,8 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
   return lifts;
 }
 
-std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& matching, int iterations) {
+std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& matching, int iterations,
+                                const std::vector<Quat>& lifts) {
   const TetMesh& m = p.mesh;
   std::vector<Quat> q(m.num_tets(), Quat{1, 0, 0, 0});
   // Initial frames: transported along a spanning forest (q_j = q_i Q_ij^-1), projected.
@@ -180,29 +187,14 @@ std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& m
         const int h = 4 * t + i, o = m.opposite[h];
         if (o < 0 || seen[o / 4]) continue;
         seen[o / 4] = 1;
-        q[o / 4] = project_alignment(p, o / 4, quat_mul(q[t], quat_conj(matching[h].quaternion())));
+        q[o / 4] =
+            project_alignment(p, o / 4, quat_mul(q[t], quat_conj(lifts.empty() ? matching[h].quaternion() : lifts[h])));
         bfs.push_back(o / 4);
       }
     }
   }
-  // Algorithm 5 (Jacobi form, deterministic for any thread count): q_i <- q_i + sum of the
-  // neighbours moved into chart i (q_j Q_ij, sign-corrected by the dot product), projected.
-  std::vector<Quat> next(q.size());
-  for (int it = 0; it < iterations; ++it) {
-#pragma omp parallel for schedule(static) if (m.num_tets() > 20000)
-    for (int t = 0; t < m.num_tets(); ++t) {
-      Quat acc = q[t];
-      for (int i = 0; i < 4; ++i) {
-        const int h = 4 * t + i, o = m.opposite[h];
-        if (o < 0) continue;
-        Quat x = quat_mul(q[o / 4], matching[h].quaternion());
-        if (dot4(x, q[t]) < 0) x = scale(x, -1);
-        for (int k = 0; k < 4; ++k) acc[k] += x[k];
-      }
-      next[t] = project_alignment(p, t, acc);
-    }
-    q.swap(next);
-  }
+  locally_aligned_smooth_field(
+      m, matching, q, iterations, [&p](int t, const Quat& x) { return project_alignment(p, t, x); }, lifts);
   return q;
 }
 
@@ -241,38 +233,20 @@ std::vector<Quat> eigen_frames(const MergeProblem& p, const std::vector<Oct>& ma
           for (int k = 0; k < 4; ++k) ata[r][c] += a[k][r] * a[k][c];
       block(t, t, ata, o.alignment_weight);
     }
-  Eigen::SparseMatrix<double> k(4 * n, 4 * n);
+  for (int t = 0; t < n; ++t) block(t, t, id, 1e-9);
+  // Row-major: Eigen then runs the product in CG's iterations on all OpenMP threads, each row
+  // on one thread (the same sums for any thread count).
+  using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+  SpMat k(4 * n, 4 * n);
   k.setFromTriplets(trip.begin(), trip.end());
-  for (int i = 0; i < 4 * n; ++i) k.coeffRef(i, i) += 1e-9;
-  // Inverse iteration from the averaged field.
-  std::vector<Quat> init = smooth_frames(p, matching, o.smoothing_iterations);
-  // Align the initial signs with the lifts along the spanning forest used by signed_lifts.
+  // Inverse iteration from the averaged field (its signs already follow the lifts).
+  const std::vector<Quat> init = smooth_frames(p, matching, o.smoothing_iterations, lifts);
   Eigen::VectorXd x(4 * n);
-  {
-    std::vector<char> seen(n, 0);
-    for (int s = 0; s < n; ++s) {
-      if (seen[s]) continue;
-      seen[s] = 1;
-      std::deque<int> bfs{s};
-      while (!bfs.empty()) {
-        const int t = bfs.front();
-        bfs.pop_front();
-        for (int i = 0; i < 4; ++i) {
-          const int h = 4 * t + i, oo = m.opposite[h];
-          if (oo < 0 || seen[oo / 4]) continue;
-          seen[oo / 4] = 1;
-          const Quat pred = quat_mul(init[t], quat_conj(lifts[h]));
-          if (dot4(pred, init[oo / 4]) < 0) init[oo / 4] = scale(init[oo / 4], -1);
-          bfs.push_back(oo / 4);
-        }
-      }
-    }
-  }
   for (int t = 0; t < n; ++t)
     for (int c = 0; c < 4; ++c) x[4 * t + c] = init[t][c];
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
+  Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper> cg;
   cg.setTolerance(1e-4);
-  cg.setMaxIterations(150);
+  cg.setMaxIterations(o.cg_iterations);
   cg.compute(k);
   int cg_iter = 0;
   for (int it = 0; it < o.eigen_iterations; ++it) {
