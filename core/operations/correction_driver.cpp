@@ -1,11 +1,17 @@
 #include "core/operations/correction_driver.h"
 
 #include <algorithm>
+#include <set>
 
 #include "core/operations/compound_split.h"
+#include "core/operations/constrained_polar.h"
 #include "core/operations/frame_smoothing.h"
 #include "core/operations/node_decomposition.h"
 #include "core/operations/polar_wedge.h"
+#include "core/operations/local_check.h"
+#include "core/operations/zipper_polar.h"
+#include "core/operations/zipper_selection.h"
+#include "core/operations/zipper_unzip.h"
 #include "core/operations/zipper_zip.h"
 
 namespace hexable {
@@ -51,39 +57,131 @@ int meshable_edges(const TetMesh& m, OctField& f, const Meshability& now, Run& r
   return done;
 }
 
-// Step (3): non-meshable vertices other than zipper nodes, in id order, by detaching arcs.
+// On a feature surface, curve or the boundary: the vertices step (3) queues (7.4.1).
+std::vector<char> feature_vertices(const TetMesh& m) {
+  std::vector<char> on(m.vertex_boundary.begin(), m.vertex_boundary.end());
+  for (int h = 0; h < static_cast<int>(m.tags.half_face.size()); ++h)
+    if (m.tags.half_face[h] >= 0)
+      for (int v : m.half_face_vertices(h)) on[v] = 1;
+  for (int e = 0; e < static_cast<int>(m.tags.edge.size()); ++e)
+    if (m.tags.edge[e] >= 0) on[m.edges[e][0]] = on[m.edges[e][1]] = 1;
+  return on;
+}
+
+// Step (3): non-meshable vertices other than zipper nodes. Off features in id order (the thesis
+// takes a random order); on features through a queue, fewer incident singular edges first, with
+// the neighbours a repair invalidates (Fig. 7.15) pushed back, each vertex tried at most twice.
+// Each vertex: detach an arc, else detach a zipper node (arcs take priority, 7.3.3).
 int decompose_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, const Meshability& now, Run& run) {
   std::vector<char> zipper(m.num_vertices(), 0);
   for (const FieldNode& n : now.graph.nodes) zipper[n.vertex] = n.cls == NodeClass::zipper;
+  std::vector<int> singular(m.num_vertices(), 0);
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (now.graph.types[e].kind != EdgeKind::regular) ++singular[m.edges[e][0]], ++singular[m.edges[e][1]];
+  const std::vector<char> on_feature = feature_vertices(m);
+  DecompositionOptions d;
+  d.max_candidates = run.o.decompose_candidates;
   int done = 0;
+  auto repair = [&](int v) -> RepairOutcome {
+    const RepairOutcome arc = detach_singular_arc(m, f, v, table, d);
+    if (arc.repaired) {
+      ++run.r.operations["decompose"];
+      return arc;
+    }
+    const RepairOutcome zip = detach_zipper_node(m, f, v, table, d);
+    if (zip.repaired) {
+      ++run.r.operations["detach_zipper"];
+      return zip;
+    }
+    run.failed("decompose", arc.reason);
+    return zip;
+  };
+  std::set<std::pair<int, int>> queue;  // (incident singular edges, vertex)
+  std::vector<int> attempts(m.num_vertices(), 0);
   for (int v = 0; v < m.num_vertices(); ++v) {
-    if (now.vertex_ok[v] || zipper[v]) continue;
-    const RepairOutcome o = detach_singular_arc(m, f, v, table, run.o.decompose_candidates);
-    if (o.repaired)
-      ++done;
-    else
-      run.failed("decompose", o.reason);
+    if (now.vertex_ok[v] || zipper[v] || singular[v] == 0) continue;
+    if (on_feature[v]) {
+      queue.insert({singular[v], v});
+      continue;
+    }
+    done += repair(v).repaired;
   }
-  run.r.operations["decompose"] += done;
+  while (!queue.empty()) {
+    const int v = queue.begin()->second;
+    queue.erase(queue.begin());
+    ++attempts[v];
+    const LocalCounts c = local_counts(m, f, {v}, table);
+    if (c.other() == 0) continue;  // repaired meanwhile, or now a zipper node (step 5)
+    const RepairOutcome o = repair(v);
+    if (!o.repaired) continue;
+    ++done;
+    for (int e : o.changed_edges)
+      for (int w : m.edges[e]) {
+        if (!on_feature[w] || attempts[w] >= 2 || local_counts(m, f, {w}, table).other() == 0) continue;
+        queue.insert({singular[w], w});
+      }
+  }
   return done;
 }
 
-// Step (5): zipper nodes by S1; a node is skipped when an earlier zip this round changed one of
-// the edges at it (its arcs in the graph are then out of date).
-int zipper_nodes(const TetMesh& m, OctField& f, const Meshability& now, Run& run) {
-  std::vector<char> touched(m.num_vertices(), 0);
+// Step (4): constrained polar sectors at vertices on feature curves, type 1 first (its repair
+// may create type 2 ones, 7.4.1), then types 2 and 3. Returns the repairs; `left` the sectors left.
+int constrained_sectors(const TetMesh& m, OctField& f, const SignatureTable& table, Run& run, int& left) {
+  left = 0;
+  if (m.tags.edge.empty()) return 0;
+  std::vector<char> on_curve(m.num_vertices(), 0);
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (m.tags.edge[e] >= 0) on_curve[m.edges[e][0]] = on_curve[m.edges[e][1]] = 1;
   int done = 0;
-  for (const FieldNode& n : now.graph.nodes) {
-    if (n.cls != NodeClass::zipper || touched[n.vertex]) continue;
-    const RepairOutcome o = zip_zipper_node(m, f, now.graph, n.vertex);
+  for (int type = 1; type <= 3; ++type)
+    for (int v = 0; v < m.num_vertices(); ++v) {
+      if (!on_curve[v]) continue;
+      const std::vector<ConstrainedSector> c = constrained_polar_sectors(m, f, v);
+      if (c.empty() || c.front().type != type) continue;
+      const RepairOutcome o = repair_constrained_polar(m, f, v, table);
+      if (o.repaired) {
+        ++done;
+        ++run.r.operations["constrained_polar"];
+      } else {
+        run.failed("constrained_polar", o.reason);
+      }
+    }
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (on_curve[v]) left += static_cast<int>(constrained_polar_sectors(m, f, v).size());
+  return done;
+}
+
+// Step (5): zipper nodes, the ones 7.4.1 selects first (zipper_selection.h), then, unless asked
+// not to, the others (7.4.2, which would remove them by relocation, is not implemented).
+// Strategies: S2 unzipping (primary in the thesis), S1 zipping, then S3 polar-sector repair if
+// enabled. A node is skipped when an earlier repair this round changed an edge at it (its arcs
+// in the graph are then out of date).
+int zipper_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, const Meshability& now, Run& run) {
+  std::vector<char> touched(m.num_vertices(), 0);
+  const ZipperSelection sel = select_zipper_nodes(now.graph);
+  std::vector<int> order = sel.selected;
+  if (run.o.all_zipper_nodes) order.insert(order.end(), sel.rest.begin(), sel.rest.end());
+  int done = 0;
+  for (int p : order) {
+    if (touched[p]) continue;
+    RepairOutcome o = unzip_zipper_node(m, f, now.graph, p, table);
+    const char* op = "unzip";
     if (!o.repaired) {
-      run.failed("zip", o.reason);
+      const RepairOutcome z = zip_zipper_node(m, f, now.graph, p);
+      if (z.repaired) o = z, op = "zip";
+    }
+    if (!o.repaired && run.o.polar_sector_repair) {
+      const RepairOutcome s3 = open_zipper_sector(m, f, p, table);
+      if (s3.repaired) o = s3, op = "polar_sector";
+    }
+    if (!o.repaired) {
+      run.failed("zipper", o.reason);
       continue;
     }
     ++done;
+    ++run.r.operations[op];
     for (int e : o.changed_edges) touched[m.edges[e][0]] = touched[m.edges[e][1]] = 1;
   }
-  run.r.operations["zip"] += done;
   return done;
 }
 
@@ -92,7 +190,7 @@ int zipper_nodes(const TetMesh& m, OctField& f, const Meshability& now, Run& run
 CorrectionReport correct_field(const TetMesh& m, OctField& f, const SignatureTable& table,
                                const CorrectionOptions& options) {
   CorrectionReport r;
-  for (const char* k : {"split", "collapse", "polar_wedge", "feature_polar", "decompose", "constrained_polar",
+  for (const char* k : {"split", "collapse", "polar_wedge", "feature_polar", "decompose", "detach_zipper", "constrained_polar",
                         "zip", "unzip", "polar_sector", "smoothing_sweeps"})
     r.operations[k] = 0;
   Run run{r, options};
@@ -108,13 +206,19 @@ CorrectionReport correct_field(const TetMesh& m, OctField& f, const SignatureTab
     const int decomposed = options.decompose_candidates > 0 ? decompose_nodes(m, f, table, now, run) : 0;
     if (decomposed) now = check_meshability(m, f, table);
     run.say("round " + std::to_string(r.rounds) + " step (3): " + std::to_string(decomposed) +
-            " arcs detached from nodes; steps (2) and (4): not implemented, " +
+            " arcs or zipper nodes detached from nodes, " +
             std::to_string(now.counts.non_meshable_vertices - now.counts.zipper_nodes) +
-            " non-meshable vertices other than zipper nodes left");
-    const int zipped = zipper_nodes(m, f, now, run);
-    run.say("round " + std::to_string(r.rounds) + " step (5): " + std::to_string(zipped) + " zipper nodes zipped");
+            " non-meshable vertices other than zipper nodes left; step (2): not implemented");
+    int left = 0;
+    const int opened = constrained_sectors(m, f, table, run, left);
+    if (opened) now = check_meshability(m, f, table);
+    r.constrained_polar_left = left;
+    run.say("round " + std::to_string(r.rounds) + " step (4): " + std::to_string(opened) +
+            " constrained polar sectors repaired, " + std::to_string(left) + " left");
+    const int zipped = zipper_nodes(m, f, table, now, run);
+    run.say("round " + std::to_string(r.rounds) + " step (5): " + std::to_string(zipped) + " zipper nodes repaired");
     if (zipped) now = check_meshability(m, f, table);
-    if (split + decomposed + zipped == 0) break;
+    if (split + decomposed + opened + zipped == 0) break;
   }
   if (options.smoothing_iterations > 0) {
     smooth_frames_fixed_matchings(m, f, options.smoothing_iterations);

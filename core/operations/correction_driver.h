@@ -3,11 +3,14 @@
 //  (1) meshable edges: compound edges are split (compound_split.h), polar sector wedges opened
 //      (polar_wedge.h); the collapse alternative [LLX+12] is not implemented;
 //  (2) feature-feature polar sectors: not implemented;
-//  (3) singular node decomposition: arcs detached from non-meshable vertices other than zipper
-//      nodes (node_decomposition.h, a restricted form); detaching zipper nodes not implemented;
-//  (4) constrained polar sectors: not implemented;
-//  (5) zipper nodes: strategy S1, zipping the two arcs entirely (zipper_zip.h); S2 and S3 are not
-//      implemented.
+//  (3) singular node decomposition (node_decomposition.h): arcs, else zipper nodes, detached
+//      with the cone-bounded dual-path search from non-meshable vertices other than zipper nodes;
+//      vertices off features in id order, those on features (or the boundary) through a queue,
+//      fewer incident singular edges first, re-queueing invalidated neighbours (Fig. 7.15);
+//  (4) constrained polar sectors (constrained_polar.h), type 1 first, at feature-curve vertices;
+//  (5) zipper nodes: the ones 7.4.1 selects (zipper_selection.h), then the others; S2
+//      unzipping (zipper_unzip.h), else S1 zipping (zipper_zip.h), else, if enabled, S3
+//      polar-sector repair (zipper_polar.h).
 // Then, if asked, Algorithm 5 re-optimises the frames with the new matchings fixed. Rounds
 // repeat (1), (3) and (5) until a round repairs nothing. Feature tags constrain the operations: no
 // disk contains a feature face, and split edges avoid feature curves. Deterministic: elements
@@ -25,7 +28,9 @@ namespace hexable {
 struct CorrectionOptions {
   int max_rounds = 4;
   int smoothing_iterations = 0;  // Algorithm 5 sweeps after the topological steps
-  int decompose_candidates = 4;  // step (3): detachments tried per vertex; 0 skips the step
+  int decompose_candidates = 4;  // step (3): disks twisted per vertex and kind; 0 skips the step
+  bool all_zipper_nodes = true;  // step (5): also the zipper nodes 7.4.1 does not select
+  bool polar_sector_repair = false;  // step (5): S3 when S2 and S1 fail (adds two zipper nodes)
   std::function<void(const std::string&)> progress;  // one line per step, may be empty
 };
 
@@ -35,6 +40,7 @@ struct CorrectionReport {
   std::map<std::string, int> failures;    // per operation: attempts that reported a reason
   std::vector<std::string> first_reasons; // up to a few failure reasons, for the report
   int rounds = 0;
+  int constrained_polar_left = 0;          // step (4): sectors detected after the last round
 };
 
 CorrectionReport correct_field(const TetMesh& m, OctField& f, const SignatureTable& table,

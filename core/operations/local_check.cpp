@@ -7,8 +7,12 @@ namespace hexable {
 
 namespace {
 
+struct LocalClass {
+  bool non_meshable = false, zipper = false;
+};
+
 // Vertex v checked on its star alone (a ball or half ball, so always a valid tet mesh).
-bool star_ok(const TetMesh& m, const OctField& f, int v, const SignatureTable& table) {
+LocalClass star_class(const TetMesh& m, const OctField& f, int v, const SignatureTable& table) {
   std::vector<int> tets(m.vert_tets.begin() + m.vert_offset[v], m.vert_tets.begin() + m.vert_offset[v + 1]);
   std::sort(tets.begin(), tets.end());
   // Vertices and tetrahedra keep their relative order, so that edge orientations (smaller id
@@ -48,16 +52,29 @@ bool star_ok(const TetMesh& m, const OctField& f, int v, const SignatureTable& t
     sub.tags.vertex.assign(sub.num_vertices(), -1);
     for (int v = 0; v < sub.num_vertices(); ++v) sub.tags.vertex[v] = m.tags.vertex[global[v]];
   }
-  return check_meshability(sub, sf, table).vertex_ok[local.at(v)];
+  const Meshability r = check_meshability(sub, sf, table);
+  LocalClass c;
+  c.non_meshable = !r.vertex_ok[local.at(v)];
+  for (const FieldNode& n : r.graph.nodes) c.zipper = c.zipper || (n.vertex == local.at(v) && n.cls == NodeClass::zipper);
+  return c;
 }
 
 }  // namespace
 
 int local_non_meshable_vertices(const TetMesh& m, const OctField& f, const std::vector<int>& vertices,
                                 const SignatureTable& table) {
-  int bad = 0;
-  for (int v : vertices) bad += !star_ok(m, f, v, table);
-  return bad;
+  return local_counts(m, f, vertices, table).non_meshable;
+}
+
+LocalCounts local_counts(const TetMesh& m, const OctField& f, const std::vector<int>& vertices,
+                         const SignatureTable& table) {
+  LocalCounts c;
+  for (int v : vertices) {
+    const LocalClass k = star_class(m, f, v, table);
+    c.non_meshable += k.non_meshable;
+    c.zipper += k.non_meshable && k.zipper;
+  }
+  return c;
 }
 
 }  // namespace hexable

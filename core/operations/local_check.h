@@ -16,4 +16,13 @@ namespace hexable {
 int local_non_meshable_vertices(const TetMesh& m, const OctField& f, const std::vector<int>& vertices,
                                 const SignatureTable& table);
 
+// The same, also counting how many of the non-meshable ones are zipper nodes (7.2.3): the
+// zipper detachment of step (3) and the polar-sector repair S3 trade other defects for them.
+struct LocalCounts {
+  int non_meshable = 0, zipper = 0;
+  int other() const { return non_meshable - zipper; }
+};
+LocalCounts local_counts(const TetMesh& m, const OctField& f, const std::vector<int>& vertices,
+                         const SignatureTable& table);
+
 }  // namespace hexable

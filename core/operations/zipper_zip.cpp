@@ -16,24 +16,24 @@ double dist(const TetMesh& m, int a, int b) {
   return std::sqrt(s);
 }
 
-// The vertices of an arc of g, starting at p (reversed if it ends there).
-std::vector<int> arc_from(const FieldGraph& g, const FieldArc& a, int p) {
-  const auto v = g.vertices(a);
-  std::vector<int> out(v.begin(), v.end());
-  if (out.front() != p) std::reverse(out.begin(), out.end());
-  return out;
-}
-
 }  // namespace
 
-RepairOutcome zip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g, int p, int max_triangles) {
-  RepairOutcome out;
+std::vector<std::vector<int>> arcs_from(const FieldGraph& g, int p) {
   std::vector<std::vector<int>> arcs;
   for (const FieldArc& a : g.arcs) {
     if (a.closed || a.boundary) continue;
     const auto v = g.vertices(a);
-    if (v.front() == p || v.back() == p) arcs.push_back(arc_from(g, a, p));
+    if (v.front() != p && v.back() != p) continue;
+    std::vector<int> out(v.begin(), v.end());
+    if (out.front() != p) std::reverse(out.begin(), out.end());
+    arcs.push_back(std::move(out));
   }
+  return arcs;
+}
+
+RepairOutcome zip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g, int p, int max_triangles) {
+  RepairOutcome out;
+  const std::vector<std::vector<int>> arcs = arcs_from(g, p);
   if (arcs.size() != 2) {
     out.reason = vert_name(p) + ": " + std::to_string(arcs.size()) + " interior arcs end here, a fundamental zipper node has 2";
     return out;

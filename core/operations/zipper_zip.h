@@ -14,6 +14,10 @@
 
 namespace hexable {
 
+// The vertex lists of the interior, open arcs of g ending at p, each starting at p (two for a
+// fundamental zipper node). Shared by the three strategies S1-S3.
+std::vector<std::vector<int>> arcs_from(const FieldGraph& g, int p);
+
 RepairOutcome zip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g, int p, int max_triangles = 400);
 
 }  // namespace hexable
