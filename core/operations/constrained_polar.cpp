@@ -100,7 +100,8 @@ std::vector<ConstrainedSector> constrained_polar_sectors(const TetMesh& m, const
 }
 
 RepairOutcome repair_constrained_polar(const TetMesh& m, OctField& f, int v, const SignatureTable& table) {
-  const std::size_t before = constrained_polar_sectors(m, f, v).size();
+  const std::vector<ConstrainedSector> sectors = constrained_polar_sectors(m, f, v);
+  const std::size_t before = sectors.size();
   if (before == 0) return {false, vert_name(v) + ": no constrained polar sector", {}};
   std::map<int, int> other_before;
   for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
@@ -109,7 +110,7 @@ RepairOutcome repair_constrained_polar(const TetMesh& m, OctField& f, int v, con
   RepairOutcome out = unzip_triangle_at(m, f, v, [&](int x, int y) {
     return constrained_polar_sectors(m, f, v).size() < before &&
            local_counts(m, f, {v, x, y}, table).other() <= other_before.at(v) + other_before.at(x) + other_before.at(y);
-  });
+  }, {sectors.front().e0});
   if (!out.repaired) out.reason += " (lowering its " + std::to_string(before) + " constrained polar sectors)";
   return out;
 }

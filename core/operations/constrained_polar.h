@@ -13,10 +13,12 @@
 // implemented), so that condition is not checked: the detection may over-report there.
 // Repair: the thesis unzips a guiding arc A1 found by marching along e0's axis on the feature
 // surface (type 2) or in the volume (type 3) and then detaches the zipper node this leaves at v.
-// That marching is not implemented; repair_constrained_polar instead unzips one +-1/4 arc at v
-// across one triangle (vertex_triangle_unzip.h) and keeps it only when v's constrained sectors
-// decrease and no vertex next to it gets a defect other than a zipper node (the thesis's repair
-// also leaves only zipper nodes, for step (5)). Otherwise it reports why.
+// That marching is not implemented; repair_constrained_polar instead twists one triangle at v
+// (vertex_triangle_unzip.h) -- a triangle (v, a, y) on the first sector's e0 = (v, a) re-routes
+// e0's arc through y, off v; other triangles unzip a +-1/4 arc at v -- and keeps the first twist
+// after which v has fewer constrained sectors and no vertex of the triangle has more defects
+// other than zipper nodes (the thesis's repair also leaves only zipper nodes, for step (5)).
+// Otherwise it reports why.
 #pragma once
 #include <vector>
 

@@ -1,5 +1,7 @@
 #include "core/operations/vertex_triangle_unzip.h"
 
+#include <algorithm>
+
 #include "core/operations/disk_twist.h"
 #include "core/operations/meshability.h"
 
@@ -24,7 +26,7 @@ void set_face(const TetMesh& m, OctField& f, int h, Oct r) {
 }  // namespace
 
 RepairOutcome unzip_triangle_at(const TetMesh& m, OctField& f, int v, const std::function<bool(int, int)>& accept,
-                                int* candidates) {
+                                const std::vector<int>& movable, int* candidates) {
   RepairOutcome out;
   int tried = 0;
   for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
@@ -38,7 +40,8 @@ RepairOutcome unzip_triangle_at(const TetMesh& m, OctField& f, int v, const std:
       for (int e : tri) {
         const bool at_v = m.edges[e][0] == v || m.edges[e][1] == v;
         free = free && !m.edge_boundary[e] && !feature_edge(m, e) &&
-               (!at_v || edge_type(m, f, e).kind == EdgeKind::regular);
+               (!at_v || std::find(movable.begin(), movable.end(), e) != movable.end() ||
+                edge_type(m, f, e).kind == EdgeKind::regular);
       }
       if (!free) continue;
       ++tried;

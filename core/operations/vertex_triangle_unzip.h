@@ -6,9 +6,12 @@
 // field gives only approximately, is among the six. Triangles are visited in half-face order and
 // must avoid feature faces, feature curves and the boundary; the first twist that `accept`
 // approves, with the triangle's edges no less meshable than before, is kept. Otherwise the field
-// is unchanged; `candidates` reports how many triangles were tried.
+// is unchanged; `candidates` reports how many triangles were tried. An edge at v named in
+// `movable` may be singular: its triangles then move it off v (the arc is re-routed through
+// the triangle's third vertex), as constrained polar sectors need.
 #pragma once
 #include <functional>
+#include <vector>
 
 #include "core/operations/repair_outcome.h"
 #include "core/field/oct_field.h"
@@ -17,6 +20,6 @@ namespace hexable {
 
 // accept(x, y): called with the twist applied; x, y the triangle's other vertices.
 RepairOutcome unzip_triangle_at(const TetMesh& m, OctField& f, int v, const std::function<bool(int, int)>& accept,
-                                int* candidates = nullptr);
+                                const std::vector<int>& movable = {}, int* candidates = nullptr);
 
 }  // namespace hexable
