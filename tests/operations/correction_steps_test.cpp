@@ -43,10 +43,12 @@ TEST(CorrectionSteps, RandomFieldsEndConsistentWithCountsOfAFreshCheck) {
   const HexCells h = hex_grid(2, 2, 2, 0.15, 4);
   const HexSplit s = split_hexes(h.points, h.hexes);
   for (std::uint64_t seed : {3u, 8u}) {
-    OctField f = field_from_frames(s.mesh, uniform_random_frames(s.mesh.num_tets(), seed));
-    const CorrectionReport r = correct_field(s.mesh, f, kTable);
-    validate(s.mesh, f);
-    EXPECT_EQ(r.after, check_meshability(s.mesh, f, kTable).counts) << "seed " << seed;
+    TetMesh m = s.mesh;  // step (1) edits the mesh
+    OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+    const CorrectionReport r = correct_field(m, f, kTable);
+    validate(m);
+    validate(m, f);
+    EXPECT_EQ(r.after, check_meshability(m, f, kTable).counts) << "seed " << seed;
     EXPECT_LE(r.after.non_meshable_edges, r.before.non_meshable_edges) << "seed " << seed;
     EXPECT_LT(r.after.non_meshable_vertices, r.before.non_meshable_vertices) << "seed " << seed;
   }

@@ -5,21 +5,21 @@
 // the boundary (thesis 7.2.3); in a larger grid they close into a loop through the two other
 // vertices. An optional random gauge turns every chart by a group element.
 #pragma once
-#include <cmath>
 #include <vector>
 
 #include "core/field/oct_field.h"
 #include "core/mesh/hex_fixtures.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/util/error.h"
+#include "tests/operations/feature_cube.h"
 
 namespace hexable::test {
 
-inline int vertex_at(const TetMesh& m, const Vec3& p) {
-  for (int v = 0; v < m.num_vertices(); ++v)
-    if (std::abs(m.points[v][0] - p[0]) + std::abs(m.points[v][1] - p[1]) + std::abs(m.points[v][2] - p[2]) < 1e-12)
-      return v;
-  throw Error("no vertex at the requested point");
+// The vertex at p, which must exist (vertex_at of feature_cube.h returns -1 otherwise).
+inline int vertex_here(const TetMesh& m, const Vec3& p) {
+  const int v = vertex_at(m, p);
+  if (v < 0) throw Error("no vertex at the requested point");
+  return v;
 }
 
 struct CutField {
@@ -39,7 +39,7 @@ inline void add_cut(CutField& c, std::array<int, 3> hex, int face, int corner, i
   fc[axis] = cn[axis] = hex[axis] + face % 2;
   cn[u] = hex[u] + corner % 2;
   cn[w] = hex[w] + corner / 2;
-  c.centre = vertex_at(m, centre), c.face_centre = vertex_at(m, fc), c.corner = vertex_at(m, cn);
+  c.centre = vertex_here(m, centre), c.face_centre = vertex_here(m, fc), c.corner = vertex_here(m, cn);
   const int h0 = find_face(m, c.centre, c.face_centre, c.corner);
   if (h0 < 0) throw Error("cut triangle is not a face");
   c.field.matching[h0] = Oct::rot(axis, q);
