@@ -1,13 +1,14 @@
 // The random-field stress test of thesis 7.4 (Fig. 7.19) on CGAL tet meshes of the unit ball,
-// run with the correction as implemented here (core/operations/correction_driver.h: step (1)
-// splits and wedge repairs, a restricted step (3) -- only on the smallest ball, it costs seconds
-// on the others -- and step (5) S1 zipping; steps (2), (4), S2, S3 and the collapse are not
-// implemented). What
-// is checked is what this implementation guarantees: the field stays consistent
-// (R_ji = R_ij^-1), the numbers of compound and of non-meshable edges never grow, and the
-// driver's final counts are those of a fresh check. The thesis's result -- zero non-meshable
-// edges and vertices at the end -- is NOT reproduced: the notes give the counts before and
-// after for every ball and seed, which stay far from zero.
+// run with the correction as implemented here (core/operations/correction_driver.h, steps
+// (1)-(5) of 7.4.1 in that order, without the relocation of 7.4.2). What is checked is what the
+// implementation guarantees: mesh and field stay valid and consistent (R_ji = R_ij^-1), the
+// numbers of compound and of non-meshable edges never grow, the non-meshable vertices decrease,
+// and the driver's final counts are those of a fresh check. The thesis's result -- zero
+// non-meshable edges and vertices at the end -- is NOT reproduced: the notes give the counts
+// before and after for every ball and seed and the defects left by kind, with the step that
+// leaves them. Step (3), the costly one, runs on the two smaller balls (two seeds each); the
+// largest ball gets one seed with step (3) off, to keep the claim within a few seconds.
+#include <map>
 #include <string>
 
 #include "core/cgal/domain_mesh.h"
@@ -17,19 +18,42 @@
 
 namespace {
 
-std::string line(const hexable::MeshabilityCounts& c) {
+using namespace hexable;
+
+std::string line(const MeshabilityCounts& c) {
   return std::to_string(c.non_meshable_edges) + " edges / " + std::to_string(c.non_meshable_vertices) +
          " vertices / " + std::to_string(c.zipper_nodes) + " zipper / " + std::to_string(c.compound_edges) +
          " compound";
 }
 
+// The non-meshable vertices left, by kind, and the step that leaves each kind.
+std::string left_by_kind(const Meshability& r) {
+  std::map<std::string, int> kinds;
+  std::vector<char> node(r.vertex_ok.size(), 0);
+  for (const FieldNode& n : r.graph.nodes) {
+    node[n.vertex] = 1;
+    if (r.vertex_ok[n.vertex]) continue;
+    const char* step = n.cls == NodeClass::zipper     ? "step 5: S2/S1 refused"
+                       : n.cls == NodeClass::compound ? "step 1: split/collapse refused"
+                       : n.cls == NodeClass::valid    ? "on a non-meshable edge, step 1"
+                                                      : "step 3: no one-ring detachment lowers the count";
+    kinds[std::string(n.boundary ? "boundary " : "interior ") + node_class_name(n.cls) + " node (" + step + ")"]++;
+  }
+  int edge_only = 0;
+  for (std::size_t v = 0; v < node.size(); ++v) edge_only += !r.vertex_ok[v] && !node[v];
+  if (edge_only) kinds["not a node, on a non-meshable edge (step 1)"] = edge_only;
+  std::string s;
+  for (const auto& [k, c] : kinds) s += (s.empty() ? "" : ", ") + std::to_string(c) + " " + k;
+  return s;
+}
+
 }  // namespace
 
 HEXABLE_CLAIM(repair_random_balls,
-              "On uniform random fields on tet meshes of a ball, the correction keeps matchings consistent and never "
-              "increases the numbers of compound and non-meshable edges (it does not reach zero: see notes)",
+              "On uniform random fields on tet meshes of a ball, the correction steps (1)-(5) keep mesh and matchings "
+              "consistent, never increase the compound and non-meshable edges and lower the non-meshable vertices (they "
+              "do not reach zero: see notes)",
               "thesis 7.4.1, Fig. 7.19", true) {
-  using namespace hexable;
   const SignatureTable table = load_interior_signatures(ctx.data_dir + "/vertex_types/interior.json");
   for (double h : {0.3, 0.2, 0.15}) {
     DomainMeshOptions o;
@@ -37,28 +61,34 @@ HEXABLE_CLAIM(repair_random_balls,
     o.seed = 1;
     const TetSoup soup = mesh_simple_domain(SimpleDomain::ball, o);
     const TetMesh m = build_tet_mesh(soup.points, soup.tets);
-    for (std::uint64_t k = 0; k < 2; ++k) {
+    for (std::uint64_t k = 0; k < (h > 0.17 ? 2u : 1u); ++k) {
       const std::uint64_t seed = ctx.seed + k;
       TetMesh mk = m;  // the correction edits the mesh (step 1)
       OctField f = field_from_frames(mk, uniform_random_frames(mk.num_tets(), seed));
       CorrectionOptions opt;
-      opt.decompose_candidates = h > 0.25 ? 4 : 0;  // step (3) costs seconds on the larger balls
+      opt.decompose_candidates = h > 0.17 ? 4 : 0;
       const CorrectionReport r = correct_field(mk, f, table, opt);
       const std::string where = "ball h=" + std::to_string(h).substr(0, 4) + " (" + std::to_string(m.num_tets()) +
                                 " tets), random seed " + std::to_string(seed);
       try {
+        validate(mk);
         validate(mk, f);
         v.check(true, "");
       } catch (const std::exception& e) {
         v.fail(where + ": " + e.what());
       }
+      const Meshability fresh = check_meshability(mk, f, table);
       v.check(r.after.compound_edges <= r.before.compound_edges, where + ": compound edges grew");
       v.check(r.after.non_meshable_edges <= r.before.non_meshable_edges, where + ": non-meshable edges grew");
-      v.check(r.after == check_meshability(mk, f, table).counts, where + ": final counts differ from a fresh check");
+      v.check(r.after.non_meshable_vertices < r.before.non_meshable_vertices, where + ": non-meshable vertices did not decrease");
+      v.check(r.after == fresh.counts, where + ": final counts differ from a fresh check");
+      const auto& ops = r.operations;
       v.note(where + ": before " + line(r.before) + "; after " + line(r.after) + "; " +
-             std::to_string(r.operations.at("split")) + " splits, " + std::to_string(r.operations.at("decompose")) +
-             " detachments" + (opt.decompose_candidates ? "" : " (step 3 off)") + ", " +
-             std::to_string(r.operations.at("zip")) + " zips");
+             std::to_string(ops.at("split")) + " splits, " + std::to_string(ops.at("collapse")) + " collapses, " +
+             std::to_string(ops.at("decompose")) + " arcs and " + std::to_string(ops.at("detach_zipper")) +
+             " zipper nodes detached" + (opt.decompose_candidates ? "" : " (step 3 off)") + ", " +
+             std::to_string(ops.at("unzip")) + " unzips, " + std::to_string(ops.at("zip")) + " zips. Left: " +
+             left_by_kind(fresh));
     }
   }
 }

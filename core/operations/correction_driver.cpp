@@ -329,6 +329,9 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
   Meshability now = check_meshability(m, f, table);
   r.before = now.counts;
   run.say("before: " + counts_line(r.before));
+  // Step (3) is the costly one: it is skipped in a round when nothing changed the field since it
+  // last ran and repaired nothing (it would fail again, identically).
+  bool decompose_stale = true;
   for (r.rounds = 0; r.rounds < options.max_rounds;) {
     ++r.rounds;
     const int collapsed = options.collapse ? collapse_compound_edges(m, f, table, now, run) : 0;
@@ -342,7 +345,10 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
     const int polar = options.feature_polar ? feature_polar(m, f, table, now, run, polar_left) : 0;
     run.say("round " + std::to_string(r.rounds) + " step (2): " + std::to_string(polar) +
             " feature-feature polar sectors opened, " + std::to_string(polar_left) + " left");
-    const int decomposed = options.decompose_candidates > 0 ? decompose_nodes(m, f, table, now, run) : 0;
+    if (collapsed + wedge_splits + split + polar > 0) decompose_stale = true;
+    const int decomposed =
+        options.decompose_candidates > 0 && decompose_stale ? decompose_nodes(m, f, table, now, run) : 0;
+    decompose_stale = decomposed > 0;
     if (decomposed) now = check_meshability(m, f, table);
     run.say("round " + std::to_string(r.rounds) + " step (3): " + std::to_string(decomposed) +
             " arcs or zipper nodes detached from nodes, " +
@@ -357,6 +363,7 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
     const int zipped = zipper_nodes(m, f, table, now, run);
     run.say("round " + std::to_string(r.rounds) + " step (5): " + std::to_string(zipped) + " zipper nodes repaired");
     if (zipped) now = check_meshability(m, f, table);
+    if (opened + zipped > 0) decompose_stale = true;
     if (collapsed + split + polar + decomposed + opened + zipped == 0) break;
   }
   if (options.smoothing_iterations > 0) {

@@ -1,6 +1,7 @@
 #include "core/operations/node_decomposition.h"
 
 #include <algorithm>
+#include <map>
 
 #include "core/operations/arc_zip.h"
 #include "core/operations/dual_path_search.h"
@@ -55,6 +56,16 @@ RepairOutcome detach(const TetMesh& m, OctField& f, int v, const SignatureTable&
     return out;
   }
   int tried = 0, partners = 0;
+  std::map<int, LocalCounts> before_at;  // per vertex, on the unchanged field (twists are undone)
+  auto counts_before = [&](const std::vector<int>& verts) {
+    LocalCounts c;
+    for (int w : verts) {
+      if (!before_at.count(w)) before_at[w] = local_counts(m, f, {w}, table);
+      c.non_meshable += before_at[w].non_meshable;
+      c.zipper += before_at[w].zipper;
+    }
+    return c;
+  };
   for (int e0 : singular) {
     for (const PartnerPath& p : find_partners(m, f, v, e0, kind, o.cone_deg)) {
       ++partners;
@@ -62,7 +73,6 @@ RepairOutcome detach(const TetMesh& m, OctField& f, int v, const SignatureTable&
         const std::vector<int>& disk = p.disks[d];
         std::vector<int> verts = {v};
         verts.insert(verts.end(), p.paths[d].begin(), p.paths[d].end());
-        const LocalCounts before = local_counts(m, f, verts, table);
         const std::vector<int> boundary = disk_boundary_edges(m, disk);
         const int edges_before = edge_defects(m, f, boundary);
         std::vector<Oct> saved;
@@ -71,12 +81,23 @@ RepairOutcome detach(const TetMesh& m, OctField& f, int v, const SignatureTable&
         const TwistOutcome z = zip_arc(m, f, disk, kind == PartnerKind::continuation ? e0 : p.partner);
         if (!z.ok) continue;
         ++tried;
-        if (edge_defects(m, f, boundary) <= edges_before && accept(before, local_counts(m, f, verts, table))) {
-          out.repaired = true;
-          out.changed_edges = z.changed_edges;
-          return out;
+        // Cheap conditions first (both edges leave v, no new edge defect), then the star checks.
+        const bool detached = edge_type(m, f, e0).kind == EdgeKind::regular &&
+                              edge_type(m, f, p.partner).kind == EdgeKind::regular &&
+                              edge_defects(m, f, boundary) <= edges_before;
+        if (detached) {
+          const LocalCounts after = local_counts(m, f, verts, table);
+          restore(m, f, disk, saved);
+          const LocalCounts before = counts_before(verts);
+          if (accept(before, after)) {
+            zip_arc(m, f, disk, kind == PartnerKind::continuation ? e0 : p.partner);
+            out.repaired = true;
+            out.changed_edges = z.changed_edges;
+            return out;
+          }
+        } else {
+          restore(m, f, disk, saved);
         }
-        restore(m, f, disk, saved);
       }
     }
   }
