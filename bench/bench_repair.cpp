@@ -11,6 +11,9 @@
 #include "core/mesh/hex_to_tet.h"
 #include "core/operations/correction_driver.h"
 #include "core/operations/edge_collapse.h"
+#include "core/operations/node_decomposition.h"
+#include "core/operations/zipper_unzip.h"
+#include "core/operations/zipper_zip.h"
 
 namespace {
 using namespace hexable;
@@ -99,6 +102,71 @@ void BM_CollapseConditions(benchmark::State& state) {
   state.counters["edges"] = s.mesh.num_edges();
 }
 BENCHMARK(BM_CollapseConditions)->Arg(6)->Unit(benchmark::kMillisecond);
+
+// Steps (3) and (5) on their own (docs/performance.md, "Repair: nodes and zippers"): every
+// non-meshable vertex other than a zipper node of a smooth random field (after step (1)) gets
+// arc detachment, then zipper detachment (node_decomposition.h); every zipper node gets S2, then
+// S1 (zipper_unzip.h, zipper_zip.h). The counters give the calls and the repairs.
+struct AfterStepOne {
+  TetMesh m;
+  OctField f;
+};
+
+const AfterStepOne& after_step_one(int n) {
+  static std::map<int, AfterStepOne> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    AfterStepOne a{grid(n).mesh, {}};
+    a.f = field_from_frames(a.m, smooth_random_frames(a.m, 7));
+    CorrectionOptions o;
+    o.max_rounds = 1;
+    o.decompose_candidates = 0;
+    correct_field(a.m, a.f, table(), o);
+    it = cache.emplace(n, std::move(a)).first;
+  }
+  return it->second;
+}
+
+void BM_NodeDecomposition(benchmark::State& state) {
+  const AfterStepOne& a = after_step_one(static_cast<int>(state.range(0)));
+  const Meshability now = check_meshability(a.m, a.f, table());
+  std::vector<char> zipper(a.m.num_vertices(), 0);
+  for (const FieldNode& n : now.graph.nodes) zipper[n.vertex] = n.cls == NodeClass::zipper;
+  int calls = 0, repaired = 0;
+  for (auto _ : state) {
+    OctField f = a.f;
+    calls = repaired = 0;
+    for (int v = 0; v < a.m.num_vertices(); ++v) {
+      if (now.vertex_ok[v] || zipper[v]) continue;
+      ++calls;
+      repaired += detach_singular_arc(a.m, f, v, table()).repaired || detach_zipper_node(a.m, f, v, table()).repaired;
+    }
+  }
+  state.counters["tets"] = a.m.num_tets();
+  state.counters["vertices"] = calls;
+  state.counters["repaired"] = repaired;
+}
+BENCHMARK(BM_NodeDecomposition)->Arg(6)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_ZipperNodeRepair(benchmark::State& state) {
+  const AfterStepOne& a = after_step_one(static_cast<int>(state.range(0)));
+  const Meshability now = check_meshability(a.m, a.f, table());
+  int calls = 0, repaired = 0;
+  for (auto _ : state) {
+    OctField f = a.f;
+    calls = repaired = 0;
+    for (const FieldNode& n : now.graph.nodes) {
+      if (n.cls != NodeClass::zipper) continue;
+      ++calls;
+      repaired += unzip_zipper_node(a.m, f, now.graph, n.vertex, table()).repaired ||
+                  zip_zipper_node(a.m, f, now.graph, n.vertex).repaired;
+    }
+  }
+  state.counters["tets"] = a.m.num_tets();
+  state.counters["zipper_nodes"] = calls;
+  state.counters["repaired"] = repaired;
+}
+BENCHMARK(BM_ZipperNodeRepair)->Arg(6)->Arg(10)->Arg(23)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -32,19 +32,22 @@ Strip grow_strip(const TetMesh& m, int a, int p, const Vec3& u, int max_triangle
   Strip s;
   s.vertices = {a, p};
   int x = a, y = p;  // x on the path from a, y on the path from p
-  const double min_cos = std::cos(100.0 * std::numbers::pi / 180.0);
+  const double min_cos = std::cos(80.0 * std::numbers::pi / 180.0);
   while (static_cast<int>(s.disk.size()) < max_triangles) {
     const int e = find_edge(m, x, y);
     if (m.edge_boundary[e] && !s.disk.empty()) return s;
     const Vec3& px = m.points[x];
     const Vec3& py = m.points[y];
-    const Vec3 mid = {(px[0] + py[0]) / 2, (px[1] + py[1]) / 2, (px[2] + py[2]) / 2};
+    // The side that lags behind along u grows: its new edge must advance along u, so that the
+    // unzipped arc runs with the streamline (a sideways edge would turn the arc's axis).
+    const bool grow_x = dot(sub(px, py), u) < 0;
+    const Vec3& from = grow_x ? px : py;
     int best = -1, best_h = -1;
     double best_cos = min_cos;
     for (int k = m.fan_offset[e]; k < m.fan_offset[e + 1]; ++k)
       for (int z : m.tets[m.fan_tets[k]]) {
         if (z == x || z == y || std::count(s.vertices.begin(), s.vertices.end(), z)) continue;
-        const double c = dot(unit(sub(m.points[z], mid)), u);
+        const double c = dot(unit(sub(m.points[z], from)), u);
         const int h = oriented_half_face(m, y, x, z);
         if (c <= best_cos || h < 0 || feature_face(m, h)) continue;
         best = z, best_h = h, best_cos = c;
@@ -55,7 +58,7 @@ Strip grow_strip(const TetMesh& m, int a, int p, const Vec3& u, int max_triangle
     }
     s.disk.push_back(best_h);
     s.vertices.push_back(best);
-    (dot(sub(px, py), u) < 0 ? x : y) = best;  // extend the side that lags behind
+    (grow_x ? x : y) = best;
   }
   s.failure = "no boundary within " + std::to_string(max_triangles) + " triangles";
   return s;
