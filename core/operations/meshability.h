@@ -11,7 +11,8 @@
 // What it does not decide (the one-ring seamless-map test of the thesis would add it): whether a
 // seamless parametrisation of the vertex's one-ring exists -- the full link of an interior node
 // (not just its signature), boundary nodes against the 237 boundary types, feature-feature and
-// constrained polar sectors at feature vertices, and whether arcs are flow aligned (D2) or have
+// constrained polar sectors at feature vertices (feature_polar.h and constrained_polar.h detect
+// them for steps (2) and (4); they are not counted here), and whether arcs are flow aligned (D2) or have
 // a constant footprint (D3). A `true` here is therefore necessary, not sufficient.
 #pragma once
 #include <cstdint>
