@@ -313,8 +313,8 @@ int zipper_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, con
 CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& table,
                                const CorrectionOptions& options) {
   CorrectionReport r;
-  for (const char* k : {"split", "collapse", "wedge_split", "polar_wedge", "feature_polar", "decompose", "detach_zipper", "constrained_polar",
-                        "zip", "unzip", "polar_sector", "smoothing_sweeps"})
+  for (const char* k : {"split", "collapse", "wedge_split", "polar_wedge", "feature_polar", "decompose", "detach_zipper",
+                        "constrained_polar", "zip", "unzip", "polar_sector", "smoothing_sweeps"})
     r.operations[k] = 0;
   Run run{r, options};
   Meshability now = check_meshability(m, f, table);

@@ -9,10 +9,11 @@
 //    axis with the opposite index; zipping e2 into e1 across the disk removes both from v and
 //    leaves, at worst, a zipper node in the vicinity.
 // Arcs are tried first (the thesis gives them priority, they create no zipper nodes). A
-// candidate is kept only when both edges become regular (they leave v) and it lowers the number of non-meshable vertices among v and the
-// path (arcs), or the number of those that are not zipper nodes without raising the total
-// (zipper nodes) -- star-local checks (local_check.h); only the path vertices' edges change --
-// and adds no non-meshable edge on the disk boundary. Otherwise the field is restored and the
+// candidate is kept only when both edges become regular (they leave v) and it lowers the
+// number of non-meshable vertices among v and the path (arcs), or the number of those that are
+// not zipper nodes without raising the total (zipper nodes) -- star-local checks
+// (local_check.h); only the path vertices' edges change -- and adds no non-meshable edge on the
+// disk boundary. Otherwise the field is restored and the
 // reason reported. Singular edges on feature curves or the boundary are not detached; disks avoid
 // feature faces and feature curves, the thesis's conditions (i)-(ii) for feature vertices in the
 // conservative form "do not cross features".
