@@ -9,9 +9,10 @@
 // turn the unzipped arc's axis; the thesis's dual path allows 100 degrees). The strip ends
 // where the front edge reaches the boundary (the arcs then end orthogonally on it). Twisting
 // the strip so that e0 becomes regular (arc_zip.h) moves A's index onto the path from a, which
-// continues A back past p, and gives the path from p the index -I: B continues through p. The thesis also stops at another zipper node p' of matching direction; that ending
-// is not implemented. Kept only when the non-meshable vertices among p and the strip decrease and
-// no edge of the strip's boundary becomes non-meshable; otherwise the field is restored and the
+// continues A back past p, and gives the path from p the index -I: B continues through p.
+// The thesis also stops at another zipper node p' of matching direction; that ending is not
+// implemented. Kept only when the non-meshable vertices among p and the strip decrease and no
+// edge of the strip's boundary becomes non-meshable; otherwise the field is restored and the
 // reason reported (no strip to the boundary within the cone, a singular edge across the strip,
 // a feature face, or a result that is not better).
 #pragma once
