@@ -5,15 +5,13 @@
 #include <map>
 
 #include "core/operations/dual_path_search.h"
+#include "core/operations/feature_lookup.h"
 #include "core/operations/local_check.h"
 #include "core/operations/vertex_triangle_unzip.h"
 
 namespace hexable {
 
 namespace {
-
-bool feature_edge(const TetMesh& m, int e) { return !m.tags.edge.empty() && m.tags.edge[e] >= 0; }
-bool feature_face(const TetMesh& m, int h) { return !m.tags.half_face.empty() && m.tags.half_face[h] >= 0; }
 
 // Root chart -> chart of each star tetrahedron, through faces containing v.
 std::map<int, Oct> star_transport(const TetMesh& m, const OctField& f, int v) {
@@ -52,7 +50,7 @@ std::vector<ConstrainedSector> constrained_polar_sectors(const TetMesh& m, const
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   std::vector<Dir> feature_dirs, normals;
   for (int e : edges) {
-    if (!feature_edge(m, e)) continue;
+    if (!on_feature_curve(m, e)) continue;
     const int w = m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0];
     const int t = m.fan_tets[m.fan_offset[e]];
     feature_dirs.push_back(T.at(t).inverse().apply(chart_dir(f, t, sub(m.points[w], m.points[v]))));
@@ -60,7 +58,7 @@ std::vector<ConstrainedSector> constrained_polar_sectors(const TetMesh& m, const
   if (feature_dirs.empty()) return out;
   for (const auto& [t, tr] : T)
     for (int i = 0; i < 4; ++i)
-      if (m.tets[t][i] != v && feature_face(m, 4 * t + i))
+      if (m.tets[t][i] != v && on_feature_surface(m, 4 * t + i))
         normals.push_back(tr.inverse().apply(chart_dir(f, t, m.half_face_normal(4 * t + i))));
   struct Singular {
     int e;
@@ -69,7 +67,7 @@ std::vector<ConstrainedSector> constrained_polar_sectors(const TetMesh& m, const
   };
   std::vector<Singular> singular;
   for (int e : edges) {
-    if (m.edge_boundary[e] || feature_edge(m, e)) continue;
+    if (m.edge_boundary[e] || on_feature_curve(m, e)) continue;
     const EdgeType te = edge_type(m, f, e);
     if (te.kind != EdgeKind::admissible) continue;
     const int t = m.fan_tets[m.fan_offset[e]];
@@ -88,7 +86,7 @@ std::vector<ConstrainedSector> constrained_polar_sectors(const TetMesh& m, const
     if (parallel_feature != feature_dirs.end()) {
       int k = 0, e1 = -1;
       for (int e : edges)
-        if (feature_edge(m, e) && k++ == parallel_feature - feature_dirs.begin()) e1 = e;
+        if (on_feature_curve(m, e) && k++ == parallel_feature - feature_dirs.begin()) e1 = e;
       out.push_back({2, v, s.e, e1});
       continue;
     }

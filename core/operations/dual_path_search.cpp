@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/operations/disk_twist.h"
+#include "core/operations/feature_lookup.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -14,8 +15,6 @@ namespace {
 
 Dir opposite(Dir d) { return make_dir(dir_axis(d), -dir_sign(d)); }
 
-bool feature_edge(const TetMesh& m, int e) { return !m.tags.edge.empty() && m.tags.edge[e] >= 0; }
-bool feature_face(const TetMesh& m, int h) { return !m.tags.half_face.empty() && m.tags.half_face[h] >= 0; }
 
 // The two link paths a ... b around the loop bounding the link triangles of P, or none when
 // the triangles do not bound one simple loop through a and b.
@@ -51,8 +50,8 @@ std::vector<int> fan_disk(const TetMesh& m, int v, const std::vector<int>& path)
   std::vector<int> disk;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const int h = oriented_half_face(m, v, path[i], path[i + 1]);
-    if (h < 0 || feature_face(m, h)) return {};
-    if (i > 0 && feature_edge(m, find_edge(m, v, path[i]))) return {};
+    if (h < 0 || on_feature_surface(m, h)) return {};
+    if (i > 0 && on_feature_curve(m, find_edge(m, v, path[i]))) return {};
     disk.push_back(h);
   }
   return disk;
@@ -100,7 +99,7 @@ std::vector<PartnerPath> find_partners(const TetMesh& m, const OctField& f, int 
     for (int i = 0; i < 6; ++i) {
       const int x = m.tets[t][kTetEdge[i][0]], y = m.tets[t][kTetEdge[i][1]];
       const int e = m.tet_edges[t][i];
-      if ((x != v && y != v) || found[e] || m.edge_boundary[e] || feature_edge(m, e)) continue;
+      if ((x != v && y != v) || found[e] || m.edge_boundary[e] || on_feature_curve(m, e)) continue;
       if (!types.count(e)) types.emplace(e, edge_type(m, f, e));
       const EdgeType& te = types.at(e);
       if (te.kind != EdgeKind::admissible) continue;
@@ -126,7 +125,7 @@ std::vector<PartnerPath> find_partners(const TetMesh& m, const OctField& f, int 
     for (int i = 0; i < 4; ++i) {
       if (m.tets[t][i] == v) continue;  // the face opposite v leaves the star
       const int h = 4 * t + i, o = m.opposite[h];
-      if (o < 0 || feature_face(m, h)) continue;
+      if (o < 0 || on_feature_surface(m, h)) continue;
       const int r2 = rank(o / 4);
       if (parent[r2] != -2 || dot(m.half_face_normal(h), d) <= min_cos) continue;
       parent[r2] = r;

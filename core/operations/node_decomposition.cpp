@@ -5,20 +5,14 @@
 
 #include "core/operations/arc_zip.h"
 #include "core/operations/dual_path_search.h"
+#include "core/operations/edge_collapse.h"
+#include "core/operations/feature_lookup.h"
 #include "core/operations/local_check.h"
 #include "core/operations/meshability.h"
 
 namespace hexable {
 
 namespace {
-
-bool feature_edge(const TetMesh& m, int e) { return !m.tags.edge.empty() && m.tags.edge[e] >= 0; }
-
-int edge_defects(const TetMesh& m, const OctField& f, const std::vector<int>& edges) {
-  int d = 0;
-  for (int e : edges) d += edge_defect(m, f, e, edge_type(m, f, e)) != EdgeDefect::none;
-  return d;
-}
 
 // Interior admissible edges at v off feature curves, in id order.
 std::vector<int> singular_edges_at(const TetMesh& m, const OctField& f, int v) {
@@ -28,7 +22,7 @@ std::vector<int> singular_edges_at(const TetMesh& m, const OctField& f, int v) {
     for (int i = 0; i < 6; ++i) {
       const int e = m.tet_edges[t][i];
       if (m.edges[e][0] != v && m.edges[e][1] != v) continue;
-      if (m.edge_boundary[e] || feature_edge(m, e)) continue;
+      if (m.edge_boundary[e] || on_feature_curve(m, e)) continue;
       if (edge_type(m, f, e).kind == EdgeKind::admissible) out.push_back(e);
     }
   }
@@ -74,7 +68,7 @@ RepairOutcome detach(const TetMesh& m, OctField& f, int v, const SignatureTable&
         std::vector<int> verts = {v};
         verts.insert(verts.end(), p.paths[d].begin(), p.paths[d].end());
         const std::vector<int> boundary = disk_boundary_edges(m, disk);
-        const int edges_before = edge_defects(m, f, boundary);
+        const int edges_before = count_edge_defects(m, f, boundary);
         std::vector<Oct> saved;
         for (int h : disk) saved.push_back(f.matching[h]);
         // Arcs: e0 becomes regular (and e1 with it); zipper pairs: the partner is zipped into e0.
@@ -84,7 +78,7 @@ RepairOutcome detach(const TetMesh& m, OctField& f, int v, const SignatureTable&
         // Cheap conditions first (both edges leave v, no new edge defect), then the star checks.
         const bool detached = edge_type(m, f, e0).kind == EdgeKind::regular &&
                               edge_type(m, f, p.partner).kind == EdgeKind::regular &&
-                              edge_defects(m, f, boundary) <= edges_before;
+                              count_edge_defects(m, f, boundary) <= edges_before;
         if (detached) {
           const LocalCounts after = local_counts(m, f, verts, table);
           restore(m, f, disk, saved);

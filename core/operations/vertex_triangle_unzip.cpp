@@ -3,20 +3,13 @@
 #include <algorithm>
 
 #include "core/operations/disk_twist.h"
+#include "core/operations/edge_collapse.h"
+#include "core/operations/feature_lookup.h"
 #include "core/operations/meshability.h"
 
 namespace hexable {
 
 namespace {
-
-bool feature_edge(const TetMesh& m, int e) { return !m.tags.edge.empty() && m.tags.edge[e] >= 0; }
-bool feature_face(const TetMesh& m, int h) { return !m.tags.half_face.empty() && m.tags.half_face[h] >= 0; }
-
-int edge_defects(const TetMesh& m, const OctField& f, const std::array<int, 3>& edges) {
-  int d = 0;
-  for (int e : edges) d += edge_defect(m, f, e, edge_type(m, f, e)) != EdgeDefect::none;
-  return d;
-}
 
 void set_face(const TetMesh& m, OctField& f, int h, Oct r) {
   f.matching[h] = r;
@@ -34,12 +27,12 @@ RepairOutcome unzip_triangle_at(const TetMesh& m, OctField& f, int v, const std:
     for (int i = 0; i < 4; ++i) {
       const int h = 4 * t + i;
       // Faces containing v, each triangle once (from the half-face with the larger opposite).
-      if (m.tets[t][i] == v || m.opposite[h] < h || feature_face(m, h)) continue;
+      if (m.tets[t][i] == v || m.opposite[h] < h || on_feature_surface(m, h)) continue;
       const std::array<int, 3> tri = half_face_edges(m, h);
       bool free = true;
       for (int e : tri) {
         const bool at_v = m.edges[e][0] == v || m.edges[e][1] == v;
-        free = free && !m.edge_boundary[e] && !feature_edge(m, e) &&
+        free = free && !m.edge_boundary[e] && !on_feature_curve(m, e) &&
                (!at_v || std::find(movable.begin(), movable.end(), e) != movable.end() ||
                 edge_type(m, f, e).kind == EdgeKind::regular);
       }
@@ -48,12 +41,12 @@ RepairOutcome unzip_triangle_at(const TetMesh& m, OctField& f, int v, const std:
       int x = -1, y = -1;
       for (int w : m.half_face_vertices(h))
         if (w != v) (x < 0 ? x : y) = w;
-      const int edges_before = edge_defects(m, f, tri);
+      const int edges_before = count_edge_defects(m, f, tri);
       const Oct saved = f.matching[h];
       for (int axis = 0; axis < 3; ++axis)
         for (int q : {1, -1}) {
           set_face(m, f, h, saved * Oct::rot(axis, q).inverse());
-          if (edge_defects(m, f, tri) <= edges_before && accept(x, y)) {
+          if (count_edge_defects(m, f, tri) <= edges_before && accept(x, y)) {
             out.repaired = true;
             out.changed_edges.assign(tri.begin(), tri.end());
             if (candidates) *candidates = tried;

@@ -6,6 +6,8 @@
 
 #include "core/operations/arc_zip.h"
 #include "core/operations/dual_path_search.h"
+#include "core/operations/edge_collapse.h"
+#include "core/operations/feature_lookup.h"
 #include "core/operations/local_check.h"
 #include "core/operations/meshability.h"
 #include "core/operations/zipper_zip.h"
@@ -13,14 +15,6 @@
 namespace hexable {
 
 namespace {
-
-bool feature_face(const TetMesh& m, int h) { return !m.tags.half_face.empty() && m.tags.half_face[h] >= 0; }
-
-int edge_defects(const TetMesh& m, const OctField& f, const std::vector<int>& edges) {
-  int d = 0;
-  for (int e : edges) d += edge_defect(m, f, e, edge_type(m, f, e)) != EdgeDefect::none;
-  return d;
-}
 
 struct Strip {
   std::vector<int> disk, vertices;
@@ -49,7 +43,7 @@ Strip grow_strip(const TetMesh& m, int a, int p, const Vec3& u, int max_triangle
         if (z == x || z == y || std::count(s.vertices.begin(), s.vertices.end(), z)) continue;
         const double c = dot(unit(sub(m.points[z], from)), u);
         const int h = oriented_half_face(m, y, x, z);
-        if (c <= best_cos || h < 0 || feature_face(m, h)) continue;
+        if (c <= best_cos || h < 0 || on_feature_surface(m, h)) continue;
         best = z, best_h = h, best_cos = c;
       }
     if (best < 0) {
@@ -86,7 +80,7 @@ RepairOutcome unzip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph&
   }
   const LocalCounts before = local_counts(m, f, s.vertices, table);
   const std::vector<int> boundary = disk_boundary_edges(m, s.disk);
-  const int edges_before = edge_defects(m, f, boundary);
+  const int edges_before = count_edge_defects(m, f, boundary);
   std::vector<Oct> saved;
   for (int h : s.disk) saved.push_back(f.matching[h]);
   const TwistOutcome z = zip_arc(m, f, s.disk, e0);
@@ -94,7 +88,7 @@ RepairOutcome unzip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph&
     out.reason = vert_name(p) + ": " + z.failure;
     return out;
   }
-  if (edge_defects(m, f, boundary) <= edges_before && local_counts(m, f, s.vertices, table).non_meshable < before.non_meshable) {
+  if (count_edge_defects(m, f, boundary) <= edges_before && local_counts(m, f, s.vertices, table).non_meshable < before.non_meshable) {
     out.repaired = true;
     out.changed_edges = z.changed_edges;
     return out;
