@@ -6,8 +6,9 @@
 // and the driver's final counts are those of a fresh check. The thesis's result -- zero
 // non-meshable edges and vertices at the end -- is NOT reproduced: the notes give the counts
 // before and after for every ball and seed and the defects left by kind, with the step that
-// leaves them. Step (3), the costly one, runs on the two smaller balls (two seeds each); the
-// largest ball gets one seed with step (3) off, to keep the claim within a few seconds.
+// leaves them. Step (3), the costly one, runs on the smallest ball (two seeds) and on the middle
+// one for its first seed; it is off for the other cases (second seed of the middle ball, one
+// seed of the largest), to keep the claim within a few seconds.
 #include <map>
 #include <string>
 
@@ -66,7 +67,7 @@ HEXABLE_CLAIM(repair_random_balls,
       TetMesh mk = m;  // the correction edits the mesh (step 1)
       OctField f = field_from_frames(mk, uniform_random_frames(mk.num_tets(), seed));
       CorrectionOptions opt;
-      opt.decompose_candidates = h > 0.17 ? 4 : 0;
+      opt.decompose_candidates = h > 0.25 || (h > 0.17 && k == 0) ? 4 : 0;
       const CorrectionReport r = correct_field(mk, f, table, opt);
       const std::string where = "ball h=" + std::to_string(h).substr(0, 4) + " (" + std::to_string(m.num_tets()) +
                                 " tets), random seed " + std::to_string(seed);
