@@ -16,7 +16,8 @@
 //      unzipping (zipper_unzip.h), else S1 zipping (zipper_zip.h), else, if enabled, S3
 //      polar-sector repair (zipper_polar.h).
 // Then, if asked, Algorithm 5 re-optimises the frames with the new matchings fixed. Rounds
-// repeat the steps until a round repairs nothing. Feature tags constrain the operations: no
+// repeat the steps until a round repairs nothing (step (3) is skipped in a round when the field
+// has not changed since it last repaired nothing). Feature tags constrain the operations: no
 // disk contains a feature face, split edges avoid feature curves, collapses keep to the
 // features (tet_edit.h). Deterministic: elements are visited in id order, one thread.
 #pragma once
