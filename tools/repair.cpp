@@ -23,7 +23,7 @@ struct Options {
   std::string file, out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
   std::uint64_t random = 0, smooth = 0;
   int rounds = 4, smoothing = 0, decompose = 4;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, polar_sector_repair = false, selected_zippers = false;
 };
 
 nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
@@ -91,6 +91,8 @@ void run(const Options& o) {
   opt.max_rounds = o.rounds;
   opt.smoothing_iterations = o.smoothing;
   opt.decompose_candidates = o.decompose;
+  opt.polar_sector_repair = o.polar_sector_repair;
+  opt.all_zipper_nodes = !o.selected_zippers;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const int tets_before = in.mesh.num_tets();
   const auto t0 = std::chrono::steady_clock::now();
@@ -146,6 +148,10 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_option("--decompose-candidates", o->decompose,
                  "Step (3): arc detachments tried per non-meshable vertex, 0 skips it (default 4)");
   sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
+  sub.add_flag("--polar-sector-repair", o->polar_sector_repair,
+               "Step (5): try S3 (polar-sector repair) when S2 and S1 fail; it adds two zipper nodes");
+  sub.add_flag("--selected-zippers-only", o->selected_zippers,
+               "Step (5): only the zipper nodes thesis 7.4.1 selects (odd chains, long arcs), not all");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");
   sub.callback([o] { run(*o); });

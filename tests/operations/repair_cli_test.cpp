@@ -115,3 +115,18 @@ TEST(RepairCli, RefusesToOverwriteItsInputAndNeedsFrames) {
   EXPECT_NE(hexable_run("repair " + bare, out, err), 0);
   EXPECT_NE(err.find("no 'frame'"), std::string::npos) << err;
 }
+
+// Step (5)'s options reach the driver: selecting only the zipper nodes of 7.4.1 never repairs
+// more of them than treating all, and S3 runs only when asked.
+TEST(RepairCli, ZipperOptionsReachStepFive) {
+  const std::string in = grid_file();
+  auto run = [&](const std::string& flags) {
+    std::string out, err;
+    EXPECT_EQ(hexable_run("repair " + in + " --random 5 --json --quiet " + flags, out, err), 0) << err;
+    return nlohmann::json::parse(out)["operations"];
+  };
+  const auto all = run(""), selected = run("--selected-zippers-only");
+  run("--polar-sector-repair");
+  EXPECT_LE(selected["zip"].get<int>() + selected["unzip"].get<int>(), all["zip"].get<int>() + all["unzip"].get<int>());
+  EXPECT_EQ(all["polar_sector"], 0);  // S3 is off by default
+}
