@@ -174,7 +174,10 @@ std::vector<GraphNode> hex_graph_nodes(const HexMesh& hex, const VertexTypeTable
     if (!at_singular[v]) continue;
     vertex_link(hex, topo, v, link);
     const VertexTypeEntry* type = types.classify_entry(link);
-    if (!type) throw Error(vert_name(v) + ": its link is no type of the vertex type tables");
+    if (!type)
+      throw Error("hex vertex " + vert_name(v) + ": its link (" + std::to_string(link.triangles.size()) +
+                  " hexahedra) is no type of the vertex type tables, so the graph JSON cannot name it; merge the "
+                  "hex mesh with --from-hex instead");
     if (!is_arc_point_type(*type)) out.push_back({v, type->id});
   }
   return out;
