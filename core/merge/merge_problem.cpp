@@ -147,14 +147,16 @@ std::vector<Violation> check_matchings(const MergeProblem& p, const std::vector<
   return out;
 }
 
-void validate(const MergeProblem& p) {
+void validate_paths(const MergeProblem& p) {
   const TetMesh& m = p.mesh;
-  if (static_cast<int>(p.tet_edge.size()) != m.num_tets() || static_cast<int>(p.tet_boundary.size()) != m.num_tets())
-    throw Error("merge problem: alignment not assigned");
   for (std::size_t i = 0; i < p.nodes.size(); ++i) {
     const NodeConstraint& c = p.nodes[i];
-    const std::string name = std::string(node_kind_name(c.kind)) + " " + std::to_string(i) + " at " + vert_name(c.centre);
+    const std::string name =
+        std::string(node_kind_name(c.kind)) + " " + std::to_string(i) + " at " + vert_name(c.centre);
+    if (c.centre < 0 || c.centre >= m.num_vertices()) throw Error(name + ": centre out of range");
     if (c.common_tet < 0 || c.common_tet >= m.num_tets()) throw Error(name + ": common tetrahedron out of range");
+    for (int f : c.far)
+      if (f < 0 || f >= m.num_vertices()) throw Error(name + ": far end out of range");
     for (const AxisElement& el : c.elements) {
       if (el.tet < 0 || el.tet >= m.num_tets()) throw Error(name + ": " + tet_name(el.tet) + " out of range");
       int end = -1;
@@ -166,11 +168,24 @@ void validate(const MergeProblem& p) {
       if (end != c.common_tet)
         throw Error(name + ": the path from " + tet_name(el.tet) + " ends at " + tet_name(end) + ", not at " +
                     tet_name(c.common_tet));
+    }
+  }
+}
+
+void validate(const MergeProblem& p) {
+  const TetMesh& m = p.mesh;
+  if (static_cast<int>(p.tet_edge.size()) != m.num_tets() || static_cast<int>(p.tet_boundary.size()) != m.num_tets())
+    throw Error("merge problem: alignment not assigned");
+  validate_paths(p);
+  for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+    const NodeConstraint& c = p.nodes[i];
+    for (const AxisElement& el : c.elements) {
       const bool edge_ok = dir_axis(el.axis) == dir_axis(kEdgeAxis) && p.tet_edge[el.tet] >= 0 &&
                            tet_has(m, el.tet, c.centre);
       const bool normal_ok = el.axis == kNormalAxis && p.tet_boundary[el.tet] >= 0;
       if (!edge_ok && !normal_ok)
-        throw Error(name + ": " + tet_name(el.tet) + " does not align axis " + dir_name(el.axis));
+        throw Error(std::string(node_kind_name(c.kind)) + " " + std::to_string(i) + " at " + vert_name(c.centre) +
+                    ": " + tet_name(el.tet) + " does not align axis " + dir_name(el.axis));
     }
   }
 }

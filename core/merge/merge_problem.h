@@ -87,6 +87,9 @@ std::vector<Violation> check_matchings(const MergeProblem& p, const std::vector<
 // Structural checks of a problem read from a file: sizes, path validity and common tetrahedra,
 // element axes aligned in their tetrahedra. Throws hexable::Error naming the constraint.
 void validate(const MergeProblem& p);
+// The checks of validate() that need no alignment: ids in range, paths valid and ending in the
+// common tetrahedron (inputs that still need the splits of mesh_split.h).
+void validate_paths(const MergeProblem& p);
 
 std::uint32_t oct_bit(Oct g);
 std::uint32_t stabilizer_mask(Dir d);

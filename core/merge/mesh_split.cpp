@@ -270,30 +270,6 @@ class Rerouter {
 
 }  // namespace
 
-void validate_paths(const MergeProblem& p) {
-  const TetMesh& m = p.mesh;
-  for (std::size_t i = 0; i < p.nodes.size(); ++i) {
-    const NodeConstraint& c = p.nodes[i];
-    const std::string name =
-        std::string(node_kind_name(c.kind)) + " " + std::to_string(i) + " at " + vert_name(c.centre);
-    if (c.centre < 0 || c.centre >= m.num_vertices()) throw Error(name + ": centre out of range");
-    if (c.common_tet < 0 || c.common_tet >= m.num_tets()) throw Error(name + ": common tetrahedron out of range");
-    for (int f : c.far)
-      if (f < 0 || f >= m.num_vertices()) throw Error(name + ": far end out of range");
-    for (const AxisElement& el : c.elements) {
-      if (el.tet < 0 || el.tet >= m.num_tets()) throw Error(name + ": " + tet_name(el.tet) + " out of range");
-      int end = -1;
-      try {
-        end = path_end(m, el.tet, el.path);
-      } catch (const Error& err) {
-        throw Error(name + ": " + err.what());
-      }
-      if (end != c.common_tet)
-        throw Error(name + ": the path from " + tet_name(el.tet) + " does not end at " + tet_name(c.common_tet));
-    }
-  }
-}
-
 SplitProblem split_problem(const MergeProblem& p) {
   SplitProblem out;
   if (static_cast<int>(p.index4.size()) != p.mesh.num_edges())

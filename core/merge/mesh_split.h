@@ -46,10 +46,6 @@ struct SplitProblem {
   MergeProblem problem;  // aligned (assign_alignment) and validated
   int splits = 0;
 };
-// The checks of validate() (merge_problem.h) that need no alignment: tetrahedra in range, paths
-// valid and ending in the common tetrahedron. Throws hexable::Error naming the constraint.
-void validate_paths(const MergeProblem& p);
-
 // p needs mesh, index4 and nodes; its alignment fields may be unassigned. Throws hexable::Error
 // naming the constraint whose path cannot be rerouted.
 SplitProblem split_problem(const MergeProblem& p);
