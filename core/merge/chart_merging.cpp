@@ -4,6 +4,8 @@
 #include <bit>
 #include <deque>
 #include <map>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/merge/chart_forest.h"
 #include "core/util/error.h"
@@ -23,6 +25,8 @@ const char* merge_status_name(MergeStatus s) {
 namespace {
 
 constexpr std::uint32_t kAll = (1u << 24) - 1;
+// Matchings probed per FindBestPatch step (each probe copies the search state).
+constexpr int kProbeBudget = 256;
 
 // True if one g in Oct maps the targets onto the transported axes; `mat` looks matchings up.
 template <class F>
@@ -74,6 +78,7 @@ class Solver {
       con_off_.push_back(static_cast<int>(steps_.size()));
       allowed_.push_back(edge_allowed(p, e));
     }
+    ncyc_ = ne;
     for (const NodeConstraint& c : p.nodes) {
       for (const AxisElement& el : c.elements) steps_.insert(steps_.end(), el.path.begin(), el.path.end());
       con_off_.push_back(static_cast<int>(steps_.size()));
@@ -180,6 +185,8 @@ class Solver {
   bool phases();
   void seed(std::vector<int> half_faces);
   bool backtrack();
+  bool probe(int v, int id);
+  std::vector<int> survivors(int v, const std::vector<int>& reps);
   Violation describe(int c) const;
 
   const MergeProblem& p_;
@@ -188,7 +195,7 @@ class Solver {
   std::vector<int> var_of_, var_h_;
   std::vector<int> con_off_, steps_, var_con_off_, var_cons_, fill_;
   std::vector<std::uint32_t> allowed_;
-  int num_cons_ = 0;
+  int num_cons_ = 0, ncyc_ = 0;  // ncyc_: the edge constraints
   State s_;
   std::deque<int> cons_, work_;
   std::vector<char> queued_, in_work_;
@@ -201,12 +208,11 @@ class Solver {
   int conflict_ = -1;
   bool growth_ = false;  // free charts may join boundary charts (after the node paths)
   std::map<int, int> conflicts_;
-  long forced_ = 0, chosen_ = 0, branches_ = 0, backtracks_ = 0;
+  long forced_ = 0, chosen_ = 0, decided_ = 0, branches_ = 0, backtracks_ = 0;
 };
 
 bool Solver::process(int c) {
-  const int ne = m_.num_edges();
-  if (c >= ne) return process_node(c);
+  if (c >= ncyc_) return process_node(c);
   const int b = con_off_[c], e = con_off_[c + 1];
   int unknown = -1, pos = -1;
   for (int s = b; s < e; ++s)
@@ -239,7 +245,7 @@ bool Solver::process(int c) {
 // undetermined matching is v is implied by it: each such v is restricted to the values that
 // satisfy the restriction (the decidable corners and patches of Algorithm 4).
 bool Solver::process_node(int c) {
-  const NodeConstraint& nc = p_.nodes[c - m_.num_edges()];
+  const NodeConstraint& nc = p_.nodes[c - ncyc_];
   const int n = static_cast<int>(nc.elements.size());
   int ev[16];
   std::uint32_t known_set = 0;
@@ -329,8 +335,7 @@ bool Solver::drain(Mode mode) {
 }
 
 bool Solver::path_merge(int c) {
-  const int ne = m_.num_edges();
-  for (int s = con_off_[ne + c]; s < con_off_[ne + c + 1]; ++s) {
+  for (int s = con_off_[ncyc_ + c]; s < con_off_[ncyc_ + c + 1]; ++s) {
     const int v = var_of_[steps_[s]];
     if (v < 0 || s_.value[v] >= 0) continue;
     const std::vector<int> reps = representatives(v, Mode::path);
@@ -405,9 +410,29 @@ Violation Solver::describe(int c) const {
   if (c < ne)
     return {"edge " + edge_name(c), "fan holonomy for index " + std::to_string(p_.index4[c]) + "/4 (eq. 5.6) between " +
                                         vert_name(m_.edges[c][0]) + " and " + vert_name(m_.edges[c][1])};
-  const NodeConstraint& n = p_.nodes[c - ne];
+  const NodeConstraint& n = p_.nodes[c - ncyc_];
   return {std::string(node_kind_name(n.kind)) + " at " + vert_name(n.centre),
           "node constraint (eqs. 5.7-5.9) in the chart of " + tet_name(n.common_tet)};
+}
+
+bool Solver::probe(int v, int id) {
+  const State saved = s_;
+  const long forced = forced_;
+  assign(v, id);
+  const bool ok = propagate();
+  for (int c : cons_) queued_[c] = 0;
+  cons_.clear();
+  conflict_ = -1;
+  s_ = saved;
+  forced_ = forced;
+  return ok;
+}
+
+std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
+  std::vector<int> out;
+  for (int id : reps)
+    if (probe(v, id)) out.push_back(id);
+  return out;
 }
 
 bool Solver::backtrack() {
@@ -455,17 +480,34 @@ MergeResult Solver::run() {
       ok = false;
     }
     if (ok) {
-      // FindBestPatch: the undetermined matching with the fewest candidates.
+      // FindBestPatch: the undetermined matching with the fewest candidates that survive
+      // propagation. A matching with one survivor is a decidable patch (its degree of freedom is
+      // fixed by the constraints that zippering reaches from it) and is set without branching;
+      // none means the current branch is infeasible.
       int best = -1;
       std::vector<int> best_reps;
+      int probed = 0;
       for (int v = 0; v < total; ++v) {
         if (s_.value[v] >= 0) continue;
         std::vector<int> reps = representatives(v, Mode::relaxed);
+        if (reps.size() > 1 && probed < kProbeBudget) {
+          ++probed;
+          reps = survivors(v, reps);
+        }
         if (best < 0 || reps.size() < best_reps.size()) {
           best = v;
           best_reps = std::move(reps);
-          if (best_reps.size() <= 2) break;
+          if (best_reps.size() <= 1) break;
         }
+      }
+      if (best_reps.empty()) {
+        ok = false;
+        continue;
+      }
+      if (best_reps.size() == 1) {
+        ++decided_;
+        assign(best, best_reps[0]);
+        continue;
       }
       if (++branches_ > o_.max_branches) {
         res.status = MergeStatus::search_limit;
@@ -491,6 +533,7 @@ MergeResult Solver::run() {
   res.backtracks = backtracks_;
   res.forced = forced_;
   res.chosen = chosen_;
+  res.decided = decided_;
   return res;
 }
 

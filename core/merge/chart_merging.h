@@ -41,6 +41,7 @@ struct MergeResult {
   long branches = 0;               // branch points opened
   long backtracks = 0;
   long forced = 0, chosen = 0;     // matchings fixed by propagation / by gauge choice
+  long decided = 0;                // decidable patches: one candidate survived propagation
   std::vector<Violation> unmet;    // when infeasible: the constraints that failed, located
 };
 

@@ -59,21 +59,33 @@ HexMesh pillow(const HexMesh& mesh, const std::vector<int>& cells) {
     if (in_s[h])
       for (int c = 0; c < 8; ++c)
         if (on_surface[8 * h + c]) group_on_surface[find_root(parent, 8 * h + c)] = 1;
-  HexMesh out = mesh;
-  std::vector<int> copy_of(parent.size(), -1);
+  // Each copy moves towards the mean centroid of the S cells of its group (an inward direction
+  // of S at the vertex, the same for every cell that shares the copy).
+  std::vector<std::array<double, 4>> toward(parent.size(), {0, 0, 0, 0});
   for (int h = 0; h < nh; ++h) {
     if (!in_s[h]) continue;
     std::array<double, 3> centre{};
     for (const int v : mesh.hexes[h])
       for (int k = 0; k < 3; ++k) centre[k] += mesh.points[v][k] / 8;
     for (int c = 0; c < 8; ++c) {
+      auto& acc = toward[find_root(parent, 8 * h + c)];
+      for (int k = 0; k < 3; ++k) acc[k] += centre[k];
+      acc[3] += 1;
+    }
+  }
+  HexMesh out = mesh;
+  std::vector<int> copy_of(parent.size(), -1);
+  for (int h = 0; h < nh; ++h) {
+    if (!in_s[h]) continue;
+    for (int c = 0; c < 8; ++c) {
       const int r = find_root(parent, 8 * h + c);
       if (!group_on_surface[r]) continue;
       if (copy_of[r] < 0) {
         const auto& p = mesh.points[mesh.hexes[h][c]];
+        const auto& acc = toward[r];
         copy_of[r] = static_cast<int>(out.points.size());
-        out.points.push_back({p[0] + kPillowShrink * (centre[0] - p[0]), p[1] + kPillowShrink * (centre[1] - p[1]),
-                              p[2] + kPillowShrink * (centre[2] - p[2])});
+        out.points.push_back({p[0] + kPillowShrink * (acc[0] / acc[3] - p[0]), p[1] + kPillowShrink * (acc[1] / acc[3] - p[1]),
+                              p[2] + kPillowShrink * (acc[2] / acc[3] - p[2])});
       }
       out.hexes[h][c] = copy_of[r];
     }

@@ -28,7 +28,8 @@ std::vector<int> random_connected_cells(const HexMesh& mesh, const HexTopology& 
 // input if no try succeeds.
 HexMesh random_pillow(const HexMesh& mesh, Rng& rng, int max_size);
 
-// The new inner vertices are placed towards the centroid of their S cells by this fraction.
+// Each new inner vertex moves by this fraction towards the mean centroid of the S cells sharing
+// it, so that the 24-tetrahedra split of pillowed meshes has positive volumes (hex_to_tet.h).
 inline constexpr double kPillowShrink = 0.25;
 
 }  // namespace hexable
