@@ -26,7 +26,7 @@ namespace {
 
 constexpr std::uint32_t kAll = (1u << 24) - 1;
 // Matchings probed per FindBestPatch step (each probe copies the search state).
-constexpr int kProbeBudget = 256;
+constexpr int kProbeBudget = 64;
 
 // True if one g in Oct maps the targets onto the transported axes; `mat` looks matchings up.
 template <class F>

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
+#include <optional>
+
+#include "core/cgal/random_hex_mesh.h"
 #include "core/merge/chart_merging.h"
 #include "core/merge/from_hex.h"
 #include "core/merge/frames.h"
@@ -7,7 +11,7 @@
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_fixtures.h"
-#include "core/mesh/generate/grid.h"
+#include "core/util/error.h"
 
 namespace hexable {
 namespace {
@@ -170,6 +174,52 @@ TEST(ChartMerging, Inconsistent_corner_sector_is_infeasible_and_located) {
         located = true;
   }
   EXPECT_TRUE(located) << "first unmet: " << r.unmet[0].constraint;
+}
+
+}  // namespace
+}  // namespace hexable
+
+namespace hexable {
+namespace {
+
+// Small seeded random hex meshes: a grid of at most 2^3 cells or the tet split of 5 Delaunay
+// points, pillowed 0-1 times (the recipes of random_hex_mesh.h); nullopt if the split rejects its geometry.
+std::optional<HexMergeInput> random_hex_input(std::uint64_t seed) {
+  Rng rng(seed);
+  const bool grid = rng.below(2) == 0;
+  HexMesh mesh = grid ? random_grid(rng, 2) : random_tet_split(rng, 5);
+  if (rng.below(2) == 0) mesh = random_pillow(mesh, rng, grid ? 3 : 1);
+  try {
+    return merge_problem_from_hex(mesh);
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
+// The property: every matching set returned satisfies (5.6)-(5.9), and is independent of
+// the order in which equal-priority candidates are processed, up to gauge. Up to gauge holds
+// where the search decides every matching without branching (it then also equals the hex
+// reference); where it branches, (5.6)-(5.9) admit gauge-inequivalent solutions (the
+// underdetermined inputs of 5.1.3, e.g. the twist between tubes meeting at a star node) and only
+// the checker is asserted.
+RC_GTEST_PROP(ChartMerging, Random_hex_matchings_are_checked_and_order_independent_up_to_gauge, ()) {
+  const auto mesh_seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
+  const auto shuffle = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
+  const std::optional<HexMergeInput> in = random_hex_input(mesh_seed);
+  RC_PRE(in.has_value());
+  const MergeResult base = determine_matchings(in->problem);
+  RC_ASSERT(base.status == MergeStatus::feasible);
+  RC_ASSERT(check_matchings(in->problem, base.matching).empty());
+  MergeOptions o;
+  o.shuffle_seed = shuffle;
+  const MergeResult r = determine_matchings(in->problem, o);
+  RC_ASSERT(r.status == MergeStatus::feasible);
+  RC_ASSERT(check_matchings(in->problem, r.matching).empty());
+  RC_CLASSIFY(base.branches > 0 || r.branches > 0, "branched");
+  if (base.branches == 0 && r.branches == 0) {
+    RC_ASSERT(gauge_equivalent(in->problem, base.matching, r.matching));
+    RC_ASSERT(gauge_equivalent(in->problem, in->reference, base.matching));
+  }
 }
 
 }  // namespace
