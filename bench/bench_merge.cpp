@@ -1,9 +1,11 @@
 // Benchmarks of chart merging (docs/performance.md): the matchings of a hex-induced input of
-// about 300k tetrahedra (target < 0.5 s) and the eigen-relaxed frames of about 100k (target < 5 s).
+// about 300k tetrahedra (target < 0.5 s), those of tet-split hex meshes (interior nodes), and the
+// eigen-relaxed frames of about 100k (target < 5 s).
 #include <benchmark/benchmark.h>
 
 #include <map>
 
+#include "core/cgal/random_hex_mesh.h"
 #include "core/merge/chart_merging.h"
 #include "core/merge/frames.h"
 #include "core/merge/from_hex.h"
@@ -31,6 +33,28 @@ void BM_Matchings(benchmark::State& state) {
   state.counters["tets"] = in.problem.mesh.num_tets();
 }
 BENCHMARK(BM_Matchings)->Arg(10)->Arg(23)->Unit(benchmark::kMillisecond);
+
+// Hex meshes with interior nodes everywhere: the 4-hexahedra split of the Delaunay mesh of n
+// random points (seed 1), where the search needs decidable patches (probing) and a few branches.
+void BM_MatchingsTetSplit(benchmark::State& state) {
+  static std::map<int, hexable::HexMergeInput> cache;
+  const int n = static_cast<int>(state.range(0));
+  if (!cache.count(n)) {
+    hexable::Rng rng(1);
+    cache.emplace(n, hexable::merge_problem_from_hex(hexable::random_tet_split(rng, n)));
+  }
+  const auto& in = cache.at(n);
+  long branches = 0;
+  for (auto _ : state) {
+    const hexable::MergeResult r = hexable::determine_matchings(in.problem);
+    if (r.status != hexable::MergeStatus::feasible) state.SkipWithError("infeasible");
+    branches = r.branches;
+    benchmark::DoNotOptimize(r.matching.data());
+  }
+  state.counters["tets"] = in.problem.mesh.num_tets();
+  state.counters["branches"] = static_cast<double>(branches);
+}
+BENCHMARK(BM_MatchingsTetSplit)->Arg(12)->Unit(benchmark::kMillisecond);
 
 void BM_EigenFrames(benchmark::State& state) {
   const auto& in = input(static_cast<int>(state.range(0)));

@@ -11,9 +11,13 @@
 //    continuity and sector paths (MergeSingularArcCharts), boundary edge fans
 //    (MergeBoundaryCharts), node paths and the dual spanning forest grown from the boundary
 //    (MergeVolumeChart);
-//  - when no such step is left, the undetermined matching with the fewest representatives is
-//    branched on (FindBestPatch, 4 or 24 candidates), with backtracking; the search is therefore
-//    exhaustive and a solution is found whenever one exists.
+//  - when no such step is left, FindBestPatch probes the representatives of undetermined
+//    matchings (up to 64 per step): a candidate whose propagation (zippering and node
+//    restriction) fails is dropped, which is sound; a matching left with one candidate is a
+//    decidable patch and is set without branching. Otherwise the matching with the fewest
+//    surviving candidates is branched on, with chronological backtracking; the search is
+//    therefore exhaustive and a solution is found whenever one exists. Where it branches,
+//    eqs. 5.6-5.9 may admit gauge-inequivalent solutions (the underdetermined inputs of 5.1.3).
 // Every returned solution passes check_matchings().
 #pragma once
 #include <cstdint>
