@@ -4,8 +4,6 @@
 #include <bit>
 #include <deque>
 #include <map>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/merge/chart_forest.h"
 #include "core/util/error.h"
