@@ -26,6 +26,17 @@ constexpr std::uint32_t kAll = (1u << 24) - 1;
 // Matchings probed per FindBestPatch step (each probe copies the search state).
 constexpr int kProbeBudget = 64;
 
+// The search runs as a short portfolio of exhaustive attempts (a restart keeps completeness: each
+// attempt alone is exhaustive, only capped). Probing decides the patches of complete node
+// constraints (hex-induced inputs: a few branches where plain branching needs thousands), but
+// costs a state copy per probe and can order the branching badly where the constraints leave
+// freedom (graph JSON inputs with underived node relations: 107 plain branches, > 1000 probed).
+struct Attempt {
+  int probe_budget;
+  long max_branches;  // 0: the caller's limit
+};
+constexpr Attempt kAttempts[] = {{kProbeBudget, 16}, {0, 2000}, {kProbeBudget, 0}};
+
 // True if one g in Oct maps the targets onto the transported axes; `mat` looks matchings up.
 template <class F>
 bool node_holds(const NodeConstraint& c, const F& mat, std::uint32_t subset = ~0u) {
@@ -57,7 +68,8 @@ struct State {
 
 class Solver {
  public:
-  Solver(const MergeProblem& p, const MergeOptions& o) : p_(p), m_(p.mesh), o_(o) {
+  Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget)
+      : p_(p), m_(p.mesh), o_(o), probe_budget_(probe_budget) {
     for (const NodeConstraint& c : p.nodes)
       if (c.elements.size() > 16) throw Error("node constraint at " + vert_name(c.centre) + " has more than 16 elements");
     var_of_.assign(m_.num_half_faces(), -1);
@@ -190,6 +202,7 @@ class Solver {
   const MergeProblem& p_;
   const TetMesh& m_;
   MergeOptions o_;
+  int probe_budget_;
   std::vector<int> var_of_, var_h_;
   std::vector<int> con_off_, steps_, var_con_off_, var_cons_, fill_;
   std::vector<std::uint32_t> allowed_;
@@ -488,7 +501,7 @@ MergeResult Solver::run() {
       for (int v = 0; v < total; ++v) {
         if (s_.value[v] >= 0) continue;
         std::vector<int> reps = representatives(v, Mode::relaxed);
-        if (reps.size() > 1 && probed < kProbeBudget) {
+        if (reps.size() > 1 && probed < probe_budget_) {
           ++probed;
           reps = survivors(v, reps);
         }
@@ -538,8 +551,21 @@ MergeResult Solver::run() {
 }  // namespace
 
 MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& options) {
-  Solver s(p, options);
-  return s.run();
+  MergeResult res;
+  long branches = 0, backtracks = 0;
+  for (const Attempt& a : kAttempts) {
+    MergeOptions o = options;
+    const bool last = a.max_branches == 0 || a.max_branches >= options.max_branches;
+    if (!last) o.max_branches = a.max_branches;
+    Solver s(p, o, a.probe_budget);
+    res = s.run();
+    branches += res.branches;
+    backtracks += res.backtracks;
+    if (res.status != MergeStatus::search_limit || last) break;
+  }
+  res.branches = branches;
+  res.backtracks = backtracks;
+  return res;
 }
 
 }  // namespace hexable

@@ -18,6 +18,10 @@
 //    surviving candidates is branched on, with chronological backtracking; the search is
 //    therefore exhaustive and a solution is found whenever one exists. Where it branches,
 //    eqs. 5.6-5.9 may admit gauge-inequivalent solutions (the underdetermined inputs of 5.1.3).
+//    The search runs as three capped attempts (probing with 16 branches, plain branching with
+//    2000, probing with the caller's limit): probing suits complete node constraints, plain
+//    branching weaker ones (graph JSON nodes with relations left underived); each attempt is
+//    exhaustive, so restarting keeps completeness. `branches` sums the attempts.
 // Every returned solution passes check_matchings().
 #pragma once
 #include <cstdint>
