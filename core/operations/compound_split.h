@@ -9,7 +9,7 @@
 // Boundary edges are treated the same way: there the twist restores the alignment of the
 // normal axis (the boundary edge type of core/field/edge_type.h). The end vertices of e1
 // typically stay non-meshable nodes (7.4.1: "the end vertices remain non-meshable"); the node
-// decomposition of step (3), not implemented, is what would treat them. The same split treats
+// decomposition of step (3) (node_decomposition.h) treats them next. The same split treats
 // the other edge defects of meshability.h except polar wedges: an interior edge of valence 2
 // (index 1/2, two +1/4 arcs zipped, 7.2.2) and a feature sector whose normal axis lies along
 // the edge.
