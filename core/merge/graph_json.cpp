@@ -10,9 +10,9 @@
 #include "core/io/vtk_legacy.h"
 #include "core/merge/mesh_split.h"
 #include "core/merge/typed_nodes.h"
+#include "core/mesh/hex_analysis.h"
 #include "core/mesh/singularity_graph.h"
 #include "core/mesh/tet_mesh_io.h"
-#include "core/mesh/vertex_links.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -164,20 +164,19 @@ std::string write_tet_mesh_vtk(const TetMesh& m) {
 }
 
 std::vector<GraphNode> hex_graph_nodes(const HexMesh& hex, const VertexTypeTable& types) {
-  const HexTopology topo = build_topology(hex);
+  // The vertex types come from the hex analysis (core/mesh/hex_analysis.h), as for `hexmesh`.
+  const HexAnalysis a = analyze_hex_mesh(hex, &types);
   std::vector<char> at_singular(hex.points.size(), 0);
-  for (int e = 0; e < topo.num_edges(); ++e)
-    if (edge_index_quarters(topo, e) != 0) at_singular[topo.edge_vertices[e][0]] = at_singular[topo.edge_vertices[e][1]] = 1;
+  for (int e = 0; e < a.topo.num_edges(); ++e)
+    if (edge_index_quarters(a.topo, e) != 0) at_singular[a.topo.edge_vertices[e][0]] = at_singular[a.topo.edge_vertices[e][1]] = 1;
   std::vector<GraphNode> out;
-  VertexLink link;
   for (int v = 0; v < static_cast<int>(hex.points.size()); ++v) {
     if (!at_singular[v]) continue;
-    vertex_link(hex, topo, v, link);
-    const VertexTypeEntry* type = types.classify_entry(link);
+    const VertexTypeEntry* type = a.vertex_type[v];
     if (!type)
-      throw Error("hex vertex " + vert_name(v) + ": its link (" + std::to_string(link.triangles.size()) +
-                  " hexahedra) is no type of the vertex type tables, so the graph JSON cannot name it; merge the "
-                  "hex mesh with --from-hex instead");
+      throw Error("hex vertex " + vert_name(v) +
+                  ": its link is no type of the vertex type tables (beyond their bounds, or not a sphere or disc), "
+                  "so the graph JSON cannot name it; merge the hex mesh with --from-hex instead");
     if (!is_arc_point_type(*type)) out.push_back({v, type->id});
   }
   return out;
