@@ -1,14 +1,17 @@
-// The random-field stress test of thesis 7.4 (Fig. 7.19) on CGAL tet meshes of the unit ball,
-// run with the correction as implemented here (core/operations/correction_driver.h, steps
-// (1)-(5) of 7.4.1 in that order, without the relocation of 7.4.2). What is checked is what the
-// implementation guarantees: mesh and field stay valid and consistent (R_ji = R_ij^-1), the
-// numbers of compound and of non-meshable edges never grow, the non-meshable vertices decrease,
-// and the driver's final counts are those of a fresh check. The thesis's result -- zero
-// non-meshable edges and vertices at the end -- is NOT reproduced: the notes give the counts
-// before and after for every ball and seed and the defects left by kind, with the step that
-// leaves them. Step (3), the costly one, runs on the smallest ball (two seeds) and on the middle
-// one for its first seed; it is off for the other cases (second seed of the middle ball, one
-// seed of the largest), to keep the claim within a few seconds.
+// The random-field stress test of thesis 7.4 (Fig. 7.19) on CGAL tet meshes of the unit ball
+// (three sizes; two random fields on the two smaller ones), run twice per case:
+//  - with step (0), arc tightening (arc_tightening.h: greedy and annealed disk twists, our
+//    stand-in for the geometric clean-up of 7.4.2), then steps (1)-(5): every case must end with
+//    zero non-meshable edges and vertices, as the thesis reports;
+//  - with steps (1)-(5) of 7.4.1 alone, as the thesis orders them but without 7.4.2: checked is
+//    what they guarantee (compound and non-meshable edges never grow, non-meshable vertices
+//    decrease); they do NOT reach zero, and the notes give the counts and the defects left by
+//    kind. Step (3), the costly one, runs there on the smallest ball and on the middle one's
+//    first field only, to keep the claim within seconds.
+// Both runs must leave a valid mesh and field (R_ji = R_ij^-1) and final counts equal to a fresh
+// check. The annealing seed is the claim's seed.
+#include <chrono>
+#include <cstdio>
 #include <map>
 #include <string>
 
@@ -51,9 +54,9 @@ std::string left_by_kind(const Meshability& r) {
 }  // namespace
 
 HEXABLE_CLAIM(repair_random_balls,
-              "On uniform random fields on tet meshes of a ball, the correction steps (1)-(5) keep mesh and matchings "
-              "consistent, never increase the compound and non-meshable edges and lower the non-meshable vertices (they "
-              "do not reach zero: see notes)",
+              "Uniform random fields on tet meshes of a ball end with zero non-meshable edges and vertices after arc "
+              "tightening and the correction steps (1)-(5); steps (1)-(5) alone keep mesh and matchings consistent, "
+              "never increase the compound and non-meshable edges and lower the non-meshable vertices",
               "thesis 7.4.1, Fig. 7.19", true) {
   const SignatureTable table = load_interior_signatures(ctx.data_dir + "/vertex_types/interior.json");
   for (double h : {0.3, 0.2, 0.15}) {
@@ -64,32 +67,48 @@ HEXABLE_CLAIM(repair_random_balls,
     const TetMesh m = build_tet_mesh(soup.points, soup.tets);
     for (std::uint64_t k = 0; k < (h > 0.17 ? 2u : 1u); ++k) {
       const std::uint64_t seed = ctx.seed + k;
-      TetMesh mk = m;  // the correction edits the mesh (step 1)
-      OctField f = field_from_frames(mk, uniform_random_frames(mk.num_tets(), seed));
-      CorrectionOptions opt;
-      opt.decompose_candidates = h > 0.25 || (h > 0.17 && k == 0) ? 4 : 0;
-      const CorrectionReport r = correct_field(mk, f, table, opt);
-      const std::string where = "ball h=" + std::to_string(h).substr(0, 4) + " (" + std::to_string(m.num_tets()) +
-                                " tets), random seed " + std::to_string(seed);
-      try {
-        validate(mk);
-        validate(mk, f);
-        v.check(true, "");
-      } catch (const std::exception& e) {
-        v.fail(where + ": " + e.what());
+      for (const bool tighten : {true, false}) {
+        TetMesh mk = m;  // the correction edits the mesh (step 1)
+        OctField f = field_from_frames(mk, uniform_random_frames(mk.num_tets(), seed));
+        CorrectionOptions opt;
+        opt.tighten = tighten;
+        opt.tightening.seed = ctx.seed;
+        opt.decompose_candidates = tighten || h > 0.25 || (h > 0.17 && k == 0) ? 4 : 0;
+        const auto t0 = std::chrono::steady_clock::now();
+        const CorrectionReport r = correct_field(mk, f, table, opt);
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const std::string where = "ball h=" + std::to_string(h).substr(0, 4) + " (" + std::to_string(m.num_tets()) +
+                                  " tets), random seed " + std::to_string(seed) +
+                                  (tighten ? ", step (0) + (1)-(5)" : ", steps (1)-(5) alone");
+        try {
+          validate(mk);
+          validate(mk, f);
+          v.check(true, "");
+        } catch (const std::exception& e) {
+          v.fail(where + ": " + e.what());
+        }
+        const Meshability fresh = check_meshability(mk, f, table);
+        v.check(r.after == fresh.counts, where + ": final counts differ from a fresh check");
+        if (tighten) {
+          v.check(r.after.non_meshable_edges == 0 && r.after.non_meshable_vertices == 0,
+                  where + ": not locally meshable at the end: " + line(r.after) + "; left: " + left_by_kind(fresh));
+        } else {
+          v.check(r.after.compound_edges <= r.before.compound_edges, where + ": compound edges grew");
+          v.check(r.after.non_meshable_edges <= r.before.non_meshable_edges, where + ": non-meshable edges grew");
+          v.check(r.after.non_meshable_vertices < r.before.non_meshable_vertices,
+                  where + ": non-meshable vertices did not decrease");
+        }
+        const auto& ops = r.operations;
+        char time[32];
+        std::snprintf(time, sizeof time, "%.2f s", secs);
+        v.note(where + ": before " + line(r.before) + "; after " + line(r.after) + "; " + time + "; " +
+               (tighten ? std::to_string(ops.at("tighten")) + " tightening twists, " : std::string()) +
+               std::to_string(ops.at("split")) + " splits, " + std::to_string(ops.at("collapse")) + " collapses, " +
+               std::to_string(ops.at("decompose")) + " arcs and " + std::to_string(ops.at("detach_zipper")) +
+               " zipper nodes detached" + (opt.decompose_candidates ? "" : " (step 3 off)") + ", " +
+               std::to_string(ops.at("unzip")) + " unzips, " + std::to_string(ops.at("zip")) + " zips" +
+               (r.after.non_meshable_vertices + r.after.non_meshable_edges ? ". Left: " + left_by_kind(fresh) : ""));
       }
-      const Meshability fresh = check_meshability(mk, f, table);
-      v.check(r.after.compound_edges <= r.before.compound_edges, where + ": compound edges grew");
-      v.check(r.after.non_meshable_edges <= r.before.non_meshable_edges, where + ": non-meshable edges grew");
-      v.check(r.after.non_meshable_vertices < r.before.non_meshable_vertices, where + ": non-meshable vertices did not decrease");
-      v.check(r.after == fresh.counts, where + ": final counts differ from a fresh check");
-      const auto& ops = r.operations;
-      v.note(where + ": before " + line(r.before) + "; after " + line(r.after) + "; " +
-             std::to_string(ops.at("split")) + " splits, " + std::to_string(ops.at("collapse")) + " collapses, " +
-             std::to_string(ops.at("decompose")) + " arcs and " + std::to_string(ops.at("detach_zipper")) +
-             " zipper nodes detached" + (opt.decompose_candidates ? "" : " (step 3 off)") + ", " +
-             std::to_string(ops.at("unzip")) + " unzips, " + std::to_string(ops.at("zip")) + " zips. Left: " +
-             left_by_kind(fresh));
     }
   }
 }

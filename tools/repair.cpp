@@ -22,8 +22,10 @@ namespace {
 struct Options {
   std::string file, out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
   std::uint64_t random = 0, smooth = 0;
+  int anneal = hexable::TighteningOptions{}.anneal_sweeps;
+  std::uint64_t anneal_seed = 1;
   int rounds = 4, smoothing = 0, decompose = 4;
-  bool json = false, quiet = false, polar_sector_repair = false, selected_zippers = false;
+  bool json = false, quiet = false, tighten = false, polar_sector_repair = false, selected_zippers = false;
 };
 
 nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
@@ -93,6 +95,9 @@ void run(const Options& o) {
   opt.decompose_candidates = o.decompose;
   opt.polar_sector_repair = o.polar_sector_repair;
   opt.all_zipper_nodes = !o.selected_zippers;
+  opt.tighten = o.tighten;
+  opt.tightening.anneal_sweeps = o.anneal;
+  opt.tightening.seed = o.anneal_seed;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const int tets_before = in.mesh.num_tets();
   const auto t0 = std::chrono::steady_clock::now();
@@ -153,6 +158,9 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_flag("--selected-zippers-only", o->selected_zippers,
                "Step (5): only the zipper nodes thesis 7.4.1 selects (odd chains, long arcs), not all");
   sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.add_flag("--tighten", o->tighten, "Step (0): tighten arcs by one-triangle twists first (not in the thesis)");
+  sub.add_option("--anneal", o->anneal, "Step (0): annealing sweeps before the greedy descent")->capture_default_str();
+  sub.add_option("--anneal-seed", o->anneal_seed, "Step (0): seed of the annealing")->capture_default_str();
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");
   sub.callback([o] { run(*o); });
 }

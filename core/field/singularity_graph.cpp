@@ -100,30 +100,62 @@ SignatureTable load_interior_signatures(const std::string& json_path) {
   return table;
 }
 
+bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
+                     std::span<const int> ev, std::span<const EdgeType> types, FieldNode& node) {
+  const int n = static_cast<int>(ev.size());
+  int compound = 0, plus = 0, minus = 0, other = 0, bnd = 0;
+  for (const EdgeType& t : types) {
+    if (t.kind == EdgeKind::compound) ++compound;
+    else if (t.boundary) ++bnd;
+    else if (t.index4 == 1) ++plus;
+    else if (t.index4 == -1) ++minus;
+    else ++other;
+  }
+  std::array<Dir, 3> out{};
+  if (compound == 0 && (n == 2 || n == 3)) {
+    const Star s = star_charts(m, f, v);
+    for (int k = 0; k < n; ++k) out[k] = outward_axis(m, s, types[k], ev[k], v);
+  }
+  const EdgeType *t0 = &types[0], *t1 = n > 1 ? &types[1] : nullptr;
+  if (n == 2 && same_kind(*t0, *t1) && (t0->kind == EdgeKind::compound || out[0] == opposite_dir(out[1])))
+    return false;
+  node = FieldNode{};
+  node.vertex = v;
+  node.boundary = m.vertex_boundary[v];
+  node.plus = plus, node.minus = minus, node.other = other + compound, node.boundary_edges = bnd;
+  const bool interior_pair = n == 2 && !t0->boundary && !t1->boundary;
+  if (compound > 0) {
+    node.cls = NodeClass::compound;
+  } else if (interior_pair && t0->index4 == -t1->index4 && std::abs(t0->index4) == 1 && out[0] == out[1]) {
+    node.cls = NodeClass::zipper;
+  } else if (n == 3 && bnd == 0 && [&] {
+               for (int z = 0; z < 3; ++z) {
+                 const int x = (z + 1) % 3, y = (z + 2) % 3;
+                 if (out[x] == out[y] && out[z] == opposite_dir(out[x]) &&
+                     types[x].index4 + types[y].index4 == types[z].index4)
+                   return true;
+               }
+               return false;
+             }()) {
+    node.cls = NodeClass::zipper;
+  } else if (interior_pair && t0->index4 == t1->index4) {
+    node.cls = NodeClass::turning_point;
+  } else if (!node.boundary) {
+    node.table_match = other == 0 && signature_in_table(table, plus, minus);
+    node.cls = node.table_match ? NodeClass::valid : NodeClass::unmatched;
+  }
+  return true;
+}
+
 FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const SignatureTable& table) {
   FieldGraph g;
   g.types = edge_types(m, f);
   const int nv = m.num_vertices(), ne = m.num_edges();
-  // Singular edges incident to each vertex (CSR), and per-vertex counts by kind, gathered in
-  // one pass over the edges (the per-vertex loop then reads no edge types at random).
-  struct Counts {
-    std::uint16_t compound = 0, boundary = 0, plus = 0, minus = 0, other = 0;
-  };
-  std::vector<Counts> counts(nv);
+  // Singular edges incident to each vertex (CSR).
   std::vector<int> inc_offset(nv + 1, 0);
-  for (int e = 0; e < ne; ++e) {
-    const EdgeType& t = g.types[e];
-    if (t.kind == EdgeKind::regular) continue;
-    for (int v : m.edges[e]) {
-      ++inc_offset[v + 1];
-      Counts& c = counts[v];
-      if (t.kind == EdgeKind::compound) ++c.compound;
-      else if (t.boundary) ++c.boundary;
-      else if (t.index4 == 1) ++c.plus;
-      else if (t.index4 == -1) ++c.minus;
-      else ++c.other;
-    }
-  }
+  for (int e = 0; e < ne; ++e)
+    if (g.types[e].kind != EdgeKind::regular)
+      for (int v : m.edges[e]) ++inc_offset[v + 1];
   for (int v = 0; v < nv; ++v) inc_offset[v + 1] += inc_offset[v];
   std::vector<int> inc(inc_offset[nv]), fill(inc_offset.begin(), inc_offset.end() - 1);
   for (int e = 0; e < ne; ++e)
@@ -135,48 +167,16 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
   g.arc_vertices.reserve(2 * static_cast<std::size_t>(singular));
   // Pass-through vertices (interior points of arcs) and nodes.
   std::vector<char> pass(nv, 0);
+  std::vector<EdgeType> local;
   for (int v = 0; v < nv; ++v) {
     const int n = inc_offset[v + 1] - inc_offset[v];
     if (n == 0) continue;
-    const int* ev = inc.data() + inc_offset[v];
-    const Counts& c = counts[v];
-    const int compound = c.compound, plus = c.plus, minus = c.minus, other = c.other, bnd = c.boundary;
-    std::array<Dir, 3> out{};
-    if (compound == 0 && (n == 2 || n == 3)) {
-      const Star s = star_charts(m, f, v);
-      for (int k = 0; k < n; ++k) out[k] = outward_axis(m, s, g.types[ev[k]], ev[k], v);
-    }
-    const EdgeType *t0 = &g.types[ev[0]], *t1 = n > 1 ? &g.types[ev[1]] : nullptr;
-    if (n == 2 && same_kind(*t0, *t1) && (t0->kind == EdgeKind::compound || out[0] == opposite_dir(out[1]))) {
-      pass[v] = 1;
-      continue;
-    }
+    const std::span<const int> ev(inc.data() + inc_offset[v], n);
+    local.clear();
+    for (int e : ev) local.push_back(g.types[e]);
     FieldNode node;
-    node.vertex = v;
-    node.boundary = m.vertex_boundary[v];
-    node.plus = plus, node.minus = minus, node.other = other + compound, node.boundary_edges = bnd;
-    const bool interior_pair = n == 2 && !t0->boundary && !t1->boundary;
-    if (compound > 0) {
-      node.cls = NodeClass::compound;
-    } else if (interior_pair && t0->index4 == -t1->index4 && std::abs(t0->index4) == 1 && out[0] == out[1]) {
-      node.cls = NodeClass::zipper;
-    } else if (n == 3 && bnd == 0 && [&] {
-                 for (int z = 0; z < 3; ++z) {
-                   const int x = (z + 1) % 3, y = (z + 2) % 3;
-                   if (out[x] == out[y] && out[z] == opposite_dir(out[x]) &&
-                       g.types[ev[x]].index4 + g.types[ev[y]].index4 == g.types[ev[z]].index4)
-                     return true;
-                 }
-                 return false;
-               }()) {
-      node.cls = NodeClass::zipper;
-    } else if (interior_pair && t0->index4 == t1->index4) {
-      node.cls = NodeClass::turning_point;
-    } else if (!node.boundary) {
-      node.table_match = other == 0 && signature_in_table(table, plus, minus);
-      node.cls = node.table_match ? NodeClass::valid : NodeClass::unmatched;
-    }
-    g.nodes.push_back(node);
+    if (classify_vertex(m, f, table, v, ev, local, node)) g.nodes.push_back(node);
+    else pass[v] = 1;
   }
 
   // Arcs: walk from each unassigned singular edge through pass-through vertices.

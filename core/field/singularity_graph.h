@@ -75,6 +75,12 @@ SignatureTable load_interior_signatures(const std::string& json_path);  // empty
 FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f,
                                    const SignatureTable& table = {});
 
+// The classification above for one vertex v, given its singular edges `edges` (at least one)
+// and their types: false when v is a pass-through vertex of an arc, else true with `node` set.
+// Reads only the star of v (its transports), so repairs can judge a candidate locally.
+bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
+                     std::span<const int> edges, std::span<const EdgeType> types, FieldNode& node);
+
 // "1/4", "-1/2", "0", "-5/4": an index given as 4 * index.
 std::string quarter_string(int index4);
 

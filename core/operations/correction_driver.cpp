@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/mesh/tet_edit.h"
+#include "core/operations/arc_tightening.h"
 #include "core/operations/compound_split.h"
 #include "core/operations/constrained_polar.h"
 #include "core/operations/edge_collapse.h"
@@ -314,12 +315,19 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
                                const CorrectionOptions& options) {
   CorrectionReport r;
   for (const char* k : {"split", "collapse", "wedge_split", "polar_wedge", "feature_polar", "decompose", "detach_zipper",
-                        "constrained_polar", "zip", "unzip", "polar_sector", "smoothing_sweeps"})
+                        "constrained_polar", "zip", "unzip", "polar_sector", "smoothing_sweeps", "tighten"})
     r.operations[k] = 0;
   Run run{r, options};
   Meshability now = check_meshability(m, f, table);
   r.before = now.counts;
   run.say("before: " + counts_line(r.before));
+  if (options.tighten) {
+    const TighteningReport t = tighten_arcs(m, f, table, options.tightening);
+    r.operations["tighten"] = t.twists;
+    now = check_meshability(m, f, table);
+    run.say("step (0): " + std::to_string(t.twists) + " disk twists in " + std::to_string(t.sweeps) + " sweeps tighten arcs, potential " +
+            std::to_string(t.potential_before) + " -> " + std::to_string(t.potential_after) + "; " + counts_line(now.counts));
+  }
   // Step (3) is the costly one: it is skipped in a round when nothing changed the field since it
   // last ran and repaired nothing (it would fail again, identically).
   bool decompose_stale = true;

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "core/operations/arc_tightening.h"
 #include "core/operations/meshability.h"
 
 namespace hexable {
@@ -34,6 +35,8 @@ struct CorrectionOptions {
   int max_rounds = 4;
   int smoothing_iterations = 0;  // Algorithm 5 sweeps after the topological steps
   int decompose_candidates = 4;  // step (3): disks twisted per vertex and kind; 0 skips the step
+  bool tighten = false;           // step (0), not the thesis's: arc_tightening.h
+  TighteningOptions tightening;
   bool collapse = true;          // step (1): collapse interior compound edges before splitting
   bool split_wedges = true;      // step (1): split single-tetrahedron polar wedges, then open them
   bool feature_polar = true;     // step (2): open feature-feature polar sectors

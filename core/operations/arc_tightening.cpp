@@ -1,0 +1,294 @@
+#include "core/operations/arc_tightening.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/operations/disk_twist.h"
+#include "core/operations/meshability.h"
+#include "core/util/random.h"
+
+namespace hexable {
+
+namespace {
+
+bool twistable_face(const TetMesh& m, int h) {
+  if (h < 0 || m.opposite[h] < 0) return false;
+  if (!m.tags.half_face.empty() && m.tags.half_face[h] >= 0) return false;
+  for (int e : half_face_edges(m, h))
+    if (!m.tags.edge.empty() && m.tags.edge[e] >= 0) return false;
+  return true;
+}
+
+struct EdgeState {
+  int cost = 0;
+  EdgeType type;
+};
+
+EdgeState edge_state(const TetMesh& m, const OctField& f, int e) {
+  EdgeState s;
+  s.type = edge_type(m, f, e);
+  const EdgeType& t = s.type;
+  if (t.kind == EdgeKind::regular) return s;
+  s.cost = t.kind == EdgeKind::compound ? 3 : (t.index4 == 1 || t.index4 == -1) ? 1 : 2;
+  if (s.cost < 3 && edge_defect(m, f, e, t) != EdgeDefect::none) s.cost = 3;
+  return s;
+}
+
+// The potential, kept per edge and per vertex so a twist is judged from the edges it changes
+// and the vertices at their ends (a vertex's class reads only its star).
+struct Potential {
+  const TetMesh& m;
+  const OctField& f;
+  const SignatureTable& table;
+  const TighteningOptions& o;
+  std::vector<EdgeState> edge;
+  std::vector<int> vcost, vedge_offset, vedge;
+  std::vector<int> sing;       // scratch: singular edges at a vertex
+  std::vector<EdgeType> types;  // scratch: their types
+
+  Potential(const TetMesh& mesh, const OctField& field, const SignatureTable& t, const TighteningOptions& opt)
+      : m(mesh), f(field), table(t), o(opt), edge(mesh.num_edges()), vcost(mesh.num_vertices(), 0),
+        vedge_offset(mesh.num_vertices() + 1, 0) {
+    for (int e = 0; e < m.num_edges(); ++e) {
+      edge[e] = edge_state(m, f, e);
+      for (int v : m.edges[e]) ++vedge_offset[v + 1];
+    }
+    for (int v = 0; v < m.num_vertices(); ++v) vedge_offset[v + 1] += vedge_offset[v];
+    vedge.resize(vedge_offset.back());
+    std::vector<int> fill(vedge_offset.begin(), vedge_offset.end() - 1);
+    for (int e = 0; e < m.num_edges(); ++e)
+      for (int v : m.edges[e]) vedge[fill[v]++] = e;
+    const std::vector<int> none;
+    const std::vector<EdgeState> no_states;
+    for (int v = 0; v < m.num_vertices(); ++v) vcost[v] = vertex_cost(v, none, no_states);
+  }
+
+  // The cost of v with the `changed` edges in states `now` and the others as kept.
+  int vertex_cost(int v, const std::vector<int>& changed, const std::vector<EdgeState>& now) {
+    sing.clear();
+    types.clear();
+    for (int k = vedge_offset[v]; k < vedge_offset[v + 1]; ++k) {
+      const int e = vedge[k];
+      const auto it = std::find(changed.begin(), changed.end(), e);
+      const EdgeType& t = it == changed.end() ? edge[e].type : now[it - changed.begin()].type;
+      if (t.kind == EdgeKind::regular) continue;
+      sing.push_back(e);
+      types.push_back(t);
+    }
+    if (sing.empty()) return 0;
+    FieldNode node;
+    return classify_vertex(m, f, table, v, sing, types, node) && node.cls != NodeClass::valid ? o.vertex_weight : 0;
+  }
+
+  // Twistable faces (one half-face each) at vertices with a cost or on an edge with a defect (cost 3), or
+  // at their neighbours: where annealing works.
+  std::vector<int> hot_faces() const {
+    std::vector<char> bad(m.num_vertices(), 0), hot(m.num_vertices(), 0);
+    for (int v = 0; v < m.num_vertices(); ++v) bad[v] = vcost[v] > 0;
+    for (int e = 0; e < m.num_edges(); ++e)
+      if (edge[e].cost >= 3) bad[m.edges[e][0]] = bad[m.edges[e][1]] = 1;
+    for (int e = 0; e < m.num_edges(); ++e)
+      if (bad[m.edges[e][0]] || bad[m.edges[e][1]]) hot[m.edges[e][0]] = hot[m.edges[e][1]] = 1;
+    std::vector<int> out;
+    for (int h = 0; h < m.num_half_faces(); ++h) {
+      if (!twistable_face(m, h) || h > m.opposite[h]) continue;
+      const auto tri = m.half_face_vertices(h);
+      if (hot[tri[0]] || hot[tri[1]] || hot[tri[2]]) out.push_back(h);
+    }
+    return out;
+  }
+
+  long total() const {
+    long p = 0;
+    for (const EdgeState& s : edge) p += s.cost;
+    for (int c : vcost) p += c;
+    return p;
+  }
+
+  // Potential change if the `edges` took the states `now`; the new vertex costs go to `vnew`.
+  // Vertex costs are not evaluated (and `cutoff` is returned) when even the best vertex outcome
+  // could not bring the change below `cutoff`.
+  long delta(const std::vector<int>& edges, const std::vector<EdgeState>& now, std::vector<int>& verts,
+             std::vector<int>& vnew, long cutoff) {
+    long d = 0;
+    verts.clear();
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      d += now[i].cost - edge[edges[i]].cost;
+      for (int v : m.edges[edges[i]]) verts.push_back(v);
+    }
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    long lowest = d;
+    for (int v : verts) lowest -= vcost[v];
+    if (lowest >= cutoff) return cutoff;
+    vnew.clear();
+    for (int v : verts) {
+      vnew.push_back(vertex_cost(v, edges, now));
+      d += vnew.back() - vcost[v];
+    }
+    return d;
+  }
+
+  void commit(const std::vector<int>& edges, const std::vector<EdgeState>& now, const std::vector<int>& verts,
+              const std::vector<int>& vnew) {
+    for (std::size_t i = 0; i < edges.size(); ++i) edge[edges[i]] = now[i];
+    for (std::size_t i = 0; i < verts.size(); ++i) vcost[verts[i]] = vnew[i];
+  }
+};
+
+// Twists disks and keeps them by the potential.
+struct Twister {
+  const TetMesh& m;
+  OctField& f;
+  Potential& p;
+  std::vector<int> boundary, verts, vnew, best_verts, best_vnew;
+  std::vector<EdgeState> now, best_now;
+  std::vector<Oct> saved;
+
+  // A lower bound of the potential change with the current (twisted) matchings, from the
+  // holonomies alone: regular 0, admissible at least 1, compound 3 (boundary edges at least 0),
+  // with every vertex cost dropping to zero.
+  long lower_bound() const {
+    long lowest = 0;
+    for (int e : boundary) {
+      lowest -= p.edge[e].cost;
+      if (m.edge_boundary[e]) continue;
+      const Oct hol = holonomy(m, f, e);
+      lowest += hol == Oct::identity() ? 0 : hol.admissible() ? 1 : 3;
+    }
+    return lowest - vertex_costs_at_ends();
+  }
+
+  long vertex_costs_at_ends() const {
+    long c = 0;
+    std::array<int, 8> seen{};  // a disk of one or two triangles has at most four vertices
+    int n = 0;
+    for (int e : boundary)
+      for (int v : m.edges[e])
+        if (std::find(seen.begin(), seen.begin() + n, v) == seen.begin() + n) seen[n++] = v, c += p.vcost[v];
+    return c;
+  }
+
+  // The potential change of the current matchings if below `cutoff` (else `cutoff`).
+  long evaluate(long cutoff) {
+    if (lower_bound() >= cutoff) return cutoff;
+    now.clear();
+    for (int e : boundary) now.push_back(edge_state(m, f, e));
+    return p.delta(boundary, now, verts, vnew, cutoff);
+  }
+
+  void restore(const std::vector<int>& disk) {
+    for (std::size_t i = 0; i < disk.size(); ++i) {
+      f.matching[disk[i]] = saved[i];
+      f.matching[m.opposite[disk[i]]] = saved[i].inverse();
+    }
+  }
+
+  // Tries the 23 twists of one disk and keeps the best that lowers the potential.
+  bool try_disk(const std::vector<int>& disk) {
+    boundary = disk_boundary_edges(m, disk);
+    saved.clear();
+    for (int h : disk) saved.push_back(f.matching[h]);
+    long best = 0;
+    DiskSection best_s;
+    for (int id = 1; id < Oct::order; ++id) {
+      DiskSection s = disk_section(m, f, disk, 0, Oct::from_id(id));
+      if (!s.failure.empty()) return false;  // the same for every h: a singular inner edge
+      apply_disk_section(m, f, s);
+      const long d = evaluate(best);
+      if (d < best) best = d, best_now = now, best_verts = verts, best_vnew = vnew, best_s = std::move(s);
+      restore(disk);
+    }
+    if (best >= 0) return false;
+    apply_disk_section(m, f, best_s);
+    p.commit(boundary, best_now, best_verts, best_vnew);
+    return true;
+  }
+
+  // One random twist of the triangle h (R' = R g^-1, disk_twist.h), kept by the Metropolis rule
+  // at temperature T: accepted when d <= -T ln u, with u drawn first so that hopeless twists are
+  // rejected from the holonomies alone.
+  bool try_random(int h, double T, Rng& rng) {
+    const auto tri = half_face_edges(m, h);
+    boundary.assign(tri.begin(), tri.end());
+    saved.assign(1, f.matching[h]);
+    const Oct next = saved[0] * Oct::from_id(1 + rng.below(Oct::order - 1)).inverse();
+    f.matching[h] = next;
+    f.matching[m.opposite[h]] = next.inverse();
+    const double u = rng.uniform();
+    const long limit = std::max(0L, u > 0 ? static_cast<long>(std::floor(-T * std::log(u))) : 1000000L);
+    if (evaluate(limit + 1) <= limit) {
+      p.commit(boundary, now, verts, vnew);
+      return true;
+    }
+    restore({h});
+    return false;
+  }
+};
+
+}  // namespace
+
+long tightening_potential(const TetMesh& m, const OctField& f, const SignatureTable& table,
+                          const TighteningOptions& o) {
+  return Potential(m, f, table, o).total();
+}
+
+TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTable& table,
+                              const TighteningOptions& o) {
+  TighteningReport r;
+  Potential p(m, f, table, o);
+  r.potential_before = p.total();
+  Twister tw{m, f, p, {}, {}, {}, {}, {}, {}, {}, {}};
+  auto dirty = [&](const std::array<int, 3>& tri) {
+    for (int e : tri)
+      if (p.edge[e].cost) return true;
+    return false;
+  };
+  // Greedy sweeps until one keeps no twist.
+  auto descend = [&](bool two_triangles) {
+    for (bool changed = true; changed && r.sweeps < o.max_sweeps; ++r.sweeps) {
+      changed = false;
+      for (int h = 0; h < m.num_half_faces(); ++h) {
+        if (!twistable_face(m, h) || h > m.opposite[h] || !dirty(half_face_edges(m, h))) continue;
+        if (tw.try_disk({h})) ++r.twists, changed = true;
+      }
+      if (!two_triangles) continue;
+      std::vector<int> ring;  // third vertices of the triangles around x
+      for (int x = 0; x < m.num_edges(); ++x) {
+        if (m.edge_boundary[x] || p.edge[x].cost || (!m.tags.edge.empty() && m.tags.edge[x] >= 0)) continue;
+        const int a = m.edges[x][0], b = m.edges[x][1];
+        ring.clear();
+        for (int k = m.fan_offset[x]; k < m.fan_offset[x + 1]; ++k)
+          for (int v : m.half_face_vertices(m.fan_exit[k]))
+            if (v != a && v != b) ring.push_back(v);
+        for (std::size_t i = 0; i < ring.size(); ++i)
+          for (std::size_t j = i + 1; j < ring.size(); ++j) {
+            const int h0 = oriented_half_face(m, a, b, ring[i]), h1 = oriented_half_face(m, b, a, ring[j]);
+            if (!twistable_face(m, h0) || !twistable_face(m, h1)) continue;
+            if (!dirty(half_face_edges(m, h0)) && !dirty(half_face_edges(m, h1))) continue;
+            if (tw.try_disk({h0, h1})) ++r.twists, changed = true;
+          }
+      }
+    }
+  };
+  descend(false);
+  // Annealing: random one-triangle twists at a temperature falling geometrically, on the faces
+  // near defects (refreshed every 16 sweeps: the defects move slowly).
+  Rng rng(o.seed);
+  std::vector<int> hot_faces;
+  for (int round = 0; round <= o.anneal_restarts; ++round) {
+    if (p.hot_faces().empty()) break;  // no defect left to anneal around
+    for (int k = 0; k < o.anneal_sweeps; ++k) {
+      const double T =
+          o.anneal_start * std::pow(o.anneal_end / o.anneal_start, k / std::max(1.0, o.anneal_sweeps - 1.0));
+      if (k % 16 == 0) hot_faces = p.hot_faces();
+      for (int h : hot_faces) r.twists += tw.try_random(h, T, rng);
+    }
+    descend(o.two_triangle_disks);
+    r.anneals = round + 1;
+  }
+  r.potential_after = p.total();
+  return r;
+}
+
+}  // namespace hexable
