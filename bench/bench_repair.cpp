@@ -45,11 +45,13 @@ BENCHMARK(BM_MeshabilityCheck)->Arg(6)->Arg(10)->Arg(23)->Unit(benchmark::kMilli
 void BM_CorrectSmoothRandomField(benchmark::State& state) {
   const TetMesh& m = grid(static_cast<int>(state.range(0))).mesh;
   const OctField start = field_from_frames(m, smooth_random_frames(m, 7));
+  CorrectionOptions opt;
+  opt.tighten = false;  // steps (1)-(5) alone; BM_CorrectWithTightening adds step (0)
   CorrectionReport r;
   for (auto _ : state) {
     OctField f = start;
     TetMesh mesh = m;
-    r = correct_field(mesh, f, table());
+    r = correct_field(mesh, f, table(), opt);
     benchmark::DoNotOptimize(f);
   }
   state.counters["tets"] = m.num_tets();
@@ -57,6 +59,30 @@ void BM_CorrectSmoothRandomField(benchmark::State& state) {
   state.counters["after_bad_vertices"] = r.after.non_meshable_vertices;
 }
 BENCHMARK(BM_CorrectSmoothRandomField)->Arg(6)->Arg(10)->Arg(23)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Step (0), arc tightening (arc_tightening.h), then steps (1)-(5): range(1) 0 for smooth random
+// fields, 1 for uniform random ones (the stress test of Fig. 7.19).
+void BM_CorrectWithTightening(benchmark::State& state) {
+  const TetMesh& m = grid(static_cast<int>(state.range(0))).mesh;
+  const OctField start = field_from_frames(
+      m, state.range(1) ? uniform_random_frames(m.num_tets(), 7) : smooth_random_frames(m, 7));
+  CorrectionOptions opt;
+  opt.tighten = true;
+  CorrectionReport r;
+  for (auto _ : state) {
+    OctField f = start;
+    TetMesh mesh = m;
+    r = correct_field(mesh, f, table(), opt);
+    benchmark::DoNotOptimize(f);
+  }
+  state.counters["tets"] = m.num_tets();
+  state.counters["before_bad_vertices"] = r.before.non_meshable_vertices;
+  state.counters["after_bad_vertices"] = r.after.non_meshable_vertices;
+  state.counters["after_bad_edges"] = r.after.non_meshable_edges;
+}
+BENCHMARK(BM_CorrectWithTightening)
+    ->Args({6, 0})->Args({10, 0})->Args({23, 0})->Args({6, 1})->Args({10, 1})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // One mesh edit with its field transfer (core/operations/edge_collapse.h): the rebuild of the
 // whole mesh dominates, so the time grows with the mesh, not the edit. The driver batches
@@ -119,6 +145,7 @@ const AfterStepOne& after_step_one(int n) {
     AfterStepOne a{grid(n).mesh, {}};
     a.f = field_from_frames(a.m, smooth_random_frames(a.m, 7));
     CorrectionOptions o;
+    o.tighten = false;
     o.max_rounds = 1;
     o.decompose_candidates = 0;
     correct_field(a.m, a.f, table(), o);

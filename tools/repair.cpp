@@ -25,7 +25,7 @@ struct Options {
   int anneal = hexable::TighteningOptions{}.anneal_sweeps;
   std::uint64_t anneal_seed = 1;
   int rounds = 4, smoothing = 0, decompose = 4;
-  bool json = false, quiet = false, tighten = false, polar_sector_repair = false, selected_zippers = false;
+  bool json = false, quiet = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
 };
 
 nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
@@ -95,7 +95,7 @@ void run(const Options& o) {
   opt.decompose_candidates = o.decompose;
   opt.polar_sector_repair = o.polar_sector_repair;
   opt.all_zipper_nodes = !o.selected_zippers;
-  opt.tighten = o.tighten;
+  opt.tighten = !o.no_tighten;
   opt.tightening.anneal_sweeps = o.anneal;
   opt.tightening.seed = o.anneal_seed;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
@@ -116,6 +116,13 @@ void run(const Options& o) {
   } else {
     j["frames"] = "file";
   }
+  j["tightening"] = {{"enabled", opt.tighten},
+                     {"seed", opt.tightening.seed},
+                     {"first_round_sweeps", opt.tightening.anneal_sweeps},
+                     {"anneal_rounds", r.tightening.anneals},
+                     {"twists", r.tightening.twists},
+                     {"potential_before", r.tightening.potential_before},
+                     {"potential_after", r.tightening.potential_after}};
   j["before"] = counts_json(r.before);
   j["after"] = counts_json(r.after);
   j["operations"] = ops;
@@ -158,8 +165,12 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_flag("--selected-zippers-only", o->selected_zippers,
                "Step (5): only the zipper nodes thesis 7.4.1 selects (odd chains, long arcs), not all");
   sub.add_flag("--json", o->json, "Print a JSON report");
-  sub.add_flag("--tighten", o->tighten, "Step (0): tighten arcs by one-triangle twists first (not in the thesis)");
-  sub.add_option("--anneal", o->anneal, "Step (0): annealing sweeps before the greedy descent")->capture_default_str();
+  sub.add_flag("--no-tighten", o->no_tighten,
+               "Skip step (0), arc tightening by greedy and annealed disk twists (not in the thesis): run steps "
+               "(1)-(5) alone");
+  sub.add_option("--anneal", o->anneal, "Step (0): sweeps of the first annealing round (later rounds double)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   sub.add_option("--anneal-seed", o->anneal_seed, "Step (0): seed of the annealing")->capture_default_str();
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");
   sub.callback([o] { run(*o); });

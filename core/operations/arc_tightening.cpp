@@ -98,6 +98,14 @@ struct Potential {
     return out;
   }
 
+  // Vertices with a cost and edges with a defect.
+  int defects() const {
+    int n = 0;
+    for (int c : vcost) n += c > 0;
+    for (const EdgeState& s : edge) n += s.cost >= 3;
+    return n;
+  }
+
   long total() const {
     long p = 0;
     for (const EdgeState& s : edge) p += s.cost;
@@ -143,7 +151,7 @@ struct Twister {
   Potential& p;
   std::vector<int> boundary, verts, vnew, best_verts, best_vnew;
   std::vector<EdgeState> now, best_now;
-  std::vector<Oct> saved;
+  std::vector<Oct> saved, conj;
 
   // A lower bound of the potential change with the current (twisted) matchings, from the
   // holonomies alone: regular 0, admissible at least 1, compound 3 (boundary edges at least 0),
@@ -184,23 +192,46 @@ struct Twister {
     }
   }
 
+  // The flat section over `disk` is h_i = C_i h C_i^-1 for the element h at its first face, with
+  // C_i the W-side transport to face i (disk_twist.h). C_i is found from the sections of two
+  // generators (whose centraliser is trivial), so two transports serve all 23 twists.
+  bool transports(const std::vector<int>& disk, std::vector<Oct>& conj) const {
+    const Oct a = Oct::rot(0, 1), b = Oct::rot(1, 1);
+    const DiskSection sa = disk_section(m, f, disk, 0, a), sb = disk_section(m, f, disk, 0, b);
+    if (!sa.failure.empty() || !sb.failure.empty()) return false;  // e.g. a singular inner edge
+    conj.assign(disk.size(), Oct::identity());
+    for (std::size_t i = 0; i < disk.size(); ++i)
+      for (int id = 0; id < Oct::order; ++id) {
+        const Oct c = Oct::from_id(id);
+        if (c * a * c.inverse() == sa.h[i] && c * b * c.inverse() == sb.h[i]) conj[i] = c;
+      }
+    return true;
+  }
+
+  void twist(const std::vector<int>& disk, const std::vector<Oct>& conj, Oct h) {
+    for (std::size_t i = 0; i < disk.size(); ++i) {
+      const Oct r = saved[i] * (conj[i] * h * conj[i].inverse()).inverse();  // R' = R h_i^-1
+      f.matching[disk[i]] = r;
+      f.matching[m.opposite[disk[i]]] = r.inverse();
+    }
+  }
+
   // Tries the 23 twists of one disk and keeps the best that lowers the potential.
   bool try_disk(const std::vector<int>& disk) {
+    if (!transports(disk, conj)) return false;
     boundary = disk_boundary_edges(m, disk);
     saved.clear();
     for (int h : disk) saved.push_back(f.matching[h]);
     long best = 0;
-    DiskSection best_s;
+    int best_id = 0;
     for (int id = 1; id < Oct::order; ++id) {
-      DiskSection s = disk_section(m, f, disk, 0, Oct::from_id(id));
-      if (!s.failure.empty()) return false;  // the same for every h: a singular inner edge
-      apply_disk_section(m, f, s);
+      twist(disk, conj, Oct::from_id(id));
       const long d = evaluate(best);
-      if (d < best) best = d, best_now = now, best_verts = verts, best_vnew = vnew, best_s = std::move(s);
+      if (d < best) best = d, best_id = id, best_now = now, best_verts = verts, best_vnew = vnew;
       restore(disk);
     }
     if (best >= 0) return false;
-    apply_disk_section(m, f, best_s);
+    twist(disk, conj, Oct::from_id(best_id));
     p.commit(boundary, best_now, best_verts, best_vnew);
     return true;
   }
@@ -238,7 +269,7 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
   TighteningReport r;
   Potential p(m, f, table, o);
   r.potential_before = p.total();
-  Twister tw{m, f, p, {}, {}, {}, {}, {}, {}, {}, {}};
+  Twister tw{m, f, p, {}, {}, {}, {}, {}, {}, {}, {}, {}};
   auto dirty = [&](const std::array<int, 3>& tri) {
     for (int e : tri)
       if (p.edge[e].cost) return true;
@@ -253,7 +284,7 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
         if (tw.try_disk({h})) ++r.twists, changed = true;
       }
       if (!two_triangles) continue;
-      std::vector<int> ring;  // third vertices of the triangles around x
+      std::vector<int> ring, front, back;  // third vertices of the triangles around x, their faces
       for (int x = 0; x < m.num_edges(); ++x) {
         if (m.edge_boundary[x] || p.edge[x].cost || (!m.tags.edge.empty() && m.tags.edge[x] >= 0)) continue;
         const int a = m.edges[x][0], b = m.edges[x][1];
@@ -261,9 +292,11 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
         for (int k = m.fan_offset[x]; k < m.fan_offset[x + 1]; ++k)
           for (int v : m.half_face_vertices(m.fan_exit[k]))
             if (v != a && v != b) ring.push_back(v);
+        front.clear(), back.clear();
+        for (int v : ring) front.push_back(oriented_half_face(m, a, b, v)), back.push_back(oriented_half_face(m, b, a, v));
         for (std::size_t i = 0; i < ring.size(); ++i)
           for (std::size_t j = i + 1; j < ring.size(); ++j) {
-            const int h0 = oriented_half_face(m, a, b, ring[i]), h1 = oriented_half_face(m, b, a, ring[j]);
+            const int h0 = front[i], h1 = back[j];
             if (!twistable_face(m, h0) || !twistable_face(m, h1)) continue;
             if (!dirty(half_face_edges(m, h0)) && !dirty(half_face_edges(m, h1))) continue;
             if (tw.try_disk({h0, h1})) ++r.twists, changed = true;
@@ -276,16 +309,27 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
   // near defects (refreshed every 16 sweeps: the defects move slowly).
   Rng rng(o.seed);
   std::vector<int> hot_faces;
-  for (int round = 0; round <= o.anneal_restarts; ++round) {
-    if (p.hot_faces().empty()) break;  // no defect left to anneal around
-    for (int k = 0; k < o.anneal_sweeps; ++k) {
-      const double T =
-          o.anneal_start * std::pow(o.anneal_end / o.anneal_start, k / std::max(1.0, o.anneal_sweeps - 1.0));
+  // Annealing rounds, each twice as long as the one before, while defects are left, until
+  // `anneal_patience` rounds in a row fail to remove a fifth of them.
+  for (int defects = p.defects(), stalled = 0; r.anneals < o.anneal_rounds && defects > 0;) {
+    const int sweeps = o.anneal_sweeps << std::min(r.anneals, 16);  // each round twice as long
+    for (int k = 0; k < sweeps; ++k) {
+      const double T = o.anneal_start * std::pow(o.anneal_end / o.anneal_start, k / std::max(1.0, sweeps - 1.0));
       if (k % 16 == 0) hot_faces = p.hot_faces();
       for (int h : hot_faces) r.twists += tw.try_random(h, T, rng);
     }
     descend(o.two_triangle_disks);
-    r.anneals = round + 1;
+    ++r.anneals;
+    const int left = p.defects();
+    if (o.progress)
+      o.progress("step (0): annealing round " + std::to_string(r.anneals) + ", " + std::to_string(left) +
+                 " vertices and edges with a defect left");
+    if (5 * left <= 4 * defects) {  // a round counts when it removes a fifth of what is left
+      stalled = 0;
+      defects = left;
+    } else if (++stalled >= o.anneal_patience) {
+      break;
+    }
   }
   r.potential_after = p.total();
   return r;

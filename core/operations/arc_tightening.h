@@ -18,6 +18,9 @@
 // boundary faces and disks with an edge on a feature curve are never twisted. Deterministic:
 // disks in id order, twists in group id order, one thread.
 #pragma once
+#include <functional>
+#include <string>
+
 #include "core/field/oct_field.h"
 #include "core/field/singularity_graph.h"
 
@@ -27,10 +30,12 @@ struct TighteningOptions {
   int max_sweeps = 50;
   int vertex_weight = 2;
   bool two_triangle_disks = true;
-  int anneal_sweeps = 20000;  // sweeps of random one-triangle twists at falling temperature
-  int anneal_restarts = 4;    // annealings repeated (with descents) while defects are left
+  int anneal_sweeps = 1000;  // first round: sweeps of random one-triangle twists at falling temperature
+  int anneal_rounds = 6;     // at most, each twice as long as the last and followed by a descent
+  int anneal_patience = 2;   // rounds in a row that remove less than a fifth of the defects left
   double anneal_start = 0.6, anneal_end = 0.05;
   std::uint64_t seed = 1;
+  std::function<void(const std::string&)> progress;  // one line per annealing round, may be empty
 };
 
 struct TighteningReport {

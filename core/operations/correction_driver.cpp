@@ -322,7 +322,9 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
   r.before = now.counts;
   run.say("before: " + counts_line(r.before));
   if (options.tighten) {
-    const TighteningReport t = tighten_arcs(m, f, table, options.tightening);
+    TighteningOptions to = options.tightening;
+    if (!to.progress) to.progress = options.progress;
+    const TighteningReport& t = r.tightening = tighten_arcs(m, f, table, to);
     r.operations["tighten"] = t.twists;
     now = check_meshability(m, f, table);
     run.say("step (0): " + std::to_string(t.twists) + " disk twists in " + std::to_string(t.sweeps) + " sweeps tighten arcs, potential " +

@@ -1,5 +1,7 @@
 // The frame field correction of thesis 7.4.1, steps (1)-(5) in that order, without the
-// geometric relocation and remeshing of 7.4.2:
+// geometric relocation and remeshing of 7.4.2, after an optional (on by default) step (0):
+//  (0) arc tightening (arc_tightening.h): greedy and annealed small disk twists that simplify the
+//      singularity graph, our stand-in for 7.4.2's clean-up of noisy raw fields -- not the thesis's;
 //  (1) meshable edges: interior compound edges are collapsed where the collapse conditions
 //      allow (edge_collapse.h, [LLX+12]; in batches of disjoint collapses, each kept only when
 //      the merged vertex has fewer edge defects than both ends had), the others and every edge
@@ -35,7 +37,7 @@ struct CorrectionOptions {
   int max_rounds = 4;
   int smoothing_iterations = 0;  // Algorithm 5 sweeps after the topological steps
   int decompose_candidates = 4;  // step (3): disks twisted per vertex and kind; 0 skips the step
-  bool tighten = false;           // step (0), not the thesis's: arc_tightening.h
+  bool tighten = true;            // step (0), not the thesis's: arc_tightening.h
   TighteningOptions tightening;
   bool collapse = true;          // step (1): collapse interior compound edges before splitting
   bool split_wedges = true;      // step (1): split single-tetrahedron polar wedges, then open them
@@ -52,6 +54,7 @@ struct CorrectionReport {
   std::vector<std::string> first_reasons; // up to a few failure reasons, for the report
   int rounds = 0;
   int constrained_polar_left = 0;          // step (4): sectors detected after the last round
+  TighteningReport tightening;             // step (0), when run
 };
 
 // The mesh is changed by step (1) (edge collapses and splits, core/mesh/tet_edit.h): `m` (with

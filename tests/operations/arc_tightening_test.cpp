@@ -31,7 +31,7 @@ RC_GTEST_PROP(ArcTightening, Tightening_never_raises_the_potential_and_keeps_fea
   const OctField start = f;
   TighteningOptions o;
   o.anneal_sweeps = *rc::gen::inRange(0, 60);
-  o.anneal_restarts = *rc::gen::inRange(0, 2);
+  o.anneal_rounds = *rc::gen::inRange(0, 3);
   o.two_triangle_disks = *rc::gen::arbitrary<bool>();
   o.seed = seed;
   const TighteningReport r = tighten_arcs(m, f, kTable, o);

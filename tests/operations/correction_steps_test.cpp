@@ -25,6 +25,7 @@ TEST(CorrectionSteps, RunsTheStepsInTheThesisOrderAndRepairsAZipperNode) {
   hexable::test::CutField c = hexable::test::cut_field(1, {0, 0, 0}, 5, 0, 1);
   std::vector<std::string> lines;
   CorrectionOptions o;
+  o.tighten = false;  // the thesis's steps alone
   o.progress = [&](const std::string& s) { lines.push_back(s); };
   const CorrectionReport r = correct_field(c.split.mesh, c.field, kTable, o);
   validate(c.split.mesh, c.field);

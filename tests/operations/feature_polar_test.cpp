@@ -90,6 +90,7 @@ TEST(FeaturePolar, RepairReportsWhyAndLeavesTheInputWithoutAPolarSector) {
 TEST(FeaturePolar, DriverStepTwoOpensIt) {
   Vee z;
   CorrectionOptions o;
+  o.tighten = false;  // step (2) itself, not step (0)
   o.decompose_candidates = 0;
   o.max_rounds = 1;
   std::vector<std::string> lines;

@@ -89,6 +89,7 @@ TEST(MeshRepairs, CollapseRefusesToFuseTwoSingularEdges) {
 TEST(MeshRepairs, DriverCollapsesInteriorCompoundEdgesAndSplitsTheRest) {
   CompoundDisk z;
   CorrectionOptions o;
+  o.tighten = false;  // step (1) itself, not step (0)
   o.decompose_candidates = 0;
   o.max_rounds = 1;
   const CorrectionReport r = correct_field(z.m, z.f, kTable, o);
@@ -126,6 +127,7 @@ TEST(MeshRepairs, SingleTetrahedronWedgeIsSplitAndOpened) {
     }
   ASSERT_GE(a, 0) << "no thin tetrahedron makes a polar wedge";
   CorrectionOptions o;
+  o.tighten = false;  // step (1) itself, not step (0)
   o.decompose_candidates = 0;
   o.max_rounds = 1;
   const int tets = m.num_tets();

@@ -130,3 +130,21 @@ TEST(RepairCli, ZipperOptionsReachStepFive) {
   EXPECT_LE(selected["zip"].get<int>() + selected["unzip"].get<int>(), all["zip"].get<int>() + all["unzip"].get<int>());
   EXPECT_EQ(all["polar_sector"], 0);  // S3 is off by default
 }
+
+TEST(RepairCli, StepZeroIsOnByDefaultAndReported) {
+  const std::string in = grid_file();
+  auto run = [&](const std::string& flags) {
+    std::string out, err;
+    EXPECT_EQ(hexable_run("repair " + in + " --random 3 --json --quiet " + flags, out, err), 0) << err;
+    return nlohmann::json::parse(out);
+  };
+  const auto on = run("--anneal-seed 4"), off = run("--no-tighten");
+  EXPECT_EQ(on["tightening"]["enabled"], true);
+  EXPECT_EQ(on["tightening"]["seed"], 4);
+  EXPECT_GT(on["operations"]["tighten"].get<int>(), 0);
+  EXPECT_LT(on["tightening"]["potential_after"].get<long>(), on["tightening"]["potential_before"].get<long>());
+  EXPECT_EQ(off["tightening"]["enabled"], false);
+  EXPECT_EQ(off["operations"]["tighten"], 0);
+  EXPECT_EQ(on["before"], off["before"]);
+  EXPECT_LE(on["after"]["non_meshable_vertices"].get<int>(), off["after"]["non_meshable_vertices"].get<int>());
+}

@@ -135,6 +135,7 @@ TEST(CorrectionDriver, RemovesTheCompoundEdgesOfACompoundCutAndCountsOperations)
   TetMesh& m = z.split.mesh;
   std::vector<std::string> lines;
   CorrectionOptions o;
+  o.tighten = false;  // the thesis's steps alone
   o.progress = [&](const std::string& s) { lines.push_back(s); };
   const CorrectionReport r = correct_field(m, z.field, kTable, o);
   validate(m, z.field);
