@@ -42,32 +42,8 @@ void BM_MeshabilityCheck(benchmark::State& state) {
 }
 BENCHMARK(BM_MeshabilityCheck)->Arg(6)->Arg(10)->Arg(23)->Unit(benchmark::kMillisecond);
 
-void BM_CorrectSmoothRandomField(benchmark::State& state) {
-  const TetMesh& m = grid(static_cast<int>(state.range(0))).mesh;
-  const OctField start = field_from_frames(m, smooth_random_frames(m, 7));
-  CorrectionOptions opt;
-  opt.tighten = false;  // steps (1)-(5) alone; BM_CorrectWithTightening adds step (0)
-  CorrectionReport r;
-  for (auto _ : state) {
-    OctField f = start;
-    TetMesh mesh = m;
-    r = correct_field(mesh, f, table(), opt);
-    benchmark::DoNotOptimize(f);
-  }
-  state.counters["tets"] = m.num_tets();
-  state.counters["before_bad_vertices"] = r.before.non_meshable_vertices;
-  state.counters["after_bad_vertices"] = r.after.non_meshable_vertices;
-}
-BENCHMARK(BM_CorrectSmoothRandomField)->Arg(6)->Arg(10)->Arg(23)->Unit(benchmark::kMillisecond)->Iterations(1);
-
-// Step (0), arc tightening (arc_tightening.h), then steps (1)-(5): range(1) 0 for smooth random
-// fields, 1 for uniform random ones (the stress test of Fig. 7.19).
-void BM_CorrectWithTightening(benchmark::State& state) {
-  const TetMesh& m = grid(static_cast<int>(state.range(0))).mesh;
-  const OctField start = field_from_frames(
-      m, state.range(1) ? uniform_random_frames(m.num_tets(), 7) : smooth_random_frames(m, 7));
-  CorrectionOptions opt;
-  opt.tighten = true;
+// The whole driver on a copy of the grid's mesh and `start`, timed; counts as counters.
+void run_driver(benchmark::State& state, const TetMesh& m, const OctField& start, const CorrectionOptions& opt) {
   CorrectionReport r;
   for (auto _ : state) {
     OctField f = start;
@@ -79,6 +55,23 @@ void BM_CorrectWithTightening(benchmark::State& state) {
   state.counters["before_bad_vertices"] = r.before.non_meshable_vertices;
   state.counters["after_bad_vertices"] = r.after.non_meshable_vertices;
   state.counters["after_bad_edges"] = r.after.non_meshable_edges;
+}
+
+void BM_CorrectSmoothRandomField(benchmark::State& state) {
+  const TetMesh& m = grid(static_cast<int>(state.range(0))).mesh;
+  CorrectionOptions opt;
+  opt.tighten = false;  // steps (1)-(5) alone; BM_CorrectWithTightening adds step (0)
+  run_driver(state, m, field_from_frames(m, smooth_random_frames(m, 7)), opt);
+}
+BENCHMARK(BM_CorrectSmoothRandomField)->Arg(6)->Arg(10)->Arg(23)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Step (0), arc tightening (arc_tightening.h), then steps (1)-(5): range(1) 0 for smooth random
+// fields, 1 for uniform random ones (the stress test of Fig. 7.19).
+void BM_CorrectWithTightening(benchmark::State& state) {
+  const TetMesh& m = grid(static_cast<int>(state.range(0))).mesh;
+  run_driver(state, m,
+             field_from_frames(m, state.range(1) ? uniform_random_frames(m.num_tets(), 7) : smooth_random_frames(m, 7)),
+             CorrectionOptions{});
 }
 BENCHMARK(BM_CorrectWithTightening)
     ->Args({6, 0})->Args({10, 0})->Args({23, 0})->Args({6, 1})->Args({10, 1})

@@ -80,8 +80,8 @@ struct Potential {
     return classify_vertex(m, f, table, v, sing, types, node) && node.cls != NodeClass::valid ? o.vertex_weight : 0;
   }
 
-  // Twistable faces (one half-face each) at vertices with a cost or on an edge with a defect (cost 3), or
-  // at their neighbours: where annealing works.
+  // Twistable faces (one half-face each) at vertices with a cost or on an edge with a defect
+  // (cost 3), or at their neighbours: where annealing works.
   std::vector<int> hot_faces() const {
     std::vector<char> bad(m.num_vertices(), 0), hot(m.num_vertices(), 0);
     for (int v = 0; v < m.num_vertices(); ++v) bad[v] = vcost[v] > 0;
@@ -275,13 +275,13 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
       if (p.edge[e].cost) return true;
     return false;
   };
-  // Greedy sweeps until one keeps no twist.
+  // Greedy sweeps until one keeps no twist (at most max_sweeps).
   auto descend = [&](bool two_triangles) {
-    for (bool changed = true; changed && r.sweeps < o.max_sweeps; ++r.sweeps) {
-      changed = false;
+    for (int sweep = 0, changed = 1; changed && sweep < o.max_sweeps; ++sweep, ++r.sweeps) {
+      changed = 0;
       for (int h = 0; h < m.num_half_faces(); ++h) {
         if (!twistable_face(m, h) || h > m.opposite[h] || !dirty(half_face_edges(m, h))) continue;
-        if (tw.try_disk({h})) ++r.twists, changed = true;
+        if (tw.try_disk({h})) ++r.twists, changed = 1;
       }
       if (!two_triangles) continue;
       std::vector<int> ring, front, back;  // third vertices of the triangles around x, their faces
@@ -299,18 +299,18 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
             const int h0 = front[i], h1 = back[j];
             if (!twistable_face(m, h0) || !twistable_face(m, h1)) continue;
             if (!dirty(half_face_edges(m, h0)) && !dirty(half_face_edges(m, h1))) continue;
-            if (tw.try_disk({h0, h1})) ++r.twists, changed = true;
+            if (tw.try_disk({h0, h1})) ++r.twists, changed = 1;
           }
       }
     }
   };
   descend(false);
-  // Annealing: random one-triangle twists at a temperature falling geometrically, on the faces
-  // near defects (refreshed every 16 sweeps: the defects move slowly).
+  // Annealing rounds, each twice as long as the one before, while defects are left, until
+  // `anneal_patience` rounds in a row fail to remove a fifth of them: random one-triangle twists
+  // at a temperature falling geometrically, on the faces near defects (refreshed every 16
+  // sweeps: the defects move slowly), then a greedy descent.
   Rng rng(o.seed);
   std::vector<int> hot_faces;
-  // Annealing rounds, each twice as long as the one before, while defects are left, until
-  // `anneal_patience` rounds in a row fail to remove a fifth of them.
   for (int defects = p.defects(), stalled = 0; r.anneals < o.anneal_rounds && defects > 0;) {
     const int sweeps = o.anneal_sweeps << std::min(r.anneals, 16);  // each round twice as long
     for (int k = 0; k < sweeps; ++k) {
