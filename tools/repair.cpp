@@ -33,7 +33,8 @@ nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
           {"non_meshable_vertices", c.non_meshable_vertices},
           {"zipper_nodes", c.zipper_nodes},
           {"compound_edges", c.compound_edges},
-          {"polar_wedges", c.polar_wedges}};
+          {"polar_wedges", c.polar_wedges},
+          {"feature_polar_sectors", c.feature_polar_sectors}};
 }
 
 // The repaired mesh and field: the tetrahedra (edited by step 1) with frames and, per

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/operations/disk_twist.h"
+#include "core/operations/feature_polar.h"
 #include "core/operations/meshability.h"
 #include "core/util/random.h"
 
@@ -43,6 +44,7 @@ struct Potential {
   const TighteningOptions& o;
   std::vector<EdgeState> edge;
   std::vector<int> vcost, vedge_offset, vedge;
+  std::vector<char> on_curve;  // per vertex: on a feature curve (feature-feature polar sectors)
   std::vector<int> sing;       // scratch: singular edges at a vertex
   std::vector<EdgeType> types;  // scratch: their types
 
@@ -58,6 +60,10 @@ struct Potential {
     std::vector<int> fill(vedge_offset.begin(), vedge_offset.end() - 1);
     for (int e = 0; e < m.num_edges(); ++e)
       for (int v : m.edges[e]) vedge[fill[v]++] = e;
+    on_curve.assign(m.num_vertices(), 0);
+    if (!m.tags.edge.empty())
+      for (int e = 0; e < m.num_edges(); ++e)
+        if (m.tags.edge[e] >= 0) on_curve[m.edges[e][0]] = on_curve[m.edges[e][1]] = 1;
     const std::vector<int> none;
     const std::vector<EdgeState> no_states;
     for (int v = 0; v < m.num_vertices(); ++v) vcost[v] = vertex_cost(v, none, no_states);
@@ -75,6 +81,7 @@ struct Potential {
       sing.push_back(e);
       types.push_back(t);
     }
+    if (on_curve[v] && feature_polar_sectors(m, f, v) > 0) return o.vertex_weight;
     if (sing.empty()) return 0;
     FieldNode node;
     return classify_vertex(m, f, table, v, sing, types, node) && node.cls != NodeClass::valid ? o.vertex_weight : 0;

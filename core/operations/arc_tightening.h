@@ -13,7 +13,8 @@
 //
 // Potential: per edge, regular 0, admissible of index +-1/4 1, other admissible 2, compound or
 // with a defect (meshability.h) 3; per vertex that is a node of a class other than `valid`
-// (classify_vertex, singularity_graph.h), `vertex_weight`. Zero vertex costs and no edge of cost
+// (classify_vertex, singularity_graph.h) or has a feature-feature polar sector (feature_polar.h),
+// `vertex_weight`. Zero vertex costs and no edge of cost
 // 3 is exactly "no non-meshable edge or vertex" for check_meshability().
 // Search: greedy sweeps over one-triangle disks (all 23 twists each, the best kept when it lowers
 // the potential), then annealing rounds of random one-triangle twists kept by the Metropolis

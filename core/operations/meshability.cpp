@@ -1,6 +1,7 @@
 #include "core/operations/meshability.h"
 
 #include "core/operations/edge_sectors.h"
+#include "core/operations/feature_polar.h"
 
 namespace hexable {
 
@@ -43,6 +44,23 @@ Meshability check_meshability(const TetMesh& m, const OctField& f, const Signatu
   for (const FieldNode& n : r.graph.nodes) {
     if (n.cls != NodeClass::valid) r.vertex_ok[n.vertex] = 0;
     r.counts.zipper_nodes += n.cls == NodeClass::zipper;
+  }
+  // Feature-feature polar sectors (7.3.3): two feature curves leaving v along one frame axis.
+  std::vector<int> on_curve;
+  if (!m.tags.edge.empty()) {
+    std::vector<char> mark(m.num_vertices(), 0);
+    for (int e = 0; e < ne; ++e)
+      if (m.tags.edge[e] >= 0) mark[m.edges[e][0]] = mark[m.edges[e][1]] = 1;
+    for (int v = 0; v < m.num_vertices(); ++v)
+      if (mark[v]) on_curve.push_back(v);
+  }
+  std::vector<int> polar(on_curve.size(), 0);
+  const int nc = static_cast<int>(on_curve.size());
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nc; ++k) polar[k] = feature_polar_sectors(m, f, on_curve[k]);
+  for (int k = 0; k < nc; ++k) {
+    r.counts.feature_polar_sectors += polar[k];
+    if (polar[k]) r.vertex_ok[on_curve[k]] = 0;
   }
   for (char ok : r.vertex_ok) r.counts.non_meshable_vertices += !ok;
   return r;

@@ -7,13 +7,15 @@
 //  - vertices: a vertex is meshable when it is not a node of the field's singularity graph or a
 //    node of class `valid` there (core/field/singularity_graph.h): interior nodes' signatures
 //    (i, j, k) must be those of the interior vertex-type table (data/vertex_types/interior.json),
-//    zipper nodes, turning points and compound nodes fail; and when no incident edge fails.
+//    zipper nodes, turning points and compound nodes fail; when no incident edge fails; and, at a
+//    vertex on feature curves, when no feature-feature polar sector is there (feature_polar.h,
+//    7.3.3: two curves leaving v along one frame axis).
 // What it does not decide (the one-ring seamless-map test of the thesis would add it): whether a
 // seamless parametrisation of the vertex's one-ring exists -- the full link of an interior node
-// (not just its signature), boundary nodes against the 237 boundary types, feature-feature and
-// constrained polar sectors at feature vertices (feature_polar.h and constrained_polar.h detect
-// them for steps (2) and (4); they are not counted here), and whether arcs are flow aligned (D2) or have
-// a constant footprint (D3). A `true` here is therefore necessary, not sufficient.
+// (not just its signature), boundary nodes against the 237 boundary types, constrained polar
+// sectors at feature vertices (constrained_polar.h detects them for step (4); they are not
+// counted here), and whether arcs are flow aligned (D2) or have a constant footprint (D3). A
+// `true` here is therefore necessary, not sufficient.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -28,6 +30,7 @@ const char* edge_defect_name(EdgeDefect d);
 struct MeshabilityCounts {
   int non_meshable_edges = 0, non_meshable_vertices = 0, zipper_nodes = 0, compound_edges = 0;
   int polar_wedges = 0;  // edges with a polar sector wedge
+  int feature_polar_sectors = 0;  // at vertices on feature curves (feature_polar.h)
   friend bool operator==(const MeshabilityCounts&, const MeshabilityCounts&) = default;
 };
 

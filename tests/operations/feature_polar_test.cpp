@@ -64,6 +64,9 @@ TEST(FeaturePolar, ACurveTurningBy45DegreesMakesAPolarSector) {
   for (const FeatureSector& x : sectors)
     if (x.valence == 0) polar_faces = static_cast<int>(x.faces.size());
   EXPECT_EQ(polar_faces, 1);  // one triangle: the repair must split first
+  const Meshability r = check_meshability(z.m, z.f, kTable);  // the check counts it at v
+  EXPECT_EQ(r.counts.feature_polar_sectors, 1);
+  EXPECT_FALSE(r.vertex_ok[z.v]);
 }
 
 TEST(FeaturePolar, RepairOpensThePolarSector) {
@@ -75,6 +78,7 @@ TEST(FeaturePolar, RepairOpensThePolarSector) {
   EXPECT_GT(z.m.num_tets(), tets);
   EXPECT_EQ(feature_polar_sectors(z.m, z.f, z.v), 0);
   for (const FeatureSector& x : feature_sectors(z.m, z.f, z.v)) EXPECT_GE(x.valence, 1);
+  EXPECT_EQ(check_meshability(z.m, z.f, kTable).counts.feature_polar_sectors, 0);
 }
 
 TEST(FeaturePolar, RepairReportsWhyAndLeavesTheInputWithoutAPolarSector) {
