@@ -327,8 +327,10 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
     const TighteningReport& t = r.tightening = tighten_arcs(m, f, table, to);
     r.operations["tighten"] = t.twists;
     now = check_meshability(m, f, table);
-    run.say("step (0): " + std::to_string(t.twists) + " disk twists in " + std::to_string(t.sweeps) + " sweeps tighten arcs, potential " +
-            std::to_string(t.potential_before) + " -> " + std::to_string(t.potential_after) + "; " + counts_line(now.counts));
+    run.say("step (0): " + std::to_string(t.twists) + " disk twists in " + std::to_string(t.sweeps) +
+            " greedy sweeps and " + std::to_string(t.anneals) + " annealing rounds tighten arcs, potential " +
+            std::to_string(t.potential_before) + " -> " + std::to_string(t.potential_after) + "; " +
+            counts_line(now.counts));
   }
   // Step (3) is the costly one: it is skipped in a round when nothing changed the field since it
   // last ran and repaired nothing (it would fail again, identically).
