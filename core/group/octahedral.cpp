@@ -111,6 +111,11 @@ constexpr const Tables& tables() { return kTables; }
 
 }  // namespace
 
+namespace detail {
+constinit const std::array<std::array<std::uint8_t, 24>, 24> kOctProduct = kTables.product;
+constinit const std::array<std::uint8_t, 24> kOctInverse = kTables.inverse;
+}  // namespace detail
+
 const char* dir_name(Dir d) {
   static const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
   return names[static_cast<int>(d)];
@@ -136,8 +141,6 @@ Oct Oct::rot(int axis, int quarter_turns) {
 
 const Mat3i& Oct::matrix() const { return tables().matrix[id_]; }
 const Quat& Oct::quaternion() const { return tables().quat[id_]; }
-Oct Oct::operator*(Oct rhs) const { return Oct(tables().product[id_][rhs.id_]); }
-Oct Oct::inverse() const { return Oct(tables().inverse[id_]); }
 OctClass Oct::cls() const { return kGenerators[id_].cls; }
 const std::array<int, 3>& Oct::axis() const { return kGenerators[id_].axis; }
 int Oct::angle_deg() const { return kGenerators[id_].angle_deg; }

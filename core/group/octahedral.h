@@ -42,7 +42,7 @@ class Oct {
   const Quat& quaternion() const;  // unit, w > 0, or w == 0 and first non-zero of x,y,z > 0
 
   Oct operator*(Oct rhs) const;  // matrix product: (a*b).matrix() == a.matrix() * b.matrix()
-  Oct inverse() const;
+  Oct inverse() const;           // both inline below: holonomies multiply in the inner loops
 
   OctClass cls() const;
   bool admissible() const { return id_ < 10; }
@@ -69,6 +69,16 @@ class Oct {
   explicit constexpr Oct(std::uint8_t id) : id_(id) {}
   std::uint8_t id_ = 0;
 };
+
+namespace detail {
+// The product and inverse tables of octahedral.cpp, constant-initialised there (constinit), so
+// they are usable from any static initialiser.
+extern const std::array<std::array<std::uint8_t, 24>, 24> kOctProduct;
+extern const std::array<std::uint8_t, 24> kOctInverse;
+}  // namespace detail
+
+inline Oct Oct::operator*(Oct rhs) const { return Oct(detail::kOctProduct[id_][rhs.id_]); }
+inline Oct Oct::inverse() const { return Oct(detail::kOctInverse[id_]); }
 
 // Quaternion double cover (thesis 5.1.4): the chosen lifts q(g) satisfy
 // q(a) q(b) = lift_sign(a, b) * q(a*b), lift_sign in {+1, -1}.
