@@ -122,6 +122,7 @@ void run(const Options& o) {
                      {"first_round_sweeps", opt.tightening.anneal_sweeps},
                      {"anneal_rounds", r.tightening.anneals},
                      {"twists", r.tightening.twists},
+                     {"proposals", r.tightening.proposals},
                      {"potential_before", r.tightening.potential_before},
                      {"potential_after", r.tightening.potential_after}};
   j["before"] = counts_json(r.before);

@@ -29,8 +29,8 @@ EdgeState edge_state(const TetMesh& m, const OctField& f, int e) {
   EdgeState s;
   s.type = edge_type(m, f, e);
   const EdgeType& t = s.type;
-  if (t.kind == EdgeKind::regular) return s;
-  s.cost = t.kind == EdgeKind::compound ? 3 : (t.index4 == 1 || t.index4 == -1) ? 1 : 2;
+  s.cost = t.kind == EdgeKind::regular ? 0 : t.kind == EdgeKind::compound ? 3 : (t.index4 == 1 || t.index4 == -1) ? 1 : 2;
+  // Regular edges too: the sectors of boundary edges and of edges at feature faces can fail.
   if (s.cost < 3 && edge_defect(m, f, e, t) != EdgeDefect::none) s.cost = 3;
   return s;
 }
@@ -81,7 +81,7 @@ struct Potential {
       sing.push_back(e);
       types.push_back(t);
     }
-    if (on_curve[v] && feature_polar_sectors(m, f, v) > 0) return o.vertex_weight;
+    if (on_curve[v] && feature_polar_sectors(m, f, v) > 0) return o.polar_sector_weight;
     if (sing.empty()) return 0;
     FieldNode node;
     return classify_vertex(m, f, table, v, sing, types, node) && node.cls != NodeClass::valid ? o.vertex_weight : 0;
@@ -318,25 +318,47 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
   // sweeps: the defects move slowly), then a greedy descent.
   Rng rng(o.seed);
   std::vector<int> hot_faces;
+  // The best state so far (fewest defects, then lowest potential): annealing may end a round
+  // worse than it began, and the pass must not return a field worse than its greedy descent.
+  struct Best {
+    int defects;
+    long potential;
+    std::vector<Oct> matching;
+    std::vector<EdgeState> edge;
+    std::vector<int> vcost;
+  } best{p.defects(), p.total(), f.matching, p.edge, p.vcost};
+  auto keep_best = [&] {
+    const int d = p.defects();
+    const long t = p.total();
+    if (d < best.defects || (d == best.defects && t < best.potential))
+      best = {d, t, f.matching, p.edge, p.vcost};
+  };
   for (int defects = p.defects(), stalled = 0; r.anneals < o.anneal_rounds && defects > 0;) {
     const int sweeps = o.anneal_sweeps << std::min(r.anneals, 16);  // each round twice as long
     for (int k = 0; k < sweeps; ++k) {
       const double T = o.anneal_start * std::pow(o.anneal_end / o.anneal_start, k / std::max(1.0, sweeps - 1.0));
       if (k % 16 == 0) hot_faces = p.hot_faces();
       for (int h : hot_faces) r.twists += tw.try_random(h, T, rng);
+      r.proposals += static_cast<long>(hot_faces.size());
     }
     descend(o.two_triangle_disks);
+    keep_best();
     ++r.anneals;
     const int left = p.defects();
     if (o.progress)
       o.progress("step (0): annealing round " + std::to_string(r.anneals) + ", " + std::to_string(left) +
-                 " vertices and edges with a defect left");
+                 " vertices and edges with a defect left, " + std::to_string(r.proposals) + " twists proposed");
     if (5 * left <= 4 * defects) {  // a round counts when it removes a fifth of what is left
       stalled = 0;
       defects = left;
     } else if (++stalled >= o.anneal_patience) {
       break;
     }
+  }
+  if (p.defects() != best.defects || p.total() != best.potential) {
+    f.matching = std::move(best.matching);
+    p.edge = std::move(best.edge);
+    p.vcost = std::move(best.vcost);
   }
   r.potential_after = p.total();
   return r;

@@ -13,8 +13,9 @@
 //
 // Potential: per edge, regular 0, admissible of index +-1/4 1, other admissible 2, compound or
 // with a defect (meshability.h) 3; per vertex that is a node of a class other than `valid`
-// (classify_vertex, singularity_graph.h) or has a feature-feature polar sector (feature_polar.h),
-// `vertex_weight`. Zero vertex costs and no edge of cost
+// (classify_vertex, singularity_graph.h), `vertex_weight`; per vertex with a feature-feature polar
+// sector (feature_polar.h), `polar_sector_weight`, high enough that no twist closes a sector to
+// save arcs (step (2) opens them by adding arcs). Zero vertex costs and no edge of cost
 // 3 is exactly "no non-meshable edge or vertex" for check_meshability().
 // Search: greedy sweeps over one-triangle disks (all 23 twists each, the best kept when it lowers
 // the potential), then annealing rounds of random one-triangle twists kept by the Metropolis
@@ -33,6 +34,8 @@ namespace hexable {
 struct TighteningOptions {
   int max_sweeps = 50;              // per greedy descent
   int vertex_weight = 2;            // cost of a non-valid node
+  int polar_sector_weight = 20;     // cost of a vertex with a feature-feature polar sector: never
+                                    // traded for other costs (they are opened by step (2) only)
   bool two_triangle_disks = true;   // in the descents after annealing
   int anneal_sweeps = 1000;         // first round (0: greedy only); later rounds double
   int anneal_rounds = 6;            // at most
@@ -45,6 +48,7 @@ struct TighteningOptions {
 struct TighteningReport {
   int twists = 0, sweeps = 0, anneals = 0;  // twists kept, greedy sweeps, annealing rounds
   long potential_before = 0, potential_after = 0;
+  long proposals = 0;  // random twists tried by the annealing
 };
 
 // The potential above (for reports and tests).

@@ -309,6 +309,25 @@ int zipper_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, con
   return done;
 }
 
+// Step (0) (arc_tightening.h), run first and, if asked, once more after the rounds; the report
+// adds up the twists and rounds, potential_before is the first run's, potential_after the last's.
+void tighten(const TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, Run& run,
+             const std::string& label) {
+  TighteningOptions to = run.o.tightening;
+  if (!to.progress) to.progress = run.o.progress;
+  const TighteningReport t = tighten_arcs(m, f, table, to);
+  TighteningReport& total = run.r.tightening;
+  if (total.sweeps + total.anneals == 0) total.potential_before = t.potential_before;
+  total.potential_after = t.potential_after;
+  total.twists += t.twists, total.sweeps += t.sweeps, total.anneals += t.anneals, total.proposals += t.proposals;
+  run.r.operations["tighten"] += t.twists;
+  now = check_meshability(m, f, table);
+  run.say(label + ": " + std::to_string(t.twists) + " disk twists in " + std::to_string(t.sweeps) +
+          " greedy sweeps and " + std::to_string(t.anneals) + " annealing rounds tighten arcs, potential " +
+          std::to_string(t.potential_before) + " -> " + std::to_string(t.potential_after) + "; " +
+          counts_line(now.counts));
+}
+
 }  // namespace
 
 CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& table,
@@ -321,17 +340,7 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
   Meshability now = check_meshability(m, f, table);
   r.before = now.counts;
   run.say("before: " + counts_line(r.before));
-  if (options.tighten) {
-    TighteningOptions to = options.tightening;
-    if (!to.progress) to.progress = options.progress;
-    const TighteningReport& t = r.tightening = tighten_arcs(m, f, table, to);
-    r.operations["tighten"] = t.twists;
-    now = check_meshability(m, f, table);
-    run.say("step (0): " + std::to_string(t.twists) + " disk twists in " + std::to_string(t.sweeps) +
-            " greedy sweeps and " + std::to_string(t.anneals) + " annealing rounds tighten arcs, potential " +
-            std::to_string(t.potential_before) + " -> " + std::to_string(t.potential_after) + "; " +
-            counts_line(now.counts));
-  }
+  if (options.tighten) tighten(m, f, table, now, run, "step (0)");
   // Step (3) is the costly one: it is skipped in a round when nothing changed the field since it
   // last ran and repaired nothing (it would fail again, identically).
   bool decompose_stale = true;
@@ -369,6 +378,8 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
     if (opened + zipped > 0) decompose_stale = true;
     if (collapsed + split + polar + decomposed + opened + zipped == 0) break;
   }
+  if (options.tighten && options.tighten_after && now.counts.non_meshable_vertices + now.counts.non_meshable_edges > 0)
+    tighten(m, f, table, now, run, "step (0) again");
   if (options.smoothing_iterations > 0) {
     smooth_frames_fixed_matchings(m, f, options.smoothing_iterations);
     r.operations["smoothing_sweeps"] = options.smoothing_iterations;

@@ -2,6 +2,8 @@
 // geometric relocation and remeshing of 7.4.2, after an optional (on by default) step (0):
 //  (0) arc tightening (arc_tightening.h): greedy and annealed small disk twists that simplify the
 //      singularity graph, our stand-in for 7.4.2's clean-up of noisy raw fields -- not the thesis's;
+//      run first and, when defects are left, once more after the rounds (tighten_after), as the
+//      thesis interleaves 7.4.2 with the corrections;
 //  (1) meshable edges: interior compound edges are collapsed where the collapse conditions
 //      allow (edge_collapse.h, [LLX+12]; in batches of disjoint collapses, each kept only when
 //      the merged vertex has fewer edge defects than both ends had), the others and every edge
@@ -38,6 +40,7 @@ struct CorrectionOptions {
   int smoothing_iterations = 0;  // Algorithm 5 sweeps after the topological steps
   int decompose_candidates = 4;  // step (3): disks twisted per vertex and kind; 0 skips the step
   bool tighten = true;            // step (0), not the thesis's: arc_tightening.h
+  bool tighten_after = true;      // step (0) once more after the rounds, if defects are left
   TighteningOptions tightening;
   bool collapse = true;          // step (1): collapse interior compound edges before splitting
   bool split_wedges = true;      // step (1): split single-tetrahedron polar wedges, then open them
