@@ -106,7 +106,7 @@ struct Tables {
   }
 };
 
-constinit const Tables kTables{};
+constexpr Tables kTables{};  // constexpr, not just constinit: kOctProduct below copies from it
 constexpr const Tables& tables() { return kTables; }
 
 }  // namespace
