@@ -89,7 +89,7 @@ struct Potential {
 
   // Twistable faces (one half-face each) at vertices with a cost or on an edge with a defect
   // (cost 3), or at their neighbours: where annealing works.
-  std::vector<int> hot_faces() const {
+  std::vector<int> hot_faces(const std::vector<int>& faces) const {
     std::vector<char> bad(m.num_vertices(), 0), hot(m.num_vertices(), 0);
     for (int v = 0; v < m.num_vertices(); ++v) bad[v] = vcost[v] > 0;
     for (int e = 0; e < m.num_edges(); ++e)
@@ -97,8 +97,7 @@ struct Potential {
     for (int e = 0; e < m.num_edges(); ++e)
       if (bad[m.edges[e][0]] || bad[m.edges[e][1]]) hot[m.edges[e][0]] = hot[m.edges[e][1]] = 1;
     std::vector<int> out;
-    for (int h = 0; h < m.num_half_faces(); ++h) {
-      if (!twistable_face(m, h) || h > m.opposite[h]) continue;
+    for (int h : faces) {
       const auto tri = m.half_face_vertices(h);
       if (hot[tri[0]] || hot[tri[1]] || hot[tri[2]]) out.push_back(h);
     }
@@ -282,18 +281,26 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
       if (p.edge[e].cost) return true;
     return false;
   };
+  // The twistable faces, one half-face each, listed once: every sweep and refresh reads them.
+  std::vector<int> faces;
+  for (int h = 0; h < m.num_half_faces(); ++h)
+    if (h < m.opposite[h] && twistable_face(m, h)) faces.push_back(h);
   // Greedy sweeps until one keeps no twist (at most max_sweeps).
   auto descend = [&](bool two_triangles) {
     for (int sweep = 0, changed = 1; changed && sweep < o.max_sweeps; ++sweep, ++r.sweeps) {
       changed = 0;
-      for (int h = 0; h < m.num_half_faces(); ++h) {
-        if (!twistable_face(m, h) || h > m.opposite[h] || !dirty(half_face_edges(m, h))) continue;
+      for (int h : faces) {
+        if (!dirty(half_face_edges(m, h))) continue;
         if (tw.try_disk({h})) ++r.twists, changed = 1;
       }
       if (!two_triangles) continue;
       std::vector<int> ring, front, back;  // third vertices of the triangles around x, their faces
       for (int x = 0; x < m.num_edges(); ++x) {
         if (m.edge_boundary[x] || p.edge[x].cost || (!m.tags.edge.empty() && m.tags.edge[x] >= 0)) continue;
+        // A pair needs a dirty triangle, and every triangle at x is the exit face of a fan tet.
+        bool any = false;
+        for (int k = m.fan_offset[x]; k < m.fan_offset[x + 1] && !any; ++k) any = dirty(half_face_edges(m, m.fan_exit[k]));
+        if (!any) continue;
         const int a = m.edges[x][0], b = m.edges[x][1];
         ring.clear();
         for (int k = m.fan_offset[x]; k < m.fan_offset[x + 1]; ++k)
@@ -337,7 +344,7 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
     const int sweeps = o.anneal_sweeps << std::min(r.anneals, 16);  // each round twice as long
     for (int k = 0; k < sweeps; ++k) {
       const double T = o.anneal_start * std::pow(o.anneal_end / o.anneal_start, k / std::max(1.0, sweeps - 1.0));
-      if (k % 16 == 0) hot_faces = p.hot_faces();
+      if (k % 16 == 0) hot_faces = p.hot_faces(faces);
       for (int h : hot_faces) r.twists += tw.try_random(h, T, rng);
       r.proposals += static_cast<long>(hot_faces.size());
     }
