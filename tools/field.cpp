@@ -9,6 +9,7 @@
 
 #include "core/field/graph_vtk.h"
 #include "core/field/random_field.h"
+#include "core/field/sh/aligned_field.h"
 #include "core/field/singularity_graph.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/util/error.h"
@@ -19,7 +20,7 @@ namespace {
 struct Options {
   std::string file, qtn, graph_out, field_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
   std::uint64_t random = 0, smooth = 0;
-  bool json = false;
+  bool json = false, aligned = false;
 };
 
 nlohmann::ordered_json report(const hexable::TetMesh& m, const hexable::FieldGraph& g) {
@@ -63,19 +64,25 @@ nlohmann::ordered_json report(const hexable::TetMesh& m, const hexable::FieldGra
 
 void run(const Options& o) {
   using namespace hexable;
-  if (o.random && o.smooth) throw Error("--random and --smooth-random exclude each other");
+  if ((o.random != 0) + (o.smooth != 0) + o.aligned > 1)
+    throw Error("--random, --smooth-random and --aligned exclude each other");
   TetMeshFile in = read_tet_mesh(o.file);
   std::string source = "file";
   std::vector<Quat> frames = in.frames;
   if (o.random || o.smooth) {
     frames = o.random ? uniform_random_frames(in.mesh.num_tets(), o.random) : smooth_random_frames(in.mesh, o.smooth);
     source = o.random ? "random" : "smooth-random";
+  } else if (o.aligned) {
+    sh::AlignedField a = sh::aligned_field(in.mesh);
+    in.mesh = std::move(a.mesh);
+    frames = std::move(a.field.frames);
+    source = "aligned";
   } else if (!o.qtn.empty()) {
     frames = read_qtn(o.qtn, in.mesh.num_tets());
     normalise_file_frames(frames, o.qtn, {}, in.warnings);
     source = "qtn";
   } else if (frames.empty()) {
-    throw Error(o.file + ": no 'frame' cell array; give --random SEED, --smooth-random SEED or --qtn FILE");
+    throw Error(o.file + ": no 'frame' cell array; give --random SEED, --smooth-random SEED, --aligned or --qtn FILE");
   }
   const OctField f = field_from_frames(in.mesh, frames, &in.warnings);
   const FieldGraph g = field_singularity_graph(in.mesh, f, load_interior_signatures(o.vertex_types));
@@ -116,8 +123,11 @@ HEXABLE_COMMAND(field, "Edge types and singularity graph of an octahedral field 
   auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)");
   auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)");
   auto* q = sub.add_option("--qtn", o->qtn, "Frames from an AlgoHex-style .qtn file (w x y z per cell)");
-  r->excludes(s)->excludes(q);
-  s->excludes(q);
+  auto* a = sub.add_flag("--aligned", o->aligned,
+                         "Smooth feature-aligned field ([RSL16], as `hexable smooth`; splits tetrahedra with two feature faces)");
+  r->excludes(s)->excludes(q)->excludes(a);
+  s->excludes(q)->excludes(a);
+  q->excludes(a);
   sub.add_option("--graph-out", o->graph_out, "Write the singularity graph as legacy VTK");
   sub.add_option("--field-out", o->field_out, "Write the field (mesh + frame array) as legacy VTK");
   sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");

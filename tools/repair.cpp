@@ -6,12 +6,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <span>
 #include <nlohmann/json.hpp>
 
+#include "core/field/matched_field_vtk.h"
 #include "core/field/random_field.h"
-#include "core/io/vtk_legacy.h"
-#include "core/mesh/tet_edit.h"
+#include "core/field/sh/aligned_field.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/operations/correction_driver.h"
 #include "core/util/error.h"
@@ -25,7 +24,7 @@ struct Options {
   int anneal = hexable::TighteningOptions{}.anneal_sweeps;
   std::uint64_t anneal_seed = 1;
   int rounds = 4, smoothing = 0, decompose = 4;
-  bool json = false, quiet = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
+  bool json = false, quiet = false, aligned = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
 };
 
 nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
@@ -37,44 +36,10 @@ nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
           {"feature_polar_sectors", c.feature_polar_sectors}};
 }
 
-// The repaired mesh and field: the tetrahedra (edited by step 1) with frames and, per
-// tetrahedron, the matching ids of its four half-faces, then the feature cells with their
-// CellEntityIds (docs/formats.md, "Repaired fields"), since the repair lives in the matchings
-// and the mesh. Unused vertices (left by collapses) are dropped first.
-std::string write_repaired_vtk(hexable::TetMesh m, const hexable::OctField& f) {
-  hexable::compact_unused_vertices(m);
-  hexable::io::VtkLegacy vtk;
-  vtk.title = "hexable repaired octahedral field";
-  vtk.points.assign(m.points.begin(), m.points.end());
-  hexable::io::VtkArray frames{"frame", 4, {}}, matching{"matching", 4, {}}, ids{"CellEntityIds", 1, {}};
-  for (int t = 0; t < m.num_tets(); ++t) {
-    vtk.add_cell(10, m.tets[t]);
-    frames.values.insert(frames.values.end(), f.frames[t].begin(), f.frames[t].end());
-    for (int i = 0; i < 4; ++i) matching.values.push_back(f.matching[4 * t + i].id());
-    ids.values.push_back(0);
-  }
-  auto feature = [&](int type, std::span<const int> v, int tag) {
-    vtk.add_cell(type, v);
-    frames.values.insert(frames.values.end(), {1, 0, 0, 0});  // ignored on non-tetrahedra
-    matching.values.insert(matching.values.end(), {0, 0, 0, 0});
-    ids.values.push_back(tag);
-  };
-  for (int v = 0; v < m.num_vertices(); ++v)
-    if (m.tags.vertex[v] >= 0) feature(1, std::array<int, 1>{v}, m.tags.vertex[v]);
-  for (int e = 0; e < m.num_edges(); ++e)
-    if (m.tags.edge[e] >= 0) feature(3, m.edges[e], m.tags.edge[e]);
-  for (int h = 0; h < m.num_half_faces(); ++h)
-    if (m.tags.half_face[h] >= 0 && (m.opposite[h] < 0 || h < m.opposite[h]))
-      feature(5, m.half_face_vertices(h), m.tags.half_face[h]);
-  vtk.cell_data.push_back(std::move(frames));
-  vtk.cell_data.push_back(std::move(matching));
-  vtk.cell_data.push_back(std::move(ids));
-  return hexable::io::write_vtk_legacy(vtk);
-}
-
 void run(const Options& o) {
   using namespace hexable;
-  if (o.random && o.smooth) throw Error("--random and --smooth-random exclude each other");
+  if ((o.random != 0) + (o.smooth != 0) + o.aligned > 1)
+    throw Error("--random, --smooth-random and --aligned exclude each other");
   if (o.rounds < 1) throw Error("--rounds must be at least 1");
   if (o.smoothing < 0) throw Error("--smoothing must not be negative");
   if (o.decompose < 0) throw Error("--decompose-candidates must not be negative");
@@ -85,8 +50,14 @@ void run(const Options& o) {
     if (!o.quiet)
       std::fprintf(stderr, "hexable repair: %s random field, seed %llu\n", o.random ? "uniform" : "smooth",
                    static_cast<unsigned long long>(o.random ? o.random : o.smooth));
+  } else if (o.aligned) {
+    sh::AlignedOptions ao;
+    if (!o.quiet) ao.smooth.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: aligned field: %s\n", s.c_str()); };
+    sh::AlignedField a = sh::aligned_field(in.mesh, ao);
+    in.mesh = std::move(a.mesh);
+    frames = std::move(a.field.frames);
   } else if (frames.empty()) {
-    throw Error(o.file + ": no 'frame' cell array; give --random SEED or --smooth-random SEED");
+    throw Error(o.file + ": no 'frame' cell array; give --random SEED, --smooth-random SEED or --aligned");
   }
   for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
   OctField f = field_from_frames(in.mesh, frames);
@@ -106,7 +77,7 @@ void run(const Options& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   validate(in.mesh);
   validate(in.mesh, f);
-  if (!o.out.empty()) cli::write_output(o.out, write_repaired_vtk(in.mesh, f), {o.file});
+  if (!o.out.empty()) cli::write_output(o.out, write_matched_field_vtk(in.mesh, f), {o.file});
   nlohmann::ordered_json ops = nlohmann::ordered_json::object(), fails = nlohmann::ordered_json::object();
   for (const auto& [k, v] : r.operations) ops[k] = v;
   for (const auto& [k, v] : r.failures) fails[k] = v;
@@ -115,7 +86,7 @@ void run(const Options& o) {
     j["frames"] = o.random ? "random" : "smooth-random";
     j["seed"] = o.random ? o.random : o.smooth;
   } else {
-    j["frames"] = "file";
+    j["frames"] = o.aligned ? "aligned" : "file";
   }
   j["tightening"] = {{"enabled", opt.tighten},
                      {"seed", opt.tightening.seed},
@@ -155,7 +126,10 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
       ->required();
   auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)");
   auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)");
-  r->excludes(s);
+  auto* a = sub.add_flag("--aligned", o->aligned,
+                         "Smooth feature-aligned field ([RSL16], as `hexable smooth`; splits tetrahedra with two feature faces)");
+  r->excludes(s)->excludes(a);
+  s->excludes(a);
   sub.add_option("-o,--output", o->out, "Write the repaired mesh and field (frames, matchings, feature cells) as legacy VTK");
   sub.add_option("--rounds", o->rounds, "Maximum rounds of steps (1)-(5) (default 4)");
   sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");
