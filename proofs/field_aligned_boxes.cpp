@@ -31,7 +31,7 @@ ReadBack read_back(const sh::AlignedField& a) {
   const TetMeshFile in = tet_mesh_from_vtk(io::read_vtk_legacy(stream, "aligned.vtk"), "aligned.vtk");
   const OctField f = field_from_frames(in.mesh, in.frames);
   ReadBack r;
-  for (const EdgeType& t : edge_types(in.mesh, f)) r.singular += t.kind == EdgeKind::compound || t.index4 != 0;
+  r.singular = static_cast<int>(sh::singular_edges(in.mesh, edge_types(in.mesh, f)).size());
   r.alignment = sh::face_alignment(in.mesh, in.frames, sh::feature_constraints(in.mesh));
   return r;
 }

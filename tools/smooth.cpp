@@ -49,13 +49,9 @@ void run(const Options& o) {
   if (!o.out.empty()) cli::write_output(o.out, write_matched_field_vtk(m, a.field), {o.file});
 
   const std::vector<EdgeType>& types = mesh_check.graph.types;
-  std::vector<int> singular;
+  const std::vector<int> singular = sh::singular_edges(m, types);
   int compound = 0;
-  for (int e = 0; e < m.num_edges(); ++e) {
-    const EdgeType& t = types[e];
-    if (t.kind == EdgeKind::compound) ++compound;
-    if (t.kind == EdgeKind::compound || (t.kind == EdgeKind::admissible && t.index4 != 0)) singular.push_back(e);
-  }
+  for (const EdgeType& t : types) compound += t.kind == EdgeKind::compound;
   const sh::FeatureConstraints& c = a.constraints;
   const sh::SmoothStats& s = a.smooth;
   nlohmann::ordered_json kinds = nlohmann::ordered_json::object();

@@ -25,17 +25,14 @@ TetMesh hexme(const std::string& name) {
 }
 
 std::vector<int> singular_edges(const TetMesh& m, const hexable::OctField& f) {
-  std::vector<int> out;
-  const auto types = hexable::edge_types(m, f);
-  for (int e = 0; e < m.num_edges(); ++e)
-    if (types[e].kind == hexable::EdgeKind::compound || types[e].index4 != 0) out.push_back(e);
-  return out;
+  return sh::singular_edges(m, hexable::edge_types(m, f));
 }
 
 void expect_constant(const sh::AlignedField& a) {
   EXPECT_TRUE(singular_edges(a.mesh, a.field).empty());
   EXPECT_EQ(sh::face_alignment(a.mesh, a.field.frames, a.constraints).count > 0, true);
   EXPECT_LT(sh::face_alignment(a.mesh, a.field.frames, a.constraints).max_deg, 1e-6);
+  EXPECT_LT(sh::curve_alignment(a.mesh, a.field.frames, a.constraints).max_deg, 1e-6);
   // Constant: neighbouring frames agree mod Oct on every interior face.
   double jump = 0;
   for (int h = 0; h < a.mesh.num_half_faces(); ++h)

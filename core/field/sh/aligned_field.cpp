@@ -7,6 +7,7 @@
 
 #include "core/field/edge_type.h"
 #include "core/field/sh/sh_frame.h"
+#include "core/mesh/hex_to_tet.h"
 #include "core/mesh/tet_edit.h"
 
 namespace hexable::sh {
@@ -39,7 +40,34 @@ void finish(AlignmentStats& s) {
   if (s.count) s.mean_deg /= s.count;
 }
 
+// The first crease edge of half-face h (local edge order), or -1.
+int face_crease(const TetMesh& m, const FeatureConstraints& c, int h) {
+  const int t = h / 4, i = h % 4;
+  for (int k = 0; k < 6; ++k)
+    if (kTetEdge[k][0] != i && kTetEdge[k][1] != i && c.crease[m.tet_edges[t][k]]) return m.tet_edges[t][k];
+  return -1;
+}
+
 }  // namespace
+
+std::vector<int> singular_edges(const TetMesh& m, const std::vector<EdgeType>& types) {
+  std::vector<int> out;
+  for (int e = 0; e < m.num_edges(); ++e) {
+    const EdgeType& t = types[e];
+    if (t.kind == EdgeKind::compound) {
+      out.push_back(e);
+    } else if (!t.boundary) {
+      if (t.index4 != 0) out.push_back(e);
+    } else {
+      double angle = 0;
+      for (int k = m.fan_offset[e]; k < m.fan_offset[e + 1]; ++k)
+        angle += dihedral(m, m.fan_tets[k], m.edges[e][0], m.edges[e][1]);
+      const int geometric = std::max(1, static_cast<int>(std::lround(angle / (std::numbers::pi / 2))));
+      if (t.valence != geometric) out.push_back(e);
+    }
+  }
+  return out;
+}
 
 int split_feature_tets(TetMesh& m, int max_rounds, int* unresolved) {
   int splits = 0;
@@ -116,7 +144,7 @@ AlignedField aligned_field(const TetMesh& input, const AlignedOptions& o) {
   const std::vector<Quat> vf = smooth_vertex_frames(m, out.constraints, o.smooth, &out.smooth);
   t0 = Clock::now();
   std::vector<Quat> frames(m.num_tets());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m.num_tets() > 20000)
   for (int t = 0; t < m.num_tets(); ++t) {
     Coeffs q = Coeffs::Zero();
     std::array<Quat, 4> seeds;
@@ -125,11 +153,24 @@ AlignedField aligned_field(const TetMesh& input, const AlignedOptions& o) {
       q += frame_coeffs(seeds[i]);
     }
     const std::vector<int> f = feature_half_faces(m, t);
-    if (!f.empty()) {
-      const AxisFrames a = axis_frames(m.half_face_normal(f[0]));
+    if (f.empty()) {
+      int best = 0;
+      for (int i = 1; i < 4; ++i)
+        if (q.dot(frame_coeffs(seeds[i])) > q.dot(frame_coeffs(seeds[best]))) best = i;
+      frames[t] = q.norm() > 1e-12 ? project(q, std::span<const Quat>(&seeds[best], 1)).frame : seeds[0];
+      continue;
+    }
+    const Vec3 n = m.half_face_normal(f[0]);
+    const int e = face_crease(m, out.constraints, f[0]);
+    if (e < 0) {
+      const AxisFrames a = axis_frames(n);
       frames[t] = axis_frame(a, nearest_axis_angle(a, q));
     } else {
-      frames[t] = q.norm() > 1e-12 ? project(q, seeds).frame : seeds[0];
+      // The crease segment lies in the face, so it is exactly orthogonal to n but for rounding.
+      Vec3 d = sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]);
+      d = unit(sub(d, {n[0] * dot(d, n), n[1] * dot(d, n), n[2] * dot(d, n)}));
+      const Vec3 b = cross(n, d);
+      frames[t] = matrix_to_quat({{{d[0], b[0], n[0]}, {d[1], b[1], n[1]}, {d[2], b[2], n[2]}}});
     }
   }
   out.field = field_from_frames(m, std::move(frames));

@@ -4,10 +4,12 @@
 // so each piece keeps one), constrain the vertices (feature_constraints.h), solve for smooth
 // vertex frames (smooth_solver.h), then per tetrahedron average the four vertex coefficients
 // and project (seeded by the four vertex frames); a tetrahedron with a feature face takes the
-// exact nearest frame with an axis along that face's normal. Matchings by field_from_frames.
+// exact nearest frame with an axis along that face's normal, and if the face has a crease edge,
+// the frame with axes along the normal and that edge. Matchings by field_from_frames.
 #pragma once
 #include <vector>
 
+#include "core/field/edge_type.h"
 #include "core/field/oct_field.h"
 #include "core/field/sh/feature_constraints.h"
 #include "core/field/sh/smooth_solver.h"
@@ -42,6 +44,12 @@ AlignedField aligned_field(const TetMesh& input, const AlignedOptions& o = {});
 // tetrahedron that is a whole component, all four faces on the boundary, keeps them: edge
 // splits never separate its faces). Those are snapped to their first feature face only.
 int split_feature_tets(TetMesh& m, int max_rounds = 8, int* unresolved = nullptr);
+
+// The edges where the field is singular against the geometry: compound edges, interior edges of
+// non-zero index, and boundary edges whose valence is not the number of quarter turns nearest to
+// their dihedral angle (at least 1). A 90-degree convex crease has valence 1 (index 1/4) in
+// every hex mesh, so it is not a singularity of an aligned field; docs/sh_frames.md.
+std::vector<int> singular_edges(const TetMesh& m, const std::vector<EdgeType>& types);
 
 // Angle in degrees between each feature triangle's normal and the nearest axis of the frame of
 // each tetrahedron it bounds.

@@ -222,7 +222,7 @@ Projection project(const Coeffs& q, std::span<const Quat> seeds) {
     for (; it < 100; ++it) {
       const Vec3 g = {w[0].dot(qr) / c, w[1].dot(qr) / c, w[2].dot(qr) / c};
       const double gl = norm(g);
-      if (gl < 1e-13) break;
+      if (gl < 1e-10) break;
       bool ascended = false;
       for (double step = 1; step > 1e-6; step /= 2) {
         const Quat r2 = normalised(quat_mul(axis_angle_quat({g[0] / gl, g[1] / gl, g[2] / gl}, step * gl), r));

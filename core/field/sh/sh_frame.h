@@ -53,8 +53,8 @@ struct Projection {
   int iterations = 0;
 };
 // The frame nearest to q (largest <q, q(R)>): Gauss-Newton ascent on SO(3) from each seed (the
-// step is J^T q / |L q0|^2, halved while it does not ascend), the best end point; ties keep the
-// earlier seed. q must be non-zero and seeds non-empty.
+// step is J^T q / |L q0|^2, halved while it does not ascend, until it is below 1e-10 radians),
+// the best end point; ties keep the earlier seed. q must be non-zero and seeds non-empty.
 Projection project(const Coeffs& q, std::span<const Quat> seeds);
 
 // Rotation taking e_z to the unit vector n (a fixed choice of the free twist).

@@ -14,6 +14,7 @@ namespace hexable::sh {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr int kParallel = 20000;  // vertices below which a parallel loop costs more than it saves
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Vertex neighbours along mesh edges, compressed.
@@ -72,7 +73,7 @@ std::vector<Coeffs> least_squares(const TetMesh& m, const Adjacency& adj, const 
   const int dofs = off[n];
   auto expand = [&](const Eigen::VectorXd& x, bool with_fixed) {  // q = G x (+ fixed parts)
     std::vector<Coeffs> q(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallel)
     for (int v = 0; v < n; ++v) {
       if (p.kind[v] == Params::free) {
         q[v] = x.segment<9>(off[v]);
@@ -88,7 +89,7 @@ std::vector<Coeffs> least_squares(const TetMesh& m, const Adjacency& adj, const 
   };
   auto reduce = [&](const std::vector<Coeffs>& q) {  // G^T K q
     Eigen::VectorXd y(dofs);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallel)
     for (int v = 0; v < n; ++v) {
       if (p.kind[v] == Params::fixed) continue;
       Coeffs l = adj.degree(v) * q[v];
@@ -158,11 +159,16 @@ std::vector<Quat> project_all(const Adjacency& adj, const Params& p, const std::
       const int v = queue.front();
       queue.pop_front();
       if (done[v] != 1) {
-        std::vector<Quat> seeds;
-        for (int k = adj.offset[v]; k < adj.offset[v + 1] && seeds.size() < 4; ++k)
-          if (done[adj.items[k]] == 1) seeds.push_back(frame[adj.items[k]]);
-        if (seeds.empty()) seeds.push_back(frame[start]);
-        frame[v] = q[v].norm() > 1e-12 ? project(q[v], seeds).frame : seeds.front();
+        // The nearest of up to four projected neighbours seeds the ascent.
+        Quat seed = frame[start];
+        double best = -2;
+        for (int k = adj.offset[v], found = 0; k < adj.offset[v + 1] && found < 4; ++k)
+          if (done[adj.items[k]] == 1) {
+            ++found;
+            const double d = q[v].dot(frame_coeffs(frame[adj.items[k]]));
+            if (d > best) best = d, seed = frame[adj.items[k]];
+          }
+        frame[v] = q[v].norm() > 1e-12 ? project(q[v], std::span<const Quat>(&seed, 1)).frame : seed;
         done[v] = 1;
       }
       for (int k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
@@ -230,7 +236,7 @@ class Refinement {
 
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) {
     const int n = m_.num_vertices();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallel)
     for (int v = 0; v < n; ++v) {
       if (p_.kind[v] == Params::free) {
         const Vec3 w = {x(var_[v]), x(var_[v] + 1), x(var_[v] + 2)};
@@ -248,7 +254,7 @@ class Refinement {
       }
     }
     grad.resize(x.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallel)
     for (int v = 0; v < n; ++v) {
       if (p_.kind[v] == Params::fixed) continue;
       Coeffs g = adj_.degree(v) * q_[v];

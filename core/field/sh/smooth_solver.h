@@ -6,8 +6,8 @@
 //  1. Least squares: minimise E over the free coefficients (9 per free vertex, 2 per axis
 //     vertex), an SPD sparse system solved by conjugate gradients (Jacobi preconditioner).
 //  2. Projection: axis vertices to the exact nearest angle t = atan2(b, a) / 4; free vertices
-//     in breadth-first order from the constrained ones, seeded by the frames of up to four
-//     already projected neighbours (so the result turns with the mesh).
+//     in breadth-first order from the constrained ones, seeded by the nearest of up to four
+//     already projected neighbour frames (so the result turns with the mesh).
 //  3. Refinement: L-BFGS (LBFGS++) over per-vertex rotation parameters (a rotation vector about
 //     the current frame for free vertices, the angle t for axis vertices), restarted from the
 //     current frames. Stopping rule: a run ends when E fell by less than `delta` (relative)
