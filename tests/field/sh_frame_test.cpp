@@ -8,6 +8,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/field/random_field.h"
+#include "core/field/edge_type.h"
 #include "core/field/sh/sh_frame.h"
 
 namespace sh = hexable::sh;
