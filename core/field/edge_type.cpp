@@ -84,12 +84,9 @@ namespace {
 // The frame axis d of the chart with frame q, in world coordinates: a signed column of the
 // rotation matrix of q (cheaper than rotating a vector into the chart).
 Vec3 world_axis(const Quat& q, Dir d) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3], s = dir_sign(d);
-  switch (dir_axis(d)) {
-    case 0: return {s * (1 - 2 * (y * y + z * z)), s * 2 * (x * y + w * z), s * 2 * (x * z - w * y)};
-    case 1: return {s * 2 * (x * y - w * z), s * (1 - 2 * (x * x + z * z)), s * 2 * (y * z + w * x)};
-    default: return {s * 2 * (x * z + w * y), s * 2 * (y * z - w * x), s * (1 - 2 * (x * x + y * y))};
-  }
+  Vec3 c = rotate_axis(q, dir_axis(d));
+  for (double& x : c) x *= dir_sign(d);
+  return c;
 }
 
 EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
@@ -195,12 +192,6 @@ const char* edge_kind_name(EdgeKind k) {
   }
   return "?";
 }
-
-Vec3 rotate(const Quat& q, const Vec3& v) {
-  const Quat r = quat_mul(quat_mul(q, {0, v[0], v[1], v[2]}), quat_conj(q));
-  return {r[1], r[2], r[3]};
-}
-Vec3 rotate_inverse(const Quat& q, const Vec3& v) { return rotate(quat_conj(q), v); }
 
 Dir closest_dir(const Vec3& v) {
   int axis = 0;

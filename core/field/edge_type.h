@@ -40,9 +40,7 @@ Oct fan_transport(const TetMesh& m, const OctField& f, int e, int from, int to);
 EdgeType edge_type(const TetMesh& m, const OctField& f, int e);
 std::vector<EdgeType> edge_types(const TetMesh& m, const OctField& f);  // OpenMP, deterministic
 
-// Geometry helpers shared by the field code.
-Vec3 rotate(const Quat& q, const Vec3& v);          // world <- chart: F v
-Vec3 rotate_inverse(const Quat& q, const Vec3& v);  // chart <- world: F^T v
+// Geometry helpers shared by the field code (rotations: core/util/rotation.h).
 Dir closest_dir(const Vec3& v);
 // Angle pieces of the valence computation, shared with the sector code of core/operations/:
 // the twist of the frame of j about the unit vector u relative to the matched frame of i

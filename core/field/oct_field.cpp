@@ -6,8 +6,6 @@
 
 namespace hexable {
 
-Quat quat_conj(const Quat& q) { return {q[0], -q[1], -q[2], -q[3]}; }
-
 void normalise_frames(std::vector<Quat>& frames, std::vector<std::string>* warnings) {
   int changed = 0, first = -1;
   for (int t = 0; t < static_cast<int>(frames.size()); ++t) {

@@ -39,6 +39,4 @@ void validate(const TetMesh& m, const OctField& f);
 // F'_i = F_i g_i^-1 and R'_ij = g_j R_ij g_i^-1. The field itself (axes in space) is unchanged.
 OctField change_gauge(const TetMesh& m, const OctField& f, const std::vector<Oct>& g);
 
-Quat quat_conj(const Quat& q);
-
 }  // namespace hexable

@@ -15,11 +15,6 @@ Vec3 random_unit_vector(Rng& rng) {
 }
 }  // namespace
 
-Quat axis_angle_quat(const Vec3& a, double angle) {
-  const double s = std::sin(angle / 2);
-  return {std::cos(angle / 2), s * a[0], s * a[1], s * a[2]};
-}
-
 Vec3 tet_centroid(const TetMesh& m, int t) {
   Vec3 c = {0, 0, 0};
   for (int v : m.tets[t])

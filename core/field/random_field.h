@@ -20,7 +20,6 @@ std::vector<Quat> smooth_random_frames(const TetMesh& m, std::uint64_t seed);
 // Each frame rotated by an independent random rotation of angle at most max_angle (radians).
 std::vector<Quat> perturbed_frames(std::vector<Quat> frames, double max_angle, std::uint64_t seed);
 
-Quat axis_angle_quat(const Vec3& unit_axis, double angle);
 Vec3 tet_centroid(const TetMesh& m, int t);
 
 }  // namespace hexable

@@ -210,12 +210,4 @@ Oct closest(const Quat& q) {
   return Oct::from_id(best);
 }
 
-Mat3d quat_to_matrix(const Quat& q) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
-           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
-           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
-}
-
-
 }  // namespace hexable

@@ -8,11 +8,11 @@
 #include <span>
 #include <string>
 
+#include "core/util/rotation.h"
+
 namespace hexable {
 
 using Mat3i = std::array<std::array<int, 3>, 3>;
-using Mat3d = std::array<std::array<double, 3>, 3>;
-using Quat = std::array<double, 4>;  // [w, x, y, z]
 
 // The six axis directions of a frame, as +x, -x, +y, -y, +z, -z.
 enum class Dir : std::uint8_t { PosX, NegX, PosY, NegY, PosZ, NegZ };
@@ -95,14 +95,5 @@ int lift_sign_of_product(std::span<const Oct> factors);
 // zero quaternion, or a matrix with det <= 0 (not a rotation).
 Oct closest(const Mat3d& m);
 Oct closest(const Quat& q);
-
-// Helpers shared by the group and its users.
-Mat3d quat_to_matrix(const Quat& q);  // q must be unit; v -> q v q*
-constexpr Quat quat_mul(const Quat& a, const Quat& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
 
 }  // namespace hexable

@@ -6,22 +6,11 @@
 #include <deque>
 
 #include "core/field/oct_field.h"
-#include "core/mesh/hex_to_tet.h"
 #include "core/operations/frame_smoothing.h"
 
 namespace hexable {
 
 namespace {
-
-double dot4(const Quat& a, const Quat& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]; }
-Quat scale(Quat q, double s) {
-  for (double& x : q) x *= s;
-  return q;
-}
-Quat normalized(const Quat& q) {
-  const double n = std::sqrt(dot4(q, q));
-  return n > 0 ? scale(q, 1 / n) : Quat{1, 0, 0, 0};
-}
 
 // The world direction of a tetrahedron's singular edge (its +u) and boundary normal (its +v).
 Vec3 edge_direction(const MergeProblem& p, int t) {
@@ -63,29 +52,12 @@ std::vector<Mat4> alignment_rows(const MergeProblem& p, int t) {
 }  // namespace
 
 Quat project_alignment(const MergeProblem& p, int t, const Quat& q) {
-  const bool edge = p.tet_edge[t] >= 0, normal = p.tet_boundary[t] >= 0;
-  if (!edge && !normal) return normalized(q);
-  if (edge && normal) {
-    const Vec3 u = edge_direction(p, t), v = p.mesh.half_face_normal(p.tet_boundary[t]), w = cross(u, v);
-    Mat3d r;
-    for (int k = 0; k < 3; ++k) r[k] = {u[k], v[k], w[k]};
-    Quat out = matrix_to_quat(r);
-    return dot4(out, q) < 0 ? scale(out, -1) : out;
-  }
-  const Dir axis = edge ? kEdgeAxis : kNormalAxis;
-  const Vec3 d = edge ? edge_direction(p, t) : p.mesh.half_face_normal(p.tet_boundary[t]);
-  Vec3 a{0, 0, 0};
-  a[dir_axis(axis)] = 1;
-  // q0: the shortest rotation taking a to d; then keep the rotation about a (5.15).
-  const double c = a[0] * d[0] + a[1] * d[1] + a[2] * d[2];
-  const Vec3 x = cross(a, d);
-  Quat q0 = c > -1 + 1e-12 ? normalized({1 + c, x[0], x[1], x[2]}) : Quat{0, 0, 0, 1};
-  if (c <= -1 + 1e-12 && dir_axis(axis) == 2) q0 = {0, 1, 0, 0};
-  Quat r = quat_mul(quat_conj(q0), q);
-  for (int k = 1; k < 4; ++k)
-    if (k != 1 + dir_axis(axis)) r[k] = 0;
-  if (dot4(r, r) < 1e-24) r = {1, 0, 0, 0};
-  return quat_mul(q0, normalized(r));
+  // The aligned axes are positive (+u, +v: merge_problem.h).
+  AxisConstraint c[2];
+  int n = 0;
+  if (p.tet_edge[t] >= 0) c[n++] = {dir_axis(kEdgeAxis), edge_direction(p, t)};
+  if (p.tet_boundary[t] >= 0) c[n++] = {dir_axis(kNormalAxis), p.mesh.half_face_normal(p.tet_boundary[t])};
+  return project_rotation(q, std::span(c, n));
 }
 
 std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& matching) {
@@ -119,7 +91,7 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
   auto lift = [&](int h, int s) {
     const int o = m.opposite[h];
     const Quat& r = matching[std::min(h, o)].quaternion();
-    const Quat l = s < 0 ? scale(r, -1) : r;
+    const Quat l = s < 0 ? quat_scale(r, -1) : r;
     return h < o ? l : quat_conj(l);
   };
   // Zippering of the signs around interior edges (5.1.4): the last open sign of a fan makes its
@@ -155,7 +127,7 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
       const double ang = M_PI / 4 * p.index4[e];
       const Quat target{std::cos(ang), std::sin(ang), 0, 0};
       const int h = m.fan_exit[off + open];
-      set(h, dot4(prod, target) >= 0 ? 1 : -1);
+      set(h, quat_dot(prod, target) >= 0 ? 1 : -1);
       push_face_edges(h);
     }
     while (next_free < m.num_half_faces() && (sign[next_free] != 0 || m.opposite[next_free] < 0)) ++next_free;
@@ -270,7 +242,7 @@ double dirichlet_energy(const MergeProblem& p, const std::vector<Oct>& matching,
     const int o = p.mesh.opposite[h];
     if (o < h) continue;
     const Quat x = quat_mul(q[h / 4], quat_conj(matching[h].quaternion()));
-    const double d = std::abs(dot4(x, q[o / 4]));
+    const double d = std::abs(quat_dot(x, q[o / 4]));
     e += 2 - 2 * std::min(1.0, d);
   }
   return e;
@@ -279,10 +251,9 @@ double dirichlet_energy(const MergeProblem& p, const std::vector<Oct>& matching,
 double max_alignment_error_deg(const MergeProblem& p, const std::vector<Quat>& q) {
   double worst = 0;
   auto check = [&](int t, Dir axis, const Vec3& d) {
-    Quat a{0, 0, 0, 0};
-    a[1 + dir_axis(axis)] = 1;
-    const Quat r = quat_mul(quat_mul(q[t], a), quat_conj(q[t]));
-    const double c = r[1] * d[0] + r[2] * d[1] + r[3] * d[2];
+    Vec3 a{0, 0, 0};
+    a[dir_axis(axis)] = 1;
+    const double c = dot(rotate(q[t], a), d);
     worst = std::max(worst, std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI);
   };
   for (int t = 0; t < p.mesh.num_tets(); ++t) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "core/util/error.h"
+#include "core/util/rotation_eigen.h"
 
 namespace hexable {
 
@@ -60,18 +61,6 @@ Vec3 centre(const std::vector<Vec3>& p, const int* ids, int n) {
 }
 }  // namespace
 
-Quat matrix_to_quat(const Mat3d& r) {
-  Eigen::Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
-  Eigen::Quaterniond q(m);
-  q.normalize();
-  Quat out = {q.w(), q.x(), q.y(), q.z()};
-  if (out[0] < 0)
-    for (double& x : out) x = -x;
-  return out;
-}
-
 Quat hex_frame(const std::vector<Vec3>& p, const std::array<int, 8>& h, int hex_id) {
   Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
   // Central differences of the trilinear map: the average of the four hex edges per direction.
@@ -86,10 +75,7 @@ Quat hex_frame(const std::vector<Vec3>& p, const std::array<int, 8>& h, int hex_
                 "determinant at the centre is not positive)");
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Matrix3d r = svd.matrixU() * svd.matrixV().transpose();
-  Mat3d rm;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) rm[a][b] = r(a, b);
-  return matrix_to_quat(rm);
+  return matrix_to_quat(from_eigen(r));
 }
 
 HexSplit split_hexes(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes) {

@@ -34,7 +34,4 @@ Quat hex_frame(const std::vector<Vec3>& points, const std::array<int, 8>& hex, i
 // Hexahedra in VTK order (0-1-2-3 bottom, 4-5-6-7 top). Errors name the hexahedron.
 HexSplit split_hexes(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
 
-// Quaternion [w, x, y, z] (w >= 0) of a rotation matrix.
-Quat matrix_to_quat(const Mat3d& r);
-
 }  // namespace hexable

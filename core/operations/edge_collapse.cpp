@@ -119,8 +119,7 @@ void validate_mesh_and_field(const TetMesh& m, const OctField& f) {
   validate(m, f);
   for (int t = 0; t < m.num_tets(); ++t) {
     const Quat& q = f.frames[t];
-    const double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-    if (!(std::abs(n2 - 1) < 1e-9)) fail(tet_name(t) + ": frame is not a unit quaternion");
+    if (!(std::abs(quat_dot(q, q) - 1) < 1e-9)) fail(tet_name(t) + ": frame is not a unit quaternion");
   }
 }
 

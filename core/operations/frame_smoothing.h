@@ -29,7 +29,8 @@ void locally_aligned_smooth_field(const TetMesh& m, const std::vector<Oct>& matc
 
 // The repair driver's projection: for each boundary or feature face of the tetrahedron (in
 // half-face order), the smallest rotation taking the frame axis nearest to the face normal onto
-// the normal ([GJTP17] projection; with two faces the second projection wins on its axis, which
+// the normal, i.e. the nearest frame with that axis on it (project_rotation, core/util/rotation.h;
+// [GJTP17] projection; with two faces the second projection wins on its axis, which
 // is exact when the normals are orthogonal and approximate otherwise -- chart merging splits
 // such tetrahedra first, core/merge/mesh_split.h; the repair driver does not).
 Quat project_to_constrained_faces(const TetMesh& m, int t, const Quat& q);
