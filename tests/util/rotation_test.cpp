@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include "core/group/octahedral.h"
 #include "core/util/error.h"
@@ -22,6 +24,11 @@ namespace {
 
 constexpr std::uint64_t kSeed = 20261217;
 constexpr double kTol = 1e-12;
+
+hexable::Rng seeded(std::uint64_t offset) {
+  std::cout << "seed " << kSeed + offset << "\n";
+  return hexable::Rng(kSeed + offset);
+}
 
 Mat3d mul(const Mat3d& a, const Mat3d& b) {
   Mat3d c{};
@@ -53,7 +60,7 @@ Vec3 random_unit(hexable::Rng& rng) {
 std::vector<Quat> sample_rotations() {
   std::vector<Quat> q;
   for (int g = 0; g < Oct::order; ++g) q.push_back(Oct::from_id(g).quaternion());
-  hexable::Rng rng(kSeed);
+  hexable::Rng rng = seeded(0);
   for (int i = 0; i < 200; ++i) q.push_back(hexable::random_unit_quaternion(rng));
   return q;
 }
@@ -71,7 +78,6 @@ std::vector<Vec3> axis_directions() {
 }  // namespace
 
 TEST(Rotation, MatrixRoundTripOverTheGroupAndRandomRotations) {
-  std::cout << "seed " << kSeed << "\n";
   int cases = 0;
   for (int g = 0; g < Oct::order; ++g) {
     const Oct e = Oct::from_id(g);
@@ -114,7 +120,7 @@ TEST(Rotation, ProductIsTheMatrixProductOverAllPairs) {
 }
 
 TEST(Rotation, RotateAgreesWithTheMatrixAndItsInverse) {
-  hexable::Rng rng(kSeed + 1);
+  hexable::Rng rng = seeded(1);
   int cases = 0;
   for (const Quat& q : sample_rotations()) {
     const Vec3 v = random_unit(rng);
@@ -173,7 +179,7 @@ TEST(Rotation, NormalisationDividesAndMapsZeroToTheIdentity) {
 }
 
 TEST(Rotation, ShortestArcTakesAOntoBWithTheSmallestAngle) {
-  hexable::Rng rng(kSeed + 2);
+  hexable::Rng rng = seeded(2);
   std::vector<std::pair<Vec3, Vec3>> pairs;
   for (const Vec3& a : axis_directions())
     for (const Vec3& b : axis_directions()) pairs.emplace_back(a, b);
@@ -205,7 +211,7 @@ TEST(Rotation, ShortestArcBetweenOppositeVectorsFollowsTheDocumentedRule) {
       EXPECT_FALSE(std::signbit(s[k]) && s[k] == 0) << "negative zero at " << i << " " << k;
     }
   }
-  hexable::Rng rng(kSeed + 3);
+  hexable::Rng rng = seeded(3);
   int cases = 0;
   for (int i = 0; i < 200; ++i) {
     const Vec3 a = random_unit(rng), b = {-a[0], -a[1], -a[2]};
@@ -223,7 +229,7 @@ TEST(Rotation, ShortestArcBetweenOppositeVectorsFollowsTheDocumentedRule) {
 }
 
 TEST(Rotation, ProjectorSatisfiesOneConstraintAndIsNearest) {
-  hexable::Rng rng(kSeed + 4);
+  hexable::Rng rng = seeded(4);
   int cases = 0, already = 0;
   for (const Quat& q : sample_rotations())
     for (int axis = 0; axis < 3; ++axis) {
