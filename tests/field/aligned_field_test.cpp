@@ -12,6 +12,7 @@
 #include "core/mesh/generate/tet_grid.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/util/random.h"
+#include "core/util/rotation.h"
 #include "tests/support/error_of.h"
 
 namespace sh = hexable::sh;

@@ -8,8 +8,8 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/field/random_field.h"
-#include "core/field/edge_type.h"
 #include "core/field/sh/sh_frame.h"
+#include "core/util/rotation.h"
 
 namespace sh = hexable::sh;
 using hexable::Oct;

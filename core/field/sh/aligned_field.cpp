@@ -7,8 +7,8 @@
 
 #include "core/field/edge_type.h"
 #include "core/field/sh/sh_frame.h"
-#include "core/mesh/hex_to_tet.h"
 #include "core/mesh/tet_edit.h"
+#include "core/util/rotation.h"
 
 namespace hexable::sh {
 

@@ -6,7 +6,7 @@
 #include <numeric>
 #include <span>
 
-#include "core/mesh/hex_to_tet.h"
+#include "core/util/rotation.h"
 #include "core/util/error.h"
 
 namespace hexable::sh {

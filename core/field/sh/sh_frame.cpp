@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/field/random_field.h"
 #include "core/util/error.h"
 
 namespace hexable::sh {
@@ -166,13 +165,6 @@ double frame_distance2(const Quat& r, const Quat& s) {
   return 5.0 / 3.0 * (3 - sum);
 }
 
-Quat rotation_to(const Vec3& n) {
-  const Vec3 axis = {-n[1], n[0], 0};  // e_z x n
-  const double s = norm(axis);
-  if (s < 1e-300) return n[2] > 0 ? Quat{1, 0, 0, 0} : Quat{0, 1, 0, 0};
-  return axis_angle_quat({axis[0] / s, axis[1] / s, 0}, std::atan2(s, n[2]));
-}
-
 AxisFrames axis_frames(const Vec3& n) {
   // About the z axis f_R keeps its m = 0 part and turns its m = +-4 part by 4t, so three angles
   // give the circle exactly: q(0) = fixed + u, q(pi/8) = fixed + w, q(pi/4) = fixed - u.
@@ -184,7 +176,7 @@ AxisFrames axis_frames(const Vec3& n) {
     return std::array<Coeffs, 3>{fixed, (a - c) / 2, b - fixed};
   }();
   AxisFrames out;
-  out.base = rotation_to(n);
+  out.base = shortest_arc({0, 0, 1}, n);
   out.fixed = rotate(out.base, ref[0]);
   out.u = rotate(out.base, ref[1]);
   out.w = rotate(out.base, ref[2]);
@@ -194,16 +186,6 @@ AxisFrames axis_frames(const Vec3& n) {
 Quat axis_frame(const AxisFrames& a, double t) { return quat_mul(a.base, axis_angle_quat({0, 0, 1}, t)); }
 
 double nearest_axis_angle(const AxisFrames& a, const Coeffs& q) { return std::atan2(q.dot(a.w), q.dot(a.u)) / 4; }
-
-namespace {
-
-Quat normalised(Quat q) {
-  const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  for (double& x : q) x /= l;
-  return q;
-}
-
-}  // namespace
 
 Projection project(const Coeffs& q, std::span<const Quat> seeds) {
   const double len = q.norm();
@@ -215,7 +197,7 @@ Projection project(const Coeffs& q, std::span<const Quat> seeds) {
   Projection best;
   best.dot = -2;
   for (const Quat& seed : seeds) {
-    Quat r = normalised(seed);
+    Quat r = quat_normalised(seed);
     Coeffs qr = frame_coeffs(r);
     double d = qn.dot(qr);
     int it = 0;
@@ -225,7 +207,7 @@ Projection project(const Coeffs& q, std::span<const Quat> seeds) {
       if (gl < 1e-10) break;
       bool ascended = false;
       for (double step = 1; step > 1e-6; step /= 2) {
-        const Quat r2 = normalised(quat_mul(axis_angle_quat({g[0] / gl, g[1] / gl, g[2] / gl}, step * gl), r));
+        const Quat r2 = quat_normalised(quat_mul(axis_angle_quat({g[0] / gl, g[1] / gl, g[2] / gl}, step * gl), r));
         const Coeffs q2 = frame_coeffs(r2);
         const double d2 = qn.dot(q2);
         if (d2 >= d) {

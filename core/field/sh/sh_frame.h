@@ -9,7 +9,7 @@
 #include <array>
 #include <span>
 
-#include "core/group/octahedral.h"
+#include "core/util/rotation.h"
 #include "core/util/vec3.h"
 
 namespace hexable::sh {
@@ -37,7 +37,8 @@ Coeffs rotate(const Quat& r, const Coeffs& q);
 double frame_distance2(const Quat& r, const Quat& s);
 
 // The frames with third axis along a unit normal n: q(base Rz(t)) = fixed + cos(4t) u + sin(4t) w,
-// base taking e_z to n. One free angle (thesis 5.1.4, alignment constraints).
+// base = shortest_arc(e_z, n) (core/util/rotation.h; its twist about n only shifts t). One free
+// angle (thesis 5.1.4, alignment constraints).
 struct AxisFrames {
   Quat base;
   Coeffs fixed, u, w;
@@ -56,8 +57,5 @@ struct Projection {
 // step is J^T q / |L q0|^2, halved while it does not ascend, until it is below 1e-10 radians),
 // the best end point; ties keep the earlier seed. q must be non-zero and seeds non-empty.
 Projection project(const Coeffs& q, std::span<const Quat> seeds);
-
-// Rotation taking e_z to the unit vector n (a fixed choice of the free twist).
-Quat rotation_to(const Vec3& n);
 
 }  // namespace hexable::sh

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <deque>
 
-#include "core/field/random_field.h"
 #include "core/field/sh/sh_frame.h"
 
 namespace hexable::sh {
@@ -207,10 +206,7 @@ Eigen::Matrix3d left_jacobian(const Vec3& w) {
 Quat exp_times(const Vec3& w, const Quat& r) {
   const double t = norm(w);
   if (t == 0) return r;
-  Quat q = quat_mul(axis_angle_quat({w[0] / t, w[1] / t, w[2] / t}, t), r);
-  const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  for (double& c : q) c /= l;
-  return q;
+  return quat_normalised(quat_mul(axis_angle_quat({w[0] / t, w[1] / t, w[2] / t}, t), r));
 }
 
 // Step 3: E and its gradient in the rotation parameters, keeping the best point seen.
