@@ -122,11 +122,13 @@ TEST(AlignedField, Contradictory_corners_are_resolved_and_counted) {
   EXPECT_LE(a.smooth.energy_refined, a.smooth.energy_projected);
 }
 
-TEST(AlignedField, A_lone_tetrahedron_keeps_its_faces_and_is_counted) {
+TEST(AlignedField, A_lone_tetrahedron_is_split_until_each_piece_has_one_feature_face) {
   const TetMesh m = hexable::build_tet_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{{0, 1, 2, 3}}});
   const sh::AlignedField a = sh::aligned_field(m);
-  EXPECT_GT(a.unresolved_tets, 0);
-  EXPECT_EQ(a.field.frames.size(), static_cast<std::size_t>(a.mesh.num_tets()));
+  EXPECT_GT(a.splits, 1);
+  EXPECT_EQ(a.unresolved_tets, 0);
+  for (int t = 0; t < a.mesh.num_tets(); ++t) ASSERT_LE(sh::feature_half_faces(a.mesh, t).size(), 1u) << "t" << t;
+  EXPECT_LT(sh::face_alignment(a.mesh, a.field.frames, a.constraints).max_deg, 1e-6);
 }
 
 TEST(AlignedField, Non_finite_points_are_errors_naming_the_vertex) {

@@ -40,9 +40,9 @@ struct AlignedField {
 AlignedField aligned_field(const TetMesh& input, const AlignedOptions& o = {});
 
 // Splits until no tetrahedron has two feature faces, at most max_rounds rounds; returns the
-// number of edge splits and sets `unresolved` to the tetrahedra left with two or more (a
-// tetrahedron that is a whole component, all four faces on the boundary, keeps them: edge
-// splits never separate its faces). Those are snapped to their first feature face only.
+// number of edge splits and sets `unresolved` to the tetrahedra left with two or more after the
+// last round (none on every mesh tried, a lone tetrahedron included). Those are snapped to their
+// first feature face only.
 int split_feature_tets(TetMesh& m, int max_rounds = 8, int* unresolved = nullptr);
 
 // The edges where the field is singular against the geometry: compound edges, interior edges of

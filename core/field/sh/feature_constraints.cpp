@@ -150,10 +150,12 @@ FeatureConstraints feature_constraints(const TetMesh& m, const ConstraintOptions
       c.axis = sector[0];
     } else {
       c.kind = ConstraintKind::corner;
+      // Ties (a prism corner: two pairs at 90 degrees) keep the first pair in sector order, which
+      // is topological, so rounding cannot pick another frame when the mesh is rotated.
       std::size_t bi = 0, bj = 1;
       for (std::size_t i = 0; i < sector.size(); ++i)
         for (std::size_t j = i + 1; j < sector.size(); ++j)
-          if (std::abs(dot(sector[i], sector[j])) < std::abs(dot(sector[bi], sector[bj]))) bi = i, bj = j;
+          if (std::abs(dot(sector[i], sector[j])) < std::abs(dot(sector[bi], sector[bj])) - 1e-9) bi = i, bj = j;
       const Vec3 a1 = sector[bi];
       const Vec3 a2 = unit(sub(sector[bj], scaled(a1, dot(sector[bj], a1))));
       const Vec3 a3 = cross(a1, a2);
