@@ -1,11 +1,17 @@
 // Benchmarks of chart merging (docs/performance.md): the matchings of a hex-induced input of
-// about 300k tetrahedra (target < 0.5 s), those of tet-split hex meshes (interior nodes), and the
-// eigen-relaxed frames of about 100k (target < 5 s).
+// about 300k tetrahedra (target < 0.5 s), those of tet-split hex meshes (interior nodes), the
+// eigen-relaxed frames of about 100k (target < 5 s), and the whole `merge` of libSCOF inputs made
+// from field graphs on Delaunay meshes that are no hex splits, 5k-60k tetrahedra (issue 16:
+// target < 5 s each, frames included).
 #include <benchmark/benchmark.h>
 
 #include <map>
 
+#include "core/cgal/delaunay.h"
 #include "core/cgal/random_hex_mesh.h"
+#include "core/merge/field_graph_input.h"
+#include "core/merge/libscof.h"
+#include "core/merge/merge_pipeline.h"
 #include "core/merge/chart_merging.h"
 #include "core/merge/frames.h"
 #include "core/merge/from_hex.h"
@@ -81,3 +87,32 @@ BENCHMARK(BM_AveragingFrames)->Arg(16)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();
+
+// libSCOF text of the identity field's graph on the Delaunay mesh of a 1 x 1.3 x 0.8 box with
+// about n points (seed 1), as merge_field_graphs makes it; read and merged each iteration.
+void BM_MergeFieldGraphLibscof(benchmark::State& state) {
+  static std::map<int, std::string> cache;
+  static const hexable::VertexTypeTable table = hexable::VertexTypeTable::load(HEXABLE_DATA_DIR "/vertex_types");
+  const int n = static_cast<int>(state.range(0));
+  if (!cache.count(n)) {
+    hexable::Rng rng(1);
+    const auto points = hexable::box_points(rng, {1.0, 1.3, 0.8}, n);
+    const hexable::TetMesh m = hexable::build_tet_mesh(points, hexable::delaunay_tetrahedra(points));
+    const hexable::OctField f = hexable::field_from_frames(m, std::vector<hexable::Quat>(m.num_tets(), {1, 0, 0, 0}));
+    const std::vector<int> index4 = hexable::field_edge_indices(m, f);
+    std::vector<hexable::TypedNode> typed;
+    for (const hexable::GraphNode& g : hexable::type_graph_nodes(m, index4, table))
+      typed.push_back({g.vertex, table.find(g.type), "bench"});
+    cache.emplace(n, hexable::write_libscof(hexable::graph_problem(m, index4, typed, "bench").problem));
+  }
+  hexable::MergeRun r;
+  for (auto _ : state) {
+    r = hexable::run_merge(hexable::read_libscof_text(cache.at(n), "bench.ovm"), {}, hexable::FrameMethod::eigen, &table);
+    if (!r.feasible() || !r.graph.matches) state.SkipWithError("not merged back exactly");
+  }
+  state.counters["tets"] = r.problem.mesh.num_tets();
+  state.counters["branches"] = static_cast<double>(r.matchings.branches);
+  state.counters["s_matchings"] = r.seconds.matchings;
+  state.counters["s_frames"] = r.seconds.frames;
+}
+BENCHMARK(BM_MergeFieldGraphLibscof)->Arg(1000)->Arg(4000)->Arg(10000)->Unit(benchmark::kMillisecond);

@@ -10,14 +10,13 @@
 // read as -3/4: right matchings, the other sheet of the lift), counted and bounded. Meshes whose geometry the 24-tetrahedra split rejects (folded pillow
 // layers) are counted, named and bounded, not merged.
 #include <algorithm>
-#include <cstdio>
-#include <optional>
 
 #include "core/cgal/random_hex_mesh.h"
 #include "core/merge/from_hex.h"
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
+#include "core/mesh/tet_mesh_io.h"
 #include "core/util/error.h"
 #include "core/util/random.h"
 #include "proofs/harness/claim.h"
@@ -45,25 +44,12 @@ hexable::RandomHexMesh small_random_hex_mesh(hexable::Rng& rng) {
   return r;
 }
 
-// The quarter turns of "a/b" in a mismatch line of verify_graph ("prescribed 1/4, field
-// admissible -3/4"); "regular" and unreadable text give nullopt.
-std::optional<int> quarters(const std::string& line, const std::string& key) {
-  const std::size_t at = line.find(key);
-  if (at == std::string::npos) return std::nullopt;
-  int num = 0, den = 1;
-  if (std::sscanf(line.c_str() + at + key.size(), "%d/%d", &num, &den) < 1 || (den != 1 && den != 2 && den != 4))
-    return std::nullopt;
-  return num * (4 / den);
-}
-
 // True if every listed mismatch is a full turn (the same rotation, a different lift).
 bool only_full_turns(const hexable::GraphCheck& g) {
   if (g.num_mismatches > static_cast<int>(g.mismatches.size())) return false;
-  for (const std::string& line : g.mismatches) {
-    const auto a = quarters(line, "prescribed "), b = quarters(line, "admissible ");
-    if (!a || !b || (*a - *b) % 4 != 0) return false;
-  }
-  return true;
+  return std::all_of(g.mismatches.begin(), g.mismatches.end(), [](const hexable::GraphMismatch& m) {
+    return m.field == hexable::EdgeKind::admissible && (m.prescribed4 - m.field4) % 4 == 0;
+  });
 }
 
 }  // namespace
@@ -75,7 +61,9 @@ HEXABLE_CLAIM(merge_from_hex,
   hexable::Rng rng(ctx.seed);
   constexpr int kCases = 20;
   long tets = 0, singular = 0, branches = 0;
-  int beyond_lifts = 0, graph_checked = 0, rejected = 0, lift_turns = 0;
+  int beyond_lifts = 0, graph_checked = 0, rejected = 0, lift_turns = 0, feasible = 0;
+  // Floor on the graphs really compared edge by edge: below it the sample exercised too little.
+  constexpr int kMinGraphsChecked = kCases / 2;
   std::string first_rejection, first_lift;
   for (int s = 0; s < kCases; ++s) {
     const std::uint64_t seed = rng.fork();
@@ -93,15 +81,25 @@ HEXABLE_CLAIM(merge_from_hex,
     if (!v.check(run.matchings.status == hexable::MergeStatus::feasible,
                  name + ": " + hexable::merge_status_name(run.matchings.status)))
       continue;
-    v.check(run.violations.empty(), name + ": the checker finds " + std::to_string(run.violations.size()) +
+    ++feasible;
+    v.check(run.violations.empty(), name + ": the checker of eqs. 5.6-5.9 finds " + std::to_string(run.violations.size()) +
                                         " violated constraints, first " +
-                                        (run.violations.empty() ? "" : run.violations[0].constraint));
+                                        hexable::first_violation(run.problem, run.violations));
     tets += in.problem.mesh.num_tets();
     singular += run.graph.singular_edges;
     branches += run.matchings.branches;
+    // The field as written (`merge -o`) and read back: its frames, matchings derived from them.
+    hexable::GraphCheck graph;
+    try {
+      graph = hexable::verify_written_field(run.problem, hexable::write_field_vtk(run.problem.mesh, run.field.frames),
+                                            name + " field.vtk");
+    } catch (const hexable::Error& e) {
+      v.fail(name + ": " + e.what());
+      continue;
+    }
     const bool full_turn = std::any_of(in.problem.index4.begin(), in.problem.index4.end(), [](int q) { return q <= -4; });
-    if (!run.graph.matches && only_full_turns(run.graph)) {
-      if (lift_turns++ == 0) first_lift = name + ": " + run.graph.mismatches[0];
+    if (!graph.matches && only_full_turns(graph)) {
+      if (lift_turns++ == 0) first_lift = name + ": " + hexable::mismatch_text(run.problem, graph.mismatches[0]);
       continue;
     }
     if (full_turn) {
@@ -109,11 +107,14 @@ HEXABLE_CLAIM(merge_from_hex,
       continue;
     }
     ++graph_checked;
-    v.check(run.graph.matches, name + ": graph differs in " + std::to_string(run.graph.num_mismatches) +
-                                   " edges, first " + (run.graph.mismatches.empty() ? "" : run.graph.mismatches[0]));
+    v.check(graph.matches, name + ": graph read back differs in " + std::to_string(graph.num_mismatches) + " edges, first " +
+                               hexable::first_mismatch(run.problem, graph) +
+                               ", alignment " + std::to_string(graph.max_alignment_deg) + " deg");
   }
-  v.note(std::to_string(kCases) + " meshes, " + std::to_string(tets) + " tetrahedra, " + std::to_string(singular) +
+  v.note(std::to_string(kCases) + " meshes, " + std::to_string(feasible) + " feasible, " + std::to_string(tets) + " tetrahedra, " + std::to_string(singular) +
          " prescribed singular edges, " + std::to_string(branches) + " branch points in total");
+  v.check(graph_checked >= kMinGraphsChecked, std::to_string(graph_checked) + " graphs compared edge by edge, fewer than " +
+                                                  std::to_string(kMinGraphsChecked));
   v.check(rejected * 3 <= kCases, std::to_string(rejected) + " meshes rejected by the split, first " + first_rejection);
   if (rejected > 0)
     v.note(std::to_string(rejected) + " meshes skipped: their geometry (folded pillow layers) gives the "

@@ -13,6 +13,7 @@
 
 #include "core/merge/chart_merging.h"
 #include "core/merge/from_hex.h"
+#include "core/merge/libscof.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/tet_mesh.h"
 #include "proofs/harness/claim.h"
@@ -22,9 +23,11 @@ namespace {
 bool located_at(const hexable::MergeProblem& p, const std::vector<hexable::Violation>& unmet, int v) {
   const hexable::TetMesh& m = p.mesh;
   for (const hexable::Violation& u : unmet) {
-    if (u.constraint == "sector at " + hexable::vert_name(v)) return true;
-    for (int e = 0; e < m.num_edges(); ++e)
-      if ((m.edges[e][0] == v || m.edges[e][1] == v) && u.constraint == "edge " + hexable::edge_name(e)) return true;
+    if (u.kind == hexable::ViolationKind::node && p.nodes[u.element].kind == hexable::NodeKind::sector &&
+        p.nodes[u.element].centre == v)
+      return true;
+    if (u.kind == hexable::ViolationKind::edge_holonomy && (m.edges[u.element][0] == v || m.edges[u.element][1] == v))
+      return true;
   }
   return false;
 }
@@ -53,15 +56,20 @@ HEXABLE_CLAIM(merge_infeasible_sectors,
                                  std::to_string(90 * quarters) + " degrees";
         if (!v.check(!check_matchings(p, base.reference).empty(), name + ": the hex matchings still satisfy it"))
           continue;
-        const MergeResult r = determine_matchings(p);
+        // Solved as written and read back (`merge --write-libscof`, then `merge` on the file).
+        const MergeProblem back = read_libscof_text(write_libscof(p), name + ".ovm");
+        const MergeResult r = determine_matchings(back);
         ++cases;
         branches += r.branches;
         if (!v.check(r.status == MergeStatus::infeasible, name + ": " + merge_status_name(r.status))) continue;
-        if (!v.check(!r.unmet.empty() && !r.unmet[0].constraint.empty(), name + ": no unmet constraint named")) continue;
-        at_node += located_at(p, r.unmet, s.centre);
+        if (!v.check(!r.unmet.empty(), name + ": no unmet constraint named")) continue;
+        at_node += located_at(back, r.unmet, s.centre);
       }
     }
   }
+  // The 1x1x1 grid alone has 24 sectors with two other angles each.
+  constexpr long kMinCases = 48;
+  v.check(cases >= kMinCases, std::to_string(cases) + " altered inputs solved, fewer than " + std::to_string(kMinCases));
   v.note(std::to_string(cases) + " altered inputs, all INFEASIBLE with the unmet constraints named; " +
          std::to_string(branches) + " branch points in total");
   v.note(std::to_string(at_node) + " of them name the changed node or one of its edges, the others a constraint "

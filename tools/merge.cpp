@@ -3,6 +3,7 @@
 // continuity, boundary, node types, eq. 2.3) and the mesh split (5.1) before solving; the
 // matchings are checked against eqs. 5.6-5.9 and the field's graph against the prescribed one
 // on every run. A failed precheck and INFEASIBLE are normal answers (exit 0).
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -42,7 +43,7 @@ void write_hex_graph(const std::string& path, const hexable::MergeProblem& p, co
 // The answer: precheck failures (before solving), or the matchings, frames and graph check.
 // `read_splits`: splits the graph JSON reader made before the pipeline's own.
 void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, int read_splits,
-                  const std::vector<std::string>& warnings) {
+                  const std::vector<std::string>& warnings, double seconds_read) {
   using namespace hexable;
   const bool feasible = r.feasible();
   const int splits = read_splits + r.splits;
@@ -67,17 +68,21 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     j["branches"] = r.matchings.branches;
     j["backtracks"] = r.matchings.backtracks;
     j["constraints_violated"] = r.violations.size();
-    j["seconds"] = {{"matchings", r.seconds_matchings}, {"frames", r.seconds_frames}};
   }
+  j["seconds"] = {{"read", seconds_read},        {"precheck", r.seconds.precheck}, {"splits", r.seconds.splits},
+                  {"matchings", r.seconds.matchings}, {"frames", r.seconds.frames},     {"graph", r.seconds.graph}};
   if (feasible) {
     j["frames"] = {{"method", o.averaging ? "averaging (Algorithm 5)" : "eigen (5.14)"},
                    {"energy", r.frame_stats.energy},
                    {"cg_iterations", r.frame_stats.cg_iterations},
                    {"max_alignment_deg", r.graph.max_alignment_deg}};
-    j["graph_mismatches"] = r.graph.mismatches;
+    nlohmann::ordered_json mismatches = nlohmann::ordered_json::array();
+    for (const GraphMismatch& g : r.graph.mismatches) mismatches.push_back(mismatch_text(r.problem, g));
+    j["graph_mismatches"] = mismatches;
   } else if (!r.precheck_failed) {
     nlohmann::ordered_json unmet = nlohmann::ordered_json::array();
-    for (const Violation& v : r.matchings.unmet) unmet.push_back({{"constraint", v.constraint}, {"detail", v.detail}});
+    for (const Violation& v : r.matchings.unmet)
+      unmet.push_back({{"constraint", violation_where(r.problem, v)}, {"detail", v.detail}});
     j["unmet"] = unmet;
   }
   j["warnings"] = warnings;
@@ -99,10 +104,11 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
   std::printf("  solved on %d tetrahedra, %d singular edges, %zu node constraints\n", r.problem.mesh.num_tets(),
               r.graph.singular_edges, r.problem.nodes.size());
   std::printf("  matchings: %s (%ld branches, %.3f s)\n", merge_status_name(r.matchings.status), r.matchings.branches,
-              r.seconds_matchings);
-  for (const Violation& v : r.matchings.unmet) std::printf("    unmet: %s: %s\n", v.constraint.c_str(), v.detail.c_str());
+              r.seconds.matchings);
+  for (const Violation& v : r.matchings.unmet)
+    std::printf("    unmet: %s: %s\n", violation_where(r.problem, v).c_str(), v.detail.c_str());
   if (feasible)
-    std::printf("  frames: %.3f s, graph %s (%d mismatches), max alignment error %.2g deg\n", r.seconds_frames,
+    std::printf("  frames: %.3f s, graph %s (%d mismatches), max alignment error %.2g deg\n", r.seconds.frames,
                 r.graph.matches ? "matches" : "DIFFERS", r.graph.num_mismatches, r.graph.max_alignment_deg);
 }
 
@@ -111,6 +117,7 @@ void run(const Options& o) {
   HexMeshInput hex;
   MergeProblem p;
   int read_splits = 0;
+  const auto t_read = std::chrono::steady_clock::now();
   auto ends_with = [&](const std::string& ext) {
     return o.input.size() > ext.size() && o.input.compare(o.input.size() - ext.size(), ext.size(), ext) == 0;
   };
@@ -130,13 +137,14 @@ void run(const Options& o) {
   } else {
     throw Error(o.input + ": give a libSCOF .ovm file, a graph .json file, or a hex mesh with --from-hex");
   }
+  const double seconds_read = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_read).count();
   if (!o.libscof_out.empty()) cli::write_output(o.libscof_out, write_libscof(p), {o.input});
   MergeOptions mo;
   mo.max_branches = o.max_branches;
   if (p.mesh.num_tets() > 200000) mo.progress = [](const std::string& s) { std::fprintf(stderr, "hexable: %s\n", s.c_str()); };
   const VertexTypeTable table = VertexTypeTable::load(o.types);
   const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen, &table);
-  print_report(o, r, p.mesh.num_tets(), read_splits, hex.warnings);
+  print_report(o, r, p.mesh.num_tets(), read_splits, hex.warnings, seconds_read);
   if (!o.out.empty() && r.feasible())
     cli::write_output(o.out, write_field_vtk(r.problem.mesh, r.field.frames), {o.input});
 }
@@ -154,6 +162,7 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
   sub.add_flag("--averaging", o->averaging, "Frames by Algorithm 5 (iterative averaging) instead of eigen relaxation");
   sub.add_option("--types", o->types,
                  "Folder with the vertex type tables (interior.json, boundary.json): graph JSON input, --write-graph, precheck");
-  sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points");
+  sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points")
+      ->check(CLI::Range(1L, 1000000000L));
   sub.callback([o] { run(*o); });
 }

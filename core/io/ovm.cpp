@@ -125,6 +125,7 @@ Ovm read_ovm(std::istream& in, const std::string& file_name) {
     while (ts.peek(t) && !is_property_keyword(t)) {
       ts.next(t);
       p.tokens.push_back(t);
+      p.token_lines.push_back(ts.line());
     }
     m.properties.push_back(std::move(p));
   }

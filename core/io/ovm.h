@@ -17,7 +17,8 @@ namespace hexable::io {
 struct OvmProperty {
   std::string entity, type, name;
   std::vector<std::string> tokens;
-  int line = 0;  // line of the header
+  int line = 0;                  // line of the header
+  std::vector<int> token_lines;  // the line of each token (empty for properties made in memory)
 };
 
 // A list of variable-length records (faces or polyhedra).

@@ -419,11 +419,11 @@ void Solver::seed(std::vector<int> half_faces) {
 Violation Solver::describe(int c) const {
   const int ne = m_.num_edges();
   if (c < ne)
-    return {"edge " + edge_name(c), "fan holonomy for index " + std::to_string(p_.index4[c]) + "/4 (eq. 5.6) between " +
-                                        vert_name(m_.edges[c][0]) + " and " + vert_name(m_.edges[c][1])};
-  const NodeConstraint& n = p_.nodes[c - ncyc_];
-  return {std::string(node_kind_name(n.kind)) + " at " + vert_name(n.centre),
-          "node constraint (eqs. 5.7-5.9) in the chart of " + tet_name(n.common_tet)};
+    return {ViolationKind::edge_holonomy, c,
+            "fan holonomy for index " + std::to_string(p_.index4[c]) + "/4 (eq. 5.6) between " + vert_name(m_.edges[c][0]) +
+                " and " + vert_name(m_.edges[c][1])};
+  return {ViolationKind::node, c - ncyc_,
+          "node constraint (eqs. 5.7-5.9) in the chart of " + tet_name(p_.nodes[c - ncyc_].common_tet)};
 }
 
 bool Solver::probe(int v, int id) {

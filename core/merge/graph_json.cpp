@@ -108,14 +108,8 @@ GraphInput read_graph_json_text(const std::string& text, const std::string& file
     if (split.index4[e] != 0) throw Error(where + ": " + vert_name(a) + "-" + vert_name(b) + " is listed twice");
     split.index4[e] = parse_quarters(edges[i]["index"], where);
   }
-  SplitResult sr = split_for_merging(split);
-  g.splits = sr.splits;
-  MergeProblem& p = g.problem;
-  p.mesh = std::move(sr.mesh);
-  p.index4 = std::move(sr.index4);
-  assign_alignment(p);
-
-  std::vector<char> is_node(p.mesh.num_vertices(), 0);
+  std::vector<TypedNode> typed;
+  std::vector<char> listed(m0.num_vertices(), 0);
   const Json& nodes = array_field(doc, "nodes", file);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string where = file + ": nodes[" + std::to_string(i) + "]";
@@ -127,9 +121,29 @@ GraphInput read_graph_json_text(const std::string& text, const std::string& file
     if (!type) throw Error(where + ": unknown vertex type \"" + id + "\" (data/vertex_types/ has I01..I" +
                            std::to_string(types.interior().types.size()) + " and B001..B" +
                            std::to_string(types.boundary().types.size()) + ")");
-    if (is_node[v]) throw Error(where + ": " + vert_name(v) + " is listed twice");
-    is_node[v] = 1;
-    add_type_constraints(p, v, *type, where);
+    if (listed[v]) throw Error(where + ": " + vert_name(v) + " is listed twice");
+    listed[v] = 1;
+    typed.push_back({v, type, where});
+  }
+  GraphInput built = graph_problem(m0, std::move(split.index4), typed, file);
+  g.problem = std::move(built.problem);
+  g.splits = built.splits;
+  return g;
+}
+
+GraphInput graph_problem(const TetMesh& m0, std::vector<int> index4, const std::vector<TypedNode>& nodes,
+                         const std::string& file) {
+  GraphInput g;
+  SplitResult sr = split_for_merging({m0, std::move(index4)});
+  g.splits = sr.splits;
+  MergeProblem& p = g.problem;
+  p.mesh = std::move(sr.mesh);
+  p.index4 = std::move(sr.index4);
+  assign_alignment(p);
+  std::vector<char> is_node(p.mesh.num_vertices(), 0);
+  for (const TypedNode& n : nodes) {
+    is_node[n.vertex] = 1;
+    add_type_constraints(p, n.vertex, *n.type, n.where);
   }
   for (int v = 0; v < p.mesh.num_vertices(); ++v)
     if (!is_node[v]) add_arc_point_constraints(p, v, file);

@@ -25,6 +25,17 @@ struct GraphInput {
 GraphInput read_graph_json(const std::string& path, const VertexTypeTable& types);
 GraphInput read_graph_json_text(const std::string& text, const std::string& file, const VertexTypeTable& types);
 
+struct TypedNode {
+  int vertex = -1;
+  const VertexTypeEntry* type = nullptr;
+  std::string where;  // prefix of its errors ("g.json: nodes[2]")
+};
+// The problem of a graph as the reader builds it: m0 split as 5.1 requires (vertex ids kept),
+// aligned, the constraints of each node's type, arc-point constraints at the other vertices on
+// singular edges (their errors prefixed with `file`), validated.
+GraphInput graph_problem(const TetMesh& m0, std::vector<int> index4, const std::vector<TypedNode>& nodes,
+                         const std::string& file);
+
 struct GraphNode {
   int vertex = -1;
   std::string type;  // table id

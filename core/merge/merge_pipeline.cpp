@@ -8,23 +8,28 @@ namespace hexable {
 
 MergeRun run_merge(const MergeProblem& input, const MergeOptions& options, FrameMethod method,
                    const VertexTypeTable* table) {
+  using clock = std::chrono::steady_clock;
+  auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
   MergeRun r;
   if (table) {
+    const auto t = clock::now();
     r.precheck = precheck_graph(input, *table);
+    r.seconds.precheck = since(t);
     if (!r.precheck.ok()) {
       r.precheck_failed = true;
       r.matchings.status = MergeStatus::infeasible;
       return r;
     }
   }
+  const auto ts = clock::now();
   SplitProblem split = split_problem(input);
   r.problem = std::move(split.problem);
   r.splits = split.splits;
+  r.seconds.splits = since(ts);
   const MergeProblem& p = r.problem;
-  using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   r.matchings = determine_matchings(p, options);
-  r.seconds_matchings = std::chrono::duration<double>(clock::now() - t0).count();
+  r.seconds.matchings = since(t0);
   if (r.matchings.status != MergeStatus::feasible) return r;
   r.violations = check_matchings(p, r.matchings.matching);
   const auto t1 = clock::now();
@@ -37,8 +42,10 @@ MergeRun run_merge(const MergeProblem& input, const MergeOptions& options, Frame
     r.frame_stats.energy = dirichlet_energy(p, r.field.matching, r.field.frames);
     r.frame_stats.max_alignment_deg = max_alignment_error_deg(p, r.field.frames);
   }
-  r.seconds_frames = std::chrono::duration<double>(clock::now() - t1).count();
+  r.seconds.frames = since(t1);
+  const auto tg = clock::now();
   r.graph = verify_graph(p, r.field);
+  r.seconds.graph = since(tg);
   return r;
 }
 

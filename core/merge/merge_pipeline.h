@@ -23,7 +23,10 @@ struct MergeRun {
   OctField field;                     // frames + matchings on problem.mesh, when feasible
   FrameStats frame_stats;
   GraphCheck graph;
-  double seconds_matchings = 0, seconds_frames = 0;
+  // Wall-clock seconds per phase (reading the input is timed by the caller).
+  struct Seconds {
+    double precheck = 0, splits = 0, matchings = 0, frames = 0, graph = 0;
+  } seconds;
   bool feasible() const { return !precheck_failed && matchings.status == MergeStatus::feasible; }
 };
 

@@ -27,14 +27,10 @@ std::uint32_t stabilizer_mask(Dir d) {
   return m;
 }
 
-namespace {
-
 bool tet_has(const TetMesh& m, int t, int v) {
   const auto& tv = m.tets[t];
   return std::find(tv.begin(), tv.end(), v) != tv.end();
 }
-
-}  // namespace
 
 void assign_alignment(MergeProblem& p) {
   const TetMesh& m = p.mesh;
@@ -119,32 +115,53 @@ std::vector<Violation> check_matchings(const MergeProblem& p, const std::vector<
   const TetMesh& m = p.mesh;
   std::vector<Violation> out;
   if (static_cast<int>(matching.size()) != m.num_half_faces()) {
-    out.push_back({"matchings", std::to_string(matching.size()) + " matchings for " +
-                                    std::to_string(m.num_half_faces()) + " half-faces"});
+    out.push_back({ViolationKind::matching_count, -1,
+                   std::to_string(matching.size()) + " matchings for " + std::to_string(m.num_half_faces()) + " half-faces"});
     return out;
   }
   for (int h = 0; h < m.num_half_faces(); ++h) {
     const int o = m.opposite[h];
     if (o < 0) continue;
     if (o > h && matching[o] != matching[h].inverse())
-      out.push_back({"pair " + half_face_name(h) + "/" + half_face_name(o), "matchings are not inverse"});
+      out.push_back({ViolationKind::inverse_pair, h, "matchings are not inverse"});
     if (!(face_allowed(p, h) & oct_bit(matching[h])))
-      out.push_back({"face " + half_face_name(h), "matching " + matching[h].name() + " does not fix the axis of " +
-                                                      edge_name(p.tet_edge[h / 4]) + " (C2)"});
+      out.push_back({ViolationKind::face_axis, h,
+                     "matching " + matching[h].name() + " does not fix the axis of " + edge_name(p.tet_edge[h / 4]) + " (C2)"});
   }
   for (int e = 0; e < m.num_edges(); ++e) {
     const int off = m.fan_offset[e], n = m.fan_size(e);
     Oct r;
     for (int k = 0; k < (m.edge_boundary[e] ? n - 1 : n); ++k) r = matching[m.fan_exit[off + k]] * r;
     if (!(edge_allowed(p, e) & oct_bit(r)))
-      out.push_back({"edge " + edge_name(e), "fan product " + r.name() + " for index " + std::to_string(p.index4[e]) +
-                                                 "/4 (eq. 5.6)"});
+      out.push_back({ViolationKind::edge_holonomy, e,
+                     "fan product " + r.name() + " for index " + std::to_string(p.index4[e]) + "/4 (eq. 5.6)"});
   }
-  for (const NodeConstraint& c : p.nodes)
-    if (!node_satisfied(c, matching))
-      out.push_back({std::string(node_kind_name(c.kind)) + " at " + vert_name(c.centre),
-                     "axes do not match in " + tet_name(c.common_tet) + " (eqs. 5.7-5.9)"});
+  for (std::size_t i = 0; i < p.nodes.size(); ++i)
+    if (!node_satisfied(p.nodes[i], matching))
+      out.push_back({ViolationKind::node, static_cast<int>(i),
+                     "axes do not match in " + tet_name(p.nodes[i].common_tet) + " (eqs. 5.7-5.9)"});
   return out;
+}
+
+std::string first_violation(const MergeProblem& p, const std::vector<Violation>& v) {
+  return v.empty() ? std::string() : violation_where(p, v[0]) + ": " + v[0].detail;
+}
+
+std::string violation_where(const MergeProblem& p, const Violation& v) {
+  switch (v.kind) {
+    case ViolationKind::matching_count:
+      return "matchings";
+    case ViolationKind::inverse_pair:
+      return "pair " + half_face_name(v.element) + "/" + half_face_name(p.mesh.opposite[v.element]);
+    case ViolationKind::face_axis:
+      return "face " + half_face_name(v.element);
+    case ViolationKind::edge_holonomy:
+      return "edge " + edge_name(v.element);
+    case ViolationKind::node:
+      break;
+  }
+  const NodeConstraint& c = p.nodes[v.element];
+  return std::string(node_kind_name(c.kind)) + " at " + vert_name(c.centre);
 }
 
 void validate_paths(const MergeProblem& p) {

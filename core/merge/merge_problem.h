@@ -72,13 +72,31 @@ Oct path_transport(const std::vector<Oct>& matching, const std::vector<int>& pat
 // half-face of the current tetrahedron or crosses the boundary.
 int path_end(const TetMesh& m, int tet, const std::vector<int>& path);
 
+// True if tetrahedron t has vertex v.
+bool tet_has(const TetMesh& m, int t, int v);
+
 // True if some g in Oct maps every target to the transported axis.
 bool node_satisfied(const NodeConstraint& c, const std::vector<Oct>& matching);
 
+// A violated constraint, by kind and element; its name (`where`) is made only for reports.
+enum class ViolationKind : std::uint8_t {
+  matching_count,  // the matchings do not cover the half-faces (element unused)
+  inverse_pair,    // element: a half-face whose opposite's matching is not its inverse
+  face_axis,       // element: a half-face whose matching moves its singular edge's axis (C2)
+  edge_holonomy,   // element: an edge whose fan product is not allowed (eq. 5.6)
+  node,            // element: an index into MergeProblem::nodes (eqs. 5.7-5.9)
+};
+
 struct Violation {
-  std::string constraint;  // "edge e12", "corner at v7", "face f31", "pair f8/f45"
+  ViolationKind kind = ViolationKind::node;
+  int element = -1;
   std::string detail;
 };
+
+// "edge e12", "corner at v7", "face f31", "pair f8/f45".
+std::string violation_where(const MergeProblem& p, const Violation& v);
+// "where: detail" of the first violation, "" if none (for messages).
+std::string first_violation(const MergeProblem& p, const std::vector<Violation>& v);
 
 // The checker of eqs. 5.6-5.9 with the alignment conditions above, for any matchings (one per
 // half-face). Every violation is listed, located.

@@ -2,9 +2,25 @@
 
 #include "core/field/edge_type.h"
 #include "core/field/singularity_graph.h"
+#include "core/io/vtk_legacy.h"
 #include "core/merge/frames.h"
+#include "core/mesh/tet_mesh_io.h"
+#include "core/util/error.h"
+
+#include <sstream>
 
 namespace hexable {
+
+std::string mismatch_text(const MergeProblem& p, const GraphMismatch& g) {
+  const int e = g.edge;
+  return edge_name(e) + " (" + vert_name(p.mesh.edges[e][0]) + "-" + vert_name(p.mesh.edges[e][1]) + "): prescribed " +
+         quarter_string(g.prescribed4) + ", field " + edge_kind_name(g.field) +
+         (g.field == EdgeKind::admissible ? " " + quarter_string(g.field4) : std::string());
+}
+
+std::string first_mismatch(const MergeProblem& p, const GraphCheck& g) {
+  return g.mismatches.empty() ? std::string() : mismatch_text(p, g.mismatches[0]);
+}
 
 GraphCheck verify_graph(const MergeProblem& p, const OctField& f, double tolerance) {
   GraphCheck g;
@@ -15,14 +31,31 @@ GraphCheck verify_graph(const MergeProblem& p, const OctField& f, double toleran
     g.singular_edges += want != 0;
     const bool ok = want == 0 ? t.kind == EdgeKind::regular : t.kind == EdgeKind::admissible && t.index4 == want;
     if (ok) continue;
-    if (g.num_mismatches++ < 20)
-      g.mismatches.push_back(edge_name(e) + " (" + vert_name(p.mesh.edges[e][0]) + "-" + vert_name(p.mesh.edges[e][1]) +
-                             "): prescribed " + quarter_string(want) + ", field " + edge_kind_name(t.kind) +
-                             (t.kind == EdgeKind::admissible ? " " + quarter_string(t.index4) : std::string()));
+    if (g.num_mismatches++ < 20) g.mismatches.push_back({e, want, t.kind, t.index4});
   }
   g.max_alignment_deg = max_alignment_error_deg(p, f.frames);
   g.matches = g.num_mismatches == 0 && g.max_alignment_deg <= tolerance;
   return g;
+}
+
+GraphCheck verify_written_field(const MergeProblem& p, const std::string& text, const std::string& file,
+                                double tolerance) {
+  std::istringstream in(text);
+  TetMeshFile f = tet_mesh_from_vtk(io::read_vtk_legacy(in, file), file);
+  if (f.mesh.num_tets() != p.mesh.num_tets() || f.frames.size() != f.mesh.tets.size())
+    throw Error(file + ": " + std::to_string(f.mesh.num_tets()) + " tetrahedra with " + std::to_string(f.frames.size()) +
+                " frames read back, " + std::to_string(p.mesh.num_tets()) + " written");
+  MergeProblem q;
+  q.index4.assign(f.mesh.num_edges(), 0);
+  for (int e = 0; e < f.mesh.num_edges(); ++e) {
+    const int pe = find_edge(p.mesh, f.mesh.edges[e][0], f.mesh.edges[e][1]);
+    if (pe < 0) throw Error(file + ": " + edge_name(e) + " read back is no edge of the mesh written");
+    q.index4[e] = p.index4[pe];
+  }
+  q.mesh = std::move(f.mesh);
+  assign_alignment(q);
+  OctField field = field_from_frames(q.mesh, std::move(f.frames));
+  return verify_graph(q, field, tolerance);
 }
 
 }  // namespace hexable

@@ -6,19 +6,38 @@
 #include <string>
 #include <vector>
 
+#include "core/field/edge_type.h"
 #include "core/field/oct_field.h"
 #include "core/merge/merge_problem.h"
 
 namespace hexable {
 
+// An edge whose field type differs from the prescribed index.
+struct GraphMismatch {
+  int edge = -1;
+  int prescribed4 = 0;      // 4 S(e) prescribed
+  EdgeKind field = EdgeKind::regular;
+  int field4 = 0;           // 4 S(e) of the field, when admissible
+};
+// "e12 (v3-v40): prescribed 1/4, field regular".
+std::string mismatch_text(const MergeProblem& p, const GraphMismatch& g);
+
 struct GraphCheck {
   bool matches = false;
-  int singular_edges = 0;              // prescribed
-  std::vector<std::string> mismatches;  // "e12: prescribed 1/4, field regular" (first 20)
+  int singular_edges = 0;                 // prescribed
+  std::vector<GraphMismatch> mismatches;  // the first 20
   int num_mismatches = 0;
   double max_alignment_deg = 0;
 };
 
 GraphCheck verify_graph(const MergeProblem& p, const OctField& f, double alignment_tolerance_deg = 1e-3);
+// The text of the first mismatch, "" if none (for messages).
+std::string first_mismatch(const MergeProblem& p, const GraphCheck& g);
+
+// The same check on a field file read back (`text`, the legacy VTK of write_field_vtk, named
+// `file` in errors): its frames, with matchings derived from them (4.2), against p's graph.
+// Claims use it so that what is checked is what was written, not the solver's own report.
+GraphCheck verify_written_field(const MergeProblem& p, const std::string& text, const std::string& file,
+                                double alignment_tolerance_deg = 1e-3);
 
 }  // namespace hexable

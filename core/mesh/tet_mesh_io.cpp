@@ -160,30 +160,54 @@ TetMeshFile tet_mesh_from_medit(const io::Medit& medit, const std::string& file)
   return out;
 }
 
+// OpenVolumeMesh orders a tetrahedron's vertices from its half-faces: the cycle of the first,
+// then the vertex off it (TetrahedralMeshTopologyKernel::get_cell_vertices). Its kernel lists
+// the half-faces of a cell built from (v0 v1 v2 v3) as (v0 v1 v2), (v0 v2 v3), (v0 v3 v1),
+// (v1 v3 v2), so that order is the one the cell was built from, positively oriented in the
+// files seen (docs/formats.md). Orientation is taken from the half-faces, not the rounded
+// coordinates: a file whose cells are all mirrored is accepted, a cell inverted against the
+// others, or a half-face used twice, is an error naming the polyhedron.
 TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
   TetMeshFile out;
   std::vector<std::array<int, 4>> tets;
   const auto points = to_points(ovm.vertices);
+  std::vector<int> used(2 * static_cast<std::size_t>(ovm.faces.size()), -1);
+  auto where = [&](int c) {
+    return file + ":" + std::to_string(ovm.polyhedra.lines[c]) + ": polyhedron " + std::to_string(c);
+  };
+  std::vector<double> volume;
   for (int c = 0; c < ovm.polyhedra.size(); ++c) {
     const auto hfs = ovm.polyhedra[c];
-    const std::string where = file + ":" + std::to_string(ovm.polyhedra.lines[c]) + ": polyhedron " + std::to_string(c);
-    if (hfs.size() != 4) throw Error(where + ": " + std::to_string(hfs.size()) + " faces (not a tetrahedron)");
-    std::array<int, 4> t{};
+    if (hfs.size() != 4) throw Error(where(c) + ": " + std::to_string(hfs.size()) + " faces (not a tetrahedron)");
+    for (int x : hfs) {
+      if (used[x] >= 0)
+        throw Error(where(c) + ": half-face " + std::to_string(x) + " is also a half-face of polyhedron " +
+                    std::to_string(used[x]) + " (the two lie on the same side of face " + std::to_string(x / 2) + ")");
+      used[x] = c;
+    }
     const auto f0 = ovm.halfface_vertices(hfs[0]);
-    if (f0.size() != 3) throw Error(where + ": a face is not a triangle");
-    t = {f0[0], f0[1], f0[2], -1};
+    if (f0.size() != 3) throw Error(where(c) + ": a face is not a triangle");
+    std::array<int, 4> t = {f0[0], f0[1], f0[2], -1};
     for (std::size_t k = 1; k < 4; ++k) {
       const auto f = ovm.halfface_vertices(hfs[k]);
-      if (f.size() != 3) throw Error(where + ": a face is not a triangle");
+      if (f.size() != 3) throw Error(where(c) + ": a face is not a triangle");
       for (int v : f)
         if (v != t[0] && v != t[1] && v != t[2]) t[3] = v;
     }
-    if (t[3] < 0) throw Error(where + ": its faces do not span four vertices");
-    // OVM orders half-faces, not tet vertices: orient by geometry, no warning needed.
-    if (tet_signed_volume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0) std::swap(t[2], t[3]);
+    if (t[3] < 0) throw Error(where(c) + ": its faces do not span four vertices");
+    volume.push_back(tet_signed_volume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]));
     tets.push_back(t);
   }
   if (tets.empty()) throw Error(file + ": no polyhedra");
+  const long positive = std::count_if(volume.begin(), volume.end(), [](double x) { return x > 0; });
+  const bool mirrored = 2 * positive < static_cast<long>(volume.size());
+  for (std::size_t c = 0; c < tets.size(); ++c) {
+    if (mirrored) std::swap(tets[c][2], tets[c][3]);
+    if ((mirrored ? -volume[c] : volume[c]) < 0)
+      throw Error(where(static_cast<int>(c)) + ": inverted against its neighbours by the file's coordinates (its "
+                  "half-faces give signed volume " + std::to_string(mirrored ? -volume[c] : volume[c]) + ")");
+  }
+  if (mirrored) out.warnings.push_back(file + ": every polyhedron lists its half-faces mirrored (outward normals)");
   out.mesh = build_from_file(points, std::move(tets), file, out.warnings);
   return out;
 }

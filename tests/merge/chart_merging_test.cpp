@@ -16,9 +16,9 @@
 namespace hexable {
 namespace {
 
-std::string describe(const std::vector<Violation>& v) {
+std::string describe(const MergeProblem& p, const std::vector<Violation>& v) {
   std::string s;
-  for (std::size_t i = 0; i < v.size() && i < 5; ++i) s += v[i].constraint + ": " + v[i].detail + "; ";
+  for (std::size_t i = 0; i < v.size() && i < 5; ++i) s += violation_where(p, v[i]) + ": " + v[i].detail + "; ";
   return s + std::to_string(v.size()) + " violations";
 }
 
@@ -37,7 +37,7 @@ TEST(FromHex, Reference_satisfies_the_constraint_system) {
   for (int cells : {1, 3, 8}) {
     const HexMergeInput in = merge_problem_from_hex(pillowed(cells));
     const auto viol = check_matchings(in.problem, in.reference);
-    EXPECT_TRUE(viol.empty()) << cells << " pillowed cells: " << describe(viol);
+    EXPECT_TRUE(viol.empty()) << cells << " pillowed cells: " << describe(in.problem, viol);
   }
 }
 
@@ -89,7 +89,7 @@ TEST(MergeFrames, Eigen_frames_reproduce_the_hex_graph) {
     OctField f{eigen_frames(in.problem, r.matching, {}, &stats), r.matching};
     const GraphCheck g = verify_graph(in.problem, f);
     EXPECT_TRUE(g.matches) << "valence " << valence << ": " << g.num_mismatches << " mismatches, first "
-                           << (g.mismatches.empty() ? "" : g.mismatches[0]) << ", alignment " << g.max_alignment_deg;
+                           << first_mismatch(in.problem, g) << ", alignment " << g.max_alignment_deg;
     OctField s{smooth_frames(in.problem, r.matching, 50), r.matching};
     EXPECT_TRUE(verify_graph(in.problem, s).matches) << "Algorithm 5, valence " << valence;
   }
@@ -168,12 +168,11 @@ TEST(ChartMerging, Inconsistent_corner_sector_is_infeasible_and_located) {
   bool located = false;
   const int v = sector->centre;
   for (const Violation& u : r.unmet) {
-    located = located || u.constraint == "sector at " + vert_name(v);
-    for (int e = 0; e < in.problem.mesh.num_edges(); ++e)
-      if (u.constraint == "edge " + edge_name(e) && (in.problem.mesh.edges[e][0] == v || in.problem.mesh.edges[e][1] == v))
-        located = true;
+    const auto& mesh = in.problem.mesh;
+    located = located || (u.kind == ViolationKind::node && &in.problem.nodes[u.element] == sector) ||
+              (u.kind == ViolationKind::edge_holonomy && (mesh.edges[u.element][0] == v || mesh.edges[u.element][1] == v));
   }
-  EXPECT_TRUE(located) << "first unmet: " << r.unmet[0].constraint;
+  EXPECT_TRUE(located) << "first unmet: " << first_violation(in.problem, r.unmet);
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ TEST(MergeFrames, Eigen_frames_have_the_prescribed_valence_up_to_7) {
       EXPECT_TRUE(r.violations.empty());
       EXPECT_TRUE(r.graph.matches) << "valence " << valence << ", " << layers << " layers: " << r.graph.num_mismatches
                                    << " mismatches, first "
-                                   << (r.graph.mismatches.empty() ? "" : r.graph.mismatches[0]);
+                                   << first_mismatch(r.problem, r.graph);
     }
 }
 
@@ -65,7 +65,7 @@ TEST(MergeFrames, Averaged_frames_have_the_prescribed_valence_3_to_5) {
     const MergeRun r = run_merge(merge_problem_from_hex(edge_fan(valence, 2)).problem, {}, FrameMethod::averaging);
     ASSERT_EQ(r.matchings.status, MergeStatus::feasible);
     EXPECT_TRUE(r.graph.matches) << "valence " << valence << ": "
-                                 << (r.graph.mismatches.empty() ? "" : r.graph.mismatches[0]);
+                                 << first_mismatch(r.problem, r.graph);
   }
 }
 

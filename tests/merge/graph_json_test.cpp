@@ -60,8 +60,6 @@ std::string write_graph(const HexMergeInput& in, const HexMesh& hex, const std::
   return json;
 }
 
-std::string first(const std::vector<Violation>& v) { return v.empty() ? "" : v[0].constraint + ": " + v[0].detail; }
-
 // Derived constraints must hold for the matchings of the hex mesh itself (its IGM, thesis 4.3).
 void expect_reference_satisfies(const Case& c) {
   const HexMergeInput in = merge_problem_from_hex(c.hex);
@@ -71,7 +69,7 @@ void expect_reference_satisfies(const Case& c) {
   EXPECT_EQ(g.problem.index4, in.problem.index4) << c.name;
   const std::vector<Violation> bad = check_matchings(g.problem, in.reference);
   EXPECT_TRUE(bad.empty()) << c.name << ": " << bad.size() << " derived constraints fail on the hex matchings, "
-                           << first(bad);
+                           << first_violation(g.problem, bad);
 }
 
 TEST(GraphJson, Derived_node_constraints_hold_for_the_hex_matchings) {
@@ -122,8 +120,8 @@ TEST(GraphJson, Merging_a_written_graph_matches_merging_from_hex) {
     const HexMergeInput in = merge_problem_from_hex(c.hex);
     const GraphInput g = read_graph_json(write_graph(in, c.hex, "m"), table());
     const MergeRun a = run_merge(in.problem), b = run_merge(g.problem);
-    ASSERT_EQ(b.matchings.status, MergeStatus::feasible) << c.name << ": " << first(b.matchings.unmet);
-    EXPECT_TRUE(b.violations.empty()) << c.name << ": " << first(b.violations);
+    ASSERT_EQ(b.matchings.status, MergeStatus::feasible) << c.name << ": " << first_violation(b.problem, b.matchings.unmet);
+    EXPECT_TRUE(b.violations.empty()) << c.name << ": " << first_violation(b.problem, b.violations);
     EXPECT_TRUE(b.graph.matches) << c.name << ": " << b.graph.num_mismatches << " mismatches";
     ASSERT_EQ(a.matchings.status, MergeStatus::feasible) << c.name;
     EXPECT_EQ(holonomy_classes(g.problem, b.matchings.matching), holonomy_classes(in.problem, a.matchings.matching))
@@ -196,10 +194,10 @@ TEST(GraphJson, Matchings_of_a_pillowed_cell_satisfy_the_from_hex_constraints) {
   const HexMergeInput in = merge_problem_from_hex(hex);
   const GraphInput g = read_graph_json(write_graph(in, hex, "pc"), table());
   const MergeRun b = run_merge(g.problem);
-  ASSERT_EQ(b.matchings.status, MergeStatus::feasible) << first(b.matchings.unmet);
-  EXPECT_TRUE(b.violations.empty()) << first(b.violations);
+  ASSERT_EQ(b.matchings.status, MergeStatus::feasible) << first_violation(b.problem, b.matchings.unmet);
+  EXPECT_TRUE(b.violations.empty()) << first_violation(b.problem, b.violations);
   const std::vector<Violation> bad = check_matchings(in.problem, b.matchings.matching);
-  EXPECT_TRUE(bad.empty()) << bad.size() << " from-hex constraints fail, " << first(bad);
+  EXPECT_TRUE(bad.empty()) << bad.size() << " from-hex constraints fail, " << first_violation(in.problem, bad);
 }
 
 // Any tet mesh carrying the graph will do: the Kuhn split of a grid (6 tetrahedra per cube, on
@@ -236,8 +234,8 @@ TEST(GraphJson, A_coarse_tet_mesh_of_a_grid_is_split_and_merges_to_its_graph) {
   const GraphInput g = read_graph_json((dir / "kuhn.json").string(), table());
   EXPECT_GT(g.splits, 0);
   const MergeRun r = run_merge(g.problem);
-  ASSERT_EQ(r.matchings.status, MergeStatus::feasible) << first(r.matchings.unmet);
-  EXPECT_TRUE(r.violations.empty()) << first(r.violations);
+  ASSERT_EQ(r.matchings.status, MergeStatus::feasible) << first_violation(r.problem, r.matchings.unmet);
+  EXPECT_TRUE(r.violations.empty()) << first_violation(r.problem, r.violations);
   EXPECT_TRUE(r.graph.matches) << r.graph.num_mismatches << " mismatches";
   EXPECT_GE(r.graph.singular_edges, static_cast<int>(edges.size()));  // split arcs have more edges
 }

@@ -63,12 +63,10 @@ TEST(MergeSplit, Kuhn_cube_needs_splits_and_is_solved_after_them) {
   EXPECT_EQ(first_split_conflict(r.problem.mesh, r.problem.index4), -1);
   EXPECT_EQ(r.problem.nodes.size(), raw.nodes.size());
   ASSERT_TRUE(r.feasible()) << merge_status_name(r.matchings.status) << ", first unmet: "
-                            << (r.matchings.unmet.empty()
-                                    ? ""
-                                    : r.matchings.unmet[0].constraint + ": " + r.matchings.unmet[0].detail);
+                            << first_violation(r.problem, r.matchings.unmet);
   EXPECT_TRUE(r.violations.empty());
   EXPECT_TRUE(r.graph.matches) << r.graph.num_mismatches << " mismatches, first "
-                               << (r.graph.mismatches.empty() ? "" : r.graph.mismatches[0]);
+                               << first_mismatch(r.problem, r.graph);
   int singular = 0;
   for (int e = 0; e < r.problem.mesh.num_edges(); ++e) singular += r.problem.index4[e] != 0;
   EXPECT_GE(singular, 12);  // a split cube edge leaves two pieces of index 1/4
