@@ -4,8 +4,9 @@
 // field, which is locally meshable (checked: core/operations/meshability.h) and whose graph is the
 // box's twelve convex edges (index 1/4) and eight corners. The graph is written as graph JSON
 // (nodes typed from the tables) and, from the problem read back, as libSCOF; each file is read
-// back and merged, and the field written by `merge -o` is read back and its graph (frames, with
-// matchings derived from them) compared with the field's, edge by edge. Only boundary graphs are
+// back and merged, and the field written by `merge -o` is read back and its graph (the frames read
+// back, with the solver's matchings, which that format does not carry) compared with the field's,
+// edge by edge; the solved problem's indices are compared with the source field's. Only boundary graphs are
 // exercised: fields with interior arcs (random fields repaired to local meshability) need boundary
 // node types from the field, which this claim does not derive yet.
 #include <chrono>
@@ -103,7 +104,8 @@ HEXABLE_CLAIM(merge_field_graphs,
         continue;
       GraphCheck back;
       try {
-        back = verify_written_field(run.problem, write_field_vtk(run.problem.mesh, run.field.frames), what + " field.vtk");
+        back = verify_written_field(run.problem, write_field_vtk(run.problem.mesh, run.field.frames), what + " field.vtk",
+                                    run.field.matching);
       } catch (const Error& e) {
         v.fail(what + ": " + e.what());
         continue;

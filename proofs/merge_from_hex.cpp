@@ -88,11 +88,12 @@ HEXABLE_CLAIM(merge_from_hex,
     tets += in.problem.mesh.num_tets();
     singular += run.graph.singular_edges;
     branches += run.matchings.branches;
-    // The field as written (`merge -o`) and read back: its frames, matchings derived from them.
+    // The field as written (`merge -o`) and read back: its frames, with the solver's matchings
+    // (the VTK field format carries none).
     hexable::GraphCheck graph;
     try {
       graph = hexable::verify_written_field(run.problem, hexable::write_field_vtk(run.problem.mesh, run.field.frames),
-                                            name + " field.vtk");
+                                            name + " field.vtk", run.field.matching);
     } catch (const hexable::Error& e) {
       v.fail(name + ": " + e.what());
       continue;

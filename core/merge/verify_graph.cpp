@@ -39,23 +39,17 @@ GraphCheck verify_graph(const MergeProblem& p, const OctField& f, double toleran
 }
 
 GraphCheck verify_written_field(const MergeProblem& p, const std::string& text, const std::string& file,
-                                double tolerance) {
+                                const std::vector<Oct>& matchings, double tolerance) {
   std::istringstream in(text);
   TetMeshFile f = tet_mesh_from_vtk(io::read_vtk_legacy(in, file), file);
-  if (f.mesh.num_tets() != p.mesh.num_tets() || f.frames.size() != f.mesh.tets.size())
-    throw Error(file + ": " + std::to_string(f.mesh.num_tets()) + " tetrahedra with " + std::to_string(f.frames.size()) +
-                " frames read back, " + std::to_string(p.mesh.num_tets()) + " written");
-  MergeProblem q;
-  q.index4.assign(f.mesh.num_edges(), 0);
-  for (int e = 0; e < f.mesh.num_edges(); ++e) {
-    const int pe = find_edge(p.mesh, f.mesh.edges[e][0], f.mesh.edges[e][1]);
-    if (pe < 0) throw Error(file + ": " + edge_name(e) + " read back is no edge of the mesh written");
-    q.index4[e] = p.index4[pe];
-  }
-  q.mesh = std::move(f.mesh);
-  assign_alignment(q);
-  OctField field = field_from_frames(q.mesh, std::move(f.frames));
-  return verify_graph(q, field, tolerance);
+  if (f.mesh.tets != p.mesh.tets || f.mesh.num_vertices() != p.mesh.num_vertices() || f.frames.size() != f.mesh.tets.size())
+    throw Error(file + ": the mesh and frames read back are not the " + std::to_string(p.mesh.num_tets()) +
+                " tetrahedra written (" + std::to_string(f.mesh.num_tets()) + " tetrahedra, " +
+                std::to_string(f.frames.size()) + " frames)");
+  if (static_cast<int>(matchings.size()) != p.mesh.num_half_faces())
+    throw Error(file + ": " + std::to_string(matchings.size()) + " matchings for " +
+                std::to_string(p.mesh.num_half_faces()) + " half-faces");
+  return verify_graph(p, OctField{std::move(f.frames), matchings}, tolerance);
 }
 
 }  // namespace hexable

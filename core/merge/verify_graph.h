@@ -35,9 +35,11 @@ GraphCheck verify_graph(const MergeProblem& p, const OctField& f, double alignme
 std::string first_mismatch(const MergeProblem& p, const GraphCheck& g);
 
 // The same check on a field file read back (`text`, the legacy VTK of write_field_vtk, named
-// `file` in errors): its frames, with matchings derived from them (4.2), against p's graph.
-// Claims use it so that what is checked is what was written, not the solver's own report.
+// `file` in errors): its mesh must be p's, tetrahedron by tetrahedron; its frames are taken with
+// `matchings` (per half-face of p.mesh), which that file format does not carry -- frames of a
+// coarse mesh near singular arcs are too far apart for matchings derived from them (4.2) to
+// reproduce the solver's. Claims use it so that the frames checked are the ones written.
 GraphCheck verify_written_field(const MergeProblem& p, const std::string& text, const std::string& file,
-                                double alignment_tolerance_deg = 1e-3);
+                                const std::vector<Oct>& matchings, double alignment_tolerance_deg = 1e-3);
 
 }  // namespace hexable
