@@ -13,6 +13,8 @@
 #include "core/merge/graph_precheck.h"
 #include "core/merge/libscof.h"
 #include "core/merge/merge_pipeline.h"
+#include "core/mesh/generate/grid.h"
+#include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_fixtures.h"
 #include "core/topology/vertex_type_table.h"
 #include "core/util/error.h"
@@ -97,6 +99,17 @@ std::string map_lines(std::string text, std::pair<std::size_t, std::size_t> rang
   return text.replace(range.first, range.second - range.first, out);
 }
 
+// The message of the error reading `text` raises ("" and a test failure if it reads).
+std::string read_error(const std::string& text, const std::string& name) {
+  try {
+    read_libscof_text(text, name);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << name << ": read without error";
+  return "";
+}
+
 TEST(Libscof, Published_convention_cube_reads_and_merges) {
   const MergeProblem p = read_libscof_text(kuhn_text(), "kuhn_cube.ovm");
   ASSERT_EQ(p.mesh.num_tets(), 6);
@@ -129,16 +142,20 @@ TEST(Libscof, Published_convention_cube_reads_and_merges) {
   }
 }
 
-// The other reading of edge_valance (+1 = index +1/4) makes each cube corner a boundary node
-// with three -1/4 edges, which no table type has: the tables decide the convention.
+// The other reading of edge_valance (+1 = index +1/4) fails the tables where the cube can't
+// tell (its inside-out reading is a cube cavity, also feasible): at the outer corners of a
+// pillowed cell, three valence-5 edges and one valence-3 edge (signature (1, 3, 3)) would read as
+// three +1/4 and one -1/4, signature (3, 1, 1), no vertex type. The tables decide the convention.
 TEST(Libscof, Edge_valance_convention_is_the_one_the_tables_admit) {
-  const std::string text = kuhn_text();
+  const MergeProblem hex = merge_problem_from_hex(pillow(structured_grid(4, 4, 4), {21})).problem;
+  const std::string text = write_libscof(hex);
   const std::string flipped = map_lines(text, block(text, "edge_valance"), [](const std::string& v, int) {
-    return v == "-1" ? std::string("1") : v;
+    return v == "-1" ? std::string("1") : v == "1" ? std::string("-1") : v;
   });
+  EXPECT_TRUE(precheck_graph(read_libscof_text(text, "pillow.ovm"), table()).ok());
   const PrecheckResult bad = precheck_graph(read_libscof_text(flipped, "flipped.ovm"), table());
-  EXPECT_FALSE(bad.ok());
-  EXPECT_TRUE(std::any_of(bad.failures.begin(), bad.failures.end(), [](const PrecheckIssue& i) { return i.check == "node type"; }));
+  EXPECT_TRUE(std::any_of(bad.failures.begin(), bad.failures.end(), [](const PrecheckIssue& i) { return i.check == "node type"; }))
+      << bad.failures.size() << " failures";
 }
 
 TEST(Libscof, Mirrored_cells_read_and_a_cell_against_its_neighbours_is_named) {
@@ -160,12 +177,8 @@ TEST(Libscof, Mirrored_cells_read_and_a_cell_against_its_neighbours_is_named) {
   const MergeProblem m = read_libscof_text(mirrored, "mirrored.ovm");
   EXPECT_EQ(m.index4, read_libscof_text(text, "kuhn_cube.ovm").index4);
   const std::string one = map_lines(text, {first_cell, cells_end}, [&](const std::string& l, int k) { return k == 2 ? flip_cell(l) : l; });
-  try {
-    read_libscof_text(one, "one.ovm");
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("polyhedron"), std::string::npos) << e.what();
-  }
+  const std::string w = read_error(one, "one.ovm");
+  EXPECT_NE(w.find("polyhedron"), std::string::npos) << w;
 }
 
 // A path may list the half-face of the tetrahedron it leaves (OVM's walk) or of the one it
@@ -200,14 +213,9 @@ TEST(Libscof, Dual_paths_read_from_either_side_and_bad_steps_are_named) {
   EXPECT_TRUE(check_matchings(b, moved(in.problem.mesh, b.mesh, in.reference)).empty());
   // A step through a face the current tetrahedron does not have.
   const std::string bad = map_lines(text, paths, [&](const std::string& v, int k) { return k == 2 ? std::string("0") : v; });
-  try {
-    read_libscof_text(bad, "bad.ovm");
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    const std::string w = e.what();
-    EXPECT_NE(w.find("entry 0"), std::string::npos) << w;
-    EXPECT_NE(w.find("step 1"), std::string::npos) << w;
-  }
+  const std::string w = read_error(bad, "bad.ovm");
+  EXPECT_NE(w.find("entry 0"), std::string::npos) << w;
+  EXPECT_NE(w.find("step 1"), std::string::npos) << w;
 }
 
 TEST(Libscof, Trailing_junk_is_rejected_with_the_line) {
@@ -215,18 +223,13 @@ TEST(Libscof, Trailing_junk_is_rejected_with_the_line) {
   const std::string junk = map_lines(text, block(text, "edge_valance"), [](const std::string& v, int k) {
     return k == 3 ? v + "junk" : v;
   });
-  try {
-    read_libscof_text(junk, "junk.ovm");
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    const std::string w = e.what();
-    EXPECT_NE(w.find("junk.ovm:"), std::string::npos) << w;
-    EXPECT_NE(w.find("junk' is not an integer"), std::string::npos) << w;
-  }
+  const std::string w = read_error(junk, "junk.ovm");
+  EXPECT_NE(w.find("junk.ovm:"), std::string::npos) << w;
+  EXPECT_NE(w.find("junk' is not an integer"), std::string::npos) << w;
   const std::string angle = map_lines(text, block(text, "sector_angles"), [](const std::string& v, int k) {
     return k == 1 ? std::string("90.5x") : v;
   });
-  EXPECT_THROW(read_libscof_text(angle, "angle.ovm"), Error);
+  EXPECT_NE(read_error(angle, "angle.ovm").find("90.5x"), std::string::npos);
 }
 
 TEST(Libscof, Bad_values_are_located) {
@@ -237,12 +240,7 @@ TEST(Libscof, Bad_values_are_located) {
   bad.replace(at + 25, 1, "7");
   EXPECT_THROW(read_libscof_text(bad, "bad.ovm"), Error);
   std::string missing = text.substr(0, text.find("EProp"));
-  try {
-    read_libscof_text(missing, "missing.ovm");
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("edge_valance"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(read_error(missing, "missing.ovm").find("edge_valance"), std::string::npos);
 }
 
 }  // namespace

@@ -30,6 +30,10 @@ TEST(MergeCli, From_hex_then_libscof_gives_the_same_verified_result) {
   EXPECT_EQ(ja["splits"].get<int>(), 0);  // 24 tetrahedra per hexahedron meet the split conditions
   EXPECT_TRUE(ja["precheck"].empty()) << a.out;
   EXPECT_EQ(ja["eq_2_3"], "0");
+  for (const char* phase : {"read", "precheck", "splits", "matchings", "frames", "graph"}) {
+    ASSERT_TRUE(ja["seconds"].contains(phase)) << phase;
+    EXPECT_GE(ja["seconds"][phase].get<double>(), 0) << phase;
+  }
   const CliRun b = run("merge " + scof + " --json");
   ASSERT_EQ(b.status, 0) << b.text();
   const auto jb = nlohmann::json::parse(b.out);
@@ -51,6 +55,11 @@ TEST(MergeCli, Bad_inputs_are_errors) {
   const CliRun b = run("merge " + temp("missing.ovm"));
   EXPECT_NE(b.status, 0);
   EXPECT_NE(b.text().find("missing.ovm"), std::string::npos) << b.text();
+  for (const char* limit : {"-5", "0"}) {
+    const CliRun c = run("merge " + std::string(HEXABLE_DATA_DIR) + "/libscof/kuhn_cube.ovm --max-branches " + limit);
+    EXPECT_NE(c.status, 0) << limit;
+    EXPECT_NE(c.text().find("--max-branches"), std::string::npos) << c.text();
+  }
 }
 
 }  // namespace
