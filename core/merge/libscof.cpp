@@ -64,16 +64,18 @@ struct Writer {
         const int x = 2 * it->second + (fresh ? 0 : 1);
         cell.push_back(x);
         // My half-face of this face in t is the outward one, the OVM half-face x the inward:
-        // both belong to t, so a path step through it is x (the half-face of the cell left).
+        // both belong to t.
         for (int k = 0; k < 4; ++k)
           if (sorted_face(m.half_face_vertices(4 * t + k)) == sorted_face(v)) hf[4 * t + k] = x;
       }
       ovm.polyhedra.add(cell, 0);
     }
   }
+  // libSCOF's reader takes the cell of a path's last half-face as its end: each step lists the
+  // half-face of the tetrahedron entered (docs/formats.md, "libSCOF").
   void path(std::vector<std::string>& out, const std::vector<int>& pth) const {
     out.push_back(std::to_string(pth.size()));
-    for (int h : pth) out.push_back(std::to_string(hf[h]));
+    for (int h : pth) out.push_back(std::to_string(hf[p.mesh.opposite[h]]));
   }
 };
 
@@ -192,10 +194,10 @@ struct Tokens {
 };
 
 // A dual path as OVM half-face handles, turned into my half-faces. An OVM half-face belongs to
-// the polyhedron that lists it; the Readme does not say which of the two half-faces of a crossed
-// face a path lists, so both readings are tried: `entering` false lists the half-face of the
-// tetrahedron left (OVM's own walk: cell, its half-face, the cell of the opposite half-face),
-// true that of the tetrahedron entered.
+// the polyhedron that lists it. libSCOF's own reader ends a corner's paths at the cell of their
+// last half-face, so a step lists the half-face of the tetrahedron entered (`entering` true);
+// the Readme does not say so, and the other reading (the half-face of the tetrahedron left,
+// OVM's walk: cell, its half-face, the cell of the opposite half-face) is accepted too.
 struct PathReading {
   std::vector<int> path;
   int start = -1, end = -1;
@@ -256,7 +258,7 @@ struct PathReader {
   }
 };
 
-// The first consistent choice of readings (leaving before entering, path by path) whose paths
+// The first consistent choice of readings (entering before leaving, path by path) whose paths
 // start at a tetrahedron of their edge and end in one common tetrahedron; `ends` gives the
 // edge each path must end at (tangent continuity), -1 for a common tetrahedron.
 std::vector<PathReading> choose(const PathReader& pr, const std::vector<std::vector<long>>& paths,
@@ -269,7 +271,7 @@ std::vector<PathReading> choose(const PathReader& pr, const std::vector<std::vec
     int common = -1;
     for (std::size_t k = 0; ok && k < n; ++k) {
       if (paths[k].empty()) continue;
-      r[k] = pr.read(paths[k], -1, (mask >> k) & 1);
+      r[k] = pr.read(paths[k], -1, !((mask >> k) & 1));
       ok = r[k].error.empty() && tet_has(pr.m, r[k].start, start_edge[k][0]) &&
            tet_has(pr.m, r[k].start, start_edge[k][1]) && (common < 0 || r[k].end == common);
       if (ok) common = r[k].end;
@@ -284,7 +286,7 @@ std::vector<PathReading> choose(const PathReader& pr, const std::vector<std::vec
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (paths[k].empty()) continue;
-    const PathReading r = pr.read(paths[k], -1, false);
+    const PathReading r = pr.read(paths[k], -1, true);
     const std::string path = where + ", path " + std::to_string(k + 1);
     if (!r.error.empty()) throw Error(path + ": " + r.error);
     if (!tet_has(pr.m, r.start, start_edge[k][0]) || !tet_has(pr.m, r.start, start_edge[k][1]))
@@ -402,7 +404,7 @@ MergeProblem read_libscof_text(const std::string& text, const std::string& file)
         el.axis = static_cast<Dir>(a);
         el.target = static_cast<Dir>(b);
         if (el.tet < 0 || el.tet >= m.num_tets()) throw Error(st.where() + ": " + tet_name(el.tet) + " out of range");
-        const PathReading r = pr.read(pr.handles(st), el.tet, false);
+        const PathReading r = pr.read(pr.handles(st), el.tet, true);
         if (!r.error.empty())
           throw Error(st.where() + ": constraint " + std::to_string(i) + ", element " + std::to_string(k + 1) + ": " + r.error);
         el.path = r.path;
