@@ -163,10 +163,10 @@ TetMeshFile tet_mesh_from_medit(const io::Medit& medit, const std::string& file)
 // OpenVolumeMesh orders a tetrahedron's vertices from its half-faces: the cycle of the first,
 // then the vertex off it (TetrahedralMeshTopologyKernel::get_cell_vertices). Its kernel lists
 // the half-faces of a cell built from (v0 v1 v2 v3) as (v0 v1 v2), (v0 v2 v3), (v0 v3 v1),
-// (v1 v3 v2), so that order is the one the cell was built from, positively oriented in the
-// files seen (docs/formats.md). Orientation is taken from the half-faces, not the rounded
-// coordinates: a file whose cells are all mirrored is accepted, a cell inverted against the
-// others, or a half-face used twice, is an error naming the polyhedron.
+// (v1 v3 v2), so that order is the one the cell was built from (docs/formats.md). Orientation is
+// taken from the half-faces, not the rounded coordinates; the handedness of the file is that of
+// the majority of its cells: a file whose cells are all mirrored is accepted, a cell inverted
+// against the others, or a half-face used twice, is an error naming the polyhedron.
 TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
   TetMeshFile out;
   std::vector<std::array<int, 4>> tets;
