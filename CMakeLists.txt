@@ -37,6 +37,9 @@ set(HEXABLE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared")
 
 enable_testing()
 include(GoogleTest)
+# Everything ctest runs (each folder adds its executables), and nothing else: scripts/test.sh
+# builds this target, so a first run does not build the benchmarks.
+add_custom_target(ctest_targets)
 
 if(HEXABLE_FUZZ)
   # The library itself is instrumented for coverage; only fuzz targets get the libFuzzer main.

@@ -5,7 +5,7 @@
 
 #include "core/field/random_field.h"
 #include "core/field/singularity_graph.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 
 namespace {
@@ -18,7 +18,7 @@ struct Fixture {
 
 const Fixture& fixture() {
   static const Fixture f = [] {
-    const HexCells h = hex_grid(35, 35, 34, 0.2, 3);
+    const HexMesh h = jittered_grid(35, 35, 34, 0.2, 3);
     Fixture x{split_hexes(h.points, h.hexes), {}};
     x.field = field_from_frames(x.split.mesh, uniform_random_frames(x.split.mesh.num_tets(), 42));
     return x;

@@ -1,6 +1,6 @@
 // Benchmarks of chart merging (docs/performance.md): the matchings of a hex-induced input of
-// about 300k tetrahedra (target < 0.5 s), those of tet-split hex meshes (interior nodes), and the
-// eigen-relaxed frames of about 100k (target < 5 s).
+// about 300k tetrahedra, those of tet-split hex meshes (interior nodes), and the eigen-relaxed
+// frames of about 100k; the figures and their targets are in docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -9,7 +9,7 @@
 #include "core/merge/chart_merging.h"
 #include "core/merge/frames.h"
 #include "core/merge/from_hex.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 
 namespace {
 
@@ -17,7 +17,7 @@ const hexable::HexMergeInput& input(int n) {
   static std::map<int, hexable::HexMergeInput> cache;
   auto it = cache.find(n);
   if (it == cache.end()) {
-    const hexable::HexCells c = hexable::hex_grid(n, n, n, 0.2, 5);
+    const hexable::HexMesh c = hexable::jittered_grid(n, n, n, 0.2, 5);
     it = cache.emplace(n, hexable::merge_problem_from_hex({c.points, c.hexes})).first;
   }
   return it->second;

@@ -7,7 +7,7 @@
 #include <map>
 
 #include "core/field/random_field.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/operations/correction_driver.h"
 #include "core/operations/edge_collapse.h"
@@ -23,7 +23,7 @@ const HexSplit& grid(int n) {
   static std::map<int, HexSplit> cache;
   auto it = cache.find(n);
   if (it == cache.end()) {
-    const HexCells h = hex_grid(n, n, n, 0.2, 5);
+    const HexMesh h = jittered_grid(n, n, n, 0.2, 5);
     it = cache.emplace(n, split_hexes(h.points, h.hexes)).first;
   }
   return it->second;

@@ -8,6 +8,7 @@ foreach(src ${HEXABLE_FUZZ_TARGETS})
   add_executable(replay_${target} ${src} replay_main.cpp)
   target_link_libraries(replay_${target} PRIVATE hexable_cgal hexable_enumerate hexable_core)
   target_compile_definitions(replay_${target} PRIVATE HEXABLE_DATA_DIR="${HEXABLE_DATA_DIR}")
+  add_dependencies(ctest_targets replay_${target})
   add_test(NAME fuzz_replay.${target}
            COMMAND replay_${target} ${HEXABLE_DATA_DIR}/fuzz/${target})
   if(HEXABLE_FUZZ)

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/operations/correction_driver.h"
 #include "core/operations/edge_collapse.h"
@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace hexable;
   static const SignatureTable table = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
   static const TetMesh base = [] {
-    const HexCells h = hex_grid(2, 1, 1, 0.1, 3);
+    const HexMesh h = jittered_grid(2, 1, 1, 0.1, 3);
     TetMesh m = split_hexes(h.points, h.hexes).mesh;
     m.tags.vertex.assign(m.num_vertices(), -1);
     m.tags.edge.assign(m.num_edges(), -1);

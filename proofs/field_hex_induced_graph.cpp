@@ -14,7 +14,8 @@
 #include "core/cgal/random_hex_mesh.h"
 #include "core/field/singularity_graph.h"
 #include "core/mesh/hex_analysis.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/util/error.h"
 #include "core/util/rational.h"
@@ -141,10 +142,10 @@ HEXABLE_CLAIM(field_hex_induced_graph,
   std::vector<RandomHexMesh> fixed;
   for (int val = 3; val <= 7; ++val)
     for (int layers = 1; layers <= 2; ++layers) {
-      const HexCells c = hex_edge_fan(val, layers);
+      const HexMesh c = hex_edge_fan(val, layers);
       fixed.push_back({{c.points, c.hexes}, "edge fan of valence " + std::to_string(val) + ", " + std::to_string(layers) + " layers"});
     }
-  const HexCells grid = hex_grid(3, 3, 2, 0.25, ctx.seed);
+  const HexMesh grid = jittered_grid(3, 3, 2, 0.25, ctx.seed);
   fixed.push_back({{grid.points, grid.hexes}, "jittered 3x3x2 grid"});
   const int kRandom = 300;
   for (int i = 0; i < kRandom + static_cast<int>(fixed.size()); ++i) {

@@ -1,5 +1,7 @@
 // closest() is right-equivariant, closest(R g) = closest(R) g, so matchings derived from frames
 // do not depend on which of the 24 equivalent quaternions represents a frame (thesis 4.2).
+#include <set>
+
 #include "core/group/octahedral.h"
 #include "core/util/random.h"
 #include "proofs/harness/claim.h"
@@ -10,10 +12,12 @@ HEXABLE_CLAIM(group_closest_equivariance,
               "thesis 4.2 (matchings from frames)", true) {
   using hexable::Oct;
   hexable::Rng rng(ctx.seed);
+  std::set<int> reached;
   for (int s = 0; s < 2000; ++s) {
     const auto q = hexable::random_unit_quaternion(rng);
     const auto r = hexable::quat_to_matrix(q);
     const Oct c = hexable::closest(r);
+    reached.insert(c.id());
     v.check(hexable::closest(q) == c, "sample " + std::to_string(s) + ": matrix and quaternion disagree");
     for (int i = 0; i < 24; ++i) {
       const Oct g = Oct::from_id(i);
@@ -25,4 +29,7 @@ HEXABLE_CLAIM(group_closest_equivariance,
               "sample " + std::to_string(s) + ", " + g.name() + ": not equivariant");
     }
   }
+  // The samples must reach every closest element, so each of the 24 cells of the rotation group
+  // is exercised (2000 uniform samples miss one with probability below 1e-30).
+  v.floor(static_cast<std::int64_t>(reached.size()), 24, "of the 24 elements reached as closest(R)");
 }

@@ -9,6 +9,11 @@
 #include "core/mesh/hex_analysis.h"
 #include "proofs/harness/claim.h"
 
+namespace {
+constexpr int kMeshes = 400;
+constexpr int kMinSingularMeshes = 100;
+}  // namespace
+
 HEXABLE_CLAIM(hex_hopf_poincare,
               "Eq. 2.3 sums to exactly 0 and eq. 2.4 equals the Euler characteristic of every "
               "boundary component, on 400 random hex meshes with manifold vertex links",
@@ -16,8 +21,8 @@ HEXABLE_CLAIM(hex_hopf_poincare,
   hexable::Rng rng(ctx.seed);
   std::map<int, long> interior_valences;
   long hexes = 0, nodes = 0, open_arcs = 0, closed_arcs = 0, components = 0;
-  int largest = 0, pillows = 0, failed_pillows = 0;
-  for (int s = 0; s < 400; ++s) {
+  int largest = 0, pillows = 0, failed_pillows = 0, singular_meshes = 0;
+  for (int s = 0; s < kMeshes; ++s) {
     const std::uint64_t mesh_seed = rng.fork();
     hexable::Rng mesh_rng(mesh_seed);
     const auto r = hexable::random_hex_mesh(mesh_rng);
@@ -39,8 +44,17 @@ HEXABLE_CLAIM(hex_hopf_poincare,
     open_arcs += a.graph.num_open_arcs();
     closed_arcs += a.graph.num_closed_arcs();
     components += static_cast<long>(a.quad_hopf_poincare.size());
-    for (const auto& [val, n] : a.interior_edge_valence) interior_valences[val] += n;
+    bool singular = false;
+    for (const auto& [val, n] : a.interior_edge_valence) {
+      interior_valences[val] += n;
+      singular |= val != 4;
+    }
+    singular_meshes += singular;
   }
+  // Grids alone satisfy eq. 2.3 with corner terms only; the claim is about interior singular
+  // edges and nodes, so enough meshes must have them, and every mesh a boundary to check eq. 2.4.
+  v.floor(singular_meshes, kMinSingularMeshes, "meshes with an interior singular edge");
+  v.floor(components, kMeshes, "boundary components checked by eq. 2.4");
   v.note("400 meshes, " + std::to_string(hexes) + " hexahedra (largest " + std::to_string(largest) + "), " +
          std::to_string(nodes) + " singular nodes, " + std::to_string(open_arcs) + " open and " +
          std::to_string(closed_arcs) + " closed arcs, " + std::to_string(components) + " boundary components");

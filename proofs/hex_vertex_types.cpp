@@ -34,7 +34,9 @@ HEXABLE_CLAIM(hex_vertex_types,
       ++(in ? within : outside);
     }
   }
-  v.note(std::to_string(within) + " vertices within the bounds, " + std::to_string(outside) + " outside");
+  // Both answers must be exercised: classified vertices, and vertices the bounds exclude.
+  v.floor(within, 30000, "vertices within the bounds classified");
+  v.floor(outside, 1500, "vertices outside the bounds left unclassified");
   std::string types;
   int chiral = 0;
   for (const auto& [id, n] : seen) {

@@ -99,7 +99,7 @@ HEXABLE_CLAIM(vertex_theorem1_moves,
   const auto within6 = explore(6, 14);
   v.note("links reachable: " + std::to_string(within5.size()) + " with valences <= 5, " +
          std::to_string(within6.size()) + " with valences <= 6 and <= 14 vertices");
-  int need6 = 0;
+  std::string need6;
   for (const auto& e : table.interior().types) {
     const LinkCode code = code_of(e.link());
     const bool in5 = within5.count(code) > 0, in6 = within6.count(code) > 0;
@@ -112,12 +112,16 @@ HEXABLE_CLAIM(vertex_theorem1_moves,
       v.note(e.id + " " + describe(e.link()) + ": " + std::to_string(len5) + " moves within 3..5: " + p5 +
              (len6 < len5 ? "; " + std::to_string(len6) + " moves with valence 6: " + p6 : ""));
     } else {
-      ++need6;
+      need6 += (need6.empty() ? "" : " ") + e.id;
       v.note(e.id + " " + describe(e.link()) + ": NOT reachable within valences 3..5; " + std::to_string(len6) +
              " moves through valence 6: " + p6);
     }
   }
-  v.note(std::to_string(need6) + " of 11 types need an intermediate valence-6 link");
+  // Within valences 3..5 the moves reach 9 of the 11 types; exactly I08 [3^2 5^6] and the
+  // icosahedron I11 [5^12] need a valence-6 step (as the claim's statement in the README says).
+  v.check(need6 == "I08 I11", "the types that need an intermediate valence-6 link are '" + need6 +
+                                  "', not I08 and the icosahedron I11");
+  v.note("types that need an intermediate valence-6 link: " + need6);
 
   // Reading "edge split" instead as the inverse of a collapse (a vertex split), the moves are
   // the collapse graph's edges taken both ways; within valences 3..5 its vertices are the 11

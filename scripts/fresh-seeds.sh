@@ -4,7 +4,7 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HEXABLE_BUILD_DIR:-$ROOT/build}"
-[ "${1:-}" = "--no-build" ] || "$ROOT/scripts/build.sh" >&2
+[ "${1:-}" = "--no-build" ] || "$ROOT/scripts/build.sh" hexable hexable_tests >&2
 RC_SEED=$(od -An -N4 -tu4 /dev/urandom | tr -d ' ')
 CLAIM_SEED=$(od -An -N4 -tu4 /dev/urandom | tr -d ' ')
 echo "fresh seeds: rapidcheck seed=$RC_SEED, claims --seed $CLAIM_SEED"

@@ -3,6 +3,6 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HEXABLE_BUILD_DIR:-$ROOT/build}"
-"$ROOT/scripts/build.sh"
+"$ROOT/scripts/build.sh" ctest_targets
 cd "$BUILD"
 exec ctest --output-on-failure -j "$(nproc)" "$@"

@@ -3,5 +3,5 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HEXABLE_BUILD_DIR:-$ROOT/build}"
-"$ROOT/scripts/build.sh" >&2
+"$ROOT/scripts/build.sh" hexable >&2
 exec "$BUILD/hexable" verify "$@"

@@ -6,6 +6,7 @@ target_compile_definitions(hexable_tests PRIVATE
   HEXABLE_DATA_DIR="${HEXABLE_DATA_DIR}" HEXABLE_SHARED_DIR="${HEXABLE_SHARED_DIR}"
   HEXABLE_BINARY="$<TARGET_FILE:hexable>")
 add_dependencies(hexable_tests hexable)
+add_dependencies(ctest_targets hexable_tests)
 gtest_discover_tests(hexable_tests DISCOVERY_TIMEOUT 60)
 
 # `cmake --build build --target fresh_seeds`: property tests and sampling claims with new seeds.

@@ -5,6 +5,7 @@ target_compile_definitions(hexable PRIVATE
   HEXABLE_DATA_DIR="${HEXABLE_DATA_DIR}" HEXABLE_VERSION="${PROJECT_VERSION}")
 # The executable sits at the top of the build folder: build/hexable.
 set_target_properties(hexable PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(ctest_targets hexable)
 
 add_test(NAME cli.help COMMAND hexable --help)
 add_test(NAME cli.group_json COMMAND hexable group --json)

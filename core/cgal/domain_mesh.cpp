@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "core/mesh/tet_mesh.h"  // kTetFace: the outward faces of a positive tet
@@ -62,10 +63,21 @@ SimpleDomain parse_simple_domain(const std::string& name) {
 
 const char* domain_name(SimpleDomain d) { return d == SimpleDomain::ball ? "ball" : "torus"; }
 
+double estimated_tet_count(SimpleDomain domain, double cell_size) {
+  const double volume = domain == SimpleDomain::ball ? 4 * M_PI / 3 : 2 * M_PI * M_PI * 1.0 * 0.4 * 0.4;
+  return 4.5 * volume / (cell_size * cell_size * cell_size);
+}
+
 TetSoup mesh_simple_domain(SimpleDomain domain, const DomainMeshOptions& options) {
   const double h = options.cell_size;
   if (!std::isfinite(h) || h <= 0 || h > 10)
     throw Error("cell size must be a number in (0, 10], got " + std::to_string(h));
+  if (const double n = estimated_tet_count(domain, h); !(n <= options.max_tets)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "cell size %g gives about %.2g tetrahedra for the %s, above the limit %.3g "
+                  "(raise it with --max-tets)", h, n, domain_name(domain), options.max_tets);
+    throw Error(buf);
+  }
   // Mesh_3 draws its random choices from CGAL's default generator: seeding it makes the mesh
   // reproducible (the refinement itself runs sequentially).
   CGAL::get_default_random() = CGAL::Random(static_cast<unsigned int>(options.seed));

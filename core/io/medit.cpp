@@ -47,8 +47,7 @@ const MeditElements* Medit::find(const std::string& keyword) const {
 }
 
 Medit read_medit(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error(path + ": cannot open file");
+  std::ifstream f = open_input(path);
   return read_medit(f, path);
 }
 
@@ -75,7 +74,7 @@ Medit read_medit(std::istream& in, const std::string& file_name) {
         std::array<double, 3> p{};
         for (int c = 0; c < m.dimension; ++c) p[c] = ts.real("a vertex coordinate");
         m.vertices.push_back(p);
-        m.vertex_refs.push_back(static_cast<int>(ts.integer("a vertex reference")));
+        m.vertex_refs.push_back(ts.int32("a vertex reference"));
       }
     } else if (const int nodes = medit_nodes_per_element(key); nodes > 0) {
       if (!have_vertices) ts.fail(key + " before Vertices");
@@ -88,7 +87,7 @@ Medit read_medit(std::istream& in, const std::string& file_name) {
           s.ids.push_back(vertex_id(ts, nv, what));
           if (k == 0) s.lines.push_back(ts.line());
         }
-        s.refs.push_back(static_cast<int>(ts.integer("an element reference")));
+        s.refs.push_back(ts.int32("an element reference"));
       }
       m.sections.push_back(std::move(s));
     } else if (starts_keyword(key)) {

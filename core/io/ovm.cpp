@@ -76,8 +76,7 @@ std::string quoted_name(TextReader& ts) {
 }  // namespace
 
 Ovm read_ovm(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error(path + ": cannot open file");
+  std::ifstream f = open_input(path);
   return read_ovm(f, path);
 }
 

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -18,9 +19,14 @@ TextReader::TextReader(std::istream& in, std::string file_name) : file_(std::mov
   buffer_ = ss.str();
 }
 
-TextReader TextReader::open(const std::string& path) {
+std::ifstream open_input(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw Error(path + ": cannot open file");
+  return f;
+}
+
+TextReader TextReader::open(const std::string& path) {
+  std::ifstream f = open_input(path);
   return TextReader(f, path);
 }
 
@@ -89,7 +95,17 @@ bool TextReader::is_integer(const std::string& t) {
 long long TextReader::integer(const char* what) {
   const std::string t = token(what);
   if (!is_integer(t)) fail(std::string("expected ") + what + " (an integer), found '" + t + "'");
-  return std::strtoll(t.c_str(), nullptr, 10);
+  errno = 0;
+  const long long v = std::strtoll(t.c_str(), nullptr, 10);
+  if (errno == ERANGE) fail(std::string(what) + " " + t + " does not fit in 64 bits");
+  return v;
+}
+
+int TextReader::int32(const char* what) {
+  const long long v = integer(what);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    fail(std::string(what) + " " + std::to_string(v) + " does not fit in 32 bits");
+  return static_cast<int>(v);
 }
 
 long long TextReader::count(const char* what) {

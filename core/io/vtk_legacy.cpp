@@ -146,7 +146,7 @@ class Parser {
     const long long n = ts_.count("the number of cell types");
     if (n != cells_declared_)
       ts_.fail("CELL_TYPES " + std::to_string(n) + " does not match CELLS " + std::to_string(std::max(0ll, cells_declared_)));
-    for (long long c = 0; c < n; ++c) out_.cell_types.push_back(static_cast<int>(ts_.integer("a cell type")));
+    for (long long c = 0; c < n; ++c) out_.cell_types.push_back(ts_.int32("a cell type"));
   }
 
   void attribute(const std::string& key) {
@@ -244,8 +244,7 @@ const VtkArray* VtkLegacy::find_cell_data(const std::string& name) const { retur
 const VtkArray* VtkLegacy::find_point_data(const std::string& name) const { return find_array(point_data, name); }
 
 VtkLegacy read_vtk_legacy(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error(path + ": cannot open file");
+  std::ifstream f = open_input(path);
   return read_vtk_legacy(f, path);
 }
 

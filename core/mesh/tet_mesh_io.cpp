@@ -15,7 +15,17 @@ namespace hexable {
 
 namespace {
 
-std::vector<Vec3> to_points(const std::vector<std::array<double, 3>>& p) { return {p.begin(), p.end()}; }
+// Every point of a file must be finite, used by a tetrahedron or not: NaN would break the
+// ordering that merges repeated points (not a strict weak order), and a NaN the mesh does not
+// use is still a damaged file (docs/formats.md, "Tet meshes and octahedral fields").
+std::vector<Vec3> finite_points(const std::vector<std::array<double, 3>>& p, const std::string& file) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (double x : p[i])
+      if (!std::isfinite(x))
+        throw Error(file + ": point " + vert_name(static_cast<int>(i)) +
+                    " (counting from 0) has a coordinate that is not finite");
+  return {p.begin(), p.end()};
+}
 
 // Some gmsh meshes repeat a node (two ids, identical coordinates), which cuts the tetrahedra
 // around it apart. Each repeated point maps to its first id; the copies stay, unused.
@@ -78,7 +88,7 @@ TetMeshFile tet_mesh_from_vtk(const io::VtkLegacy& vtk, const std::string& file)
   if (frame && frame->components != 4)
     throw Error(file + ": cell array 'frame' has " + std::to_string(frame->components) +
                 " components (expected 4: w x y z)");
-  const std::vector<Vec3> points = to_points(vtk.points);
+  const std::vector<Vec3> points = finite_points(vtk.points, file);
   const std::vector<int> to = merge_repeated_points(points, file, out.warnings);
   int skipped = 0, first_skipped = -1;
   auto where = [&](int c) {
@@ -127,7 +137,7 @@ TetMeshFile tet_mesh_from_medit(const io::Medit& medit, const std::string& file)
   const io::MeditElements* tet = medit.find("Tetrahedra");
   if (!tet || tet->size() == 0) throw Error(file + ": no Tetrahedra section");
   std::vector<std::array<int, 4>> tets;
-  const std::vector<Vec3> points = to_points(medit.vertices);
+  const std::vector<Vec3> points = finite_points(medit.vertices, file);
   const std::vector<int> to = merge_repeated_points(points, file, out.warnings);
   for (int i = 0; i < tet->size(); ++i) {
     const auto e = tet->element(i);
@@ -163,7 +173,7 @@ TetMeshFile tet_mesh_from_medit(const io::Medit& medit, const std::string& file)
 TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
   TetMeshFile out;
   std::vector<std::array<int, 4>> tets;
-  const auto points = to_points(ovm.vertices);
+  const auto points = finite_points(ovm.vertices, file);
   for (int c = 0; c < ovm.polyhedra.size(); ++c) {
     const auto hfs = ovm.polyhedra[c];
     const std::string where = file + ":" + std::to_string(ovm.polyhedra.lines[c]) + ": polyhedron " + std::to_string(c);

@@ -9,8 +9,8 @@
 //  2. e0 of index -1/4 and a feature edge e1 at v leaving along the same axis (Fig. 7.11b);
 //  3. e0 and another singular edge e1 of index -1/4 leaving v along the same axis (Fig. 7.11c).
 // The thesis also asks, for types 2 and 3, that the orthogonal feature-feature sectors be quad
-// sectors; feature-feature sectors at vertices are not computed here (step (2) is not
-// implemented), so that condition is not checked: the detection may over-report there.
+// sectors; this detection does not check that condition (the sectors and their valences are
+// step (2)'s, feature_polar.h, which runs before this step), so it may over-report there.
 // Repair: the thesis unzips a guiding arc A1 found by marching along e0's axis on the feature
 // surface (type 2) or in the volume (type 3) and then detaches the zipper node this leaves at v.
 // That marching is not implemented; repair_constrained_polar instead twists one triangle at v

@@ -6,8 +6,8 @@
 // chiral link from its mirror image, reading the link's orientation as given: the orientation
 // of the link triangles must be the one induced by the hex mesh's orientation.
 //
-// classify() is const and keeps no state, so threads may share one table. It costs about
-// 0.2 us for a regular vertex and 0.7 us on average over all types (docs/performance.md).
+// classify() is const and keeps no state, so threads may share one table; it is a hash lookup
+// of the link's canonical code, cheap enough to call per vertex (docs/performance.md).
 #pragma once
 #include <array>
 #include <optional>

@@ -20,6 +20,12 @@ bool Verdict::check(bool ok, const std::string& what_failed) {
   return ok;
 }
 
+bool Verdict::floor(std::int64_t exercised, std::int64_t minimum, const std::string& what) {
+  note(std::to_string(exercised) + " " + what + " (floor " + std::to_string(minimum) + ")");
+  return check(exercised >= minimum, "only " + std::to_string(exercised) + " " + what + ", below the floor of " +
+                                         std::to_string(minimum));
+}
+
 ClaimRegistrar::ClaimRegistrar(const Claim& c) {
   auto& r = registry();
   for (const auto& other : r)

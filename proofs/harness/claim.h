@@ -24,6 +24,9 @@ class Verdict {
   void note(const std::string& line) { notes_.push_back(line); }
   void fail(const std::string& why) { check(false, why); }
   void add_cases(std::int64_t n) { cases_ += n; }  // for cases checked in bulk by exact code
+  // A sampling claim's floor: fails unless at least `minimum` of its samples really exercised
+  // `what` (a claim that filters or skips cases must not pass on too few), and notes the count.
+  bool floor(std::int64_t exercised, std::int64_t minimum, const std::string& what);
 
   std::int64_t cases() const { return cases_; }
   std::int64_t failed_cases() const { return failed_; }

@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "core/util/error.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/error_of.h"
 
 namespace {
 // Euler characteristic of the boundary surface: V - E + F over the boundary triangles.
@@ -53,4 +56,27 @@ TEST(DomainMesh, RejectsBadCellSizesAndDomains) {
   EXPECT_THROW(hexable::mesh_simple_domain(hexable::SimpleDomain::ball, {NAN, 1}), hexable::Error);
   EXPECT_THROW(hexable::mesh_simple_domain(hexable::SimpleDomain::ball, {-1, 1}), hexable::Error);
   EXPECT_THROW(hexable::parse_simple_domain("cube"), hexable::Error);
+}
+
+TEST(DomainMesh, EstimatedTetCountIsCloseAndBoundsTheSize) {
+  using hexable::SimpleDomain;
+  for (const auto [domain, h] : {std::pair{SimpleDomain::ball, 0.2}, std::pair{SimpleDomain::torus, 0.15}}) {
+    const double n = static_cast<double>(hexable::mesh_simple_domain(domain, {h, 1}).tets.size());
+    EXPECT_NEAR(hexable::estimated_tet_count(domain, h) / n, 1.0, 0.15) << hexable::domain_name(domain) << " " << n;
+  }
+  EXPECT_EQ(hexable::testing::error_of([] { hexable::mesh_simple_domain(SimpleDomain::ball, {1e-4, 1}); }),
+            "cell size 0.0001 gives about 1.9e+13 tetrahedra for the ball, above the limit 1e+07 (raise it with --max-tets)");
+  EXPECT_THROW(hexable::mesh_simple_domain(SimpleDomain::ball, {0.2, 1, 1000}), hexable::Error);
+  EXPECT_EQ(hexable::mesh_simple_domain(SimpleDomain::ball, {0.2, 1, 3000}).tets,
+            hexable::mesh_simple_domain(SimpleDomain::ball, {0.2, 1}).tets);
+}
+
+TEST(DomainMesh, CliRefusesATetCountAboveTheLimit) {
+  const auto out = hexable::test::scratch_dir() / "ball.vtk";
+  const auto r = hexable::test::run_hexable("mesh ball --cell-size 1e-4 -o " + out.string());
+  EXPECT_EQ(r.status, 1) << r.text();
+  EXPECT_NE(r.err.find("above the limit 1e+07 (raise it with --max-tets)"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(hexable::test::run_hexable("mesh ball --cell-size 0.3 --max-tets 100 -o " + out.string()).status, 1);
+  EXPECT_EQ(hexable::test::run_hexable("mesh ball --cell-size 0.3 --max-tets 1000 -o " + out.string()).status, 0);
 }

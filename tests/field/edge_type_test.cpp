@@ -10,14 +10,15 @@
 #include "core/field/random_field.h"
 
 #include "core/field/oct_field.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 
 using namespace hexable;
 
 namespace {
 // Hex valence of every hex edge (number of hexahedra around it), keyed by sorted vertex pair.
-std::map<std::pair<int, int>, int> hex_edge_valence(const HexCells& h) {
+std::map<std::pair<int, int>, int> hex_edge_valence(const HexMesh& h) {
   constexpr int kHexEdge[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                                    {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   std::map<std::pair<int, int>, int> val;
@@ -31,7 +32,7 @@ std::map<std::pair<int, int>, int> hex_edge_valence(const HexCells& h) {
 }
 
 // Checks every tet edge of the split: hex edges get the hex index, all others are regular.
-void expect_hex_indices(const HexCells& h) {
+void expect_hex_indices(const HexMesh& h) {
   const HexSplit s = split_hexes(h.points, h.hexes);
   validate(s.mesh);
   const OctField f = field_from_frames(s.mesh, s.frames);
@@ -50,7 +51,7 @@ void expect_hex_indices(const HexCells& h) {
 }
 }  // namespace
 
-TEST(EdgeType, HexInducedGridIsRegularInsideConvexOnEdges) { expect_hex_indices(hex_grid(3, 2, 2, 0.15, 3)); }
+TEST(EdgeType, HexInducedGridIsRegularInsideConvexOnEdges) { expect_hex_indices(jittered_grid(3, 2, 2, 0.15, 3)); }
 
 TEST(EdgeType, HexInducedEdgeFansGiveValenceIndex) {
   for (int v = 3; v <= 7; ++v) {
@@ -60,7 +61,7 @@ TEST(EdgeType, HexInducedEdgeFansGiveValenceIndex) {
 }
 
 TEST(EdgeType, AdmissibleAxisIsAlongTheEdge) {
-  const HexCells h = hex_edge_fan(5, 1);
+  const HexMesh h = hex_edge_fan(5, 1);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const OctField f = field_from_frames(s.mesh, s.frames);
   const int e = find_edge(s.mesh, 0, 11);  // centre of level 0 to centre of level 1
@@ -73,7 +74,7 @@ TEST(EdgeType, AdmissibleAxisIsAlongTheEdge) {
 }
 
 TEST(EdgeType, CombinatorialMatchingsAgreeWithDerivedOnMildMeshes) {
-  for (const HexCells& h : {hex_grid(2, 2, 2, 0.2, 8), hex_edge_fan(3, 2), hex_edge_fan(7, 1)}) {
+  for (const HexMesh& h : {jittered_grid(2, 2, 2, 0.2, 8), hex_edge_fan(3, 2), hex_edge_fan(7, 1)}) {
     const HexSplit s = split_hexes(h.points, h.hexes);
     const OctField derived = field_from_frames(s.mesh, s.frames);
     OctField given{s.frames, s.matching};
@@ -83,7 +84,7 @@ TEST(EdgeType, CombinatorialMatchingsAgreeWithDerivedOnMildMeshes) {
 }
 
 TEST(EdgeType, SameResultForAnyThreadCount) {
-  const HexCells h = hex_grid(4, 3, 3, 0.2, 6);
+  const HexMesh h = jittered_grid(4, 3, 3, 0.2, 6);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const OctField f = field_from_frames(s.mesh, uniform_random_frames(s.mesh.num_tets(), 17));
   const int before = omp_get_max_threads();

@@ -6,10 +6,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/shared_data.h"
 
 using namespace hexable;
 
@@ -20,7 +22,7 @@ std::string temp(const std::string& name) { return (hexable::test::scratch_dir()
 }  // namespace
 
 TEST(FieldCli, HexInducedFileReproducesTheHexGraph) {
-  const HexCells h = hex_edge_fan(5, 2);
+  const HexMesh h = hex_edge_fan(5, 2);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const std::string path = temp("fan5.vtk");
   std::ofstream(path) << write_field_vtk(s.mesh, s.frames);
@@ -39,8 +41,7 @@ TEST(FieldCli, HexInducedFileReproducesTheHexGraph) {
 }
 
 TEST(FieldCli, RandomFieldOnHexMePrintsSeedAndKeys) {
-  const std::string mesh = std::string(HEXABLE_SHARED_DIR) + "/data/hexme/meshes/s01c_cube.vtk";
-  if (!std::ifstream(mesh)) GTEST_SKIP() << "shared HexMe meshes absent";
+  const std::string mesh = hexable::test::shared_file("data/hexme/meshes/s01c_cube.vtk");
   const CliRun r = run("field " + mesh + " --random 5 --json");
   ASSERT_EQ(r.status, 0) << r.text();
   const auto j = nlohmann::json::parse(r.out);
@@ -53,7 +54,7 @@ TEST(FieldCli, RandomFieldOnHexMePrintsSeedAndKeys) {
 }
 
 TEST(FieldCli, MissingFramesAndOverwriteAreErrors) {
-  const HexCells h = hex_grid(1, 1, 1);
+  const HexMesh h = structured_grid(1, 1, 1);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const std::string path = temp("plain.vtk");
   std::ofstream(path) << write_field_vtk(s.mesh, s.frames);

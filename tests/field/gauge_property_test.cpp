@@ -9,7 +9,8 @@
 #include "core/field/oct_field.h"
 #include "core/field/random_field.h"
 #include "core/field/singularity_graph.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/util/random.h"
 
@@ -25,8 +26,8 @@ struct Case {
 Case random_case(std::uint64_t seed) {
   Rng rng(seed);
   const int shape = rng.below(3);
-  const HexCells h = shape == 0 ? hex_edge_fan(3 + rng.below(5), 1 + rng.below(2))
-                                : hex_grid(1 + rng.below(3), 1 + rng.below(3), 1 + rng.below(2), 0.2, rng.fork());
+  const HexMesh h = shape == 0 ? hex_edge_fan(3 + rng.below(5), 1 + rng.below(2))
+                                : jittered_grid(1 + rng.below(3), 1 + rng.below(3), 1 + rng.below(2), 0.2, rng.fork());
   Case c{split_hexes(h.points, h.hexes), {}};
   std::vector<Quat> frames;
   switch (rng.below(3)) {

@@ -10,7 +10,7 @@
 
 #include "core/field/random_field.h"
 #include "core/field/singularity_graph.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/util/random.h"
 
@@ -44,7 +44,7 @@ Summary summarise(const TetMesh& m, const OctField& f) {
 RC_GTEST_PROP(FieldNumbering, Field_graph_is_independent_of_tet_numbering, ()) {
   const int n = *rc::gen::inRange(1, 4);
   const std::uint64_t seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
-  const HexCells h = hex_grid(n, n, n + 1, 0.2, seed);
+  const HexMesh h = jittered_grid(n, n, n + 1, 0.2, seed);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const bool smooth = *rc::gen::arbitrary<bool>();
   const auto frames = smooth ? smooth_random_frames(s.mesh, seed) : uniform_random_frames(s.mesh.num_tets(), seed);

@@ -7,13 +7,14 @@
 #include <cmath>
 
 #include "core/field/oct_field.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 
 using namespace hexable;
 
 namespace {
-FieldGraph graph_of(const HexCells& h) {
+FieldGraph graph_of(const HexMesh& h) {
   const HexSplit s = split_hexes(h.points, h.hexes);
   return field_singularity_graph(s.mesh, field_from_frames(s.mesh, s.frames));
 }
@@ -47,7 +48,7 @@ TEST(FieldGraph, EdgeFanHasOneInteriorArcAndCornerArcs) {
 }
 
 TEST(FieldGraph, GridHasOnlyBoundaryArcs) {
-  const FieldGraph g = graph_of(hex_grid(2, 3, 2, 0.2, 9));
+  const FieldGraph g = graph_of(jittered_grid(2, 3, 2, 0.2, 9));
   EXPECT_EQ(g.arcs.size(), 12u);  // the 12 edges of the box
   EXPECT_EQ(g.nodes.size(), 8u);  // its corners
   for (const FieldArc& a : g.arcs) EXPECT_TRUE(a.boundary && a.index4 == 1);
@@ -79,7 +80,7 @@ int vertex_at(const TetMesh& m, Vec3 p) {
 }
 
 CutField cut_field(const std::vector<std::array<Vec3, 3>>& faces, Oct r) {
-  const HexCells h = hex_grid(1, 1, 1);
+  const HexMesh h = structured_grid(1, 1, 1);
   CutField c{split_hexes(h.points, h.hexes), {}};
   const TetMesh& m = c.split.mesh;
   c.field = field_from_frames(m, std::vector<Quat>(m.num_tets(), Quat{1, 0, 0, 0}));

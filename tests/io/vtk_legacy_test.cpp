@@ -7,6 +7,7 @@
 
 #include "core/util/error.h"
 #include "tests/support/error_of.h"
+#include "tests/support/shared_data.h"
 
 namespace {
 
@@ -95,8 +96,7 @@ TEST(VtkLegacy, WriteThenReadGivesTheSameData) {
 }
 
 TEST(VtkLegacy, ReadsAHexMeTetMesh) {
-  const std::string path = std::string(HEXABLE_SHARED_DIR) + "/data/hexme/meshes/n01c_cross_cyls_sr.vtk";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared HexMe meshes not present: " << path;
+  const std::string path = hexable::test::shared_file("data/hexme/meshes/n01c_cross_cyls_sr.vtk");
   const auto v = read_vtk_legacy(path);
   EXPECT_EQ(v.points.size(), 667u);
   EXPECT_EQ(v.num_cells(), 3411);

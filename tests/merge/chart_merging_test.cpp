@@ -10,7 +10,7 @@
 #include "core/merge/verify_graph.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -29,7 +29,7 @@ HexMesh pillowed(int cells) {
 }
 
 HexMesh edge_fan(int valence, int layers) {
-  const HexCells c = hex_edge_fan(valence, layers);
+  const HexMesh c = hex_edge_fan(valence, layers);
   return {c.points, c.hexes};
 }
 

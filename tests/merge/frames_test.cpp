@@ -6,13 +6,13 @@
 
 #include "core/merge/from_hex.h"
 #include "core/merge/merge_pipeline.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
 
 namespace hexable {
 namespace {
 
 HexMesh edge_fan(int valence, int layers) {
-  const HexCells c = hex_edge_fan(valence, layers);
+  const HexMesh c = hex_edge_fan(valence, layers);
   return {c.points, c.hexes};
 }
 

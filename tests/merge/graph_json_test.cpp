@@ -12,7 +12,8 @@
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_mesh_io.h"
 #include "core/mesh/singularity_graph.h"
 #include "core/util/error.h"
@@ -43,11 +44,11 @@ Case small_case(std::uint64_t seed) {
   Rng r(seed);
   if (r.below(2) == 0) {
     const int nx = 1 + r.below(3), ny = 1 + r.below(3), nz = 1 + r.below(3);
-    const HexCells c = hex_grid(nx, ny, nz, 0.2, r.fork());
+    const HexMesh c = jittered_grid(nx, ny, nz, 0.2, r.fork());
     return {{c.points, c.hexes}, "seed " + std::to_string(seed) + ": jittered grid"};
   }
   const int valence = 3 + r.below(3), layers = 1 + r.below(3);
-  const HexCells c = hex_edge_fan(valence, layers);
+  const HexMesh c = hex_edge_fan(valence, layers);
   return {{c.points, c.hexes}, "seed " + std::to_string(seed) + ": fan of valence " + std::to_string(valence)};
 }
 
@@ -133,7 +134,7 @@ TEST(GraphJson, Merging_a_written_graph_matches_merging_from_hex) {
 
 // A 2x2x2 grid split into tetrahedra, with arcs through its centre v13 along +-x and +-y.
 std::string centre_graph(const std::string& index, const std::string& type, int num_edges) {
-  const HexCells c = hex_grid(2, 2, 2);
+  const HexMesh c = structured_grid(2, 2, 2);
   const HexMergeInput in = merge_problem_from_hex({c.points, c.hexes});
   const auto dir = test::scratch_dir();
   write_text(dir / "grid.vtk", write_tet_mesh_vtk(in.problem.mesh));
@@ -244,7 +245,7 @@ TEST(GraphJson, A_coarse_tet_mesh_of_a_grid_is_split_and_merges_to_its_graph) {
 
 TEST(GraphJsonCli, Write_graph_then_merge_it) {
   const auto dir = test::scratch_dir();
-  const HexCells c = hex_edge_fan(5, 2);
+  const HexMesh c = hex_edge_fan(5, 2);
   const std::string hex = (dir / "fan.vtk").string(), json = (dir / "fan_graph.json").string();
   write_text(hex, hex_mesh_file_text({c.points, c.hexes}, hex));
   const test::CliRun a = test::run_hexable("merge " + hex + " --from-hex --json --write-graph " + json);

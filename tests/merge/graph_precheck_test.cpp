@@ -12,7 +12,7 @@
 #include "core/merge/libscof.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
 #include "tests/support/cli_run.h"
 
 namespace hexable {
@@ -24,7 +24,7 @@ const VertexTypeTable& table() {
 }
 
 MergeProblem fan(int valence, int layers) {
-  const HexCells c = hex_edge_fan(valence, layers);
+  const HexMesh c = hex_edge_fan(valence, layers);
   return merge_problem_from_hex({c.points, c.hexes}).problem;
 }
 

@@ -7,14 +7,14 @@
 #include "core/merge/from_hex.h"
 #include "core/merge/libscof.h"
 #include "core/merge/merge_pipeline.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
 #include "core/util/error.h"
 
 namespace hexable {
 namespace {
 
 HexMergeInput fan_input(int valence, int layers) {
-  const HexCells c = hex_edge_fan(valence, layers);
+  const HexMesh c = hex_edge_fan(valence, layers);
   return merge_problem_from_hex({c.points, c.hexes});
 }
 

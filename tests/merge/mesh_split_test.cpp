@@ -4,7 +4,7 @@
 
 #include "core/merge/merge_problem.h"
 #include "core/merge/mesh_split.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 
 namespace hexable {
@@ -17,7 +17,7 @@ double length(const TetMesh& m, int e) {
 
 // Edges from the cell centres marked singular: every tetrahedron of the split then touches two.
 TEST(MeshSplit, Splits_remove_conflicts_and_keep_the_singular_length) {
-  const HexCells h = hex_grid(2, 1, 1, 0.1, 3);
+  const HexMesh h = jittered_grid(2, 1, 1, 0.1, 3);
   const HexSplit s = split_hexes(h.points, h.hexes);
   SplitInput in{s.mesh, std::vector<int>(s.mesh.num_edges(), 0)};
   const int nv = static_cast<int>(h.points.size());

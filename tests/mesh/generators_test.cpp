@@ -1,12 +1,16 @@
 // The generators of core/mesh/generate/ and core/cgal/, validated after every step.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/cgal/delaunay.h"
 #include "core/cgal/random_hex_mesh.h"
+#include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/generate/tet_split.h"
 #include "core/mesh/hex_analysis.h"
+#include "core/util/error.h"
 
 namespace {
 
@@ -21,6 +25,39 @@ TEST(Generators, GridHasOnlyBoundarySingularities) {
   EXPECT_EQ(a.graph.nodes.size(), 8u);
   EXPECT_EQ(a.graph.arcs.size(), 12u);
   EXPECT_TRUE(a.hopf_poincare.total().is_zero());
+}
+
+TEST(Generators, JitterMovesOnlyInteriorVerticesWithinTheBound) {
+  const auto grid = hexable::structured_grid(3, 3, 2);
+  const auto m = hexable::jittered_grid(3, 3, 2, 0.25, 7);
+  const auto t = hexable::validate(m);
+  ASSERT_EQ(m.hexes, grid.hexes);
+  int moved = 0;
+  for (std::size_t x = 0; x < m.points.size(); ++x)
+    for (int c = 0; c < 3; ++c) {
+      const double d = m.points[x][c] - grid.points[x][c];
+      if (t.vertex_boundary[x]) EXPECT_EQ(d, 0) << "v" << x;
+      EXPECT_LE(std::abs(d), 0.25) << "v" << x;
+      moved += d != 0;
+    }
+  EXPECT_EQ(moved, 2 * 2 * 1 * 3);  // the 4 interior vertices, every coordinate
+  EXPECT_EQ(hexable::jittered_grid(3, 3, 2, 0.25, 7).points, m.points);  // seeded
+  EXPECT_EQ(hexable::jittered_grid(3, 3, 2, 0, 7).points, grid.points);
+  for (int h = 0; h < static_cast<int>(m.hexes.size()); ++h) EXPECT_GT(hexable::corner_volume(m, h), 0) << "h" << h;
+}
+
+TEST(Generators, EdgeFanHasOneInteriorEdgeOfItsValence) {
+  for (int valence = 3; valence <= 7; ++valence) {
+    const auto m = hexable::hex_edge_fan(valence, 1);
+    hexable::validate(m);
+    const auto a = hexable::analyze_hex_mesh(m);
+    ASSERT_EQ(a.interior_edge_valence.size(), 1u) << valence;
+    EXPECT_EQ(a.interior_edge_valence.begin()->first, valence);
+    EXPECT_EQ(a.interior_edge_valence.begin()->second, 1);  // the central edge; the rest is boundary
+    for (int h = 0; h < static_cast<int>(m.hexes.size()); ++h) EXPECT_GT(hexable::corner_volume(m, h), 0);
+  }
+  EXPECT_THROW(hexable::hex_edge_fan(8, 1), hexable::Error);
+  EXPECT_THROW(hexable::hex_edge_fan(5, 0), hexable::Error);
 }
 
 TEST(Generators, PillowingOneCellMakesValence3And5Edges) {

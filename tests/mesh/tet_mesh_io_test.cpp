@@ -9,9 +9,11 @@
 #include <sstream>
 
 #include "core/field/random_field.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/util/error.h"
+#include "tests/support/error_of.h"
+#include "tests/support/shared_data.h"
 
 using namespace hexable;
 
@@ -39,8 +41,7 @@ std::string one_tet(const std::string& data) {
 }  // namespace
 
 TEST(TetMeshIo, HexMeCubeHasFeatureTags) {
-  const std::string path = std::string(HEXABLE_SHARED_DIR) + "/data/hexme/meshes/s01c_cube.vtk";
-  if (!std::ifstream(path)) GTEST_SKIP() << "shared HexMe meshes absent: " << path;
+  const std::string path = hexable::test::shared_file("data/hexme/meshes/s01c_cube.vtk");
   const TetMeshFile f = read_tet_mesh(path);
   validate(f.mesh);
   EXPECT_TRUE(f.frames.empty());
@@ -56,7 +57,7 @@ TEST(TetMeshIo, HexMeCubeHasFeatureTags) {
 }
 
 TEST(TetMeshIo, FieldRoundTripIsExact) {
-  const HexCells h = hex_grid(2, 1, 1, 0.2, 4);
+  const HexMesh h = jittered_grid(2, 1, 1, 0.2, 4);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const auto frames = uniform_random_frames(s.mesh.num_tets(), 11);
   const TetMeshFile back = from_vtk_text(write_field_vtk(s.mesh, frames));
@@ -131,6 +132,23 @@ TEST(TetMeshIo, RepeatedPointsAreMergedWithWarning) {
   EXPECT_GE(f.mesh.opposite[find_face(f.mesh, 0, 1, 2)], 0);
   ASSERT_EQ(f.warnings.size(), 1u);
   EXPECT_NE(f.warnings[0].find("v5 = v2"), std::string::npos) << f.warnings[0];
+}
+
+TEST(TetMeshIo, NonFinitePointsAreErrorsEvenWhenUnused) {
+  const std::string head = "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 5 double\n"
+                           "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  const std::string tet = "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n";
+  EXPECT_EQ(error_of(head + "nan 0 0\n" + tet), "t.vtk: point v4 (counting from 0) has a coordinate that is not finite");
+  EXPECT_EQ(error_of(head + "0 -inf 0\n" + tet), "t.vtk: point v4 (counting from 0) has a coordinate that is not finite");
+  EXPECT_EQ(error_of(head + "0 0 -1\n" + tet), "");  // the same file with a finite unused point
+  std::istringstream medit("MeshVersionFormatted 2\nDimension 3\nVertices 4\n0 0 0 0\n1 0 0 0\n0 nan 0 0\n0 0 1 0\n"
+                           "Tetrahedra 1\n1 2 3 4 1\nEnd\n");
+  EXPECT_EQ(hexable::testing::error_of([&] { tet_mesh_from_medit(io::read_medit(medit, "t.mesh"), "t.mesh"); }),
+            "t.mesh: point v2 (counting from 0) has a coordinate that is not finite");
+  std::istringstream ovm("OVM ASCII\nVertices\n5\n0 0 0\n1 0 0\n0 1 0\n0 0 1\ninf 0 0\nEdges\n6\n0 1\n0 2\n0 3\n1 2\n1 3\n2 3\n"
+                         "Faces\n4\n3 0 6 3\n3 2 10 5\n3 4 9 1\n3 6 10 9\nPolyhedra\n1\n4 0 2 4 6\n");
+  EXPECT_EQ(hexable::testing::error_of([&] { tet_mesh_from_ovm(io::read_ovm(ovm, "t.ovm"), "t.ovm"); }),
+            "t.ovm: point v4 (counting from 0) has a coordinate that is not finite");
 }
 
 TEST(TetMeshIo, NoTetrahedraIsAnError) {

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "core/mesh/feature_tags.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/util/error.h"
 
@@ -84,7 +84,7 @@ TEST(TetMesh, OverlappingTetsOnOneSideRejected) {
 }
 
 TEST(TetMesh, FansAreCounterClockwiseAndClosedInside) {
-  const HexCells g = hex_grid(2, 2, 2, 0.2, 5);
+  const HexMesh g = jittered_grid(2, 2, 2, 0.2, 5);
   const HexSplit s = split_hexes(g.points, g.hexes);
   const TetMesh& m = s.mesh;
   validate(m);
@@ -131,7 +131,7 @@ TEST(TetMesh, FeatureTagsNameBadCells) {
   EXPECT_EQ(m.tags.edge[find_edge(m, 1, 0)], 5);
   EXPECT_EQ(m.tags.half_face[find_boundary_face(m, 2, 1, 0)], 6);
   EXPECT_THROW(apply_feature_tags(m, {{{0, 9}, 1, "c3"}}), Error);
-  const HexCells g = hex_grid(1, 1, 2);
+  const HexMesh g = structured_grid(1, 1, 2);
   HexSplit s = split_hexes(g.points, g.hexes);
   try {
     apply_feature_tags(s.mesh, {{{4, 5, 6}, 1, "f.vtk: cell 3"}});

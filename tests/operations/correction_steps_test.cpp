@@ -41,7 +41,7 @@ TEST(CorrectionSteps, RunsTheStepsInTheThesisOrderAndRepairsAZipperNode) {
 }
 
 TEST(CorrectionSteps, RandomFieldsEndConsistentWithCountsOfAFreshCheck) {
-  const HexCells h = hex_grid(2, 2, 2, 0.15, 4);
+  const HexMesh h = jittered_grid(2, 2, 2, 0.15, 4);
   const HexSplit s = split_hexes(h.points, h.hexes);
   for (std::uint64_t seed : {3u, 8u}) {
     TetMesh m = s.mesh;  // step (1) edits the mesh

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/field/oct_field.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/util/error.h"
 #include "tests/operations/feature_cube.h"
@@ -47,7 +47,7 @@ inline void add_cut(CutField& c, std::array<int, 3> hex, int face, int corner, i
 }
 
 inline CutField cut_field(int n, std::array<int, 3> hex, int face, int corner, int q, const std::vector<Oct>& gauge = {}) {
-  const HexCells h = hex_grid(n, n, n);
+  const HexMesh h = structured_grid(n, n, n);
   CutField c{split_hexes(h.points, h.hexes), {}};
   c.field = field_from_frames(c.split.mesh, c.split.frames);
   add_cut(c, hex, face, corner, q);

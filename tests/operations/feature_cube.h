@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 
 namespace hexable::test {
@@ -20,7 +20,7 @@ inline int side_tag(const Vec3& normal) {
 }
 
 inline HexSplit feature_cube(int n, double jitter = 0, int interior_plane = -1) {
-  const HexCells h = hex_grid(n, n, n, jitter, 5);
+  const HexMesh h = jittered_grid(n, n, n, jitter, 5);
   HexSplit s = split_hexes(h.points, h.hexes);
   TetMesh& m = s.mesh;
   for (int f = 0; f < m.num_half_faces(); ++f) {

@@ -28,7 +28,7 @@ const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex
 // regular.
 struct CompoundDisk {
   HexSplit s = [] {
-    const HexCells h = hex_grid(4, 4, 4);
+    const HexMesh h = structured_grid(4, 4, 4);
     return split_hexes(h.points, h.hexes);
   }();
   TetMesh m = s.mesh;
@@ -103,7 +103,7 @@ TEST(MeshRepairs, DriverCollapsesInteriorCompoundEdgesAndSplitsTheRest) {
 }
 
 TEST(MeshRepairs, SingleTetrahedronWedgeIsSplitAndOpened) {
-  const HexCells h = hex_grid(2, 2, 2, 0.3, 3);
+  const HexMesh h = jittered_grid(2, 2, 2, 0.3, 3);
   TetMesh m = split_hexes(h.points, h.hexes).mesh;
   // A thin tetrahedron at an interior edge: both its faces at the edge become feature faces, a
   // wedge of one tetrahedron; under a constant field the first one found that reads as a polar

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/field/random_field.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/operations/local_check.h"
 #include "core/operations/arc_zip.h"
@@ -20,7 +20,7 @@ using namespace hexable;
 const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 HexSplit grid() {
-  const HexCells h = hex_grid(2, 2, 2, 0.15, 4);
+  const HexMesh h = jittered_grid(2, 2, 2, 0.15, 4);
   return split_hexes(h.points, h.hexes);
 }
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "tests/operations/feature_cube.h"
@@ -29,7 +29,7 @@ int hexable_run(const std::string& args, std::string& out, std::string& err) {
 }
 
 std::string grid_file() {
-  const HexCells h = hex_grid(2, 2, 2);
+  const HexMesh h = structured_grid(2, 2, 2);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const std::string path = temp("grid.vtk");
   std::ofstream(path) << write_field_vtk(s.mesh, s.frames);

@@ -8,7 +8,7 @@
 #include <algorithm>
 
 #include "core/field/random_field.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/operations/compound_split.h"
 #include "core/operations/meshability.h"
@@ -20,7 +20,7 @@ using namespace hexable;
 
 const HexSplit& grid() {
   static const HexSplit s = [] {
-    const HexCells h = hex_grid(2, 2, 2, 0.15, 9);
+    const HexMesh h = jittered_grid(2, 2, 2, 0.15, 9);
     return split_hexes(h.points, h.hexes);
   }();
   return s;

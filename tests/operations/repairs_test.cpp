@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/field/edge_type.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/operations/compound_split.h"
 #include "core/operations/edge_sectors.h"
@@ -32,7 +32,7 @@ struct Cut {
 };
 
 Cut cut(int n, const std::array<Vec3, 3>& tri, Oct r) {
-  const HexCells h = hex_grid(n, n, n);
+  const HexMesh h = structured_grid(n, n, n);
   Cut c{split_hexes(h.points, h.hexes), {}};
   const TetMesh& m = c.split.mesh;
   c.field = field_from_frames(m, c.split.frames);
@@ -49,7 +49,7 @@ const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex
 }  // namespace
 
 TEST(Meshability, HexInducedFieldIsMeshable) {
-  const HexCells h = hex_grid(3, 3, 3);
+  const HexMesh h = structured_grid(3, 3, 3);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const Meshability r = check_meshability(s.mesh, field_from_frames(s.mesh, s.frames), kTable);
   EXPECT_EQ(r.counts, MeshabilityCounts{});
@@ -72,7 +72,7 @@ TEST(Meshability, ZipperNodeAndCompoundEdgesAreFlagged) {
 TEST(Meshability, FlatFeatureSurfaceSplitsItsEdgesIntoTwoFlatSectors) {
   // An interior feature surface z == 1 through a hex-induced field: each of its edges has two
   // sectors of valence 2, aligned, and nothing is flagged.
-  const HexCells h = hex_grid(2, 2, 2);
+  const HexMesh h = structured_grid(2, 2, 2);
   HexSplit s = split_hexes(h.points, h.hexes);
   TetMesh& m = s.mesh;
   m.tags.half_face.assign(m.num_half_faces(), -1);
@@ -151,7 +151,7 @@ TEST(CorrectionDriver, RemovesTheCompoundEdgesOfACompoundCutAndCountsOperations)
 }
 
 TEST(FrameSmoothing, KeepsMatchingsAndAlignsBoundaryFrames) {
-  const HexCells h = hex_grid(2, 2, 2);
+  const HexMesh h = structured_grid(2, 2, 2);
   const HexSplit s = split_hexes(h.points, h.hexes);
   OctField f = field_from_frames(s.mesh, s.frames);
   const std::vector<Oct> matching = f.matching;

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/field/oct_field.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 
 namespace hexable::test {
@@ -16,7 +16,7 @@ struct StripGrid {
 
   explicit StripGrid(int plane_axis, int strip_axis, int level)
       : split([] {
-          const HexCells h = hex_grid(4, 4, 4);
+          const HexMesh h = structured_grid(4, 4, 4);
           return split_hexes(h.points, h.hexes);
         }()),
         P(plane_axis), S(strip_axis), C(3 - plane_axis - strip_axis), k(level) {}

@@ -20,6 +20,19 @@ HexMesh structured_grid(int nx, int ny, int nz) {
   return m;
 }
 
+HexMesh jittered_grid(int nx, int ny, int nz, double jitter, std::uint64_t seed) {
+  HexMesh m = structured_grid(nx, ny, nz);
+  if (!(jitter > 0)) return m;
+  Rng rng(seed);
+  int id = 0;
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i, ++id)
+        if (i > 0 && i < nx && j > 0 && j < ny && k > 0 && k < nz)
+          for (double& x : m.points[id]) x += rng.uniform(-jitter, jitter);
+  return m;
+}
+
 HexMesh random_grid(Rng& rng, int max_cells) {
   const int nx = 1 + rng.below(max_cells), ny = 1 + rng.below(max_cells), nz = 1 + rng.below(max_cells);
   return structured_grid(nx, ny, nz);
