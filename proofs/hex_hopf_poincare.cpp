@@ -11,7 +11,7 @@
 
 namespace {
 constexpr int kMeshes = 400;
-constexpr int kMinSingularMeshes = 100;
+constexpr int kMinSingularMeshes = 250;
 }  // namespace
 
 HEXABLE_CLAIM(hex_hopf_poincare,

@@ -20,9 +20,10 @@ HEXABLE_COMMAND(mesh, "Tet-mesh a simple domain (ball, torus) for stress tests; 
   sub.add_option("-o,--out", opt->out, "Output .vtk file ('-' for stdout)")->required();
   sub.callback([opt] {
     const auto domain = hexable::parse_simple_domain(opt->domain);
-    if (opt->mesh.cell_size < 0.02)
-      std::cerr << "hexable mesh: cell size " << opt->mesh.cell_size
-                << " gives millions of tets; this can take minutes\n";
+    const double estimate = hexable::estimated_tet_count(domain, opt->mesh.cell_size);
+    if (estimate > 1e6 && estimate <= opt->mesh.max_tets)
+      std::cerr << "hexable mesh: cell size " << opt->mesh.cell_size << " gives about " << estimate
+                << " tets; this can take minutes\n";
     std::cerr << "hexable mesh: " << hexable::domain_name(domain) << ", cell size "
               << opt->mesh.cell_size << ", seed " << opt->mesh.seed << "\n";
     const auto soup = hexable::mesh_simple_domain(domain, opt->mesh);

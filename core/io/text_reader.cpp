@@ -95,10 +95,7 @@ bool TextReader::is_integer(const std::string& t) {
 long long TextReader::integer(const char* what) {
   const std::string t = token(what);
   if (!is_integer(t)) fail(std::string("expected ") + what + " (an integer), found '" + t + "'");
-  errno = 0;
-  const long long v = std::strtoll(t.c_str(), nullptr, 10);
-  if (errno == ERANGE) fail(std::string(what) + " " + t + " does not fit in 64 bits");
-  return v;
+  return std::strtoll(t.c_str(), nullptr, 10);
 }
 
 int TextReader::int32(const char* what) {

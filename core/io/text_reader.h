@@ -24,7 +24,7 @@ class TextReader {
   bool peek(std::string& token);               // the next token without consuming it
   void unget(std::string token) { pending_ = std::move(token); }
   std::string token(const char* what);  // next token or error "expected <what>"
-  long long integer(const char* what);  // next token as a whole number (64 bits) or error
+  long long integer(const char* what);  // next token as a whole number or error
   int int32(const char* what);          // next token as a whole number within int's range or error
   long long count(const char* what);    // a non-negative integer below 2^31 or error
   double real(const char* what);        // next token as a finite-or-not double or error

@@ -53,7 +53,7 @@ TEST(Medit, ReferencesBeyond32BitsAreErrors) {
   EXPECT_EQ(error_of("MeshVersionFormatted 2\nVertices\n1\n0 0 0 0\nEdges\n1\n1 1 -2147483649\n"),
             "t.mesh:7: an element reference -2147483649 does not fit in 32 bits");
   EXPECT_EQ(error_of("MeshVersionFormatted 2\nVertices\n1\n0 0 0 0\nEdges\n1\n1 99999999999999999999 0\n"),
-            "t.mesh:7: a vertex id 99999999999999999999 does not fit in 64 bits");
+            "t.mesh:7: expected a vertex id (an integer), found '99999999999999999999'");
   const auto m = parse("MeshVersionFormatted 2\nVertices\n1\n0 0 0 -2147483648\nEdges\n1\n1 1 2147483647\nEnd\n");
   EXPECT_EQ(m.vertex_refs[0], -2147483648);
   EXPECT_EQ(m.sections[0].refs[0], 2147483647);

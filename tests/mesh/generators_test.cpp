@@ -36,7 +36,9 @@ TEST(Generators, JitterMovesOnlyInteriorVerticesWithinTheBound) {
   for (std::size_t x = 0; x < m.points.size(); ++x)
     for (int c = 0; c < 3; ++c) {
       const double d = m.points[x][c] - grid.points[x][c];
-      if (t.vertex_boundary[x]) EXPECT_EQ(d, 0) << "v" << x;
+      if (t.vertex_boundary[x]) {
+        EXPECT_EQ(d, 0) << "v" << x;
+      }
       EXPECT_LE(std::abs(d), 0.25) << "v" << x;
       moved += d != 0;
     }

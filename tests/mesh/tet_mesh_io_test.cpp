@@ -24,12 +24,7 @@ TetMeshFile from_vtk_text(const std::string& text, const std::string& name = "t.
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    from_vtk_text(text);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return hexable::testing::error_of([&] { from_vtk_text(text); });
 }
 
 // One tetrahedron plus a feature triangle, with a 4-component frame array in `data`.

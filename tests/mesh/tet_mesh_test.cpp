@@ -10,6 +10,7 @@
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/util/error.h"
+#include "tests/support/error_of.h"
 
 using namespace hexable;
 
@@ -17,12 +18,7 @@ namespace {
 std::vector<Vec3> unit_tet_points() { return {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}; }
 
 std::string error_of(std::vector<Vec3> p, std::vector<std::array<int, 4>> t) {
-  try {
-    build_tet_mesh(std::move(p), std::move(t));
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return hexable::testing::error_of([&] { build_tet_mesh(std::move(p), std::move(t)); });
 }
 }  // namespace
 
