@@ -1,8 +1,8 @@
 // Benchmarks of chart merging (docs/performance.md): the matchings of a hex-induced input of
-// about 300k tetrahedra (target < 0.5 s), those of tet-split hex meshes (interior nodes), the
-// eigen-relaxed frames of about 100k (target < 5 s), and the whole `merge` of libSCOF inputs made
-// from field graphs on Delaunay meshes that are no hex splits, 5k-60k tetrahedra (issue 16:
-// target < 5 s each, frames included).
+// about 300k tetrahedra, those of tet-split hex meshes (interior nodes), the eigen-relaxed
+// frames of about 100k, and the whole `merge` of libSCOF inputs made from field graphs on
+// Delaunay meshes that are no hex splits (5k-60k tetrahedra); the figures and their targets are
+// in docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -15,7 +15,7 @@
 #include "core/merge/chart_merging.h"
 #include "core/merge/frames.h"
 #include "core/merge/from_hex.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 
 namespace {
 
@@ -23,7 +23,7 @@ const hexable::HexMergeInput& input(int n) {
   static std::map<int, hexable::HexMergeInput> cache;
   auto it = cache.find(n);
   if (it == cache.end()) {
-    const hexable::HexCells c = hexable::hex_grid(n, n, n, 0.2, 5);
+    const hexable::HexMesh c = hexable::jittered_grid(n, n, n, 0.2, 5);
     it = cache.emplace(n, hexable::merge_problem_from_hex({c.points, c.hexes})).first;
   }
   return it->second;

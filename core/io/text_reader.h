@@ -3,11 +3,15 @@
 // One token of look-ahead serves the grammars with optional parts (`SCALARS ... [ncomp]`).
 #pragma once
 #include <cstdint>
+#include <fstream>
 #include <istream>
 #include <optional>
 #include <string>
 
 namespace hexable::io {
+
+// The file for reading, or hexable::Error "path: cannot open file".
+std::ifstream open_input(const std::string& path);
 
 class TextReader {
  public:
@@ -21,6 +25,7 @@ class TextReader {
   void unget(std::string token) { pending_ = std::move(token); }
   std::string token(const char* what);  // next token or error "expected <what>"
   long long integer(const char* what);  // next token as a whole number or error
+  int int32(const char* what);          // next token as a whole number within int's range or error
   long long count(const char* what);    // a non-negative integer below 2^31 or error
   double real(const char* what);        // next token as a finite-or-not double or error
   static bool is_integer(const std::string& t);

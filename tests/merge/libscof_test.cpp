@@ -13,9 +13,9 @@
 #include "core/merge/graph_precheck.h"
 #include "core/merge/libscof.h"
 #include "core/merge/merge_pipeline.h"
+#include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
-#include "core/mesh/hex_fixtures.h"
 #include "core/topology/vertex_type_table.h"
 #include "core/util/error.h"
 
@@ -23,7 +23,7 @@ namespace hexable {
 namespace {
 
 HexMergeInput fan_input(int valence, int layers) {
-  const HexCells c = hex_edge_fan(valence, layers);
+  const HexMesh c = hex_edge_fan(valence, layers);
   return merge_problem_from_hex({c.points, c.hexes});
 }
 

@@ -7,9 +7,10 @@
 #include <cmath>
 
 #include "core/mesh/feature_tags.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/util/error.h"
+#include "tests/support/error_of.h"
 
 using namespace hexable;
 
@@ -17,12 +18,7 @@ namespace {
 std::vector<Vec3> unit_tet_points() { return {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}; }
 
 std::string error_of(std::vector<Vec3> p, std::vector<std::array<int, 4>> t) {
-  try {
-    build_tet_mesh(std::move(p), std::move(t));
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return hexable::testing::error_of([&] { build_tet_mesh(std::move(p), std::move(t)); });
 }
 }  // namespace
 
@@ -84,7 +80,7 @@ TEST(TetMesh, OverlappingTetsOnOneSideRejected) {
 }
 
 TEST(TetMesh, FansAreCounterClockwiseAndClosedInside) {
-  const HexCells g = hex_grid(2, 2, 2, 0.2, 5);
+  const HexMesh g = jittered_grid(2, 2, 2, 0.2, 5);
   const HexSplit s = split_hexes(g.points, g.hexes);
   const TetMesh& m = s.mesh;
   validate(m);
@@ -131,7 +127,7 @@ TEST(TetMesh, FeatureTagsNameBadCells) {
   EXPECT_EQ(m.tags.edge[find_edge(m, 1, 0)], 5);
   EXPECT_EQ(m.tags.half_face[find_boundary_face(m, 2, 1, 0)], 6);
   EXPECT_THROW(apply_feature_tags(m, {{{0, 9}, 1, "c3"}}), Error);
-  const HexCells g = hex_grid(1, 1, 2);
+  const HexMesh g = structured_grid(1, 1, 2);
   HexSplit s = split_hexes(g.points, g.hexes);
   try {
     apply_feature_tags(s.mesh, {{{4, 5, 6}, 1, "f.vtk: cell 3"}});
