@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/mesh/tet_mesh_io.h"
+#include "core/field/field_io.h"
 #include "core/util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

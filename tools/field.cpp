@@ -1,16 +1,18 @@
 // `hexable field FILE`: the edge types and singularity graph of an octahedral field on a tet
 // mesh (thesis 4.2, 7.2.2-7.2.3). Frames come from FILE's `frame` array, a `.qtn` file, or a
-// seeded random field; the report is a short summary or JSON (docs/formats.md for the files).
+// seeded random field; matchings from FILE's `matching` array when it has one and its frames are
+// used (a repaired field), else derived from the frames. The report is a short summary or JSON
+// (docs/formats.md for the files).
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/field/field_io.h"
 #include "core/field/graph_vtk.h"
 #include "core/field/random_field.h"
 #include "core/field/singularity_graph.h"
-#include "core/mesh/tet_mesh_io.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 
@@ -64,9 +66,10 @@ nlohmann::ordered_json report(const hexable::TetMesh& m, const hexable::FieldGra
 void run(const Options& o) {
   using namespace hexable;
   if (o.random && o.smooth) throw Error("--random and --smooth-random exclude each other");
-  TetMeshFile in = read_tet_mesh(o.file);
+  FieldFile in = read_field(o.file);
   std::string source = "file";
   std::vector<Quat> frames = in.frames;
+  const bool file_matchings = !in.matching.empty() && !o.random && !o.smooth && o.qtn.empty();
   if (o.random || o.smooth) {
     frames = o.random ? uniform_random_frames(in.mesh.num_tets(), o.random) : smooth_random_frames(in.mesh, o.smooth);
     source = o.random ? "random" : "smooth-random";
@@ -77,24 +80,27 @@ void run(const Options& o) {
   } else if (frames.empty()) {
     throw Error(o.file + ": no 'frame' cell array; give --random SEED, --smooth-random SEED or --qtn FILE");
   }
-  const OctField f = field_from_frames(in.mesh, frames, &in.warnings);
+  const OctField f = file_matchings ? in.field(o.file) : field_from_frames(in.mesh, frames, &in.warnings);
   const FieldGraph g = field_singularity_graph(in.mesh, f, load_interior_signatures(o.vertex_types));
   auto j = report(in.mesh, g);
   nlohmann::ordered_json head = {{"file", o.file}, {"frames", source}};
   if (o.random || o.smooth) head["seed"] = o.random ? o.random : o.smooth;
+  head["matchings"] = file_matchings ? "file" : "frames";
+  head["frame_disagreements"] = file_matchings ? in.frame_disagreements : 0;
   head.update(j);
   head["warnings"] = in.warnings;
   std::vector<std::string> inputs = {o.file};
   if (!o.qtn.empty()) inputs.push_back(o.qtn);
   if (!o.graph_out.empty()) cli::write_output(o.graph_out, write_graph_vtk(in.mesh, g), inputs);
-  if (!o.field_out.empty()) cli::write_output(o.field_out, write_field_vtk(in.mesh, f.frames), inputs);
+  if (!o.field_out.empty()) cli::write_output(o.field_out, write_field_vtk(in.mesh, f), inputs);
   if (o.json) {
     std::cout << head.dump() << "\n";
     return;
   }
   for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
-  std::printf("%s: %d tetrahedra, %d edges (%d on the boundary), frames from %s",
-              o.file.c_str(), in.mesh.num_tets(), in.mesh.num_edges(), head["boundary_edges"].get<int>(), source.c_str());
+  std::printf("%s: %d tetrahedra, %d edges (%d on the boundary), frames from %s, matchings from %s",
+              o.file.c_str(), in.mesh.num_tets(), in.mesh.num_edges(), head["boundary_edges"].get<int>(), source.c_str(),
+              file_matchings ? "the file" : "the frames");
   if (head.contains("seed")) std::printf(" (seed %llu)", static_cast<unsigned long long>(head["seed"].get<std::uint64_t>()));
   std::printf("\n");
   for (const char* key : {"interior_singular_edges", "boundary_singular_edges"}) {
@@ -119,7 +125,7 @@ HEXABLE_COMMAND(field, "Edge types and singularity graph of an octahedral field 
   r->excludes(s)->excludes(q);
   s->excludes(q);
   sub.add_option("--graph-out", o->graph_out, "Write the singularity graph as legacy VTK");
-  sub.add_option("--field-out", o->field_out, "Write the field (mesh + frame array) as legacy VTK");
+  sub.add_option("--field-out", o->field_out, "Write the field (mesh, frames, matchings) as legacy VTK");
   sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.callback([o] { run(*o); });

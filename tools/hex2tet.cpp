@@ -1,14 +1,15 @@
 // `hexable hex2tet HEX -o TETS.vtk`: the hex-mesh-induced octahedral field (thesis 4.3) as a
 // field file: 24 tetrahedra per hexahedron through face and cell centres (hex edges are not
 // subdivided), each with its hexahedron's orthonormalised frame; optionally perturbed by small
-// seeded random rotations (a hex-induced field with noise, for repair experiments).
+// seeded random rotations (a hex-induced field with noise, for repair experiments). The matchings
+// written are those closest() derives from the frames.
 #include <cstdio>
 #include <memory>
 
+#include "core/field/field_io.h"
 #include "core/field/random_field.h"
 #include "core/mesh/hex_mesh_io.h"
 #include "core/mesh/hex_to_tet.h"
-#include "core/mesh/tet_mesh_io.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 
@@ -23,7 +24,7 @@ struct Options {
 HEXABLE_COMMAND(hex2tet, "Split a hex mesh into tets carrying the hex-induced frame field") {
   auto o = std::make_shared<Options>();
   sub.add_option("HEX", o->hex, "Hex mesh (.vtk, .mesh, .ovm)")->required();
-  sub.add_option("-o,--out", o->out, "Output field file (legacy VTK with a 'frame' array)")->required();
+  sub.add_option("-o,--out", o->out, "Output field file (legacy VTK with 'frame' and 'matching' arrays)")->required();
   sub.add_option("--qtn", o->qtn, "Also write the frames as .qtn (w x y z per tetrahedron)");
   sub.add_option("--perturb", o->perturb, "Rotate each frame by a random angle up to this (radians)");
   sub.add_option("--seed", o->seed, "Seed of the perturbation");
@@ -34,7 +35,7 @@ HEXABLE_COMMAND(hex2tet, "Split a hex mesh into tets carrying the hex-induced fr
     for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
     HexSplit s = split_hexes(in.mesh.points, in.mesh.hexes);
     if (o->perturb > 0) s.frames = perturbed_frames(s.frames, o->perturb, o->seed);
-    cli::write_output(o->out, write_field_vtk(s.mesh, s.frames), {o->hex});
+    cli::write_output(o->out, write_field_vtk(s.mesh, field_from_frames(s.mesh, s.frames)), {o->hex});
     if (!o->qtn.empty()) cli::write_output(o->qtn, write_qtn(s.frames), {o->hex, o->out});
     std::printf("%s: %zu hexahedra -> %d tetrahedra, %d vertices", o->hex.c_str(), in.mesh.hexes.size(),
                 s.mesh.num_tets(), s.mesh.num_vertices());

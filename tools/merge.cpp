@@ -14,7 +14,7 @@
 #include "core/merge/libscof.h"
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/hex_mesh_io.h"
-#include "core/mesh/tet_mesh_io.h"
+#include "core/field/field_io.h"
 #include "core/topology/vertex_type_table.h"
 #include "core/util/error.h"
 #include "tools/command.h"
@@ -138,7 +138,7 @@ void run(const Options& o) {
   const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen, &table);
   print_report(o, r, p.mesh.num_tets(), read_splits, hex.warnings);
   if (!o.out.empty() && r.feasible())
-    cli::write_output(o.out, write_field_vtk(r.problem.mesh, r.field.frames), {o.input});
+    cli::write_output(o.out, write_field_vtk(r.problem.mesh, r.field), {o.input});
 }
 
 }  // namespace

@@ -6,14 +6,14 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <span>
 #include <nlohmann/json.hpp>
 
+#include "core/field/field_io.h"
 #include "core/field/random_field.h"
-#include "core/io/vtk_legacy.h"
+#include "core/merge/field_frames.h"
 #include "core/mesh/tet_edit.h"
-#include "core/mesh/tet_mesh_io.h"
 #include "core/operations/correction_driver.h"
+#include "core/operations/meshability_json.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 
@@ -26,51 +26,8 @@ struct Options {
   std::uint64_t anneal_seed = 1;
   int rounds = 4, smoothing = 0, decompose = 4;
   bool json = false, quiet = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
+  bool keep_frames = false;
 };
-
-nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
-  return {{"non_meshable_edges", c.non_meshable_edges},
-          {"non_meshable_vertices", c.non_meshable_vertices},
-          {"zipper_nodes", c.zipper_nodes},
-          {"compound_edges", c.compound_edges},
-          {"polar_wedges", c.polar_wedges},
-          {"feature_polar_sectors", c.feature_polar_sectors}};
-}
-
-// The repaired mesh and field: the tetrahedra (edited by step 1) with frames and, per
-// tetrahedron, the matching ids of its four half-faces, then the feature cells with their
-// CellEntityIds (docs/formats.md, "Repaired fields"), since the repair lives in the matchings
-// and the mesh. Unused vertices (left by collapses) are dropped first.
-std::string write_repaired_vtk(hexable::TetMesh m, const hexable::OctField& f) {
-  hexable::compact_unused_vertices(m);
-  hexable::io::VtkLegacy vtk;
-  vtk.title = "hexable repaired octahedral field";
-  vtk.points.assign(m.points.begin(), m.points.end());
-  hexable::io::VtkArray frames{"frame", 4, {}}, matching{"matching", 4, {}}, ids{"CellEntityIds", 1, {}};
-  for (int t = 0; t < m.num_tets(); ++t) {
-    vtk.add_cell(10, m.tets[t]);
-    frames.values.insert(frames.values.end(), f.frames[t].begin(), f.frames[t].end());
-    for (int i = 0; i < 4; ++i) matching.values.push_back(f.matching[4 * t + i].id());
-    ids.values.push_back(0);
-  }
-  auto feature = [&](int type, std::span<const int> v, int tag) {
-    vtk.add_cell(type, v);
-    frames.values.insert(frames.values.end(), {1, 0, 0, 0});  // ignored on non-tetrahedra
-    matching.values.insert(matching.values.end(), {0, 0, 0, 0});
-    ids.values.push_back(tag);
-  };
-  for (int v = 0; v < m.num_vertices(); ++v)
-    if (m.tags.vertex[v] >= 0) feature(1, std::array<int, 1>{v}, m.tags.vertex[v]);
-  for (int e = 0; e < m.num_edges(); ++e)
-    if (m.tags.edge[e] >= 0) feature(3, m.edges[e], m.tags.edge[e]);
-  for (int h = 0; h < m.num_half_faces(); ++h)
-    if (m.tags.half_face[h] >= 0 && (m.opposite[h] < 0 || h < m.opposite[h]))
-      feature(5, m.half_face_vertices(h), m.tags.half_face[h]);
-  vtk.cell_data.push_back(std::move(frames));
-  vtk.cell_data.push_back(std::move(matching));
-  vtk.cell_data.push_back(std::move(ids));
-  return hexable::io::write_vtk_legacy(vtk);
-}
 
 void run(const Options& o) {
   using namespace hexable;
@@ -78,18 +35,21 @@ void run(const Options& o) {
   if (o.rounds < 1) throw Error("--rounds must be at least 1");
   if (o.smoothing < 0) throw Error("--smoothing must not be negative");
   if (o.decompose < 0) throw Error("--decompose-candidates must not be negative");
-  TetMeshFile in = read_tet_mesh(o.file);
-  std::vector<Quat> frames = in.frames;
-  if (o.random || o.smooth) {
-    frames = o.random ? uniform_random_frames(in.mesh.num_tets(), o.random) : smooth_random_frames(in.mesh, o.smooth);
+  FieldFile in = read_field(o.file);
+  const bool random = o.random || o.smooth;
+  OctField f;
+  if (random) {
+    f = field_from_frames(in.mesh, o.random ? uniform_random_frames(in.mesh.num_tets(), o.random)
+                                            : smooth_random_frames(in.mesh, o.smooth));
     if (!o.quiet)
       std::fprintf(stderr, "hexable repair: %s random field, seed %llu\n", o.random ? "uniform" : "smooth",
                    static_cast<unsigned long long>(o.random ? o.random : o.smooth));
-  } else if (frames.empty()) {
+  } else if (in.frames.empty()) {
     throw Error(o.file + ": no 'frame' cell array; give --random SEED or --smooth-random SEED");
+  } else {
+    f = in.field(o.file);  // a repaired file's matchings are its field
   }
   for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
-  OctField f = field_from_frames(in.mesh, frames);
   CorrectionOptions opt;
   opt.max_rounds = o.rounds;
   opt.smoothing_iterations = o.smoothing;
@@ -102,21 +62,35 @@ void run(const Options& o) {
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const int tets_before = in.mesh.num_tets();
   const auto t0 = std::chrono::steady_clock::now();
-  const CorrectionReport r = correct_field(in.mesh, f, load_interior_signatures(o.vertex_types), opt);
+  const SignatureTable table = load_interior_signatures(o.vertex_types);
+  const CorrectionReport r = correct_field(in.mesh, f, table, opt);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   validate(in.mesh);
   validate(in.mesh, f);
-  if (!o.out.empty()) cli::write_output(o.out, write_repaired_vtk(in.mesh, f), {o.file});
+  // The field as written: unused vertices (left by collapses) dropped, which keeps tetrahedra and
+  // half-faces, then frames that derive the repaired matchings where they can (5.1.4).
+  compact_unused_vertices(in.mesh);
+  MatchedFrames refit;
+  if (!o.keep_frames) {
+    refit = frames_for_matchings(in.mesh, f);
+    if (!o.quiet)
+      std::fprintf(stderr, "hexable repair: frames recomputed for the matchings: %d of %d interior faces disagree (%d before)\n",
+                   refit.disagreeing_after, refit.interior_faces, refit.disagreeing_before);
+  }
+  // The written field's own check, which `hexable check` repeats on the file.
+  const MeshabilityCounts after = check_meshability(in.mesh, f, table).counts;
+  if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(in.mesh, f), {o.file});
   nlohmann::ordered_json ops = nlohmann::ordered_json::object(), fails = nlohmann::ordered_json::object();
   for (const auto& [k, v] : r.operations) ops[k] = v;
   for (const auto& [k, v] : r.failures) fails[k] = v;
   nlohmann::ordered_json j = {{"file", o.file}, {"tetrahedra", tets_before}, {"tetrahedra_after", in.mesh.num_tets()}};
-  if (o.random || o.smooth) {
+  if (random) {
     j["frames"] = o.random ? "random" : "smooth-random";
     j["seed"] = o.random ? o.random : o.smooth;
   } else {
     j["frames"] = "file";
   }
+  j["matchings"] = !random && !in.matching.empty() ? "file" : "frames";
   j["tightening"] = {{"enabled", opt.tighten},
                      {"seed", opt.tightening.seed},
                      {"first_round_sweeps", opt.tightening.anneal_sweeps},
@@ -125,8 +99,16 @@ void run(const Options& o) {
                      {"proposals", r.tightening.proposals},
                      {"potential_before", r.tightening.potential_before},
                      {"potential_after", r.tightening.potential_after}};
-  j["before"] = counts_json(r.before);
-  j["after"] = counts_json(r.after);
+  j["before"] = meshability_counts_json(r.before);
+  j["after"] = meshability_counts_json(after);
+  j["after_repair_frames"] = meshability_counts_json(r.after);
+  j["frames_after"] = {{"recomputed", !o.keep_frames},
+                       {"interior_faces", refit.interior_faces},
+                       {"disagreeing_before", o.keep_frames ? frame_disagreements(in.mesh, f) : refit.disagreeing_before},
+                       {"disagreeing_after", o.keep_frames ? frame_disagreements(in.mesh, f) : refit.disagreeing_after},
+                       {"aligned_edge_tets", refit.aligned_edge_tets},
+                       {"aligned_normal_tets", refit.aligned_normal_tets},
+                       {"energy", refit.energy}};
   j["operations"] = ops;
   j["failures"] = fails;
   j["failure_examples"] = r.first_reasons;
@@ -166,6 +148,8 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
                "Step (5): try S3 (polar-sector repair) when S2 and S1 fail; it adds two zipper nodes");
   sub.add_flag("--selected-zippers-only", o->selected_zippers,
                "Step (5): only the zipper nodes thesis 7.4.1 selects (odd chains, long arcs), not all");
+  sub.add_flag("--keep-frames", o->keep_frames,
+               "Keep the repair's frames instead of recomputing frames for the final matchings (thesis 5.1.4)");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--no-tighten", o->no_tighten,
                "Skip step (0), arc tightening by greedy and annealed disk twists (not in the thesis): run steps "

@@ -52,6 +52,16 @@ OctField field_from_frames(const TetMesh& m, std::vector<Quat> frames,
   return f;
 }
 
+int frame_disagreements(const TetMesh& m, const OctField& f, int* first) {
+  int n = 0;
+  if (first) *first = -1;
+  for (int h = 0; h < m.num_half_faces(); ++h) {
+    const int o = m.opposite[h];
+    if (o > h && derived_matching(f.frames[h / 4], f.frames[o / 4]) != f.matching[h] && n++ == 0 && first) *first = h;
+  }
+  return n;
+}
+
 void validate(const TetMesh& m, const OctField& f) {
   if (static_cast<int>(f.frames.size()) != m.num_tets() ||
       static_cast<int>(f.matching.size()) != m.num_half_faces())

@@ -31,6 +31,11 @@ Oct derived_matching(const Quat& qi, const Quat& qj);
 OctField field_from_frames(const TetMesh& m, std::vector<Quat> frames,
                            std::vector<std::string>* warnings = nullptr);
 
+// Interior faces (each counted once) whose matching is not derived_matching() of their frames:
+// where the frames do not tell the field's topology. `first` (if given) gets the lower
+// half-face of the first such face, -1 if none.
+int frame_disagreements(const TetMesh& m, const OctField& f, int* first = nullptr);
+
 // R_ji == R_ij^-1 on every interior face pair, identity on the boundary, sizes right; throws
 // hexable::Error naming the half-face.
 void validate(const TetMesh& m, const OctField& f);

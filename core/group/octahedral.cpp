@@ -160,6 +160,21 @@ Dir Oct::apply(Dir d) const { return static_cast<Dir>(tables().action[id_][stati
 
 int lift_sign(Oct a, Oct b) { return tables().lift[a.id()][b.id()]; }
 
+Oct map_axes(Dir a0, Dir b0) {
+  for (int id = 0; id < Oct::order; ++id)
+    if (Oct::from_id(id).apply(a0) == b0) return Oct::from_id(id);
+  throw Error("internal: no rotation maps the given axis");  // every axis reaches every axis
+}
+
+Oct map_axes(Dir a0, Dir b0, Dir a1, Dir b1) {
+  for (int id = 0; id < Oct::order; ++id) {
+    const Oct g = Oct::from_id(id);
+    if (g.apply(a0) == b0 && g.apply(a1) == b1) return g;
+  }
+  throw Error(std::string("map_axes: no rotation takes ") + dir_name(a0) + ", " + dir_name(a1) + " to " +
+              dir_name(b0) + ", " + dir_name(b1));
+}
+
 int lift_sign_of_product(std::span<const Oct> factors) {
   // Fold from the right: q(f_i) * (s q(P)) = s * lift(f_i, P) q(f_i P).
   int sign = 1;

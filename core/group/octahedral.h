@@ -88,6 +88,12 @@ int lift_sign(Oct a, Oct b);
 // close up, which is what frame optimisation must correct.
 int lift_sign_of_product(std::span<const Oct> factors);
 
+// The element taking axis a0 to b0 (and a1 to b1): a chart change that puts given frame axes
+// where a convention wants them (thesis 5.1.2). With one pair, the smallest such id; a1 must be
+// orthogonal to a0 and b1 to b0 (else hexable::Error).
+Oct map_axes(Dir a0, Dir b0);
+Oct map_axes(Dir a0, Dir b0, Dir a1, Dir b1);
+
 // The element closest to an arbitrary rotation (used to derive matchings from frames).
 // Matrix: maximises trace(g^T M), the Frobenius-nearest element; for a rotation matrix this is
 // also the element at smallest rotation angle. Quaternion: maximises |<q, q(g)>| after

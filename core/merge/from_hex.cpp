@@ -29,14 +29,6 @@ int local_index(const std::array<int, 8>& hex, int v) {
 }
 
 // The element g with g(a0) = b0 and g(a1) = b1 (a0, a1 orthogonal), or with g(a0) = b0 only.
-Oct map_axes(Dir a0, Dir b0, int a1 = -1, int b1 = -1) {
-  for (int id = 0; id < Oct::order; ++id) {
-    const Oct g = Oct::from_id(id);
-    if (g.apply(a0) == b0 && (a1 < 0 || g.apply(static_cast<Dir>(a1)) == static_cast<Dir>(b1))) return g;
-  }
-  throw Error("internal: no rotation maps the given axes");
-}
-
 bool orthogonal(Dir a, Dir b) { return dir_axis(a) != dir_axis(b); }
 Dir neg(Dir d) { return make_dir(dir_axis(d), -dir_sign(d)); }
 Dir cross_dir(Dir a, Dir b) {
@@ -210,7 +202,7 @@ HexMergeInput merge_problem_from_hex(const HexMesh& hex) {
       edge_dir = local_dir(local_index(hx, m.edges[e][0]), local_index(hx, m.edges[e][1]));
     }
     if (p.tet_edge[t] >= 0 && p.tet_boundary[t] >= 0)
-      gauge[t] = map_axes(edge_dir, kEdgeAxis, static_cast<int>(kFaceNormal[f]), static_cast<int>(kNormalAxis));
+      gauge[t] = map_axes(edge_dir, kEdgeAxis, kFaceNormal[f], kNormalAxis);
     else if (p.tet_edge[t] >= 0)
       gauge[t] = map_axes(edge_dir, kEdgeAxis);
     else if (p.tet_boundary[t] >= 0)
@@ -230,8 +222,7 @@ HexMergeInput merge_problem_from_hex(const HexMesh& hex) {
       const auto &x1 = hex.hexes[h1], &x2 = hex.hexes[h2];
       const Dir e1 = local_dir(local_index(x1, a), local_index(x1, b));
       const Dir e2 = local_dir(local_index(x2, a), local_index(x2, b));
-      r = map_axes(e1, e2, static_cast<int>(kFaceNormal[(t % 24) / 4]),
-                   static_cast<int>(neg(kFaceNormal[(u % 24) / 4])));
+      r = map_axes(e1, e2, kFaceNormal[(t % 24) / 4], neg(kFaceNormal[(u % 24) / 4]));
     }
     in.reference[h] = gauge[u] * r * gauge[t].inverse();
   }

@@ -2,12 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
-#include "core/field/oct_field.h"
 #include "core/io/file_extension.h"
-#include "core/io/text_reader.h"
 #include "core/mesh/feature_tags.h"
 #include "core/util/error.h"
 
@@ -52,32 +48,11 @@ TetMesh build_from_file(const std::vector<Vec3>& points, std::vector<std::array<
 
 }  // namespace
 
-void normalise_file_frames(std::vector<Quat>& frames, const std::string& file,
-                           const std::vector<int>& cells, std::vector<std::string>& warnings) {
-  for (int t = 0; t < static_cast<int>(frames.size()); ++t) {
-    try {
-      std::vector<Quat> one = {frames[t]};
-      normalise_frames(one);
-    } catch (const Error&) {
-      const std::string where = cells.empty() ? tet_name(t) : "cell " + std::to_string(cells[t]) + " (" + tet_name(t) + ")";
-      throw Error(file + ": " + where + ": frame quaternion is zero or not finite");
-    }
-  }
-  std::vector<std::string> w;
-  normalise_frames(frames, &w);
-  for (const auto& s : w) warnings.push_back(file + ": " + s);
-}
-
 TetMeshFile tet_mesh_from_vtk(const io::VtkLegacy& vtk, const std::string& file) {
   TetMeshFile out;
   std::vector<std::array<int, 4>> tets;
-  std::vector<int> tet_cell;
   std::vector<TaggedCell> features;
   const io::VtkArray* ids = vtk.find_cell_data("CellEntityIds");
-  const io::VtkArray* frame = vtk.find_cell_data("frame");
-  if (frame && frame->components != 4)
-    throw Error(file + ": cell array 'frame' has " + std::to_string(frame->components) +
-                " components (expected 4: w x y z)");
   const std::vector<Vec3> points = to_points(vtk.points);
   const std::vector<int> to = merge_repeated_points(points, file, out.warnings);
   int skipped = 0, first_skipped = -1;
@@ -97,11 +72,6 @@ TetMeshFile tet_mesh_from_vtk(const io::VtkLegacy& vtk, const std::string& file)
                   std::to_string(cell.size()) + " vertices (expected " + std::to_string(want) + ")");
     if (type == 10) {
       tets.push_back({to[cell[0]], to[cell[1]], to[cell[2]], to[cell[3]]});
-      tet_cell.push_back(c);
-      if (frame) {
-        const double* v = frame->values.data() + 4 * static_cast<std::size_t>(c);
-        out.frames.push_back({v[0], v[1], v[2], v[3]});
-      }
     } else if (ids) {
       const double tag = ids->values[static_cast<std::size_t>(c) * ids->components];
       if (!(std::abs(tag) < 1e9) || tag != std::floor(tag))
@@ -118,7 +88,6 @@ TetMeshFile tet_mesh_from_vtk(const io::VtkLegacy& vtk, const std::string& file)
   if (tets.empty()) throw Error(file + ": no tetrahedra (VTK cell type 10)");
   out.mesh = build_from_file(points, std::move(tets), file, out.warnings);
   apply_feature_tags(out.mesh, features);
-  if (frame) normalise_file_frames(out.frames, file, tet_cell, out.warnings);
   return out;
 }
 
@@ -194,52 +163,6 @@ TetMeshFile read_tet_mesh(const std::string& path) {
   if (ext == ".mesh") return tet_mesh_from_medit(io::read_medit(path), path);
   if (ext == ".ovm") return tet_mesh_from_ovm(io::read_ovm(path), path);
   throw Error(path + ": unknown tet mesh format (expected .vtk, .mesh or .ovm)");
-}
-
-std::vector<Quat> read_qtn(std::istream& in, const std::string& file, int expected) {
-  io::TextReader r(in, file);
-  r.set_comment_char('#');
-  std::vector<Quat> q;
-  while (!r.at_end()) {
-    if (static_cast<int>(q.size()) == expected) r.fail("more than " + std::to_string(expected) + " quaternions");
-    Quat x{};
-    x[0] = r.real("w");
-    x[1] = r.real("x");
-    x[2] = r.real("y");
-    x[3] = r.real("z");
-    for (double v : x)
-      if (!std::isfinite(v)) r.fail("cell " + std::to_string(q.size()) + ": quaternion is not finite");
-    q.push_back(x);
-  }
-  if (static_cast<int>(q.size()) != expected)
-    throw Error(file + ": " + std::to_string(q.size()) + " quaternions for " + std::to_string(expected) + " tetrahedra");
-  return q;
-}
-
-std::vector<Quat> read_qtn(const std::string& path, int expected) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open");
-  return read_qtn(in, path, expected);
-}
-
-std::string write_qtn(const std::vector<Quat>& frames) {
-  std::ostringstream out;
-  out.precision(17);
-  for (const Quat& q : frames) out << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3] << '\n';
-  return out.str();
-}
-
-std::string write_field_vtk(const TetMesh& m, const std::vector<Quat>& frames) {
-  if (static_cast<int>(frames.size()) != m.num_tets()) throw Error("write_field_vtk: one frame per tetrahedron expected");
-  io::VtkLegacy vtk;
-  vtk.title = "hexable octahedral field";
-  vtk.points.assign(m.points.begin(), m.points.end());
-  for (const auto& t : m.tets) vtk.add_cell(10, t);
-  io::VtkArray a{"frame", 4, {}};
-  a.values.reserve(4 * frames.size());
-  for (const Quat& q : frames) a.values.insert(a.values.end(), q.begin(), q.end());
-  vtk.cell_data.push_back(std::move(a));
-  return io::write_vtk_legacy(vtk);
 }
 
 }  // namespace hexable

@@ -8,7 +8,7 @@
 
 #include "core/mesh/hex_fixtures.h"
 #include "core/mesh/hex_to_tet.h"
-#include "core/mesh/tet_mesh_io.h"
+#include "core/field/field_io.h"
 #include "tests/support/cli_run.h"
 
 using namespace hexable;
@@ -23,7 +23,7 @@ TEST(FieldCli, HexInducedFileReproducesTheHexGraph) {
   const HexCells h = hex_edge_fan(5, 2);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const std::string path = temp("fan5.vtk");
-  std::ofstream(path) << write_field_vtk(s.mesh, s.frames);
+  std::ofstream(path) << write_field_vtk(s.mesh, field_from_frames(s.mesh, s.frames));
   const CliRun r = run("field " + path + " --json --graph-out " + temp("fan5_graph.vtk"));
   ASSERT_EQ(r.status, 0) << r.text();
   const auto j = nlohmann::json::parse(r.out);
@@ -56,7 +56,7 @@ TEST(FieldCli, MissingFramesAndOverwriteAreErrors) {
   const HexCells h = hex_grid(1, 1, 1);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const std::string path = temp("plain.vtk");
-  std::ofstream(path) << write_field_vtk(s.mesh, s.frames);
+  std::ofstream(path) << write_field_vtk(s.mesh, field_from_frames(s.mesh, s.frames));
   const CliRun self = run("field " + path + " --field-out " + path);
   EXPECT_NE(self.status, 0);
   const CliRun missing = run("field " + temp("does_not_exist.vtk"));

@@ -1,16 +1,12 @@
-// Tet mesh and field files: HexMe VTK with tags, the field format and its FIELD variant, .qtn,
-// MEDIT, OVM, and the bad inputs each must name.
+// Tet mesh files: HexMe VTK with tags, MEDIT, OVM, and the bad inputs each must name (frames
+// and matchings: tests/field/field_io_test.cpp).
 #include "core/mesh/tet_mesh_io.h"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "core/field/random_field.h"
-#include "core/mesh/hex_fixtures.h"
-#include "core/mesh/hex_to_tet.h"
 #include "core/util/error.h"
 
 using namespace hexable;
@@ -29,13 +25,6 @@ std::string error_of(const std::string& text) {
   }
   return "";
 }
-
-// One tetrahedron plus a feature triangle, with a 4-component frame array in `data`.
-std::string one_tet(const std::string& data) {
-  return "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n"
-         "0 0 0\n1 0 0\n0 1 0\n0 0 1\nCELLS 2 9\n3 0 2 1\n4 0 1 2 3\nCELL_TYPES 2\n5\n10\nCELL_DATA 2\n" +
-         data;
-}
 }  // namespace
 
 TEST(TetMeshIo, HexMeCubeHasFeatureTags) {
@@ -43,7 +32,6 @@ TEST(TetMeshIo, HexMeCubeHasFeatureTags) {
   if (!std::ifstream(path)) GTEST_SKIP() << "shared HexMe meshes absent: " << path;
   const TetMeshFile f = read_tet_mesh(path);
   validate(f.mesh);
-  EXPECT_TRUE(f.frames.empty());
   int points = 0, curves = 0, surfaces = 0;
   for (int t : f.mesh.tags.vertex) points += t >= 0;
   for (int t : f.mesh.tags.edge) curves += t >= 0;
@@ -53,52 +41,6 @@ TEST(TetMeshIo, HexMeCubeHasFeatureTags) {
   int boundary = 0;
   for (int o : f.mesh.opposite) boundary += o < 0;
   EXPECT_EQ(surfaces, boundary);  // every boundary triangle lies on a CAD face
-}
-
-TEST(TetMeshIo, FieldRoundTripIsExact) {
-  const HexCells h = hex_grid(2, 1, 1, 0.2, 4);
-  const HexSplit s = split_hexes(h.points, h.hexes);
-  const auto frames = uniform_random_frames(s.mesh.num_tets(), 11);
-  const TetMeshFile back = from_vtk_text(write_field_vtk(s.mesh, frames));
-  ASSERT_EQ(back.frames.size(), frames.size());
-  EXPECT_EQ(back.mesh.tets, s.mesh.tets);
-  for (std::size_t t = 0; t < frames.size(); ++t)
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(back.frames[t][k], frames[t][k], 1e-15);
-  const auto qtn = write_qtn(frames);
-  std::istringstream in(qtn);
-  const auto q = read_qtn(in, "f.qtn", static_cast<int>(frames.size()));
-  EXPECT_EQ(q, frames);
-}
-
-TEST(TetMeshIo, FrameAsFieldDataAndNonTetCellsIgnored) {
-  const TetMeshFile f = from_vtk_text(one_tet("FIELD FieldData 1\nframe 4 2 double\n9 9 9 9\n0 0 0 2\n"));
-  ASSERT_EQ(f.frames.size(), 1u);
-  EXPECT_EQ(f.frames[0], (Quat{0, 0, 0, 1}));  // normalised, the triangle's 9 9 9 9 ignored
-  ASSERT_EQ(f.warnings.size(), 1u);
-  EXPECT_NE(f.warnings[0].find("normalised"), std::string::npos);
-}
-
-TEST(TetMeshIo, BadFramesNameTheCell) {
-  const std::string nan = error_of(one_tet("SCALARS frame double 4\nLOOKUP_TABLE default\n1 0 0 0\nnan 0 0 0\n"));
-  EXPECT_NE(nan.find("cell 1 (t0)"), std::string::npos) << nan;
-  const std::string zero = error_of(one_tet("SCALARS frame double 4\nLOOKUP_TABLE default\n1 0 0 0\n0 0 0 0\n"));
-  EXPECT_NE(zero.find("t0"), std::string::npos) << zero;
-  const std::string three = error_of(one_tet("SCALARS frame double 3\nLOOKUP_TABLE default\n1 0 0\n0 0 0\n"));
-  EXPECT_NE(three.find("4"), std::string::npos) << three;
-}
-
-TEST(TetMeshIo, QtnErrorsNameFileAndLine) {
-  std::istringstream bad("1 0 0 0\n1 0 x 0\n");
-  try {
-    read_qtn(bad, "f.qtn", 2);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("f.qtn:2"), std::string::npos) << e.what();
-  }
-  std::istringstream few("1 0 0 0\n");
-  EXPECT_THROW(read_qtn(few, "f.qtn", 2), Error);
-  std::istringstream many("1 0 0 0\n1 0 0 0\n");
-  EXPECT_THROW(read_qtn(many, "f.qtn", 1), Error);
 }
 
 TEST(TetMeshIo, MeditAndOvmTets) {

@@ -10,7 +10,7 @@
 
 #include "core/mesh/hex_fixtures.h"
 #include "core/mesh/hex_to_tet.h"
-#include "core/mesh/tet_mesh_io.h"
+#include "core/field/field_io.h"
 #include "tests/operations/feature_cube.h"
 #include "tests/support/cli_run.h"
 
@@ -32,7 +32,7 @@ std::string grid_file() {
   const HexCells h = hex_grid(2, 2, 2);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const std::string path = temp("grid.vtk");
-  std::ofstream(path) << write_field_vtk(s.mesh, s.frames);
+  std::ofstream(path) << write_field_vtk(s.mesh, field_from_frames(s.mesh, s.frames));
   return path;
 }
 
@@ -54,7 +54,7 @@ TEST(RepairCli, JsonHasTheCountsBeforeAndAfterAndTheOperations) {
   EXPECT_EQ(j["seed"], 3);
   EXPECT_LE(j["after"]["non_meshable_edges"], j["before"]["non_meshable_edges"]);
   EXPECT_NE(err.find("seed 3"), std::string::npos) << err;  // progress on stderr
-  const TetMeshFile back = read_tet_mesh(out_vtk);
+  const FieldFile back = read_field(out_vtk);
   EXPECT_EQ(j["tetrahedra"], 8 * 24);
   EXPECT_EQ(back.mesh.num_tets(), j["tetrahedra_after"].get<int>());  // step (1) may edit the mesh
   EXPECT_EQ(back.frames.size(), static_cast<std::size_t>(back.mesh.num_tets()));
@@ -92,7 +92,7 @@ TEST(RepairCli, WritesTheEditedMeshWithItsFeatureCells) {
   ASSERT_EQ(hexable_run("repair " + in + " --rounds 1 --decompose-candidates 0 --json -o " + out_vtk, out, err), 0) << err;
   const auto j = nlohmann::json::parse(out);
   EXPECT_GE(j["operations"]["feature_polar"].get<int>(), 1);
-  const TetMeshFile back = read_tet_mesh(out_vtk);
+  const FieldFile back = read_field(out_vtk);
   EXPECT_EQ(back.mesh.num_tets(), j["tetrahedra_after"].get<int>());
   EXPECT_GT(back.mesh.num_tets(), m.num_tets());  // the split of the one-triangle sector
   int back_faces = 0, back_curves = 0, back_points = 0;

@@ -1,0 +1,117 @@
+// A repaired field survives its file (issue 14): `hexable repair -o` writes frames and
+// matchings, `hexable check` on that file reports the repair's `after` counts, and `hexable
+// field` shows the repaired field (its matchings, not ones re-derived from the frames). The
+// reports are compared as written to disk.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/field/field_io.h"
+#include "core/io/vtk_legacy.h"
+#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/hex_to_tet.h"
+#include "tests/support/cli_run.h"
+
+using namespace hexable;
+
+namespace {
+
+std::string temp(const std::string& name) { return (hexable::test::scratch_dir() / name).string(); }
+
+nlohmann::json json_file(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// `hexable ARGS --json > out`, the report read back from `out`.
+nlohmann::json run_to_file(const std::string& args, const std::string& out) {
+  const auto r = hexable::test::run_hexable(args + " --json > " + out);
+  EXPECT_EQ(r.status, 0) << args << "\n" << r.text();
+  return json_file(out);
+}
+
+std::string grid_file() {
+  const HexCells h = hex_grid(2, 2, 2, 0.2, 5);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const std::string path = temp("grid.vtk");
+  std::ofstream(path) << write_field_vtk(s.mesh, field_from_frames(s.mesh, s.frames));
+  return path;
+}
+
+// A copy of a field file without its `matching` array: frames only, as other tools write.
+void strip_matchings(const std::string& from, const std::string& to) {
+  io::VtkLegacy vtk = io::read_vtk_legacy(from);
+  std::erase_if(vtk.cell_data, [](const io::VtkArray& a) { return a.name == "matching"; });
+  std::ofstream(to) << io::write_vtk_legacy(vtk);
+}
+
+}  // namespace
+
+// Seeds and options that leave defects (no step 0, one round) and ones that repair fully, with
+// and without recomputed frames: `check` must agree with `after` in every case, and the cases
+// must include a non-zero `after` and files whose frames miss some matchings.
+TEST(CheckCli, CheckOfTheRepairedFileIsTheRepairsAfter) {
+  const std::string in = grid_file();
+  int nonzero = 0, runs = 0, disagreeing = 0;
+  for (const std::string flags : {"--random 3", "--random 4 --no-tighten --rounds 1", "--random 5 --keep-frames",
+                                  "--random 6 --no-tighten --rounds 1 --keep-frames"}) {
+    SCOPED_TRACE(flags);
+    const std::string out = temp("repaired.vtk");
+    std::remove(out.c_str());
+    const auto repair = run_to_file("repair " + in + " --quiet " + flags + " -o " + out, temp("repair.json"));
+    const auto check = run_to_file("check " + out, temp("check.json"));
+    EXPECT_EQ(check["format"], "hexable-check");
+    EXPECT_EQ(check["matchings"], "file");
+    EXPECT_EQ(check["tetrahedra"], repair["tetrahedra_after"]);
+    EXPECT_EQ(check["counts"], repair["after"]);
+    EXPECT_EQ(check["frame_disagreements"], repair["frames_after"]["disagreeing_after"]);
+    EXPECT_EQ(check["locally_meshable"], repair["after"]["non_meshable_vertices"] == 0 &&
+                                             repair["after"]["non_meshable_edges"] == 0 &&
+                                             repair["after"]["feature_polar_sectors"] == 0);
+    nonzero += repair["after"]["non_meshable_vertices"].get<int>() > 0;
+    disagreeing += check["frame_disagreements"].get<int>() > 0;
+    ++runs;
+  }
+  EXPECT_EQ(runs, 4);
+  EXPECT_GE(nonzero, 1);
+  EXPECT_GE(disagreeing, 1);
+}
+
+TEST(CheckCli, FieldShowsTheRepairedField) {
+  const std::string in = grid_file(), out = temp("repaired.vtk"), copy = temp("copy.vtk");
+  std::remove(out.c_str());
+  std::remove(copy.c_str());
+  const auto repair = run_to_file("repair " + in + " --quiet --random 4 --no-tighten --rounds 1 --keep-frames -o " + out,
+                                  temp("repair.json"));
+  ASSERT_GT(repair["frames_after"]["disagreeing_after"].get<int>(), 0);  // the frames alone would mislead
+  const auto field = run_to_file("field " + out + " --field-out " + copy, temp("field.json"));
+  EXPECT_EQ(field["matchings"], "file");
+  EXPECT_EQ(field["frame_disagreements"], repair["frames_after"]["disagreeing_after"]);
+  EXPECT_EQ(field["nodes"]["zipper"], repair["after"]["zipper_nodes"]);
+  const FieldFile a = read_field(out), b = read_field(copy);
+  EXPECT_EQ(b.matching, a.matching);  // passed through, not re-derived
+  EXPECT_EQ(b.frames, a.frames);
+  // The same frames without the matchings: another field, whose graph is not the repaired one.
+  const std::string bare = temp("bare.vtk");
+  strip_matchings(out, bare);
+  const auto derived = run_to_file("field " + bare, temp("derived.json"));
+  EXPECT_EQ(derived["matchings"], "frames");
+  const auto graph = [](const nlohmann::json& j) {
+    return nlohmann::json::array({j["interior_singular_edges"], j["boundary_singular_edges"], j["compound_edges"], j["nodes"]});
+  };
+  EXPECT_NE(graph(derived), graph(field));
+}
+
+TEST(CheckCli, FramesOnlyFilesAndBadFilesAreReported) {
+  const std::string in = grid_file(), bare = temp("bare.vtk");
+  strip_matchings(in, bare);
+  const auto check = run_to_file("check " + bare, temp("check.json"));
+  EXPECT_EQ(check["matchings"], "frames");
+  EXPECT_EQ(check["locally_meshable"], true);  // the hex-induced field of a grid
+  const auto random = run_to_file("repair " + bare + " --quiet --random 2 --rounds 1 --no-tighten", temp("r.json"));
+  EXPECT_EQ(random["matchings"], "frames");
+  const auto missing = hexable::test::run_hexable("check " + temp("does_not_exist.vtk"));
+  EXPECT_NE(missing.status, 0);
+  EXPECT_NE(missing.text().find("does_not_exist.vtk"), std::string::npos) << missing.text();
+}

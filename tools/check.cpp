@@ -1,0 +1,69 @@
+// `hexable check FIELD [--json]`: the local meshability check (core/operations/meshability.h)
+// of a field file as it stands, with the counts `hexable repair --json` reports as `after` for
+// the file it wrote (docs/formats.md, "Check report"). The matchings are the file's when it has
+// a `matching` array, else derived from the frames. One report object, built in steps, so that
+// further checks of a field file (eq. 2.3, node types) add their keys in one place.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/field/field_io.h"
+#include "core/operations/meshability_json.h"
+#include "core/util/error.h"
+#include "tools/command.h"
+
+namespace {
+
+struct Options {
+  std::string file, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
+  bool json = false;
+};
+
+nlohmann::ordered_json check_report(const std::string& file, const hexable::FieldFile& in,
+                                    const hexable::Meshability& r) {
+  nlohmann::ordered_json j = {{"format", "hexable-check"},
+                              {"version", 1},
+                              {"file", file},
+                              {"vertices", in.mesh.num_vertices()},
+                              {"tetrahedra", in.mesh.num_tets()},
+                              {"matchings", in.matching.empty() ? "frames" : "file"},
+                              {"frame_disagreements", in.frame_disagreements}};
+  j["locally_meshable"] = hexable::locally_meshable(r.counts);
+  j["counts"] = hexable::meshability_counts_json(r.counts);
+  j["warnings"] = in.warnings;
+  return j;
+}
+
+void run(const Options& o) {
+  using namespace hexable;
+  const FieldFile in = read_field(o.file);
+  const OctField f = in.field(o.file);
+  const Meshability r = check_meshability(in.mesh, f, load_interior_signatures(o.vertex_types));
+  const nlohmann::ordered_json j = check_report(o.file, in, r);
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
+  std::printf("%s: %d tetrahedra, matchings from %s: %s\n", o.file.c_str(), in.mesh.num_tets(),
+              in.matching.empty() ? "the frames" : "the file", j["locally_meshable"] ? "locally meshable" : "not locally meshable");
+  std::printf("  ");
+  const char* sep = "";
+  for (const auto& [k, v] : j["counts"].items()) {
+    std::printf("%s%s %d", sep, k.c_str(), v.get<int>());
+    sep = ", ";
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
+HEXABLE_COMMAND(check, "Local meshability check of a field file (the counts of repair's 'after')") {
+  auto o = std::make_shared<Options>();
+  sub.add_option("FIELD", o->file, "Field file (legacy VTK with 'frame' and, if written by hexable, 'matching')")
+      ->required();
+  sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
+  sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.callback([o] { run(*o); });
+}
