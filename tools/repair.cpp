@@ -2,6 +2,7 @@
 // correction_driver.h) on a tet mesh with a field from the file or a seeded random one; counts
 // of non-meshable elements before and after, the operations done, the time. Progress on stderr.
 // Step (1) edits the mesh (collapses, splits), so `-o` writes the edited mesh with its field.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -28,6 +29,34 @@ struct Options {
   bool json = false, quiet = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
   bool keep_frames = false;
 };
+
+// The frames to write: the fixed-matching frames of thesis 5.1.4 for the final matchings when
+// they miss fewer matchings than the repair's frames and the check (which reads frames for
+// boundary normals and valences by angle, meshability.h) finds no more non-meshable edges or
+// vertices with them; else the repair's frames, whose check is the repair's result.
+struct FrameChoice {
+  hexable::MatchedFrames refit;
+  hexable::MeshabilityCounts repair_counts, refit_counts;
+  bool use_refit = false;
+};
+
+FrameChoice choose_frames(const hexable::TetMesh& m, hexable::OctField& f, const hexable::SignatureTable& table,
+                          bool recompute) {
+  using namespace hexable;
+  FrameChoice c;
+  c.repair_counts = check_meshability(m, f, table).counts;
+  c.refit.disagreeing_before = c.refit.disagreeing_after = frame_disagreements(m, f);
+  c.refit.interior_faces = (m.num_half_faces() - static_cast<int>(std::count(m.opposite.begin(), m.opposite.end(), -1))) / 2;
+  if (!recompute) return c;
+  OctField g = f;
+  c.refit = frames_for_matchings(m, g);
+  c.refit_counts = check_meshability(m, g, table).counts;
+  c.use_refit = c.refit.disagreeing_after < c.refit.disagreeing_before &&
+                c.refit_counts.non_meshable_edges <= c.repair_counts.non_meshable_edges &&
+                c.refit_counts.non_meshable_vertices <= c.repair_counts.non_meshable_vertices;
+  if (c.use_refit) f.frames = std::move(g.frames);
+  return c;
+}
 
 void run(const Options& o) {
   using namespace hexable;
@@ -70,15 +99,14 @@ void run(const Options& o) {
   // The field as written: unused vertices (left by collapses) dropped, which keeps tetrahedra and
   // half-faces, then frames that derive the repaired matchings where they can (5.1.4).
   compact_unused_vertices(in.mesh);
-  MatchedFrames refit;
-  if (!o.keep_frames) {
-    refit = frames_for_matchings(in.mesh, f);
-    if (!o.quiet)
-      std::fprintf(stderr, "hexable repair: frames recomputed for the matchings: %d of %d interior faces disagree (%d before)\n",
-                   refit.disagreeing_after, refit.interior_faces, refit.disagreeing_before);
-  }
-  // The written field's own check, which `hexable check` repeats on the file.
-  const MeshabilityCounts after = check_meshability(in.mesh, f, table).counts;
+  const FrameChoice frames = choose_frames(in.mesh, f, table, !o.keep_frames);
+  if (!o.quiet && !o.keep_frames)
+    std::fprintf(stderr,
+                 "hexable repair: frames for the final matchings (5.1.4): %d of %d interior faces disagree (%d with the "
+                 "repair's frames); writing the %s frames\n",
+                 frames.refit.disagreeing_after, frames.refit.interior_faces, frames.refit.disagreeing_before,
+                 frames.use_refit ? "recomputed" : "repair's");
+  const MeshabilityCounts& after = frames.use_refit ? frames.refit_counts : frames.repair_counts;
   if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(in.mesh, f), {o.file});
   nlohmann::ordered_json ops = nlohmann::ordered_json::object(), fails = nlohmann::ordered_json::object();
   for (const auto& [k, v] : r.operations) ops[k] = v;
@@ -101,14 +129,17 @@ void run(const Options& o) {
                      {"potential_after", r.tightening.potential_after}};
   j["before"] = meshability_counts_json(r.before);
   j["after"] = meshability_counts_json(after);
-  j["after_repair_frames"] = meshability_counts_json(r.after);
+  j["after_repair_frames"] = meshability_counts_json(frames.repair_counts);
   j["frames_after"] = {{"recomputed", !o.keep_frames},
-                       {"interior_faces", refit.interior_faces},
-                       {"disagreeing_before", o.keep_frames ? frame_disagreements(in.mesh, f) : refit.disagreeing_before},
-                       {"disagreeing_after", o.keep_frames ? frame_disagreements(in.mesh, f) : refit.disagreeing_after},
-                       {"aligned_edge_tets", refit.aligned_edge_tets},
-                       {"aligned_normal_tets", refit.aligned_normal_tets},
-                       {"energy", refit.energy}};
+                       {"written", frames.use_refit ? "recomputed" : "repair"},
+                       {"interior_faces", frames.refit.interior_faces},
+                       {"disagreeing_repair_frames", frames.refit.disagreeing_before},
+                       {"disagreeing_recomputed_frames", frames.refit.disagreeing_after},
+                       {"disagreeing_written", frame_disagreements(in.mesh, f)},
+                       {"after_recomputed_frames", o.keep_frames ? nlohmann::ordered_json() : meshability_counts_json(frames.refit_counts)},
+                       {"aligned_edge_tets", frames.refit.aligned_edge_tets},
+                       {"aligned_normal_tets", frames.refit.aligned_normal_tets},
+                       {"energy", frames.refit.energy}};
   j["operations"] = ops;
   j["failures"] = fails;
   j["failure_examples"] = r.first_reasons;

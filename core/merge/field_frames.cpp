@@ -1,5 +1,7 @@
 #include "core/merge/field_frames.h"
 
+#include <algorithm>
+
 #include "core/field/edge_type.h"
 #include "core/merge/frames.h"
 
@@ -44,7 +46,7 @@ bool face_has_edge(const TetMesh& m, int h, const std::array<int, 2>& e) {
 MatchedFrames frames_for_matchings(const TetMesh& m, OctField& f) {
   MatchedFrames out;
   const int n = m.num_tets();
-  for (int h = 0; h < m.num_half_faces(); ++h) out.interior_faces += m.opposite[h] > h;
+  out.interior_faces = (m.num_half_faces() - static_cast<int>(std::count(m.opposite.begin(), m.opposite.end(), -1))) / 2;
   out.disagreeing_before = frame_disagreements(m, f);
   const std::vector<EdgeType> types = edge_types(m, f);
   MergeProblem p;
@@ -86,8 +88,10 @@ MatchedFrames frames_for_matchings(const TetMesh& m, OctField& f) {
       gauge[t] = map_axes(chosen[t].axis, kEdgeAxis);
     else if (boundary)
       gauge[t] = map_axes(static_cast<Dir>(normal[t]), kNormalAxis);
-    // Aligning u with an edge that leaves the boundary face would ask for non-orthogonal axes.
-    if (edge && (!boundary || face_has_edge(m, p.tet_boundary[t], m.edges[chosen[t].edge]))) {
+    // Only edges in the boundary face are aligned: interior arcs of a repaired field need not be
+    // flow aligned (7.2.2, D2), and pulling u onto them fights the matchings (measured:
+    // docs/performance.md, "Frames for repaired matchings").
+    if (edge && boundary && face_has_edge(m, p.tet_boundary[t], m.edges[chosen[t].edge])) {
       p.tet_edge[t] = chosen[t].edge;
       ++out.aligned_edge_tets;
     }

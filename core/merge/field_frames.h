@@ -10,8 +10,9 @@
 //  - a tetrahedron at a singular edge (interior or boundary, admissible) maps the edge's axis
 //    (EdgeType::axis transported along the fan) to +u, the first fan tetrahedron of an interior
 //    edge first, since the signed lifts read the index there; it is aligned to the edge only
-//    when it has no boundary face or the edge lies in it (5.1's split conditions, which an
-//    arbitrary mesh does not meet, are not enforced: other edges stay unaligned);
+//    when the edge lies in its boundary face (a boundary singular edge): interior arcs of a
+//    repaired field need not be flow aligned (7.2.2, D2), and 5.1's split conditions, which an
+//    arbitrary mesh does not meet, are not enforced;
 //  - the index seen by the signed lifts is the edge's, negated where the first tetrahedron's
 //    chart has the edge along -u.
 // The frames are then mapped back (F_t = F'_t g_t), so the matchings are returned unchanged.

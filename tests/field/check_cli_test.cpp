@@ -24,10 +24,11 @@ nlohmann::json json_file(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-// `hexable ARGS --json > out`, the report read back from `out`.
+// `hexable ARGS --json`, its standard output saved to `out` and the report read back from there.
 nlohmann::json run_to_file(const std::string& args, const std::string& out) {
-  const auto r = hexable::test::run_hexable(args + " --json > " + out);
+  const auto r = hexable::test::run_hexable(args + " --json");
   EXPECT_EQ(r.status, 0) << args << "\n" << r.text();
+  std::ofstream(out) << r.out;
   return json_file(out);
 }
 
@@ -65,7 +66,7 @@ TEST(CheckCli, CheckOfTheRepairedFileIsTheRepairsAfter) {
     EXPECT_EQ(check["matchings"], "file");
     EXPECT_EQ(check["tetrahedra"], repair["tetrahedra_after"]);
     EXPECT_EQ(check["counts"], repair["after"]);
-    EXPECT_EQ(check["frame_disagreements"], repair["frames_after"]["disagreeing_after"]);
+    EXPECT_EQ(check["frame_disagreements"], repair["frames_after"]["disagreeing_written"]);
     EXPECT_EQ(check["locally_meshable"], repair["after"]["non_meshable_vertices"] == 0 &&
                                              repair["after"]["non_meshable_edges"] == 0 &&
                                              repair["after"]["feature_polar_sectors"] == 0);
@@ -84,10 +85,10 @@ TEST(CheckCli, FieldShowsTheRepairedField) {
   std::remove(copy.c_str());
   const auto repair = run_to_file("repair " + in + " --quiet --random 4 --no-tighten --rounds 1 --keep-frames -o " + out,
                                   temp("repair.json"));
-  ASSERT_GT(repair["frames_after"]["disagreeing_after"].get<int>(), 0);  // the frames alone would mislead
+  ASSERT_GT(repair["frames_after"]["disagreeing_written"].get<int>(), 0);  // the frames alone would mislead
   const auto field = run_to_file("field " + out + " --field-out " + copy, temp("field.json"));
   EXPECT_EQ(field["matchings"], "file");
-  EXPECT_EQ(field["frame_disagreements"], repair["frames_after"]["disagreeing_after"]);
+  EXPECT_EQ(field["frame_disagreements"], repair["frames_after"]["disagreeing_written"]);
   EXPECT_EQ(field["nodes"]["zipper"], repair["after"]["zipper_nodes"]);
   const FieldFile a = read_field(out), b = read_field(copy);
   EXPECT_EQ(b.matching, a.matching);  // passed through, not re-derived
