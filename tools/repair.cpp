@@ -1,8 +1,9 @@
 // `hexable repair FILE`: the frame field correction of thesis 7.4.1 (core/operations/
 // correction_driver.h) on a tet mesh with a field from the file or a seeded random one; counts
 // of non-meshable elements before and after, the operations done, the time. Progress on stderr.
-// Step (1) edits the mesh (collapses, splits), so `-o` writes the edited mesh with its field.
-#include <algorithm>
+// Step (1) edits the mesh (collapses, splits), so `-o` writes the edited mesh with its field:
+// frames and matchings (core/field/field_io.h), the frames recomputed for the final matchings
+// (thesis 5.1.4) when that loses nothing; `after` is the check of the field as written.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -46,7 +47,7 @@ FrameChoice choose_frames(const hexable::TetMesh& m, hexable::OctField& f, const
   FrameChoice c;
   c.repair_counts = check_meshability(m, f, table).counts;
   c.refit.disagreeing_before = c.refit.disagreeing_after = frame_disagreements(m, f);
-  c.refit.interior_faces = (m.num_half_faces() - static_cast<int>(std::count(m.opposite.begin(), m.opposite.end(), -1))) / 2;
+  c.refit.interior_faces = interior_face_count(m);
   if (!recompute) return c;
   OctField g = f;
   c.refit = frames_for_matchings(m, g);

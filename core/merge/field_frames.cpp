@@ -43,10 +43,14 @@ bool face_has_edge(const TetMesh& m, int h, const std::array<int, 2>& e) {
 
 }  // namespace
 
+int interior_face_count(const TetMesh& m) {
+  return (m.num_half_faces() - static_cast<int>(std::count(m.opposite.begin(), m.opposite.end(), -1))) / 2;
+}
+
 MatchedFrames frames_for_matchings(const TetMesh& m, OctField& f) {
   MatchedFrames out;
   const int n = m.num_tets();
-  out.interior_faces = (m.num_half_faces() - static_cast<int>(std::count(m.opposite.begin(), m.opposite.end(), -1))) / 2;
+  out.interior_faces = interior_face_count(m);
   out.disagreeing_before = frame_disagreements(m, f);
   const std::vector<EdgeType> types = edge_types(m, f);
   MergeProblem p;

@@ -32,6 +32,8 @@ struct MatchedFrames {
   double energy = 0;           // (5.14) of the new frames
 };
 
+int interior_face_count(const TetMesh& m);
+
 // Replaces f.frames by the fixed-matching frames of f.matching; the matchings are not changed.
 MatchedFrames frames_for_matchings(const TetMesh& m, OctField& f);
 
