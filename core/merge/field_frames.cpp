@@ -4,6 +4,7 @@
 
 #include "core/field/edge_type.h"
 #include "core/merge/frames.h"
+#include "core/util/rotation.h"
 
 namespace hexable {
 
