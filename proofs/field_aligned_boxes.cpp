@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "core/field/edge_type.h"
-#include "core/field/matched_field_vtk.h"
+#include "core/field/field_io.h"
 #include "core/field/sh/aligned_field.h"
 #include "core/io/vtk_legacy.h"
 #include "core/mesh/generate/tet_grid.h"
@@ -26,10 +26,10 @@ struct ReadBack {
 // The field as a reader sees it: the file parsed again, frames from it, feature faces and
 // alignment recomputed on the read mesh.
 ReadBack read_back(const sh::AlignedField& a) {
-  const std::string text = write_matched_field_vtk(a.mesh, a.field);
+  const std::string text = write_field_vtk(a.mesh, a.field);
   std::istringstream stream(text);
-  const TetMeshFile in = tet_mesh_from_vtk(io::read_vtk_legacy(stream, "aligned.vtk"), "aligned.vtk");
-  const OctField f = field_from_frames(in.mesh, in.frames);
+  const FieldFile in = field_from_vtk(io::read_vtk_legacy(stream, "aligned.vtk"), "aligned.vtk");
+  const OctField f = in.field("aligned.vtk");
   ReadBack r;
   r.singular = static_cast<int>(sh::singular_edges(in.mesh, edge_types(in.mesh, f)).size());
   r.alignment = sh::face_alignment(in.mesh, in.frames, sh::feature_constraints(in.mesh));

@@ -20,6 +20,7 @@
 #include "core/merge/graph_json.h"
 #include "core/merge/libscof.h"
 #include "core/merge/merge_pipeline.h"
+#include "core/field/field_io.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/operations/meshability.h"
 #include "core/util/error.h"
@@ -104,8 +105,7 @@ HEXABLE_CLAIM(merge_field_graphs,
         continue;
       GraphCheck back;
       try {
-        back = verify_written_field(run.problem, write_field_vtk(run.problem.mesh, run.field.frames), what + " field.vtk",
-                                    run.field.matching);
+        back = verify_written_field(run.problem, write_field_vtk(run.problem.mesh, run.field), what + " field.vtk");
       } catch (const Error& e) {
         v.fail(what + ": " + e.what());
         continue;

@@ -16,6 +16,7 @@
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
+#include "core/field/field_io.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/util/error.h"
 #include "core/util/random.h"
@@ -92,8 +93,8 @@ HEXABLE_CLAIM(merge_from_hex,
     // (the VTK field format carries none).
     hexable::GraphCheck graph;
     try {
-      graph = hexable::verify_written_field(run.problem, hexable::write_field_vtk(run.problem.mesh, run.field.frames),
-                                            name + " field.vtk", run.field.matching);
+      graph = hexable::verify_written_field(run.problem, hexable::write_field_vtk(run.problem.mesh, run.field),
+                                            name + " field.vtk");
     } catch (const hexable::Error& e) {
       v.fail(name + ": " + e.what());
       continue;

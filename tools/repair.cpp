@@ -1,18 +1,22 @@
 // `hexable repair FILE`: the frame field correction of thesis 7.4.1 (core/operations/
 // correction_driver.h) on a tet mesh with a field from the file or a seeded random one; counts
 // of non-meshable elements before and after, the operations done, the time. Progress on stderr.
-// Step (1) edits the mesh (collapses, splits), so `-o` writes the edited mesh with its field.
+// Step (1) edits the mesh (collapses, splits), so `-o` writes the edited mesh with its field:
+// frames and matchings (core/field/field_io.h), the frames recomputed for the final matchings
+// (thesis 5.1.4) when that loses nothing; `after` is the check of the field as written.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "core/field/matched_field_vtk.h"
+#include "core/field/field_io.h"
 #include "core/field/random_field.h"
 #include "core/field/sh/aligned_field.h"
-#include "core/mesh/tet_mesh_io.h"
+#include "core/merge/field_frames.h"
+#include "core/mesh/tet_edit.h"
 #include "core/operations/correction_driver.h"
+#include "core/operations/meshability_json.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 
@@ -25,15 +29,35 @@ struct Options {
   std::uint64_t anneal_seed = 1;
   int rounds = 4, smoothing = 0, decompose = 4;
   bool json = false, quiet = false, aligned = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
+  bool keep_frames = false;
 };
 
-nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
-  return {{"non_meshable_edges", c.non_meshable_edges},
-          {"non_meshable_vertices", c.non_meshable_vertices},
-          {"zipper_nodes", c.zipper_nodes},
-          {"compound_edges", c.compound_edges},
-          {"polar_wedges", c.polar_wedges},
-          {"feature_polar_sectors", c.feature_polar_sectors}};
+// The frames to write: the fixed-matching frames of thesis 5.1.4 for the final matchings when
+// they miss fewer matchings than the repair's frames and the check (which reads frames for
+// boundary normals and valences by angle, meshability.h) finds no more non-meshable edges or
+// vertices with them; else the repair's frames, whose check is the repair's result.
+struct FrameChoice {
+  hexable::MatchedFrames refit;
+  hexable::MeshabilityCounts repair_counts, refit_counts;
+  bool use_refit = false;
+};
+
+FrameChoice choose_frames(const hexable::TetMesh& m, hexable::OctField& f, const hexable::SignatureTable& table,
+                          bool recompute) {
+  using namespace hexable;
+  FrameChoice c;
+  c.repair_counts = check_meshability(m, f, table).counts;
+  c.refit.disagreeing_before = c.refit.disagreeing_after = frame_disagreements(m, f);
+  c.refit.interior_faces = interior_face_count(m);
+  if (!recompute) return c;
+  OctField g = f;
+  c.refit = frames_for_matchings(m, g);
+  c.refit_counts = check_meshability(m, g, table).counts;
+  c.use_refit = c.refit.disagreeing_after < c.refit.disagreeing_before &&
+                c.refit_counts.non_meshable_edges <= c.repair_counts.non_meshable_edges &&
+                c.refit_counts.non_meshable_vertices <= c.repair_counts.non_meshable_vertices;
+  if (c.use_refit) f.frames = std::move(g.frames);
+  return c;
 }
 
 void run(const Options& o) {
@@ -43,10 +67,12 @@ void run(const Options& o) {
   if (o.rounds < 1) throw Error("--rounds must be at least 1");
   if (o.smoothing < 0) throw Error("--smoothing must not be negative");
   if (o.decompose < 0) throw Error("--decompose-candidates must not be negative");
-  TetMeshFile in = read_tet_mesh(o.file);
-  std::vector<Quat> frames = in.frames;
-  if (o.random || o.smooth) {
-    frames = o.random ? uniform_random_frames(in.mesh.num_tets(), o.random) : smooth_random_frames(in.mesh, o.smooth);
+  FieldFile in = read_field(o.file);
+  const bool random = o.random || o.smooth;
+  OctField f;
+  if (random) {
+    f = field_from_frames(in.mesh, o.random ? uniform_random_frames(in.mesh.num_tets(), o.random)
+                                            : smooth_random_frames(in.mesh, o.smooth));
     if (!o.quiet)
       std::fprintf(stderr, "hexable repair: %s random field, seed %llu\n", o.random ? "uniform" : "smooth",
                    static_cast<unsigned long long>(o.random ? o.random : o.smooth));
@@ -55,12 +81,13 @@ void run(const Options& o) {
     if (!o.quiet) ao.smooth.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: aligned field: %s\n", s.c_str()); };
     sh::AlignedField a = sh::aligned_field(in.mesh, ao);
     in.mesh = std::move(a.mesh);
-    frames = std::move(a.field.frames);
-  } else if (frames.empty()) {
+    f = std::move(a.field);
+  } else if (in.frames.empty()) {
     throw Error(o.file + ": no 'frame' cell array; give --random SEED, --smooth-random SEED or --aligned");
+  } else {
+    f = in.field(o.file);  // a repaired file's matchings are its field
   }
   for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
-  OctField f = field_from_frames(in.mesh, frames);
   CorrectionOptions opt;
   opt.max_rounds = o.rounds;
   opt.smoothing_iterations = o.smoothing;
@@ -73,21 +100,34 @@ void run(const Options& o) {
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const int tets_before = in.mesh.num_tets();
   const auto t0 = std::chrono::steady_clock::now();
-  const CorrectionReport r = correct_field(in.mesh, f, load_interior_signatures(o.vertex_types), opt);
+  const SignatureTable table = load_interior_signatures(o.vertex_types);
+  const CorrectionReport r = correct_field(in.mesh, f, table, opt);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   validate(in.mesh);
   validate(in.mesh, f);
-  if (!o.out.empty()) cli::write_output(o.out, write_matched_field_vtk(in.mesh, f), {o.file});
+  // The field as written: unused vertices (left by collapses) dropped, which keeps tetrahedra and
+  // half-faces, then frames that derive the repaired matchings where they can (5.1.4).
+  compact_unused_vertices(in.mesh);
+  const FrameChoice frames = choose_frames(in.mesh, f, table, !o.keep_frames);
+  if (!o.quiet && !o.keep_frames)
+    std::fprintf(stderr,
+                 "hexable repair: frames for the final matchings (5.1.4): %d of %d interior faces disagree (%d with the "
+                 "repair's frames); writing the %s frames\n",
+                 frames.refit.disagreeing_after, frames.refit.interior_faces, frames.refit.disagreeing_before,
+                 frames.use_refit ? "recomputed" : "repair's");
+  const MeshabilityCounts& after = frames.use_refit ? frames.refit_counts : frames.repair_counts;
+  if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(in.mesh, f), {o.file});
   nlohmann::ordered_json ops = nlohmann::ordered_json::object(), fails = nlohmann::ordered_json::object();
   for (const auto& [k, v] : r.operations) ops[k] = v;
   for (const auto& [k, v] : r.failures) fails[k] = v;
   nlohmann::ordered_json j = {{"file", o.file}, {"tetrahedra", tets_before}, {"tetrahedra_after", in.mesh.num_tets()}};
-  if (o.random || o.smooth) {
+  if (random) {
     j["frames"] = o.random ? "random" : "smooth-random";
     j["seed"] = o.random ? o.random : o.smooth;
   } else {
     j["frames"] = o.aligned ? "aligned" : "file";
   }
+  j["matchings"] = !random && !o.aligned && !in.matching.empty() ? "file" : "frames";
   j["tightening"] = {{"enabled", opt.tighten},
                      {"seed", opt.tightening.seed},
                      {"first_round_sweeps", opt.tightening.anneal_sweeps},
@@ -96,8 +136,19 @@ void run(const Options& o) {
                      {"proposals", r.tightening.proposals},
                      {"potential_before", r.tightening.potential_before},
                      {"potential_after", r.tightening.potential_after}};
-  j["before"] = counts_json(r.before);
-  j["after"] = counts_json(r.after);
+  j["before"] = meshability_counts_json(r.before);
+  j["after"] = meshability_counts_json(after);
+  j["after_repair_frames"] = meshability_counts_json(frames.repair_counts);
+  j["frames_after"] = {{"recomputed", !o.keep_frames},
+                       {"written", frames.use_refit ? "recomputed" : "repair"},
+                       {"interior_faces", frames.refit.interior_faces},
+                       {"disagreeing_repair_frames", frames.refit.disagreeing_before},
+                       {"disagreeing_recomputed_frames", frames.refit.disagreeing_after},
+                       {"disagreeing_written", frame_disagreements(in.mesh, f)},
+                       {"after_recomputed_frames", o.keep_frames ? nlohmann::ordered_json() : meshability_counts_json(frames.refit_counts)},
+                       {"aligned_edge_tets", frames.refit.aligned_edge_tets},
+                       {"aligned_normal_tets", frames.refit.aligned_normal_tets},
+                       {"energy", frames.refit.energy}};
   j["operations"] = ops;
   j["failures"] = fails;
   j["failure_examples"] = r.first_reasons;
@@ -140,6 +191,8 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
                "Step (5): try S3 (polar-sector repair) when S2 and S1 fail; it adds two zipper nodes");
   sub.add_flag("--selected-zippers-only", o->selected_zippers,
                "Step (5): only the zipper nodes thesis 7.4.1 selects (odd chains, long arcs), not all");
+  sub.add_flag("--keep-frames", o->keep_frames,
+               "Keep the repair's frames instead of recomputing frames for the final matchings (thesis 5.1.4)");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--no-tighten", o->no_tighten,
                "Skip step (0), arc tightening by greedy and annealed disk twists (not in the thesis): run steps "

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/field/edge_type.h"
-#include "core/field/matched_field_vtk.h"
+#include "core/field/field_io.h"
 #include "core/field/sh/aligned_field.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/operations/meshability.h"
@@ -46,7 +46,7 @@ void run(const Options& o) {
   const auto t1 = Clock::now();
   const Meshability mesh_check = check_meshability(m, a.field, load_interior_signatures(o.vertex_types));
   const double seconds_check = std::chrono::duration<double>(Clock::now() - t1).count();
-  if (!o.out.empty()) cli::write_output(o.out, write_matched_field_vtk(m, a.field), {o.file});
+  if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(m, a.field), {o.file});
 
   const std::vector<EdgeType>& types = mesh_check.graph.types;
   const std::vector<int> singular = sh::singular_edges(m, types);

@@ -1,10 +1,10 @@
 #include "core/merge/verify_graph.h"
 
 #include "core/field/edge_type.h"
+#include "core/field/field_io.h"
 #include "core/field/singularity_graph.h"
 #include "core/io/vtk_legacy.h"
 #include "core/merge/frames.h"
-#include "core/mesh/tet_mesh_io.h"
 #include "core/util/error.h"
 
 #include <sstream>
@@ -39,17 +39,14 @@ GraphCheck verify_graph(const MergeProblem& p, const OctField& f, double toleran
 }
 
 GraphCheck verify_written_field(const MergeProblem& p, const std::string& text, const std::string& file,
-                                const std::vector<Oct>& matchings, double tolerance) {
+                                double tolerance) {
   std::istringstream in(text);
-  TetMeshFile f = tet_mesh_from_vtk(io::read_vtk_legacy(in, file), file);
-  if (f.mesh.tets != p.mesh.tets || f.mesh.num_vertices() != p.mesh.num_vertices() || f.frames.size() != f.mesh.tets.size())
-    throw Error(file + ": the mesh and frames read back are not the " + std::to_string(p.mesh.num_tets()) +
+  const FieldFile f = field_from_vtk(io::read_vtk_legacy(in, file), file);
+  if (f.mesh.tets != p.mesh.tets || f.mesh.num_vertices() != p.mesh.num_vertices() || f.matching.empty())
+    throw Error(file + ": the mesh and matchings read back are not the " + std::to_string(p.mesh.num_tets()) +
                 " tetrahedra written (" + std::to_string(f.mesh.num_tets()) + " tetrahedra, " +
-                std::to_string(f.frames.size()) + " frames)");
-  if (static_cast<int>(matchings.size()) != p.mesh.num_half_faces())
-    throw Error(file + ": " + std::to_string(matchings.size()) + " matchings for " +
-                std::to_string(p.mesh.num_half_faces()) + " half-faces");
-  return verify_graph(p, OctField{std::move(f.frames), matchings}, tolerance);
+                std::to_string(f.matching.size()) + " matchings)");
+  return verify_graph(p, f.field(file), tolerance);
 }
 
 }  // namespace hexable

@@ -35,11 +35,10 @@ GraphCheck verify_graph(const MergeProblem& p, const OctField& f, double alignme
 std::string first_mismatch(const MergeProblem& p, const GraphCheck& g);
 
 // The same check on a field file read back (`text`, the legacy VTK of write_field_vtk, named
-// `file` in errors): its mesh must be p's, tetrahedron by tetrahedron; its frames are taken with
-// `matchings` (per half-face of p.mesh), which that file format does not carry -- frames of a
-// coarse mesh near singular arcs are too far apart for matchings derived from them (4.2) to
-// reproduce the solver's. Claims use it so that the frames checked are the ones written.
+// `file` in errors): its mesh must be p's, tetrahedron by tetrahedron, and the field checked is
+// the file's (frames and matchings, core/field/field_io.h). Claims use it so that the field
+// checked is the one written.
 GraphCheck verify_written_field(const MergeProblem& p, const std::string& text, const std::string& file,
-                                const std::vector<Oct>& matchings, double alignment_tolerance_deg = 1e-3);
+                                double alignment_tolerance_deg = 1e-3);
 
 }  // namespace hexable
