@@ -216,25 +216,10 @@ HexMergeInput merge_problem_from_hex(const HexMesh& hex) {
     else if (p.tet_boundary[t] >= 0)
       gauge[t] = map_axes(kFaceNormal[f], kNormalAxis);
   }
+  // The hex matchings of the split (thesis 4.3), in the gauge of 5.1.2.
   in.reference.assign(m.num_half_faces(), Oct::identity());
-  for (int h = 0; h < m.num_half_faces(); ++h) {
-    const int o = m.opposite[h];
-    if (o < 0) continue;
-    const int t = h / 4, u = o / 4, h1 = split.tet_hex[t], h2 = split.tet_hex[u];
-    Oct r;
-    if (h1 != h2) {
-      // The shared quad: its hex edge and outward normal in both charts (thesis 4.3).
-      int a = -1, b = -1;
-      for (int x : m.tets[t])
-        if (x < nv) (a < 0 ? a : b) = x;
-      const auto &x1 = hex.hexes[h1], &x2 = hex.hexes[h2];
-      const Dir e1 = local_dir(local_index(x1, a), local_index(x1, b));
-      const Dir e2 = local_dir(local_index(x2, a), local_index(x2, b));
-      r = map_axes(e1, e2, static_cast<int>(kFaceNormal[(t % 24) / 4]),
-                   static_cast<int>(neg(kFaceNormal[(u % 24) / 4])));
-    }
-    in.reference[h] = gauge[u] * r * gauge[t].inverse();
-  }
+  for (int h = 0; h < m.num_half_faces(); ++h)
+    if (m.opposite[h] >= 0) in.reference[h] = gauge[m.opposite[h] / 4] * split.matching[h] * gauge[h / 4].inverse();
   in.hex_frames.resize(m.num_tets());
   for (int t = 0; t < m.num_tets(); ++t)
     in.hex_frames[t] = quat_mul(split.frames[t], quat_conj(gauge[t].quaternion()));

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 
 #include "core/util/error.h"
 
@@ -58,6 +59,55 @@ Vec3 centre(const std::vector<Vec3>& p, const int* ids, int n) {
     for (int k = 0; k < 3; ++k) c[k] += p[ids[i]][k] / n;
   return c;
 }
+
+// Angle at the edge a-b between the half-planes through p and q.
+double wedge(const Vec3& a, const Vec3& b, const Vec3& p, const Vec3& q) {
+  const Vec3 e = unit(sub(b, a));
+  Vec3 side[2] = {sub(p, a), sub(q, a)};
+  for (Vec3& x : side) {
+    const double d = dot(x, e);
+    for (int k = 0; k < 3; ++k) x[k] -= d * e[k];
+  }
+  return std::atan2(norm(cross(side[0], side[1])), dot(side[0], side[1]));
+}
+
+// The frames of the two tetrahedra of a hexahedron at one of its edges differ by a turn about
+// the edge of (wedge - 90 degrees); the twist sums of edge_type.h see turns of up to a half turn,
+// so the two faces of every hex edge must meet at less than 270 degrees. `tets` ends with the
+// 24 tetrahedra (a, b, face centre, cell centre) of hexahedron h.
+void check_wedges(const std::vector<Vec3>& p, const std::vector<std::array<int, 4>>& tets, int h) {
+  std::array<std::pair<std::array<int, 2>, double>, 24> angle;
+  for (int k = 0; k < 24; ++k) {
+    const auto& t = tets[tets.size() - 24 + k];
+    angle[k] = {{std::min(t[0], t[1]), std::max(t[0], t[1])}, wedge(p[t[0]], p[t[1]], p[t[2]], p[t[3]])};
+  }
+  std::sort(angle.begin(), angle.end());
+  for (int k = 0; k < 24; k += 2)
+    if (!(angle[k].second + angle[k + 1].second < 1.5 * M_PI))
+      throw Error("h" + std::to_string(h) + ": its faces at hex edge " + vert_name(angle[k].first[0]) + "-" +
+                  vert_name(angle[k].first[1]) + " meet at 270 degrees or more (too concave for the 24-tet split)");
+}
+
+// Frame of tetrahedron t = (a, b, face centre, cell centre) of the split, a and b at local
+// corners la and lb of its hexahedron, on face f: parametric a -> b to the edge, the parametric
+// normal of f to the outward normal of the face triangle (opposite the cell centre).
+Quat tet_frame(const TetMesh& m, int t, int la, int lb, int f) {
+  const Vec3 e = unit(sub(m.points[m.tets[t][1]], m.points[m.tets[t][0]]));
+  Vec3 n = m.half_face_normal(4 * t + 3);
+  const double d = dot(n, e);  // zero up to rounding: the triangle contains the edge
+  for (int k = 0; k < 3; ++k) n[k] -= d * e[k];
+  n = unit(n);
+  const Vec3 world[3] = {e, n, cross(e, n)};
+  Vec3 pe{}, pn{};
+  for (int k = 0; k < 3; ++k) pe[k] = kCorner[lb][k] - kCorner[la][k];
+  pn[dir_axis(kHexFaceNormal[f])] = dir_sign(kHexFaceNormal[f]);
+  const Vec3 param[3] = {pe, pn, cross(pe, pn)};
+  Mat3d r{};
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r[i][j] += world[c][i] * param[c][j];
+  return matrix_to_quat(r);
+}
 }  // namespace
 
 Quat matrix_to_quat(const Mat3d& r) {
@@ -70,26 +120,6 @@ Quat matrix_to_quat(const Mat3d& r) {
   if (out[0] < 0)
     for (double& x : out) x = -x;
   return out;
-}
-
-Quat hex_frame(const std::vector<Vec3>& p, const std::array<int, 8>& h, int hex_id) {
-  Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
-  // Central differences of the trilinear map: the average of the four hex edges per direction.
-  constexpr int kDirEdges[3][4][2] = {{{0, 1}, {3, 2}, {4, 5}, {7, 6}},
-                                      {{0, 3}, {1, 2}, {4, 7}, {5, 6}},
-                                      {{0, 4}, {1, 5}, {2, 6}, {3, 7}}};
-  for (int d = 0; d < 3; ++d)
-    for (const auto& e : kDirEdges[d])
-      for (int k = 0; k < 3; ++k) j(k, d) += (p[h[e[1]]][k] - p[h[e[0]]][k]) / 4;
-  if (!(j.determinant() > 0))
-    throw Error("h" + std::to_string(hex_id) + ": inverted or degenerate hexahedron (Jacobian " +
-                "determinant at the centre is not positive)");
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Matrix3d r = svd.matrixU() * svd.matrixV().transpose();
-  Mat3d rm;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) rm[a][b] = r(a, b);
-  return matrix_to_quat(rm);
 }
 
 HexSplit split_hexes(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes) {
@@ -117,7 +147,7 @@ HexSplit split_hexes(const std::vector<Vec3>& points, const std::vector<std::arr
   });
   std::vector<Vec3> pts = points;
   std::vector<int> face_vertex(6 * hexes.size());
-  std::vector<Oct> quad_transition(6 * hexes.size());  // from the hex to its neighbour
+  std::vector<std::pair<Face, Face>> shared;  // quads of two hexahedra
   for (std::size_t i = 0; i < faces.size();) {
     std::size_t j = i;
     while (j < faces.size() && faces[j].key == faces[i].key) ++j;
@@ -126,46 +156,51 @@ HexSplit split_hexes(const std::vector<Vec3>& points, const std::vector<std::arr
     const int id = static_cast<int>(pts.size());
     pts.push_back(centre(points, faces[i].key.data(), 4));
     for (std::size_t k = i; k < j; ++k) face_vertex[6 * faces[k].hex + faces[k].face] = id;
-    if (j - i == 2) {
-      const Face &a = faces[i], &b = faces[i + 1];
-      const int* fa = kHexFace[a.face];
-      const int v0 = hexes[a.hex][fa[0]], v1 = hexes[a.hex][fa[1]], v3 = hexes[a.hex][fa[3]];
-      const Oct r = transition(quad_frame(hexes[a.hex], a.face, v0, v1, v3, 1),
-                               quad_frame(hexes[b.hex], b.face, v0, v1, v3, -1));
-      quad_transition[6 * a.hex + a.face] = r;
-      quad_transition[6 * b.hex + b.face] = r.inverse();
-    }
+    if (j - i == 2) shared.emplace_back(faces[i], faces[i + 1]);
     i = j;
   }
   HexSplit out;
-  const int first_centre = static_cast<int>(pts.size());
   std::vector<std::array<int, 4>> tets;
   for (int h = 0; h < static_cast<int>(hexes.size()); ++h) {
-    const Quat frame = hex_frame(points, hexes[h], h);
     const int c = static_cast<int>(pts.size());
     pts.push_back(centre(points, hexes[h].data(), 8));
     for (int f = 0; f < 6; ++f)
       for (int i = 0; i < 4; ++i) {
-        std::array<int, 4> t = {hexes[h][kHexFace[f][i]], hexes[h][kHexFace[f][(i + 1) % 4]],
-                                face_vertex[6 * h + f], c};
         // The face is outward, so (a, b, face centre) seen from the cell centre is clockwise:
         // swapping makes the tetrahedron positively oriented for a convex hexahedron.
-        std::swap(t[0], t[1]);
+        const std::array<int, 4> t = {hexes[h][kHexFace[f][(i + 1) % 4]], hexes[h][kHexFace[f][i]],
+                                      face_vertex[6 * h + f], c};
+        if (!(tet_signed_volume(pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]) > 0))
+          throw Error("h" + std::to_string(h) + ": inverted or degenerate hexahedron (the tetrahedron of its " +
+                      "24-tet split on face " + std::to_string(f) + " at hex edge " + vert_name(t[0]) + "-" +
+                      vert_name(t[1]) + " is not positively oriented)");
         tets.push_back(t);
-        out.frames.push_back(frame);
         out.tet_hex.push_back(h);
       }
+    check_wedges(pts, tets, h);
   }
   out.mesh = build_tet_mesh(std::move(pts), std::move(tets));
-  // The face of tet 24h + 4f + i opposite the cell centre lies on quad f of hexahedron h.
-  out.matching.assign(out.mesh.num_half_faces(), Oct::identity());
-  for (int t = 0; t < out.mesh.num_tets(); ++t) {
-    const int h = t / 24, f = (t % 24) / 4;
-    const int c = first_centre + h;
-    for (int l = 0; l < 4; ++l)
-      if (out.mesh.tets[t][l] == c && out.mesh.opposite[4 * t + l] >= 0)
-        out.matching[4 * t + l] = quad_transition[6 * h + f];
+  // After the orientation checks: the quads of two positively oriented hexahedra are seen with
+  // opposite orientations, so every transition is a rotation.
+  std::vector<Oct> quad_transition(6 * hexes.size());  // from the hex to its neighbour
+  for (const auto& [a, b] : shared) {
+    const int* fa = kHexFace[a.face];
+    const int v0 = hexes[a.hex][fa[0]], v1 = hexes[a.hex][fa[1]], v3 = hexes[a.hex][fa[3]];
+    const Oct r = transition(quad_frame(hexes[a.hex], a.face, v0, v1, v3, 1),
+                             quad_frame(hexes[b.hex], b.face, v0, v1, v3, -1));
+    quad_transition[6 * a.hex + a.face] = r;
+    quad_transition[6 * b.hex + b.face] = r.inverse();
   }
+  out.frames.resize(out.mesh.num_tets());
+  for (int t = 0; t < out.mesh.num_tets(); ++t) {
+    const int f = (t % 24) / 4, i = t % 4;
+    out.frames[t] = tet_frame(out.mesh, t, kHexFace[f][(i + 1) % 4], kHexFace[f][i], f);
+  }
+  // The face of tet 24h + 4f + i opposite the cell centre (local vertex 3) lies on quad f of
+  // hexahedron h.
+  out.matching.assign(out.mesh.num_half_faces(), Oct::identity());
+  for (int t = 0; t < out.mesh.num_tets(); ++t)
+    if (out.mesh.opposite[4 * t + 3] >= 0) out.matching[4 * t + 3] = quad_transition[6 * (t / 24) + (t % 24) / 4];
   return out;
 }
 
