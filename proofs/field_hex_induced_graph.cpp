@@ -8,15 +8,22 @@
 // terms from the hex count at each field node, arc terms from the field's arcs) sums to 0.
 // Checked on every generated mesh with a valid split: random hex meshes as generated, jittered,
 // and twisted and jittered (cells far from cubes, where matchings derived from the frames by
-// closest() are wrong; the note says on how many). Interior edges of valence 8, 12, ... have the
+// closest() are wrong; the note says on how many). The field compared is the one read back from
+// the field file written for it (core/field/field_io.h), not the split in memory. Interior edges of valence 8, 12, ... have the
 // identity as holonomy (the double cover knows the rotation mod a full turn, README,
 // `merge_from_hex`): where the field reads such an edge regular, the mesh is counted, its other
 // edges are still compared, and its arcs, nodes and eq. 2.3 are not.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "core/cgal/random_hex_mesh.h"
+#include "core/field/field_io.h"
 #include "core/field/singularity_graph.h"
 #include "core/mesh/generate/distort.h"
 #include "core/mesh/hex_analysis.h"
@@ -135,6 +142,8 @@ HEXABLE_CLAIM(field_hex_induced_graph,
   int generated = 0, nonmanifold = 0, invalid = 0, compared = 0, full_turn_meshes = 0, derived_wrong = 0;
   long tets = 0;
   std::map<int, int> valences;
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("hexable_field_hex_induced_" + std::to_string(getpid()) + ".vtk")).string();
   constexpr int kRandom = 150;
   for (int i = 0; i < kRandom; ++i) {
     const std::uint64_t seed = rng.fork();
@@ -162,19 +171,21 @@ HEXABLE_CLAIM(field_hex_induced_graph,
         ++invalid;
         continue;
       }
+      std::ofstream(path) << write_field_vtk(s.mesh, OctField{s.frames, s.matching});
+      const FieldFile back = read_field(path);
       ++compared;
-      tets += s.mesh.num_tets();
-      const OctField f{s.frames, s.matching};
-      const Comparison c = compare(a, s.mesh, f, table);
+      tets += back.mesh.num_tets();
+      const Comparison c = compare(a, back.mesh, back.field(path), table);
       v.check(c.diff.empty(), name + ": " + c.diff);
       if (c.diff.empty() && c.full_turn == 0)
         v.check(c.hopf_poincare.is_zero(), name + ": eq. 2.3 on the field graph gives " + c.hopf_poincare.str());
       full_turn_meshes += c.full_turn > 0;
       for (const auto& [val, n] : a.interior_edge_valence)
         if (val != 4) valences[val] += n;
-      derived_wrong += field_from_frames(s.mesh, s.frames).matching != s.matching;
+      derived_wrong += back.frame_disagreements > 0;
     }
   }
+  std::remove(path.c_str());
   v.check(compared >= 200, "only " + std::to_string(compared) + " meshes compared");
   v.check(derived_wrong >= 20, "only " + std::to_string(derived_wrong) + " meshes distorted enough to defeat closest()");
   v.note(std::to_string(compared) + " of " + std::to_string(generated) + " hex meshes compared (" + std::to_string(tets) +

@@ -1,8 +1,9 @@
 // `hexable hex2tet HEX -o TETS.vtk`: the hex-mesh-induced octahedral field (thesis 4.3) as a
 // field file: 24 tetrahedra per hexahedron through face and cell centres (hex edges are not
-// subdivided), each with its hexahedron's orthonormalised frame; optionally perturbed by small
-// seeded random rotations (a hex-induced field with noise, for repair experiments). The matchings
-// written are those closest() derives from the frames.
+// subdivided), with the exact matchings of the hex mesh (charts from its combinatorics, thesis
+// 4.3) and frames aligned with the hex edges and quads (docs/fields.md, "Hex-induced fields").
+// With --perturb the frames get small seeded random rotations and the matchings written are the
+// ones closest() derives from them (a hex-induced field with noise, for repair experiments).
 #include <cstdio>
 #include <memory>
 
@@ -35,7 +36,8 @@ HEXABLE_COMMAND(hex2tet, "Split a hex mesh into tets carrying the hex-induced fr
     for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
     HexSplit s = split_hexes(in.mesh.points, in.mesh.hexes);
     if (o->perturb > 0) s.frames = perturbed_frames(s.frames, o->perturb, o->seed);
-    cli::write_output(o->out, write_field_vtk(s.mesh, field_from_frames(s.mesh, s.frames)), {o->hex});
+    const OctField f = o->perturb > 0 ? field_from_frames(s.mesh, s.frames) : OctField{s.frames, s.matching};
+    cli::write_output(o->out, write_field_vtk(s.mesh, f), {o->hex});
     if (!o->qtn.empty()) cli::write_output(o->qtn, write_qtn(s.frames), {o->hex, o->out});
     std::printf("%s: %zu hexahedra -> %d tetrahedra, %d vertices", o->hex.c_str(), in.mesh.hexes.size(),
                 s.mesh.num_tets(), s.mesh.num_vertices());

@@ -1,9 +1,11 @@
 // `hexable hexgen`: write one of the seeded random hex meshes the properties and claims use
 // (docs/hexmesh.md), to look at it or feed it to `hexable hexmesh`.
+#include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "core/cgal/random_hex_mesh.h"
+#include "core/mesh/generate/distort.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_mesh_io.h"
@@ -15,6 +17,7 @@ HEXABLE_COMMAND(hexgen, "Write a seeded random hex mesh (grid, pillowed grid, te
     std::string kind = "random", out;
     std::uint64_t seed = 1;
     int size = 8;
+    double twist = 0, jitter = 0;
   };
   auto opt = std::make_shared<Options>();
   sub.add_option("--kind", opt->kind, "grid, pillow (a pillowed grid), tet-split, or random (the test mix)")
@@ -22,9 +25,13 @@ HEXABLE_COMMAND(hexgen, "Write a seeded random hex mesh (grid, pillowed grid, te
   sub.add_option("--seed", opt->seed, "Seed (printed)")->capture_default_str();
   sub.add_option("--size", opt->size, "Grid cells per axis (grid, pillow) or Delaunay points (tet-split)")
       ->capture_default_str();
+  sub.add_option("--twist", opt->twist, "Then twist about the vertical axis by this angle (radians) over the height");
+  sub.add_option("--jitter", opt->jitter, "Then move each vertex by up to this fraction of its shortest edge");
   sub.add_option("-o,--out", opt->out, "Output file: .vtk, .mesh or .ovm")->required();
   sub.callback([opt] {
     if (opt->size < 1 || opt->size > 200) throw hexable::Error("--size must be within 1..200");
+    if (!std::isfinite(opt->twist)) throw hexable::Error("--twist must be a finite angle");
+    if (!(opt->jitter >= 0 && opt->jitter < 0.5)) throw hexable::Error("--jitter must be within [0, 0.5)");
     hexable::Rng rng(opt->seed);
     hexable::RandomHexMesh r;
     if (opt->kind == "grid") {
@@ -39,6 +46,14 @@ HEXABLE_COMMAND(hexgen, "Write a seeded random hex mesh (grid, pillowed grid, te
       r = hexable::random_hex_mesh(rng);
     } else {
       throw hexable::Error("unknown --kind '" + opt->kind + "' (grid, pillow, tet-split, random)");
+    }
+    if (opt->twist != 0) {
+      r.mesh = hexable::twisted(std::move(r.mesh), opt->twist);
+      r.recipe += ", twisted by " + std::to_string(opt->twist) + " rad";
+    }
+    if (opt->jitter > 0) {
+      r.mesh = hexable::jittered(std::move(r.mesh), rng, opt->jitter);
+      r.recipe += ", jittered by " + std::to_string(opt->jitter);
     }
     hexable::validate(r.mesh);
     hexable::cli::write_output(opt->out, hexable::hex_mesh_file_text(r.mesh, opt->out));

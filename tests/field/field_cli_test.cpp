@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -65,14 +66,21 @@ TEST(FieldCli, MissingFramesAndOverwriteAreErrors) {
 }
 
 TEST(FieldCli, Hex2tetFieldMatchesHexmeshReport) {
-  // The hand-made hex meshes of data/meshes: valence-3 and valence-5 interior edges.
-  for (const std::string name : {"valence3_edge.vtk", "valence5_edge.ovm"}) {
-    SCOPED_TRACE(name);
-    const std::string hex = std::string(HEXABLE_DATA_DIR) + "/meshes/" + name;
-    const std::string tets = temp("h2t_" + name + ".vtk");
+  // The hand-made hex meshes of data/meshes (valence-3 and valence-5 interior edges), and a
+  // pillowed grid twisted and jittered until closest() of the frames gets matchings wrong: the
+  // file's exact matchings give the hex graph all the same.
+  const std::string distorted = temp("h2t_twisted_pillow.vtk");
+  std::remove(distorted.c_str());
+  ASSERT_EQ(run("hexgen --kind pillow --size 4 --seed 1 --twist 0.6 --jitter 0.05 -o " + distorted).status, 0);
+  for (const std::string hex : {std::string(HEXABLE_DATA_DIR) + "/meshes/valence3_edge.vtk",
+                                std::string(HEXABLE_DATA_DIR) + "/meshes/valence5_edge.ovm", distorted}) {
+    SCOPED_TRACE(hex);
+    const std::string tets = temp("h2t_" + std::filesystem::path(hex).filename().string() + ".vtk");
     std::remove(tets.c_str());
     ASSERT_EQ(run("hex2tet " + hex + " -o " + tets).status, 0);
-    const auto field = nlohmann::json::parse(run("field " + tets + " --json").out);
+    const CliRun field_run = run("field " + tets + " --json");
+    ASSERT_EQ(field_run.status, 0) << field_run.text();
+    const auto field = nlohmann::json::parse(field_run.out);
     const auto hexmesh = nlohmann::json::parse(run("hexmesh " + hex + " --json").out);
     int inner = 0, outer = 0;
     for (const auto& [val, n] : hexmesh["interior_edge_valence"].items())
@@ -82,10 +90,13 @@ TEST(FieldCli, Hex2tetFieldMatchesHexmeshReport) {
     int field_inner = 0, field_outer = 0;
     for (const auto& [k, n] : field["interior_singular_edges"].items()) field_inner += n.get<int>();
     for (const auto& [k, n] : field["boundary_singular_edges"].items()) field_outer += n.get<int>();
+    EXPECT_GT(inner, 0);
     EXPECT_EQ(field_inner, inner);
     EXPECT_EQ(field_outer, outer);
     EXPECT_EQ(field["arcs"], hexmesh["singular_arcs"]["open"].get<int>() + hexmesh["singular_arcs"]["closed"].get<int>());
     EXPECT_EQ(field["nodes"]["valid"], hexmesh["singular_nodes"]);
     EXPECT_NE(run("hex2tet " + hex + " -o " + hex).status, 0);  // never overwrites its input
+    // The distortion is real: the reader warns that the frames alone give other matchings.
+    if (hex == distorted) EXPECT_NE(field_run.err.find("closest()"), std::string::npos) << field_run.text();
   }
 }
