@@ -1,10 +1,10 @@
 #include "core/mesh/hex_to_tet.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
 #include "core/util/error.h"
+#include "core/util/rotation.h"
 
 namespace hexable {
 
@@ -109,18 +109,6 @@ Quat tet_frame(const TetMesh& m, int t, int la, int lb, int f) {
   return matrix_to_quat(r);
 }
 }  // namespace
-
-Quat matrix_to_quat(const Mat3d& r) {
-  Eigen::Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
-  Eigen::Quaterniond q(m);
-  q.normalize();
-  Quat out = {q.w(), q.x(), q.y(), q.z()};
-  if (out[0] < 0)
-    for (double& x : out) x = -x;
-  return out;
-}
 
 HexSplit split_hexes(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes) {
   const int nv = static_cast<int>(points.size());

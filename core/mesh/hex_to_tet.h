@@ -39,7 +39,4 @@ struct HexSplit {
 // errors (ids out of range, a quad shared by three hexahedra) name the hexahedron too.
 HexSplit split_hexes(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
 
-// Quaternion [w, x, y, z] (w >= 0) of a rotation matrix.
-Quat matrix_to_quat(const Mat3d& r);
-
 }  // namespace hexable
