@@ -97,6 +97,6 @@ TEST(FieldCli, Hex2tetFieldMatchesHexmeshReport) {
     EXPECT_EQ(field["nodes"]["valid"], hexmesh["singular_nodes"]);
     EXPECT_NE(run("hex2tet " + hex + " -o " + hex).status, 0);  // never overwrites its input
     // The distortion is real: the reader warns that the frames alone give other matchings.
-    if (hex == distorted) EXPECT_NE(field_run.err.find("closest()"), std::string::npos) << field_run.text();
+    if (hex == distorted) EXPECT_GT(field["frame_disagreements"].get<int>(), 0);
   }
 }
