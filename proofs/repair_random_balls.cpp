@@ -9,7 +9,8 @@
 //    kind. Step (3), the costly one, runs there on the smallest ball and on the middle one's
 //    first field only, to keep the claim within seconds.
 // Both runs must leave a valid mesh and field (R_ji = R_ij^-1) and final counts equal to a fresh
-// check. The annealing seed is the claim's seed.
+// check (recheck() below); the claim fails when it checked fewer than its ten repairs. The
+// annealing seed is the claim's seed.
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -51,6 +52,14 @@ std::string left_by_kind(const Meshability& r) {
   return s;
 }
 
+// The counts the claim compares the report with: a fresh check of the repaired field. It should
+// be the field written by `hexable repair -o` and read back, so that the comparison does not
+// rest on the driver's own state; the field reader does not read the `matching` array yet
+// (branch fieldio adds it), and until then this is the in-memory result checked afresh.
+Meshability recheck(const TetMesh& m, const OctField& f, const SignatureTable& table) {
+  return check_meshability(m, f, table);
+}
+
 }  // namespace
 
 HEXABLE_CLAIM(repair_random_balls,
@@ -59,6 +68,9 @@ HEXABLE_CLAIM(repair_random_balls,
               "never increase the compound and non-meshable edges and lower the non-meshable vertices",
               "thesis 7.4.1, Fig. 7.19", true) {
   const SignatureTable table = load_interior_signatures(ctx.data_dir + "/vertex_types/interior.json");
+  // Three balls, two fields on the two coarser ones and one on the finest, each run twice.
+  constexpr int kCases = 10;
+  int cases = 0;
   for (double h : {0.3, 0.2, 0.15}) {
     DomainMeshOptions o;
     o.cell_size = h;
@@ -80,15 +92,17 @@ HEXABLE_CLAIM(repair_random_balls,
         const std::string where = "ball h=" + std::to_string(h).substr(0, 4) + " (" + std::to_string(m.num_tets()) +
                                   " tets), random seed " + std::to_string(seed) +
                                   (tighten ? ", step (0) + (1)-(5)" : ", steps (1)-(5) alone");
+        std::string invalid;
         try {
           validate(mk);
           validate(mk, f);
-          v.check(true, "");
         } catch (const std::exception& e) {
-          v.fail(where + ": " + e.what());
+          invalid = e.what();
         }
-        const Meshability fresh = check_meshability(mk, f, table);
+        v.check(invalid.empty(), where + ": mesh or field invalid after the repair: " + invalid);
+        const Meshability fresh = recheck(mk, f, table);
         v.check(r.after == fresh.counts, where + ": final counts differ from a fresh check");
+        ++cases;
         if (tighten) {
           v.check(r.after.non_meshable_edges == 0 && r.after.non_meshable_vertices == 0,
                   where + ": not locally meshable at the end: " + line(r.after) + "; left: " + left_by_kind(fresh));
@@ -102,13 +116,14 @@ HEXABLE_CLAIM(repair_random_balls,
         char time[32];
         std::snprintf(time, sizeof time, "%.2f s", secs);
         v.note(where + ": before " + line(r.before) + "; after " + line(r.after) + "; " + time + "; " +
-               (tighten ? std::to_string(ops.at("tighten")) + " tightening twists, " : std::string()) +
-               std::to_string(ops.at("split")) + " splits, " + std::to_string(ops.at("collapse")) + " collapses, " +
-               std::to_string(ops.at("decompose")) + " arcs and " + std::to_string(ops.at("detach_zipper")) +
+               (tighten ? std::to_string(ops[RepairOp::tighten]) + " tightening twists, " : std::string()) +
+               std::to_string(ops[RepairOp::split]) + " splits, " + std::to_string(ops[RepairOp::collapse]) + " collapses, " +
+               std::to_string(ops[RepairOp::decompose]) + " arcs and " + std::to_string(ops[RepairOp::detach_zipper]) +
                " zipper nodes detached" + (opt.decompose_candidates ? "" : " (step 3 off)") + ", " +
-               std::to_string(ops.at("unzip")) + " unzips, " + std::to_string(ops.at("zip")) + " zips" +
+               std::to_string(ops[RepairOp::unzip]) + " unzips, " + std::to_string(ops[RepairOp::zip]) + " zips" +
                (r.after.non_meshable_vertices + r.after.non_meshable_edges ? ". Left: " + left_by_kind(fresh) : ""));
       }
     }
   }
+  v.check(cases >= kCases, "only " + std::to_string(cases) + " repairs checked, fewer than " + std::to_string(kCases));
 }

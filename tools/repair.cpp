@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <span>
 #include <nlohmann/json.hpp>
@@ -26,6 +27,7 @@ struct Options {
   std::uint64_t anneal_seed = 1;
   int rounds = 4, smoothing = 0, decompose = 4;
   bool json = false, quiet = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
+  hexable::RepairMethod method = hexable::RepairMethod::full;
 };
 
 nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
@@ -90,13 +92,13 @@ void run(const Options& o) {
   }
   for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
   OctField f = field_from_frames(in.mesh, frames);
-  CorrectionOptions opt;
+  CorrectionOptions opt = method_options(o.method);
   opt.max_rounds = o.rounds;
   opt.smoothing_iterations = o.smoothing;
   opt.decompose_candidates = o.decompose;
   opt.polar_sector_repair = o.polar_sector_repair;
   opt.all_zipper_nodes = !o.selected_zippers;
-  opt.tighten = !o.no_tighten;
+  opt.tighten = opt.tighten && !o.no_tighten;
   opt.tightening.anneal_sweeps = o.anneal;
   opt.tightening.seed = o.anneal_seed;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
@@ -108,8 +110,9 @@ void run(const Options& o) {
   validate(in.mesh, f);
   if (!o.out.empty()) cli::write_output(o.out, write_repaired_vtk(in.mesh, f), {o.file});
   nlohmann::ordered_json ops = nlohmann::ordered_json::object(), fails = nlohmann::ordered_json::object();
-  for (const auto& [k, v] : r.operations) ops[k] = v;
-  for (const auto& [k, v] : r.failures) fails[k] = v;
+  for (std::size_t i = 0; i < r.operations.size(); ++i) ops[repair_op_name(r.operations.key(i))] = r.operations.n[i];
+  for (std::size_t i = 0; i < r.failures.size(); ++i)
+    if (r.failures.n[i]) fails[repair_attempt_name(r.failures.key(i))] = r.failures.n[i];
   nlohmann::ordered_json j = {{"file", o.file}, {"tetrahedra", tets_before}, {"tetrahedra_after", in.mesh.num_tets()}};
   if (o.random || o.smooth) {
     j["frames"] = o.random ? "random" : "smooth-random";
@@ -117,6 +120,7 @@ void run(const Options& o) {
   } else {
     j["frames"] = "file";
   }
+  j["method"] = repair_method_name(o.method);
   j["tightening"] = {{"enabled", opt.tighten},
                      {"seed", opt.tightening.seed},
                      {"first_round_sweeps", opt.tightening.anneal_sweeps},
@@ -131,6 +135,11 @@ void run(const Options& o) {
   j["failures"] = fails;
   j["failure_examples"] = r.first_reasons;
   j["rounds"] = r.rounds;
+  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+  for (const StepRecord& s : r.steps)
+    steps.push_back({{"round", s.round}, {"step", repair_step_name(s.step)}, {"repaired", s.repaired},
+                     {"left", s.left}, {"after", counts_json(s.after)}});
+  j["steps"] = steps;
   j["seconds"] = seconds;
   if (o.json) {
     std::cout << j.dump() << "\n";
@@ -143,7 +152,7 @@ void run(const Options& o) {
                 j[side]["non_meshable_edges"].get<int>(), j[side]["non_meshable_vertices"].get<int>(),
                 j[side]["zipper_nodes"].get<int>(), j[side]["compound_edges"].get<int>());
   std::printf("  operations:");
-  for (const auto& [k, v] : r.operations) std::printf(" %s %d", k.c_str(), v);
+  for (const auto& [k, v] : ops.items()) std::printf(" %s %d", k.c_str(), v.get<int>());
   std::printf("\n");
 }
 
@@ -156,6 +165,14 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)");
   auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)");
   r->excludes(s);
+  const std::map<std::string, hexable::RepairMethod> methods = {{"full", hexable::RepairMethod::full},
+                                                                 {"thesis", hexable::RepairMethod::thesis},
+                                                                 {"llx12", hexable::RepairMethod::llx12},
+                                                                 {"jhw14", hexable::RepairMethod::jhw14}};
+  sub.add_option("--method", o->method,
+                 "full: step (0) then steps (1)-(5) (default); thesis: steps (1)-(5) alone (= --no-tighten); "
+                 "llx12: collapse of compound edges only; jhw14: split of compound edges only (docs/repair.md)")
+      ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case));
   sub.add_option("-o,--output", o->out, "Write the repaired mesh and field (frames, matchings, feature cells) as legacy VTK");
   sub.add_option("--rounds", o->rounds, "Maximum rounds of steps (1)-(5) (default 4)");
   sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");

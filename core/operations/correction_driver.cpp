@@ -29,9 +29,12 @@ struct Run {
   void say(const std::string& s) const {
     if (o.progress) o.progress(s);
   }
-  void failed(const std::string& op, const std::string& why) {
+  void failed(RepairAttempt op, const std::string& why) {
     ++r.failures[op];
-    if (r.first_reasons.size() < 8) r.first_reasons.push_back(op + ": " + why);
+    if (r.first_reasons.size() < 8) r.first_reasons.push_back(std::string(repair_attempt_name(op)) + ": " + why);
+  }
+  void record(RepairStep step, int repaired, int left, const Meshability& now) {
+    r.steps.push_back({r.rounds, step, repaired, left, now.counts});
   }
 };
 
@@ -79,7 +82,7 @@ int collapse_compound_edges(TetMesh& m, OctField& f, const SignatureTable& table
         before.push_back(count_edge_defects(m, f, edges_at(m, a, b)));
         break;
       }
-      if (!why.empty() && pass == 0) run.failed("collapse", why);
+      if (!why.empty() && pass == 0) run.failed(RepairAttempt::collapse, why);
     }
     if (batch.empty()) break;
     const TetMesh m0 = m;
@@ -91,7 +94,7 @@ int collapse_compound_edges(TetMesh& m, OctField& f, const SignatureTable& table
       if (count_edge_defects(m, f, vertex_edges(m, b)) < before[i])
         kept.push_back(batch[i]);
       else
-        run.failed("collapse", edge_name(batch[i].edge) + ": the merged vertex " + vert_name(b) +
+        run.failed(RepairAttempt::collapse, edge_name(batch[i].edge) + ": the merged vertex " + vert_name(b) +
                                    " would have as many edge defects as both ends had");
     }
     if (kept.size() != batch.size()) {
@@ -100,7 +103,7 @@ int collapse_compound_edges(TetMesh& m, OctField& f, const SignatureTable& table
       if (!kept.empty()) collapse_mesh_edges(m, f, kept);
     }
     done += static_cast<int>(kept.size());
-    run.r.operations["collapse"] += static_cast<int>(kept.size());
+    run.r.operations[RepairOp::collapse] += static_cast<int>(kept.size());
     now = check_meshability(m, f, table);
     if (kept.empty()) break;
   }
@@ -129,7 +132,7 @@ int split_single_tet_wedges(TetMesh& m, OctField& f, const SignatureTable& table
   TetEdit edit = split_edges(m, to_split);
   f = transfer_field(f, edit);
   m = std::move(edit.mesh);
-  run.r.operations["wedge_split"] += static_cast<int>(to_split.size());
+  run.r.operations[RepairOp::wedge_split] += static_cast<int>(to_split.size());
   now = check_meshability(m, f, table);
   return static_cast<int>(to_split.size());
 }
@@ -138,19 +141,20 @@ int split_single_tet_wedges(TetMesh& m, OctField& f, const SignatureTable& table
 // wedge with a triangle inside (polar_wedge.h).
 int meshable_edges(const TetMesh& m, OctField& f, const Meshability& now, Run& run) {
   int done = 0;
+  if (run.o.splits == EdgeSplits::none) return 0;
+  const bool compound_only = run.o.splits == EdgeSplits::compound;
   for (int e = 0; e < m.num_edges(); ++e) {
-    if (now.edge[e] == EdgeDefect::none) continue;
+    if (now.edge[e] == EdgeDefect::none || (compound_only && now.edge[e] != EdgeDefect::compound)) continue;
     // An earlier repair this round may have changed the edge: look again.
     const EdgeDefect d = edge_defect(m, f, e, edge_type(m, f, e));
     if (d != now.edge[e]) continue;
     const bool split = d != EdgeDefect::polar_wedge;
-    const char* op = split ? "split" : "polar_wedge";
     const RepairOutcome o = split ? split_edge(m, f, e) : repair_polar_wedge(m, f, e);
     if (o.repaired) {
       ++done;
-      ++run.r.operations[op];
+      ++run.r.operations[split ? RepairOp::split : RepairOp::polar_wedge];
     } else {
-      run.failed(op, o.reason);
+      run.failed(split ? RepairAttempt::split : RepairAttempt::polar_wedge, o.reason);
     }
   }
   return done;
@@ -169,14 +173,14 @@ int feature_polar(TetMesh& m, OctField& f, const SignatureTable& table, Meshabil
     for (int k = 0; k < 2 && feature_polar_sectors(m, f, v) > 0; ++k) {
       const RepairOutcome o = repair_feature_polar_sector(m, f, v);
       if (!o.repaired) {
-        run.failed("feature_polar", o.reason);
+        run.failed(RepairAttempt::feature_polar, o.reason);
         break;
       }
       ++done;
     }
     left += feature_polar_sectors(m, f, v);
   }
-  run.r.operations["feature_polar"] += done;
+  run.r.operations[RepairOp::feature_polar] += done;
   if (done) now = check_meshability(m, f, table);
   return done;
 }
@@ -209,15 +213,15 @@ int decompose_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, 
   auto repair = [&](int v) -> RepairOutcome {
     const RepairOutcome arc = detach_singular_arc(m, f, v, table, d);
     if (arc.repaired) {
-      ++run.r.operations["decompose"];
+      ++run.r.operations[RepairOp::decompose];
       return arc;
     }
     const RepairOutcome zip = detach_zipper_node(m, f, v, table, d);
     if (zip.repaired) {
-      ++run.r.operations["detach_zipper"];
+      ++run.r.operations[RepairOp::detach_zipper];
       return zip;
     }
-    run.failed("decompose", arc.reason);
+    run.failed(RepairAttempt::decompose, arc.reason);
     return zip;
   };
   std::set<std::pair<int, int>> queue;  // (incident singular edges, vertex)
@@ -265,9 +269,9 @@ int constrained_sectors(const TetMesh& m, OctField& f, const SignatureTable& tab
       const RepairOutcome o = repair_constrained_polar(m, f, v, table);
       if (o.repaired) {
         ++done;
-        ++run.r.operations["constrained_polar"];
+        ++run.r.operations[RepairOp::constrained_polar];
       } else {
-        run.failed("constrained_polar", o.reason);
+        run.failed(RepairAttempt::constrained_polar, o.reason);
       }
     }
   for (int v = 0; v < m.num_vertices(); ++v)
@@ -289,17 +293,17 @@ int zipper_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, con
   for (int p : order) {
     if (touched[p]) continue;
     RepairOutcome o = unzip_zipper_node(m, f, now.graph, p, table);
-    const char* op = "unzip";
+    RepairOp op = RepairOp::unzip;
     if (!o.repaired) {
       const RepairOutcome z = zip_zipper_node(m, f, now.graph, p);
-      if (z.repaired) o = z, op = "zip";
+      if (z.repaired) o = z, op = RepairOp::zip;
     }
     if (!o.repaired && run.o.polar_sector_repair) {
       const RepairOutcome s3 = open_zipper_sector(m, f, p, table);
-      if (s3.repaired) o = s3, op = "polar_sector";
+      if (s3.repaired) o = s3, op = RepairOp::polar_sector;
     }
     if (!o.repaired) {
-      run.failed("zipper", o.reason);
+      run.failed(RepairAttempt::zipper, o.reason);
       continue;
     }
     ++done;
@@ -311,8 +315,7 @@ int zipper_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, con
 
 // Step (0) (arc_tightening.h), run first and, if asked, once more after the rounds; the report
 // adds up the twists and rounds, potential_before is the first run's, potential_after the last's.
-void tighten(const TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, Run& run,
-             const std::string& label) {
+void tighten(const TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, Run& run, RepairStep step) {
   TighteningOptions to = run.o.tightening;
   if (!to.progress) to.progress = run.o.progress;
   const TighteningReport t = tighten_arcs(m, f, table, to);
@@ -320,71 +323,125 @@ void tighten(const TetMesh& m, OctField& f, const SignatureTable& table, Meshabi
   if (total.sweeps + total.anneals == 0) total.potential_before = t.potential_before;
   total.potential_after = t.potential_after;
   total.twists += t.twists, total.sweeps += t.sweeps, total.anneals += t.anneals, total.proposals += t.proposals;
-  run.r.operations["tighten"] += t.twists;
+  run.r.operations[RepairOp::tighten] += t.twists;
   now = check_meshability(m, f, table);
-  run.say(label + ": " + std::to_string(t.twists) + " disk twists in " + std::to_string(t.sweeps) +
-          " greedy sweeps and " + std::to_string(t.anneals) + " annealing rounds tighten arcs, potential " +
-          std::to_string(t.potential_before) + " -> " + std::to_string(t.potential_after) + "; " +
-          counts_line(now.counts));
+  run.record(step, t.twists, now.counts.non_meshable_edges + now.counts.non_meshable_vertices, now);
+  run.say(std::string(repair_step_name(step)) + ": " + std::to_string(t.twists) + " disk twists in " +
+          std::to_string(t.sweeps) + " greedy sweeps and " + std::to_string(t.anneals) +
+          " annealing rounds tighten arcs, potential " + std::to_string(t.potential_before) + " -> " +
+          std::to_string(t.potential_after) + "; " + counts_line(now.counts));
+}
+
+// Algorithm 5, one sweep at a time: a sweep that moves no frame is a fixed point, so the sweeps
+// after it are not run and the count is of the sweeps that changed the field.
+int smooth(const TetMesh& m, OctField& f, int sweeps) {
+  int done = 0;
+  for (; done < sweeps; ++done) {
+    const std::vector<Quat> before = f.frames;
+    smooth_frames_fixed_matchings(m, f, 1);
+    if (f.frames == before) break;
+  }
+  return done;
 }
 
 }  // namespace
 
+const char* repair_method_name(RepairMethod m) {
+  switch (m) {
+    case RepairMethod::full: return "full";
+    case RepairMethod::thesis: return "thesis";
+    case RepairMethod::llx12: return "llx12";
+    case RepairMethod::jhw14: return "jhw14";
+  }
+  return "?";
+}
+
+CorrectionOptions method_options(RepairMethod method) {
+  CorrectionOptions o;
+  if (method == RepairMethod::full) return o;
+  o.tighten = false;
+  if (method == RepairMethod::thesis) return o;
+  // The baselines: step (1) reduced to one operation on compound edges, no later step.
+  o.collapse = method == RepairMethod::llx12;
+  o.splits = method == RepairMethod::jhw14 ? EdgeSplits::compound : EdgeSplits::none;
+  o.split_wedges = false;
+  o.feature_polar = false;
+  o.decompose_candidates = 0;
+  o.constrained_polar = false;
+  o.zipper_nodes = false;
+  return o;
+}
+
 CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& table,
                                const CorrectionOptions& options) {
   CorrectionReport r;
-  for (const char* k : {"split", "collapse", "wedge_split", "polar_wedge", "feature_polar", "decompose", "detach_zipper",
-                        "constrained_polar", "zip", "unzip", "polar_sector", "smoothing_sweeps", "tighten"})
-    r.operations[k] = 0;
   Run run{r, options};
   Meshability now = check_meshability(m, f, table);
   r.before = now.counts;
   run.say("before: " + counts_line(r.before));
-  if (options.tighten) tighten(m, f, table, now, run, "step (0)");
+  if (options.tighten) tighten(m, f, table, now, run, RepairStep::tighten);
   // Step (3) is the costly one: it is skipped in a round when nothing changed the field since it
   // last ran and repaired nothing (it would fail again, identically).
   bool decompose_stale = true;
   for (r.rounds = 0; r.rounds < options.max_rounds;) {
     ++r.rounds;
+    const std::string round = "round " + std::to_string(r.rounds) + " ";
     const int collapsed = options.collapse ? collapse_compound_edges(m, f, table, now, run) : 0;
     const int wedge_splits = options.split_wedges ? split_single_tet_wedges(m, f, table, now, run) : 0;
     const int split = meshable_edges(m, f, now, run);
     if (split) now = check_meshability(m, f, table);
-    run.say("round " + std::to_string(r.rounds) + " step (1): " + std::to_string(collapsed) +
-            " compound edges collapsed, " + std::to_string(wedge_splits) + " single-tetrahedron wedges split, " +
-            std::to_string(split) + " edges split or polar wedges opened");
-    int polar_left = 0;
-    const int polar = options.feature_polar ? feature_polar(m, f, table, now, run, polar_left) : 0;
-    run.say("round " + std::to_string(r.rounds) + " step (2): " + std::to_string(polar) +
-            " feature-feature polar sectors opened, " + std::to_string(polar_left) + " left");
+    run.record(RepairStep::edges, collapsed + wedge_splits + split,
+               now.counts.non_meshable_edges + now.counts.non_meshable_vertices, now);
+    run.say(round + "step (1): " + std::to_string(collapsed) + " compound edges collapsed, " +
+            std::to_string(wedge_splits) + " single-tetrahedron wedges split, " + std::to_string(split) +
+            " edges split or polar wedges opened");
+    int polar = 0;
+    if (options.feature_polar) {
+      int polar_left = 0;
+      polar = feature_polar(m, f, table, now, run, polar_left);
+      run.record(RepairStep::feature_polar, polar, polar_left, now);
+      run.say(round + "step (2): " + std::to_string(polar) + " feature-feature polar sectors opened, " +
+              std::to_string(polar_left) + " left");
+    }
     if (collapsed + wedge_splits + split + polar > 0) decompose_stale = true;
-    const int decomposed =
-        options.decompose_candidates > 0 && decompose_stale ? decompose_nodes(m, f, table, now, run) : 0;
-    decompose_stale = decomposed > 0;
-    if (decomposed) now = check_meshability(m, f, table);
-    run.say("round " + std::to_string(r.rounds) + " step (3): " + std::to_string(decomposed) +
-            " arcs or zipper nodes detached from nodes, " +
-            std::to_string(now.counts.non_meshable_vertices - now.counts.zipper_nodes) +
-            " non-meshable vertices other than zipper nodes left");
-    int left = 0;
-    const int opened = constrained_sectors(m, f, table, run, left);
-    if (opened) now = check_meshability(m, f, table);
-    r.constrained_polar_left = left;
-    run.say("round " + std::to_string(r.rounds) + " step (4): " + std::to_string(opened) +
-            " constrained polar sectors repaired, " + std::to_string(left) + " left");
-    const int zipped = zipper_nodes(m, f, table, now, run);
-    run.say("round " + std::to_string(r.rounds) + " step (5): " + std::to_string(zipped) + " zipper nodes repaired");
-    if (zipped) now = check_meshability(m, f, table);
+    int decomposed = 0;
+    if (options.decompose_candidates > 0) {
+      decomposed = decompose_stale ? decompose_nodes(m, f, table, now, run) : 0;
+      decompose_stale = decomposed > 0;
+      if (decomposed) now = check_meshability(m, f, table);
+      const int others_left = now.counts.non_meshable_vertices - now.counts.zipper_nodes;
+      run.record(RepairStep::decompose, decomposed, others_left, now);
+      run.say(round + "step (3): " + std::to_string(decomposed) + " arcs or zipper nodes detached from nodes, " +
+              std::to_string(others_left) + " non-meshable vertices other than zipper nodes left");
+    }
+    int opened = 0;
+    if (options.constrained_polar) {
+      int left = 0;
+      opened = constrained_sectors(m, f, table, run, left);
+      if (opened) now = check_meshability(m, f, table);
+      r.constrained_polar_left = left;
+      run.record(RepairStep::constrained_polar, opened, left, now);
+      run.say(round + "step (4): " + std::to_string(opened) + " constrained polar sectors repaired, " +
+              std::to_string(left) + " left");
+    }
+    int zipped = 0;
+    if (options.zipper_nodes) {
+      zipped = zipper_nodes(m, f, table, now, run);
+      if (zipped) now = check_meshability(m, f, table);
+      run.record(RepairStep::zipper, zipped, now.counts.non_meshable_edges + now.counts.non_meshable_vertices, now);
+      run.say(round + "step (5): " + std::to_string(zipped) + " zipper nodes repaired");
+    }
     if (opened + zipped > 0) decompose_stale = true;
     if (collapsed + split + polar + decomposed + opened + zipped == 0) break;
   }
   if (options.tighten && options.tighten_after && now.counts.non_meshable_vertices + now.counts.non_meshable_edges > 0)
-    tighten(m, f, table, now, run, "step (0) again");
+    tighten(m, f, table, now, run, RepairStep::tighten_again);
   if (options.smoothing_iterations > 0) {
-    smooth_frames_fixed_matchings(m, f, options.smoothing_iterations);
-    r.operations["smoothing_sweeps"] = options.smoothing_iterations;
+    const int sweeps = smooth(m, f, options.smoothing_iterations);
+    r.operations[RepairOp::smoothing_sweeps] = sweeps;
     now = check_meshability(m, f, table);
-    run.say("Algorithm 5: " + std::to_string(options.smoothing_iterations) + " sweeps");
+    run.record(RepairStep::smoothing, sweeps, now.counts.non_meshable_edges + now.counts.non_meshable_vertices, now);
+    run.say("Algorithm 5: " + std::to_string(sweeps) + " sweeps");
   }
   r.after = now.counts;
   run.say("after: " + counts_line(r.after));

@@ -19,21 +19,30 @@
 //  (5) zipper nodes: the ones 7.4.1 selects (zipper_selection.h), then the others; S2
 //      unzipping (zipper_unzip.h), else S1 zipping (zipper_zip.h), else, if enabled, S3
 //      polar-sector repair (zipper_polar.h).
-// Then, if asked, Algorithm 5 re-optimises the frames with the new matchings fixed. Rounds
+// Then, if asked, Algorithm 5 re-optimises the frames with the new matchings fixed (until a sweep
+// moves no frame, at most smoothing_iterations sweeps). Rounds
 // repeat the steps until a round repairs nothing (step (3) is skipped in a round when the field
 // has not changed since it last repaired nothing). Feature tags constrain the operations: no
 // disk contains a feature face, split edges avoid feature curves, collapses keep to the
 // features (tet_edit.h). Deterministic: elements are visited in id order, one thread.
 #pragma once
+#include <cstdint>
 #include <functional>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "core/operations/arc_tightening.h"
 #include "core/operations/meshability.h"
+#include "core/operations/repair_report.h"
 
 namespace hexable {
+
+// Which edges step (1c) splits (compound_split.h) and whose polar sector wedges it opens.
+enum class EdgeSplits : std::uint8_t {
+  all,       // every non-meshable edge: split, or its wedge opened (polar_wedge.h)
+  compound,  // compound edges only, as [JHW+14]
+  none,
+};
 
 struct CorrectionOptions {
   int max_rounds = 4;
@@ -44,16 +53,28 @@ struct CorrectionOptions {
   TighteningOptions tightening;
   bool collapse = true;          // step (1): collapse interior compound edges before splitting
   bool split_wedges = true;      // step (1): split single-tetrahedron polar wedges, then open them
+  EdgeSplits splits = EdgeSplits::all;  // step (1c)
   bool feature_polar = true;     // step (2): open feature-feature polar sectors
+  bool constrained_polar = true; // step (4)
+  bool zipper_nodes = true;      // step (5)
   bool all_zipper_nodes = true;  // step (5): also the zipper nodes 7.4.1 does not select
   bool polar_sector_repair = false;  // step (5): S3 when S2 and S1 fail (adds two zipper nodes)
   std::function<void(const std::string&)> progress;  // one line per step, may be empty
 };
 
+// The methods `hexable repair --method` compares (docs/repair.md, "Methods"): the driver with
+// step (0), the thesis's steps (1)-(5) alone, and the two baselines of thesis 7.6.1 (Fig. 7.17),
+// each reduced to the one operation of step (1) that paper uses on compound edges.
+enum class RepairMethod : std::uint8_t { full, thesis, llx12, jhw14 };
+const char* repair_method_name(RepairMethod m);
+// The options of a method; the caller may change others (rounds, seeds) afterwards.
+CorrectionOptions method_options(RepairMethod m);
+
 struct CorrectionReport {
   MeshabilityCounts before, after;
-  std::map<std::string, int> operations;  // "split", "collapse", "zip", "unzip", ... (all keys present)
-  std::map<std::string, int> failures;    // per operation: attempts that reported a reason
+  OperationCounts operations;             // per operation, done (repair_report.h)
+  FailureCounts failures;                 // per operation tried: attempts that reported a reason
+  std::vector<StepRecord> steps;          // in the order run
   std::vector<std::string> first_reasons; // up to a few failure reasons, for the report
   int rounds = 0;
   int constrained_polar_left = 0;          // step (4): sectors detected after the last round

@@ -1,7 +1,9 @@
-// The correction driver runs steps (1)-(5) of thesis 7.4.1 in that order (progress lines), and
+// The correction driver runs steps (1)-(5) of thesis 7.4.1 in that order (its step records), and
 // steps (3)-(5) remove what they target on cut fields: a zipper node is repaired in step (5), and
 // on random fields the final counts are those of a fresh check with a consistent field.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "core/field/random_field.h"
 #include "core/operations/correction_driver.h"
@@ -13,31 +15,54 @@ using namespace hexable;
 
 const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
-std::size_t position(const std::vector<std::string>& lines, const std::string& what) {
-  for (std::size_t i = 0; i < lines.size(); ++i)
-    if (lines[i].find(what) != std::string::npos) return i;
-  return lines.size();
+// The steps of round 1 in the order run.
+std::vector<RepairStep> round_one(const CorrectionReport& r) {
+  std::vector<RepairStep> out;
+  for (const StepRecord& s : r.steps)
+    if (s.round == 1) out.push_back(s.step);
+  return out;
 }
 
 }  // namespace
 
 TEST(CorrectionSteps, RunsTheStepsInTheThesisOrderAndRepairsAZipperNode) {
   hexable::test::CutField c = hexable::test::cut_field(1, {0, 0, 0}, 5, 0, 1);
-  std::vector<std::string> lines;
   CorrectionOptions o;
   o.tighten = false;  // the thesis's steps alone
-  o.progress = [&](const std::string& s) { lines.push_back(s); };
   const CorrectionReport r = correct_field(c.split.mesh, c.field, kTable, o);
   validate(c.split.mesh, c.field);
   EXPECT_EQ(r.before.zipper_nodes, 1);
   EXPECT_EQ(r.after.zipper_nodes, 0);
-  EXPECT_EQ(r.operations.at("unzip") + r.operations.at("zip"), 1);
-  const std::size_t s1 = position(lines, "step (1)"), s3 = position(lines, "step (3)"), s4 = position(lines, "step (4)"),
-                    s5 = position(lines, "step (5)");
-  ASSERT_LT(s5, lines.size());
-  EXPECT_LT(s1, s3);
-  EXPECT_LT(s3, s4);
-  EXPECT_LT(s4, s5);
+  EXPECT_EQ(r.operations[RepairOp::unzip] + r.operations[RepairOp::zip], 1);
+  EXPECT_EQ(round_one(r), (std::vector<RepairStep>{RepairStep::edges, RepairStep::feature_polar, RepairStep::decompose,
+                                                    RepairStep::constrained_polar, RepairStep::zipper}));
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_EQ(r.steps.front().round, 1);  // no step (0)
+  // The zipper node goes in step (5) of round 1, and its record says so.
+  const auto five = std::find_if(r.steps.begin(), r.steps.end(),
+                                 [](const StepRecord& s) { return s.step == RepairStep::zipper; });
+  ASSERT_NE(five, r.steps.end());
+  EXPECT_EQ(five->repaired, 1);
+  EXPECT_EQ(five->after.zipper_nodes, 0);
+  EXPECT_EQ(r.steps.back().after, r.after);
+}
+
+TEST(CorrectionSteps, StepZeroRunsFirstAndItsRecordCountsTheTwists) {
+  const HexCells h = hex_grid(2, 2, 2, 0.15, 4);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  TetMesh m = s.mesh;
+  OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), 3));
+  const CorrectionReport r = correct_field(m, f, kTable);
+  ASSERT_GE(r.steps.size(), 6u);
+  EXPECT_EQ(r.steps.front().step, RepairStep::tighten);
+  EXPECT_EQ(r.steps.front().round, 0);
+  int twists = 0;
+  for (const StepRecord& x : r.steps)
+    if (x.step == RepairStep::tighten || x.step == RepairStep::tighten_again) twists += x.repaired;
+  EXPECT_GT(twists, 0);
+  EXPECT_EQ(twists, r.operations[RepairOp::tighten]);
+  EXPECT_EQ(round_one(r).front(), RepairStep::edges);
+  EXPECT_EQ(r.steps.back().after, r.after);
 }
 
 TEST(CorrectionSteps, RandomFieldsEndConsistentWithCountsOfAFreshCheck) {

@@ -97,18 +97,16 @@ TEST(FeaturePolar, DriverStepTwoOpensIt) {
   o.tighten = false;  // step (2) itself, not step (0)
   o.decompose_candidates = 0;
   o.max_rounds = 1;
-  std::vector<std::string> lines;
-  o.progress = [&](const std::string& s) { lines.push_back(s); };
   const CorrectionReport r = correct_field(z.m, z.f, kTable, o);
   validate_mesh_and_field(z.m, z.f);
-  EXPECT_EQ(r.operations.at("feature_polar"), 1);
+  EXPECT_EQ(r.operations[RepairOp::feature_polar], 1);
   // Step (5) may zip the arc made here back into the sector (S1 on the zipper node it leaves at
-  // y): the count left is read right after step (2).
-  const auto step2 = std::find_if(lines.begin(), lines.end(), [](const std::string& s) {
-    return s.find("step (2)") != std::string::npos;
-  });
-  ASSERT_NE(step2, lines.end());
-  EXPECT_NE(step2->find("1 feature-feature polar sectors opened, 0 left"), std::string::npos) << *step2;
+  // y): the count left is the one recorded right after step (2).
+  const auto step2 = std::find_if(r.steps.begin(), r.steps.end(),
+                                  [](const StepRecord& s) { return s.step == RepairStep::feature_polar; });
+  ASSERT_NE(step2, r.steps.end());
+  EXPECT_EQ(step2->repaired, 1);
+  EXPECT_EQ(step2->left, 0);
 }
 
 // On random fields (perturbed hex-induced, smooth, uniform) over the jittered feature cube, every vertex with a polar

@@ -12,36 +12,17 @@
 #include "core/operations/edge_collapse.h"
 #include "core/operations/edge_sectors.h"
 #include "tests/operations/feature_cube.h"
+#include "tests/operations/compound_disk.h"
 #include "tests/operations/strip_fixture.h"
 
 namespace {
 
 using namespace hexable;
+using hexable::test::CompoundDisk;
 using hexable::test::StripGrid;
 using hexable::test::vertex_at;
 
 const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
-
-// Two triangles (c, f, p) and (c, p, g) of the hexahedron [1, 2]^3 of a 4x4x4 split grid (c its
-// centre, f and g the centres of its faces z == 2 and x == 2, p = (2, 2, 2)), twisted by a
-// compound element: the four edges of the disk boundary become compound, the inner {c, p} stays
-// regular.
-struct CompoundDisk {
-  HexSplit s = [] {
-    const HexCells h = hex_grid(4, 4, 4);
-    return split_hexes(h.points, h.hexes);
-  }();
-  TetMesh m = s.mesh;
-  OctField f = field_from_frames(m, s.frames);
-  int c = vertex_at(m, {1.5, 1.5, 1.5}), fz = vertex_at(m, {1.5, 1.5, 2}), p = vertex_at(m, {2, 2, 2}),
-      gx = vertex_at(m, {2, 1.5, 1.5});
-  CompoundDisk() {
-    const std::vector<int> disk = {oriented_half_face(m, c, fz, p), oriented_half_face(m, c, p, gx)};
-    const DiskSection d = disk_section(m, f, disk, 0, Oct::from_id(12));
-    EXPECT_TRUE(d.failure.empty()) << d.failure;
-    apply_disk_section(m, f, d);
-  }
-};
 
 int compound_edges(const TetMesh& m, const OctField& f) {
   int n = 0;
@@ -94,7 +75,7 @@ TEST(MeshRepairs, DriverCollapsesInteriorCompoundEdgesAndSplitsTheRest) {
   o.max_rounds = 1;
   const CorrectionReport r = correct_field(z.m, z.f, kTable, o);
   validate_mesh_and_field(z.m, z.f);
-  EXPECT_GE(r.operations.at("collapse"), 1);
+  EXPECT_GE(r.operations[RepairOp::collapse], 1);
   EXPECT_EQ(r.before.compound_edges, 4);
   EXPECT_LT(r.after.compound_edges, r.before.compound_edges);
   EXPECT_EQ(r.after, check_meshability(z.m, z.f, kTable).counts);
@@ -133,11 +114,11 @@ TEST(MeshRepairs, SingleTetrahedronWedgeIsSplitAndOpened) {
   const int tets = m.num_tets();
   const CorrectionReport r = correct_field(m, f, kTable, o);
   validate_mesh_and_field(m, f);
-  EXPECT_GE(r.operations.at("wedge_split"), 1);
+  EXPECT_GE(r.operations[RepairOp::wedge_split], 1);
   EXPECT_GT(m.num_tets(), tets);
   const int e2 = find_edge(m, a, b);
   ASSERT_GE(e2, 0);
   EXPECT_EQ(edge_defect(m, f, e2, edge_type(m, f, e2)), EdgeDefect::none)
       << (r.first_reasons.empty() ? "" : r.first_reasons.front());
-  EXPECT_GE(r.operations.at("polar_wedge"), 1);
+  EXPECT_GE(r.operations[RepairOp::polar_wedge], 1);
 }

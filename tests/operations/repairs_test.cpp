@@ -133,20 +133,20 @@ TEST(ZipperZip, ReportsWhyANodeWithoutAStripCannotBeZipped) {
 TEST(CorrectionDriver, RemovesTheCompoundEdgesOfACompoundCutAndCountsOperations) {
   Cut z = cut(4, {Vec3{1.5, 1.5, 1.5}, Vec3{1.5, 1.5, 2}, Vec3{2, 2, 2}}, Oct::from_id(12));
   TetMesh& m = z.split.mesh;
-  std::vector<std::string> lines;
   CorrectionOptions o;
   o.tighten = false;  // the thesis's steps alone
-  o.progress = [&](const std::string& s) { lines.push_back(s); };
   const CorrectionReport r = correct_field(m, z.field, kTable, o);
   validate(m, z.field);
   EXPECT_EQ(r.before.compound_edges, 3);
   // A split may also turn a compound neighbour on its triangle admissible: fewer splits than
   // compound edges removed.
   EXPECT_EQ(r.after.compound_edges, 0);
-  EXPECT_GE(r.operations.at("split"), 1);
-  EXPECT_LE(r.operations.at("split"), r.before.compound_edges);
+  EXPECT_GE(r.operations[RepairOp::split], 1);
+  EXPECT_LE(r.operations[RepairOp::split], r.before.compound_edges);
   EXPECT_LE(r.after.non_meshable_edges, r.before.non_meshable_edges);
-  EXPECT_FALSE(lines.empty());
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_EQ(r.steps.front().step, RepairStep::edges);
+  EXPECT_EQ(r.steps.front().after.compound_edges, 0);  // step (1) removed them
   EXPECT_EQ(r.after, check_meshability(m, z.field, kTable).counts);
 }
 
