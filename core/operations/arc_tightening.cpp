@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "core/operations/disk_twist.h"
+#include "core/operations/edge_sectors.h"
 #include "core/operations/feature_polar.h"
 #include "core/operations/meshability.h"
 #include "core/util/random.h"
@@ -35,6 +37,28 @@ EdgeState edge_state(const TetMesh& m, const OctField& f, int e) {
   return s;
 }
 
+// Twists change the matchings of twistable faces and never a frame, so an edge's cost is fixed
+// when no twistable face is in its fan (its holonomy and sectors read fixed matchings), and it
+// stays 3 when one of its sectors has a defect and no twistable face inside (the sector's
+// alignment and valence read frames and the matchings inside it, edge_sectors.h): a sector of a
+// single tetrahedron between two feature faces, say, with a frame not aligned to them. Such
+// defects are left to steps (1)-(5); annealing near them is wasted, so they are neither hot nor
+// counted among the defects that keep the annealing going.
+bool fixed_cost(const TetMesh& m, const OctField& f, int e, int cost) {
+  const int off = m.fan_offset[e], n = m.fan_size(e);
+  bool any = false;
+  for (int k = 0; k < n && !any; ++k) any = twistable_face(m, m.fan_exit[k + off]);
+  if (!any) return true;
+  if (cost < 3) return false;
+  for (const EdgeSector& s : edge_sectors(m, f, e)) {
+    if (s.aligned && s.valence != 0) continue;
+    bool inside = false;
+    for (int k = 0; k + 1 < s.count && !inside; ++k) inside = twistable_face(m, m.fan_exit[off + (s.first + k) % n]);
+    if (!inside) return true;
+  }
+  return false;
+}
+
 // The potential, kept per edge and per vertex so a twist is judged from the edges it changes
 // and the vertices at their ends (a vertex's class reads only its star).
 struct Potential {
@@ -43,16 +67,18 @@ struct Potential {
   const SignatureTable& table;
   const TighteningOptions& o;
   std::vector<EdgeState> edge;
+  std::vector<char> fixed;     // per edge: no twist can change its cost (fixed_cost)
   std::vector<int> vcost, vedge_offset, vedge;
   std::vector<char> on_curve;  // per vertex: on a feature curve (feature-feature polar sectors)
   std::vector<int> sing;       // scratch: singular edges at a vertex
   std::vector<EdgeType> types;  // scratch: their types
 
   Potential(const TetMesh& mesh, const OctField& field, const SignatureTable& t, const TighteningOptions& opt)
-      : m(mesh), f(field), table(t), o(opt), edge(mesh.num_edges()), vcost(mesh.num_vertices(), 0),
-        vedge_offset(mesh.num_vertices() + 1, 0) {
+      : m(mesh), f(field), table(t), o(opt), edge(mesh.num_edges()), fixed(mesh.num_edges(), 0),
+        vcost(mesh.num_vertices(), 0), vedge_offset(mesh.num_vertices() + 1, 0) {
     for (int e = 0; e < m.num_edges(); ++e) {
       edge[e] = edge_state(m, f, e);
+      fixed[e] = fixed_cost(m, f, e, edge[e].cost);
       for (int v : m.edges[e]) ++vedge_offset[v + 1];
     }
     for (int v = 0; v < m.num_vertices(); ++v) vedge_offset[v + 1] += vedge_offset[v];
@@ -87,13 +113,15 @@ struct Potential {
     return classify_vertex(m, f, table, v, sing, types, node) && node.cls != NodeClass::valid ? o.vertex_weight : 0;
   }
 
+  bool open_defect(int e) const { return edge[e].cost >= 3 && !fixed[e]; }
+
   // Twistable faces (one half-face each) at vertices with a cost or on an edge with a defect
-  // (cost 3), or at their neighbours: where annealing works.
+  // a twist can change (cost 3, not fixed), or at their neighbours: where annealing works.
   std::vector<int> hot_faces(const std::vector<int>& faces) const {
     std::vector<char> bad(m.num_vertices(), 0), hot(m.num_vertices(), 0);
     for (int v = 0; v < m.num_vertices(); ++v) bad[v] = vcost[v] > 0;
     for (int e = 0; e < m.num_edges(); ++e)
-      if (edge[e].cost >= 3) bad[m.edges[e][0]] = bad[m.edges[e][1]] = 1;
+      if (open_defect(e)) bad[m.edges[e][0]] = bad[m.edges[e][1]] = 1;
     for (int e = 0; e < m.num_edges(); ++e)
       if (bad[m.edges[e][0]] || bad[m.edges[e][1]]) hot[m.edges[e][0]] = hot[m.edges[e][1]] = 1;
     std::vector<int> out;
@@ -104,11 +132,17 @@ struct Potential {
     return out;
   }
 
-  // Vertices with a cost and edges with a defect.
+  // Vertices with a cost and edges with a defect a twist can change.
   int defects() const {
     int n = 0;
     for (int c : vcost) n += c > 0;
-    for (const EdgeState& s : edge) n += s.cost >= 3;
+    for (int e = 0; e < m.num_edges(); ++e) n += open_defect(e);
+    return n;
+  }
+
+  int fixed_defects() const {
+    int n = 0;
+    for (int e = 0; e < m.num_edges(); ++e) n += edge[e].cost >= 3 && fixed[e];
     return n;
   }
 
@@ -165,10 +199,26 @@ struct Twister {
   long lower_bound() const {
     long lowest = 0;
     for (int e : boundary) {
+      if (p.fixed[e]) continue;  // its cost stays
       lowest -= p.edge[e].cost;
       if (m.edge_boundary[e]) continue;
       const Oct hol = holonomy(m, f, e);
       lowest += hol == Oct::identity() ? 0 : hol.admissible() ? 1 : 3;
+    }
+    return lowest - vertex_costs_at_ends();
+  }
+
+  // A lower bound of the change of any twist of the one triangle `tri`, from the kept costs alone
+  // (no holonomy walked): a twist by g != id multiplies each edge's holonomy by a conjugate of
+  // g^-1, so a regular interior edge becomes singular (at least 1), any other edge can at best
+  // drop to 0, fixed edges keep their cost, and the vertex costs drop to 0 at best. It never
+  // exceeds lower_bound() of the twisted triangle, so rejecting by it rejects the same twists.
+  long cached_bound(const std::array<int, 3>& tri) {
+    long lowest = 0;
+    boundary.assign(tri.begin(), tri.end());
+    for (int e : tri) {
+      if (p.fixed[e]) continue;
+      lowest += p.edge[e].cost == 0 && !m.edge_boundary[e] ? 1 : -p.edge[e].cost;
     }
     return lowest - vertex_costs_at_ends();
   }
@@ -191,7 +241,7 @@ struct Twister {
     return p.delta(boundary, now, verts, vnew, cutoff);
   }
 
-  void restore(const std::vector<int>& disk) {
+  void restore(std::span<const int> disk) {
     for (std::size_t i = 0; i < disk.size(); ++i) {
       f.matching[disk[i]] = saved[i];
       f.matching[m.opposite[disk[i]]] = saved[i].inverse();
@@ -244,21 +294,22 @@ struct Twister {
 
   // One random twist of the triangle h (R' = R g^-1, disk_twist.h), kept by the Metropolis rule
   // at temperature T: accepted when d <= -T ln u, with u drawn first so that hopeless twists are
-  // rejected from the holonomies alone.
+  // rejected from the kept costs (cached_bound), then from the holonomies (lower_bound), before
+  // any edge type is computed. Most proposals end at the first test.
   bool try_random(int h, double T, Rng& rng) {
-    const auto tri = half_face_edges(m, h);
-    boundary.assign(tri.begin(), tri.end());
-    saved.assign(1, f.matching[h]);
-    const Oct next = saved[0] * Oct::from_id(1 + rng.below(Oct::order - 1)).inverse();
-    f.matching[h] = next;
-    f.matching[m.opposite[h]] = next.inverse();
+    const Oct g = Oct::from_id(1 + rng.below(Oct::order - 1));
     const double u = rng.uniform();
     const long limit = std::max(0L, u > 0 ? static_cast<long>(std::floor(-T * std::log(u))) : 1000000L);
+    if (cached_bound(half_face_edges(m, h)) > limit) return false;
+    saved.assign(1, f.matching[h]);
+    const Oct next = saved[0] * g.inverse();
+    f.matching[h] = next;
+    f.matching[m.opposite[h]] = next.inverse();
     if (evaluate(limit + 1) <= limit) {
       p.commit(boundary, now, verts, vnew);
       return true;
     }
-    restore({h});
+    restore(std::span<const int>(&h, 1));
     return false;
   }
 };
@@ -354,7 +405,8 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
     const int left = p.defects();
     if (o.progress)
       o.progress("step (0): annealing round " + std::to_string(r.anneals) + ", " + std::to_string(left) +
-                 " vertices and edges with a defect left, " + std::to_string(r.proposals) + " twists proposed");
+                 " vertices and edges with a defect left (and " + std::to_string(p.fixed_defects()) +
+                 " edges no twist can change), " + std::to_string(r.proposals) + " twists proposed");
     if (5 * left <= 4 * defects) {  // a round counts when it removes a fifth of what is left
       stalled = 0;
       defects = left;
