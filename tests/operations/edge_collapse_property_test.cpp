@@ -3,6 +3,7 @@
 // frames perturbed, smooth random, uniform random; core/field/random_field.h): after every split
 // and every collapse the mesh, field and features are valid (validate_mesh_and_field), a refused
 // collapse leaves them untouched, and the singularity graph away from the operation is unchanged.
+// Collapses are drawn from those the conditions allow, so every case of that property collapses.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -66,6 +67,16 @@ bool same_type(const EdgeType& x, const EdgeType& y) {
   return x.kind == y.kind && x.index4 == y.index4 && x.valence == y.valence && x.boundary == y.boundary;
 }
 
+// The collapses the conditions allow on this field (most are refused: features, the link
+// condition, two singular merged edges), so that the property below exercises collapses.
+std::vector<Collapse> allowed_collapses(const TetMesh& m, const OctField& f) {
+  std::vector<Collapse> out;
+  for (int e = 0; e < m.num_edges(); ++e)
+    for (int a : m.edges[e])
+      if (collapse_field_refusal(m, f, {e, a}).empty()) out.push_back({e, a});
+  return out;
+}
+
 }  // namespace
 
 RC_GTEST_PROP(EdgeEdits, Edge_split_keeps_a_valid_mesh_and_field, ()) {
@@ -105,28 +116,41 @@ RC_GTEST_PROP(EdgeEdits, Edge_split_keeps_a_valid_mesh_and_field, ()) {
   if (!s.mesh.edge_boundary[e]) RC_ASSERT(interior_nodes(m, f) == nodes_before);
 }
 
+// A refused collapse says why and leaves mesh and field untouched.
+RC_GTEST_PROP(EdgeEdits, Refused_collapses_leave_mesh_and_field_untouched, ()) {
+  const HexSplit& s = cube();
+  TetMesh m = s.mesh;
+  OctField f = random_field(s, *rc::gen::inRange(0, 3), *rc::gen::inRange<std::uint64_t>(1, 1u << 30));
+  const int e = *rc::gen::inRange(0, m.num_edges());
+  const int a = m.edges[e][*rc::gen::inRange(0, 2)];
+  const std::string why = collapse_field_refusal(m, f, {e, a});
+  const OctField f0 = f;
+  const RepairOutcome o = collapse_mesh_edge(m, f, {e, a});
+  RC_ASSERT(o.repaired == why.empty());
+  if (o.repaired) return;
+  RC_ASSERT(o.reason == why);
+  RC_ASSERT(m.tets == s.mesh.tets);
+  RC_ASSERT(f.matching == f0.matching);
+}
+
+// Every case is a collapse the conditions allow (drawn from allowed_collapses), so each of the
+// runs checks the invariants after an applied collapse.
 RC_GTEST_PROP(EdgeEdits, Edge_collapse_keeps_a_valid_mesh_and_field, ()) {
   const HexSplit& s = cube();
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
   TetMesh m = s.mesh;
   OctField f = random_field(s, *rc::gen::inRange(0, 3), seed);
-  const int e = *rc::gen::inRange(0, m.num_edges());
-  const int a = m.edges[e][*rc::gen::inRange(0, 2)], b = m.edges[e][0] == a ? m.edges[e][1] : m.edges[e][0];
-  const OctField f0 = f;
+  const std::vector<Collapse> allowed = allowed_collapses(m, f);
+  RC_ASSERT(!allowed.empty());  // the feature cube always has interior edges that collapse
+  const Collapse c = *rc::gen::elementOf(allowed);
+  const int e = c.edge, a = c.remove, b = m.edges[e][0] == a ? m.edges[e][1] : m.edges[e][0];
   const auto before = types_by_pair(m, f);
   const auto before_class = classes_by_pair(m, f);
   std::vector<char> near(m.num_vertices(), 0);  // the vertices of the star of a
   for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k)
     for (int x : m.tets[m.vert_tets[k]]) near[x] = 1;
-  const RepairOutcome o = collapse_mesh_edge(m, f, {e, a});
-  if (!o.repaired) {
-    RC_ASSERT(!o.reason.empty());
-    RC_ASSERT(m.tets == s.mesh.tets);
-    RC_ASSERT(f.matching == f0.matching);
-    RC_TAG("refused");
-    return;
-  }
-  RC_TAG("collapsed");
+  const RepairOutcome o = collapse_mesh_edge(m, f, c);
+  RC_ASSERT(o.repaired);
   validate_mesh_and_field(m, f);
   const auto after = types_by_pair(m, f);
   const auto after_class = classes_by_pair(m, f);
