@@ -5,6 +5,7 @@ PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev libgtest-dev librapidcheck-dev libcgal-dev libgmp-dev libmpfr-dev
   libnauty2-dev libomp-14-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev
+  snakemake python3-matplotlib
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

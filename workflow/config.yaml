@@ -1,0 +1,28 @@
+# Defaults of workflow/Snakefile; override any key with `--config KEY=VALUE`.
+# Paths are relative to the directory snakemake runs in (the repository root in the README).
+meshes: ../shared/data/hexme/meshes   # a folder of HexMe-style .vtk tet meshes
+out: results                          # everything the workflow writes goes below this folder
+hexable: build/hexable                # the CLI built by CMake
+# Field each method starts from: `aligned` runs `hexable smooth` (feature-aligned smooth field,
+# as the thesis's [RSL16] fields; thesis 7.6.1), `smooth-random` lets `hexable repair` draw a
+# smooth random field with --smooth-random FIELD_SEED (not feature aligned).
+field: aligned
+field_seed: 1
+methods: [full, thesis, llx12, jhw14]
+# Check of each written result read back from its file: `auto` runs `hexable check` when the
+# binary has it and otherwise takes the repair's own counts (recorded as such), `yes` requires it.
+check: auto
+# Per job: wall-time limit (minutes) and memory limit (MiB); a job beyond them is recorded as
+# failed or timed out and the workflow goes on.
+limits:
+  field: {minutes: 20, mem_mb: 4000}
+  repair: {minutes: 20, mem_mb: 4000}
+  check: {minutes: 5, mem_mb: 4000}
+  mesh: {minutes: 10, mem_mb: 4000}
+# The `stress` target: uniform random fields (`hexable repair --random SEED`) on CGAL balls of
+# these cell sizes, seeds first .. first + count - 1 (thousands on a cluster).
+stress:
+  cell_sizes: [0.3, 0.2]
+  seed_first: 1
+  seed_count: 4
+  method: full

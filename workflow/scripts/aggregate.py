@@ -1,0 +1,314 @@
+"""Aggregates the job records of workflow/Snakefile (written by run_job.py).
+
+evaluation: per method, the share of meshes locally meshable at edges and at vertices (thesis
+Fig. 7.17, first two columns), the same per HexMe category (variant c/u/b, model set s/n; the
+categories of Fig. 7.20), and per-mesh time; the thesis's figures beside ours. Writes
+PREFIX.json, PREFIX.md and the plots PREFIX_{meshability,categories,time}.{svg,png}.
+
+stress: per ball size, the share of random fields that end locally meshable, the invariants
+checked (mesh and field valid: the repair validates both and fails otherwise; final counts equal
+to a fresh check of the written file, where `hexable check` ran) and time percentiles; every
+failing case as a replayable command line in the failures file.
+
+Counts are taken from the check of the written file when it ran (a record of status `ok`), else
+from the repair's own report, and the summary says which.
+"""
+import argparse
+import json
+import math
+import re
+import shlex
+import sys
+
+COUNT_KEYS = ("non_meshable_edges", "non_meshable_vertices", "zipper_nodes", "compound_edges")
+
+# Thesis 7.6.1 (Fig. 7.17): models of the 189 HexMe meshes locally meshable at edges and vertices.
+THESIS = {
+    "models": 189,
+    "edges": {"thesis": 189, "llx12": 109, "jhw14": 110},
+    "vertices": {"thesis": 188, "llx12": 14, "jhw14": 21},
+}
+THESIS_METHOD = {"full": "thesis", "thesis": "thesis", "llx12": "llx12", "jhw14": "jhw14"}
+NAME = re.compile(r"^([a-z])(\d+)([a-z])_")
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def counts_in(report):
+    """The meshability counts of a `hexable check` report: at its top level or under `counts`,
+    `meshability` or `after` (the repair report's own key)."""
+    if not isinstance(report, dict):
+        return None
+    for where in (report, report.get("counts"), report.get("meshability"), report.get("after")):
+        if isinstance(where, dict) and all(k in where for k in COUNT_KEYS[:2]):
+            return {k: where.get(k) for k in COUNT_KEYS}
+    return None
+
+
+def outcome(repair, check):
+    """One case: the status of the repair, the counts used and where they come from, and whether
+    the check of the written file agrees with the repair's report (None when it did not run)."""
+    report = repair.get("report") or {}
+    reported = counts_in(report.get("after")) if repair.get("status") == "ok" else None
+    checked = counts_in(check.get("report")) if check and check.get("status") == "ok" else None
+    counts, source = (checked, "check") if checked else (reported, "repair report")
+    agrees = None if checked is None or reported is None else all(checked[k] == reported[k] for k in COUNT_KEYS)
+    return {
+        "status": repair.get("status"),
+        "check_status": check.get("status") if check else None,
+        "counts": counts,
+        "counts_from": source if counts else None,
+        "check_agrees": agrees,
+        "edge_meshable": bool(counts) and counts["non_meshable_edges"] == 0,
+        "vertex_meshable": bool(counts) and counts["non_meshable_edges"] == 0 and counts["non_meshable_vertices"] == 0,
+        "seconds": repair.get("seconds"),
+    }
+
+
+def by_key(records, keys):
+    out = {}
+    for path in records:
+        r = load(path)
+        out[tuple(str(r.get(k)) for k in keys)] = r
+    return out
+
+
+def category(mesh):
+    """(model set, variant) of a HexMe name such as s12b_cube_rounded_1: ('s', 'b')."""
+    m = NAME.match(mesh)
+    return (m.group(1), m.group(3)) if m else ("?", "?")
+
+
+def share(cases, key):
+    n = len(cases)
+    k = sum(1 for c in cases if c[key])
+    return {"meshable": k, "of": n, "share": round(k / n, 4) if n else None}
+
+
+def percentile(xs, p):
+    """Nearest-rank percentile of a non-empty list."""
+    xs = sorted(xs)
+    return xs[max(0, min(len(xs) - 1, math.ceil(p / 100 * len(xs)) - 1))]
+
+
+def time_stats(xs):
+    xs = [x for x in xs if x is not None]
+    if not xs:
+        return None
+    return {"total": round(sum(xs), 2), "p50": percentile(xs, 50), "p90": percentile(xs, 90), "max": max(xs)}
+
+
+def evaluation(repairs, checks, field):
+    rep = by_key(repairs, ("mesh", "method"))
+    chk = by_key(checks, ("mesh", "method"))
+    methods = list(dict.fromkeys(k[1] for k in rep))
+    meshes = sorted(dict.fromkeys(k[0] for k in rep))
+    per_mesh, summary, categories = [], {}, {}
+    for method in methods:
+        cases = []
+        for mesh in meshes:
+            r = rep.get((mesh, method))
+            if r is None:
+                continue
+            c = outcome(r, chk.get((mesh, method)))
+            c.update({"mesh": mesh, "method": method, "tetrahedra": (r.get("report") or {}).get("tetrahedra")})
+            cases.append(c)
+        per_mesh += cases
+        statuses = {}
+        for c in cases:
+            statuses[c["status"]] = statuses.get(c["status"], 0) + 1
+        summary[method] = {
+            "meshes": len(cases),
+            "statuses": statuses,
+            "edges": share(cases, "edge_meshable"),
+            "vertices": share(cases, "vertex_meshable"),
+            "counts_from_check": sum(1 for c in cases if c["counts_from"] == "check"),
+            "check_disagrees": sum(1 for c in cases if c["check_agrees"] is False),
+            "seconds": time_stats([c["seconds"] for c in cases]),
+        }
+        groups = {}
+        for c in cases:
+            model, variant = category(c["mesh"])
+            groups.setdefault("variant " + variant, []).append(c)
+            groups.setdefault("models " + model, []).append(c)
+        categories[method] = {
+            g: {"edges": share(cs, "edge_meshable"), "vertices": share(cs, "vertex_meshable")}
+            for g, cs in sorted(groups.items())
+        }
+    return {"field": field, "meshes": len(meshes), "methods": summary, "categories": categories,
+            "thesis": THESIS, "per_mesh": per_mesh}
+
+
+def pct(x):
+    return "-" if x is None else "%.1f%%" % (100 * x)
+
+
+def thesis_cell(kind, method):
+    t = THESIS[kind].get(THESIS_METHOD.get(method))
+    return "-" if t is None else "%d/%d (%s)" % (t, THESIS["models"], pct(t / THESIS["models"]))
+
+
+def evaluation_md(s):
+    lines = ["# Evaluation summary", "",
+             "%d meshes, fields: %s. Locally meshable at edges: no non-meshable edge; at vertices: no non-meshable "
+             "edge or vertex (core/operations/meshability.h). Thesis figures: Fig. 7.17, of 189 HexMe models, from "
+             "feature-aligned fields ([RSL16]); `full` and `thesis` are both set beside the thesis's method." %
+             (s["meshes"], s["field"]), "",
+             "| method | meshes | jobs ok | edges meshable | thesis | vertices meshable | thesis | counts from check | "
+             "check disagrees | time total / p50 / max (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for m, r in s["methods"].items():
+        t = r["seconds"] or {"total": 0, "p50": 0, "max": 0}
+        lines.append("| %s | %d | %d | %d (%s) | %s | %d (%s) | %s | %d | %d | %.0f / %.1f / %.1f |" % (
+            m, r["meshes"], r["statuses"].get("ok", 0), r["edges"]["meshable"], pct(r["edges"]["share"]),
+            thesis_cell("edges", m), r["vertices"]["meshable"], pct(r["vertices"]["share"]), thesis_cell("vertices", m),
+            r["counts_from_check"], r["check_disagrees"], t["total"], t["p50"], t["max"]))
+    lines += ["", "## By category (variant c/u/b, model set s/n; Fig. 7.20's categories)", "",
+              "| method | category | meshes | edges meshable | vertices meshable |", "|---|---|---|---|---|"]
+    for m, groups in s["categories"].items():
+        for g, r in groups.items():
+            lines.append("| %s | %s | %d | %d (%s) | %d (%s) |" % (
+                m, g, r["edges"]["of"], r["edges"]["meshable"], pct(r["edges"]["share"]), r["vertices"]["meshable"],
+                pct(r["vertices"]["share"])))
+    failed = [c for c in s["per_mesh"] if c["status"] != "ok"]
+    if failed:
+        lines += ["", "## Jobs that did not succeed", ""]
+        lines += ["- %s %s: %s" % (c["mesh"], c["method"], c["status"]) for c in failed]
+    lines += ["", "## Per mesh", "", "| mesh | method | status | edges / vertices left | seconds |", "|---|---|---|---|---|"]
+    for c in sorted(s["per_mesh"], key=lambda c: (c["mesh"], c["method"])):
+        left = "-" if not c["counts"] else "%d / %d" % (c["counts"]["non_meshable_edges"],
+                                                       c["counts"]["non_meshable_vertices"])
+        lines.append("| %s | %s | %s | %s | %s |" % (c["mesh"], c["method"], c["status"], left,
+                                                    "-" if c["seconds"] is None else "%.1f" % c["seconds"]))
+    return "\n".join(lines) + "\n"
+
+
+def save(fig, prefix, name):
+    for ext in ("svg", "png"):
+        fig.savefig("%s_%s.%s" % (prefix, name, ext), dpi=120 if ext == "png" else None, bbox_inches="tight")
+
+
+def evaluation_plots(s, prefix):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    methods = list(s["methods"])
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    width = 0.2
+    for i, kind in enumerate(("edges", "vertices")):
+        xs = [j + (2 * i - 1.5) * width for j in range(len(methods))]
+        ax.bar(xs, [100 * (s["methods"][m][kind]["share"] or 0) for m in methods], width, label="ours, " + kind)
+        ref = [THESIS[kind].get(THESIS_METHOD.get(m)) for m in methods]
+        ax.bar([x + width for x in xs], [100 * r / THESIS["models"] if r is not None else 0 for r in ref], width,
+               hatch="//", fill=False, label="thesis, " + kind)
+    ax.set_xticks(range(len(methods)), methods)
+    ax.set_ylabel("meshes locally meshable (%)")
+    ax.set_ylim(0, 105)
+    ax.legend(fontsize=7, ncol=2)
+    save(fig, prefix, "meshability")
+    plt.close(fig)
+    groups = sorted({g for m in methods for g in s["categories"][m]})
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    width = 0.8 / max(1, len(methods))
+    for i, m in enumerate(methods):
+        vals = [100 * (s["categories"][m].get(g, {}).get("vertices", {}).get("share") or 0) for g in groups]
+        ax.bar([j + i * width for j in range(len(groups))], vals, width, label=m)
+    ax.set_xticks([j + 0.4 - width / 2 for j in range(len(groups))], groups)
+    ax.set_ylabel("locally meshable at vertices (%)")
+    ax.set_ylim(0, 105)
+    ax.legend(fontsize=7)
+    save(fig, prefix, "categories")
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for m in methods:
+        cs = [c for c in s["per_mesh"] if c["method"] == m and c["seconds"] is not None and c["tetrahedra"]]
+        ax.scatter([c["tetrahedra"] for c in cs], [max(c["seconds"], 1e-3) for c in cs], s=10, label=m)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("tetrahedra")
+    ax.set_ylabel("repair job time (s)")
+    ax.legend(fontsize=7)
+    save(fig, prefix, "time")
+    plt.close(fig)
+
+
+def stress(repairs, checks):
+    chk = {}
+    for path in checks:
+        chk[path[: -len(".check.json")] + ".json"] = load(path)
+    sizes, failures = {}, []
+    for path in repairs:
+        r = load(path)
+        c = outcome(r, chk.get(path))
+        c.update({"cell_size": r.get("cell_size"), "seed": r.get("seed")})
+        sizes.setdefault(str(r.get("cell_size")), []).append(c)
+        why = []
+        if c["status"] != "ok":
+            why.append(c["status"])
+        elif not c["vertex_meshable"]:
+            why.append("not locally meshable")
+        if c["check_agrees"] is False:
+            why.append("counts differ from a fresh check of the written file")
+        if why:
+            failures.append("# %s: %s\n%s && %s" % (path, ", ".join(why), r.get("mesh_command", "true"),
+                                                   shlex.join(r.get("command", []))))
+    out = {"sizes": {}, "failures": len(failures)}
+    for h, cs in sorted(sizes.items()):
+        out["sizes"][h] = {
+            "cases": len(cs),
+            "jobs_ok": sum(1 for c in cs if c["status"] == "ok"),
+            "locally_meshable": share(cs, "vertex_meshable"),
+            "checked_against_file": sum(1 for c in cs if c["check_agrees"] is not None),
+            "check_disagrees": sum(1 for c in cs if c["check_agrees"] is False),
+            "seconds": time_stats([c["seconds"] for c in cs]),
+        }
+    return out, failures
+
+
+def stress_md(s):
+    lines = ["# Stress summary: uniform random fields on CGAL balls (thesis 7.6.2, Fig. 7.19)", "",
+             "Mesh and field valid: a job is `ok` only when the repair's own validation passed. Checked against "
+             "the file: cases whose final counts were compared with `hexable check` of the written file.", "",
+             "| cell size | cases | jobs ok | locally meshable | checked against the file | disagree | "
+             "time p50 / p90 / max (s) |", "|---|---|---|---|---|---|---|"]
+    for h, r in s["sizes"].items():
+        t = r["seconds"] or {"p50": 0, "p90": 0, "max": 0}
+        lines.append("| %s | %d | %d | %d (%s) | %d | %d | %.1f / %.1f / %.1f |" % (
+            h, r["cases"], r["jobs_ok"], r["locally_meshable"]["meshable"], pct(r["locally_meshable"]["share"]),
+            r["checked_against_file"], r["check_disagrees"], t["p50"], t["p90"], t["max"]))
+    lines += ["", "%d failing cases, replayable from failures.txt." % s["failures"]]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("kind", choices=("evaluation", "stress"))
+    ap.add_argument("--prefix", required=True)
+    ap.add_argument("--field", default="")
+    ap.add_argument("--failures", default="")
+    ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--repairs", nargs="*", default=[])
+    ap.add_argument("--checks", nargs="*", default=[])
+    a = ap.parse_args(argv)
+    if a.kind == "evaluation":
+        s = evaluation(a.repairs, a.checks, a.field)
+        md = evaluation_md(s)
+        if not a.no_plots:
+            evaluation_plots(s, a.prefix)
+    else:
+        s, failures = stress(a.repairs, a.checks)
+        md = stress_md(s)
+        with open(a.failures, "w") as f:
+            f.write("".join(line + "\n" for line in failures))
+    with open(a.prefix + ".json", "w") as f:
+        json.dump(s, f, indent=1)
+    with open(a.prefix + ".md", "w") as f:
+        f.write(md)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,112 @@
+"""Runs one command of the workflow and records its outcome as JSON, whatever it is.
+
+A job that fails or runs out of time must not stop the workflow (issue 13): the record holds
+the exit status, the wall time, the tail of stderr and, when the command printed a JSON report
+on stdout, that report. The job itself always exits 0 once the record is written.
+
+A job that depends on an earlier one (`--after RECORD.json`) is recorded as `skipped` when that
+one did not succeed; with `--probe 'CMD'`, as `unavailable` when the probe fails (the `check:
+auto` setting, for a hexable without `check`).
+
+Usage: run_job.py --out RECORD.json --timeout SECONDS --mem-mb MB [--meta KEY=VALUE ...]
+                  [--after RECORD.json ...] [--probe 'CMD'] -- CMD...
+"""
+import argparse
+import json
+import os
+import resource
+import shlex
+import subprocess
+import sys
+import time
+
+TAIL_CHARS = 2000
+
+
+def limit_memory(mem_mb):
+    """Address-space limit for the child (the local stand-in for the cluster's memory limit)."""
+    def apply():
+        if mem_mb > 0:
+            limit = mem_mb * 1024 * 1024
+            resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    return apply
+
+
+def run(cmd, timeout, mem_mb):
+    """The outcome of `cmd`: status ('ok', 'failed', 'timeout'), exit status, seconds, stdout, stderr."""
+    t0 = time.monotonic()
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout if timeout > 0 else None,
+                           preexec_fn=limit_memory(mem_mb))
+        seconds = time.monotonic() - t0
+        return ("ok" if p.returncode == 0 else "failed", p.returncode, seconds, p.stdout, p.stderr)
+    except subprocess.TimeoutExpired as e:
+        seconds = time.monotonic() - t0
+        err = e.stderr.decode(errors="replace") if isinstance(e.stderr, bytes) else (e.stderr or "")
+        return ("timeout", None, seconds, "", err)
+    except OSError as e:
+        return ("failed", None, time.monotonic() - t0, "", str(e))
+
+
+def record(cmd, status, exit_status, seconds, out, err, meta):
+    rec = dict(meta)
+    rec.update({"command": cmd, "status": status, "exit_status": exit_status, "seconds": round(seconds, 3),
+                "stderr_tail": err[-TAIL_CHARS:]})
+    try:
+        rec["report"] = json.loads(out) if out.strip() else None
+    except json.JSONDecodeError:
+        rec["report"] = None
+        if status == "ok":
+            rec["status"] = "failed"
+            rec["stderr_tail"] = (err + "\nrun_job: stdout is not JSON")[-TAIL_CHARS:]
+    return rec
+
+
+def precondition(after, probe):
+    """None when the job may run, else (status, reason)."""
+    for path in after:
+        try:
+            with open(path) as f:
+                status = json.load(f).get("status")
+        except (OSError, json.JSONDecodeError) as e:
+            return ("skipped", "run_job: cannot read %s: %s" % (path, e))
+        if status != "ok":
+            return ("skipped", "run_job: %s has status %s" % (path, status))
+    if probe:
+        try:
+            ok = subprocess.run(shlex.split(probe), capture_output=True).returncode == 0
+        except OSError:
+            ok = False
+        if not ok:
+            return ("unavailable", "run_job: probe failed: " + probe)
+    return None
+
+
+def main(argv):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--timeout", type=float, default=0)
+    ap.add_argument("--mem-mb", type=int, default=0)
+    ap.add_argument("--meta", action="append", default=[])
+    ap.add_argument("--after", action="append", default=[])
+    ap.add_argument("--probe", default="")
+    ap.add_argument("cmd", nargs=argparse.REMAINDER)
+    a = ap.parse_args(argv)
+    cmd = a.cmd[1:] if a.cmd and a.cmd[0] == "--" else a.cmd
+    if not cmd:
+        ap.error("no command given")
+    meta = dict(m.split("=", 1) for m in a.meta)
+    blocked = precondition(a.after, a.probe)
+    if blocked:
+        rec = record(cmd, blocked[0], None, 0.0, "", blocked[1], meta)
+    else:
+        rec = record(cmd, *run(cmd, a.timeout, a.mem_mb), meta)
+    tmp = a.out + ".part"
+    with open(tmp, "w") as f:
+        json.dump(rec, f, indent=1)
+    os.replace(tmp, a.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,122 @@
+"""Unit test of aggregate.py and run_job.py on hand-written records (ctest `workflow.aggregate`)."""
+import json
+import os
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import aggregate  # noqa: E402
+import run_job  # noqa: E402
+
+
+def counts(edges, vertices):
+    return {"non_meshable_edges": edges, "non_meshable_vertices": vertices, "zipper_nodes": 0, "compound_edges": 0}
+
+
+def repair(mesh, method, status, edges=0, vertices=0, seconds=1.0):
+    report = {"tetrahedra": 100, "after": counts(edges, vertices)} if status == "ok" else None
+    return {"mesh": mesh, "method": method, "status": status, "exit_status": 0 if status == "ok" else 1,
+            "seconds": seconds, "stderr_tail": "", "command": ["hexable", "repair", mesh], "report": report}
+
+
+class Aggregation(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def write(self, name, obj):
+        path = os.path.join(self.dir.name, name)
+        with open(path, "w") as f:
+            json.dump(obj, f)
+        return path
+
+    def test_shares_per_method_and_category_and_the_thesis_beside(self):
+        repairs = [
+            self.write("a.json", repair("s01b_cube", "full", "ok", seconds=2.0)),
+            self.write("b.json", repair("s02u_prism", "full", "ok", edges=0, vertices=3, seconds=4.0)),
+            self.write("c.json", repair("n01c_cross", "full", "timeout", seconds=9.0)),
+            self.write("d.json", repair("s01b_cube", "llx12", "ok", edges=2, vertices=5)),
+        ]
+        s = aggregate.evaluation(repairs, [], "smooth-random")
+        full = s["methods"]["full"]
+        self.assertEqual(full["meshes"], 3)
+        self.assertEqual(full["statuses"], {"ok": 2, "timeout": 1})
+        self.assertEqual(full["edges"], {"meshable": 2, "of": 3, "share": 0.6667})
+        self.assertEqual(full["vertices"]["meshable"], 1)  # a timed-out job is not meshable
+        self.assertEqual(full["seconds"]["total"], 15.0)
+        self.assertEqual(full["seconds"]["max"], 9.0)
+        self.assertEqual(s["methods"]["llx12"]["edges"]["meshable"], 0)
+        cat = s["categories"]["full"]
+        self.assertEqual(cat["variant b"]["vertices"], {"meshable": 1, "of": 1, "share": 1.0})
+        self.assertEqual(cat["variant u"]["vertices"]["meshable"], 0)
+        self.assertEqual(cat["models n"]["edges"]["of"], 1)
+        md = aggregate.evaluation_md(s)
+        self.assertIn("189/189", md)  # the thesis's edge figure beside `full`
+        self.assertIn("14/189", md)  # [LLX+12] at vertices
+        self.assertIn("n01c_cross full: timeout", md)
+
+    def test_counts_come_from_the_check_of_the_file_when_it_ran(self):
+        rep = self.write("r.json", repair("s01b_cube", "full", "ok", edges=0, vertices=0))
+        chk = self.write("c.json", {"mesh": "s01b_cube", "method": "full", "status": "ok",
+                                    "report": {"counts": counts(0, 2)}})
+        s = aggregate.evaluation([rep], [chk], "aligned")
+        self.assertEqual(s["methods"]["full"]["counts_from_check"], 1)
+        self.assertEqual(s["methods"]["full"]["check_disagrees"], 1)
+        self.assertEqual(s["methods"]["full"]["vertices"]["meshable"], 0)  # the file's counts win
+        unavailable = self.write("u.json", {"mesh": "s01b_cube", "method": "full", "status": "unavailable"})
+        s = aggregate.evaluation([rep], [unavailable], "aligned")
+        self.assertEqual(s["per_mesh"][0]["counts_from"], "repair report")
+        self.assertIsNone(s["per_mesh"][0]["check_agrees"])
+
+    def test_stress_keeps_every_failure_as_a_command_line(self):
+        ok = repair("ball", "full", "ok")
+        bad = repair("ball", "full", "ok", vertices=1)
+        crash = repair("ball", "full", "failed")
+        for r, seed in ((ok, 1), (bad, 2), (crash, 3)):
+            r.update({"cell_size": "0.3", "seed": str(seed), "mesh_command": "hexable mesh ball -o b.vtk",
+                      "command": ["hexable", "repair", "b.vtk", "--random", str(seed)]})
+        paths = [self.write("seed%d.json" % i, r) for i, r in enumerate((ok, bad, crash))]
+        s, failures = aggregate.stress(paths, [])
+        self.assertEqual(s["sizes"]["0.3"]["cases"], 3)
+        self.assertEqual(s["sizes"]["0.3"]["jobs_ok"], 2)
+        self.assertEqual(s["sizes"]["0.3"]["locally_meshable"]["meshable"], 1)
+        self.assertEqual(len(failures), 2)
+        self.assertIn("hexable mesh ball -o b.vtk && hexable repair b.vtk --random 2", failures[0])
+        self.assertIn("failed", failures[1])
+
+    def test_percentiles_are_nearest_rank(self):
+        self.assertEqual(aggregate.percentile([5, 1, 3, 2, 4], 50), 3)
+        self.assertEqual(aggregate.percentile([1, 2, 3, 4, 5, 6, 7, 8, 9, 10], 90), 9)
+
+
+class Jobs(unittest.TestCase):
+    def test_a_failing_command_is_recorded_with_its_status_and_stderr(self):
+        st = run_job.run([sys.executable, "-c", "import sys; sys.stderr.write('boom'); sys.exit(3)"], 0, 0)
+        rec = run_job.record(["x"], *st, {"mesh": "m"})
+        self.assertEqual((rec["status"], rec["exit_status"], rec["mesh"]), ("failed", 3, "m"))
+        self.assertIn("boom", rec["stderr_tail"])
+
+    def test_a_slow_command_times_out(self):
+        st = run_job.run([sys.executable, "-c", "import time; time.sleep(5)"], 0.5, 0)
+        self.assertEqual(st[0], "timeout")
+        self.assertLess(st[2], 4)
+
+    def test_a_json_report_is_kept(self):
+        st = run_job.run([sys.executable, "-c", "print('{\"a\": 1}')"], 0, 0)
+        self.assertEqual(run_job.record(["x"], *st, {})["report"], {"a": 1})
+
+    def test_a_job_after_a_failed_one_is_skipped(self):
+        with tempfile.TemporaryDirectory() as d:
+            before = os.path.join(d, "before.json")
+            with open(before, "w") as f:
+                json.dump({"status": "timeout"}, f)
+            self.assertEqual(run_job.precondition([before], "")[0], "skipped")
+            self.assertEqual(run_job.precondition([], "false")[0], "unavailable")
+            self.assertIsNone(run_job.precondition([], "true"))
+
+
+if __name__ == "__main__":
+    unittest.main()

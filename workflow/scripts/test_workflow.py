@@ -1,0 +1,100 @@
+"""End-to-end tests of workflow/Snakefile on two tiny meshes (ctest `workflow.dry`,
+`workflow.evaluation`, `workflow.stress`).
+
+The meshes are CGAL balls and tori made by `hexable mesh`, named as HexMe meshes so that the
+categories are read; fields are smooth random (`field: smooth-random`) so the test needs no
+`hexable smooth`. Usage: test_workflow.py HEXABLE {dry|evaluation|stress}
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+SNAKEFILE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "Snakefile")
+METHODS = ["full", "thesis", "llx12", "jhw14"]
+
+
+def sh(cmd, cwd):
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit("command failed (%d): %s\n%s\n%s" % (p.returncode, " ".join(cmd), p.stdout[-3000:], p.stderr[-3000:]))
+    return p.stdout + p.stderr
+
+
+def expect(ok, what):
+    if not ok:
+        sys.exit("workflow test: " + what)
+
+
+def setup(hexable, d):
+    os.makedirs(os.path.join(d, "meshes"))
+    sh([hexable, "mesh", "ball", "--cell-size", "0.6", "-o", "meshes/s90u_ball.vtk"], d)
+    sh([hexable, "mesh", "torus", "--cell-size", "0.5", "-o", "meshes/n90b_torus.vtk"], d)
+    with open(os.path.join(d, "test.yaml"), "w") as f:
+        json.dump({"meshes": "meshes", "out": "out", "hexable": hexable, "field": "smooth-random",
+                   "methods": METHODS, "check": "auto",
+                   "limits": {k: {"minutes": 5, "mem_mb": 4000} for k in ("field", "repair", "check", "mesh")},
+                   "stress": {"cell_sizes": [0.6], "seed_first": 1, "seed_count": 2, "method": "full"}}, f)
+
+
+def snakemake(d, *args):
+    return sh(["snakemake", "-s", SNAKEFILE, "--cores", "1", "--configfile", "test.yaml", *args], d)
+
+
+def load(d, path):
+    with open(os.path.join(d, path)) as f:
+        return json.load(f)
+
+
+def dry(d):
+    out = snakemake(d, "-n", "all", "stress")
+    # Per mesh and method one repair and one check job, one summary; per seed one of each, a ball.
+    for rule, n in (("repair", 8), ("check", 8), ("summary", 1), ("ball", 1), ("stress_repair", 2),
+                    ("stress_check", 2), ("stress_summary", 1)):
+        expect(("rule %s:" % rule) in out and out.count("rule %s:" % rule) == n,
+               "dry run: expected %d jobs of rule %s\n%s" % (n, rule, out[-2000:]))
+
+
+def evaluation(d):
+    snakemake(d, "all")
+    s = load(d, "out/summary.json")
+    expect(s["meshes"] == 2, "summary: %d meshes, not 2" % s["meshes"])
+    expect(sorted(s["methods"]) == sorted(METHODS), "summary: methods %s" % list(s["methods"]))
+    for m, r in s["methods"].items():
+        expect(r["meshes"] == 2 and r["statuses"].get("ok") == 2, "summary: %s jobs %s" % (m, r["statuses"]))
+    for m in METHODS:
+        rec = load(d, "out/repair/s90u_ball/%s.json" % m)
+        expect(rec["report"]["method"] == m, "repair record of %s names %s" % (m, rec["report"]["method"]))
+        expect(os.path.getsize(os.path.join(d, "out/repair/s90u_ball/%s.vtk" % m)) > 0, "no repaired file for " + m)
+    for plot in ("meshability", "categories", "time"):
+        for ext in ("svg", "png"):
+            expect(os.path.getsize(os.path.join(d, "out/summary_%s.%s" % (plot, ext))) > 0, "no plot %s.%s" % (plot, ext))
+    md = open(os.path.join(d, "out/summary.md")).read()
+    expect("189/189" in md and "| full | variant b |" in md, "summary.md: no thesis figure or category table")
+    # Nothing is recomputed when nothing changed.
+    again = snakemake(d, "-n", "all")
+    expect("Nothing to be done" in again, "a second run would recompute:\n" + again[-1500:])
+
+
+def stress(d):
+    snakemake(d, "stress")
+    s = load(d, "out/stress_summary.json")
+    expect(s["sizes"]["0.6"]["cases"] == 2, "stress: %s" % s["sizes"])
+    expect(os.path.exists(os.path.join(d, "out/failures.txt")), "no failures.txt")
+    failures = open(os.path.join(d, "out/failures.txt")).read().count("\n") // 2
+    meshable = s["sizes"]["0.6"]["locally_meshable"]["meshable"]
+    expect(failures == s["failures"] == 2 - meshable, "failures.txt has %d cases, summary %d" % (failures, s["failures"]))
+
+
+def main(argv):
+    hexable, kind = os.path.abspath(argv[0]), argv[1]
+    with tempfile.TemporaryDirectory(prefix="hexable_workflow_") as d:
+        setup(hexable, d)
+        {"dry": dry, "evaluation": evaluation, "stress": stress}[kind](d)
+    print("workflow test %s: ok" % kind)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
