@@ -28,6 +28,7 @@ struct Options {
   int rounds = 4, smoothing = 0, decompose = 4;
   bool json = false, quiet = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
   hexable::RepairMethod method = hexable::RepairMethod::full;
+  bool decompose_given = false;
 };
 
 nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
@@ -92,10 +93,12 @@ void run(const Options& o) {
   }
   for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
   OctField f = field_from_frames(in.mesh, frames);
-  CorrectionOptions opt = method_options(o.method);
+  // --no-tighten turns `full` into `thesis` (docs/repair.md, "Methods"); the report names what ran.
+  const RepairMethod method = o.no_tighten && o.method == RepairMethod::full ? RepairMethod::thesis : o.method;
+  CorrectionOptions opt = method_options(method);
   opt.max_rounds = o.rounds;
   opt.smoothing_iterations = o.smoothing;
-  opt.decompose_candidates = o.decompose;
+  if (o.decompose_given) opt.decompose_candidates = o.decompose;  // else the method's (0 for the baselines)
   opt.polar_sector_repair = o.polar_sector_repair;
   opt.all_zipper_nodes = !o.selected_zippers;
   opt.tighten = opt.tighten && !o.no_tighten;
@@ -120,7 +123,7 @@ void run(const Options& o) {
   } else {
     j["frames"] = "file";
   }
-  j["method"] = repair_method_name(o.method);
+  j["method"] = repair_method_name(method);
   j["tightening"] = {{"enabled", opt.tighten},
                      {"seed", opt.tightening.seed},
                      {"first_round_sweeps", opt.tightening.anneal_sweeps},
@@ -176,8 +179,8 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_option("-o,--output", o->out, "Write the repaired mesh and field (frames, matchings, feature cells) as legacy VTK");
   sub.add_option("--rounds", o->rounds, "Maximum rounds of steps (1)-(5) (default 4)");
   sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");
-  sub.add_option("--decompose-candidates", o->decompose,
-                 "Step (3): arc detachments tried per non-meshable vertex, 0 skips it (default 4)");
+  auto* decompose = sub.add_option("--decompose-candidates", o->decompose,
+                                   "Step (3): arc detachments tried per non-meshable vertex, 0 skips it (default 4)");
   sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
   sub.add_flag("--polar-sector-repair", o->polar_sector_repair,
                "Step (5): try S3 (polar-sector repair) when S2 and S1 fail; it adds two zipper nodes");
@@ -192,5 +195,8 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--anneal-seed", o->anneal_seed, "Step (0): seed of the annealing")->capture_default_str();
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");
-  sub.callback([o] { run(*o); });
+  sub.callback([o, decompose] {
+    o->decompose_given = decompose->count() > 0;
+    run(*o);
+  });
 }

@@ -94,6 +94,7 @@ TEST(RepairMethod, CliReportsTheMethodAndThesisEqualsNoTighten) {
              jhw = json("--method jhw14"), full = json("");
   EXPECT_EQ(full["method"], "full");
   EXPECT_EQ(thesis["method"], "thesis");
+  EXPECT_EQ(no_tighten["method"], "thesis");
   EXPECT_EQ(thesis["after"], no_tighten["after"]);
   EXPECT_EQ(thesis["operations"], no_tighten["operations"]);
   EXPECT_EQ(llx["method"], "llx12");

@@ -65,6 +65,7 @@ def outcome(repair, check):
         "edge_meshable": bool(counts) and counts["non_meshable_edges"] == 0,
         "vertex_meshable": bool(counts) and counts["non_meshable_edges"] == 0 and counts["non_meshable_vertices"] == 0,
         "seconds": repair.get("seconds"),
+        "cpu_seconds": repair.get("cpu_seconds"),
     }
 
 
@@ -128,6 +129,7 @@ def evaluation(repairs, checks, field):
             "counts_from_check": sum(1 for c in cases if c["counts_from"] == "check"),
             "check_disagrees": sum(1 for c in cases if c["check_agrees"] is False),
             "seconds": time_stats([c["seconds"] for c in cases]),
+            "cpu_seconds": time_stats([c["cpu_seconds"] for c in cases]),
         }
         groups = {}
         for c in cases:
@@ -158,14 +160,15 @@ def evaluation_md(s):
              "feature-aligned fields ([RSL16]); `full` and `thesis` are both set beside the thesis's method." %
              (s["meshes"], s["field"]), "",
              "| method | meshes | jobs ok | edges meshable | thesis | vertices meshable | thesis | counts from check | "
-             "check disagrees | time total / p50 / max (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "check disagrees | wall total / p50 / max (s) | CPU total (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for m, r in s["methods"].items():
         t = r["seconds"] or {"total": 0, "p50": 0, "max": 0}
-        lines.append("| %s | %d | %d | %d (%s) | %s | %d (%s) | %s | %d | %d | %.0f / %.1f / %.1f |" % (
+        cpu = "-" if not r.get("cpu_seconds") else "%.0f" % r["cpu_seconds"]["total"]
+        lines.append("| %s | %d | %d | %d (%s) | %s | %d (%s) | %s | %d | %d | %.0f / %.1f / %.1f | %s |" % (
             m, r["meshes"], r["statuses"].get("ok", 0), r["edges"]["meshable"], pct(r["edges"]["share"]),
             thesis_cell("edges", m), r["vertices"]["meshable"], pct(r["vertices"]["share"]), thesis_cell("vertices", m),
-            r["counts_from_check"], r["check_disagrees"], t["total"], t["p50"], t["max"]))
+            r["counts_from_check"], r["check_disagrees"], t["total"], t["p50"], t["max"], cpu))
     lines += ["", "## By category (variant c/u/b, model set s/n; Fig. 7.20's categories)", "",
               "| method | category | meshes | edges meshable | vertices meshable |", "|---|---|---|---|---|"]
     for m, groups in s["categories"].items():
@@ -177,12 +180,14 @@ def evaluation_md(s):
     if failed:
         lines += ["", "## Jobs that did not succeed", ""]
         lines += ["- %s %s: %s" % (c["mesh"], c["method"], c["status"]) for c in failed]
-    lines += ["", "## Per mesh", "", "| mesh | method | status | edges / vertices left | seconds |", "|---|---|---|---|---|"]
+    lines += ["", "## Per mesh", "", "| mesh | method | status | edges / vertices left | wall s | CPU s |",
+              "|---|---|---|---|---|---|"]
     for c in sorted(s["per_mesh"], key=lambda c: (c["mesh"], c["method"])):
         left = "-" if not c["counts"] else "%d / %d" % (c["counts"]["non_meshable_edges"],
                                                        c["counts"]["non_meshable_vertices"])
-        lines.append("| %s | %s | %s | %s | %s |" % (c["mesh"], c["method"], c["status"], left,
-                                                    "-" if c["seconds"] is None else "%.1f" % c["seconds"]))
+        lines.append("| %s | %s | %s | %s | %s | %s |" % (
+            c["mesh"], c["method"], c["status"], left, "-" if c["seconds"] is None else "%.1f" % c["seconds"],
+            "-" if c.get("cpu_seconds") is None else "%.1f" % c["cpu_seconds"]))
     return "\n".join(lines) + "\n"
 
 

@@ -1,7 +1,7 @@
 """Runs one command of the workflow and records its outcome as JSON, whatever it is.
 
 A job that fails or runs out of time must not stop the workflow (issue 13): the record holds
-the exit status, the wall time, the tail of stderr and, when the command printed a JSON report
+the exit status, the wall and CPU time, the tail of stderr and, when the command printed a JSON report
 on stdout, that report. The job itself always exits 0 once the record is written.
 
 A job that depends on an earlier one (`--after RECORD.json`) is recorded as `skipped` when that
@@ -32,12 +32,19 @@ def limit_memory(mem_mb):
     return apply
 
 
+def cpu_seconds():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def run(cmd, timeout, mem_mb):
     """The outcome of `cmd`: status ('ok', 'failed', 'timeout'), exit status, seconds, stdout, stderr."""
     t0 = time.monotonic()
+    # One thread per job: jobs run side by side, and results are the same for any thread count.
+    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "1"))
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout if timeout > 0 else None,
-                           preexec_fn=limit_memory(mem_mb))
+                           preexec_fn=limit_memory(mem_mb), env=env)
         seconds = time.monotonic() - t0
         return ("ok" if p.returncode == 0 else "failed", p.returncode, seconds, p.stdout, p.stderr)
     except subprocess.TimeoutExpired as e:
@@ -100,7 +107,10 @@ def main(argv):
     if blocked:
         rec = record(cmd, blocked[0], None, 0.0, "", blocked[1], meta)
     else:
+        cpu0 = cpu_seconds()
         rec = record(cmd, *run(cmd, a.timeout, a.mem_mb), meta)
+        # CPU time as well as wall time: on a shared machine the wall time measures the load.
+        rec["cpu_seconds"] = round(cpu_seconds() - cpu0, 3)
     tmp = a.out + ".part"
     with open(tmp, "w") as f:
         json.dump(rec, f, indent=1)

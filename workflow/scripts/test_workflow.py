@@ -39,7 +39,7 @@ def setup(hexable, d):
 
 
 def snakemake(d, *args):
-    return sh(["snakemake", "-s", SNAKEFILE, "--cores", "1", "--configfile", "test.yaml", *args], d)
+    return sh(["snakemake", "-s", SNAKEFILE, "--cores", "1", *args, "--configfile", "test.yaml"], d)
 
 
 def load(d, path):
