@@ -1,8 +1,8 @@
 // The star-local meshability check agrees with the global one; the cone-bounded dual-path search
 // finds the continuation of a straight arc; arc and zipper detachment at nodes (thesis 7.3.3)
 // only ever lower the non-meshable vertex count (arcs) or the non-zipper ones (zipper nodes),
-// and refusals leave the field as it was: arcs on a field built so that a detachment applies
-// (two crossing arcs, one detachment asserted) and on random fields, zipper nodes on random ones.
+// and refusals leave the field as it was: arcs on random fields after step (1), where
+// detachments apply (a floor on them is asserted), zipper nodes on random fields.
 #include <gtest/gtest.h>
 
 #include "core/field/random_field.h"
@@ -10,6 +10,7 @@
 #include "core/mesh/hex_to_tet.h"
 #include "core/operations/local_check.h"
 #include "core/operations/arc_zip.h"
+#include "core/operations/correction_driver.h"
 #include "core/operations/dual_path_search.h"
 #include "core/operations/node_decomposition.h"
 #include "tests/operations/strip_fixture.h"
@@ -25,22 +26,19 @@ HexSplit grid() {
   return split_hexes(h.points, h.hexes);
 }
 
-// Two straight arcs of index 1/4 about the y axis crossing at v = (2, 2, 2) in the plane y == 2:
-// the strips x <= 2 and z <= 2 of that plane unzipped (the quadrant x, z <= 2 twice), so the
-// lines x == 2 and z == 2 are arcs of the same monodromy and v is a node with four arc edges.
-struct CrossingArcs {
-  hexable::test::StripGrid along_z{1, 0, 2}, along_x{1, 2, 2};
-  const TetMesh& m = along_z.mesh();
-  OctField f = field_from_frames(m, along_z.split.frames);
-  int v = -1;
-  CrossingArcs() {
-    const std::vector<int> z = along_z.line(2), x = along_x.line(2);
-    EXPECT_TRUE(unzip_arc(m, f, along_z.strip(0, 2), z[z.size() / 2], 1).ok);
-    EXPECT_TRUE(unzip_arc(m, f, along_x.strip(0, 2), x[x.size() / 2], 1).ok);
-    for (int w = 0; w < m.num_vertices(); ++w)
-      if (m.points[w] == Vec3{2, 2, 2}) v = w;
-  }
-};
+// Random fields after step (1) of the driver alone (compound edges split or collapsed, polar
+// wedges opened): the edge defects are gone, and what is left at the nodes is what step (3)
+// detaches. Straight from a uniform random field, every disk holds another singular edge and
+// no detachment applies.
+OctField after_step_one(TetMesh& m, std::uint64_t seed) {
+  OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+  CorrectionOptions o = method_options(RepairMethod::thesis);
+  o.max_rounds = 1;
+  o.feature_polar = o.constrained_polar = o.zipper_nodes = false;
+  o.decompose_candidates = 0;
+  correct_field(m, f, kTable, o);
+  return f;
+}
 
 // Each accepted detachment lowers the non-meshable vertex count and adds no non-meshable edge;
 // each refused one says why and leaves the field as it was. Returns the detachments made.
@@ -81,20 +79,15 @@ TEST(LocalCheck, AgreesWithTheWholeMeshOnEveryVertexOfARandomField) {
 }
 
 TEST(NodeDecomposition, EveryDetachmentLowersTheNonMeshableVertexCount) {
-  CrossingArcs c;
-  ASSERT_GE(c.v, 0);
-  const Meshability before = check_meshability(c.m, c.f, kTable);
-  ASSERT_FALSE(before.vertex_ok[c.v]) << "the crossing is meshable: the test exercises nothing";
-  int refused = 0;
-  const int repaired = detach_everywhere(c.m, c.f, refused);
-  EXPECT_EQ(repaired, 1);  // one arc moved off the crossing
-  EXPECT_TRUE(check_meshability(c.m, c.f, kTable).vertex_ok[c.v]);
-  // Random fields: mostly refusals (every disk holds another singular edge), checked as well.
   const HexSplit s = grid();
+  int repaired = 0, refused = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    OctField f = field_from_frames(s.mesh, uniform_random_frames(s.mesh.num_tets(), seed));
-    detach_everywhere(s.mesh, f, refused);
+    TetMesh m = s.mesh;  // step (1) edits the mesh
+    OctField f = after_step_one(m, seed);
+    repaired += detach_everywhere(m, f, refused);
   }
+  // Two at these seeds: the floor says the property was exercised, not only the refusals.
+  EXPECT_GE(repaired, 2) << refused << " refused";
   EXPECT_GT(refused, 0);
 }
 

@@ -9,6 +9,7 @@
 #include "core/field/random_field.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/operations/correction_driver.h"
+#include "core/operations/edge_collapse.h"
 #include "tests/operations/compound_disk.h"
 #include "tests/support/cli_run.h"
 
@@ -99,10 +100,12 @@ TEST(RepairMethod, CliReportsTheMethodAndThesisEqualsNoTighten) {
   EXPECT_EQ(thesis["operations"], no_tighten["operations"]);
   EXPECT_EQ(llx["method"], "llx12");
   EXPECT_EQ(jhw["method"], "jhw14");
-  for (const auto& [k, v] : llx["operations"].items())
+  for (const auto& [k, v] : llx["operations"].items()) {
     if (k != "collapse") EXPECT_EQ(v, 0) << k;
-  for (const auto& [k, v] : jhw["operations"].items())
+  }
+  for (const auto& [k, v] : jhw["operations"].items()) {
     if (k != "split") EXPECT_EQ(v, 0) << k;
+  }
   EXPECT_GT(jhw["operations"]["split"].get<int>(), 0);
   EXPECT_NE(test::run_hexable("repair " + in + " --random 3 --method bogus").status, 0);
 }
