@@ -1,6 +1,7 @@
 // `hexable repair FILE`: the frame field correction of thesis 7.4.1 (core/operations/
 // correction_driver.h) on a tet mesh with a field from the file or a seeded random one; counts
 // of non-meshable elements before and after, the operations done, the time. Progress on stderr.
+// `--method` picks the method compared in thesis 7.6.1 (method_options, docs/repair.md).
 // Step (1) edits the mesh (collapses, splits), so `-o` writes the edited mesh with its field.
 #include <chrono>
 #include <cstdio>
