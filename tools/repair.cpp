@@ -1,12 +1,14 @@
 // `hexable repair FILE`: the frame field correction of thesis 7.4.1 (core/operations/
 // correction_driver.h) on a tet mesh with a field from the file or a seeded random one; counts
 // of non-meshable elements before and after, the operations done, the time. Progress on stderr.
+// `--method` picks the method compared in thesis 7.6.1 (method_options, docs/repair.md).
 // Step (1) edits the mesh (collapses, splits), so `-o` writes the edited mesh with its field:
 // frames and matchings (core/field/field_io.h), the frames recomputed for the final matchings
 // (thesis 5.1.4) when that loses nothing; `after` is the check of the field as written.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -30,6 +32,8 @@ struct Options {
   int rounds = 4, smoothing = 0, decompose = 4;
   bool json = false, quiet = false, aligned = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
   bool keep_frames = false;
+  hexable::RepairMethod method = hexable::RepairMethod::full;
+  bool decompose_given = false;
 };
 
 // The frames to write: the fixed-matching frames of thesis 5.1.4 for the final matchings when
@@ -88,13 +92,15 @@ void run(const Options& o) {
     f = in.field(o.file);  // a repaired file's matchings are its field
   }
   for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
-  CorrectionOptions opt;
+  // --no-tighten turns `full` into `thesis` (docs/repair.md, "Methods"); the report names what ran.
+  const RepairMethod method = o.no_tighten && o.method == RepairMethod::full ? RepairMethod::thesis : o.method;
+  CorrectionOptions opt = method_options(method);
   opt.max_rounds = o.rounds;
   opt.smoothing_iterations = o.smoothing;
-  opt.decompose_candidates = o.decompose;
+  if (o.decompose_given) opt.decompose_candidates = o.decompose;  // else the method's (0 for the baselines)
   opt.polar_sector_repair = o.polar_sector_repair;
   opt.all_zipper_nodes = !o.selected_zippers;
-  opt.tighten = !o.no_tighten;
+  opt.tighten = opt.tighten && !o.no_tighten;
   opt.tightening.anneal_sweeps = o.anneal;
   opt.tightening.seed = o.anneal_seed;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
@@ -118,8 +124,9 @@ void run(const Options& o) {
   const MeshabilityCounts& after = frames.use_refit ? frames.refit_counts : frames.repair_counts;
   if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(in.mesh, f), {o.file});
   nlohmann::ordered_json ops = nlohmann::ordered_json::object(), fails = nlohmann::ordered_json::object();
-  for (const auto& [k, v] : r.operations) ops[k] = v;
-  for (const auto& [k, v] : r.failures) fails[k] = v;
+  for (std::size_t i = 0; i < r.operations.size(); ++i) ops[repair_op_name(r.operations.key(i))] = r.operations.n[i];
+  for (std::size_t i = 0; i < r.failures.size(); ++i)
+    if (r.failures.n[i]) fails[repair_attempt_name(r.failures.key(i))] = r.failures.n[i];
   nlohmann::ordered_json j = {{"file", o.file}, {"tetrahedra", tets_before}, {"tetrahedra_after", in.mesh.num_tets()}};
   if (random) {
     j["frames"] = o.random ? "random" : "smooth-random";
@@ -127,6 +134,7 @@ void run(const Options& o) {
   } else {
     j["frames"] = o.aligned ? "aligned" : "file";
   }
+  j["method"] = repair_method_name(method);
   j["matchings"] = !random && !o.aligned && !in.matching.empty() ? "file" : "frames";
   j["tightening"] = {{"enabled", opt.tighten},
                      {"seed", opt.tightening.seed},
@@ -153,6 +161,11 @@ void run(const Options& o) {
   j["failures"] = fails;
   j["failure_examples"] = r.first_reasons;
   j["rounds"] = r.rounds;
+  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+  for (const StepRecord& s : r.steps)
+    steps.push_back({{"round", s.round}, {"step", repair_step_name(s.step)}, {"repaired", s.repaired},
+                     {"left", s.left}, {"after", meshability_counts_json(s.after)}});
+  j["steps"] = steps;
   j["seconds"] = seconds;
   if (o.json) {
     std::cout << j.dump() << "\n";
@@ -165,7 +178,7 @@ void run(const Options& o) {
                 j[side]["non_meshable_edges"].get<int>(), j[side]["non_meshable_vertices"].get<int>(),
                 j[side]["zipper_nodes"].get<int>(), j[side]["compound_edges"].get<int>());
   std::printf("  operations:");
-  for (const auto& [k, v] : r.operations) std::printf(" %s %d", k.c_str(), v);
+  for (const auto& [k, v] : ops.items()) std::printf(" %s %d", k.c_str(), v.get<int>());
   std::printf("\n");
 }
 
@@ -181,11 +194,19 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
                          "Smooth feature-aligned field ([RSL16], as `hexable smooth`; splits tetrahedra with two feature faces)");
   r->excludes(s)->excludes(a);
   s->excludes(a);
+  const std::map<std::string, hexable::RepairMethod> methods = {{"full", hexable::RepairMethod::full},
+                                                                 {"thesis", hexable::RepairMethod::thesis},
+                                                                 {"llx12", hexable::RepairMethod::llx12},
+                                                                 {"jhw14", hexable::RepairMethod::jhw14}};
+  sub.add_option("--method", o->method,
+                 "full: step (0) then steps (1)-(5) (default); thesis: steps (1)-(5) alone (= --no-tighten); "
+                 "llx12: collapse of compound edges only; jhw14: split of compound edges only (docs/repair.md)")
+      ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case));
   sub.add_option("-o,--output", o->out, "Write the repaired mesh and field (frames, matchings, feature cells) as legacy VTK");
   sub.add_option("--rounds", o->rounds, "Maximum rounds of steps (1)-(5) (default 4)");
   sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");
-  sub.add_option("--decompose-candidates", o->decompose,
-                 "Step (3): arc detachments tried per non-meshable vertex, 0 skips it (default 4)");
+  auto* decompose = sub.add_option("--decompose-candidates", o->decompose,
+                                   "Step (3): arc detachments tried per non-meshable vertex, 0 skips it (default 4)");
   sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
   sub.add_flag("--polar-sector-repair", o->polar_sector_repair,
                "Step (5): try S3 (polar-sector repair) when S2 and S1 fail; it adds two zipper nodes");
@@ -202,5 +223,8 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--anneal-seed", o->anneal_seed, "Step (0): seed of the annealing")->capture_default_str();
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");
-  sub.callback([o] { run(*o); });
+  sub.callback([o, decompose] {
+    o->decompose_given = decompose->count() > 0;
+    run(*o);
+  });
 }

@@ -1,7 +1,8 @@
 // The star-local meshability check agrees with the global one; the cone-bounded dual-path search
 // finds the continuation of a straight arc; arc and zipper detachment at nodes (thesis 7.3.3)
-// only ever lower the non-meshable vertex count (arcs) or the non-zipper ones (zipper nodes), on
-// random fields, and refusals leave the field as it was.
+// only ever lower the non-meshable vertex count (arcs) or the non-zipper ones (zipper nodes),
+// and refusals leave the field as it was: arcs on random fields after step (1), where
+// detachments apply (a floor on them is asserted), zipper nodes on random fields.
 #include <gtest/gtest.h>
 
 #include "core/field/random_field.h"
@@ -9,6 +10,7 @@
 #include "core/mesh/hex_to_tet.h"
 #include "core/operations/local_check.h"
 #include "core/operations/arc_zip.h"
+#include "core/operations/correction_driver.h"
 #include "core/operations/dual_path_search.h"
 #include "core/operations/node_decomposition.h"
 #include "tests/operations/strip_fixture.h"
@@ -22,6 +24,45 @@ const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex
 HexSplit grid() {
   const HexMesh h = jittered_grid(2, 2, 2, 0.15, 4);
   return split_hexes(h.points, h.hexes);
+}
+
+// Random fields after step (1) of the driver alone (compound edges split or collapsed, polar
+// wedges opened): the edge defects are gone, and what is left at the nodes is what step (3)
+// detaches. Straight from a uniform random field, every disk holds another singular edge and
+// no detachment applies.
+OctField after_step_one(TetMesh& m, std::uint64_t seed) {
+  OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+  CorrectionOptions o = method_options(RepairMethod::thesis);
+  o.max_rounds = 1;
+  o.feature_polar = o.constrained_polar = o.zipper_nodes = false;
+  o.decompose_candidates = 0;
+  correct_field(m, f, kTable, o);
+  return f;
+}
+
+// Each accepted detachment lowers the non-meshable vertex count and adds no non-meshable edge;
+// each refused one says why and leaves the field as it was. Returns the detachments made.
+int detach_everywhere(const TetMesh& m, OctField& f, int& refused) {
+  int repaired = 0;
+  Meshability now = check_meshability(m, f, kTable);
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    if (now.vertex_ok[v]) continue;
+    const OctField start = f;
+    const RepairOutcome o = detach_singular_arc(m, f, v, kTable);
+    validate(m, f);
+    const Meshability next = check_meshability(m, f, kTable);
+    if (o.repaired) {
+      ++repaired;
+      EXPECT_LT(next.counts.non_meshable_vertices, now.counts.non_meshable_vertices) << vert_name(v);
+      EXPECT_LE(next.counts.non_meshable_edges, now.counts.non_meshable_edges) << vert_name(v);
+    } else {
+      ++refused;
+      EXPECT_FALSE(o.reason.empty());
+      EXPECT_EQ(f.matching, start.matching) << "a refused detachment changed the field at " << vert_name(v);
+    }
+    now = next;
+  }
+  return repaired;
 }
 
 }  // namespace
@@ -41,28 +82,13 @@ TEST(NodeDecomposition, EveryDetachmentLowersTheNonMeshableVertexCount) {
   const HexSplit s = grid();
   int repaired = 0, refused = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    OctField f = field_from_frames(s.mesh, uniform_random_frames(s.mesh.num_tets(), seed));
-    Meshability now = check_meshability(s.mesh, f, kTable);
-    for (int v = 0; v < s.mesh.num_vertices(); ++v) {
-      if (now.vertex_ok[v]) continue;
-      const OctField start = f;
-      const RepairOutcome o = detach_singular_arc(s.mesh, f, v, kTable);
-      validate(s.mesh, f);
-      const Meshability next = check_meshability(s.mesh, f, kTable);
-      if (o.repaired) {
-        ++repaired;
-        EXPECT_LT(next.counts.non_meshable_vertices, now.counts.non_meshable_vertices) << vert_name(v) << " seed " << seed;
-        EXPECT_LE(next.counts.non_meshable_edges, now.counts.non_meshable_edges) << vert_name(v) << " seed " << seed;
-      } else {
-        ++refused;
-        EXPECT_FALSE(o.reason.empty());
-        EXPECT_EQ(f.matching, start.matching) << "a refused detachment changed the field at " << vert_name(v);
-      }
-      now = next;
-    }
+    TetMesh m = s.mesh;  // step (1) edits the mesh
+    OctField f = after_step_one(m, seed);
+    repaired += detach_everywhere(m, f, refused);
   }
-  EXPECT_GT(repaired + refused, 0);
-  RecordProperty("repaired", repaired);
+  // Two at these seeds: the floor says the property was exercised, not only the refusals.
+  EXPECT_GE(repaired, 2) << refused << " refused";
+  EXPECT_GT(refused, 0);
 }
 
 TEST(DualPathSearch, FindsTheContinuationOfAStraightArcThroughAVertex) {
