@@ -8,17 +8,23 @@
 //    decrease); they do NOT reach zero, and the notes give the counts and the defects left by
 //    kind. Step (3), the costly one, runs there on the smallest ball and on the middle one's
 //    first field only, to keep the claim within seconds.
-// Both runs must leave a valid mesh and field (R_ji = R_ij^-1) and final counts equal to a fresh
-// check (recheck() below); the claim fails when it checked fewer than its ten repairs. The
-// annealing seed is the claim's seed.
+// Both runs must leave a valid mesh and field (R_ji = R_ij^-1) and final counts equal to the
+// check of the field written to a file and read back (recheck() below); the claim fails when it
+// checked fewer than its ten repairs. The annealing seed is the claim's seed.
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 
 #include "core/cgal/domain_mesh.h"
+#include "core/field/field_io.h"
 #include "core/field/random_field.h"
 #include "core/operations/correction_driver.h"
+#include "core/util/error.h"
 #include "proofs/harness/claim.h"
 
 namespace {
@@ -52,12 +58,17 @@ std::string left_by_kind(const Meshability& r) {
   return s;
 }
 
-// The counts the claim compares the report with: a fresh check of the repaired field. It should
-// be the field written by `hexable repair -o` and read back, so that the comparison does not
-// rest on the driver's own state; the field reader does not read the `matching` array yet
-// (branch fieldio adds it), and until then this is the in-memory result checked afresh.
-Meshability recheck(const TetMesh& m, const OctField& f, const SignatureTable& table) {
-  return check_meshability(m, f, table);
+// The final counts are compared with the check of the field as `hexable repair -o` writes it,
+// read back from the file (frames and matchings, core/field/field_io.h), so that the comparison
+// does not rest on the driver's own state.
+Meshability recheck(const TetMesh& m, const OctField& f, const SignatureTable& table, const std::string& where) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("hexable_repair_random_balls_" + std::to_string(getpid()) + ".vtk")).string();
+  std::ofstream(path) << write_field_vtk(m, f);
+  const FieldFile back = read_field(path);
+  std::filesystem::remove(path);
+  if (back.mesh.tets != m.tets) throw Error(where + ": the tetrahedra read back are not those written");
+  return check_meshability(back.mesh, back.field(path), table);
 }
 
 }  // namespace
@@ -100,8 +111,8 @@ HEXABLE_CLAIM(repair_random_balls,
           invalid = e.what();
         }
         v.check(invalid.empty(), where + ": mesh or field invalid after the repair: " + invalid);
-        const Meshability fresh = recheck(mk, f, table);
-        v.check(r.after == fresh.counts, where + ": final counts differ from a fresh check");
+        const Meshability fresh = recheck(mk, f, table, where);
+        v.check(r.after == fresh.counts, where + ": final counts differ from the check of the file written and read back");
         ++cases;
         if (tighten) {
           v.check(r.after.non_meshable_edges == 0 && r.after.non_meshable_vertices == 0,

@@ -8,10 +8,7 @@ namespace hexable {
 
 RepairOutcome split_edge(const TetMesh& m, OctField& f, int e1) {
   RepairOutcome out;
-  if (e1 < 0 || e1 >= m.num_edges()) {
-    out.reason = edge_name(e1) + " out of range";
-    return out;
-  }
+  if (refuse_edge_out_of_range(m, e1, out)) return out;
   const EdgeDefect d = edge_defect(m, f, e1, edge_type(m, f, e1));
   if (d == EdgeDefect::none || d == EdgeDefect::polar_wedge) {
     out.reason = edge_name(e1) + (d == EdgeDefect::none ? " is meshable" : " has a polar wedge (polar_wedge.h)");

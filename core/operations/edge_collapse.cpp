@@ -41,10 +41,7 @@ OctField transfer_field(const OctField& f, const TetEdit& edit) {
 
 RepairOutcome split_mesh_edge(TetMesh& m, OctField& f, int e) {
   RepairOutcome out;
-  if (e < 0 || e >= m.num_edges()) {
-    out.reason = edge_name(e) + " out of range";
-    return out;
-  }
+  if (refuse_edge_out_of_range(m, e, out)) return out;
   TetEdit edit = split_edges(m, {e});
   f = transfer_field(f, edit);
   m = std::move(edit.mesh);

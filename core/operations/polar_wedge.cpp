@@ -7,10 +7,7 @@ namespace hexable {
 
 RepairOutcome repair_polar_wedge(const TetMesh& m, OctField& f, int e) {
   RepairOutcome out;
-  if (e < 0 || e >= m.num_edges()) {
-    out.reason = edge_name(e) + " out of range";
-    return out;
-  }
+  if (refuse_edge_out_of_range(m, e, out)) return out;
   const int off = m.fan_offset[e], n = m.fan_size(e);
   std::vector<int> inside;  // the faces strictly inside the wedges
   for (const EdgeSector& s : edge_sectors(m, f, e))

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh/tet_mesh.h"
+
 namespace hexable {
 
 struct RepairOutcome {
@@ -11,5 +13,12 @@ struct RepairOutcome {
   std::string reason;              // when not repaired: why (names the element)
   std::vector<int> changed_edges;  // edges whose type may have changed
 };
+
+// An edge id outside the mesh is refused with a reason naming it; true when refused.
+inline bool refuse_edge_out_of_range(const TetMesh& m, int e, RepairOutcome& out) {
+  if (e >= 0 && e < m.num_edges()) return false;
+  out.reason = edge_name(e) + " out of range";
+  return true;
+}
 
 }  // namespace hexable
