@@ -5,8 +5,10 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
+#include "core/field/field_hopf_poincare.h"
 #include "core/field/graph_vtk.h"
 #include "core/field/random_field.h"
 #include "core/field/singularity_graph.h"
@@ -21,6 +23,25 @@ struct Options {
   std::uint64_t random = 0, smooth = 0;
   bool json = false;
 };
+
+// Every node with its class and vertex type; boundary nodes whose configuration several types
+// show list them all (node_type.h).
+nlohmann::ordered_json node_list(const hexable::TetMesh& m, const hexable::OctField& f,
+                                 const hexable::SignatureTable& table, const hexable::FieldGraph& g) {
+  using namespace hexable;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const FieldNode& n : g.nodes) {
+    nlohmann::ordered_json j = {{"vertex", n.vertex}, {"boundary", n.boundary}, {"class", node_class_name(n.cls)}};
+    j["type"] = n.type >= 0 ? nlohmann::ordered_json(node_type_id(table, n.boundary, n.type)) : nlohmann::ordered_json();
+    if (n.candidates > 1) {
+      nlohmann::ordered_json c = nlohmann::ordered_json::array();
+      for (int t : node_type_candidates(m, f, table, g, n)) c.push_back(node_type_id(table, n.boundary, t));
+      j["candidates"] = c;
+    }
+    list.push_back(j);
+  }
+  return list;
+}
 
 nlohmann::ordered_json report(const hexable::TetMesh& m, const hexable::FieldGraph& g) {
   using namespace hexable;
@@ -61,6 +82,15 @@ nlohmann::ordered_json report(const hexable::TetMesh& m, const hexable::FieldGra
             {"unmatched", cls[NodeClass::unmatched]}}}};
 }
 
+nlohmann::ordered_json type_counts(const hexable::SignatureTable& table, const hexable::FieldGraph& g) {
+  std::map<std::string, int> count;
+  for (const hexable::FieldNode& n : g.nodes)
+    if (n.type >= 0) ++count[hexable::node_type_id(table, n.boundary, n.type)];
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [id, k] : count) j[id] = k;
+  return j;
+}
+
 void run(const Options& o) {
   using namespace hexable;
   if (o.random && o.smooth) throw Error("--random and --smooth-random exclude each other");
@@ -78,8 +108,12 @@ void run(const Options& o) {
     throw Error(o.file + ": no 'frame' cell array; give --random SEED, --smooth-random SEED or --qtn FILE");
   }
   const OctField f = field_from_frames(in.mesh, frames, &in.warnings);
-  const FieldGraph g = field_singularity_graph(in.mesh, f, load_interior_signatures(o.vertex_types));
+  const SignatureTable table = load_interior_signatures(o.vertex_types);
+  const FieldGraph g = field_singularity_graph(in.mesh, f, table);
+  const std::optional<HexHopfPoincare> hp = field_hopf_poincare(g);
   auto j = report(in.mesh, g);
+  j["node_types"] = type_counts(table, g);
+  j["hopf_poincare"] = hp ? hopf_poincare_json(*hp) : nlohmann::ordered_json();
   nlohmann::ordered_json head = {{"file", o.file}, {"frames", source}};
   if (o.random || o.smooth) head["seed"] = o.random ? o.random : o.smooth;
   head.update(j);
@@ -89,6 +123,7 @@ void run(const Options& o) {
   if (!o.graph_out.empty()) cli::write_output(o.graph_out, write_graph_vtk(in.mesh, g), inputs);
   if (!o.field_out.empty()) cli::write_output(o.field_out, write_field_vtk(in.mesh, f.frames), inputs);
   if (o.json) {
+    head["node_list"] = node_list(in.mesh, f, table, g);
     std::cout << head.dump() << "\n";
     return;
   }
@@ -106,6 +141,11 @@ void run(const Options& o) {
               head["compound_edges"].get<int>(), g.arcs.size(), head["closed_arcs"].get<int>(),
               head["nodes"]["valid"].get<int>(), head["nodes"]["zipper"].get<int>(),
               head["nodes"]["invalid"].get<int>());
+  if (hp)
+    std::printf("  eq. 2.3: nodes %s, arcs %s, total %s%s\n", hp->node_terms.str().c_str(), hp->arc_terms.str().c_str(),
+                hp->total().str().c_str(), hp->total().is_zero() ? " (holds)" : " (does not vanish)");
+  else
+    std::printf("  eq. 2.3: not defined (a node is not valid or untyped, or an arc is compound)\n");
 }
 
 }  // namespace
@@ -120,7 +160,7 @@ HEXABLE_COMMAND(field, "Edge types and singularity graph of an octahedral field 
   s->excludes(q);
   sub.add_option("--graph-out", o->graph_out, "Write the singularity graph as legacy VTK");
   sub.add_option("--field-out", o->field_out, "Write the field (mesh + frame array) as legacy VTK");
-  sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
+  sub.add_option("--vertex-types", o->vertex_types, "Vertex type tables: interior.json (boundary.json beside it) or their folder");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.callback([o] { run(*o); });
 }

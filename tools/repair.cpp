@@ -34,7 +34,8 @@ nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
           {"zipper_nodes", c.zipper_nodes},
           {"compound_edges", c.compound_edges},
           {"polar_wedges", c.polar_wedges},
-          {"feature_polar_sectors", c.feature_polar_sectors}};
+          {"feature_polar_sectors", c.feature_polar_sectors},
+          {"hopf_poincare", c.hopf_poincare ? hexable::hopf_poincare_json(*c.hopf_poincare) : nlohmann::ordered_json()}};
 }
 
 // The repaired mesh and field: the tetrahedra (edited by step 1) with frames and, per
@@ -161,7 +162,7 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");
   sub.add_option("--decompose-candidates", o->decompose,
                  "Step (3): arc detachments tried per non-meshable vertex, 0 skips it (default 4)");
-  sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
+  sub.add_option("--vertex-types", o->vertex_types, "Vertex type tables: interior.json (boundary.json beside it) or their folder");
   sub.add_flag("--polar-sector-repair", o->polar_sector_repair,
                "Step (5): try S3 (polar-sector repair) when S2 and S1 fail; it adds two zipper nodes");
   sub.add_flag("--selected-zippers-only", o->selected_zippers,

@@ -98,21 +98,38 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   t.axis_tet = m.fan_tets[off];
   t.holonomy = holonomy(m, f, e, 0);
   t.valence = 4;
-  if (t.holonomy.is_identity()) return t;
-  if (!t.holonomy.admissible()) {
+  const bool identity = t.holonomy.is_identity();
+  if (!identity && !t.holonomy.admissible()) {
     t.kind = EdgeKind::compound;
     t.valence = 0;
     return t;
   }
-  t.kind = EdgeKind::admissible;
-  const int q = t.holonomy.quarter_turns();
   const Vec3 ev = sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]);
+  // Accumulated angle about the edge: 2 pi minus the residual twists between fan neighbours.
+  // An identity holonomy is a whole number of full turns: valence 4, or 8 and more when the
+  // angle defect is a full turn or more (thesis 4.2, "To detect edge types of high valence").
+  const Vec3 u = unit(ev);
+  TwistSum twists;
+  for (int k = 0; k < n; ++k) {
+    const int x = m.fan_exit[off + k];
+    const int i = m.fan_tets[off + k], j = m.fan_tets[off + (k + 1) % n];
+    add_twist(twists, f.frames[i], f.frames[j], f.matching[m.opposite[x]], u);
+  }
+  const double angle = 2 * M_PI - twists.angle();
+  if (identity) {
+    t.valence = static_cast<std::int16_t>(nearest_valence(angle, 0, 4));
+    if (t.valence == 4) return t;
+  }
+  t.kind = EdgeKind::admissible;
+  const int q = identity ? 0 : t.holonomy.quarter_turns();
   // The rotation axis is known in every fan chart (transported by the matchings), but whether
   // it points along a -> b, and so the sign of the index, is a question about the frame's
   // alignment with the edge, undecided for arcs that are not flow aligned (thesis 7.2.2, D2).
   // Decide it in the fan tetrahedron where the axis is best aligned with the edge, so the answer
   // is a property of the field and not of which tetrahedron happens to start the fan.
-  Dir d = make_dir(t.holonomy.frame_axis(), 1);
+  // Every axis is invariant under an identity holonomy: vote for the one nearest to the edge in
+  // the first chart.
+  Dir d = identity ? closest_dir(rotate_inverse(f.frames[t.axis_tet], ev)) : make_dir(t.holonomy.frame_axis(), 1);
   double best = -1, aligned = 0;
   for (int k = 0; k < n; ++k) {
     const int tk = m.fan_tets[off + k];
@@ -122,17 +139,8 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   }
   const int sign = aligned >= 0 ? 1 : -1;
   if (sign < 0) t.axis = make_dir(dir_axis(t.axis), -dir_sign(t.axis));
-  // Accumulated angle about the edge: 2 pi minus the residual twists between fan neighbours.
-  const Vec3 u = unit(ev);
-  TwistSum twists;
-  for (int k = 0; k < n; ++k) {
-    const int x = m.fan_exit[off + k];
-    const int i = m.fan_tets[off + k], j = m.fan_tets[off + (k + 1) % n];
-    add_twist(twists, f.frames[i], f.frames[j], f.matching[m.opposite[x]], u);
-  }
-  const double angle = 2 * M_PI - twists.angle();
   // rot(axis, q) is a turn of sign*q quarters about a -> b, i.e. index4 == sign*q (mod 4).
-  t.valence = static_cast<std::int16_t>(nearest_valence(angle, 4 - sign * q, 2));
+  if (!identity) t.valence = static_cast<std::int16_t>(nearest_valence(angle, 4 - sign * q, 2));
   t.index4 = static_cast<std::int16_t>(4 - t.valence);
   return t;
 }
@@ -158,13 +166,7 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
     t.kind = EdgeKind::compound;  // a normal axis along the edge: not a boundary-aligned edge
     return t;
   }
-  int quarter = 0;  // rotation from the transported normal to the end normal about d
-  if (moved == n1)
-    quarter = 0;
-  else if (dir_axis(moved) == dir_axis(n1))
-    quarter = 2;
-  else
-    quarter = dot(cross(dir_vector(moved), dir_vector(n1)), dir_vector(d)) > 0 ? 1 : -1;
+  const int quarter = quarter_turns(moved, n1, d);  // from the transported normal to the end normal
   const Vec3 u = unit(ev);
   double angle = 0;
   for (int k = 0; k < n; ++k) angle += dihedral(m, m.fan_tets[off + k], a, b);
@@ -207,6 +209,12 @@ Dir closest_dir(const Vec3& v) {
   for (int k = 1; k < 3; ++k)
     if (std::abs(v[k]) > std::abs(v[axis])) axis = k;
   return make_dir(axis, v[axis] >= 0 ? 1 : -1);
+}
+
+int quarter_turns(Dir from, Dir to, Dir about) {
+  if (from == to) return 0;
+  if (dir_axis(from) == dir_axis(to)) return 2;
+  return dot(cross(dir_vector(from), dir_vector(to)), dir_vector(about)) > 0 ? 1 : -1;
 }
 
 Vec3 dir_vector(Dir d) {

@@ -1,11 +1,13 @@
 // Edge types of an octahedral field by holonomy (thesis 4.2, 5.1.1 C3). Interior edge e with
 // fan t0, t1, ..., tk (counter-clockwise about its direction a -> b): type(e) = R_k0 ... R_12 R_01
-// in the chart of t0. Identity: regular; a rotation about a frame axis: admissible, with that
-// axis (oriented along a -> b) and index q/4 for q signed quarter turns about it (eq. 5.1);
-// otherwise compound. The holonomy knows the valence only mod 4 (valence 2 and 6 both give a
-// half turn), so the valence is chosen as the one of that residue nearest to the accumulated
-// angle: dihedral angle minus the twists of the frame about the edge between neighbours
-// (thesis 4.2, p. "To detect edge types of high valence"); index = (4 - valence)/4 inside.
+// in the chart of t0. A rotation about a frame axis: admissible, with that axis (oriented along
+// a -> b) and index q/4 for q signed quarter turns about it (eq. 5.1); identity: regular, or
+// admissible of valence 8, 12, ... (below); otherwise compound. The holonomy knows the valence
+// only mod 4 (valence 2 and 6 both give a half turn, 4 and 8 the identity), so the valence is
+// chosen as the one of that residue nearest to the accumulated angle: dihedral angle minus the
+// twists of the frame about the edge between neighbours (thesis 4.2, p. "To detect edge types
+// of high valence"); index = (4 - valence)/4 inside. An identity holonomy has no rotation axis:
+// its axis is the frame axis nearest to the edge (the thesis's voting, here in one chart).
 // Boundary edges: the outward normal axis of the first tetrahedron, transported along the open
 // fan, against the normal axis of the last (eq. 5.2): the rotation between them about the edge
 // axis gives the valence mod 4, the angle the valence, index = (2 - valence)/4.
@@ -50,7 +52,10 @@ Dir closest_dir(const Vec3& v);
 // the valence v >= min_valence with v == residue (mod 4) nearest to angle / (pi/2).
 double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u);
 double dihedral(const TetMesh& m, int t, int a, int b);
-int nearest_valence(double angle, int residue, int min_valence);                     // the frame direction with largest |component|
+int nearest_valence(double angle, int residue, int min_valence);
+// The quarter turns (0, 1, 2 or -1) about the frame axis `about` that take `from` to `to`, both
+// orthogonal to it (boundary edges here, edge and surface sectors).
+int quarter_turns(Dir from, Dir to, Dir about);
 Vec3 dir_vector(Dir d);
 
 }  // namespace hexable

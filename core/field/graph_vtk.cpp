@@ -1,5 +1,7 @@
 #include "core/field/graph_vtk.h"
 
+#include <string>
+
 #include "core/io/vtk_legacy.h"
 
 namespace hexable {
@@ -9,13 +11,20 @@ std::string write_graph_vtk(const TetMesh& m, const FieldGraph& g) {
   vtk.title = "hexable field singularity graph";
   vtk.points.assign(m.points.begin(), m.points.end());
   io::VtkArray index{"index", 1, {}}, compound{"compound", 1, {}}, boundary{"boundary", 1, {}},
-      cls{"node_class", 1, {}};
+      cls{"node_class", 1, {}}, type{"node_type", 1, {}};
+  // The number of the node's table id (I03 -> 3, B017 -> 17; `boundary` tells the table).
+  auto type_number = [&](const FieldNode& n) {
+    if (n.type < 0 || !g.vertex_types) return -1;
+    const auto& list = n.boundary ? g.vertex_types->boundary() : g.vertex_types->interior();
+    return std::stoi(list.types[n.type].id.substr(1));
+  };
   for (const FieldArc& a : g.arcs) {
     vtk.add_cell(4, g.vertices(a));
     index.values.push_back(a.index4 / 4.0);
     compound.values.push_back(a.kind == EdgeKind::compound);
     boundary.values.push_back(a.boundary);
     cls.values.push_back(-1);
+    type.values.push_back(-1);
   }
   for (const FieldNode& n : g.nodes) {
     const int v[1] = {n.vertex};
@@ -24,8 +33,9 @@ std::string write_graph_vtk(const TetMesh& m, const FieldGraph& g) {
     compound.values.push_back(n.cls == NodeClass::compound);
     boundary.values.push_back(n.boundary);
     cls.values.push_back(static_cast<int>(n.cls));
+    type.values.push_back(type_number(n));
   }
-  for (auto* a : {&index, &compound, &boundary, &cls}) vtk.cell_data.push_back(std::move(*a));
+  for (auto* a : {&index, &compound, &boundary, &cls, &type}) vtk.cell_data.push_back(std::move(*a));
   return io::write_vtk_legacy(vtk);
 }
 

@@ -1,8 +1,8 @@
 #include "core/field/singularity_graph.h"
 
+#include <omp.h>
+
 #include <algorithm>
-#include <fstream>
-#include <nlohmann/json.hpp>
 
 #include "core/util/error.h"
 
@@ -12,41 +12,46 @@ namespace {
 
 Dir opposite_dir(Dir d) { return make_dir(dir_axis(d), -dir_sign(d)); }
 
-// Charts of the star of v reached from its first tetrahedron through faces containing v:
-// transport[k] maps the root chart to the chart of star tetrahedron k.
+// Charts of the star of v reached from its first tetrahedron through faces containing v, in
+// breadth-first order: transport[k] maps the root chart to the chart of star tetrahedron k. The
+// search stops once the tetrahedra asked for are reached (the transports found are those of the
+// whole search); the buffers are reused between vertices.
 struct Star {
-  std::vector<int> tets;
+  std::span<const int> tets;  // ascending (build_vertex_stars)
   std::vector<Oct> transport;
-  Oct to_chart(int t) const {
+  std::vector<char> seen;
+  std::vector<int> queue;
+  int index(int t) const {
     const auto it = std::lower_bound(tets.begin(), tets.end(), t);
     if (it == tets.end() || *it != t) throw Error(tet_name(t) + " is not in the vertex star");
-    return transport[it - tets.begin()];
+    return static_cast<int>(it - tets.begin());
   }
+  Oct to_chart(int t) const { return transport[index(t)]; }
 };
 
-Star star_charts(const TetMesh& m, const OctField& f, int v) {
-  Star s;
+void star_charts(const TetMesh& m, const OctField& f, int v, std::span<const int> targets, Star& s) {
   const int begin = m.vert_offset[v], end = m.vert_offset[v + 1];
-  s.tets.assign(m.vert_tets.begin() + begin, m.vert_tets.begin() + end);
+  s.tets = {m.vert_tets.data() + begin, static_cast<std::size_t>(end - begin)};
   s.transport.assign(s.tets.size(), Oct::identity());
-  std::vector<char> seen(s.tets.size(), 0);
-  std::vector<int> queue = {0};
-  seen[0] = 1;
-  for (std::size_t q = 0; q < queue.size(); ++q) {
-    const int k = queue[q], t = s.tets[k];
+  s.seen.assign(s.tets.size(), 0);
+  s.queue.assign(1, 0);
+  s.seen[0] = 1;
+  std::size_t missing = 0;
+  for (int t : targets) missing += !s.seen[s.index(t)];
+  for (std::size_t q = 0; q < s.queue.size() && missing > 0; ++q) {
+    const int k = s.queue[q], t = s.tets[k];
     for (int i = 0; i < 4; ++i) {
       if (m.tets[t][i] == v) continue;  // the face opposite v does not contain v
       const int o = m.opposite[4 * t + i];
       if (o < 0) continue;
-      // Star tetrahedra are in ascending order (build_vertex_stars).
-      const int k2 = static_cast<int>(std::lower_bound(s.tets.begin(), s.tets.end(), o / 4) - s.tets.begin());
-      if (seen[k2]) continue;
-      seen[k2] = 1;
+      const int k2 = s.index(o / 4);
+      if (s.seen[k2]) continue;
+      s.seen[k2] = 1;
       s.transport[k2] = f.matching[4 * t + i] * s.transport[k];
-      queue.push_back(k2);
+      s.queue.push_back(k2);
+      for (int x : targets) missing -= x == o / 4;
     }
   }
-  return s;
 }
 
 // The axis of admissible edge e leaving vertex v, in the root chart of the star.
@@ -60,11 +65,10 @@ bool same_kind(const EdgeType& a, const EdgeType& b) {
          (a.kind != EdgeKind::compound || a.boundary || a.holonomy.cls() == b.holonomy.cls());
 }
 
-bool signature_in_table(const SignatureTable& table, int i, int k) {
+// Without tables: the Euler condition of eq. 2.2 alone.
+bool euler_signature(int i, int k) {
   const int twice_j = 12 - 3 * i - k;
-  if (twice_j < 0 || twice_j % 2 != 0) return false;
-  const std::array<int, 3> sig = {i, twice_j / 2, k};
-  return table.empty() || std::find(table.begin(), table.end(), sig) != table.end();
+  return twice_j >= 0 && twice_j % 2 == 0;
 }
 
 }  // namespace
@@ -87,19 +91,6 @@ std::string quarter_string(int index4) {
   return den == 1 ? std::to_string(num) : std::to_string(num) + "/" + std::to_string(den);
 }
 
-SignatureTable load_interior_signatures(const std::string& json_path) {
-  std::ifstream in(json_path);
-  if (!in) return {};
-  SignatureTable table;
-  try {
-    const auto j = nlohmann::json::parse(in);
-    for (const auto& t : j.at("types")) table.push_back(t.at("signature").get<std::array<int, 3>>());
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(json_path + ": not a vertex type table (" + e.what() + ")");
-  }
-  return table;
-}
-
 bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
                      std::span<const int> ev, std::span<const EdgeType> types, FieldNode& node) {
   const int n = static_cast<int>(ev.size());
@@ -113,7 +104,10 @@ bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& 
   }
   std::array<Dir, 3> out{};
   if (compound == 0 && (n == 2 || n == 3)) {
-    const Star s = star_charts(m, f, v);
+    thread_local Star s;
+    std::array<int, 3> targets{};
+    for (int k = 0; k < n; ++k) targets[k] = types[k].axis_tet;
+    star_charts(m, f, v, {targets.data(), static_cast<std::size_t>(n)}, s);
     for (int k = 0; k < n; ++k) out[k] = outward_axis(m, s, types[k], ev[k], v);
   }
   const EdgeType *t0 = &types[0], *t1 = n > 1 ? &types[1] : nullptr;
@@ -141,14 +135,36 @@ bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& 
   } else if (interior_pair && t0->index4 == t1->index4) {
     node.cls = NodeClass::turning_point;
   } else if (!node.boundary) {
-    node.table_match = other == 0 && signature_in_table(table, plus, minus);
-    node.cls = node.table_match ? NodeClass::valid : NodeClass::unmatched;
+    node.type = other == 0 ? interior_node_type(table, plus, minus) : -1;
+    node.candidates = node.type >= 0;
+    const bool found = table.empty() ? other == 0 && euler_signature(plus, minus) : node.type >= 0;
+    node.cls = found ? NodeClass::valid : NodeClass::unmatched;
+  } else if (!table.empty()) {
+    const std::vector<int> fit = boundary_node_types(m, f, table, v, ev, types);
+    node.candidates = static_cast<int>(fit.size());
+    node.type = fit.empty() ? -1 : fit[0];
+    node.cls = fit.empty() ? NodeClass::unmatched : NodeClass::valid;
   }
   return true;
 }
 
+std::vector<int> node_type_candidates(const TetMesh& m, const OctField& f, const SignatureTable& table,
+                                      const FieldGraph& g, const FieldNode& n) {
+  if (!n.boundary || n.cls != NodeClass::valid) return n.type >= 0 ? std::vector<int>{n.type} : std::vector<int>{};
+  std::vector<int> ev;  // the singular edges at the node, ascending as in the graph
+  for (int k = m.vert_offset[n.vertex]; k < m.vert_offset[n.vertex + 1]; ++k)
+    for (int e : m.tet_edges[m.vert_tets[k]])
+      if ((m.edges[e][0] == n.vertex || m.edges[e][1] == n.vertex) && g.types[e].kind != EdgeKind::regular) ev.push_back(e);
+  std::sort(ev.begin(), ev.end());
+  ev.erase(std::unique(ev.begin(), ev.end()), ev.end());
+  std::vector<EdgeType> types;
+  for (int e : ev) types.push_back(g.types[e]);
+  return boundary_node_types(m, f, table, n.vertex, ev, types);
+}
+
 FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const SignatureTable& table) {
   FieldGraph g;
+  g.vertex_types = table.types;
   g.types = edge_types(m, f);
   const int nv = m.num_vertices(), ne = m.num_edges();
   // Singular edges incident to each vertex (CSR).
@@ -165,19 +181,33 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
   g.arcs.reserve(singular);
   g.arc_edges.reserve(singular);
   g.arc_vertices.reserve(2 * static_cast<std::size_t>(singular));
-  // Pass-through vertices (interior points of arcs) and nodes.
+  // Pass-through vertices (interior points of arcs) and nodes, in parallel over contiguous
+  // blocks of vertices; the blocks' nodes are joined in block order, so the node list is in
+  // vertex order for any number of threads.
   std::vector<char> pass(nv, 0);
-  std::vector<EdgeType> local;
-  for (int v = 0; v < nv; ++v) {
-    const int n = inc_offset[v + 1] - inc_offset[v];
-    if (n == 0) continue;
-    const std::span<const int> ev(inc.data() + inc_offset[v], n);
-    local.clear();
-    for (int e : ev) local.push_back(g.types[e]);
-    FieldNode node;
-    if (classify_vertex(m, f, table, v, ev, local, node)) g.nodes.push_back(node);
-    else pass[v] = 1;
+  std::vector<std::vector<FieldNode>> block_nodes;
+#pragma omp parallel
+  {
+#pragma omp single
+    block_nodes.resize(omp_get_num_threads());
+    std::vector<FieldNode>& nodes = block_nodes[omp_get_thread_num()];
+    std::vector<EdgeType> local;
+#pragma omp for schedule(static)
+    for (int v = 0; v < nv; ++v) {
+      const int n = inc_offset[v + 1] - inc_offset[v];
+      if (n == 0) continue;
+      const std::span<const int> ev(inc.data() + inc_offset[v], n);
+      local.clear();
+      for (int e : ev) local.push_back(g.types[e]);
+      FieldNode node;
+      if (classify_vertex(m, f, table, v, ev, local, node)) nodes.push_back(node);
+      else pass[v] = 1;
+    }
   }
+  std::size_t num_nodes = 0;
+  for (const auto& b : block_nodes) num_nodes += b.size();
+  g.nodes.reserve(num_nodes);
+  for (const auto& b : block_nodes) g.nodes.insert(g.nodes.end(), b.begin(), b.end());
 
   // Arcs: walk from each unassigned singular edge through pass-through vertices.
   g.edge_arc.assign(ne, -1);

@@ -13,17 +13,19 @@
 //    where two leave in the same direction and the third in the opposite one with the sum of
 //    their indices (a partial zip, Fig. 7.6b);
 //  - turning_point: two interior arcs of the same index whose axes do not continue (C4a);
-//  - unmatched: an interior node whose signature (i, j, k) -- i arcs of index 1/4, k of -1/4,
-//    j = (12 - 3i - k)/2 -- is not one of the interior vertex types, or with other indices;
-//  - valid: otherwise (boundary nodes are not looked up: their table needs the whole link).
+//  - unmatched: a node whose vertex type is not found in the tables (node_type.h: interior nodes
+//    by signature, boundary nodes by their local configuration);
+//  - valid: otherwise, with its type.
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "core/field/edge_type.h"
+#include "core/field/node_type.h"
 
 namespace hexable {
 
@@ -49,7 +51,8 @@ struct FieldNode {
   int other = 0;            // incident singular edges of any other kind or index
   int boundary_edges = 0;   // incident singular boundary edges
   NodeClass cls = NodeClass::valid;
-  bool table_match = false;  // interior signature found in the table (false on the boundary)
+  int type = -1;             // entry of its vertex type in the table (node_type.h), -1 if none
+  int candidates = 0;        // how many types fit what the field shows (the first is `type`)
 };
 
 struct FieldGraph {
@@ -58,6 +61,7 @@ struct FieldGraph {
   std::vector<FieldArc> arcs;
   std::vector<int> arc_edges, arc_vertices;
   std::vector<FieldNode> nodes;
+  std::shared_ptr<const VertexTypeTable> vertex_types;  // the tables FieldNode::type refers to (may be null)
 
   std::span<const int> edges(const FieldArc& a) const {
     return {arc_edges.data() + a.first_edge, static_cast<std::size_t>(a.num_edges)};
@@ -67,11 +71,6 @@ struct FieldGraph {
   }
 };
 
-// Interior vertex type signatures (i, j, k) of data/vertex_types/interior.json; if the table is
-// empty, the Euler condition 3i + 2j + k = 12 with j >= 0 stands in for it.
-using SignatureTable = std::vector<std::array<int, 3>>;
-SignatureTable load_interior_signatures(const std::string& json_path);  // empty if absent
-
 FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f,
                                    const SignatureTable& table = {});
 
@@ -80,6 +79,10 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f,
 // Reads only the star of v (its transports), so repairs can judge a candidate locally.
 bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
                      std::span<const int> edges, std::span<const EdgeType> types, FieldNode& node);
+
+// All types that fit node n (n.candidates of them, n.type the first), for reports.
+std::vector<int> node_type_candidates(const TetMesh& m, const OctField& f, const SignatureTable& table,
+                                      const FieldGraph& g, const FieldNode& n);
 
 // "1/4", "-1/2", "0", "-5/4": an index given as 4 * index.
 std::string quarter_string(int index4);

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/merge/node_paths.h"
+#include "core/topology/type_match.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -12,13 +13,6 @@ namespace hexable {
 namespace {
 
 Dir neg(Dir d) { return make_dir(dir_axis(d), -dir_sign(d)); }
-
-// A singular vertex of the type's link: the hex edge it stands for is singular.
-struct LinkSingular {
-  int x;
-  bool boundary;
-  int index4;
-};
 
 // A singular tet edge at the node.
 struct StarEdge {
@@ -29,22 +23,6 @@ struct StarEdge {
   Dir axis;  // its outward direction in the charts of its tube (5.1.2)
   int tube;  // a tetrahedron of its fan
 };
-
-std::vector<char> on_boundary(const VertexTypeEntry& t) {
-  std::vector<char> b(t.valence.size(), 0);
-  for (int x : t.boundary) b[x] = 1;
-  return b;
-}
-
-std::vector<LinkSingular> link_singulars(const VertexTypeEntry& t) {
-  const std::vector<char> b = on_boundary(t);
-  std::vector<LinkSingular> out;
-  for (int x = 0; x < static_cast<int>(t.valence.size()); ++x) {
-    const int q = (b[x] ? 2 : 4) - t.valence[x];  // as edge_index_quarters
-    if (q != 0) out.push_back({x, static_cast<bool>(b[x]), q});
-  }
-  return out;
-}
 
 std::vector<StarEdge> star_edges(const MergeProblem& p, int v) {
   const TetMesh& m = p.mesh;
@@ -64,16 +42,10 @@ std::vector<StarEdge> star_edges(const MergeProblem& p, int v) {
 
 double det(const Vec3& a, const Vec3& b, const Vec3& c) { return dot(a, cross(b, c)); }
 
-// "interior 1/4 x2, boundary -1/4 x1": the classes the matching must respect.
-template <class T>
-std::string classes(const std::vector<T>& items) {
-  std::map<std::pair<bool, int>, int> count;
-  for (const T& s : items) ++count[{s.boundary, s.index4}];
-  std::string out;
-  for (const auto& [k, n] : count)
-    out += (out.empty() ? "" : ", ") + std::string(k.first ? "boundary " : "interior ") +
-           eighths_to_string(2 * k.second) + " x" + std::to_string(n);
-  return out.empty() ? "none" : out;
+std::vector<VisibleEdge> visible(const std::vector<StarEdge>& se) {
+  std::vector<VisibleEdge> out;
+  for (const StarEdge& s : se) out.push_back({s.far, s.boundary, s.index4, s.dir});
+  return out;
 }
 
 // The far ends of the boundary singular edges in the order of boundary_ring (counter-clockwise
@@ -134,74 +106,6 @@ Development develop(const VertexTypeEntry& t) {
 bool all_singular(const std::array<int, 3>& tr, const std::vector<int>& slot) {
   return slot[tr[0]] >= 0 && slot[tr[1]] >= 0 && slot[tr[2]] >= 0;
 }
-
-// The exhaustive search: match[i] = the star edge of link singular i (module comment).
-class Matcher {
- public:
-  Matcher(const VertexTypeEntry& t, const std::vector<LinkSingular>& ls, const std::vector<StarEdge>& se,
-          const std::vector<int>& ring)
-      : t_(t), ls_(ls), se_(se), ring_(ring), slot_(t.valence.size(), -1), match_(ls.size(), -1), used_(se.size(), 0) {
-    for (int i = 0; i < static_cast<int>(ls.size()); ++i) slot_[ls[i].x] = i;
-  }
-  bool run() { return assign(0); }
-  const std::vector<int>& match() const { return match_; }
-  const std::vector<int>& slot() const { return slot_; }
-  bool gave_up() const { return steps_ > kMaxSteps; }
-
- private:
-  bool assign(int i) {
-    if (++steps_ > kMaxSteps) return false;
-    if (i == static_cast<int>(ls_.size())) return boundary_order_fits();
-    for (int s = 0; s < static_cast<int>(se_.size()); ++s) {
-      if (used_[s] || se_[s].boundary != ls_[i].boundary || se_[s].index4 != ls_[i].index4) continue;
-      match_[i] = s;
-      used_[s] = 1;
-      if (triangles_fit(ls_[i].x) && assign(i + 1)) return true;
-      used_[s] = 0;
-      match_[i] = -1;
-    }
-    return false;
-  }
-  const Vec3& d(int x) const { return se_[match_[slot_[x]]].dir; }
-  // Every completed all-singular triangle at x: positive and empty.
-  bool triangles_fit(int x) const {
-    for (const auto& tr : t_.triangles) {
-      if (std::find(tr.begin(), tr.end(), x) == tr.end() || !all_singular(tr, slot_)) continue;
-      if (match_[slot_[tr[0]]] < 0 || match_[slot_[tr[1]]] < 0 || match_[slot_[tr[2]]] < 0) continue;
-      const Vec3 &a = d(tr[0]), &b = d(tr[1]), &c = d(tr[2]);
-      if (det(a, b, c) <= 0) return false;
-      for (int s = 0; s < static_cast<int>(se_.size()); ++s) {
-        const Vec3& w = se_[s].dir;
-        if (&w == &a || &w == &b || &w == &c) continue;
-        if (det(a, b, w) > 0 && det(b, c, w) > 0 && det(c, a, w) > 0) return false;
-      }
-    }
-    return true;
-  }
-  // The type lists its boundary clockwise about the outward normal, boundary_ring
-  // counter-clockwise: the reversed type order must be a rotation of the ring order.
-  bool boundary_order_fits() const {
-    std::vector<int> seq;
-    for (auto it = t_.boundary.rbegin(); it != t_.boundary.rend(); ++it)
-      if (slot_[*it] >= 0) seq.push_back(se_[match_[slot_[*it]]].far);
-    if (seq.size() != ring_.size()) return false;
-    for (std::size_t r = 0; r < std::max<std::size_t>(seq.size(), 1); ++r) {
-      bool ok = true;
-      for (std::size_t i = 0; ok && i < seq.size(); ++i) ok = seq[(i + r) % seq.size()] == ring_[i];
-      if (ok) return true;
-    }
-    return false;
-  }
-
-  const VertexTypeEntry& t_;
-  const std::vector<LinkSingular>& ls_;
-  const std::vector<StarEdge>& se_;
-  const std::vector<int>& ring_;
-  std::vector<int> slot_, match_;
-  std::vector<char> used_;
-  long steps_ = 0;
-  static constexpr long kMaxSteps = 2000000;
-};
 
 // The sector counter-clockwise from boundary edge a to b, k quarter turns (eq. 5.9), in the
 // canonical targets of docs/formats.md: normal +z, b +x, a rot(z, -k) (+x).
@@ -301,12 +205,14 @@ void add_type_constraints(MergeProblem& p, int v, const VertexTypeEntry& type, c
   if (boundary != !type.boundary.empty())
     throw Error(at + ": is " + (boundary ? "a boundary" : "an interior") + " vertex but the type is " +
                 (boundary ? "interior" : "boundary"));
-  const std::vector<LinkSingular> ls = link_singulars(type);
+  const std::vector<SingularLinkVertex> ls = singular_link_vertices(type);
   const std::vector<StarEdge> se = star_edges(p, v);
-  if (classes(ls) != classes(se))
-    throw Error(at + ": its singular edges are " + classes(se) + ", the type's are " + classes(ls));
-  const std::vector<int> ring = boundary ? ring_singular_fars(m, v, se) : std::vector<int>{};
-  Matcher matcher(type, ls, se, ring);
+  const std::vector<VisibleEdge> seen = visible(se);
+  if (class_key(ls) != class_key(seen))
+    throw Error(at + ": its singular edges are " + class_string(class_key(seen)) + ", the type's are " +
+                class_string(class_key(ls)));
+  const VisibleRing ring{boundary ? ring_singular_fars(m, v, se) : std::vector<int>{}, {}, -1};
+  TypeMatcher matcher(type, ls, seen, ring);
   if (!matcher.run())
     throw Error(at + (matcher.gave_up()
                           ? ": the search over assignments of its singular edges to the type's gave up"
@@ -338,7 +244,7 @@ void add_type_constraints(MergeProblem& p, int v, const VertexTypeEntry& type, c
     p.nodes.push_back(corner(p, v, sx, where));
   }
   std::vector<int> inner;
-  for (const LinkSingular& s : ls)
+  for (const SingularLinkVertex& s : ls)
     if (!s.boundary) inner.push_back(s.x);
   const Development dev = (inner.size() == 2 && !boundary) || (inner.size() == 1 && boundary) ? develop(type)
                                                                                               : Development{};
@@ -349,7 +255,7 @@ void add_type_constraints(MergeProblem& p, int v, const VertexTypeEntry& type, c
 }
 
 bool is_arc_point_type(const VertexTypeEntry& type) {
-  const std::vector<LinkSingular> ls = link_singulars(type);
+  const std::vector<SingularLinkVertex> ls = singular_link_vertices(type);
   if (ls.size() != 2 || ls[0].index4 != ls[1].index4) return false;
   if (type.boundary.empty()) return true;
   if (!ls[0].boundary || !ls[1].boundary || type.boundary.size() != 4) return false;
@@ -375,7 +281,7 @@ void add_arc_point_constraints(MergeProblem& p, int v, const std::string& where)
     p.nodes.push_back(sector(m, v, b, a, 2));
     return;
   }
-  throw Error(where + ": " + vert_name(v) + " has singular edges " + classes(se) +
+  throw Error(where + ": " + vert_name(v) + " has singular edges " + class_string(class_key(visible(se))) +
               " but no nodes entry; give its vertex type");
 }
 

@@ -49,12 +49,6 @@ EdgeSector sector(const TetMesh& m, const OctField& f, int e, int first, int cou
 
 }  // namespace
 
-int quarter_turns(Dir from, Dir to, Dir about) {
-  if (from == to) return 0;
-  if (dir_axis(from) == dir_axis(to)) return 2;
-  return dot(cross(dir_vector(from), dir_vector(to)), dir_vector(about)) > 0 ? 1 : -1;
-}
-
 std::vector<EdgeSector> edge_sectors(const TetMesh& m, const OctField& f, int e) {
   const int off = m.fan_offset[e], n = m.fan_size(e);
   std::vector<int> cuts;  // fan positions k whose exit face is a feature face

@@ -19,10 +19,6 @@ struct EdgeSector {
   bool aligned = true;       // false: a transported normal axis lies along the edge
 };
 
-// The quarter turns (0, 1, 2 or -1) about the frame axis `about` that take `from` to `to`, both
-// orthogonal to it (shared with the vertex sectors of feature_polar.h).
-int quarter_turns(Dir from, Dir to, Dir about);
-
 // Empty for an interior edge without feature faces in its fan.
 std::vector<EdgeSector> edge_sectors(const TetMesh& m, const OctField& f, int e);
 

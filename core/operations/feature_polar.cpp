@@ -1,9 +1,9 @@
 #include "core/operations/feature_polar.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "core/field/edge_type.h"
+#include "core/field/surface_sector.h"
 #include "core/mesh/tet_edit.h"
 #include "core/operations/disk_twist.h"
 #include "core/operations/edge_collapse.h"
@@ -16,79 +16,15 @@ namespace {
 
 bool is_polar(const FeatureSector& s) { return s.aligned && s.valence == 0; }
 
-bool surface_face(const TetMesh& m, int h) { return m.opposite[h] < 0 || m.tags.half_face[h] >= 0; }
+bool surface_face(const TetMesh& m, int h) { return is_surface_face(m, h, SurfaceKind::boundary_and_features); }
 
 bool curve_edge(const TetMesh& m, int a, int b) {
   const int e = find_edge(m, a, b);
   return e >= 0 && m.tags.edge[e] >= 0;
 }
 
-// The outward vertex order of h rotated to start at v.
-std::array<int, 3> from_vertex(const TetMesh& m, int h, int v) {
-  auto f = m.half_face_vertices(h);
-  std::rotate(f.begin(), std::find(f.begin(), f.end(), v), f.end());
-  return f;
-}
-
-double angle_at(const TetMesh& m, int v, int p, int q) {
-  const Vec3 a = sub(m.points[p], m.points[v]), b = sub(m.points[q], m.points[v]);
-  return std::atan2(norm(cross(a, b)), dot(a, b));
-}
-
-// The face of tetrahedron t other than `cur` that contains v and x.
-int other_face(const TetMesh& m, int t, int cur, int v, int x) {
-  for (int i = 0; i < 4; ++i) {
-    const int h = 4 * t + i, y = m.tets[t][i];
-    if (h != cur && y != v && y != x) return h;
-  }
-  return -1;
-}
-
-Vec3 in_plane(Vec3 d, Dir normal) {
-  d[dir_axis(normal)] = 0;
-  return d;
-}
-
 FeatureSector walk_sector(const TetMesh& m, const OctField& f, int v, int h0) {
-  FeatureSector s;
-  s.faces.push_back(h0);
-  const auto first = from_vertex(m, h0, v);
-  const Vec3 normal = m.half_face_normal(h0);
-  double angle = angle_at(m, v, first[1], first[2]);
-  Oct r = Oct::identity();
-  int h = h0, x = first[2];
-  for (int steps = 0; !curve_edge(m, v, x) && steps < 64; ++steps) {
-    // Around {v, x} on this side to the next surface face.
-    int t = h / 4, cur = h;
-    for (int guard = 0; guard < 64; ++guard) {
-      const int g = other_face(m, t, cur, v, x);
-      if (surface_face(m, g)) {
-        h = g;
-        break;
-      }
-      const int o = m.opposite[g];
-      r = f.matching[g] * r;
-      angle -= twist(f.frames[t], f.frames[o / 4], f.matching[o], normal);
-      t = o / 4;
-      cur = o;
-    }
-    s.faces.push_back(h);
-    const auto tri = from_vertex(m, h, v);
-    angle += angle_at(m, v, tri[1], tri[2]);
-    x = tri[2];
-  }
-  const int t0 = h0 / 4, t1 = h / 4;
-  const Dir n0 = closest_dir(rotate_inverse(f.frames[t0], m.half_face_normal(h0)));
-  const Dir n1 = closest_dir(rotate_inverse(f.frames[t1], m.half_face_normal(h)));
-  const Dir d0 = closest_dir(in_plane(rotate_inverse(f.frames[t0], sub(m.points[first[1]], m.points[v])), n0));
-  const Dir d1 = closest_dir(in_plane(rotate_inverse(f.frames[t1], sub(m.points[x], m.points[v])), n1));
-  const Dir moved = r.apply(d0);
-  if (dir_axis(moved) == dir_axis(n1) || dir_axis(d0) == dir_axis(n0)) {
-    s.aligned = false;
-    return s;
-  }
-  s.valence = nearest_valence(angle, quarter_turns(moved, d1, n1), 0);
-  return s;
+  return walk_surface_sector(m, f, v, h0, SurfaceKind::boundary_and_features, [&](int x) { return curve_edge(m, v, x); });
 }
 
 void set_face(const TetMesh& m, OctField& f, int h, Oct r) {
@@ -114,7 +50,7 @@ bool twist_inside(const TetMesh& m, OctField& f, int v, const FeatureSector& s, 
   int tried = 0, best_h = -1, best_score = -1;
   Oct best_r;
   for (std::size_t i = 1; i < s.faces.size(); ++i) {
-    const int x = from_vertex(m, s.faces[i], v)[1];  // the inner edge {v, x_i}
+    const int x = face_from_vertex(m, s.faces[i], v)[1];  // the inner edge {v, x_i}
     const int e = find_edge(m, v, x);
     if (edge_type(m, f, e).kind != EdgeKind::regular) continue;
     for (int k = m.fan_offset[e]; k < m.fan_offset[e + 1]; ++k) {
@@ -160,7 +96,7 @@ std::vector<FeatureSector> feature_sectors(const TetMesh& m, const OctField& f, 
     for (int i = 0; i < 4; ++i) {
       const int h = 4 * t + i;
       if (m.tets[t][i] == v || !surface_face(m, h)) continue;
-      if (curve_edge(m, v, from_vertex(m, h, v)[1])) out.push_back(walk_sector(m, f, v, h));
+      if (curve_edge(m, v, face_from_vertex(m, h, v)[1])) out.push_back(walk_sector(m, f, v, h));
     }
   }
   return out;
@@ -191,7 +127,7 @@ RepairOutcome repair_feature_polar_sector(TetMesh& m, OctField& f, int v) {
   const OctField f0 = f;
   if (s.faces.size() == 1) {
     // No inner edge: split the outer edge of the single triangle to make one.
-    const auto tri = from_vertex(m, s.faces[0], v);
+    const auto tri = face_from_vertex(m, s.faces[0], v);
     split_mesh_edge(m, f, find_edge(m, tri[1], tri[2]));
     s = first_polar();
     if (s.faces.size() < 2) {

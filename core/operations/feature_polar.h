@@ -21,15 +21,12 @@
 #include <vector>
 
 #include "core/field/oct_field.h"
+#include "core/field/surface_sector.h"
 #include "core/operations/repair_outcome.h"
 
 namespace hexable {
 
-struct FeatureSector {
-  std::vector<int> faces;  // surface half-faces in order; faces[i] = (v, x_i, x_{i+1}) cyclically
-  int valence = 0;         // parametric valence of the sector angle (quarter turns)
-  bool aligned = true;     // false: a curve edge's frame axis lies along the normal axis
-};
+using FeatureSector = SurfaceSector;  // a sector of the feature surface (surface_sector.h)
 
 // The sectors of v (empty unless v has a feature curve edge on a surface).
 std::vector<FeatureSector> feature_sectors(const TetMesh& m, const OctField& f, int v);

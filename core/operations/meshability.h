@@ -5,21 +5,24 @@
 //    faces in their fan must split into sectors (edge_sectors.h) that are all aligned and of
 //    valence >= 1 -- valence 0 is a polar sector wedge (D4 in a feature sector);
 //  - vertices: a vertex is meshable when it is not a node of the field's singularity graph or a
-//    node of class `valid` there (core/field/singularity_graph.h): interior nodes' signatures
-//    (i, j, k) must be those of the interior vertex-type table (data/vertex_types/interior.json),
-//    zipper nodes, turning points and compound nodes fail; when no incident edge fails; and, at a
-//    vertex on feature curves, when no feature-feature polar sector is there (feature_polar.h,
-//    7.3.3: two curves leaving v along one frame axis).
+//    node of class `valid` there (core/field/singularity_graph.h): every node must have a vertex
+//    type of the tables (interior by signature, boundary by its local configuration against the
+//    237 boundary types, core/field/node_type.h), zipper nodes, turning points and compound nodes
+//    fail; when no incident edge fails; and, at a vertex on feature curves, when no
+//    feature-feature polar sector is there (feature_polar.h, 7.3.3: two curves leaving v along
+//    one frame axis).
 // What it does not decide (the one-ring seamless-map test of the thesis would add it): whether a
-// seamless parametrisation of the vertex's one-ring exists -- the full link of an interior node
-// (not just its signature), boundary nodes against the 237 boundary types, constrained polar
-// sectors at feature vertices (constrained_polar.h detects them for step (4); they are not
-// counted here), and whether arcs are flow aligned (D2) or have a constant footprint (D3). A
-// `true` here is therefore necessary, not sufficient.
+// seamless parametrisation of the vertex's one-ring exists -- the full link of a node (only what
+// the field shows of it is matched), constrained polar sectors at feature vertices
+// (constrained_polar.h detects them for step (4); they are not counted here), and whether arcs
+// are flow aligned (D2) or have a constant footprint (D3). A `true` here is therefore
+// necessary, not sufficient.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "core/field/field_hopf_poincare.h"
 #include "core/field/singularity_graph.h"
 
 namespace hexable {
@@ -31,6 +34,7 @@ struct MeshabilityCounts {
   int non_meshable_edges = 0, non_meshable_vertices = 0, zipper_nodes = 0, compound_edges = 0;
   int polar_wedges = 0;  // edges with a polar sector wedge
   int feature_polar_sectors = 0;  // at vertices on feature curves (feature_polar.h)
+  std::optional<HexHopfPoincare> hopf_poincare;  // eq. 2.3 of the graph (field_hopf_poincare.h)
   friend bool operator==(const MeshabilityCounts&, const MeshabilityCounts&) = default;
 };
 

@@ -18,15 +18,17 @@ using namespace hexable;
 
 namespace {
 
+const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types");
+
 struct Summary {
   std::map<std::array<int, 2>, std::array<int, 3>> edges;  // kind, index4, valence per vertex pair
-  std::map<int, std::array<int, 6>> nodes;                  // class, plus, minus, other, bnd, table
+  std::map<int, std::array<int, 7>> nodes;  // class, plus, minus, other, bnd, type, candidates
   std::size_t arcs = 0;
   bool operator==(const Summary&) const = default;
 };
 
 Summary summarise(const TetMesh& m, const OctField& f) {
-  const FieldGraph g = field_singularity_graph(m, f);
+  const FieldGraph g = field_singularity_graph(m, f, kTable);
   Summary s;
   for (int e = 0; e < m.num_edges(); ++e) {
     const EdgeType& t = g.types[e];
@@ -34,7 +36,7 @@ Summary summarise(const TetMesh& m, const OctField& f) {
       s.edges[m.edges[e]] = {static_cast<int>(t.kind), t.index4, t.valence};
   }
   for (const FieldNode& n : g.nodes)
-    s.nodes[n.vertex] = {static_cast<int>(n.cls), n.plus, n.minus, n.other, n.boundary_edges, n.table_match};
+    s.nodes[n.vertex] = {static_cast<int>(n.cls), n.plus, n.minus, n.other, n.boundary_edges, n.type, n.candidates};
   s.arcs = g.arcs.size();
   return s;
 }

@@ -1,0 +1,127 @@
+// Eq. 2.3 (thesis 2.1.4) on the locally meshable fields hexable produces: every field whose
+// singularity graph has only valid, typed nodes (core/field/field_hopf_poincare.h) has an
+// octahedral Hopf-Poincare sum of 0. The fields:
+//  - hex-induced fields (24 tetrahedra per hexahedron, the hex transitions as matchings) of
+//    seeded random hex meshes with a valid split; there every node's type must also be among
+//    the types the field shows, and the hex vertex's own type (from its link) among them;
+//  - chart-merged fields (thesis 5.1, merge --from-hex) of small random hex meshes;
+//  - repaired uniform random fields on a tet mesh of the unit ball (step (0) + (1)-(5)).
+// Each field's graph is computed afresh from its frames and matchings. The number of fields
+// with a defined sum is counted, and a floor on it asserted, per source.
+#include "core/cgal/domain_mesh.h"
+#include "core/cgal/random_hex_mesh.h"
+#include "core/field/field_hopf_poincare.h"
+#include "core/field/random_field.h"
+#include "core/merge/from_hex.h"
+#include "core/merge/merge_pipeline.h"
+#include "core/mesh/hex_analysis.h"
+#include "core/mesh/generate/grid.h"
+#include "core/mesh/hex_to_tet.h"
+#include "core/operations/correction_driver.h"
+#include "core/util/error.h"
+#include "proofs/harness/claim.h"
+
+namespace {
+
+using namespace hexable;
+
+struct Tally {
+  int fields = 0, defined = 0;
+};
+
+// Eq. 2.3 of the field (m, f) when defined; the tally counts both.
+void check_field(hexable::proofs::Verdict& v, const TetMesh& m, const OctField& f, const SignatureTable& table,
+                 const std::string& name, Tally& tally) {
+  ++tally.fields;
+  const FieldGraph g = field_singularity_graph(m, f, table);
+  const std::optional<HexHopfPoincare> hp = field_hopf_poincare(g);
+  if (!hp) return;
+  ++tally.defined;
+  v.check(hp->total().is_zero(), name + ": eq. 2.3 gives " + hp->total().str() + " (nodes " + hp->node_terms.str() +
+                                      ", arcs " + hp->arc_terms.str() + ")");
+}
+
+std::string tally_line(const std::string& what, const Tally& t) {
+  return what + ": " + std::to_string(t.defined) + " of " + std::to_string(t.fields) +
+         " fields with only valid, typed nodes, eq. 2.3 = 0 on each";
+}
+
+}  // namespace
+
+HEXABLE_CLAIM(field_hopf_poincare,
+              "Every locally meshable field hexable produces (hex-induced, chart-merged, repaired random fields) "
+              "satisfies eq. 2.3 with node terms from the nodes' vertex types",
+              "thesis 2.1.4 eq. 2.3 (lines 140-160), 2.1.3, 7.2.3", true) {
+  const SignatureTable table = load_interior_signatures(ctx.data_dir + "/vertex_types");
+  Rng rng(ctx.seed);
+
+  // Hex-induced fields: locally meshable by construction, so every node must be typed.
+  Tally induced;
+  int typed_nodes = 0, hex_type_found = 0;
+  for (int i = 0; i < 60; ++i) {
+    const std::uint64_t seed = rng.fork();
+    Rng mesh_rng(seed);
+    const RandomHexMesh r = random_hex_mesh(mesh_rng);
+    const std::string name = "hex mesh " + std::to_string(i) + " (seed " + std::to_string(seed) + ", " + r.recipe + ")";
+    const HexAnalysis a = analyze_hex_mesh(r.mesh, table.types.get());
+    if (!a.nonmanifold_vertices.empty()) continue;
+    HexSplit s;
+    try {
+      s = split_hexes(r.mesh.points, r.mesh.hexes);
+    } catch (const Error&) {
+      continue;  // flat or inverted cells: no split (field_hex_induced_graph counts them)
+    }
+    const OctField f{s.frames, s.matching};
+    check_field(v, s.mesh, f, table, name, induced);
+    const FieldGraph g = field_singularity_graph(s.mesh, f, table);
+    for (const FieldNode& n : g.nodes) {
+      if (n.cls != NodeClass::valid) continue;
+      ++typed_nodes;
+      const VertexTypeEntry* hex_type = a.vertex_type[n.vertex];
+      if (!hex_type) continue;  // the hex vertex is outside the tables
+      bool found = false;
+      for (int t : node_type_candidates(s.mesh, f, table, g, n)) found = found || node_type_id(table, n.boundary, t) == hex_type->id;
+      hex_type_found += found;
+      v.check(found, name + ": " + vert_name(n.vertex) + " is of type " + hex_type->id + ", not among the field's");
+    }
+  }
+  v.check(induced.defined >= 20, "only " + std::to_string(induced.defined) + " hex-induced fields checked");
+  v.note(tally_line("hex-induced", induced) + "; of " + std::to_string(typed_nodes) + " valid nodes, " +
+         std::to_string(hex_type_found) + " have the hex vertex's type among their candidates");
+
+  // Chart-merged fields of small hex meshes.
+  Tally merged;
+  for (int i = 0; i < 8; ++i) {
+    const std::uint64_t seed = rng.fork();
+    Rng r(seed);
+    const HexMesh hex = random_grid(r, 3);
+    HexMergeInput in;
+    try {
+      in = merge_problem_from_hex(hex);
+    } catch (const Error&) {
+      continue;
+    }
+    const MergeRun run = run_merge(in.problem);
+    if (!run.feasible()) continue;
+    check_field(v, run.problem.mesh, run.field, table, "merged grid (seed " + std::to_string(seed) + ")", merged);
+  }
+  v.check(merged.defined >= 4, "only " + std::to_string(merged.defined) + " chart-merged fields checked");
+  v.note(tally_line("chart-merged", merged));
+
+  // Repaired random fields on a ball.
+  Tally repaired;
+  DomainMeshOptions o;
+  o.cell_size = 0.3;
+  o.seed = 1;
+  const TetSoup soup = mesh_simple_domain(SimpleDomain::ball, o);
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    TetMesh m = build_tet_mesh(soup.points, soup.tets);
+    OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), ctx.seed + k));
+    CorrectionOptions opt;
+    opt.tightening.seed = ctx.seed;
+    correct_field(m, f, table, opt);
+    check_field(v, m, f, table, "repaired ball, random seed " + std::to_string(ctx.seed + k), repaired);
+  }
+  v.check(repaired.defined >= 2, "only " + std::to_string(repaired.defined) + " repaired fields checked");
+  v.note(tally_line("repaired random balls", repaired));
+}
