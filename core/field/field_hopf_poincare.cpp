@@ -17,4 +17,8 @@ std::optional<HexHopfPoincare> field_hopf_poincare(const FieldGraph& g) {
   return HexHopfPoincare{Rational(nodes8, 8), Rational(arcs4, 4)};
 }
 
+nlohmann::ordered_json hopf_poincare_json(const HexHopfPoincare& h) {
+  return {{"total", h.total().str()}, {"node_terms", h.node_terms.str()}, {"arc_terms", h.arc_terms.str()}};
+}
+
 }  // namespace hexable

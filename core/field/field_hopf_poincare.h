@@ -6,6 +6,7 @@
 // defined here when every node is valid and typed and no arc is compound (docs/field.md,
 // "Eq. 2.3 on fields", also says why it then vanishes).
 #pragma once
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "core/field/singularity_graph.h"
@@ -16,5 +17,11 @@ namespace hexable {
 // The same two sums as for a hex mesh; nullopt when the graph has an untyped or invalid node or
 // a compound arc. `hexable field` and `hexable repair` report it.
 std::optional<HexHopfPoincare> field_hopf_poincare(const FieldGraph& g);
+
+inline bool operator==(const HexHopfPoincare& a, const HexHopfPoincare& b) {
+  return a.node_terms == b.node_terms && a.arc_terms == b.arc_terms;
+}
+// {"total", "node_terms", "arc_terms"}, exact fractions as text (as the hex mesh report).
+nlohmann::ordered_json hopf_poincare_json(const HexHopfPoincare& h);
 
 }  // namespace hexable

@@ -42,7 +42,9 @@ nlohmann::ordered_json hex_report_json(const HexAnalysis& a) {
     vt["outside"] = types->outside;
     j["vertex_types"] = vt;
   }
-  j["hopf_poincare"] = hopf_poincare_json(a.hopf_poincare);
+  j["hopf_poincare"] = {{"total", a.hopf_poincare.total().str()},
+                        {"node_terms", a.hopf_poincare.node_terms.str()},
+                        {"arc_terms", a.hopf_poincare.arc_terms.str()}};
   nlohmann::ordered_json q = nlohmann::ordered_json::array();
   for (const auto& c : a.quad_hopf_poincare)
     q.push_back({{"component", c.component}, {"sum", c.sum.str()}, {"euler_characteristic", c.euler_characteristic}});

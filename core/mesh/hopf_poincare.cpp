@@ -14,10 +14,6 @@ HexHopfPoincare hex_hopf_poincare(const HexTopology& t, const SingularityGraph& 
   return {Rational(nodes8, 8), Rational(arcs4, 4)};
 }
 
-nlohmann::ordered_json hopf_poincare_json(const HexHopfPoincare& h) {
-  return {{"total", h.total().str()}, {"node_terms", h.node_terms.str()}, {"arc_terms", h.arc_terms.str()}};
-}
-
 namespace {
 int find_root(std::vector<int>& parent, int x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];

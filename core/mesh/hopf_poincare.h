@@ -1,7 +1,6 @@
 // The global necessary condition eq. 2.3 (thesis 2.1.4), evaluated exactly, and the quad-mesh
 // Hopf-Poincare formula eq. 2.4 on each boundary component.
 #pragma once
-#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "core/mesh/hex_mesh.h"
@@ -15,10 +14,7 @@ namespace hexable {
 struct HexHopfPoincare {
   Rational node_terms, arc_terms;
   Rational total() const { return node_terms + arc_terms; }
-  friend bool operator==(const HexHopfPoincare&, const HexHopfPoincare&) = default;
 };
-// {"total", "node_terms", "arc_terms"}, exact fractions as text (hex and field reports).
-nlohmann::ordered_json hopf_poincare_json(const HexHopfPoincare& h);
 HexHopfPoincare hex_hopf_poincare(const HexTopology& topo, const SingularityGraph& graph);
 
 // Eq. 2.4 on one connected component of the boundary quad mesh (quads joined across edges):
