@@ -2,8 +2,9 @@
 // singularity graph has only valid, typed nodes (core/field/field_hopf_poincare.h) has an
 // octahedral Hopf-Poincare sum of 0. The fields:
 //  - hex-induced fields (24 tetrahedra per hexahedron, the hex transitions as matchings) of
-//    seeded random hex meshes with a valid split; there every node's type must also be among
-//    the types the field shows, and the hex vertex's own type (from its link) among them;
+//    seeded random hex meshes with a valid split; where the field's edge types are the hex
+//    mesh's, every node must also be valid with the hex vertex's own type (from its link)
+//    among the types the field shows;
 //  - chart-merged fields (thesis 5.1, merge --from-hex) of small random hex meshes;
 //  - repaired uniform random fields on a tet mesh of the unit ball (step (0) + (1)-(5)).
 // Each field's graph is computed afresh from its frames and matchings. The number of fields
@@ -41,6 +42,22 @@ void check_field(hexable::proofs::Verdict& v, const TetMesh& m, const OctField& 
                                       ", arcs " + hp->arc_terms.str() + ")");
 }
 
+// True when the field's edge types are the hex mesh's (every hex edge with its index, every
+// other edge regular): on distorted meshes the geometry-read boundary types can differ
+// (field_hex_induced_graph), and then the field's nodes are other vertices than the hex's.
+bool same_edges(const HexAnalysis& a, const TetMesh& m, const FieldGraph& g) {
+  std::vector<char> hex_edge(m.num_edges(), 0);
+  for (int e = 0; e < a.topo.num_edges(); ++e) {
+    const int te = find_edge(m, a.topo.edge_vertices[e][0], a.topo.edge_vertices[e][1]);
+    if (te < 0 || g.types[te].kind == EdgeKind::compound || g.types[te].index4 != edge_index_quarters(a.topo, e))
+      return false;
+    hex_edge[te] = 1;
+  }
+  for (int te = 0; te < m.num_edges(); ++te)
+    if (!hex_edge[te] && g.types[te].kind != EdgeKind::regular) return false;
+  return true;
+}
+
 std::string tally_line(const std::string& what, const Tally& t) {
   return what + ": " + std::to_string(t.defined) + " of " + std::to_string(t.fields) +
          " fields with only valid, typed nodes, eq. 2.3 = 0 on each";
@@ -57,7 +74,7 @@ HEXABLE_CLAIM(field_hopf_poincare,
 
   // Hex-induced fields: locally meshable by construction, so every node must be typed.
   Tally induced;
-  int typed_nodes = 0, hex_type_found = 0;
+  int same = 0, typed_nodes = 0, hex_type_found = 0;
   for (int i = 0; i < 60; ++i) {
     const std::uint64_t seed = rng.fork();
     Rng mesh_rng(seed);
@@ -74,7 +91,10 @@ HEXABLE_CLAIM(field_hopf_poincare,
     const OctField f{s.frames, s.matching};
     check_field(v, s.mesh, f, table, name, induced);
     const FieldGraph g = field_singularity_graph(s.mesh, f, table);
+    if (!same_edges(a, s.mesh, g)) continue;
+    ++same;
     for (const FieldNode& n : g.nodes) {
+      v.check(n.cls == NodeClass::valid, name + ": " + vert_name(n.vertex) + " is a " + node_class_name(n.cls) + " node");
       if (n.cls != NodeClass::valid) continue;
       ++typed_nodes;
       const VertexTypeEntry* hex_type = a.vertex_type[n.vertex];
@@ -86,8 +106,10 @@ HEXABLE_CLAIM(field_hopf_poincare,
     }
   }
   v.check(induced.defined >= 20, "only " + std::to_string(induced.defined) + " hex-induced fields checked");
-  v.note(tally_line("hex-induced", induced) + "; of " + std::to_string(typed_nodes) + " valid nodes, " +
-         std::to_string(hex_type_found) + " have the hex vertex's type among their candidates");
+  v.check(typed_nodes >= 500, "only " + std::to_string(typed_nodes) + " hex-induced nodes compared with their hex type");
+  v.note(tally_line("hex-induced", induced) + "; on the " + std::to_string(same) + " whose edge types are the hex "
+         "mesh's, all nodes valid and " + std::to_string(hex_type_found) + " of " + std::to_string(typed_nodes) +
+         " with the hex vertex's type among their candidates");
 
   // Chart-merged fields of small hex meshes.
   Tally merged;

@@ -34,8 +34,14 @@ nlohmann::ordered_json counts_json(const hexable::MeshabilityCounts& c) {
           {"zipper_nodes", c.zipper_nodes},
           {"compound_edges", c.compound_edges},
           {"polar_wedges", c.polar_wedges},
-          {"feature_polar_sectors", c.feature_polar_sectors},
-          {"hopf_poincare", c.hopf_poincare ? hexable::hopf_poincare_json(*c.hopf_poincare) : nlohmann::ordered_json()}};
+          {"feature_polar_sectors", c.feature_polar_sectors}};
+}
+
+// Eq. 2.3 of the field's graph (field_hopf_poincare.h), null when not defined.
+nlohmann::ordered_json hopf_poincare_of(const hexable::TetMesh& m, const hexable::OctField& f,
+                                        const hexable::SignatureTable& table) {
+  const auto hp = hexable::field_hopf_poincare(hexable::field_singularity_graph(m, f, table));
+  return hp ? hexable::hopf_poincare_json(*hp) : nlohmann::ordered_json();
 }
 
 // The repaired mesh and field: the tetrahedra (edited by step 1) with frames and, per
@@ -102,8 +108,10 @@ void run(const Options& o) {
   opt.tightening.seed = o.anneal_seed;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const int tets_before = in.mesh.num_tets();
+  const SignatureTable table = load_interior_signatures(o.vertex_types);
+  const nlohmann::ordered_json hopf_before = hopf_poincare_of(in.mesh, f, table);
   const auto t0 = std::chrono::steady_clock::now();
-  const CorrectionReport r = correct_field(in.mesh, f, load_interior_signatures(o.vertex_types), opt);
+  const CorrectionReport r = correct_field(in.mesh, f, table, opt);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   validate(in.mesh);
   validate(in.mesh, f);
@@ -127,7 +135,9 @@ void run(const Options& o) {
                      {"potential_before", r.tightening.potential_before},
                      {"potential_after", r.tightening.potential_after}};
   j["before"] = counts_json(r.before);
+  j["before"]["hopf_poincare"] = hopf_before;
   j["after"] = counts_json(r.after);
+  j["after"]["hopf_poincare"] = hopf_poincare_of(in.mesh, f, table);
   j["operations"] = ops;
   j["failures"] = fails;
   j["failure_examples"] = r.first_reasons;

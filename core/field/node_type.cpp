@@ -35,15 +35,13 @@ int interior_node_type(const SignatureTable& table, int plus, int minus) {
 
 namespace {
 
-// The boundary half-face (v, x, .) that starts the sector after edge {v, x}, or the first
-// boundary half-face at v for x = -1.
+// The boundary half-face (v, x, .) that starts the sector after edge {v, x}.
 int face_after(const TetMesh& m, int v, int x) {
   for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
     const int t = m.vert_tets[k];
     for (int i = 0; i < 4; ++i) {
       const int h = 4 * t + i;
-      if (m.tets[t][i] == v || m.opposite[h] >= 0) continue;
-      if (x < 0 || face_from_vertex(m, h, v)[1] == x) return h;
+      if (m.tets[t][i] != v && m.opposite[h] < 0 && face_from_vertex(m, h, v)[1] == x) return h;
     }
   }
   return -1;
@@ -57,7 +55,17 @@ bool visible_ring(const TetMesh& m, const OctField& f, int v, const std::vector<
     if (s.boundary) cuts.push_back(s.far);
   const auto is_cut = [&](int x) { return std::find(cuts.begin(), cuts.end(), x) != cuts.end(); };
   if (cuts.empty()) {
-    const int h0 = face_after(m, v, -1);
+    // Start after the smallest boundary neighbour: the walk's axis comparisons then do not
+    // depend on the numbering of the tetrahedra.
+    int first = -1;
+    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
+      for (int i = 0; i < 4; ++i) {
+        const int t = m.vert_tets[k], h = 4 * t + i;
+        if (m.tets[t][i] == v || m.opposite[h] >= 0) continue;
+        const int x = face_from_vertex(m, h, v)[1];
+        if (first < 0 || x < first) first = x;
+      }
+    const int h0 = first < 0 ? -1 : face_after(m, v, first);
     if (h0 < 0) return false;
     const SurfaceSector s = walk_surface_sector(m, f, v, h0, SurfaceKind::boundary, is_cut);
     ring.full_turn = s.valence;

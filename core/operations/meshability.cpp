@@ -63,7 +63,7 @@ Meshability check_meshability(const TetMesh& m, const OctField& f, const Signatu
     if (polar[k]) r.vertex_ok[on_curve[k]] = 0;
   }
   for (char ok : r.vertex_ok) r.counts.non_meshable_vertices += !ok;
-  r.counts.hopf_poincare = field_hopf_poincare(r.graph);
+  r.hopf_poincare = field_hopf_poincare(r.graph);
   return r;
 }
 

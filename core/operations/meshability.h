@@ -34,7 +34,6 @@ struct MeshabilityCounts {
   int non_meshable_edges = 0, non_meshable_vertices = 0, zipper_nodes = 0, compound_edges = 0;
   int polar_wedges = 0;  // edges with a polar sector wedge
   int feature_polar_sectors = 0;  // at vertices on feature curves (feature_polar.h)
-  std::optional<HexHopfPoincare> hopf_poincare;  // eq. 2.3 of the graph (field_hopf_poincare.h)
   friend bool operator==(const MeshabilityCounts&, const MeshabilityCounts&) = default;
 };
 
@@ -43,6 +42,7 @@ struct Meshability {
   std::vector<EdgeDefect> edge;   // per edge
   std::vector<char> vertex_ok;    // per vertex
   MeshabilityCounts counts;
+  std::optional<HexHopfPoincare> hopf_poincare;  // eq. 2.3 of the graph (field_hopf_poincare.h)
 };
 
 EdgeDefect edge_defect(const TetMesh& m, const OctField& f, int e, const EdgeType& t);
