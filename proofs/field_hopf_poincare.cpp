@@ -3,8 +3,9 @@
 // octahedral Hopf-Poincare sum of 0. The fields:
 //  - hex-induced fields (24 tetrahedra per hexahedron, the hex transitions as matchings) of
 //    seeded random hex meshes with a valid split; where the field's edge types are the hex
-//    mesh's, every node must also be valid with the hex vertex's own type (from its link)
-//    among the types the field shows;
+//    mesh's, every node at a hex vertex of a table type must also be valid with that type (from
+//    the hex vertex's link) among the types the field shows, and every node at a hex vertex
+//    outside the tables not valid;
 //  - chart-merged fields (thesis 5.1, merge --from-hex) of small random hex meshes;
 //  - repaired uniform random fields on a tet mesh of the unit ball (step (0) + (1)-(5)).
 // Each field's graph is computed afresh from its frames and matchings. The number of fields
@@ -74,7 +75,7 @@ HEXABLE_CLAIM(field_hopf_poincare,
 
   // Hex-induced fields: locally meshable by construction, so every node must be typed.
   Tally induced;
-  int same = 0, typed_nodes = 0, hex_type_found = 0;
+  int same = 0, typed_nodes = 0, hex_type_found = 0, outside = 0;
   for (int i = 0; i < 60; ++i) {
     const std::uint64_t seed = rng.fork();
     Rng mesh_rng(seed);
@@ -94,11 +95,15 @@ HEXABLE_CLAIM(field_hopf_poincare,
     if (!same_edges(a, s.mesh, g)) continue;
     ++same;
     for (const FieldNode& n : g.nodes) {
+      const VertexTypeEntry* hex_type = a.vertex_type[n.vertex];
+      if (!hex_type) {  // a hex vertex outside the tables: no type may be found either
+        ++outside;
+        v.check(n.cls != NodeClass::valid, name + ": " + vert_name(n.vertex) + " is outside the tables but valid");
+        continue;
+      }
       v.check(n.cls == NodeClass::valid, name + ": " + vert_name(n.vertex) + " is a " + node_class_name(n.cls) + " node");
       if (n.cls != NodeClass::valid) continue;
       ++typed_nodes;
-      const VertexTypeEntry* hex_type = a.vertex_type[n.vertex];
-      if (!hex_type) continue;  // the hex vertex is outside the tables
       bool found = false;
       for (int t : node_type_candidates(s.mesh, f, table, g, n)) found = found || node_type_id(table, n.boundary, t) == hex_type->id;
       hex_type_found += found;
@@ -108,8 +113,9 @@ HEXABLE_CLAIM(field_hopf_poincare,
   v.check(induced.defined >= 20, "only " + std::to_string(induced.defined) + " hex-induced fields checked");
   v.check(typed_nodes >= 500, "only " + std::to_string(typed_nodes) + " hex-induced nodes compared with their hex type");
   v.note(tally_line("hex-induced", induced) + "; on the " + std::to_string(same) + " whose edge types are the hex "
-         "mesh's, all nodes valid and " + std::to_string(hex_type_found) + " of " + std::to_string(typed_nodes) +
-         " with the hex vertex's type among their candidates");
+         "mesh's, " + std::to_string(hex_type_found) + " of " + std::to_string(typed_nodes) +
+         " with the hex vertex's type among their candidates; " + std::to_string(outside) +
+         " nodes at hex vertices outside the tables, none valid");
 
   // Chart-merged fields of small hex meshes.
   Tally merged;

@@ -74,8 +74,8 @@ TEST(NodeType, Every_node_of_a_hex_induced_field_has_the_hex_vertex_type_among_i
       boundary += n.boundary;
     }
   }
-  EXPECT_GE(compared, 80);
-  EXPECT_GE(boundary, 80);
+  EXPECT_GE(compared, 72);  // 2 + 2v per fan of valence v, 8 per box
+  EXPECT_EQ(boundary, compared);
 }
 
 TEST(NodeType, Box_corners_are_the_one_hexahedron_corner_and_nothing_else) {
