@@ -74,7 +74,7 @@ TEST(NodeType, Every_node_of_a_hex_induced_field_has_the_hex_vertex_type_among_i
       boundary += n.boundary;
     }
   }
-  EXPECT_GE(compared, 72);  // 2 + 2v per fan of valence v, 8 per box
+  EXPECT_GE(compared, 72);  // every node of the fixtures
   EXPECT_EQ(boundary, compared);
 }
 
