@@ -225,7 +225,13 @@ struct Twister {
   // Tries the 23 twists of one disk and keeps the best that lowers the potential.
   bool try_disk(const std::vector<int>& disk) {
     if (!transports(disk, conj)) return false;
+    // The inner edge of a two-triangle disk keeps its holonomy under a twist of the flat
+    // section, but not its angle defect (valence 4 or 8 with an identity holonomy, edge_type.h):
+    // it is re-evaluated with the boundary edges.
     boundary = disk_boundary_edges(m, disk);
+    for (int h : disk)
+      for (int e : half_face_edges(m, h))
+        if (std::find(boundary.begin(), boundary.end(), e) == boundary.end()) boundary.push_back(e);
     saved.clear();
     for (int h : disk) saved.push_back(f.matching[h]);
     long best = 0;
