@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/field/field_hopf_poincare.h"
 #include "core/field/field_io.h"
 #include "core/operations/meshability_json.h"
 #include "core/util/error.h"
@@ -31,6 +32,8 @@ nlohmann::ordered_json check_report(const std::string& file, const hexable::Fiel
                               {"frame_disagreements", in.frame_disagreements}};
   j["locally_meshable"] = hexable::locally_meshable(r.counts);
   j["counts"] = hexable::meshability_counts_json(r.counts);
+  // Eq. 2.3 of the field's graph (thesis 2.1.4), defined when every node is typed from the tables.
+  j["hopf_poincare"] = r.hopf_poincare ? hexable::hopf_poincare_json(*r.hopf_poincare) : nlohmann::ordered_json();
   j["warnings"] = in.warnings;
   return j;
 }
@@ -55,6 +58,10 @@ void run(const Options& o) {
     sep = ", ";
   }
   std::printf("\n");
+  if (r.hopf_poincare)
+    std::printf("  eq. 2.3: %s\n", j["hopf_poincare"]["total"].get<std::string>().c_str());
+  else
+    std::printf("  eq. 2.3: not defined (a node is not typed from the tables, or an arc is compound)\n");
 }
 
 }  // namespace
@@ -63,7 +70,7 @@ HEXABLE_COMMAND(check, "Local meshability check of a field file (the counts of r
   auto o = std::make_shared<Options>();
   sub.add_option("FIELD", o->file, "Field file (legacy VTK with 'frame' and, if written by hexable, 'matching')")
       ->required();
-  sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
+  sub.add_option("--vertex-types", o->vertex_types, "Vertex type tables: interior.json (boundary.json beside it) or their folder");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.callback([o] { run(*o); });
 }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/field/field_hopf_poincare.h"
 #include "core/field/field_io.h"
 #include "core/field/random_field.h"
 #include "core/field/sh/aligned_field.h"
@@ -64,6 +65,13 @@ FrameChoice choose_frames(const hexable::TetMesh& m, hexable::OctField& f, const
   return c;
 }
 
+// Eq. 2.3 of the field's graph (field_hopf_poincare.h), null when not defined.
+nlohmann::ordered_json hopf_poincare_of(const hexable::TetMesh& m, const hexable::OctField& f,
+                                        const hexable::SignatureTable& table) {
+  const auto hp = hexable::field_hopf_poincare(hexable::field_singularity_graph(m, f, table));
+  return hp ? hexable::hopf_poincare_json(*hp) : nlohmann::ordered_json();
+}
+
 void run(const Options& o) {
   using namespace hexable;
   if ((o.random != 0) + (o.smooth != 0) + o.aligned > 1)
@@ -105,8 +113,9 @@ void run(const Options& o) {
   opt.tightening.seed = o.anneal_seed;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const int tets_before = in.mesh.num_tets();
-  const auto t0 = std::chrono::steady_clock::now();
   const SignatureTable table = load_interior_signatures(o.vertex_types);
+  const nlohmann::ordered_json hopf_before = hopf_poincare_of(in.mesh, f, table);
+  const auto t0 = std::chrono::steady_clock::now();
   const CorrectionReport r = correct_field(in.mesh, f, table, opt);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   validate(in.mesh);
@@ -145,7 +154,9 @@ void run(const Options& o) {
                      {"potential_before", r.tightening.potential_before},
                      {"potential_after", r.tightening.potential_after}};
   j["before"] = meshability_counts_json(r.before);
+  j["before"]["hopf_poincare"] = hopf_before;
   j["after"] = meshability_counts_json(after);
+  j["after"]["hopf_poincare"] = hopf_poincare_of(in.mesh, f, table);
   j["after_repair_frames"] = meshability_counts_json(frames.repair_counts);
   j["frames_after"] = {{"recomputed", !o.keep_frames},
                        {"written", frames.use_refit ? "recomputed" : "repair"},
@@ -207,7 +218,7 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");
   auto* decompose = sub.add_option("--decompose-candidates", o->decompose,
                                    "Step (3): arc detachments tried per non-meshable vertex, 0 skips it (default 4)");
-  sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
+  sub.add_option("--vertex-types", o->vertex_types, "Vertex type tables: interior.json (boundary.json beside it) or their folder");
   sub.add_flag("--polar-sector-repair", o->polar_sector_repair,
                "Step (5): try S3 (polar-sector repair) when S2 and S1 fail; it adds two zipper nodes");
   sub.add_flag("--selected-zippers-only", o->selected_zippers,
