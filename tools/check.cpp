@@ -33,7 +33,8 @@ nlohmann::ordered_json check_report(const std::string& file, const hexable::Fiel
   j["locally_meshable"] = hexable::locally_meshable(r.counts);
   j["counts"] = hexable::meshability_counts_json(r.counts);
   // Eq. 2.3 of the field's graph (thesis 2.1.4), defined when every node is typed from the tables.
-  j["hopf_poincare"] = r.hopf_poincare ? hexable::hopf_poincare_json(*r.hopf_poincare) : nlohmann::ordered_json();
+  j["counts"]["hopf_poincare"] =
+      r.hopf_poincare ? hexable::hopf_poincare_json(*r.hopf_poincare) : nlohmann::ordered_json();
   j["warnings"] = in.warnings;
   return j;
 }
@@ -54,12 +55,13 @@ void run(const Options& o) {
   std::printf("  ");
   const char* sep = "";
   for (const auto& [k, v] : j["counts"].items()) {
+    if (!v.is_number_integer()) continue;  // eq. 2.3, printed below
     std::printf("%s%s %d", sep, k.c_str(), v.get<int>());
     sep = ", ";
   }
   std::printf("\n");
   if (r.hopf_poincare)
-    std::printf("  eq. 2.3: %s\n", j["hopf_poincare"]["total"].get<std::string>().c_str());
+    std::printf("  eq. 2.3: %s\n", j["counts"]["hopf_poincare"]["total"].get<std::string>().c_str());
   else
     std::printf("  eq. 2.3: not defined (a node is not typed from the tables, or an arc is compound)\n");
 }

@@ -11,7 +11,8 @@
 #include "core/field/random_field.h"
 #include "core/field/singularity_graph.h"
 #include "core/mesh/hex_analysis.h"
-#include "core/mesh/hex_fixtures.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/operations/meshability.h"
 
@@ -27,18 +28,18 @@ struct Induced {
   OctField field;
 };
 
-Induced induced(const HexCells& h) {
+Induced induced(const HexMesh& h) {
   Induced x{{h.points, h.hexes}, split_hexes(h.points, h.hexes), {}};
   x.field = {x.split.frames, x.split.matching};
   return x;
 }
 
-std::vector<HexCells> fixtures() {
-  std::vector<HexCells> out;
+std::vector<HexMesh> fixtures() {
+  std::vector<HexMesh> out;
   for (int val = 3; val <= 5; ++val)  // 6 and 7 give boundary vertices outside the tables
     for (int layers = 1; layers <= 2; ++layers) out.push_back(hex_edge_fan(val, layers));
-  out.push_back(hex_grid(2, 3, 2, 0.2, 9));
-  out.push_back(hex_grid(3, 3, 3, 0.25, 4));
+  out.push_back(jittered_grid(2, 3, 2, 0.2, 9));
+  out.push_back(jittered_grid(3, 3, 3, 0.25, 4));
   return out;
 }
 
@@ -55,7 +56,7 @@ SignatureTable without(const std::string& id) {
 TEST(NodeType, Every_node_of_a_hex_induced_field_has_the_hex_vertex_type_among_its_candidates) {
   ASSERT_FALSE(kTable.empty());
   int compared = 0, boundary = 0;
-  for (const HexCells& h : fixtures()) {
+  for (const HexMesh& h : fixtures()) {
     const Induced x = induced(h);
     const HexAnalysis a = analyze_hex_mesh(x.hex, kTable.types.get());
     const FieldGraph g = field_singularity_graph(x.split.mesh, x.field, kTable);
@@ -79,7 +80,7 @@ TEST(NodeType, Every_node_of_a_hex_induced_field_has_the_hex_vertex_type_among_i
 }
 
 TEST(NodeType, Box_corners_are_the_one_hexahedron_corner_and_nothing_else) {
-  const Induced x = induced(hex_grid(2, 3, 2, 0.2, 9));
+  const Induced x = induced(jittered_grid(2, 3, 2, 0.2, 9));
   const FieldGraph g = field_singularity_graph(x.split.mesh, x.field, kTable);
   ASSERT_EQ(g.nodes.size(), 8u);
   for (const FieldNode& n : g.nodes) {
@@ -89,7 +90,7 @@ TEST(NodeType, Box_corners_are_the_one_hexahedron_corner_and_nothing_else) {
 }
 
 TEST(NodeType, A_node_whose_type_is_not_in_the_table_is_unmatched_and_not_meshable) {
-  const Induced x = induced(hex_grid(2, 3, 2, 0.2, 9));
+  const Induced x = induced(jittered_grid(2, 3, 2, 0.2, 9));
   const SignatureTable reduced = without("B001");
   const Meshability full = check_meshability(x.split.mesh, x.field, kTable);
   const Meshability r = check_meshability(x.split.mesh, x.field, reduced);
@@ -105,7 +106,7 @@ TEST(NodeType, A_node_whose_type_is_not_in_the_table_is_unmatched_and_not_meshab
 }
 
 TEST(NodeType, Same_nodes_for_any_thread_count) {
-  const HexCells h = hex_grid(4, 3, 3, 0.2, 6);
+  const HexMesh h = jittered_grid(4, 3, 3, 0.2, 6);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const OctField f = field_from_frames(s.mesh, smooth_random_frames(s.mesh, 5));
   const int before = omp_get_max_threads();
@@ -130,7 +131,7 @@ TEST(NodeType, Same_nodes_for_any_thread_count) {
 
 TEST(FieldHopfPoincare, Hex_induced_fields_sum_to_zero_with_the_hex_node_terms) {
   int checked = 0;
-  for (const HexCells& h : fixtures()) {
+  for (const HexMesh& h : fixtures()) {
     const Induced x = induced(h);
     const HexAnalysis a = analyze_hex_mesh(x.hex);
     const std::optional<HexHopfPoincare> hp = field_hopf_poincare(field_singularity_graph(x.split.mesh, x.field, kTable));
@@ -144,7 +145,7 @@ TEST(FieldHopfPoincare, Hex_induced_fields_sum_to_zero_with_the_hex_node_terms) 
 }
 
 TEST(EdgeType, Identity_holonomy_with_a_full_turn_defect_is_valence_8) {
-  const HexCells h = hex_edge_fan(4, 1);
+  const HexMesh h = hex_edge_fan(4, 1);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const int centre = find_edge(s.mesh, 0, 9);  // the fan's axis: the centres of both levels
   ASSERT_GE(centre, 0);

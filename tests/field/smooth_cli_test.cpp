@@ -45,5 +45,5 @@ TEST(SmoothCli, Repair_aligned_and_bad_input) {
                         "0 0 0\n1 0 0\n0 1 0\nnan 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n";
   const CliRun nan = run("smooth " + bad + " --quiet");
   EXPECT_EQ(nan.status, 1);
-  EXPECT_NE(nan.err.find("bad.vtk: t0: a vertex has non-finite coordinates"), std::string::npos) << nan.text();
+  EXPECT_NE(nan.err.find("bad.vtk: point v3 (counting from 0) has a coordinate that is not finite"), std::string::npos) << nan.text();
 }
