@@ -2,8 +2,8 @@
 `workflow.evaluation`, `workflow.stress`).
 
 The meshes are CGAL balls and tori made by `hexable mesh`, named as HexMe meshes so that the
-categories are read; fields are smooth random (`field: smooth-random`) so the test needs no
-`hexable smooth`. Usage: test_workflow.py HEXABLE {dry|evaluation|stress}
+categories are read; fields are feature-aligned (`field: aligned`, `hexable smooth`), as in the
+evaluation. Usage: test_workflow.py HEXABLE {dry|evaluation|stress}
 """
 import json
 import os
@@ -32,7 +32,7 @@ def setup(hexable, d):
     sh([hexable, "mesh", "ball", "--cell-size", "0.6", "-o", "meshes/s90u_ball.vtk"], d)
     sh([hexable, "mesh", "torus", "--cell-size", "0.5", "-o", "meshes/n90b_torus.vtk"], d)
     with open(os.path.join(d, "test.yaml"), "w") as f:
-        json.dump({"meshes": "meshes", "out": "out", "hexable": hexable, "field": "smooth-random",
+        json.dump({"meshes": "meshes", "out": "out", "hexable": hexable, "field": "aligned",
                    "methods": METHODS, "check": "auto",
                    "limits": {k: {"minutes": 5, "mem_mb": 4000} for k in ("field", "repair", "check", "mesh")},
                    "stress": {"cell_sizes": [0.6], "seed_first": 1, "seed_count": 2, "method": "full"}}, f)
@@ -63,8 +63,12 @@ def evaluation(d):
     expect(sorted(s["methods"]) == sorted(METHODS), "summary: methods %s" % list(s["methods"]))
     for m, r in s["methods"].items():
         expect(r["meshes"] == 2 and r["statuses"].get("ok") == 2, "summary: %s jobs %s" % (m, r["statuses"]))
+    for mesh in ("s90u_ball", "n90b_torus"):
+        field = load(d, "out/field/%s.json" % mesh)
+        expect(field["status"] == "ok" and field["report"]["tetrahedra"] > 0, "field job of %s: %s" % (mesh, field))
     for m in METHODS:
         rec = load(d, "out/repair/s90u_ball/%s.json" % m)
+        expect(rec["report"]["frames"] == "file", "repair of %s did not start from the aligned field file" % m)
         expect(rec["report"]["method"] == m, "repair record of %s names %s" % (m, rec["report"]["method"]))
         expect(os.path.getsize(os.path.join(d, "out/repair/s90u_ball/%s.vtk" % m)) > 0, "no repaired file for " + m)
     for plot in ("meshability", "categories", "time"):
