@@ -1,21 +1,27 @@
 // Benchmarks of chart merging (docs/performance.md): the matchings of a hex-induced input of
 // about 300k tetrahedra, those of tet-split hex meshes (interior nodes), the eigen-relaxed
-// frames of about 100k, and the whole `merge` of libSCOF inputs made from field graphs on
-// Delaunay meshes that are no hex splits (5k-60k tetrahedra); the figures and their targets are
-// in docs/performance.md.
+// frames of about 100k, and the whole `merge` of libSCOF inputs made from field graphs on meshes
+// that are no hex splits: Delaunay boxes and repaired aligned fields of HexMe (16k-57k
+// tetrahedra); the figures and their targets are in docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <map>
 
 #include "core/cgal/delaunay.h"
 #include "core/cgal/random_hex_mesh.h"
+#include "core/field/sh/aligned_field.h"
 #include "core/merge/field_graph_input.h"
+#include "core/merge/from_field.h"
 #include "core/merge/libscof.h"
 #include "core/merge/merge_pipeline.h"
 #include "core/merge/chart_merging.h"
 #include "core/merge/frames.h"
 #include "core/merge/from_hex.h"
 #include "core/mesh/generate/grid.h"
+#include "core/mesh/tet_edit.h"
+#include "core/mesh/tet_mesh_io.h"
+#include "core/operations/correction_driver.h"
 
 namespace {
 
@@ -88,31 +94,60 @@ BENCHMARK(BM_AveragingFrames)->Arg(16)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
 
-// libSCOF text of the identity field's graph on the Delaunay mesh of a 1 x 1.3 x 0.8 box with
-// about n points (seed 1), as merge_field_graphs makes it; read and merged each iteration.
+// A whole `merge` (read, precheck, splits, matchings, frames, graph check) of the libSCOF text of
+// a field's graph with the field's own constraints (core/merge/from_field.h), read each iteration.
+void merge_libscof(benchmark::State& state, const std::string& text) {
+  static const hexable::VertexTypeTable table = hexable::VertexTypeTable::load(HEXABLE_DATA_DIR "/vertex_types");
+  hexable::MergeRun r;
+  for (auto _ : state) {
+    r = hexable::run_merge(hexable::read_libscof_text(text, "bench.ovm"), {}, hexable::FrameMethod::eigen, &table);
+    if (!r.feasible()) state.SkipWithError("not merged");
+  }
+  state.counters["tets"] = r.problem.mesh.num_tets();
+  state.counters["branches"] = static_cast<double>(r.matchings.branches);
+  state.counters["graph_matches"] = r.graph.matches;
+  state.counters["s_matchings"] = r.seconds.matchings;
+  state.counters["s_frames"] = r.seconds.frames;
+}
+
+// The identity field's graph on the Delaunay mesh of a 1 x 1.3 x 0.8 box with about n points
+// (seed 1), as merge_field_graphs makes it.
 void BM_MergeFieldGraphLibscof(benchmark::State& state) {
   static std::map<int, std::string> cache;
-  static const hexable::VertexTypeTable table = hexable::VertexTypeTable::load(HEXABLE_DATA_DIR "/vertex_types");
   const int n = static_cast<int>(state.range(0));
   if (!cache.count(n)) {
     hexable::Rng rng(1);
     const auto points = hexable::box_points(rng, {1.0, 1.3, 0.8}, n);
     const hexable::TetMesh m = hexable::build_tet_mesh(points, hexable::delaunay_tetrahedra(points));
     const hexable::OctField f = hexable::field_from_frames(m, std::vector<hexable::Quat>(m.num_tets(), {1, 0, 0, 0}));
-    const std::vector<int> index4 = hexable::field_edge_indices(m, f);
-    std::vector<hexable::TypedNode> typed;
-    for (const hexable::GraphNode& g : hexable::type_graph_nodes(m, index4, table))
-      typed.push_back({g.vertex, table.find(g.type), "bench"});
-    cache.emplace(n, hexable::write_libscof(hexable::graph_problem(m, index4, typed, "bench").problem));
+    cache.emplace(n, hexable::write_libscof(hexable::merge_problem_from_field(m, f, "bench").problem));
   }
-  hexable::MergeRun r;
-  for (auto _ : state) {
-    r = hexable::run_merge(hexable::read_libscof_text(cache.at(n), "bench.ovm"), {}, hexable::FrameMethod::eigen, &table);
-    if (!r.feasible() || !r.graph.matches) state.SkipWithError("not merged back exactly");
-  }
-  state.counters["tets"] = r.problem.mesh.num_tets();
-  state.counters["branches"] = static_cast<double>(r.matchings.branches);
-  state.counters["s_matchings"] = r.seconds.matchings;
-  state.counters["s_frames"] = r.seconds.frames;
+  merge_libscof(state, cache.at(n));
 }
 BENCHMARK(BM_MergeFieldGraphLibscof)->Arg(1000)->Arg(4000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// The graphs of aligned fields repaired to local meshability (`repair --aligned`) on HexMe meshes
+// (../shared): the largest at most 60k tetrahedra (s09u), the one with the most branches (s08b),
+// and three of 34k-37k. Skipped when ../shared is absent.
+const char* const kHexMeFields[] = {"s09u_bridge", "s08b_cross_cyls_dr", "s03b_pentagon", "s07b_notch",
+                                    "n12u_limit_cycle_genus0"};
+void BM_MergeHexMeFieldGraph(benchmark::State& state) {
+  static std::map<int, std::string> cache;
+  const int k = static_cast<int>(state.range(0));
+  const std::string path = std::string(HEXABLE_SHARED_DIR "/data/hexme/meshes/") + kHexMeFields[k] + ".vtk";
+  state.SetLabel(kHexMeFields[k]);
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError("no ../shared HexMe meshes");
+    return;
+  }
+  if (!cache.count(k)) {
+    static const hexable::SignatureTable signatures =
+        hexable::load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+    hexable::sh::AlignedField a = hexable::sh::aligned_field(hexable::read_tet_mesh(path).mesh);
+    hexable::correct_field(a.mesh, a.field, signatures, hexable::method_options(hexable::RepairMethod::full));
+    hexable::compact_unused_vertices(a.mesh);
+    cache.emplace(k, hexable::write_libscof(hexable::merge_problem_from_field(a.mesh, a.field, kHexMeFields[k]).problem));
+  }
+  merge_libscof(state, cache.at(k));
+}
+BENCHMARK(BM_MergeHexMeFieldGraph)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -1,5 +1,6 @@
-// `hexable merge INPUT [--from-hex]`: chart merging (thesis 5.1), an octahedral field with the
-// singularity graph of a hex mesh, a graph JSON file or a libSCOF input. The graph is prechecked (tangent
+// `hexable merge INPUT [--from-hex | --from-field]`: chart merging (thesis 5.1), an octahedral
+// field with the singularity graph of a hex mesh, of a field file, a graph JSON file or a libSCOF
+// input. The graph is prechecked (tangent
 // continuity, boundary, node types, eq. 2.3) and the mesh split (5.1) before solving; the
 // matchings are checked against eqs. 5.6-5.9 and the field's graph against the prescribed one
 // on every run. A failed precheck and INFEASIBLE are normal answers (exit 0).
@@ -10,6 +11,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/merge/field_graph_input.h"
+#include "core/merge/from_field.h"
 #include "core/merge/from_hex.h"
 #include "core/merge/graph_json.h"
 #include "core/merge/libscof.h"
@@ -24,18 +27,19 @@ namespace {
 
 struct Options {
   std::string input, out, libscof_out, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
-  bool from_hex = false, json = false, averaging = false;
+  bool from_hex = false, from_field = false, json = false, averaging = false;
   long max_branches = 200000;
 };
 
-// The graph JSON of a hex mesh and its tet mesh beside it (docs/formats.md, "Graph JSON").
-void write_hex_graph(const std::string& path, const hexable::MergeProblem& p, const hexable::HexMesh& hex,
-                     const std::string& types, const std::string& input) {
+// The graph JSON and its tet mesh beside it (docs/formats.md, "Graph JSON"): `p` carries the
+// mesh and index4 of the graph as it was read (before the splits of 5.1).
+void write_graph(const std::string& path, const hexable::MergeProblem& p, const std::vector<hexable::GraphNode>& nodes,
+                 const std::string& input) {
   using namespace hexable;
   const std::filesystem::path json(path);
   if (json.extension() != ".json") throw Error(path + ": the graph file must end in .json");
   const std::filesystem::path mesh = std::filesystem::path(json).replace_extension(".vtk");
-  const std::string text = write_graph_json(p, hex_graph_nodes(hex, VertexTypeTable::load(types)), mesh.filename().string());
+  const std::string text = write_graph_json(p, nodes, mesh.filename().string());
   cli::write_output(mesh.string(), write_tet_mesh_vtk(p.mesh), {input});
   cli::write_output(path, text, {input});
 }
@@ -121,12 +125,30 @@ void run(const Options& o) {
   auto ends_with = [&](const std::string& ext) {
     return o.input.size() > ext.size() && o.input.compare(o.input.size() - ext.size(), ext.size(), ext) == 0;
   };
-  if (!o.graph_out.empty() && !o.from_hex) throw Error("--write-graph needs --from-hex (the graph of a hex mesh)");
+  if (!o.graph_out.empty() && !o.from_hex && !o.from_field)
+    throw Error("--write-graph needs --from-hex or --from-field (the graph of a hex mesh or of a field)");
   if (o.from_hex) {
     hex = read_hex_mesh(o.input);
     const HexMergeInput in = merge_problem_from_hex(hex.mesh);
     p = in.problem;
-    if (!o.graph_out.empty()) write_hex_graph(o.graph_out, in.problem, hex.mesh, o.types, o.input);
+    if (!o.graph_out.empty()) write_graph(o.graph_out, p, hex_graph_nodes(hex.mesh, VertexTypeTable::load(o.types)), o.input);
+  } else if (o.from_field) {
+    // As --from-hex: constraints read off the field's own matchings (exact); --write-graph writes
+    // the graph with its node types, whose constraints the graph JSON reader derives anew.
+    const FieldFile file = read_field(o.input);
+    hex.warnings = file.warnings;
+    const OctField field = file.field(o.input);
+    if (!o.graph_out.empty()) {
+      const auto types = std::make_shared<const VertexTypeTable>(VertexTypeTable::load(o.types));
+      const FieldGraphInput in = field_graph_input(file.mesh, field, index_vertex_types(types), o.input);
+      MergeProblem graph;
+      graph.mesh = file.mesh;
+      graph.index4 = in.index4;
+      write_graph(o.graph_out, graph, in.nodes, o.input);
+    }
+    FieldMergeInput in = merge_problem_from_field(file.mesh, field, o.input);
+    p = std::move(in.problem);
+    read_splits = in.splits;
   } else if (ends_with(".ovm")) {
     p = read_libscof(o.input);
   } else if (ends_with(".json")) {
@@ -153,10 +175,15 @@ void run(const Options& o) {
 
 HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed singularity graph (thesis 5.1)") {
   auto o = std::make_shared<Options>();
-  sub.add_option("INPUT", o->input, "libSCOF .ovm tet mesh with constraints, graph .json, or a hex mesh (.vtk, .mesh, .ovm) with --from-hex")->required();
+  sub.add_option("INPUT", o->input, "libSCOF .ovm tet mesh with constraints, graph .json, a hex mesh (.vtk, .mesh, .ovm) with --from-hex, or a field .vtk with --from-field")->required();
   sub.add_option("--write-libscof", o->libscof_out, "Write the constraint problem in the libSCOF OVM format");
-  sub.add_option("--write-graph", o->graph_out, "With --from-hex: write the graph JSON (and its tet mesh, same stem, .vtk)");
-  sub.add_flag("--from-hex", o->from_hex, "INPUT is a hex mesh: its 24-tet split with its singularity graph");
+  sub.add_option("--write-graph", o->graph_out,
+                 "With --from-hex or --from-field: write the graph JSON (and its tet mesh, same stem, .vtk)");
+  auto* hex = sub.add_flag("--from-hex", o->from_hex, "INPUT is a hex mesh: its 24-tet split with its singularity graph");
+  sub.add_flag("--from-field", o->from_field,
+               "INPUT is a field file (docs/formats.md): its singularity graph with the node constraints of its own "
+               "matchings; --write-graph needs it locally meshable (nodes typed from the tables)")
+      ->excludes(hex);
   sub.add_option("-o,--out", o->out, "Write the field (tet mesh + frame array) as legacy VTK");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--averaging", o->averaging, "Frames by Algorithm 5 (iterative averaging) instead of eigen relaxation");

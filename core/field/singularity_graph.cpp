@@ -111,7 +111,11 @@ bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& 
     for (int k = 0; k < n; ++k) out[k] = outward_axis(m, s, types[k], ev[k], v);
   }
   const EdgeType *t0 = &types[0], *t1 = n > 1 ? &types[1] : nullptr;
-  if (n == 2 && same_kind(*t0, *t1) && (t0->kind == EdgeKind::compound || out[0] == opposite_dir(out[1])))
+  // An interior arc through a boundary vertex touches the boundary there: a node, as in the hex
+  // graph (2.1.2), typed by the boundary tables like any boundary node.
+  const bool touches_boundary = m.vertex_boundary[v] && !t0->boundary;
+  if (n == 2 && same_kind(*t0, *t1) && !touches_boundary &&
+      (t0->kind == EdgeKind::compound || out[0] == opposite_dir(out[1])))
     return false;
   node = FieldNode{};
   node.vertex = v;

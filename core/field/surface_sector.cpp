@@ -69,8 +69,33 @@ SurfaceSector walk_surface_sector(const TetMesh& m, const OctField& f, int v, in
     angle += angle_at(m, v, tri[1], tri[2]);
     x = tri[2];
   }
-  const int t0 = h0 / 4, t1 = h / 4;
+  const int t0 = h0 / 4;
   const Dir n0 = closest_dir(rotate_inverse(f.frames[t0], m.half_face_normal(h0)));
+  if (x == first[1] && !cut(x)) {
+    // Once around v: close the loop through the tetrahedra around {v, x_0} back to the chart of
+    // h0, so the quarter turns are the loop's holonomy about the normal, exact, compared in one
+    // chart (comparing the edge's nearest axes in two charts reads frame twists as turns).
+    int t = h / 4, cur = h;
+    for (int guard = 0; guard < 64; ++guard) {
+      const int g = other_face(m, t, cur, v, x);
+      if (is_surface_face(m, g, kind)) {
+        if (g != h0) break;
+        const Dir d0 = closest_dir(in_plane(rotate_inverse(f.frames[t0], sub(m.points[x], m.points[v])), n0));
+        if (dir_axis(d0) == dir_axis(n0) || r.apply(n0) != n0) {
+          s.aligned = false;
+          return s;
+        }
+        s.valence = nearest_valence(angle, quarter_turns(r.apply(d0), d0, n0), 0);
+        return s;
+      }
+      const int o = m.opposite[g];
+      r = f.matching[g] * r;
+      angle -= twist(f.frames[t], f.frames[o / 4], f.matching[o], normal);
+      t = o / 4;
+      cur = o;
+    }
+  }
+  const int t1 = h / 4;
   const Dir n1 = closest_dir(rotate_inverse(f.frames[t1], m.half_face_normal(h)));
   const Dir d0 = closest_dir(in_plane(rotate_inverse(f.frames[t0], sub(m.points[first[1]], m.points[v])), n0));
   const Dir d1 = closest_dir(in_plane(rotate_inverse(f.frames[t1], sub(m.points[x], m.points[v])), n1));

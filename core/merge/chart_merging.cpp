@@ -35,7 +35,10 @@ struct Attempt {
   int probe_budget;
   long max_branches;  // 0: the caller's limit
 };
-constexpr Attempt kAttempts[] = {{kProbeBudget, 16}, {0, 2000}, {kProbeBudget, 0}};
+// Caps grow by about 5x per attempt, alternating the two orders, so an input that one order solves
+// in b branches costs O(b) in all (fields' graphs, issue 16: 23 probed branches after a failed
+// plain attempt of 2000 before).
+constexpr Attempt kAttempts[] = {{kProbeBudget, 16}, {0, 100}, {kProbeBudget, 400}, {0, 2000}, {kProbeBudget, 0}};
 
 // True if one g in Oct maps the targets onto the transported axes; `mat` looks matchings up.
 template <class F>

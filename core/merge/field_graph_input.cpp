@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/field/edge_type.h"
+#include "core/field/singularity_graph.h"
 #include "core/merge/mesh_split.h"
 #include "core/merge/typed_nodes.h"
 #include "core/util/error.h"
@@ -20,34 +21,44 @@ std::vector<int> field_edge_indices(const TetMesh& m, const OctField& f) {
   return index4;
 }
 
-std::vector<GraphNode> type_graph_nodes(const TetMesh& m, const std::vector<int>& index4, const VertexTypeTable& table) {
-  SplitResult sr = split_for_merging({m, index4});
+FieldGraphInput field_graph_input(const TetMesh& m, const OctField& f, const SignatureTable& table,
+                                  const std::string& where) {
+  if (table.empty()) throw Error(where + ": the vertex type tables are needed to type the nodes");
+  FieldGraphInput out;
+  try {
+    out.index4 = field_edge_indices(m, f);
+  } catch (const Error& e) {
+    throw Error(where + ": " + e.what());
+  }
+  const FieldGraph g = field_singularity_graph(m, f, table);
+  SplitResult sr = split_for_merging({m, out.index4});
   MergeProblem p;
   p.mesh = std::move(sr.mesh);
   p.index4 = std::move(sr.index4);
   assign_alignment(p);
-  std::vector<char> singular(m.num_vertices(), 0);
-  for (int e = 0; e < m.num_edges(); ++e)
-    if (index4[e] != 0) singular[m.edges[e][0]] = singular[m.edges[e][1]] = 1;
-  std::vector<GraphNode> nodes;
-  for (int v = 0; v < m.num_vertices(); ++v) {
-    if (!singular[v]) continue;
-    const VertexTypeList& list = table.list(m.vertex_boundary[v] ? VertexKind::boundary : VertexKind::interior);
+  for (const FieldNode& n : g.nodes) {
+    const std::string at = where + ": node " + vert_name(n.vertex);
+    if (n.cls != NodeClass::valid || n.type < 0)
+      throw Error(at + " is " + (n.cls == NodeClass::valid ? "untyped" : node_class_name(n.cls)) +
+                  " (no vertex type of the tables): only the graph of a locally meshable field can be merged");
+    const VertexTypeList& list = n.boundary ? table.types->boundary() : table.types->interior();
     const VertexTypeEntry* fit = nullptr;
-    for (const VertexTypeEntry& type : list.types) {
+    std::string why;
+    for (int c : node_type_candidates(m, f, table, g, n)) {
       const std::size_t before = p.nodes.size();
       try {
-        add_type_constraints(p, v, type, "");
-        fit = &type;
-      } catch (const Error&) {
+        add_type_constraints(p, n.vertex, list.types[c], at);
+        fit = &list.types[c];
+      } catch (const Error& e) {
+        if (why.empty()) why = e.what();
       }
       p.nodes.resize(before);
       if (fit) break;
     }
-    if (!fit) throw Error(vert_name(v) + ": no vertex type of the table fits its singular edges");
-    if (!is_arc_point_type(*fit)) nodes.push_back({v, fit->id});
+    if (!fit) throw Error(why.empty() ? at + ": no candidate type" : why);
+    if (!is_arc_point_type(*fit)) out.nodes.push_back({n.vertex, fit->id});
   }
-  return nodes;
+  return out;
 }
 
 std::vector<Vec3> box_points(Rng& rng, std::array<double, 3> size, int n) {

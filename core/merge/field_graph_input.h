@@ -1,18 +1,17 @@
-// Chart-merging inputs made from fields (issue 16): the singularity graph of an octahedral field
-// on a tet mesh that is not a split of hexahedra, as the inputs of [LZC+18] were made (graphs
-// extracted from fields). The field fixes the index of every edge (edge types, thesis 4.2); the
-// nodes get a vertex type (2.1.3) each, the first table type whose derived constraints
-// (typed_nodes.h) fit the node's singular edges -- one function for every caller, until field
-// nodes are typed from the tables in core/field/. The result is written as graph JSON and
-// libSCOF and merged back by the claim merge_field_graphs and bench_merge.
+// The graph JSON of a field (issue 16): the singularity graph of an octahedral field on a tet
+// mesh that is not a split of hexahedra, as the inputs of [LZC+18] were made (graphs extracted
+// from fields). The field fixes the index of every edge (edge types, thesis 4.2) and the vertex
+// type (2.1.3) of every node (core/field/node_type.h: what the field shows at the node). Written
+// by `hexable merge FIELD --from-field --write-graph`; the exact constraints of the same field
+// are core/merge/from_field.h. Also the Delaunay boxes of the claim merge_field_graphs.
 #pragma once
 #include <array>
 #include <vector>
 
+#include "core/field/node_type.h"
 #include "core/field/oct_field.h"
 #include "core/merge/graph_json.h"
 #include "core/merge/merge_problem.h"
-#include "core/topology/vertex_type_table.h"
 #include "core/util/random.h"
 
 namespace hexable {
@@ -21,10 +20,17 @@ namespace hexable {
 // compound edge is a hexable::Error naming it).
 std::vector<int> field_edge_indices(const TetMesh& m, const OctField& f);
 
-// The nodes of the graph (m, index4) with their table types: every vertex at a singular edge
-// that is not a point inside an arc (is_arc_point_type), typed on the split problem of 5.1
-// (vertex ids are kept). hexable::Error naming the vertex when no type fits.
-std::vector<GraphNode> type_graph_nodes(const TetMesh& m, const std::vector<int>& index4, const VertexTypeTable& table);
+struct FieldGraphInput {
+  std::vector<int> index4;       // per edge of m
+  std::vector<GraphNode> nodes;  // the typed nodes, arc points (is_arc_point_type) left out
+};
+
+// The graph of field f on m for chart merging. Every node must be valid and typed, as at a
+// locally meshable field (7.2.3); a boundary node that several types fit gets the first whose
+// constraints (typed_nodes.h) fit the split problem of 5.1 (vertex ids are kept).
+// hexable::Error naming the edge or node (with its class) otherwise, prefixed with `where`.
+FieldGraphInput field_graph_input(const TetMesh& m, const OctField& f, const SignatureTable& table,
+                                  const std::string& where);
 
 // Points of a box [0,a]x[0,b]x[0,c] for a Delaunay mesh (core/cgal/delaunay.h): a lattice of
 // about n points, jittered inside, on the faces within their plane and on the edges along them,

@@ -228,6 +228,10 @@ std::vector<Quat> eigen_frames(const MergeProblem& p, const std::vector<Oct>& ma
   }
   std::vector<Quat> q(n);
   for (int t = 0; t < n; ++t) q[t] = project_alignment(p, t, {x[4 * t], x[4 * t + 1], x[4 * t + 2], x[4 * t + 3]});
+  // The relaxation lets |q_i| vary (small near nodes, where the normalised frames then twist):
+  // sweeps of Algorithm 5 on unit frames from there lower the energy (5.14) of the unit field.
+  locally_aligned_smooth_field(
+      m, matching, q, o.refine_sweeps, [&p](int t, const Quat& y) { return project_alignment(p, t, y); }, lifts);
   if (stats) {
     stats->cg_iterations = cg_iter;
     stats->energy = dirichlet_energy(p, matching, q);

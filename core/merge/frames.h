@@ -38,6 +38,7 @@ struct FrameOptions {
   int eigen_iterations = 2;       // inverse iteration steps
   int cg_iterations = 60;         // per step (docs/performance.md: energies within 1e-5 of 150)
   int smoothing_iterations = 30;  // Algorithm 5 sweeps (initialisation)
+  int refine_sweeps = 100;        // Algorithm 5 sweeps after the relaxation, on unit frames
 };
 
 struct FrameStats {

@@ -34,7 +34,8 @@ struct Run {
     if (r.first_reasons.size() < 8) r.first_reasons.push_back(std::string(repair_attempt_name(op)) + ": " + why);
   }
   void record(RepairStep step, int repaired, int left, const Meshability& now) {
-    r.steps.push_back({r.rounds, step, repaired, left, now.counts});
+    const bool in_rounds = step != RepairStep::tighten && step != RepairStep::tighten_again && step != RepairStep::smoothing;
+    r.steps.push_back({in_rounds ? r.rounds : 0, step, repaired, left, now.counts});
   }
 };
 

@@ -1,5 +1,7 @@
 // `hexable merge` end to end: --from-hex on a checked-in hex mesh, the libSCOF file it writes
-// merged again, the field file read back by `hexable field`, and errors for bad inputs.
+// merged again, the field file read back by `hexable field`; --from-field on a repaired HexMe
+// field with an interior arc, its graph JSON and libSCOF merged back and the result read back by
+// `hexable check`; errors for bad inputs.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -46,6 +48,55 @@ TEST(MergeCli, From_hex_then_libscof_gives_the_same_verified_result) {
   const auto jf = nlohmann::json::parse(f.out);
   EXPECT_EQ(jf["interior_singular_edges"]["-1/4"].get<int>(), 1) << f.text();
   EXPECT_EQ(jf["compound_edges"].get<int>(), 0);
+}
+
+// data/fields/s02c_prism_repaired.vtk: `hexable repair s02c_prism.vtk --aligned -o` (HexMe, thesis
+// ch. 6): 416 tetrahedra, 2 interior and 39 boundary singular edges, 8 typed nodes.
+TEST(MergeCli, From_field_graph_merges_back_by_both_formats_to_a_locally_meshable_field) {
+  const std::string input = std::string(HEXABLE_DATA_DIR) + "/fields/s02c_prism_repaired.vtk";
+  const std::string graph = temp("s02c.json"), scof = temp("s02c.ovm"), out = temp("s02c_merged.vtk");
+  for (const std::string& f : {graph, scof, out, temp("s02c.vtk")}) std::remove(f.c_str());
+  const CliRun a = run("merge " + input + " --from-field --json --write-graph " + graph + " --write-libscof " + scof);
+  ASSERT_EQ(a.status, 0) << a.text();
+  const auto ja = nlohmann::json::parse(a.out);
+  EXPECT_TRUE(ja["feasible"].get<bool>()) << a.out;
+  EXPECT_TRUE(ja["graph_matches"].get<bool>()) << a.out;
+  EXPECT_GE(ja["singular_edges"].get<int>(), 41);  // split singular edges count twice
+  for (const std::string& file : {graph, scof}) {
+    std::remove(out.c_str());
+    const CliRun b = run("merge " + file + " --json -o " + out);
+    ASSERT_EQ(b.status, 0) << b.text();
+    const auto jb = nlohmann::json::parse(b.out);
+    EXPECT_TRUE(jb["feasible"].get<bool>()) << file << ": " << b.out;
+    EXPECT_TRUE(jb["graph_matches"].get<bool>()) << file << ": " << b.out;
+    // The merged field, read back: the same singular edges, and every node typed.
+    const CliRun c = run("check " + out + " --json");
+    ASSERT_EQ(c.status, 0) << c.text();
+    const auto jc = nlohmann::json::parse(c.out);
+    EXPECT_TRUE(jc["locally_meshable"].get<bool>()) << file << ": " << c.out;
+    const CliRun f = run("field " + out + " --json");
+    ASSERT_EQ(f.status, 0) << f.text();
+    const auto jf = nlohmann::json::parse(f.out);
+    EXPECT_EQ(jf["interior_singular_edges"]["1/4"].get<int>(), 2) << file << ": " << f.out;
+    EXPECT_EQ(jf["node_types"]["B003"].get<int>(), 2) << file << ": " << f.out;
+  }
+}
+
+TEST(MergeCli, From_field_rejects_what_is_no_graph_to_merge) {
+  // A uniform random field has compound edges: no index to prescribe, named.
+  const std::string mesh = std::string(HEXABLE_DATA_DIR) + "/meshes/valence5_edge_tets.vtk";
+  const std::string random = temp("random_field.vtk");
+  std::remove(random.c_str());
+  ASSERT_EQ(run("field " + mesh + " --random 3 --field-out " + random).status, 0);
+  const CliRun a = run("merge " + random + " --from-field");
+  EXPECT_NE(a.status, 0);
+  EXPECT_NE(a.text().find("compound edge"), std::string::npos) << a.text();
+  EXPECT_NE(a.text().find("random_field.vtk"), std::string::npos) << a.text();
+  const CliRun b = run("merge " + mesh + " --from-field --from-hex");
+  EXPECT_NE(b.status, 0);
+  const CliRun c = run("merge " + std::string(HEXABLE_DATA_DIR) + "/libscof/kuhn_cube.ovm --write-graph " + temp("g.json"));
+  EXPECT_NE(c.status, 0);
+  EXPECT_NE(c.text().find("--from-field"), std::string::npos) << c.text();
 }
 
 TEST(MergeCli, Bad_inputs_are_errors) {
