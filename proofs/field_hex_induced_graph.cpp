@@ -36,29 +36,22 @@ namespace {
 
 using namespace hexable;
 
-using ArcKey = std::tuple<std::vector<int>, int, bool>;  // sorted tet edges, index4, closed
-
-std::vector<ArcKey> hex_arcs(const HexTopology& topo, const SingularityGraph& g, const TetMesh& m) {
-  std::vector<ArcKey> arcs;
-  for (const SingularArc& a : g.arcs) {
-    std::vector<int> edges;
-    for (int e : a.edges) edges.push_back(find_edge(m, topo.edge_vertices[e][0], topo.edge_vertices[e][1]));
-    std::sort(edges.begin(), edges.end());
-    arcs.emplace_back(edges, a.index_quarters, a.closed);
+// The hex arcs and the field arcs correspond one to one (both traced by
+// core/topology/arc_tracing.h): the tet edges of each hex arc are all the edges of one field
+// arc, of the same index, kind and closedness. `tet_edge` maps hex edges to tet edges.
+bool same_arcs(const SingularArcs& hex, const SingularArcs& field, const std::vector<int>& tet_edge) {
+  if (hex.arcs.size() != field.arcs.size()) return false;
+  std::vector<char> matched(field.arcs.size(), 0);
+  for (const SingularArc& a : hex.arcs) {
+    const int id = field.edge_arc[tet_edge[hex.edges(a)[0]]];
+    if (id < 0 || matched[id]) return false;
+    matched[id] = 1;
+    const SingularArc& b = field.arcs[id];
+    if (b.num_edges != a.num_edges || b.index4 != a.index4 || b.boundary != a.boundary || b.closed != a.closed) return false;
+    for (int e : hex.edges(a))
+      if (field.edge_arc[tet_edge[e]] != id) return false;
   }
-  std::sort(arcs.begin(), arcs.end());
-  return arcs;
-}
-
-std::vector<ArcKey> field_arcs(const FieldGraph& g) {
-  std::vector<ArcKey> arcs;
-  for (const FieldArc& a : g.arcs) {
-    std::vector<int> edges(g.edges(a).begin(), g.edges(a).end());
-    std::sort(edges.begin(), edges.end());
-    arcs.emplace_back(edges, a.index4, a.closed);
-  }
-  std::sort(arcs.begin(), arcs.end());
-  return arcs;
+  return true;
 }
 
 struct Comparison {
@@ -83,8 +76,9 @@ Comparison compare(const HexAnalysis& a, const TetMesh& m, const OctField& f, co
   const FieldGraph g = field_singularity_graph(m, f, table);
   const HexTopology& topo = a.topo;
   std::vector<char> hex_edge(m.num_edges(), 0);
+  std::vector<int> tet_edge(topo.num_edges());
   for (int e = 0; e < topo.num_edges(); ++e) {
-    const int te = find_edge(m, topo.edge_vertices[e][0], topo.edge_vertices[e][1]);
+    const int te = tet_edge[e] = find_edge(m, topo.edge_vertices[e][0], topo.edge_vertices[e][1]);
     if (te < 0) return differ("hex edge " + std::to_string(e) + " is not a tet edge");
     hex_edge[te] = 1;
     const EdgeType& t = g.types[te];
@@ -93,7 +87,7 @@ Comparison compare(const HexAnalysis& a, const TetMesh& m, const OctField& f, co
       ++c.full_turn;
       continue;
     }
-    if (t.kind == EdgeKind::compound || t.index4 != edge_index_quarters(topo, e))
+    if (t.kind == EdgeKind::compound || t.index4 != edge_index4(topo, e))
       return differ("hex edge " + std::to_string(e) + " (valence " + std::to_string(val) +
               (topo.edge_boundary[e] ? ", boundary" : "") + "): field gives " + edge_kind_name(t.kind) +
               " index " + quarter_string(t.index4));
@@ -101,7 +95,7 @@ Comparison compare(const HexAnalysis& a, const TetMesh& m, const OctField& f, co
   for (int te = 0; te < m.num_edges(); ++te)
     if (!hex_edge[te] && g.types[te].kind != EdgeKind::regular) return differ(edge_name(te) + " inside a hexahedron is singular");
   if (c.full_turn > 0) return c;
-  if (hex_arcs(topo, a.graph, m) != field_arcs(g))
+  if (!same_arcs(a.graph, g, tet_edge))
     return differ("arcs differ: hex " + std::to_string(a.graph.arcs.size()) + ", field " + std::to_string(g.arcs.size()));
   std::vector<int> nodes;
   Rational total = 0;
@@ -120,8 +114,7 @@ Comparison compare(const HexAnalysis& a, const TetMesh& m, const OctField& f, co
     const int hexes = topo.hex_valence(n.vertex);
     total += n.boundary ? (Rational(1) - Rational(hexes, 4)) * Rational(1, 2) : Rational(1) - Rational(hexes, 8);
   }
-  for (const FieldArc& arc : g.arcs)
-    if (!arc.closed) total -= Rational(arc.index4, 4);
+  total -= Rational(g.open_index4_sum(), 4);
   std::sort(nodes.begin(), nodes.end());
   if (nodes != a.graph.nodes)
     return differ("nodes differ: hex " + std::to_string(a.graph.nodes.size()) + ", field " + std::to_string(nodes.size()));

@@ -8,17 +8,26 @@
 //    outside the tables not valid;
 //  - chart-merged fields (thesis 5.1, merge --from-hex) of small random hex meshes;
 //  - repaired uniform random fields on a tet mesh of the unit ball (step (0) + (1)-(5)).
-// Each field's graph is computed afresh from its frames and matchings. The number of fields
-// with a defined sum is counted, and a floor on it asserted, per source.
+// Each field is written as a field file (core/field/field_io.h) and read back, and the graph is
+// computed afresh from the frames and matchings read. The number of fields with a defined sum is
+// counted, and a floor on it asserted, per source.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
 #include "core/cgal/domain_mesh.h"
 #include "core/cgal/random_hex_mesh.h"
 #include "core/field/field_hopf_poincare.h"
+#include "core/field/field_io.h"
 #include "core/field/random_field.h"
 #include "core/merge/from_hex.h"
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/hex_analysis.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
+#include "core/mesh/tet_edit.h"
 #include "core/operations/correction_driver.h"
 #include "core/util/error.h"
 #include "proofs/harness/claim.h"
@@ -31,16 +40,29 @@ struct FieldTally {
   int fields = 0, defined = 0;
 };
 
-// Eq. 2.3 of the field (m, f) when defined; the tally counts both.
-void check_field(hexable::proofs::Verdict& v, const TetMesh& m, const OctField& f, const SignatureTable& table,
-                 const std::string& name, FieldTally& tally) {
+// A field as written to `path` and read back, with its graph.
+struct FieldBack {
+  FieldFile file;
+  OctField field;
+  FieldGraph graph;
+};
+
+// Writes the field (m, f) to `path`, reads it back and checks eq. 2.3 on the field read, when
+// defined; the tally counts both.
+FieldBack check_field(hexable::proofs::Verdict& v, const TetMesh& m, const OctField& f, const SignatureTable& table,
+                      const std::string& path, const std::string& name, FieldTally& tally) {
   ++tally.fields;
-  const FieldGraph g = field_singularity_graph(m, f, table);
-  const std::optional<HexHopfPoincare> hp = field_hopf_poincare(g);
-  if (!hp) return;
+  std::ofstream(path) << write_field_vtk(m, f);
+  FieldBack back;
+  back.file = read_field(path);
+  back.field = back.file.field(path);
+  back.graph = field_singularity_graph(back.file.mesh, back.field, table);
+  const std::optional<HexHopfPoincare> hp = field_hopf_poincare(back.graph);
+  if (!hp) return back;
   ++tally.defined;
   v.check(hp->total().is_zero(), name + ": eq. 2.3 gives " + hp->total().str() + " (nodes " + hp->node_terms.str() +
                                       ", arcs " + hp->arc_terms.str() + ")");
+  return back;
 }
 
 // True when the field's edge types are the hex mesh's (every hex edge with its index, every
@@ -50,7 +72,7 @@ bool same_edges(const HexAnalysis& a, const TetMesh& m, const FieldGraph& g) {
   std::vector<char> hex_edge(m.num_edges(), 0);
   for (int e = 0; e < a.topo.num_edges(); ++e) {
     const int te = find_edge(m, a.topo.edge_vertices[e][0], a.topo.edge_vertices[e][1]);
-    if (te < 0 || g.types[te].kind == EdgeKind::compound || g.types[te].index4 != edge_index_quarters(a.topo, e))
+    if (te < 0 || g.types[te].kind == EdgeKind::compound || g.types[te].index4 != edge_index4(a.topo, e))
       return false;
     hex_edge[te] = 1;
   }
@@ -72,6 +94,8 @@ HEXABLE_CLAIM(field_hopf_poincare,
               "thesis 2.1.4 eq. 2.3 (lines 140-160), 2.1.3, 7.2.3", true) {
   const SignatureTable table = load_interior_signatures(ctx.data_dir + "/vertex_types");
   Rng rng(ctx.seed);
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("hexable_field_hopf_poincare_" + std::to_string(getpid()) + ".vtk")).string();
 
   // Hex-induced fields: locally meshable by construction, so every node must be typed.
   FieldTally induced;
@@ -89,10 +113,11 @@ HEXABLE_CLAIM(field_hopf_poincare,
     } catch (const Error&) {
       continue;  // flat or inverted cells: no split (field_hex_induced_graph counts them)
     }
-    const OctField f{s.frames, s.matching};
-    check_field(v, s.mesh, f, table, name, induced);
-    const FieldGraph g = field_singularity_graph(s.mesh, f, table);
-    if (!same_edges(a, s.mesh, g)) continue;
+    const FieldBack back = check_field(v, s.mesh, OctField{s.frames, s.matching}, table, path, name, induced);
+    const TetMesh& m = back.file.mesh;
+    const OctField& f = back.field;
+    const FieldGraph& g = back.graph;
+    if (!same_edges(a, m, g)) continue;
     ++same;
     for (const FieldNode& n : g.nodes) {
       const VertexTypeEntry* hex_type = a.vertex_type[n.vertex];
@@ -109,7 +134,7 @@ HEXABLE_CLAIM(field_hopf_poincare,
       }
       ++typed_nodes;
       bool found = false;
-      for (int t : node_type_candidates(s.mesh, f, table, g, n)) found = found || node_type_id(table, n.boundary, t) == hex_type->id;
+      for (int t : node_type_candidates(m, f, table, g, n)) found = found || node_type_id(table, n.boundary, t) == hex_type->id;
       hex_type_found += found;
       v.check(found, name + ": " + vert_name(n.vertex) + " is of type " + hex_type->id + ", not among the field's");
     }
@@ -140,7 +165,7 @@ HEXABLE_CLAIM(field_hopf_poincare,
     }
     const MergeRun run = run_merge(in.problem);
     if (!run.feasible()) continue;
-    check_field(v, run.problem.mesh, run.field, table, "merged grid (seed " + std::to_string(seed) + ")", merged);
+    check_field(v, run.problem.mesh, run.field, table, path, "merged grid (seed " + std::to_string(seed) + ")", merged);
   }
   v.check(merged.defined >= 4, "only " + std::to_string(merged.defined) + " chart-merged fields checked");
   v.note(tally_line("chart-merged", merged));
@@ -157,8 +182,10 @@ HEXABLE_CLAIM(field_hopf_poincare,
     CorrectionOptions opt;
     opt.tightening.seed = ctx.seed;
     correct_field(m, f, table, opt);
-    check_field(v, m, f, table, "repaired ball, random seed " + std::to_string(ctx.seed + k), repaired);
+    compact_unused_vertices(m);  // as `hexable repair -o` writes it
+    check_field(v, m, f, table, path, "repaired ball, random seed " + std::to_string(ctx.seed + k), repaired);
   }
+  std::remove(path.c_str());
   v.check(repaired.defined >= 2, "only " + std::to_string(repaired.defined) + " repaired fields checked");
   v.note(tally_line("repaired random balls", repaired));
 }

@@ -33,8 +33,7 @@ nlohmann::ordered_json check_report(const std::string& file, const hexable::Fiel
   j["locally_meshable"] = hexable::locally_meshable(r.counts);
   j["counts"] = hexable::meshability_counts_json(r.counts);
   // Eq. 2.3 of the field's graph (thesis 2.1.4), defined when every node is typed from the tables.
-  j["counts"]["hopf_poincare"] =
-      r.hopf_poincare ? hexable::hopf_poincare_json(*r.hopf_poincare) : nlohmann::ordered_json();
+  j["counts"]["hopf_poincare"] = hexable::hopf_poincare_json(r.hopf_poincare);
   j["warnings"] = in.warnings;
   return j;
 }

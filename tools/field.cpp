@@ -62,7 +62,7 @@ nlohmann::ordered_json report(const hexable::TetMesh& m, const hexable::FieldGra
     return j;
   };
   int closed = 0;
-  for (const FieldArc& a : g.arcs) closed += a.closed;
+  for (const SingularArc& a : g.arcs) closed += a.closed;
   std::map<NodeClass, int> cls;
   for (const FieldNode& n : g.nodes) ++cls[n.cls];
   const int valid = cls[NodeClass::valid], zipper = cls[NodeClass::zipper];
@@ -123,7 +123,7 @@ void run(const Options& o) {
   const std::optional<HexHopfPoincare> hp = field_hopf_poincare(g);
   auto j = report(in.mesh, g);
   j["node_types"] = type_counts(table, g);
-  j["hopf_poincare"] = hp ? hopf_poincare_json(*hp) : nlohmann::ordered_json();
+  j["hopf_poincare"] = hopf_poincare_json(hp);
   nlohmann::ordered_json head = {{"file", o.file}, {"frames", source}};
   if (o.random || o.smooth) head["seed"] = o.random ? o.random : o.smooth;
   head["matchings"] = file_matchings ? "file" : "frames";

@@ -44,6 +44,7 @@ struct Options {
 struct FrameChoice {
   hexable::MatchedFrames refit;
   hexable::MeshabilityCounts repair_counts, refit_counts;
+  std::optional<hexable::HexHopfPoincare> repair_hopf_poincare, refit_hopf_poincare;  // eq. 2.3 of each check
   bool use_refit = false;
 };
 
@@ -51,25 +52,22 @@ FrameChoice choose_frames(const hexable::TetMesh& m, hexable::OctField& f, const
                           bool recompute) {
   using namespace hexable;
   FrameChoice c;
-  c.repair_counts = check_meshability(m, f, table).counts;
+  const Meshability repair = check_meshability(m, f, table);
+  c.repair_counts = repair.counts;
+  c.repair_hopf_poincare = repair.hopf_poincare;
   c.refit.disagreeing_before = c.refit.disagreeing_after = frame_disagreements(m, f);
   c.refit.interior_faces = interior_face_count(m);
   if (!recompute) return c;
   OctField g = f;
   c.refit = frames_for_matchings(m, g);
-  c.refit_counts = check_meshability(m, g, table).counts;
+  const Meshability refit = check_meshability(m, g, table);
+  c.refit_counts = refit.counts;
+  c.refit_hopf_poincare = refit.hopf_poincare;
   c.use_refit = c.refit.disagreeing_after < c.refit.disagreeing_before &&
                 c.refit_counts.non_meshable_edges <= c.repair_counts.non_meshable_edges &&
                 c.refit_counts.non_meshable_vertices <= c.repair_counts.non_meshable_vertices;
   if (c.use_refit) f.frames = std::move(g.frames);
   return c;
-}
-
-// Eq. 2.3 of the field's graph (field_hopf_poincare.h), null when not defined.
-nlohmann::ordered_json hopf_poincare_of(const hexable::TetMesh& m, const hexable::OctField& f,
-                                        const hexable::SignatureTable& table) {
-  const auto hp = hexable::field_hopf_poincare(hexable::field_singularity_graph(m, f, table));
-  return hp ? hexable::hopf_poincare_json(*hp) : nlohmann::ordered_json();
 }
 
 void run(const Options& o) {
@@ -114,7 +112,6 @@ void run(const Options& o) {
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const int tets_before = in.mesh.num_tets();
   const SignatureTable table = load_interior_signatures(o.vertex_types);
-  const nlohmann::ordered_json hopf_before = hopf_poincare_of(in.mesh, f, table);
   const auto t0 = std::chrono::steady_clock::now();
   const CorrectionReport r = correct_field(in.mesh, f, table, opt);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -154,9 +151,9 @@ void run(const Options& o) {
                      {"potential_before", r.tightening.potential_before},
                      {"potential_after", r.tightening.potential_after}};
   j["before"] = meshability_counts_json(r.before);
-  j["before"]["hopf_poincare"] = hopf_before;
+  j["before"]["hopf_poincare"] = hopf_poincare_json(r.hopf_poincare_before);
   j["after"] = meshability_counts_json(after);
-  j["after"]["hopf_poincare"] = hopf_poincare_of(in.mesh, f, table);
+  j["after"]["hopf_poincare"] = hopf_poincare_json(frames.use_refit ? frames.refit_hopf_poincare : frames.repair_hopf_poincare);
   j["after_repair_frames"] = meshability_counts_json(frames.repair_counts);
   j["frames_after"] = {{"recomputed", !o.keep_frames},
                        {"written", frames.use_refit ? "recomputed" : "repair"},

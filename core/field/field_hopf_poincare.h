@@ -21,7 +21,8 @@ std::optional<HexHopfPoincare> field_hopf_poincare(const FieldGraph& g);
 inline bool operator==(const HexHopfPoincare& a, const HexHopfPoincare& b) {
   return a.node_terms == b.node_terms && a.arc_terms == b.arc_terms;
 }
-// {"total", "node_terms", "arc_terms"}, exact fractions as text (as the hex mesh report).
-nlohmann::ordered_json hopf_poincare_json(const HexHopfPoincare& h);
+// {"total", "node_terms", "arc_terms"}, exact fractions as text (as the hex mesh report); null
+// when not defined.
+nlohmann::ordered_json hopf_poincare_json(const std::optional<HexHopfPoincare>& h);
 
 }  // namespace hexable

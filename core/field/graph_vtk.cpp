@@ -18,10 +18,10 @@ std::string write_graph_vtk(const TetMesh& m, const FieldGraph& g) {
     const auto& list = n.boundary ? g.vertex_types->boundary() : g.vertex_types->interior();
     return std::stoi(list.types[n.type].id.substr(1));
   };
-  for (const FieldArc& a : g.arcs) {
+  for (const SingularArc& a : g.arcs) {
     vtk.add_cell(4, g.vertices(a));
     index.values.push_back(a.index4 / 4.0);
-    compound.values.push_back(a.kind == EdgeKind::compound);
+    compound.values.push_back(g.kind(a) == EdgeKind::compound);
     boundary.values.push_back(a.boundary);
     cls.values.push_back(-1);
     type.values.push_back(-1);

@@ -84,13 +84,6 @@ const char* node_class_name(NodeClass c) {
   return "?";
 }
 
-std::string quarter_string(int index4) {
-  if (index4 == 0) return "0";
-  int num = index4, den = 4;
-  while (num % 2 == 0 && den > 1) num /= 2, den /= 2;
-  return den == 1 ? std::to_string(num) : std::to_string(num) + "/" + std::to_string(den);
-}
-
 bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
                      std::span<const int> ev, std::span<const EdgeType> types, FieldNode& node) {
   const int n = static_cast<int>(ev.size());
@@ -167,24 +160,15 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
   g.vertex_types = table.types;
   g.types = edge_types(m, f);
   const int nv = m.num_vertices(), ne = m.num_edges();
-  // Singular edges incident to each vertex (CSR).
-  std::vector<int> inc_offset(nv + 1, 0);
-  for (int e = 0; e < ne; ++e)
-    if (g.types[e].kind != EdgeKind::regular)
-      for (int v : m.edges[e]) ++inc_offset[v + 1];
-  for (int v = 0; v < nv; ++v) inc_offset[v + 1] += inc_offset[v];
-  std::vector<int> inc(inc_offset[nv]), fill(inc_offset.begin(), inc_offset.end() - 1);
-  for (int e = 0; e < ne; ++e)
-    if (g.types[e].kind != EdgeKind::regular) inc[fill[m.edges[e][0]]++] = e, inc[fill[m.edges[e][1]]++] = e;
-
-  const int singular = inc_offset[nv] / 2;
-  g.arcs.reserve(singular);
-  g.arc_edges.reserve(singular);
-  g.arc_vertices.reserve(2 * static_cast<std::size_t>(singular));
-  // Pass-through vertices (interior points of arcs) and nodes, in parallel over contiguous
-  // blocks of vertices; the blocks' nodes are joined in block order, so the node list is in
-  // vertex order for any number of threads.
-  std::vector<char> pass(nv, 0);
+  std::vector<EdgeIndex> index(ne);
+  for (int e = 0; e < ne; ++e) {
+    const EdgeType& t = g.types[e];
+    index[e] = {t.index4, t.kind != EdgeKind::regular, t.boundary};
+  }
+  const SingularIncidence inc = singular_incidence(nv, m.edges, index);
+  // Nodes, in parallel over contiguous blocks of vertices; the blocks' nodes are joined in block
+  // order, so the node list is in vertex order for any number of threads.
+  std::vector<char> is_node(nv, 0);
   std::vector<std::vector<FieldNode>> block_nodes;
 #pragma omp parallel
   {
@@ -194,58 +178,22 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
     std::vector<EdgeType> local;
 #pragma omp for schedule(static)
     for (int v = 0; v < nv; ++v) {
-      const int n = inc_offset[v + 1] - inc_offset[v];
-      if (n == 0) continue;
-      const std::span<const int> ev(inc.data() + inc_offset[v], n);
+      const std::span<const int> ev = inc.at(v);
+      if (ev.empty()) continue;
       local.clear();
       for (int e : ev) local.push_back(g.types[e]);
       FieldNode node;
-      if (classify_vertex(m, f, table, v, ev, local, node)) nodes.push_back(node);
-      else pass[v] = 1;
+      if (classify_vertex(m, f, table, v, ev, local, node)) {
+        nodes.push_back(node);
+        is_node[v] = 1;
+      }
     }
   }
   std::size_t num_nodes = 0;
   for (const auto& b : block_nodes) num_nodes += b.size();
   g.nodes.reserve(num_nodes);
   for (const auto& b : block_nodes) g.nodes.insert(g.nodes.end(), b.begin(), b.end());
-
-  // Arcs: walk from each unassigned singular edge through pass-through vertices.
-  g.edge_arc.assign(ne, -1);
-  auto next_edge = [&](int v, int e) {
-    const int* ev = inc.data() + inc_offset[v];
-    return ev[0] == e ? ev[1] : ev[0];
-  };
-  auto other_end = [&](int e, int v) { return m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0]; };
-  for (int e0 = 0; e0 < ne; ++e0) {
-    if (g.types[e0].kind == EdgeKind::regular || g.edge_arc[e0] >= 0) continue;
-    const int id = static_cast<int>(g.arcs.size());
-    FieldArc arc;
-    arc.kind = g.types[e0].kind, arc.index4 = g.types[e0].index4, arc.boundary = g.types[e0].boundary;
-    arc.first_edge = static_cast<int>(g.arc_edges.size());
-    arc.first_vertex = static_cast<int>(g.arc_vertices.size());
-    // Back up to the start: from e0's first vertex against the arc until a node or e0 again.
-    int e = e0, v = m.edges[e0][0];
-    while (pass[v]) {
-      const int p = next_edge(v, e);
-      if (p == e0) break;
-      e = p;
-      v = other_end(e, v);
-    }
-    arc.closed = pass[v] && next_edge(v, e) == e0;
-    if (arc.closed) e = e0, v = m.edges[e0][0];
-    g.arc_vertices.push_back(v);
-    for (;;) {
-      g.arc_edges.push_back(e);
-      g.edge_arc[e] = id;
-      v = other_end(e, v);
-      g.arc_vertices.push_back(v);
-      if (!pass[v]) break;
-      e = next_edge(v, e);
-      if (g.edge_arc[e] == id) break;
-    }
-    arc.num_edges = static_cast<int>(g.arc_edges.size()) - arc.first_edge;
-    g.arcs.push_back(arc);
-  }
+  trace_arcs(m.edges, index, inc, is_node, g);
   return g;
 }
 

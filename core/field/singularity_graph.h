@@ -26,23 +26,13 @@
 
 #include "core/field/edge_type.h"
 #include "core/field/node_type.h"
+#include "core/topology/arc_tracing.h"
+#include "core/topology/quarter_index.h"
 
 namespace hexable {
 
 enum class NodeClass : std::uint8_t { valid, zipper, turning_point, compound, unmatched };
 const char* node_class_name(NodeClass c);
-
-// Arcs keep their edges and vertices in the graph's flat arrays (a random field on a million
-// tetrahedra has about as many arcs, and one allocation each would dominate the run time).
-struct FieldArc {
-  int first_edge = 0, num_edges = 0;  // FieldGraph::arc_edges[first_edge ..], in order along the arc
-  int first_vertex = 0;               // FieldGraph::arc_vertices[first_vertex ..], num_edges + 1
-                                      // of them (first == last when closed)
-  EdgeKind kind = EdgeKind::admissible;
-  int index4 = 0;
-  bool boundary = false;
-  bool closed = false;
-};
 
 struct FieldNode {
   int vertex = -1;
@@ -55,20 +45,14 @@ struct FieldNode {
   int candidates = 0;        // how many types fit what the field shows (the first is `type`)
 };
 
-struct FieldGraph {
+// Arcs (SingularArcs: arcs, their edges and vertices, edge_arc; core/topology/arc_tracing.h),
+// edge types and nodes.
+struct FieldGraph : SingularArcs {
   std::vector<EdgeType> types;  // per edge
-  std::vector<int> edge_arc;    // per edge: its arc, or -1 if regular
-  std::vector<FieldArc> arcs;
-  std::vector<int> arc_edges, arc_vertices;
   std::vector<FieldNode> nodes;
   std::shared_ptr<const VertexTypeTable> vertex_types;  // the tables FieldNode::type refers to (may be null)
 
-  std::span<const int> edges(const FieldArc& a) const {
-    return {arc_edges.data() + a.first_edge, static_cast<std::size_t>(a.num_edges)};
-  }
-  std::span<const int> vertices(const FieldArc& a) const {
-    return {arc_vertices.data() + a.first_vertex, static_cast<std::size_t>(a.num_edges + 1)};
-  }
+  EdgeKind kind(const SingularArc& a) const { return types[arc_edges[a.first_edge]].kind; }
 };
 
 FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f,
@@ -83,8 +67,5 @@ bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& 
 // All types that fit node n (n.candidates of them, n.type the first), for reports.
 std::vector<int> node_type_candidates(const TetMesh& m, const OctField& f, const SignatureTable& table,
                                       const FieldGraph& g, const FieldNode& n);
-
-// "1/4", "-1/2", "0", "-5/4": an index given as 4 * index.
-std::string quarter_string(int index4);
 
 }  // namespace hexable

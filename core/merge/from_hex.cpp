@@ -187,7 +187,7 @@ HexMergeInput merge_problem_from_hex(const HexMesh& hex) {
     const int a = m.edges[e][0], b = m.edges[e][1];
     if (a >= nv || b >= nv) continue;
     const auto it = hex_edge.find({std::min(a, b), std::max(a, b)});
-    if (it != hex_edge.end()) p.index4[e] = edge_index_quarters(topo, it->second);
+    if (it != hex_edge.end()) p.index4[e] = edge_index4(topo, it->second);
   }
   assign_alignment(p);
 

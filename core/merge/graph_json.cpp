@@ -182,7 +182,7 @@ std::vector<GraphNode> hex_graph_nodes(const HexMesh& hex, const VertexTypeTable
   const HexAnalysis a = analyze_hex_mesh(hex, &types);
   std::vector<char> at_singular(hex.points.size(), 0);
   for (int e = 0; e < a.topo.num_edges(); ++e)
-    if (edge_index_quarters(a.topo, e) != 0) at_singular[a.topo.edge_vertices[e][0]] = at_singular[a.topo.edge_vertices[e][1]] = 1;
+    if (edge_index4(a.topo, e) != 0) at_singular[a.topo.edge_vertices[e][0]] = at_singular[a.topo.edge_vertices[e][1]] = 1;
   std::vector<GraphNode> out;
   for (int v = 0; v < static_cast<int>(hex.points.size()); ++v) {
     if (!at_singular[v]) continue;

@@ -2,7 +2,7 @@
 // from a reference solution: the type's link fixes which singular edges meet at a node, with
 // which indices, and how they are arranged.
 //  - The type's singular link vertices (valence != 4 inside the link, != 2 on the disc boundary;
-//    index 4 S = 4 - valence, resp. 2 - valence, as edge_index_quarters) are matched one to one
+//    index 4 S = 4 - valence, resp. 2 - valence, as edge_index4) are matched one to one
 //    with the singular tet edges at the node: same index, same boundary class, the boundary ones
 //    in the same cyclic order around the boundary, and every triangle of the type whose three
 //    vertices are singular realised by a positively oriented spherical triangle of the edge

@@ -17,7 +17,7 @@ void analyze_topology(const HexMesh& mesh, const HexTopology& t, const VertexTyp
   a.nonmanifold_vertices.clear();
   for (int e = 0; e < t.num_edges(); ++e)
     ++(t.edge_boundary[e] ? a.boundary_edge_valence : a.interior_edge_valence)[t.edge_valence[e]];
-  a.link_kinds.assign(t.num_vertices, LinkKind::other);
+  a.link_shapes.assign(t.num_vertices, LinkShape::other);
   a.nonmanifold.assign(t.num_vertices, 0);
   a.vertex_type.assign(table ? t.num_vertices : 0, nullptr);
   a.vertex_types.reset();
@@ -30,10 +30,10 @@ void analyze_topology(const HexMesh& mesh, const HexTopology& t, const VertexTyp
     // A table type is an oriented sphere or disc, so a hit settles the link's shape too; only
     // links outside the tables need the general test.
     const VertexTypeEntry* type = table ? table->classify_entry(link) : nullptr;
-    const LinkKind s = type ? (type->boundary.empty() ? LinkKind::sphere : LinkKind::disc) : link_kind(link);
-    a.link_kinds[v] = s;
+    const LinkShape s = type ? (type->boundary.empty() ? LinkShape::sphere : LinkShape::disc) : link_shape(link);
+    a.link_shapes[v] = s;
     // An interior vertex must have a sphere, a boundary vertex a disc (thesis 2.1.3).
-    const bool manifold = t.vertex_boundary[v] ? s == LinkKind::disc : s == LinkKind::sphere;
+    const bool manifold = t.vertex_boundary[v] ? s == LinkShape::disc : s == LinkShape::sphere;
     if (!manifold) {
       a.nonmanifold[v] = 1;
       a.nonmanifold_vertices.push_back(v);

@@ -24,7 +24,7 @@ struct VertexTypeCounts {
 struct HexAnalysis {
   HexTopology topo;
   std::map<int, int> interior_edge_valence, boundary_edge_valence;  // valence -> edge count
-  std::vector<LinkKind> link_kinds;     // per vertex (unused vertices: other)
+  std::vector<LinkShape> link_shapes;    // per vertex (unused vertices: other)
   std::vector<char> nonmanifold;          // per used vertex: link neither sphere nor disc
   std::vector<int> nonmanifold_vertices;  // their ids, ascending
   SingularityGraph graph;

@@ -3,23 +3,16 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/util/union_find.h"
+
 namespace hexable {
 
 HexHopfPoincare hex_hopf_poincare(const HexTopology& t, const SingularityGraph& g) {
   // Sum numerators over the common denominator 8 first, then reduce once.
-  std::int64_t nodes8 = 0, arcs4 = 0;
+  std::int64_t nodes8 = 0;
   for (const int v : g.nodes) nodes8 += t.vertex_boundary[v] ? 4 - t.hex_valence(v) : 8 - t.hex_valence(v);
-  for (const auto& a : g.arcs)
-    if (!a.closed) arcs4 -= a.index_quarters;
-  return {Rational(nodes8, 8), Rational(arcs4, 4)};
+  return {Rational(nodes8, 8), Rational(-g.open_index4_sum(), 4)};
 }
-
-namespace {
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-}  // namespace
 
 std::vector<QuadHopfPoincare> quad_hopf_poincare(const HexTopology& t) {
   const int nb = static_cast<int>(t.boundary_quads.size());

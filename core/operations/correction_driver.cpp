@@ -378,6 +378,7 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
   Run run{r, options};
   Meshability now = check_meshability(m, f, table);
   r.before = now.counts;
+  r.hopf_poincare_before = now.hopf_poincare;
   run.say("before: " + counts_line(r.before));
   if (options.tighten) tighten(m, f, table, now, run, RepairStep::tighten);
   // Step (3) is the costly one: it is skipped in a round when nothing changed the field since it

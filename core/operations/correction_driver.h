@@ -72,6 +72,7 @@ CorrectionOptions method_options(RepairMethod m);
 
 struct CorrectionReport {
   MeshabilityCounts before, after;
+  std::optional<HexHopfPoincare> hopf_poincare_before;  // eq. 2.3 of the input field (meshability.h)
   OperationCounts operations;             // per operation, done (repair_report.h)
   FailureCounts failures;                 // per operation tried: attempts that reported a reason
   std::vector<StepRecord> steps;          // in the order run

@@ -9,7 +9,7 @@ ZipperSelection select_zipper_nodes(const FieldGraph& g, int long_segment) {
   // Fundamental zipper nodes and the two interior open arcs at each.
   std::map<int, std::vector<int>> at;  // vertex -> arcs ending there
   for (int i = 0; i < static_cast<int>(g.arcs.size()); ++i) {
-    const FieldArc& a = g.arcs[i];
+    const SingularArc& a = g.arcs[i];
     if (a.closed || a.boundary) continue;
     const auto v = g.vertices(a);
     at[v.front()].push_back(i);

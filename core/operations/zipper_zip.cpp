@@ -20,7 +20,7 @@ double dist(const TetMesh& m, int a, int b) {
 
 std::vector<std::vector<int>> arcs_from(const FieldGraph& g, int p) {
   std::vector<std::vector<int>> arcs;
-  for (const FieldArc& a : g.arcs) {
+  for (const SingularArc& a : g.arcs) {
     if (a.closed || a.boundary) continue;
     const auto v = g.vertices(a);
     if (v.front() != p && v.back() != p) continue;

@@ -1,26 +1,24 @@
 // The rotation system of a vertex link (thesis 2.1.3): around every link vertex, the order of
-// its neighbours given by the link's orientation. Building it is also the check that a
-// VertexLink really is an oriented sphere (interior hex vertex) or disc (boundary hex vertex);
-// everything else (non-manifold, inconsistently oriented, several components, an annulus,
-// unused vertices) is rejected. Fixed-capacity arrays: classifying a hex mesh builds one per
-// vertex, so no heap allocation here.
+// its neighbours given by the link's orientation. It exists for oriented spheres (interior hex
+// vertex) and discs (boundary hex vertex), as link_shape decides (link_shape.h); everything else
+// is rejected. Fixed-capacity arrays: classifying a hex mesh builds one per vertex, so no heap
+// allocation here.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "core/topology/link_shape.h"
 #include "core/topology/vertex_link.h"
 
 namespace hexable {
-
-enum class LinkShape : std::uint8_t { sphere, disc };
 
 // Links with more vertices are rejected: every vertex type of interest has far fewer (a sphere
 // with degrees <= 5 has at most 12 vertices, a disc with H triangles at most H + 2).
 inline constexpr int kMaxLinkVertices = 32;
 
 struct LinkRotation {
-  LinkShape shape = LinkShape::sphere;
+  LinkShape shape = LinkShape::sphere;  // sphere or disc
   int num_vertices = 0;
   int num_triangles = 0;
   int boundary_length = 0;  // number of boundary edges (0 for a sphere)
@@ -40,10 +38,8 @@ struct LinkRotation {
   std::vector<int> boundary_cycle() const;
 };
 
-// Fills `rot` and returns true iff `link` is a connected, consistently oriented 2-manifold
-// that is a sphere (no boundary, Euler characteristic 2) or a disc (one boundary cycle, Euler
-// characteristic 1), using every vertex 0..n-1, with n <= kMaxLinkVertices and no degenerate
-// triangle. Never throws; any input is accepted.
+// Fills `rot` and returns true iff link_shape(link) is a sphere or a disc and the link has at
+// most kMaxLinkVertices vertices. Never throws; any input is accepted.
 bool build_link_rotation(const VertexLink& link, LinkRotation& rot);
 
 }  // namespace hexable

@@ -16,7 +16,7 @@ std::vector<SingularLinkVertex> singular_link_vertices(const VertexTypeEntry& t)
   for (int x : t.boundary) b[x] = 1;
   std::vector<SingularLinkVertex> out;
   for (int x = 0; x < static_cast<int>(t.valence.size()); ++x) {
-    const int q = (b[x] ? 2 : 4) - t.valence[x];  // as edge_index_quarters
+    const int q = (b[x] ? 2 : 4) - t.valence[x];  // as edge_index4
     if (q != 0) out.push_back({x, static_cast<bool>(b[x]), q});
   }
   return out;

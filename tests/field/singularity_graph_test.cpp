@@ -25,7 +25,7 @@ TEST(FieldGraph, EdgeFanHasOneInteriorArcAndCornerArcs) {
     SCOPED_TRACE("valence " + std::to_string(v));
     const FieldGraph g = graph_of(hex_edge_fan(v, 2));
     int interior = 0, boundary = 0;
-    for (const FieldArc& a : g.arcs) {
+    for (const SingularArc& a : g.arcs) {
       EXPECT_FALSE(a.closed);
       EXPECT_EQ(g.vertices(a).size(), g.edges(a).size() + 1);
       if (a.boundary) {
@@ -51,7 +51,7 @@ TEST(FieldGraph, GridHasOnlyBoundaryArcs) {
   const FieldGraph g = graph_of(jittered_grid(2, 3, 2, 0.2, 9));
   EXPECT_EQ(g.arcs.size(), 12u);  // the 12 edges of the box
   EXPECT_EQ(g.nodes.size(), 8u);  // its corners
-  for (const FieldArc& a : g.arcs) EXPECT_TRUE(a.boundary && a.index4 == 1);
+  for (const SingularArc& a : g.arcs) EXPECT_TRUE(a.boundary && a.index4 == 1);
 }
 
 TEST(FieldGraph, QuarterStrings) {
@@ -150,7 +150,7 @@ TEST(FieldGraph, CompoundCutGivesCompoundArcAndNodes) {
   EXPECT_EQ(g.types[up].kind, EdgeKind::compound);
   EXPECT_EQ(g.types[diagonal].kind, EdgeKind::compound);
   EXPECT_EQ(g.edge_arc[up], g.edge_arc[diagonal]);
-  EXPECT_EQ(g.arcs[g.edge_arc[up]].kind, EdgeKind::compound);
+  EXPECT_EQ(g.kind(g.arcs[g.edge_arc[up]]), EdgeKind::compound);
   const auto node = std::find_if(g.nodes.begin(), g.nodes.end(), [&](const FieldNode& n) { return n.vertex == c.top; });
   ASSERT_NE(node, g.nodes.end());
   EXPECT_EQ(node->cls, NodeClass::compound);

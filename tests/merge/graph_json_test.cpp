@@ -223,7 +223,7 @@ TEST(GraphJson, A_coarse_tet_mesh_of_a_grid_is_split_and_merges_to_its_graph) {
   const HexTopology topo = build_topology(hex);
   nlohmann::json edges = nlohmann::json::array(), nodes = nlohmann::json::array();
   for (int e = 0; e < topo.num_edges(); ++e)
-    if (edge_index_quarters(topo, e) != 0)
+    if (edge_index4(topo, e) != 0)
       edges.push_back({{"v", {topo.edge_vertices[e][0], topo.edge_vertices[e][1]}}, {"index", "1/4"}});
   for (const GraphNode& x : hex_graph_nodes(hex, table())) nodes.push_back({{"v", x.vertex}, {"type", x.type}});
   EXPECT_EQ(nodes.size(), 8u);

@@ -62,8 +62,8 @@ TEST(HandMeshes, Valence3Edge) {
   for (const auto& arc : a.graph.arcs)
     if (!arc.boundary) {
       ++interior_arcs;
-      EXPECT_EQ(arc.index_quarters, 1);
-      EXPECT_EQ(arc.edges.size(), 1u);
+      EXPECT_EQ(arc.index4, 1);
+      EXPECT_EQ(arc.num_edges, 1);
     }
   EXPECT_EQ(interior_arcs, 1);
 }

@@ -48,20 +48,22 @@ RC_GTEST_PROP(HexProperties, Arcs_partition_the_singular_edges_with_one_index_ea
   std::vector<int> seen(t.num_edges(), 0);
   for (std::size_t i = 0; i < a.graph.arcs.size(); ++i) {
     const auto& arc = a.graph.arcs[i];
-    RC_ASSERT(arc.vertices.size() == arc.edges.size() + (arc.closed ? 0 : 1));
-    if (!arc.closed) RC_ASSERT(a.graph.is_node[arc.vertices.front()] && a.graph.is_node[arc.vertices.back()]);
-    for (std::size_t k = 0; k < arc.edges.size(); ++k) {
-      const int e = arc.edges[k];
+    const auto edges = a.graph.edges(arc), vertices = a.graph.vertices(arc);
+    RC_ASSERT(vertices.size() == edges.size() + 1);
+    if (arc.closed) RC_ASSERT(vertices.front() == vertices.back());
+    else RC_ASSERT(a.graph.is_node[vertices.front()] && a.graph.is_node[vertices.back()]);
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      const int e = edges[k];
       ++seen[e];
       RC_ASSERT(a.graph.edge_arc[e] == static_cast<int>(i));
-      RC_ASSERT(hexable::edge_index_quarters(t, e) == arc.index_quarters);
+      RC_ASSERT(hexable::edge_index4(t, e) == arc.index4);
       RC_ASSERT(static_cast<bool>(t.edge_boundary[e]) == arc.boundary);
       // Consecutive vertices of the arc are the ends of its edges.
-      const int u = arc.vertices[k], w = arc.vertices[(k + 1) % arc.vertices.size()];
+      const int u = vertices[k], w = vertices[k + 1];
       RC_ASSERT(std::minmax(u, w) == std::minmax(t.edge_vertices[e][0], t.edge_vertices[e][1]));
     }
   }
-  for (int e = 0; e < t.num_edges(); ++e) RC_ASSERT(seen[e] == (hexable::edge_index_quarters(t, e) != 0 ? 1 : 0));
+  for (int e = 0; e < t.num_edges(); ++e) RC_ASSERT(seen[e] == (hexable::edge_index4(t, e) != 0 ? 1 : 0));
 }
 
 const hexable::VertexTypeTable& table() {

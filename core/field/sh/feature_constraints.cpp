@@ -8,6 +8,7 @@
 
 #include "core/util/rotation.h"
 #include "core/util/error.h"
+#include "core/util/union_find.h"
 
 namespace hexable::sh {
 
@@ -46,11 +47,6 @@ struct Lists {
 
 Vec3 scaled(const Vec3& v, double s) { return {v[0] * s, v[1] * s, v[2] * s}; }
 Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
 
 }  // namespace
 

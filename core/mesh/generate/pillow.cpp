@@ -5,15 +5,11 @@
 
 #include "core/mesh/vertex_links.h"
 #include "core/util/error.h"
+#include "core/util/union_find.h"
 
 namespace hexable {
 
 namespace {
-
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
 
 int corner_of(const std::array<int, 8>& hex, int v) {
   return static_cast<int>(std::find(hex.begin(), hex.end(), v) - hex.begin());
@@ -24,7 +20,7 @@ bool manifold_links(const HexMesh& mesh, const HexTopology& t) {
   for (int v = 0; v < t.num_vertices; ++v) {
     if (!t.vertex_used[v]) continue;
     vertex_link(mesh, t, v, link);
-    if (link_kind(link) != (t.vertex_boundary[v] ? LinkKind::disc : LinkKind::sphere)) return false;
+    if (link_shape(link) != (t.vertex_boundary[v] ? LinkShape::disc : LinkShape::sphere)) return false;
   }
   return true;
 }

@@ -1,0 +1,85 @@
+#include "core/topology/arc_tracing.h"
+
+#include <algorithm>
+
+namespace hexable {
+
+SingularIncidence singular_incidence(int num_vertices, std::span<const std::array<int, 2>> ends,
+                                     std::span<const EdgeIndex> index) {
+  SingularIncidence inc;
+  inc.offset.assign(num_vertices + 1, 0);
+  const int ne = static_cast<int>(ends.size());
+  for (int e = 0; e < ne; ++e)
+    if (index[e].singular) ++inc.offset[ends[e][0] + 1], ++inc.offset[ends[e][1] + 1];
+  for (int v = 0; v < num_vertices; ++v) inc.offset[v + 1] += inc.offset[v];
+  inc.edges.resize(inc.offset[num_vertices]);
+  std::vector<int> fill(inc.offset.begin(), inc.offset.end() - 1);
+  for (int e = 0; e < ne; ++e)
+    if (index[e].singular) inc.edges[fill[ends[e][0]]++] = e, inc.edges[fill[ends[e][1]]++] = e;
+  return inc;
+}
+
+int SingularArcs::num_open_arcs() const {
+  return static_cast<int>(std::count_if(arcs.begin(), arcs.end(), [](const SingularArc& a) { return !a.closed; }));
+}
+
+int SingularArcs::num_closed_arcs() const { return static_cast<int>(arcs.size()) - num_open_arcs(); }
+
+std::int64_t SingularArcs::open_index4_sum() const {
+  std::int64_t sum = 0;
+  for (const SingularArc& a : arcs)
+    if (!a.closed) sum += a.index4;
+  return sum;
+}
+
+void trace_arcs(std::span<const std::array<int, 2>> ends, std::span<const EdgeIndex> index,
+                const SingularIncidence& inc, std::span<const char> is_node, SingularArcs& g) {
+  const int ne = static_cast<int>(ends.size());
+  const std::size_t singular = inc.edges.size() / 2;
+  g.arcs.clear();
+  g.arc_edges.clear();
+  g.arc_vertices.clear();
+  g.arcs.reserve(singular);
+  g.arc_edges.reserve(singular);
+  g.arc_vertices.reserve(2 * singular);
+  g.edge_arc.assign(ne, -1);
+  // At a vertex that is not a node, the singular edge after e (there are exactly two).
+  const auto next_edge = [&](int v, int e) {
+    const int* ev = inc.edges.data() + inc.offset[v];
+    return ev[0] == e ? ev[1] : ev[0];
+  };
+  const auto other_end = [&](int e, int v) { return ends[e][0] == v ? ends[e][1] : ends[e][0]; };
+  // Walking edges in id order, the first edge of each arc met is its smallest.
+  for (int e0 = 0; e0 < ne; ++e0) {
+    if (!index[e0].singular || g.edge_arc[e0] >= 0) continue;
+    const int id = static_cast<int>(g.arcs.size());
+    SingularArc arc;
+    arc.index4 = index[e0].index4, arc.boundary = index[e0].boundary;
+    arc.first_edge = static_cast<int>(g.arc_edges.size());
+    arc.first_vertex = static_cast<int>(g.arc_vertices.size());
+    // Back up to the start: from e0's first end against the arc until a node or e0 again.
+    int e = e0, v = ends[e0][0];
+    while (!is_node[v]) {
+      const int p = next_edge(v, e);
+      if (p == e0) break;
+      e = p;
+      v = other_end(e, v);
+    }
+    arc.closed = !is_node[v] && next_edge(v, e) == e0;
+    if (arc.closed) e = e0, v = ends[e0][0];
+    g.arc_vertices.push_back(v);
+    for (;;) {
+      g.arc_edges.push_back(e);
+      g.edge_arc[e] = id;
+      v = other_end(e, v);
+      g.arc_vertices.push_back(v);
+      if (is_node[v]) break;
+      e = next_edge(v, e);
+      if (g.edge_arc[e] == id) break;
+    }
+    arc.num_edges = static_cast<int>(g.arc_edges.size()) - arc.first_edge;
+    g.arcs.push_back(arc);
+  }
+}
+
+}  // namespace hexable
