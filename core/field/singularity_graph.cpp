@@ -160,7 +160,11 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
   g.vertex_types = table.types;
   g.types = edge_types(m, f);
   const int nv = m.num_vertices(), ne = m.num_edges();
-  std::vector<EdgeIndex> index(ne);
+  // What the arc tracer needs of each edge, in a buffer kept between calls: on a million tets a
+  // fresh one costs more in page faults (and in the heap trimming it sets off) than the tracing
+  // itself (docs/performance.md, "One arc tracer").
+  thread_local std::vector<EdgeIndex> index;
+  index.resize(ne);
   for (int e = 0; e < ne; ++e) {
     const EdgeType& t = g.types[e];
     index[e] = {t.index4, t.kind != EdgeKind::regular, t.boundary};

@@ -63,11 +63,8 @@ Strip grow_strip(const TetMesh& m, int a, int p, const Vec3& u, int max_triangle
 RepairOutcome unzip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g, int p,
                                 const SignatureTable& table, int max_triangles) {
   RepairOutcome out;
-  const std::vector<std::vector<int>> arcs = arcs_from(g, p);
-  if (arcs.size() != 2) {
-    out.reason = vert_name(p) + ": " + std::to_string(arcs.size()) + " interior arcs end here, a fundamental zipper node has 2";
-    return out;
-  }
+  const std::vector<std::vector<int>> arcs = zipper_arcs(g, p, out.reason);
+  if (arcs.empty()) return out;
   const int a = arcs[0][1];
   const int e0 = find_edge(m, p, a);
   const EdgeType t0 = edge_type(m, f, e0);

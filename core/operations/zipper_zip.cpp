@@ -31,13 +31,17 @@ std::vector<std::vector<int>> arcs_from(const FieldGraph& g, int p) {
   return arcs;
 }
 
+std::vector<std::vector<int>> zipper_arcs(const FieldGraph& g, int p, std::string& reason) {
+  std::vector<std::vector<int>> arcs = arcs_from(g, p);
+  if (arcs.size() == 2) return arcs;
+  reason = vert_name(p) + ": " + std::to_string(arcs.size()) + " interior arcs end here, a fundamental zipper node has 2";
+  return {};
+}
+
 RepairOutcome zip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g, int p, int max_triangles) {
   RepairOutcome out;
-  const std::vector<std::vector<int>> arcs = arcs_from(g, p);
-  if (arcs.size() != 2) {
-    out.reason = vert_name(p) + ": " + std::to_string(arcs.size()) + " interior arcs end here, a fundamental zipper node has 2";
-    return out;
-  }
+  const std::vector<std::vector<int>> arcs = zipper_arcs(g, p, out.reason);
+  if (arcs.empty()) return out;
   const std::vector<int>& A = arcs[0];
   const std::vector<int>& B = arcs[1];
   std::vector<int> disk;

@@ -9,6 +9,8 @@
 // field is restored and the reason reported (no strip of triangles between the arcs, a singular
 // edge inside it, a feature face in it, or a remainder that is not meshable).
 #pragma once
+#include <string>
+
 #include "core/field/singularity_graph.h"
 #include "core/operations/repair_outcome.h"
 
@@ -17,6 +19,9 @@ namespace hexable {
 // The vertex lists of the interior, open arcs of g ending at p, each starting at p (two for a
 // fundamental zipper node). Shared by the three strategies S1-S3.
 std::vector<std::vector<int>> arcs_from(const FieldGraph& g, int p);
+// arcs_from(g, p) when exactly two arcs end at p (a fundamental zipper node); else empty, with
+// `reason` saying how many do.
+std::vector<std::vector<int>> zipper_arcs(const FieldGraph& g, int p, std::string& reason);
 
 RepairOutcome zip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g, int p, int max_triangles = 400);
 

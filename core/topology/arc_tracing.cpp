@@ -37,49 +37,57 @@ void trace_arcs(std::span<const std::array<int, 2>> ends, std::span<const EdgeIn
   const int ne = static_cast<int>(ends.size());
   const std::size_t singular = inc.edges.size() / 2;
   g.arcs.clear();
-  g.arc_edges.clear();
-  g.arc_vertices.clear();
   g.arcs.reserve(singular);
-  g.arc_edges.reserve(singular);
-  g.arc_vertices.reserve(2 * singular);
+  // Every singular edge is on one arc, and an arc has one vertex more than edges.
+  g.arc_edges.resize(singular);
+  g.arc_vertices.resize(2 * singular);
   g.edge_arc.assign(ne, -1);
+  // Plain pointers: the loop below runs over every singular edge of a million-tet field.
+  const int* offset = inc.offset.data();
+  const int* at = inc.edges.data();
+  const char* node = is_node.data();
+  int* edge_arc = g.edge_arc.data();
+  int* arc_edges = g.arc_edges.data();
+  int* arc_vertices = g.arc_vertices.data();
+  int num_edges = 0, num_vertices = 0;
   // At a vertex that is not a node, the singular edge after e (there are exactly two).
   const auto next_edge = [&](int v, int e) {
-    const int* ev = inc.edges.data() + inc.offset[v];
+    const int* ev = at + offset[v];
     return ev[0] == e ? ev[1] : ev[0];
   };
   const auto other_end = [&](int e, int v) { return ends[e][0] == v ? ends[e][1] : ends[e][0]; };
   // Walking edges in id order, the first edge of each arc met is its smallest.
   for (int e0 = 0; e0 < ne; ++e0) {
-    if (!index[e0].singular || g.edge_arc[e0] >= 0) continue;
+    if (!index[e0].singular || edge_arc[e0] >= 0) continue;
     const int id = static_cast<int>(g.arcs.size());
     SingularArc arc;
     arc.index4 = index[e0].index4, arc.boundary = index[e0].boundary;
-    arc.first_edge = static_cast<int>(g.arc_edges.size());
-    arc.first_vertex = static_cast<int>(g.arc_vertices.size());
+    arc.first_edge = num_edges;
+    arc.first_vertex = num_vertices;
     // Back up to the start: from e0's first end against the arc until a node or e0 again.
     int e = e0, v = ends[e0][0];
-    while (!is_node[v]) {
+    while (!node[v]) {
       const int p = next_edge(v, e);
       if (p == e0) break;
       e = p;
       v = other_end(e, v);
     }
-    arc.closed = !is_node[v] && next_edge(v, e) == e0;
+    arc.closed = !node[v] && next_edge(v, e) == e0;
     if (arc.closed) e = e0, v = ends[e0][0];
-    g.arc_vertices.push_back(v);
+    arc_vertices[num_vertices++] = v;
     for (;;) {
-      g.arc_edges.push_back(e);
-      g.edge_arc[e] = id;
+      arc_edges[num_edges++] = e;
+      edge_arc[e] = id;
       v = other_end(e, v);
-      g.arc_vertices.push_back(v);
-      if (is_node[v]) break;
+      arc_vertices[num_vertices++] = v;
+      if (node[v]) break;
       e = next_edge(v, e);
-      if (g.edge_arc[e] == id) break;
+      if (edge_arc[e] == id) break;
     }
-    arc.num_edges = static_cast<int>(g.arc_edges.size()) - arc.first_edge;
+    arc.num_edges = num_edges - arc.first_edge;
     g.arcs.push_back(arc);
   }
+  g.arc_vertices.resize(num_vertices);
 }
 
 }  // namespace hexable

@@ -2,6 +2,7 @@
 #include "core/topology/link_shape.h"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <utility>
 
@@ -44,6 +45,17 @@ TEST(LinkShape, SpheresDiscsAndTheRest) {
   EXPECT_EQ(hexable::link_shape(flipped), LinkShape::other);  // inconsistently oriented
   EXPECT_EQ(hexable::link_shape(VertexLink{3, {}}), LinkShape::other);
   EXPECT_EQ(hexable::link_shape(VertexLink{3, {{0, 1, 7}}}), LinkShape::other);  // id out of range
+}
+
+RC_GTEST_PROP(LinkShapeProperty, Bipyramids_are_spheres_and_lose_a_triangle_to_a_disc, ()) {
+  const int n = *rc::gen::inRange(3, 60);
+  VertexLink l = bipyramid(n);
+  RC_ASSERT(hexable::link_shape(l) == LinkShape::sphere);
+  const std::size_t k = *rc::gen::inRange<std::size_t>(0, l.triangles.size());
+  l.triangles.erase(l.triangles.begin() + static_cast<std::ptrdiff_t>(k));
+  RC_ASSERT(hexable::link_shape(l) == LinkShape::disc);
+  l.triangles.push_back(l.triangles.front());  // a directed edge used twice
+  RC_ASSERT(hexable::link_shape(l) == LinkShape::other);
 }
 
 }  // namespace
