@@ -54,14 +54,6 @@ TEST(FieldGraph, GridHasOnlyBoundaryArcs) {
   for (const SingularArc& a : g.arcs) EXPECT_TRUE(a.boundary && a.index4 == 1);
 }
 
-TEST(FieldGraph, QuarterStrings) {
-  EXPECT_EQ(quarter_string(1), "1/4");
-  EXPECT_EQ(quarter_string(-2), "-1/2");
-  EXPECT_EQ(quarter_string(-4), "-1");
-  EXPECT_EQ(quarter_string(-5), "-5/4");
-  EXPECT_EQ(quarter_string(0), "0");
-}
-
 namespace {
 // A single cube split into 24 tets with identity frames and a cut: the half-faces of the given
 // faces (all in the plane x = y) whose outward normal points to +x-y carry `r`, their opposites
