@@ -26,20 +26,28 @@ int before(const std::array<int, 3>& tri, int x) {
 LinkShape link_shape(const VertexLink& link) {
   const int nv = link.num_vertices, nt = static_cast<int>(link.triangles.size());
   if (nv < 3 || nt == 0) return LinkShape::other;  // a triangle needs three distinct vertices
-  // The triangle on the left of each directed edge a->b: a dense table on the stack for links
-  // of up to kSmall vertices (all practically relevant ones), a sorted list beyond.
-  constexpr int kSmall = 24;
+  // The triangle on the left of each directed edge a->b, and per-vertex arrays: on the stack
+  // for links of up to kSmall vertices (all practically relevant ones, and every link
+  // build_link_rotation takes, which the enumeration builds by the million), a sorted list and
+  // a buffer beyond.
+  constexpr int kSmall = 32;
   int table[kSmall * kSmall];
+  int small_per_vertex[3 * kSmall];
   thread_local std::vector<std::pair<long long, int>> sorted;
-  thread_local std::vector<int> per_vertex;
+  thread_local std::vector<int> large_per_vertex;
   const bool small = nv <= kSmall;
-  if (small) std::fill(table, table + nv * nv, -1);
-  sorted.clear();
-  per_vertex.assign(3 * static_cast<std::size_t>(nv), -1);
-  const std::span<int> parent(per_vertex.data(), nv);
-  int* around = per_vertex.data() + nv;
+  int* per_vertex = small_per_vertex;
+  if (small) {
+    std::fill(table, table + nv * nv, -1);
+  } else {
+    sorted.clear();
+    large_per_vertex.resize(3 * static_cast<std::size_t>(nv));
+    per_vertex = large_per_vertex.data();
+  }
+  const std::span<int> parent(per_vertex, nv);
+  int* around = per_vertex + nv;
   int* first = around + nv;
-  for (int x = 0; x < nv; ++x) parent[x] = x, around[x] = 0;
+  for (int x = 0; x < nv; ++x) parent[x] = x, around[x] = 0, first[x] = -1;
   const auto key = [nv](int a, int b) { return static_cast<long long>(a) * nv + b; };
   for (int t = 0; t < nt; ++t) {
     const auto& tri = link.triangles[t];
