@@ -20,6 +20,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "core/cgal/delaunay.h"
 #include "core/field/field_io.h"
 #include "core/field/sh/aligned_field.h"
@@ -119,7 +121,8 @@ HEXABLE_CLAIM(merge_field_graphs,
   const VertexTypeTable table = VertexTypeTable::load(ctx.data_dir + "/vertex_types");
   const SignatureTable signatures = load_interior_signatures(ctx.data_dir + "/vertex_types/interior.json");
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("hexable_merge_field_graphs_" + std::to_string(ctx.seed));
+      std::filesystem::temp_directory_path() /
+      ("hexable_merge_field_graphs_" + std::to_string(ctx.seed) + "_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
 
   std::vector<Source> sources;

@@ -71,8 +71,8 @@ struct State {
 
 class Solver {
  public:
-  Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget)
-      : p_(p), m_(p.mesh), o_(o), probe_budget_(probe_budget) {
+  Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, std::vector<double>& activity)
+      : p_(p), m_(p.mesh), o_(o), probe_budget_(probe_budget), activity_(activity) {
     for (const NodeConstraint& c : p.nodes)
       if (c.elements.size() > 16) throw Error("node constraint at " + vert_name(c.centre) + " has more than 16 elements");
     var_of_.assign(m_.num_half_faces(), -1);
@@ -82,6 +82,7 @@ class Solver {
         var_h_.push_back(h);
       }
     const int nv = static_cast<int>(var_h_.size());
+    if (activity_.size() != var_h_.size()) activity_.assign(var_h_.size(), 0);
     // Constraint c < E is edge c; c >= E is node constraint c - E. Steps are half-faces.
     const int ne = m_.num_edges();
     con_off_.push_back(0);
@@ -206,6 +207,20 @@ class Solver {
   const TetMesh& m_;
   MergeOptions o_;
   int probe_budget_;
+  // Conflict activity per variable (VSIDS-like): the variables of a constraint that failed are
+  // bumped, older bumps decay; branching prefers active variables. Kept across the attempts, so a
+  // restart starts where the failed branches pointed. Changes the order only, never the answer.
+  std::vector<double>& activity_;
+  double bump_ = 1;
+  void bump(int c) {
+    for (int k = con_off_[c]; k < con_off_[c + 1]; ++k)
+      if (var_of_[steps_[k]] >= 0) activity_[var_of_[steps_[k]]] += bump_;
+    bump_ /= 0.95;
+    if (bump_ > 1e100) {
+      for (double& a : activity_) a *= 1e-100;
+      bump_ *= 1e-100;
+    }
+  }
   std::vector<int> var_of_, var_h_;
   std::vector<int> con_off_, steps_, var_con_off_, var_cons_, fill_;
   std::vector<std::uint32_t> allowed_;
@@ -450,7 +465,10 @@ std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
 }
 
 bool Solver::backtrack() {
-  if (conflict_ >= 0) ++conflicts_[conflict_];
+  if (conflict_ >= 0) {
+    ++conflicts_[conflict_];
+    bump(conflict_);
+  }
   conflict_ = -1;
   ++backtracks_;
   while (!stack_.empty()) {
@@ -501,8 +519,15 @@ MergeResult Solver::run() {
       int best = -1;
       std::vector<int> best_reps;
       int probed = 0;
-      for (int v = 0; v < total; ++v) {
-        if (s_.value[v] >= 0) continue;
+      // Active variables first (most active first), then the others in id order; a later
+      // variable replaces the best only with strictly fewer candidates.
+      std::vector<int> order;
+      for (int v = 0; v < total; ++v)
+        if (s_.value[v] < 0 && activity_[v] > 0) order.push_back(v);
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return activity_[a] > activity_[b]; });
+      for (int v = 0; v < total; ++v)
+        if (s_.value[v] < 0 && activity_[v] <= 0) order.push_back(v);
+      for (int v : order) {
         std::vector<int> reps = representatives(v, Mode::relaxed);
         if (reps.size() > 1 && probed < probe_budget_) {
           ++probed;
@@ -556,11 +581,12 @@ MergeResult Solver::run() {
 MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& options) {
   MergeResult res;
   long branches = 0, backtracks = 0;
+  std::vector<double> activity;
   for (const Attempt& a : kAttempts) {
     MergeOptions o = options;
     const bool last = a.max_branches == 0 || a.max_branches >= options.max_branches;
     if (!last) o.max_branches = a.max_branches;
-    Solver s(p, o, a.probe_budget);
+    Solver s(p, o, a.probe_budget, activity);
     res = s.run();
     branches += res.branches;
     backtracks += res.backtracks;

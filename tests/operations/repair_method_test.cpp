@@ -102,10 +102,14 @@ TEST(RepairMethod, CliReportsTheMethodAndThesisEqualsNoTighten) {
   EXPECT_EQ(llx["method"], "llx12");
   EXPECT_EQ(jhw["method"], "jhw14");
   for (const auto& [k, v] : llx["operations"].items()) {
-    if (k != "collapse") EXPECT_EQ(v, 0) << k;
+    if (k != "collapse") {
+      EXPECT_EQ(v, 0) << k;
+    }
   }
   for (const auto& [k, v] : jhw["operations"].items()) {
-    if (k != "split") EXPECT_EQ(v, 0) << k;
+    if (k != "split") {
+      EXPECT_EQ(v, 0) << k;
+    }
   }
   EXPECT_GT(jhw["operations"]["split"].get<int>(), 0);
   EXPECT_NE(test::run_hexable("repair " + in + " --random 3 --method bogus").status, 0);
