@@ -1,10 +1,8 @@
 // The random-field stress test of thesis 7.4 (Fig. 7.19) on CGAL tet meshes of the unit ball
 // (three sizes; two random fields on the two smaller ones), run twice per case:
 //  - with step (0), arc tightening (arc_tightening.h: greedy and annealed disk twists, our
-//    stand-in for the geometric clean-up of 7.4.2), then steps (1)-(5): every case must end with
-//    zero non-meshable edges and no non-meshable vertex but at most three boundary nodes whose
-//    configuration no type of the boundary table has (a finding since nodes are typed from the
-//    tables, issue 14: docs/fields.md, "Findings");
+//    stand-in for the geometric clean-up of 7.4.2), then steps (1)-(5): every case must end
+//    locally meshable, every node typed from the tables (docs/fields.md, "Findings");
 //  - with steps (1)-(5) of 7.4.1 alone, as the thesis orders them but without 7.4.2: checked is
 //    what they guarantee (compound and non-meshable edges never grow, non-meshable vertices
 //    decrease); they do NOT reach zero, and the notes give the counts and the defects left by
@@ -60,18 +58,6 @@ std::string left_by_kind(const Meshability& r) {
   return s;
 }
 
-// The non-meshable vertices of r that are not boundary nodes (interior nodes, or vertices on a
-// non-meshable edge): with boundary nodes typed from the 237-type table (issue 14), step (0)
-// and steps (1)-(5) can leave a few boundary nodes whose configuration no table type has, and
-// nothing yet repairs them (docs/fields.md, "Findings"); every other defect must be gone.
-int left_off_the_boundary_nodes(const Meshability& r) {
-  std::vector<char> boundary_node(r.vertex_ok.size(), 0);
-  for (const FieldNode& n : r.graph.nodes) boundary_node[n.vertex] = n.boundary;
-  int left = 0;
-  for (std::size_t v = 0; v < r.vertex_ok.size(); ++v) left += !r.vertex_ok[v] && !boundary_node[v];
-  return left;
-}
-
 // The final counts are compared with the check of the field as `hexable repair -o` writes it,
 // read back from the file (frames and matchings, core/field/field_io.h), so that the comparison
 // does not rest on the driver's own state.
@@ -88,15 +74,14 @@ Meshability recheck(const TetMesh& m, const OctField& f, const SignatureTable& t
 }  // namespace
 
 HEXABLE_CLAIM(repair_random_balls,
-              "Uniform random fields on tet meshes of a ball end with zero non-meshable edges, and no non-meshable "
-              "vertex but at most 3 boundary nodes missing from the type tables, after arc tightening and the "
+              "Uniform random fields on tet meshes of a ball end locally meshable (zero non-meshable edges and "
+              "vertices, every node typed from the tables) after arc tightening and the "
               "correction steps (1)-(5); steps (1)-(5) alone keep mesh and matchings consistent, "
               "never increase the compound and non-meshable edges and lower the non-meshable vertices",
               "thesis 7.4.1, Fig. 7.19", true) {
   const SignatureTable table = load_interior_signatures(ctx.data_dir + "/vertex_types/interior.json");
   // Three balls, two fields on the two coarser ones and one on the finest, each run twice.
   constexpr int kCases = 10;
-  constexpr int kMaxBoundaryNodesLeft = 3;  // per run with step (0); the count seen at seed 1
   int cases = 0;
   for (double h : {0.3, 0.2, 0.15}) {
     DomainMeshOptions o;
@@ -131,11 +116,8 @@ HEXABLE_CLAIM(repair_random_balls,
         v.check(r.after == fresh.counts, where + ": final counts differ from the check of the file written and read back");
         ++cases;
         if (tighten) {
-          v.check(r.after.non_meshable_edges == 0 && left_off_the_boundary_nodes(fresh) == 0 &&
-                      r.after.non_meshable_vertices <= kMaxBoundaryNodesLeft,
+          v.check(r.after.non_meshable_edges == 0 && r.after.non_meshable_vertices == 0,
                   where + ": not locally meshable at the end: " + line(r.after) + "; left: " + left_by_kind(fresh));
-          if (r.after.non_meshable_vertices > 0)
-            v.note(where + ": boundary nodes left (finding, docs/fields.md): " + left_by_kind(fresh));
         } else {
           v.check(r.after.compound_edges <= r.before.compound_edges, where + ": compound edges grew");
           v.check(r.after.non_meshable_edges <= r.before.non_meshable_edges, where + ": non-meshable edges grew");

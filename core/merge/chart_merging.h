@@ -18,10 +18,13 @@
 //    surviving candidates is branched on, with chronological backtracking; the search is
 //    therefore exhaustive and a solution is found whenever one exists. Where it branches,
 //    eqs. 5.6-5.9 may admit gauge-inequivalent solutions (the underdetermined inputs of 5.1.3).
-//    The search runs as three capped attempts (probing with 16 branches, plain branching with
-//    2000, probing with the caller's limit): probing suits complete node constraints, plain
-//    branching weaker ones (graph JSON nodes with relations left underived); each attempt is
-//    exhaustive, so restarting keeps completeness. `branches` sums the attempts.
+//    The search runs as capped attempts alternating probing and plain branching (caps 16, 100,
+//    400, 2000, then probing with the caller's limit): probing suits complete node constraints,
+//    plain branching weaker ones (graph JSON nodes with relations left underived); each attempt
+//    is exhaustive, so restarting keeps completeness. Conflicts bump the activity of the failed
+//    constraint's matchings, branching takes active matchings first, and the activity is kept
+//    across attempts (learning from failed branches, docs/merging.md). `branches` sums the
+//    attempts.
 // Every returned solution passes check_matchings().
 #pragma once
 #include <cstdint>
