@@ -75,9 +75,9 @@ void merge_back(const std::string& what, const MergeProblem& problem, const std:
   std::vector<Violation> unmet;
   bool meshable = false;
   try {
-    back = verify_written_field(run.problem, text, what + " field.vtk");
     std::istringstream in(text);
     const FieldFile file = field_from_vtk(io::read_vtk_legacy(in, what), what);
+    back = verify_read_field(run.problem, file, what + " field.vtk");
     unmet = check_matchings(run.problem, file.matching);
     const MeshabilityCounts c = check_meshability(file.mesh, file.field(what), signatures).counts;
     meshable = c.non_meshable_edges == 0 && c.non_meshable_vertices == 0;

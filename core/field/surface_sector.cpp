@@ -49,21 +49,24 @@ SurfaceSector walk_surface_sector(const TetMesh& m, const OctField& f, int v, in
   double angle = angle_at(m, v, first[1], first[2]);
   Oct r = Oct::identity();
   int h = h0, x = first[2];
-  for (int steps = 0; !cut(x) && x != first[1] && steps < 64; ++steps) {
-    // Around {v, x} on this side to the next surface face.
-    int t = h / 4, cur = h;
+  // Around {v, x} on this side, from surface face `from` through the tetrahedra to the next
+  // surface face (-1 if none within 64 steps), the transport and the twists added to rr, aa.
+  const auto around = [&](int from, Oct& rr, double& aa) {
+    int t = from / 4, cur = from;
     for (int guard = 0; guard < 64; ++guard) {
       const int g = other_face(m, t, cur, v, x);
-      if (is_surface_face(m, g, kind)) {
-        h = g;
-        break;
-      }
+      if (is_surface_face(m, g, kind)) return g;
       const int o = m.opposite[g];
-      r = f.matching[g] * r;
-      angle -= twist(f.frames[t], f.frames[o / 4], f.matching[o], normal);
+      rr = f.matching[g] * rr;
+      aa -= twist(f.frames[t], f.frames[o / 4], f.matching[o], normal);
       t = o / 4;
       cur = o;
     }
+    return -1;
+  };
+  for (int steps = 0; !cut(x) && x != first[1] && steps < 64; ++steps) {
+    const int g = around(h, r, angle);
+    if (g >= 0) h = g;
     s.faces.push_back(h);
     const auto tri = face_from_vertex(m, h, v);
     angle += angle_at(m, v, tri[1], tri[2]);
@@ -71,29 +74,19 @@ SurfaceSector walk_surface_sector(const TetMesh& m, const OctField& f, int v, in
   }
   const int t0 = h0 / 4;
   const Dir n0 = closest_dir(rotate_inverse(f.frames[t0], m.half_face_normal(h0)));
-  if (x == first[1] && !cut(x)) {
-    // Once around v: close the loop through the tetrahedra around {v, x_0} back to the chart of
+  Oct loop = r;
+  double loop_angle = angle;
+  if (x == first[1] && !cut(x) && around(h, loop, loop_angle) == h0) {
+    // Once around v: the loop closed through the tetrahedra around {v, x_0} back to the chart of
     // h0, so the quarter turns are the loop's holonomy about the normal, exact, compared in one
     // chart (comparing the edge's nearest axes in two charts reads frame twists as turns).
-    int t = h / 4, cur = h;
-    for (int guard = 0; guard < 64; ++guard) {
-      const int g = other_face(m, t, cur, v, x);
-      if (is_surface_face(m, g, kind)) {
-        if (g != h0) break;
-        const Dir d0 = closest_dir(in_plane(rotate_inverse(f.frames[t0], sub(m.points[x], m.points[v])), n0));
-        if (dir_axis(d0) == dir_axis(n0) || r.apply(n0) != n0) {
-          s.aligned = false;
-          return s;
-        }
-        s.valence = nearest_valence(angle, quarter_turns(r.apply(d0), d0, n0), 0);
-        return s;
-      }
-      const int o = m.opposite[g];
-      r = f.matching[g] * r;
-      angle -= twist(f.frames[t], f.frames[o / 4], f.matching[o], normal);
-      t = o / 4;
-      cur = o;
+    const Dir d0 = closest_dir(in_plane(rotate_inverse(f.frames[t0], sub(m.points[x], m.points[v])), n0));
+    if (dir_axis(d0) == dir_axis(n0) || loop.apply(n0) != n0) {
+      s.aligned = false;
+      return s;
     }
+    s.valence = nearest_valence(loop_angle, quarter_turns(loop.apply(d0), d0, n0), 0);
+    return s;
   }
   const int t1 = h / 4;
   const Dir n1 = closest_dir(rotate_inverse(f.frames[t1], m.half_face_normal(h)));

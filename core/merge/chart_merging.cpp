@@ -212,7 +212,10 @@ class Solver {
   // restart starts where the failed branches pointed. Changes the order only, never the answer.
   std::vector<double>& activity_;
   double bump_ = 1;
+  std::vector<int> active_;   // the variables with activity, most active first (ties by id)
+  bool active_stale_ = true;  // activity changed since active_ was sorted
   void bump(int c) {
+    active_stale_ = true;
     for (int k = con_off_[c]; k < con_off_[c + 1]; ++k)
       if (var_of_[steps_[k]] >= 0) activity_[var_of_[steps_[k]]] += bump_;
     bump_ /= 0.95;
@@ -521,13 +524,18 @@ MergeResult Solver::run() {
       int probed = 0;
       // Active variables first (most active first), then the others in id order; a later
       // variable replaces the best only with strictly fewer candidates.
-      std::vector<int> order;
-      for (int v = 0; v < total; ++v)
-        if (s_.value[v] < 0 && activity_[v] > 0) order.push_back(v);
-      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return activity_[a] > activity_[b]; });
-      for (int v = 0; v < total; ++v)
-        if (s_.value[v] < 0 && activity_[v] <= 0) order.push_back(v);
-      for (int v : order) {
+      if (active_stale_) {
+        // Re-sorted only after conflicts, not at every step (this loop is the search's hot path).
+        active_.clear();
+        for (int v = 0; v < total; ++v)
+          if (activity_[v] > 0) active_.push_back(v);
+        std::stable_sort(active_.begin(), active_.end(), [&](int a, int b) { return activity_[a] > activity_[b]; });
+        active_stale_ = false;
+      }
+      const std::size_t num_active = active_.size();
+      for (std::size_t k = 0; k < num_active + static_cast<std::size_t>(total); ++k) {
+        const int v = k < num_active ? active_[k] : static_cast<int>(k - num_active);
+        if (s_.value[v] >= 0 || (k >= num_active && activity_[v] > 0)) continue;
         std::vector<int> reps = representatives(v, Mode::relaxed);
         if (reps.size() > 1 && probed < probe_budget_) {
           ++probed;

@@ -11,26 +11,31 @@
 
 namespace hexable {
 
-std::vector<int> field_edge_indices(const TetMesh& m, const OctField& f) {
-  const std::vector<EdgeType> types = edge_types(m, f);
-  std::vector<int> index4(m.num_edges(), 0);
-  for (int e = 0; e < m.num_edges(); ++e) {
+namespace {
+
+std::vector<int> indices_of(const std::vector<EdgeType>& types) {
+  std::vector<int> index4(types.size(), 0);
+  for (int e = 0; e < static_cast<int>(types.size()); ++e) {
     if (types[e].kind == EdgeKind::compound) throw Error(edge_name(e) + ": compound edge, no index to prescribe");
     if (types[e].kind == EdgeKind::admissible) index4[e] = types[e].index4;
   }
   return index4;
 }
 
+}  // namespace
+
+std::vector<int> field_edge_indices(const TetMesh& m, const OctField& f) { return indices_of(edge_types(m, f)); }
+
 FieldGraphInput field_graph_input(const TetMesh& m, const OctField& f, const SignatureTable& table,
                                   const std::string& where) {
   if (table.empty()) throw Error(where + ": the vertex type tables are needed to type the nodes");
   FieldGraphInput out;
+  const FieldGraph g = field_singularity_graph(m, f, table);  // its edge types give the indices
   try {
-    out.index4 = field_edge_indices(m, f);
+    out.index4 = indices_of(g.types);
   } catch (const Error& e) {
     throw Error(where + ": " + e.what());
   }
-  const FieldGraph g = field_singularity_graph(m, f, table);
   SplitResult sr = split_for_merging({m, out.index4});
   MergeProblem p;
   p.mesh = std::move(sr.mesh);

@@ -41,7 +41,10 @@ GraphCheck verify_graph(const MergeProblem& p, const OctField& f, double toleran
 GraphCheck verify_written_field(const MergeProblem& p, const std::string& text, const std::string& file,
                                 double tolerance) {
   std::istringstream in(text);
-  const FieldFile f = field_from_vtk(io::read_vtk_legacy(in, file), file);
+  return verify_read_field(p, field_from_vtk(io::read_vtk_legacy(in, file), file), file, tolerance);
+}
+
+GraphCheck verify_read_field(const MergeProblem& p, const FieldFile& f, const std::string& file, double tolerance) {
   if (f.mesh.tets != p.mesh.tets || f.mesh.num_vertices() != p.mesh.num_vertices() || f.matching.empty())
     throw Error(file + ": the mesh and matchings read back are not the " + std::to_string(p.mesh.num_tets()) +
                 " tetrahedra written (" + std::to_string(f.mesh.num_tets()) + " tetrahedra, " +

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/field/edge_type.h"
+#include "core/field/field_io.h"
 #include "core/field/oct_field.h"
 #include "core/merge/merge_problem.h"
 
@@ -40,5 +41,8 @@ std::string first_mismatch(const MergeProblem& p, const GraphCheck& g);
 // checked is the one written.
 GraphCheck verify_written_field(const MergeProblem& p, const std::string& text, const std::string& file,
                                 double alignment_tolerance_deg = 1e-3);
+// The same on a field file already read (for callers that check more of the file).
+GraphCheck verify_read_field(const MergeProblem& p, const FieldFile& f, const std::string& file,
+                             double alignment_tolerance_deg = 1e-3);
 
 }  // namespace hexable
