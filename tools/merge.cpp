@@ -71,6 +71,8 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     j["node_constraints"] = r.problem.nodes.size();
     j["branches"] = r.matchings.branches;
     j["backtracks"] = r.matchings.backtracks;
+    j["nogoods"] = r.matchings.nogoods;
+    j["levels_skipped"] = r.matchings.levels_skipped;
     j["constraints_violated"] = r.violations.size();
   }
   j["seconds"] = {{"read", seconds_read},        {"precheck", r.seconds.precheck}, {"splits", r.seconds.splits},

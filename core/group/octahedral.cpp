@@ -126,10 +126,8 @@ const char* class_name(OctClass c) {
   return names[static_cast<int>(c)];
 }
 
-Oct Oct::from_id(int id) {
-  if (id < 0 || id >= order)
-    throw Error("octahedral element id " + std::to_string(id) + " out of range 0..23");
-  return Oct(static_cast<std::uint8_t>(id));
+void detail::throw_bad_oct_id(int id) {
+  throw Error("octahedral element id " + std::to_string(id) + " out of range 0..23");
 }
 
 Oct Oct::rot(int axis, int quarter_turns) {

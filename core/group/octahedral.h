@@ -75,7 +75,15 @@ namespace detail {
 // they are usable from any static initialiser.
 extern const std::array<std::array<std::uint8_t, 24>, 24> kOctProduct;
 extern const std::array<std::uint8_t, 24> kOctInverse;
+
+[[noreturn]] void throw_bad_oct_id(int id);
 }  // namespace detail
+
+// Inline: the chart-merging search builds elements from ids in its inner loops.
+inline Oct Oct::from_id(int id) {
+  if (id < 0 || id >= order) detail::throw_bad_oct_id(id);
+  return Oct(static_cast<std::uint8_t>(id));
+}
 
 inline Oct Oct::operator*(Oct rhs) const { return Oct(detail::kOctProduct[id_][rhs.id_]); }
 inline Oct Oct::inverse() const { return Oct(detail::kOctInverse[id_]); }

@@ -70,26 +70,18 @@ ChartForest::ChartForest(const MergeProblem& p) {
   }
 }
 
-ChartForest::Found ChartForest::find(int t) {
-  // Walk to the root, then compress: X_t = rel_t * X_parent.
-  int r = t;
-  while (parent_[r] != r) r = parent_[r];
-  if (t == r) return {r, Oct::identity()};
+ChartForest::Found ChartForest::find(int t) const {
+  // X_t = rel_t * X_parent, up to the root.
   Oct x;
-  std::vector<int>& chain = chain_;
-  chain.clear();
-  for (int s = t; s != r; s = parent_[s]) chain.push_back(s);
-  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-    x = rel_[*it] * x;
-    rel_[*it] = x;
-    parent_[*it] = r;
-  }
-  return {r, rel_[t]};
+  int s = t;
+  for (; parent_[s] != s; s = parent_[s]) x = x * rel_[s];
+  return {s, x};
 }
 
 void ChartForest::assign(int i, int j, Oct r) {
   const Found a = find(i), b = find(j);
   if (a.root == b.root) {
+    trail_.push_back({a.root, -1, cent_[a.root], dirs_[a.root], anchored_[a.root]});
     cent_[a.root] &= centralizer(b.x.inverse() * r * a.x);
     return;
   }
@@ -101,6 +93,7 @@ void ChartForest::assign(int i, int j, Oct r) {
     std::swap(top, low);
     low_rel = y;
   }
+  trail_.push_back({top, low, cent_[top], dirs_[top], anchored_[top]});
   parent_[low] = top;
   rel_[low] = low_rel;
   size_[top] += size_[low];
@@ -111,7 +104,23 @@ void ChartForest::assign(int i, int j, Oct r) {
   --charts_;
 }
 
-std::uint32_t ChartForest::gauge_at(int t) {
+void ChartForest::undo(std::size_t mark) {
+  while (trail_.size() > mark) {
+    const Change& c = trail_.back();
+    cent_[c.top] = c.cent;
+    dirs_[c.top] = c.dirs;
+    anchored_[c.top] = c.anchored;
+    if (c.low >= 0) {
+      parent_[c.low] = c.low;
+      rel_[c.low] = Oct::identity();
+      size_[c.top] -= size_[c.low];
+      ++charts_;
+    }
+    trail_.pop_back();
+  }
+}
+
+std::uint32_t ChartForest::gauge_at(int t) const {
   const Found f = find(t);
   return conjugate_mask(stabilizer_of_dirs(dirs_[f.root]) & cent_[f.root], f.x);
 }

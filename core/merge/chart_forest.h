@@ -6,6 +6,8 @@
 // through an undetermined matching R is then free up to that group: R and g R (g in the group
 // of B at the merged tetrahedron) give gauge-equivalent solutions, so one representative per
 // coset suffices (the "arbitrary choice" of constrained chart merging, eqs. 5.10-5.11).
+// The forest is undoable (the search's probes and backtracking return to a mark): union by size
+// without path compression, so undoing a merge is exact and find() walks O(log n) links.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -24,23 +26,32 @@ class ChartForest {
     int root;
     Oct x;  // transport from the root chart to the tetrahedron's chart
   };
-  Found find(int t);
+  Found find(int t) const;
   // Records matching r from the chart of tetrahedron i to that of j.
   void assign(int i, int j, Oct r);
   // The residual gauge group of a chart, as a mask over Oct, in the chart of tetrahedron t.
-  std::uint32_t gauge_at(int t);
+  std::uint32_t gauge_at(int t) const;
   int num_charts() const { return charts_; }
   // Whether the chart contains a boundary tetrahedron (the roots of the volume forest, Alg. 4).
-  bool anchored(int t) { return anchored_[find(t).root]; }
+  bool anchored(int t) const { return anchored_[find(t).root]; }
+  // The number of assign() calls so far; undo(mark) takes back every later one.
+  std::size_t mark() const { return trail_.size(); }
+  void undo(std::size_t mark);
 
  private:
+  struct Change {
+    int top, low;  // low = -1: a cycle closed inside chart `top`
+    std::uint32_t cent;
+    std::uint8_t dirs;
+    char anchored;
+  };
+  std::vector<Change> trail_;
   std::vector<int> parent_, size_;
   std::vector<Oct> rel_;             // transport from the parent's chart to this one
   std::vector<std::uint8_t> dirs_;   // per root: aligned axes in its chart (bit per Dir)
   std::vector<std::uint32_t> cent_;  // per root: elements commuting with its cycle holonomies
   std::vector<char> anchored_;      // per root
   int charts_ = 0;
-  std::vector<int> chain_;  // scratch of find()
 };
 
 // g M g^-1 for every element of a mask.

@@ -51,6 +51,8 @@ struct MergeResult {
   std::vector<Oct> matching;       // per half-face, when feasible
   long branches = 0;               // branch points opened
   long backtracks = 0;
+  long nogoods = 0;                // learned from conflicts, kept across attempts (nogoods.h)
+  long levels_skipped = 0;         // branch levels jumped over by backjumping (decision_levels.h)
   long forced = 0, chosen = 0;     // matchings fixed by propagation / by gauge choice
   long decided = 0;                // decidable patches: one candidate survived propagation
   std::vector<Violation> unmet;    // when infeasible: the constraints that failed, located

@@ -1,0 +1,74 @@
+#include "core/merge/boundary_cycles.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "core/cgal/random_hex_mesh.h"
+#include "core/merge/from_hex.h"
+#include "core/mesh/generate/grid.h"
+#include "core/mesh/generate/pillow.h"
+#include "core/util/error.h"
+
+namespace hexable {
+namespace {
+
+// Each cycle's holonomy under the hex reference solution; also that changing any one matching
+// of the cycle changes it (the steps are one closed chain through every matching they name).
+void expect_cycles_hold(const HexMergeInput& in, std::size_t min_cycles) {
+  const std::vector<BoundaryCycle> cycles = boundary_vertex_cycles(in.problem);
+  ASSERT_GE(cycles.size(), min_cycles);
+  const TetMesh& m = in.problem.mesh;
+  for (const BoundaryCycle& c : cycles) {
+    ASSERT_TRUE(m.vertex_boundary[c.vertex]);
+    EXPECT_EQ(path_transport(in.reference, c.steps), Oct::identity()) << vert_name(c.vertex);
+    std::vector<Oct> changed = in.reference;
+    const int h = c.steps[c.steps.size() / 2];
+    changed[h] = Oct::rot(0, 1) * changed[h];
+    changed[m.opposite[h]] = changed[h].inverse();
+    EXPECT_NE(path_transport(changed, c.steps), Oct::identity()) << vert_name(c.vertex);
+  }
+}
+
+TEST(BoundaryCycles, Hex_reference_closes_every_cycle) {
+  // Face-interior hex vertices of a 2x2x2 grid: one per face at least; pillowing keeps them.
+  expect_cycles_hold(merge_problem_from_hex(structured_grid(2, 2, 2)), 6);
+  expect_cycles_hold(merge_problem_from_hex(pillow(structured_grid(3, 3, 3), {13})), 6);
+}
+
+TEST(BoundaryCycles, Vertices_on_singular_edges_have_none) {
+  const HexMergeInput in = merge_problem_from_hex(structured_grid(1, 1, 1));
+  const TetMesh& m = in.problem.mesh;
+  for (const BoundaryCycle& c : boundary_vertex_cycles(in.problem))
+    for (int e = 0; e < m.num_edges(); ++e)
+      if (m.edges[e][0] == c.vertex || m.edges[e][1] == c.vertex) EXPECT_EQ(in.problem.index4[e], 0) << edge_name(e);
+}
+
+// Random hex meshes (the recipes of random_hex_mesh.h), seeds 1..40: the floors are on the inputs
+// and cycles really checked.
+TEST(BoundaryCycles, Random_hex_references_close_every_cycle) {
+  int inputs = 0;
+  std::size_t checked = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    Rng rng(seed);
+    HexMesh mesh = rng.below(2) ? random_grid(rng, 2) : random_tet_split(rng, 5);
+    if (rng.below(2) == 0) mesh = random_pillow(mesh, rng, 1);
+    HexMergeInput in;
+    try {
+      in = merge_problem_from_hex(mesh);
+    } catch (const Error&) {
+      continue;
+    }
+    ++inputs;
+    for (const BoundaryCycle& c : boundary_vertex_cycles(in.problem)) {
+      EXPECT_EQ(path_transport(in.reference, c.steps), Oct::identity()) << "seed " << seed << ", " << vert_name(c.vertex);
+      ++checked;
+    }
+  }
+  std::printf("boundary cycles: %d inputs, %zu cycles checked\n", inputs, checked);
+  EXPECT_GE(inputs, 30);
+  EXPECT_GE(checked, 300u);
+}
+
+}  // namespace
+}  // namespace hexable
