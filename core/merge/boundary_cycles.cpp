@@ -15,7 +15,7 @@ std::vector<BoundaryCycle> boundary_vertex_cycles(const MergeProblem& p) {
     for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1] && regular; ++k)
       for (int e : m.tet_edges[m.vert_tets[k]])
         if (m.edges[e][0] == v || m.edges[e][1] == v) {
-          regular = regular && p.index4[e] == 0;
+          regular = regular && (m.edge_boundary[e] || p.index4[e] == 0);
           if (m.edge_boundary[e]) edges.push_back(e);
         }
     std::sort(edges.begin(), edges.end());

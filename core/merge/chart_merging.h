@@ -21,10 +21,12 @@
 //    The search runs as capped attempts alternating probing and plain branching (caps 16, 100,
 //    400, 2000, then probing with the caller's limit): probing suits complete node constraints,
 //    plain branching weaker ones (graph JSON nodes with relations left underived); each attempt
-//    is exhaustive, so restarting keeps completeness. Conflicts bump the activity of the failed
-//    constraint's matchings, branching takes active matchings first, and the activity is kept
-//    across attempts (learning from failed branches, docs/merging.md). `branches` sums the
-//    attempts.
+//    is exhaustive, so restarting keeps completeness. Boundary vertex cycles (boundary_cycles.h)
+//    are derived constraints that zipper the boundary charts (Algorithm 3). Learning from failed
+//    branches (docs/merging.md, "The search"): every restriction records the decisions it follows
+//    from (decision_levels.h), a conflict jumps back to the deepest of them (conflict-directed
+//    backjumping) and is learned as a nogood kept across attempts (nogoods.h); conflicts bump an
+//    activity that orders branching. `branches` sums the attempts.
 // Every returned solution passes check_matchings().
 #pragma once
 #include <cstdint>

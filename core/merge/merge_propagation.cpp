@@ -25,6 +25,7 @@ Solver::Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, S
     allowed_.push_back(edge_allowed(p, e));
   }
   cycles_ = boundary_vertex_cycles(p);
+
   for (const BoundaryCycle& c : cycles_) {
     steps_.insert(steps_.end(), c.steps.begin(), c.steps.end());
     con_off_.push_back(static_cast<int>(steps_.size()));
@@ -181,9 +182,15 @@ std::vector<int> Solver::representatives(int v, Mode mode) {
   const std::uint32_t d = s_.domain[v];
   std::vector<int> reps;
   const int h = var_h_[v], i = h / 4, j = m_.opposite[h] / 4;
-  if (s_.charts.find(i).root == s_.charts.find(j).root) {
+  const ChartForest::Found fi = s_.charts.find(i), fj = s_.charts.find(j);
+  if (fi.root == fj.root) {
+    // Inside one chart, the value continuing the chart's coordinates (trivial holonomy about the
+    // cycles through this face) comes first: away from singular edges it is the answer, and the
+    // other values are tried only when it fails.
+    const int smooth = (fj.x * fi.x.inverse()).id();
+    if ((d >> smooth) & 1u) reps.push_back(smooth);
     for (int id = 0; id < Oct::order; ++id)
-      if ((d >> id) & 1u) reps.push_back(id);
+      if (((d >> id) & 1u) && id != smooth) reps.push_back(id);
     return reps;
   }
   const std::uint32_t gj = s_.charts.gauge_at(j), gi = s_.charts.gauge_at(i);

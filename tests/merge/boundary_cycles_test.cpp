@@ -36,12 +36,29 @@ TEST(BoundaryCycles, Hex_reference_closes_every_cycle) {
   expect_cycles_hold(merge_problem_from_hex(pillow(structured_grid(3, 3, 3), {13})), 6);
 }
 
-TEST(BoundaryCycles, Vertices_on_singular_edges_have_none) {
-  const HexMergeInput in = merge_problem_from_hex(structured_grid(1, 1, 1));
-  const TetMesh& m = in.problem.mesh;
-  for (const BoundaryCycle& c : boundary_vertex_cycles(in.problem))
+// Corners and feature curves of a cube have cycles (their singular edges are boundary edges); a
+// vertex where an interior singular arc ends has none.
+TEST(BoundaryCycles, Corners_have_cycles_and_interior_arcs_prevent_them) {
+  const HexMergeInput cube = merge_problem_from_hex(structured_grid(1, 1, 1));
+  const TetMesh& m = cube.problem.mesh;
+  int corners = 0;
+  for (const BoundaryCycle& c : boundary_vertex_cycles(cube.problem)) {
+    int singular = 0;
     for (int e = 0; e < m.num_edges(); ++e)
-      if (m.edges[e][0] == c.vertex || m.edges[e][1] == c.vertex) EXPECT_EQ(in.problem.index4[e], 0) << edge_name(e);
+      if (m.edges[e][0] == c.vertex || m.edges[e][1] == c.vertex) {
+        EXPECT_TRUE(m.edge_boundary[e] || cube.problem.index4[e] == 0) << edge_name(e);
+        singular += cube.problem.index4[e] != 0;
+      }
+    corners += singular == 3;
+  }
+  EXPECT_EQ(corners, 8);
+  expect_cycles_hold(cube, 8);
+  const HexMergeInput pillowed = merge_problem_from_hex(pillow(structured_grid(2, 2, 1), {0}));
+  const TetMesh& pm = pillowed.problem.mesh;
+  for (const BoundaryCycle& c : boundary_vertex_cycles(pillowed.problem))
+    for (int e = 0; e < pm.num_edges(); ++e)
+      if ((pm.edges[e][0] == c.vertex || pm.edges[e][1] == c.vertex) && !pm.edge_boundary[e])
+        EXPECT_EQ(pillowed.problem.index4[e], 0) << vert_name(c.vertex) << ", " << edge_name(e);
 }
 
 // Random hex meshes (the recipes of random_hex_mesh.h), seeds 1..40: the floors are on the inputs
@@ -67,7 +84,7 @@ TEST(BoundaryCycles, Random_hex_references_close_every_cycle) {
   }
   std::printf("boundary cycles: %d inputs, %zu cycles checked\n", inputs, checked);
   EXPECT_GE(inputs, 30);
-  EXPECT_GE(checked, 300u);
+  EXPECT_GE(checked, 800u);
 }
 
 }  // namespace
