@@ -9,7 +9,7 @@
 //  - libSCOF, with the node constraints read off the field's matchings (core/merge/from_field.h);
 //  - graph JSON, node types only, whose constraints the reader derives from the types and the
 //    geometry at the node (typed_nodes.h); where that derivation fails it is counted, a finding.
-// The merged field is written and read back; checked: feasible, the file's matchings satisfy the
+// The merged field is written to a file and read back; checked: feasible, the file's matchings satisfy the
 // solved problem's constraints (eqs. 5.6-5.9: every edge has its prescribed index by holonomy),
 // the source field's indices survive the splits. Geometry, with floors (docs/merging.md): the
 // frames' graph (edge types with the frames of 5.14 read back: valence 8 and boundary valences
@@ -61,8 +61,9 @@ struct MergeTally {
   long compared_edges = 0, interior_singular = 0;
 };
 
-// Merges one problem read back from its file, checks the written field read back.
-void merge_back(const std::string& what, const MergeProblem& problem, const std::vector<int>& source_index4,
+// Merges one problem read back from its file, writes the field to `out` and checks the file read back.
+void merge_back(const std::string& what, const std::filesystem::path& out, const MergeProblem& problem,
+                const std::vector<int>& source_index4,
                 const TetMesh& source_mesh, const VertexTypeTable& table, const SignatureTable& signatures,
                 const Source& src, MergeTally& tally, hexable::proofs::Verdict& v) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -70,14 +71,13 @@ void merge_back(const std::string& what, const MergeProblem& problem, const std:
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!v.check(run.feasible(), what + ": " + (run.precheck_failed ? "precheck failed" : merge_status_name(run.matchings.status))))
     return;
-  const std::string text = write_field_vtk(run.problem.mesh, run.field);
   GraphCheck back;
   std::vector<Violation> unmet;
   bool meshable = false;
   try {
-    std::istringstream in(text);
-    const FieldFile file = field_from_vtk(io::read_vtk_legacy(in, what), what);
-    back = verify_read_field(run.problem, file, what + " field.vtk");
+    write_text(out, write_field_vtk(run.problem.mesh, run.field));
+    const FieldFile file = read_field(out.string());
+    back = verify_read_field(run.problem, file, out.string());
     unmet = check_matchings(run.problem, file.matching);
     const MeshabilityCounts c = check_meshability(file.mesh, file.field(what), signatures).counts;
     meshable = c.non_meshable_edges == 0 && c.non_meshable_vertices == 0;
@@ -175,8 +175,8 @@ HEXABLE_CLAIM(merge_field_graphs,
       for (int e = 0; e < file.mesh.num_edges(); ++e) tally.interior_singular += index4[e] != 0 && !file.mesh.edge_boundary[e];
       const FieldMergeInput in = merge_problem_from_field(file.mesh, field, src.name);
       write_text(dir / (stem + ".ovm"), write_libscof(in.problem));
-      merge_back(src.name + ", libSCOF", read_libscof((dir / (stem + ".ovm")).string()), index4, file.mesh, table, signatures,
-                 src, tally, v);
+      merge_back(src.name + ", libSCOF", dir / (stem + ".ovm.merged.vtk"), read_libscof((dir / (stem + ".ovm")).string()),
+                 index4, file.mesh, table, signatures, src, tally, v);
     } catch (const Error& e) {
       v.fail(src.name + ", libSCOF: " + e.what());
       continue;
@@ -197,7 +197,8 @@ HEXABLE_CLAIM(merge_field_graphs,
       v.note(src.name + ", graph JSON: not derivable from the types: " + e.what());
       continue;
     }
-    merge_back(src.name + ", graph JSON", g.problem, index4, file.mesh, table, signatures, src, tally, v);
+    merge_back(src.name + ", graph JSON", dir / (stem + ".json.merged.vtk"), g.problem, index4, file.mesh, table,
+               signatures, src, tally, v);
   }
   std::filesystem::remove_all(dir);
   v.floor(tally.meshable, kBoxes + 6, "locally meshable fields (all boxes, 6 of the HexMe meshes)");

@@ -75,18 +75,15 @@ FieldMergeInput merge_problem_from_field(const TetMesh& m0, const OctField& f0, 
   // Gauge of 5.1.2: the edge axis to +u, the boundary normal's nearest axis to +v.
   std::vector<Oct> gauge(m.num_tets());
   for (int t = 0; t < m.num_tets(); ++t) {
-    const bool edge = p.tet_edge[t] >= 0, face = p.tet_boundary[t] >= 0;
-    const Dir normal = face ? closest_dir(rotate_inverse(f.frames[t], m.half_face_normal(p.tet_boundary[t]))) : kNormalAxis;
-    if (edge && face && dir_axis(edge_dir[t]) == dir_axis(normal))
-      throw Error(where + ": " + tet_name(in.tet_parent[t]) + ": the axis of " + edge_name(p.tet_edge[t]) +
-                  " is the normal axis of its boundary face");
-    if (edge && face) gauge[t] = map_axes(edge_dir[t], kEdgeAxis, normal, kNormalAxis);
-    else if (edge) gauge[t] = map_axes(edge_dir[t], kEdgeAxis);
-    else if (face) gauge[t] = map_axes(normal, kNormalAxis);
+    const int face = p.tet_boundary[t];
+    const Dir normal = face >= 0 ? closest_dir(rotate_inverse(f.frames[t], m.half_face_normal(face))) : kNormalAxis;
+    try {
+      gauge[t] = alignment_gauge(p, t, edge_dir[t], normal);
+    } catch (const Error& e) {
+      throw Error(where + ": in " + tet_name(in.tet_parent[t]) + " of the field's mesh, " + e.what());
+    }
   }
-  in.reference.assign(m.num_half_faces(), Oct::identity());
-  for (int h = 0; h < m.num_half_faces(); ++h)
-    if (m.opposite[h] >= 0) in.reference[h] = gauge[m.opposite[h] / 4] * f.matching[h] * gauge[h / 4].inverse();
+  in.reference = change_gauge(m, f, gauge).matching;
   for (int v = 0; v < m.num_vertices(); ++v) add_node_constraints(p, v, in.reference);
   validate(p);
   const std::vector<Violation> unmet = check_matchings(p, in.reference);

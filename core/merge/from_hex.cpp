@@ -201,20 +201,12 @@ HexMergeInput merge_problem_from_hex(const HexMesh& hex) {
       const int e = p.tet_edge[t];
       edge_dir = local_dir(local_index(hx, m.edges[e][0]), local_index(hx, m.edges[e][1]));
     }
-    if (p.tet_edge[t] >= 0 && p.tet_boundary[t] >= 0)
-      gauge[t] = map_axes(edge_dir, kEdgeAxis, kFaceNormal[f], kNormalAxis);
-    else if (p.tet_edge[t] >= 0)
-      gauge[t] = map_axes(edge_dir, kEdgeAxis);
-    else if (p.tet_boundary[t] >= 0)
-      gauge[t] = map_axes(kFaceNormal[f], kNormalAxis);
+    gauge[t] = alignment_gauge(p, t, edge_dir, kFaceNormal[f]);
   }
   // The hex matchings of the split (thesis 4.3), in the gauge of 5.1.2.
-  in.reference.assign(m.num_half_faces(), Oct::identity());
-  for (int h = 0; h < m.num_half_faces(); ++h)
-    if (m.opposite[h] >= 0) in.reference[h] = gauge[m.opposite[h] / 4] * split.matching[h] * gauge[h / 4].inverse();
-  in.hex_frames.resize(m.num_tets());
-  for (int t = 0; t < m.num_tets(); ++t)
-    in.hex_frames[t] = quat_mul(split.frames[t], quat_conj(gauge[t].quaternion()));
+  OctField hex_field = change_gauge(m, {std::move(split.frames), std::move(split.matching)}, gauge);
+  in.reference = std::move(hex_field.matching);
+  in.hex_frames = std::move(hex_field.frames);
   for (int v = 0; v < nv; ++v) add_node_constraints(p, v, in.reference);
   validate(p);
   return in;

@@ -67,6 +67,18 @@ void assign_alignment(MergeProblem& p) {
   }
 }
 
+Oct alignment_gauge(const MergeProblem& p, int t, Dir edge_dir, Dir normal) {
+  const bool edge = p.tet_edge[t] >= 0, face = p.tet_boundary[t] >= 0;
+  if (edge && face) {
+    if (dir_axis(edge_dir) == dir_axis(normal))
+      throw Error(tet_name(t) + ": the axis of " + edge_name(p.tet_edge[t]) + " is the normal axis of its boundary face");
+    return map_axes(edge_dir, kEdgeAxis, normal, kNormalAxis);
+  }
+  if (edge) return map_axes(edge_dir, kEdgeAxis);
+  if (face) return map_axes(normal, kNormalAxis);
+  return Oct::identity();
+}
+
 std::uint32_t edge_allowed(const MergeProblem& p, int e) {
   const int q = p.index4[e];
   if (q != 0) return oct_bit(Oct::rot(dir_axis(kEdgeAxis), ((q % 4) + 4) % 4));

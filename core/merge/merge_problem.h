@@ -61,6 +61,12 @@ struct MergeProblem {
 // hexable::Error naming the tetrahedron; split_for_merging() (mesh_split.h) establishes them.
 void assign_alignment(MergeProblem& p);
 
+// The chart change into the coordinates of 5.1.2 for tetrahedron t of an aligned problem, given
+// the axes that its singular edge (edges[e][0] -> edges[e][1]) and its boundary normal have in the
+// current chart: edge_dir to +u, normal to +v (either unused when t has none; the identity when
+// it has neither). hexable::Error if both are given on one axis.
+Oct alignment_gauge(const MergeProblem& p, int t, Dir edge_dir, Dir normal);
+
 // Allowed values of the fan product of edge e (5.6) and of the matching across half-face h, as
 // bit masks over Oct ids.
 std::uint32_t edge_allowed(const MergeProblem& p, int e);

@@ -97,14 +97,18 @@ bool Solver::process(int c) {
       unknown = var_of_[steps_[s]];
       pos = s;
     }
-  DecisionLevels why;
-  for (int s = b; s < e; ++s)
-    if (s != pos && var_of_[steps_[s]] >= 0) why |= s_.why[var_of_[steps_[s]]];
+  // The reasons (the determined matchings' decisions), gathered only when they are recorded.
+  const auto reasons = [&] {
+    DecisionLevels why;
+    for (int s = b; s < e; ++s)
+      if (s != pos && var_of_[steps_[s]] >= 0) why |= s_.why[var_of_[steps_[s]]];
+    return why;
+  };
   if (unknown < 0) {
     Oct r;
     for (int s = b; s < e; ++s) r = mat(steps_[s]) * r;
     if ((allowed_[c] >> r.id()) & 1u) return true;
-    conflict_why_ = why;
+    conflict_why_ = reasons();
     return false;
   }
   // Zippering (eq. 5.12): after * R * before must be allowed.
@@ -119,7 +123,8 @@ bool Solver::process(int c) {
       const Oct x = ai * Oct::from_id(id) * bi;
       mask |= oct_bit(canonical ? x : x.inverse());
     }
-  return restrict(unknown, mask, why);
+  if ((s_.domain[unknown] & mask) == s_.domain[unknown]) return true;
+  return restrict(unknown, mask, reasons());
 }
 
 // A node constraint restricted to the elements whose paths are determined plus those whose one

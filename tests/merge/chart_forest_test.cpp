@@ -36,11 +36,16 @@ Snapshot snapshot(const ChartForest& f, int num_tets) {
 RC_GTEST_PROP(ChartForest, Undo_restores_the_forest_exactly, ()) {
   static const HexMergeInput in = merge_problem_from_hex(structured_grid(2, 1, 1));
   const TetMesh& m = in.problem.mesh;
+  static const std::vector<int> interior = [&] {
+    std::vector<int> h;
+    for (int x = 0; x < m.num_half_faces(); ++x)
+      if (m.opposite[x] >= 0) h.push_back(x);
+    return h;
+  }();
   ChartForest f(in.problem);
   const auto assign_random = [&](int count) {
     for (int k = 0; k < count; ++k) {
-      const int h = *rc::gen::inRange(0, m.num_half_faces());
-      if (m.opposite[h] < 0) continue;
+      const int h = interior[*rc::gen::inRange<std::size_t>(0, interior.size())];
       f.assign(h / 4, m.opposite[h] / 4, Oct::from_id(*rc::gen::inRange(0, Oct::order)));
     }
   };
@@ -49,7 +54,8 @@ RC_GTEST_PROP(ChartForest, Undo_restores_the_forest_exactly, ()) {
   const Snapshot before = snapshot(f, m.num_tets());
   const int more = *rc::gen::inRange(1, 400);
   assign_random(more);
-  RC_ASSERT(f.mark() >= mark);
+  RC_ASSERT(f.mark() == mark + static_cast<std::size_t>(more));  // every merge was recorded
+  RC_CLASSIFY(f.num_charts() < before.charts, "merged charts");
   f.undo(mark);
   RC_ASSERT(f.mark() == mark);
   RC_ASSERT(snapshot(f, m.num_tets()) == before);

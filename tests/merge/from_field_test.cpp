@@ -1,6 +1,6 @@
 // Chart-merging inputs read off a field (core/merge/from_field.h): the field's own matchings, in
 // the coordinate choice of 5.1.2, satisfy the constraints; the constraints do not depend on the
-// field's charts (a gauge transform F' = F g, R'_ij = g_j^-1 R_ij g_i gives a reference that
+// field's charts (a gauge transform F' = F g^-1, R'_ij = g_j R_ij g_i^-1 gives a reference that
 // satisfies the first problem's constraints); and the solver merges them.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -70,10 +70,7 @@ RC_GTEST_PROP(FromField, Constraints_read_off_a_field_do_not_depend_on_its_chart
   Rng rng(seed);
   std::vector<Oct> g(m.num_tets());
   for (Oct& x : g) x = Oct::from_id(static_cast<int>(rng.below(24)));
-  OctField f2 = f;
-  for (int t = 0; t < m.num_tets(); ++t) f2.frames[t] = quat_mul(f.frames[t], g[t].quaternion());
-  for (int h = 0; h < m.num_half_faces(); ++h)
-    if (m.opposite[h] >= 0) f2.matching[h] = g[m.opposite[h] / 4].inverse() * f.matching[h] * g[h / 4];
+  const OctField f2 = change_gauge(m, f, g);
   const FieldMergeInput a = merge_problem_from_field(m, f, "s02c");
   const FieldMergeInput b = merge_problem_from_field(m, f2, "s02c regauged");
   RC_ASSERT(a.problem.index4 == b.problem.index4);
