@@ -120,8 +120,7 @@ void ChartForest::undo(std::size_t mark) {
   }
 }
 
-std::uint32_t ChartForest::gauge_at(int t) const {
-  const Found f = find(t);
+std::uint32_t ChartForest::gauge_at(const Found& f) const {
   return conjugate_mask(stabilizer_of_dirs(dirs_[f.root]) & cent_[f.root], f.x);
 }
 

@@ -30,10 +30,12 @@ class ChartForest {
   // Records matching r from the chart of tetrahedron i to that of j.
   void assign(int i, int j, Oct r);
   // The residual gauge group of a chart, as a mask over Oct, in the chart of tetrahedron t.
-  std::uint32_t gauge_at(int t) const;
+  std::uint32_t gauge_at(int t) const { return gauge_at(find(t)); }
+  std::uint32_t gauge_at(const Found& f) const;  // of a tetrahedron already found
   int num_charts() const { return charts_; }
   // Whether the chart contains a boundary tetrahedron (the roots of the volume forest, Alg. 4).
   bool anchored(int t) const { return anchored_[find(t).root]; }
+  bool anchored(const Found& f) const { return anchored_[f.root]; }
   // The number of assign() calls so far; undo(mark) takes back every later one.
   std::size_t mark() const { return trail_.size(); }
   void undo(std::size_t mark);

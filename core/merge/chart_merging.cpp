@@ -251,14 +251,14 @@ MergeResult Solver::run() {
         // Re-sorted only after conflicts, not at every step (this loop is the search's hot path).
         active_.clear();
         for (int v = 0; v < total; ++v)
-          if (activity_[v] > 0) active_.push_back(v);
-        std::stable_sort(active_.begin(), active_.end(), [&](int a, int b) { return activity_[a] > activity_[b]; });
+          if (mem_.activity[v] > 0) active_.push_back(v);
+        std::stable_sort(active_.begin(), active_.end(), [&](int a, int b) { return mem_.activity[a] > mem_.activity[b]; });
         active_stale_ = false;
       }
       const std::size_t num_active = active_.size();
       for (std::size_t k = 0; k < num_active + static_cast<std::size_t>(total); ++k) {
         const int v = k < num_active ? active_[k] : static_cast<int>(k - num_active);
-        if (s_.value[v] >= 0 || (k >= num_active && activity_[v] > 0)) continue;
+        if (s_.value[v] >= 0 || (k >= num_active && mem_.activity[v] > 0)) continue;
         std::vector<int> reps = representatives(v, Mode::relaxed);
         dropped_why_ = DecisionLevels{};
         if (reps.size() > 1 && probed < probe_budget_ && new_patch(v, probed_pairs)) {

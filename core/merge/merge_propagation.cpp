@@ -3,7 +3,7 @@
 namespace hexable::merge_solver {
 
 Solver::Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, SearchMemory& memory)
-    : p_(p), m_(p.mesh), o_(o), probe_budget_(probe_budget), mem_(memory), activity_(memory.activity) {
+    : p_(p), m_(p.mesh), o_(o), probe_budget_(probe_budget), mem_(memory) {
   for (const NodeConstraint& c : p.nodes)
     if (c.elements.size() > 16) throw Error("node constraint at " + vert_name(c.centre) + " has more than 16 elements");
   var_of_.assign(m_.num_half_faces(), -1);
@@ -198,10 +198,10 @@ std::vector<int> Solver::representatives(int v, Mode mode) {
       if (((d >> id) & 1u) && id != smooth) reps.push_back(id);
     return reps;
   }
-  const std::uint32_t gj = s_.charts.gauge_at(j), gi = s_.charts.gauge_at(i);
+  const std::uint32_t gj = s_.charts.gauge_at(fj), gi = s_.charts.gauge_at(fi);
   const bool free_i = gi == kAll, free_j = gj == kAll;
   if (free_i || free_j) {
-    if (mode == Mode::strict && (!growth_ || !(free_i ? s_.charts.anchored(j) : s_.charts.anchored(i)))) return reps;
+    if (mode == Mode::strict && (!growth_ || !s_.charts.anchored(free_i ? fj : fi))) return reps;
     return {std::countr_zero(d)};
   }
   std::uint32_t covered = 0;

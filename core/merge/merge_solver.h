@@ -189,7 +189,6 @@ class Solver {
   // Nogoods and activity, kept across the attempts (nogoods.h): a restart starts where the
   // failed branches pointed and never repeats a learned failure.
   SearchMemory& mem_;
-  std::vector<double>& activity_;
   std::vector<int> active_;   // the variables with activity, most active first (ties by id)
   bool active_stale_ = true;  // activity changed since active_ was sorted
   // A failed constraint bumps its matchings; a conflict bumps its decisions (levels in `why`).
