@@ -16,6 +16,7 @@
 #include "core/merge/from_hex.h"
 #include "core/merge/graph_json.h"
 #include "core/merge/libscof.h"
+#include "core/merge/merge_hint.h"
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/hex_mesh_io.h"
 #include "core/field/field_io.h"
@@ -27,7 +28,7 @@ namespace {
 
 struct Options {
   std::string input, out, libscof_out, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
-  bool from_hex = false, from_field = false, json = false, averaging = false;
+  bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false;
   long max_branches = 200000;
 };
 
@@ -46,8 +47,10 @@ void write_graph(const std::string& path, const hexable::MergeProblem& p, const 
 
 // The answer: precheck failures (before solving), or the matchings, frames and graph check.
 // `read_splits`: splits the graph JSON reader made before the pipeline's own.
+// `same_class`: whether the merged matchings are gauge-equivalent to the source's (--from-hex,
+// --from-field), -1 when there is no source to compare with.
 void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, int read_splits,
-                  const std::vector<std::string>& warnings, double seconds_read) {
+                  const std::vector<std::string>& warnings, double seconds_read, int same_class) {
   using namespace hexable;
   const bool feasible = r.feasible();
   const int splits = read_splits + r.splits;
@@ -73,6 +76,7 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     j["backtracks"] = r.matchings.backtracks;
     j["nogoods"] = r.matchings.nogoods;
     j["levels_skipped"] = r.matchings.levels_skipped;
+    j["hint"] = o.hint_source ? "source" : "none";
     j["constraints_violated"] = r.violations.size();
   }
   j["seconds"] = {{"read", seconds_read},        {"precheck", r.seconds.precheck}, {"splits", r.seconds.splits},
@@ -85,6 +89,7 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     nlohmann::ordered_json mismatches = nlohmann::ordered_json::array();
     for (const GraphMismatch& g : r.graph.mismatches) mismatches.push_back(mismatch_text(r.problem, g));
     j["graph_mismatches"] = mismatches;
+    if (same_class >= 0) j["same_class_as_source"] = same_class == 1;
   } else if (!r.precheck_failed) {
     nlohmann::ordered_json unmet = nlohmann::ordered_json::array();
     for (const Violation& v : r.matchings.unmet)
@@ -116,6 +121,8 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
   if (feasible)
     std::printf("  frames: %.3f s, graph %s (%d mismatches), max alignment error %.2g deg\n", r.seconds.frames,
                 r.graph.matches ? "matches" : "DIFFERS", r.graph.num_mismatches, r.graph.max_alignment_deg);
+  if (feasible && same_class >= 0)
+    std::printf("  matchings %s the source's up to gauge\n", same_class ? "equal" : "differ from");
 }
 
 void run(const Options& o) {
@@ -129,10 +136,14 @@ void run(const Options& o) {
   };
   if (!o.graph_out.empty() && !o.from_hex && !o.from_field)
     throw Error("--write-graph needs --from-hex or --from-field (the graph of a hex mesh or of a field)");
+  if (o.hint_source && !o.from_hex && !o.from_field)
+    throw Error("--hint-source needs --from-hex or --from-field (the source whose matchings order the search)");
+  std::vector<Oct> source;  // the source's matchings in the coordinates of 5.1.2 (merge_hint.h)
   if (o.from_hex) {
     hex = read_hex_mesh(o.input);
-    const HexMergeInput in = merge_problem_from_hex(hex.mesh);
+    HexMergeInput in = merge_problem_from_hex(hex.mesh);
     p = in.problem;
+    source = std::move(in.reference);
     if (!o.graph_out.empty()) write_graph(o.graph_out, p, hex_graph_nodes(hex.mesh, VertexTypeTable::load(o.types)), o.input);
   } else if (o.from_field) {
     // As --from-hex: constraints read off the field's own matchings (exact); --write-graph writes
@@ -151,6 +162,7 @@ void run(const Options& o) {
     FieldMergeInput in = merge_problem_from_field(file.mesh, field, o.input);
     p = std::move(in.problem);
     read_splits = in.splits;
+    source = std::move(in.reference);
   } else if (ends_with(".ovm")) {
     p = read_libscof(o.input);
   } else if (ends_with(".json")) {
@@ -165,10 +177,14 @@ void run(const Options& o) {
   if (!o.libscof_out.empty()) cli::write_output(o.libscof_out, write_libscof(p), {o.input});
   MergeOptions mo;
   mo.max_branches = o.max_branches;
+  if (o.hint_source) mo.hint = &source;
   if (p.mesh.num_tets() > 200000) mo.progress = [](const std::string& s) { std::fprintf(stderr, "hexable: %s\n", s.c_str()); };
   const VertexTypeTable table = VertexTypeTable::load(o.types);
   const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen, &table);
-  print_report(o, r, p.mesh.num_tets(), read_splits, hex.warnings, seconds_read);
+  int same_class = -1;
+  if (r.feasible() && !source.empty() && static_cast<int>(source.size()) == r.problem.mesh.num_half_faces())
+    same_class = gauge_equivalent(r.problem, r.field.matching, source) ? 1 : 0;
+  print_report(o, r, p.mesh.num_tets(), read_splits, hex.warnings, seconds_read, same_class);
   if (!o.out.empty() && r.feasible())
     cli::write_output(o.out, write_field_vtk(r.problem.mesh, r.field), {o.input});
 }
@@ -191,6 +207,9 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
   sub.add_flag("--averaging", o->averaging, "Frames by Algorithm 5 (iterative averaging) instead of eigen relaxation");
   sub.add_option("--types", o->types,
                  "Folder with the vertex type tables (interior.json, boundary.json): graph JSON input, --write-graph, precheck");
+  sub.add_flag("--hint-source", o->hint_source,
+               "With --from-hex or --from-field: at branch points try first the candidate that agrees with the source's "
+               "own matchings up to gauge (order only; the answer is checked as always; docs/merging.md, \"Hints\")");
   sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points")
       ->check(CLI::Range(1L, 1000000000L));
   sub.callback([o] { run(*o); });

@@ -1,5 +1,6 @@
 #include "core/merge/chart_merging.h"
 
+#include "core/merge/merge_hint.h"
 #include "core/merge/merge_solver.h"
 #include "core/util/random.h"
 
@@ -27,11 +28,14 @@ constexpr int kProbeBudget = 64;
 // freedom (graph JSON inputs with underived node relations: 107 plain branches, > 1000 probed).
 struct Attempt {
   int probe_budget;
-  long max_branches;  // 0: the caller's limit
+  long max_backtracks;  // 0: none (the last attempt, within the caller's limit on branch points)
 };
 // Caps grow by about 5x per attempt, alternating the two orders, so an input that one order solves
-// in b branches costs O(b) in all (fields' graphs, issue 16: 23 probed branches after a failed
-// plain attempt of 2000 before).
+// with f failed branches costs O(f) in all (fields' graphs, issue 16: 23 probed branches after a
+// failed plain attempt before). The caps count failed branches (backtracks), not branch points: an
+// attempt that keeps choosing well is never restarted, however many patches it has to choose
+// (s16u with its source as hint: 72 branches and no backtrack, where caps on branch points
+// restarted it twice and it took 190).
 constexpr Attempt kAttempts[] = {{kProbeBudget, 16}, {0, 100}, {kProbeBudget, 400}, {0, 2000}, {kProbeBudget, 0}};
 
 bool Solver::drain(Mode mode) {
@@ -166,6 +170,46 @@ std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
   return out;
 }
 
+// Moves to the front the candidate that gives the same solutions up to the gauge of the two
+// charts as `target` (in one chart: equals it); true if there is one.
+bool Solver::prefer(int v, Oct target, std::vector<int>& reps) const {
+  const int h = var_h_[v];
+  const ChartForest::Found fi = s_.charts.find(h / 4), fj = s_.charts.find(m_.opposite[h] / 4);
+  const std::uint32_t ci = s_.charts.gauge_at(fi), cj = s_.charts.gauge_at(fj);
+  for (std::size_t k = 0; k < reps.size(); ++k) {
+    const Oct r = Oct::from_id(reps[k]);
+    bool hit = r == target;
+    for (int a = 0; fi.root != fj.root && a < Oct::order && !hit; ++a)
+      if ((cj >> a) & 1u)
+        for (int b = 0; b < Oct::order && !hit; ++b)
+          hit = ((ci >> b) & 1u) && Oct::from_id(a) * r * Oct::from_id(b) == target;
+    if (hit) {
+      std::rotate(reps.begin(), reps.begin() + static_cast<long>(k), reps.begin() + static_cast<long>(k) + 1);
+      return true;
+    }
+  }
+  return false;
+}
+
+// The candidate that keeps both charts gauge-equivalent to the hint first (merge_hint.h): the
+// hint's matching across the face, in the charts' gauges. Where a chart disagrees with the hint
+// already, its best-fitting gauge is used.
+void Solver::order_by_hint(int v, std::vector<int>& reps) const {
+  const int h = var_h_[v], i = h / 4, j = m_.opposite[h] / 4;
+  const auto given = [this](int g) { return known(g) ? mat(g).id() : -1; };
+  // One relation per chart (r.tets[0] is the start): inside one chart both gauges come from it.
+  const GaugeRelation ri = relate_up_to_gauge(p_, i, given, *o_.hint);
+  const Oct gi = ri.gauge[0];
+  Oct gj;
+  if (s_.charts.find(i).root == s_.charts.find(j).root) {
+    for (std::size_t k = 0; k < ri.tets.size(); ++k)
+      if (ri.tets[k] == j) gj = ri.gauge[k];
+  } else {
+    gj = relate_up_to_gauge(p_, j, given, *o_.hint).gauge[0];
+  }
+  prefer(v, gj * (*o_.hint)[h] * gi.inverse(), reps);
+}
+
 // The decisions of levels 1..h in `why` as a nogood (levels beyond DecisionLevels::kCap are not
 // told apart: no nogood then).
 void Solver::learn(const DecisionLevels& why, int h) {
@@ -297,10 +341,15 @@ MergeResult Solver::run() {
         break;
       }
       if (o_.progress && branches_ % 100 == 0) o_.progress("matchings: " + std::to_string(branches_) + " branch points");
+      if (o_.hint) order_by_hint(best, best_reps);
       std::vector<int> rest(best_reps.rbegin(), best_reps.rend() - 1);
       stack_.push_back({s_.mark(), best, std::move(rest), best_dropped});
       assign(best, best_reps[0], DecisionLevels::of(depth()));
       continue;
+    }
+    if (max_backtracks_ > 0 && backtracks_ >= max_backtracks_) {
+      res.status = MergeStatus::search_limit;
+      break;
     }
     if (!backtrack()) {
       res.status = MergeStatus::infeasible;
@@ -325,19 +374,21 @@ MergeResult Solver::run() {
 
 
 MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& options) {
+  if (options.hint && static_cast<int>(options.hint->size()) != p.mesh.num_half_faces())
+    throw Error("merge hint: " + std::to_string(options.hint->size()) + " matchings for " +
+                std::to_string(p.mesh.num_half_faces()) + " half-faces of the problem's mesh");
   MergeResult res;
   long branches = 0, backtracks = 0, skipped = 0;
   SearchMemory memory;
   for (const merge_solver::Attempt& a : merge_solver::kAttempts) {
     MergeOptions o = options;
-    const bool last = a.max_branches == 0 || a.max_branches >= options.max_branches;
-    if (!last) o.max_branches = a.max_branches;
-    merge_solver::Solver s(p, o, a.probe_budget, memory);
+    o.max_branches = options.max_branches - branches;  // the caller's limit holds for the sum
+    merge_solver::Solver s(p, o, a.probe_budget, a.max_backtracks, memory);
     res = s.run();
     branches += res.branches;
     backtracks += res.backtracks;
     skipped += res.levels_skipped;
-    if (res.status != MergeStatus::search_limit || last) break;
+    if (res.status != MergeStatus::search_limit || a.max_backtracks == 0 || branches >= options.max_branches) break;
   }
   res.branches = branches;
   res.backtracks = backtracks;

@@ -18,15 +18,17 @@
 //    surviving candidates is branched on, with chronological backtracking; the search is
 //    therefore exhaustive and a solution is found whenever one exists. Where it branches,
 //    eqs. 5.6-5.9 may admit gauge-inequivalent solutions (the underdetermined inputs of 5.1.3).
-//    The search runs as capped attempts alternating probing and plain branching (caps 16, 100,
-//    400, 2000, then probing with the caller's limit): probing suits complete node constraints,
+//    The search runs as capped attempts alternating probing and plain branching (caps of 16,
+//    100, 400, 2000 failed branches, then probing with no cap; the caller's max_branches bounds
+//    the branch points of all attempts together): probing suits complete node constraints,
 //    plain branching weaker ones (graph JSON nodes with relations left underived); each attempt
 //    is exhaustive, so restarting keeps completeness. Boundary vertex cycles (boundary_cycles.h)
 //    are derived constraints that zipper the boundary charts (Algorithm 3). Learning from failed
 //    branches (docs/merging.md, "The search"): every restriction records the decisions it follows
 //    from (decision_levels.h), a conflict jumps back to the deepest of them (conflict-directed
 //    backjumping) and is learned as a nogood kept across attempts (nogoods.h); conflicts bump an
-//    activity that orders branching. `branches` sums the attempts.
+//    activity that orders branching. `branches` sums the attempts. A hint (merge_hint.h) only
+//    reorders the candidates of a branch point.
 // Every returned solution passes check_matchings().
 #pragma once
 #include <cstdint>
@@ -46,6 +48,8 @@ struct MergeOptions {
   // Permutes the candidate order within each phase (order independence property); 0 keeps it.
   std::uint64_t shuffle_seed = 0;
   std::function<void(const std::string&)> progress;  // long runs report here
+  // Matchings to try first, up to gauge (merge_hint.h); one per half-face of the problem's mesh.
+  const std::vector<Oct>* hint = nullptr;
 };
 
 struct MergeResult {

@@ -2,8 +2,9 @@
 
 namespace hexable::merge_solver {
 
-Solver::Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, SearchMemory& memory)
-    : p_(p), m_(p.mesh), o_(o), probe_budget_(probe_budget), mem_(memory) {
+Solver::Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, long max_backtracks,
+               SearchMemory& memory)
+    : p_(p), m_(p.mesh), o_(o), probe_budget_(probe_budget), max_backtracks_(max_backtracks), mem_(memory) {
   for (const NodeConstraint& c : p.nodes)
     if (c.elements.size() > 16) throw Error("node constraint at " + vert_name(c.centre) + " has more than 16 elements");
   var_of_.assign(m_.num_half_faces(), -1);

@@ -78,7 +78,7 @@ struct State {
 
 class Solver {
  public:
-  Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, SearchMemory& memory);
+  Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, long max_backtracks, SearchMemory& memory);
 
   MergeResult run();
 
@@ -180,12 +180,15 @@ class Solver {
     return true;
   }
   std::vector<int> survivors(int v, const std::vector<int>& reps);
+  void order_by_hint(int v, std::vector<int>& reps) const;
+  bool prefer(int v, Oct target, std::vector<int>& reps) const;
   Violation describe(int c) const;
 
   const MergeProblem& p_;
   const TetMesh& m_;
   MergeOptions o_;
   int probe_budget_;
+  long max_backtracks_;  // an attempt ends after this many failed branches (0: never)
   // Nogoods and activity, kept across the attempts (nogoods.h): a restart starts where the
   // failed branches pointed and never repeats a learned failure.
   SearchMemory& mem_;

@@ -5,6 +5,7 @@
 
 #include "core/cgal/random_hex_mesh.h"
 #include "core/merge/chart_merging.h"
+#include "core/merge/merge_hint.h"
 #include "core/merge/from_hex.h"
 #include "core/merge/frames.h"
 #include "core/merge/verify_graph.h"
@@ -12,6 +13,7 @@
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/util/error.h"
+#include "tests/support/random_merge_input.h"
 
 namespace hexable {
 namespace {
@@ -101,38 +103,6 @@ TEST(MergeFrames, Eigen_frames_reproduce_the_hex_graph) {
 namespace hexable {
 namespace {
 
-// True if some gauge g (g_t fixing the aligned axes of t) maps matchings a to b:
-// b_h = g_j a_h g_i^-1 on every interior half-face (one mesh component).
-bool gauge_equivalent(const MergeProblem& p, const std::vector<Oct>& a, const std::vector<Oct>& b) {
-  const TetMesh& m = p.mesh;
-  for (int id = 0; id < Oct::order; ++id) {
-    std::vector<int> g(m.num_tets(), -1);
-    g[0] = id;
-    std::vector<int> queue{0};
-    for (std::size_t k = 0; k < queue.size(); ++k) {
-      const int t = queue[k];
-      for (int i = 0; i < 4; ++i) {
-        const int h = 4 * t + i, o = m.opposite[h];
-        if (o < 0 || g[o / 4] >= 0) continue;
-        g[o / 4] = (b[h] * Oct::from_id(g[t]) * a[h].inverse()).id();
-        queue.push_back(o / 4);
-      }
-    }
-    bool ok = true;
-    for (int h = 0; ok && h < m.num_half_faces(); ++h) {
-      const int o = m.opposite[h];
-      if (o >= 0) ok = b[h] == Oct::from_id(g[o / 4]) * a[h] * Oct::from_id(g[h / 4]).inverse();
-    }
-    for (int t = 0; ok && t < m.num_tets(); ++t) {
-      const Oct x = Oct::from_id(g[t]);
-      if (p.tet_edge[t] >= 0) ok = x.apply(kEdgeAxis) == kEdgeAxis;
-      if (ok && p.tet_boundary[t] >= 0) ok = x.apply(kNormalAxis) == kNormalAxis;
-    }
-    if (ok) return true;
-  }
-  return false;
-}
-
 TEST(ChartMerging, Result_is_independent_of_the_candidate_order_up_to_gauge) {
   for (int valence : {3, 5, 6}) {
     const HexMergeInput in = merge_problem_from_hex(edge_fan(valence, 2));
@@ -181,20 +151,6 @@ TEST(ChartMerging, Inconsistent_corner_sector_is_infeasible_and_located) {
 namespace hexable {
 namespace {
 
-// Small seeded random hex meshes: a grid of at most 2^3 cells or the tet split of 5 Delaunay
-// points, pillowed 0-1 times (the recipes of random_hex_mesh.h); nullopt if the split rejects its geometry.
-std::optional<HexMergeInput> random_hex_input(std::uint64_t seed) {
-  Rng rng(seed);
-  const bool grid = rng.below(2) == 0;
-  HexMesh mesh = grid ? random_grid(rng, 2) : random_tet_split(rng, 5);
-  if (rng.below(2) == 0) mesh = random_pillow(mesh, rng, grid ? 3 : 1);
-  try {
-    return merge_problem_from_hex(mesh);
-  } catch (const Error&) {
-    return std::nullopt;
-  }
-}
-
 // The property: every matching set returned satisfies (5.6)-(5.9), and is independent of
 // the order in which equal-priority candidates are processed, up to gauge. Up to gauge holds
 // where the search decides every matching without branching (it then also equals the hex
@@ -204,7 +160,7 @@ std::optional<HexMergeInput> random_hex_input(std::uint64_t seed) {
 RC_GTEST_PROP(ChartMerging, Random_hex_matchings_are_checked_and_order_independent_up_to_gauge, ()) {
   const auto mesh_seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
   const auto shuffle = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
-  const std::optional<HexMergeInput> in = random_hex_input(mesh_seed);
+  const std::optional<HexMergeInput> in = test::random_hex_merge_input(mesh_seed);
   RC_PRE(in.has_value());
   const MergeResult base = determine_matchings(in->problem);
   RC_ASSERT(base.status == MergeStatus::feasible);

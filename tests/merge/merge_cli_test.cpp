@@ -61,6 +61,7 @@ TEST(MergeCli, From_field_graph_merges_back_by_both_formats_to_a_locally_meshabl
   const auto ja = nlohmann::json::parse(a.out);
   EXPECT_TRUE(ja["feasible"].get<bool>()) << a.out;
   EXPECT_TRUE(ja["graph_matches"].get<bool>()) << a.out;
+  EXPECT_TRUE(ja["same_class_as_source"].get<bool>()) << a.out;
   EXPECT_GE(ja["singular_edges"].get<int>(), 41);  // split singular edges count twice
   for (const std::string& file : {graph, scof}) {
     std::remove(out.c_str());
@@ -97,6 +98,31 @@ TEST(MergeCli, From_field_rejects_what_is_no_graph_to_merge) {
   const CliRun c = run("merge " + std::string(HEXABLE_DATA_DIR) + "/libscof/kuhn_cube.ovm --write-graph " + temp("g.json"));
   EXPECT_NE(c.status, 0);
   EXPECT_NE(c.text().find("--from-field"), std::string::npos) << c.text();
+  const CliRun d = run("merge " + std::string(HEXABLE_DATA_DIR) + "/libscof/kuhn_cube.ovm --hint-source");
+  EXPECT_NE(d.status, 0);
+  EXPECT_NE(d.text().find("--from-hex or --from-field"), std::string::npos) << d.text();
+}
+
+// --hint-source orders the search by the source's own matchings: the report says so, the frames'
+// graph is the prescribed one, and the written field reads back without compound edges.
+TEST(MergeCli, Hint_source_merges_and_reports_the_hint) {
+  const std::string input = std::string(HEXABLE_DATA_DIR) + "/fields/s02c_prism_repaired.vtk";
+  const std::string out = temp("s02c_hinted.vtk");
+  std::remove(out.c_str());
+  const CliRun a = run("merge " + input + " --from-field --hint-source --json -o " + out);
+  ASSERT_EQ(a.status, 0) << a.text();
+  const auto ja = nlohmann::json::parse(a.out);
+  EXPECT_EQ(ja["hint"], "source");
+  EXPECT_TRUE(ja["feasible"].get<bool>());
+  EXPECT_EQ(ja["backtracks"].get<int>(), 0);
+  EXPECT_TRUE(ja["graph_matches"].get<bool>()) << a.out;
+  EXPECT_TRUE(ja["same_class_as_source"].get<bool>()) << a.out;
+  const CliRun f = run("field " + out + " --json");
+  ASSERT_EQ(f.status, 0) << f.text();
+  EXPECT_EQ(nlohmann::json::parse(f.out)["compound_edges"].get<int>(), 0) << f.out;
+  const CliRun plain = run("merge " + input + " --from-field --json");
+  ASSERT_EQ(plain.status, 0) << plain.text();
+  EXPECT_EQ(nlohmann::json::parse(plain.out)["hint"], "none");
 }
 
 TEST(MergeCli, Bad_inputs_are_errors) {

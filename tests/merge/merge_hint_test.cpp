@@ -1,0 +1,109 @@
+// The search's hint (core/merge/merge_hint.h): matchings related up to gauge, and a search that
+// takes a solution as its hint returns that solution up to gauge. The second test checks the
+// search's "without loss of generality" steps: were a gauge choice (free charts, decidable
+// patches, representatives of double cosets) to exclude the hint's solution, no candidate at a
+// later branch would agree with the hint and the result would differ from it.
+#include "core/merge/merge_hint.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "core/field/field_io.h"
+#include "core/merge/chart_forest.h"
+#include "core/merge/chart_merging.h"
+#include "core/merge/from_field.h"
+#include "core/merge/from_hex.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/util/error.h"
+#include "core/util/random.h"
+#include "tests/support/random_merge_input.h"
+
+namespace hexable {
+namespace {
+
+// A random gauge in each tetrahedron's alignment stabilizer (5.1.2) applied to matchings.
+std::vector<Oct> regauge(const MergeProblem& p, const std::vector<Oct>& a, Rng& rng) {
+  const TetMesh& m = p.mesh;
+  std::vector<Oct> g(m.num_tets());
+  for (int t = 0; t < m.num_tets(); ++t) {
+    std::uint8_t dirs = 0;
+    if (p.tet_edge[t] >= 0) dirs |= 1u << static_cast<int>(kEdgeAxis);
+    if (p.tet_boundary[t] >= 0) dirs |= 1u << static_cast<int>(kNormalAxis);
+    std::vector<int> ids;
+    for (int id = 0; id < Oct::order; ++id)
+      if ((stabilizer_of_dirs(dirs) >> id) & 1u) ids.push_back(id);
+    g[t] = Oct::from_id(ids[rng.below(ids.size())]);
+  }
+  std::vector<Oct> b = a;
+  for (int h = 0; h < m.num_half_faces(); ++h)
+    if (m.opposite[h] >= 0) b[h] = g[m.opposite[h] / 4] * a[h] * g[h / 4].inverse();
+  return b;
+}
+
+TEST(MergeHint, Gauge_equivalence_holds_under_regauging_and_sees_one_changed_matching) {
+  const HexMergeInput in = merge_problem_from_hex(hex_edge_fan(5, 2));
+  const MergeProblem& p = in.problem;
+  const TetMesh& m = p.mesh;
+  Rng rng(11);
+  const std::vector<Oct> b = regauge(p, in.reference, rng);
+  EXPECT_NE(b, in.reference);
+  EXPECT_TRUE(gauge_equivalent(p, in.reference, b));
+  EXPECT_TRUE(gauge_equivalent(p, b, in.reference));
+  // Changing one interior face changes the holonomy of its interior edges' fans (gauge invariant
+  // up to conjugation), so no gauge relates the result to the reference.
+  int changed = 0;
+  for (int h = 0; h < m.num_half_faces() && changed < 40; h += 7) {
+    if (m.opposite[h] < 0 || (face_allowed(p, h) & oct_bit(Oct::rot(0, 1) * b[h])) == 0) continue;
+    std::vector<Oct> c = b;
+    c[h] = Oct::rot(0, 1) * b[h];
+    c[m.opposite[h]] = c[h].inverse();
+    EXPECT_FALSE(gauge_equivalent(p, in.reference, c)) << half_face_name(h);
+    const auto given = [&](int x) { return c[x].id(); };
+    EXPECT_GT(relate_up_to_gauge(p, h / 4, given, in.reference).disagreements, 0) << half_face_name(h);
+    ++changed;
+  }
+  EXPECT_GE(changed, 20);
+}
+
+// Seeds 1..40 of the random hex inputs and a repaired HexMe field; floors on the inputs merged
+// and on those where the search branches (where the hint has something to decide).
+TEST(MergeHint, Search_hinted_by_a_solution_returns_it_up_to_gauge) {
+  std::vector<FieldMergeInput> fields;
+  const FieldFile file = read_field(std::string(HEXABLE_DATA_DIR) + "/fields/s02c_prism_repaired.vtk");
+  fields.push_back(merge_problem_from_field(file.mesh, file.field("s02c"), "s02c"));
+  int inputs = 0, branched = 0, differs_unhinted = 0;
+  const auto check = [&](const MergeProblem& p, const std::vector<Oct>& reference, const std::string& name) {
+    MergeOptions o;
+    o.hint = &reference;
+    const MergeResult r = determine_matchings(p, o);
+    ASSERT_EQ(r.status, MergeStatus::feasible) << name;
+    EXPECT_TRUE(check_matchings(p, r.matching).empty()) << name;
+    EXPECT_TRUE(gauge_equivalent(p, r.matching, reference)) << name;
+    EXPECT_EQ(r.backtracks, 0) << name;  // the hinted candidate never fails: it extends to the hint
+    const MergeResult plain = determine_matchings(p);
+    ASSERT_EQ(plain.status, MergeStatus::feasible) << name;
+    ++inputs;
+    branched += plain.branches > 0;
+    differs_unhinted += !gauge_equivalent(p, plain.matching, reference);
+  };
+  for (const FieldMergeInput& f : fields) check(f.problem, f.reference, "s02c");
+  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+    if (const auto in = test::random_hex_merge_input(seed)) check(in->problem, in->reference, "seed " + std::to_string(seed));
+  std::printf("hinted merges: %d inputs; without the hint %d branch and %d end gauge-inequivalent to the source\n", inputs,
+              branched, differs_unhinted);
+  EXPECT_GE(inputs, 30);
+  EXPECT_GE(branched, 5);
+  EXPECT_GE(differs_unhinted, 3);  // where the hint decides what the search alone would not
+}
+
+TEST(MergeHint, A_hint_of_the_wrong_size_is_an_error) {
+  const HexMergeInput in = merge_problem_from_hex(hex_edge_fan(3, 1));
+  const std::vector<Oct> wrong(7);
+  MergeOptions o;
+  o.hint = &wrong;
+  EXPECT_THROW(determine_matchings(in.problem, o), Error);
+}
+
+}  // namespace
+}  // namespace hexable
