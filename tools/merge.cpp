@@ -29,6 +29,7 @@ namespace {
 struct Options {
   std::string input, out, libscof_out, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
   bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false;
+  bool no_geometric_order = false;
   long max_branches = 200000;
 };
 
@@ -76,7 +77,7 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     j["backtracks"] = r.matchings.backtracks;
     j["nogoods"] = r.matchings.nogoods;
     j["levels_skipped"] = r.matchings.levels_skipped;
-    j["hint"] = o.hint_source ? "source" : "none";
+    j["hint"] = o.hint_source ? "source" : r.matchings.geometric_hint ? "geometric" : "none";
     j["constraints_violated"] = r.violations.size();
   }
   j["seconds"] = {{"read", seconds_read},        {"precheck", r.seconds.precheck}, {"splits", r.seconds.splits},
@@ -178,6 +179,7 @@ void run(const Options& o) {
   MergeOptions mo;
   mo.max_branches = o.max_branches;
   if (o.hint_source) mo.hint = &source;
+  mo.geometric_order = !o.no_geometric_order;
   if (p.mesh.num_tets() > 200000) mo.progress = [](const std::string& s) { std::fprintf(stderr, "hexable: %s\n", s.c_str()); };
   const VertexTypeTable table = VertexTypeTable::load(o.types);
   const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen, &table);
@@ -210,6 +212,9 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
   sub.add_flag("--hint-source", o->hint_source,
                "With --from-hex or --from-field: at branch points try first the candidate that agrees with the source's "
                "own matchings up to gauge (order only; the answer is checked as always; docs/merging.md, \"Hints\")");
+  sub.add_flag("--no-geometric-order", o->no_geometric_order,
+               "Do not order the candidates at boundary fans by the smooth field of the boundary (docs/merging.md, "
+               "\"Hints\")");
   sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points")
       ->check(CLI::Range(1L, 1000000000L));
   sub.callback([o] { run(*o); });

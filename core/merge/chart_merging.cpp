@@ -1,5 +1,6 @@
 #include "core/merge/chart_merging.h"
 
+#include "core/merge/geometric_hint.h"
 #include "core/merge/merge_hint.h"
 #include "core/merge/merge_solver.h"
 #include "core/util/random.h"
@@ -194,20 +195,18 @@ bool Solver::prefer(int v, Oct target, std::vector<int>& reps) const {
 // The candidate that keeps both charts gauge-equivalent to the hint first (merge_hint.h): the
 // hint's matching across the face, in the charts' gauges. Where a chart disagrees with the hint
 // already, its best-fitting gauge is used.
-void Solver::order_by_hint(int v, std::vector<int>& reps) const {
+void Solver::order_by_hint(int v, std::vector<int>& reps, const std::vector<Oct>& hint) const {
   const int h = var_h_[v], i = h / 4, j = m_.opposite[h] / 4;
   const auto given = [this](int g) { return known(g) ? mat(g).id() : -1; };
   // One relation per chart (r.tets[0] is the start): inside one chart both gauges come from it.
-  const GaugeRelation ri = relate_up_to_gauge(p_, i, given, *o_.hint);
+  const GaugeRelation ri = relate_up_to_gauge(p_, i, given, hint);
   const Oct gi = ri.gauge[0];
-  Oct gj;
-  if (s_.charts.find(i).root == s_.charts.find(j).root) {
-    for (std::size_t k = 0; k < ri.tets.size(); ++k)
-      if (ri.tets[k] == j) gj = ri.gauge[k];
-  } else {
-    gj = relate_up_to_gauge(p_, j, given, *o_.hint).gauge[0];
-  }
-  prefer(v, gj * (*o_.hint)[h] * gi.inverse(), reps);
+  int at = -1;
+  if (s_.charts.find(i).root == s_.charts.find(j).root)
+    for (std::size_t k = 0; k < ri.tets.size() && at < 0; ++k)
+      if (ri.tets[k] == j) at = static_cast<int>(k);
+  const Oct gj = at >= 0 ? ri.gauge[at] : relate_up_to_gauge(p_, j, given, hint).gauge[0];
+  prefer(v, gj * hint[h] * gi.inverse(), reps);
 }
 
 // The decisions of levels 1..h in `why` as a nogood (levels beyond DecisionLevels::kCap are not
@@ -341,7 +340,15 @@ MergeResult Solver::run() {
         break;
       }
       if (o_.progress && branches_ % 100 == 0) o_.progress("matchings: " + std::to_string(branches_) + " branch points");
-      if (o_.hint) order_by_hint(best, best_reps);
+      if (o_.hint) {
+        order_by_hint(best, best_reps, *o_.hint);
+      } else if (o_.geometric_order && on_boundary_fan(m_, var_h_[best])) {
+        if (!mem_.geometric_built) {
+          mem_.geometric = geometric_hint(p_);
+          mem_.geometric_built = true;
+        }
+        if (!mem_.geometric.empty()) order_by_hint(best, best_reps, mem_.geometric);
+      }
       std::vector<int> rest(best_reps.rbegin(), best_reps.rend() - 1);
       stack_.push_back({s_.mark(), best, std::move(rest), best_dropped});
       assign(best, best_reps[0], DecisionLevels::of(depth()));
@@ -394,6 +401,7 @@ MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& optio
   res.backtracks = backtracks;
   res.levels_skipped = skipped;
   res.nogoods = static_cast<long>(memory.nogoods.size());
+  res.geometric_hint = !memory.geometric.empty();
   return res;
 }
 

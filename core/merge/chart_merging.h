@@ -50,6 +50,9 @@ struct MergeOptions {
   std::function<void(const std::string&)> progress;  // long runs report here
   // Matchings to try first, up to gauge (merge_hint.h); one per half-face of the problem's mesh.
   const std::vector<Oct>* hint = nullptr;
+  // Without a hint: order the candidates of faces on boundary fans by geometric_hint() (built at
+  // the first branch point, geometric_hint.h).
+  bool geometric_order = true;
 };
 
 struct MergeResult {
@@ -61,6 +64,7 @@ struct MergeResult {
   long levels_skipped = 0;         // branch levels jumped over by backjumping (decision_levels.h)
   long forced = 0, chosen = 0;     // matchings fixed by propagation / by gauge choice
   long decided = 0;                // decidable patches: one candidate survived propagation
+  bool geometric_hint = false;     // the geometric hint was built and ordered some branch point
   std::vector<Violation> unmet;    // when infeasible: the constraints that failed, located
 };
 

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/group/octahedral.h"
+
 namespace hexable {
 
 struct Nogood {
@@ -23,6 +25,10 @@ struct SearchMemory {
   std::vector<std::vector<int>> of_var;  // per variable: the nogoods it occurs in
   std::vector<double> activity;          // per variable
   double bump = 1;
+  // Not learned but kept across the attempts alike: the geometric hint (geometric_hint.h), built
+  // at the first branch point of any attempt; empty if it could not be built.
+  std::vector<Oct> geometric;
+  bool geometric_built = false;
 
   void resize(int num_vars) {
     if (static_cast<int>(of_var.size()) != num_vars) {

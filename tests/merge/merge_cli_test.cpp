@@ -120,7 +120,7 @@ TEST(MergeCli, Hint_source_merges_and_reports_the_hint) {
   const CliRun f = run("field " + out + " --json");
   ASSERT_EQ(f.status, 0) << f.text();
   EXPECT_EQ(nlohmann::json::parse(f.out)["compound_edges"].get<int>(), 0) << f.out;
-  const CliRun plain = run("merge " + input + " --from-field --json");
+  const CliRun plain = run("merge " + input + " --from-field --json --no-geometric-order");
   ASSERT_EQ(plain.status, 0) << plain.text();
   EXPECT_EQ(nlohmann::json::parse(plain.out)["hint"], "none");
 }

@@ -1,8 +1,9 @@
-// The search's hint (core/merge/merge_hint.h): matchings related up to gauge, and a search that
-// takes a solution as its hint returns that solution up to gauge. The second test checks the
+// The search's hints (core/merge/merge_hint.h, geometric_hint.h): matchings related up to gauge;
+// a search that takes a solution as its hint returns that solution up to gauge (this checks the
 // search's "without loss of generality" steps: were a gauge choice (free charts, decidable
 // patches, representatives of double cosets) to exclude the hint's solution, no candidate at a
-// later branch would agree with the hint and the result would differ from it.
+// later branch would agree with the hint and the result would differ from it); the geometric
+// hint on a box.
 #include "core/merge/merge_hint.h"
 
 #include <gtest/gtest.h>
@@ -14,7 +15,9 @@
 #include "core/merge/chart_merging.h"
 #include "core/merge/from_field.h"
 #include "core/merge/from_hex.h"
+#include "core/merge/geometric_hint.h"
 #include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/generate/grid.h"
 #include "core/util/error.h"
 #include "core/util/random.h"
 #include "tests/support/random_merge_input.h"
@@ -72,7 +75,7 @@ TEST(MergeHint, Search_hinted_by_a_solution_returns_it_up_to_gauge) {
   std::vector<FieldMergeInput> fields;
   const FieldFile file = read_field(std::string(HEXABLE_DATA_DIR) + "/fields/s02c_prism_repaired.vtk");
   fields.push_back(merge_problem_from_field(file.mesh, file.field("s02c"), "s02c"));
-  int inputs = 0, branched = 0, differs_unhinted = 0;
+  int inputs = 0, branched = 0, differs_unhinted = 0, geometric = 0;
   const auto check = [&](const MergeProblem& p, const std::vector<Oct>& reference, const std::string& name) {
     MergeOptions o;
     o.hint = &reference;
@@ -83,18 +86,23 @@ TEST(MergeHint, Search_hinted_by_a_solution_returns_it_up_to_gauge) {
     EXPECT_EQ(r.backtracks, 0) << name;  // the hinted candidate never fails: it extends to the hint
     const MergeResult plain = determine_matchings(p);
     ASSERT_EQ(plain.status, MergeStatus::feasible) << name;
+    EXPECT_TRUE(check_matchings(p, plain.matching).empty()) << name;  // with the geometric order too
     ++inputs;
     branched += plain.branches > 0;
     differs_unhinted += !gauge_equivalent(p, plain.matching, reference);
+    geometric += plain.geometric_hint;
   };
   for (const FieldMergeInput& f : fields) check(f.problem, f.reference, "s02c");
   for (std::uint64_t seed = 1; seed <= 40; ++seed)
     if (const auto in = test::random_hex_merge_input(seed)) check(in->problem, in->reference, "seed " + std::to_string(seed));
-  std::printf("hinted merges: %d inputs; without the hint %d branch and %d end gauge-inequivalent to the source\n", inputs,
-              branched, differs_unhinted);
+  std::printf(
+      "hinted merges: %d inputs; without the hint %d branch, %d end gauge-inequivalent to the source, %d use the "
+      "geometric order\n",
+      inputs, branched, differs_unhinted, geometric);
   EXPECT_GE(inputs, 30);
   EXPECT_GE(branched, 5);
   EXPECT_GE(differs_unhinted, 3);  // where the hint decides what the search alone would not
+  EXPECT_GE(geometric, 2);  // the geometric order at boundary fans really ordered some of them
 }
 
 TEST(MergeHint, A_hint_of_the_wrong_size_is_an_error) {
@@ -103,6 +111,46 @@ TEST(MergeHint, A_hint_of_the_wrong_size_is_an_error) {
   MergeOptions o;
   o.hint = &wrong;
   EXPECT_THROW(determine_matchings(in.problem, o), Error);
+}
+
+}  // namespace
+}  // namespace hexable
+
+namespace hexable {
+namespace {
+
+// A box: the smooth field aligned to its boundary is the constant field of the hexahedra, so the
+// geometric hint is the hex reference up to gauge (gauges and axes of 5.1.2 taken the same way).
+TEST(GeometricHint, Is_the_reference_up_to_gauge_on_a_grid) {
+  const HexMergeInput in = merge_problem_from_hex(structured_grid(2, 2, 1));
+  const std::vector<Oct> hint = geometric_hint(in.problem);
+  ASSERT_EQ(static_cast<int>(hint.size()), in.problem.mesh.num_half_faces());
+  EXPECT_TRUE(gauge_equivalent(in.problem, hint, in.reference));
+  EXPECT_TRUE(check_matchings(in.problem, hint).empty());
+}
+
+// Every face of a tetrahedron with a boundary face contains a boundary edge; a tetrahedron away
+// from the boundary (no boundary vertex) has none.
+TEST(GeometricHint, Boundary_fans_are_the_faces_with_a_boundary_edge) {
+  const HexMergeInput in = merge_problem_from_hex(structured_grid(3, 3, 3));
+  const TetMesh& m = in.problem.mesh;
+  int boundary_tets = 0, deep_tets = 0;
+  for (int t = 0; t < m.num_tets(); ++t) {
+    bool touches = false;
+    for (int v : m.tets[t]) touches = touches || m.vertex_boundary[v];
+    for (int i = 0; i < 4; ++i) {
+      if (in.problem.tet_boundary[t] >= 0) {
+        EXPECT_TRUE(on_boundary_fan(m, 4 * t + i)) << tet_name(t);
+      }
+      if (!touches) {
+        EXPECT_FALSE(on_boundary_fan(m, 4 * t + i)) << tet_name(t);
+      }
+    }
+    boundary_tets += in.problem.tet_boundary[t] >= 0;
+    deep_tets += !touches;
+  }
+  EXPECT_GT(boundary_tets, 0);
+  EXPECT_GT(deep_tets, 0);
 }
 
 }  // namespace

@@ -127,22 +127,7 @@ AlignmentStats curve_alignment(const TetMesh& m, const std::vector<Quat>& frames
   return s;
 }
 
-AlignedField aligned_field(const TetMesh& input, const AlignedOptions& o) {
-  AlignedField out;
-  auto say = [&](const std::string& s) {
-    if (o.smooth.progress) o.smooth.progress(s);
-  };
-  auto t0 = Clock::now();
-  out.mesh = input;
-  out.splits = split_feature_tets(out.mesh, o.max_split_rounds, &out.unresolved_tets);
-  out.seconds_split = since(t0);
-  say(std::to_string(out.splits) + " edge splits, " + std::to_string(out.mesh.num_tets()) + " tetrahedra");
-  t0 = Clock::now();
-  out.constraints = feature_constraints(out.mesh, o.constraints);
-  out.seconds_constraints = since(t0);
-  const TetMesh& m = out.mesh;
-  const std::vector<Quat> vf = smooth_vertex_frames(m, out.constraints, o.smooth, &out.smooth);
-  t0 = Clock::now();
+std::vector<Quat> tet_frames(const TetMesh& m, const FeatureConstraints& c, const std::vector<Quat>& vf) {
   std::vector<Quat> frames(m.num_tets());
 #pragma omp parallel for schedule(static) if (m.num_tets() > 20000)
   for (int t = 0; t < m.num_tets(); ++t) {
@@ -161,7 +146,7 @@ AlignedField aligned_field(const TetMesh& input, const AlignedOptions& o) {
       continue;
     }
     const Vec3 n = m.half_face_normal(f[0]);
-    const int e = face_crease(m, out.constraints, f[0]);
+    const int e = face_crease(m, c, f[0]);
     if (e < 0) {
       const AxisFrames a = axis_frames(n);
       frames[t] = axis_frame(a, nearest_axis_angle(a, q));
@@ -173,7 +158,26 @@ AlignedField aligned_field(const TetMesh& input, const AlignedOptions& o) {
       frames[t] = matrix_to_quat({{{d[0], b[0], n[0]}, {d[1], b[1], n[1]}, {d[2], b[2], n[2]}}});
     }
   }
-  out.field = field_from_frames(m, std::move(frames));
+  return frames;
+}
+
+AlignedField aligned_field(const TetMesh& input, const AlignedOptions& o) {
+  AlignedField out;
+  auto say = [&](const std::string& s) {
+    if (o.smooth.progress) o.smooth.progress(s);
+  };
+  auto t0 = Clock::now();
+  out.mesh = input;
+  out.splits = split_feature_tets(out.mesh, o.max_split_rounds, &out.unresolved_tets);
+  out.seconds_split = since(t0);
+  say(std::to_string(out.splits) + " edge splits, " + std::to_string(out.mesh.num_tets()) + " tetrahedra");
+  t0 = Clock::now();
+  out.constraints = feature_constraints(out.mesh, o.constraints);
+  out.seconds_constraints = since(t0);
+  const TetMesh& m = out.mesh;
+  const std::vector<Quat> vf = smooth_vertex_frames(m, out.constraints, o.smooth, &out.smooth);
+  t0 = Clock::now();
+  out.field = field_from_frames(m, tet_frames(m, out.constraints, vf));
   out.seconds_cells = since(t0);
   return out;
 }

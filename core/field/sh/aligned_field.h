@@ -39,6 +39,10 @@ struct AlignedField {
 
 AlignedField aligned_field(const TetMesh& input, const AlignedOptions& o = {});
 
+// The per-tetrahedron step of aligned_field(): from vertex frames (smooth_vertex_frames) to one
+// frame per tetrahedron, exact on feature faces and creases as described above.
+std::vector<Quat> tet_frames(const TetMesh& m, const FeatureConstraints& c, const std::vector<Quat>& vertex_frames);
+
 // Splits until no tetrahedron has two feature faces, at most max_rounds rounds; returns the
 // number of edge splits and sets `unresolved` to the tetrahedra left with two or more after the
 // last round (none on every mesh tried, a lone tetrahedron included). Those are snapped to their
