@@ -26,6 +26,17 @@ std::uint32_t conjugate_mask(std::uint32_t mask, Oct g) {
   return out;
 }
 
+std::uint32_t double_coset(std::uint32_t left, Oct r, std::uint32_t right) {
+  std::uint32_t out = 0;
+  for (int a = 0; a < Oct::order; ++a) {
+    if (!((left >> a) & 1u)) continue;
+    const Oct ar = Oct::from_id(a) * r;
+    for (int b = 0; b < Oct::order; ++b)
+      if ((right >> b) & 1u) out |= oct_bit(ar * Oct::from_id(b));
+  }
+  return out;
+}
+
 std::uint32_t stabilizer_of_dirs(std::uint8_t dirs) {
   static const auto table = [] {
     std::vector<std::uint32_t> t(64, 0);
@@ -62,11 +73,8 @@ ChartForest::ChartForest(const MergeProblem& p) {
   charts_ = n;
   for (int t = 0; t < n; ++t) {
     parent_[t] = t;
-    if (p.tet_edge[t] >= 0) dirs_[t] |= dir_bit(kEdgeAxis);
-    if (p.tet_boundary[t] >= 0) {
-      dirs_[t] |= dir_bit(kNormalAxis);
-      anchored_[t] = 1;
-    }
+    dirs_[t] = aligned_dirs(p, t);
+    anchored_[t] = p.tet_boundary[t] >= 0;
   }
 }
 

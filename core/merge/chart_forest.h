@@ -58,6 +58,8 @@ class ChartForest {
 
 // g M g^-1 for every element of a mask.
 std::uint32_t conjugate_mask(std::uint32_t mask, Oct g);
+// The double coset L r R: every a r b with a in mask `left` and b in mask `right`.
+std::uint32_t double_coset(std::uint32_t left, Oct r, std::uint32_t right);
 // Elements fixing every Dir in a 6-bit set.
 std::uint32_t stabilizer_of_dirs(std::uint8_t dirs);
 // Elements commuting with h.

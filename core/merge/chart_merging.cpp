@@ -172,24 +172,18 @@ std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
 }
 
 // Moves to the front the candidate that gives the same solutions up to the gauge of the two
-// charts as `target` (in one chart: equals it); true if there is one.
-bool Solver::prefer(int v, Oct target, std::vector<int>& reps) const {
+// charts as `target`: in its double coset (representatives()), inside one chart equal to it.
+void Solver::prefer(int v, Oct target, std::vector<int>& reps) const {
   const int h = var_h_[v];
   const ChartForest::Found fi = s_.charts.find(h / 4), fj = s_.charts.find(m_.opposite[h] / 4);
   const std::uint32_t ci = s_.charts.gauge_at(fi), cj = s_.charts.gauge_at(fj);
   for (std::size_t k = 0; k < reps.size(); ++k) {
     const Oct r = Oct::from_id(reps[k]);
-    bool hit = r == target;
-    for (int a = 0; fi.root != fj.root && a < Oct::order && !hit; ++a)
-      if ((cj >> a) & 1u)
-        for (int b = 0; b < Oct::order && !hit; ++b)
-          hit = ((ci >> b) & 1u) && Oct::from_id(a) * r * Oct::from_id(b) == target;
-    if (hit) {
+    if (fi.root == fj.root ? r == target : ((double_coset(cj, r, ci) >> target.id()) & 1u)) {
       std::rotate(reps.begin(), reps.begin() + static_cast<long>(k), reps.begin() + static_cast<long>(k) + 1);
-      return true;
+      return;
     }
   }
-  return false;
 }
 
 // The candidate that keeps both charts gauge-equivalent to the hint first (merge_hint.h): the

@@ -8,12 +8,7 @@ namespace hexable {
 
 namespace {
 
-std::uint32_t aligned_stabilizer(const MergeProblem& p, int t) {
-  std::uint8_t dirs = 0;
-  if (p.tet_edge[t] >= 0) dirs |= 1u << static_cast<int>(kEdgeAxis);
-  if (p.tet_boundary[t] >= 0) dirs |= 1u << static_cast<int>(kNormalAxis);
-  return stabilizer_of_dirs(dirs);
-}
+std::uint32_t aligned_stabilizer(const MergeProblem& p, int t) { return stabilizer_of_dirs(aligned_dirs(p, t)); }
 
 }  // namespace
 

@@ -78,6 +78,10 @@ Oct path_transport(const std::vector<Oct>& matching, const std::vector<int>& pat
 // half-face of the current tetrahedron or crosses the boundary.
 int path_end(const TetMesh& m, int tet, const std::vector<int>& path);
 
+// The axes that the coordinates of 5.1.2 fix in the chart of tetrahedron t, a bit per Dir: +u if
+// it has a singular edge, +v if it has a boundary face (assign_alignment() first).
+std::uint8_t aligned_dirs(const MergeProblem& p, int t);
+
 // True if tetrahedron t has vertex v.
 bool tet_has(const TetMesh& m, int t, int v);
 

@@ -209,13 +209,7 @@ std::vector<int> Solver::representatives(int v, Mode mode) {
   for (int id = 0; id < Oct::order; ++id) {
     if (!((d >> id) & 1u) || ((covered >> id) & 1u)) continue;
     reps.push_back(id);
-    const Oct r = Oct::from_id(id);
-    for (int a = 0; a < Oct::order; ++a) {
-      if (!((gj >> a) & 1u)) continue;
-      const Oct ar = Oct::from_id(a) * r;
-      for (int b = 0; b < Oct::order; ++b)
-        if ((gi >> b) & 1u) covered |= oct_bit(ar * Oct::from_id(b));
-    }
+    covered |= double_coset(gj, Oct::from_id(id), gi);
   }
   return reps;
 }

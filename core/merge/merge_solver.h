@@ -181,7 +181,7 @@ class Solver {
   }
   std::vector<int> survivors(int v, const std::vector<int>& reps);
   void order_by_hint(int v, std::vector<int>& reps, const std::vector<Oct>& hint) const;
-  bool prefer(int v, Oct target, std::vector<int>& reps) const;
+  void prefer(int v, Oct target, std::vector<int>& reps) const;
   Violation describe(int c) const;
 
   const MergeProblem& p_;

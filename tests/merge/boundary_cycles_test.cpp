@@ -3,12 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <optional>
 
-#include "core/cgal/random_hex_mesh.h"
 #include "core/merge/from_hex.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
 #include "core/util/error.h"
+#include "tests/support/random_merge_input.h"
 
 namespace hexable {
 namespace {
@@ -61,24 +62,17 @@ TEST(BoundaryCycles, Corners_have_cycles_and_interior_arcs_prevent_them) {
         EXPECT_EQ(pillowed.problem.index4[e], 0) << vert_name(c.vertex) << ", " << edge_name(e);
 }
 
-// Random hex meshes (the recipes of random_hex_mesh.h), seeds 1..40: the floors are on the inputs
-// and cycles really checked.
+// Random hex inputs (tests/support/random_merge_input.h), seeds 1..40: the floors are on the
+// inputs and cycles really checked.
 TEST(BoundaryCycles, Random_hex_references_close_every_cycle) {
   int inputs = 0;
   std::size_t checked = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    Rng rng(seed);
-    HexMesh mesh = rng.below(2) ? random_grid(rng, 2) : random_tet_split(rng, 5);
-    if (rng.below(2) == 0) mesh = random_pillow(mesh, rng, 1);
-    HexMergeInput in;
-    try {
-      in = merge_problem_from_hex(mesh);
-    } catch (const Error&) {
-      continue;
-    }
+    const std::optional<HexMergeInput> in = test::random_hex_merge_input(seed);
+    if (!in) continue;
     ++inputs;
-    for (const BoundaryCycle& c : boundary_vertex_cycles(in.problem)) {
-      EXPECT_EQ(path_transport(in.reference, c.steps), Oct::identity()) << "seed " << seed << ", " << vert_name(c.vertex);
+    for (const BoundaryCycle& c : boundary_vertex_cycles(in->problem)) {
+      EXPECT_EQ(path_transport(in->reference, c.steps), Oct::identity()) << "seed " << seed << ", " << vert_name(c.vertex);
       ++checked;
     }
   }

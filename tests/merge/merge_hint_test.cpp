@@ -30,12 +30,9 @@ std::vector<Oct> regauge(const MergeProblem& p, const std::vector<Oct>& a, Rng& 
   const TetMesh& m = p.mesh;
   std::vector<Oct> g(m.num_tets());
   for (int t = 0; t < m.num_tets(); ++t) {
-    std::uint8_t dirs = 0;
-    if (p.tet_edge[t] >= 0) dirs |= 1u << static_cast<int>(kEdgeAxis);
-    if (p.tet_boundary[t] >= 0) dirs |= 1u << static_cast<int>(kNormalAxis);
     std::vector<int> ids;
     for (int id = 0; id < Oct::order; ++id)
-      if ((stabilizer_of_dirs(dirs) >> id) & 1u) ids.push_back(id);
+      if ((stabilizer_of_dirs(aligned_dirs(p, t)) >> id) & 1u) ids.push_back(id);
     g[t] = Oct::from_id(ids[rng.below(ids.size())]);
   }
   std::vector<Oct> b = a;
