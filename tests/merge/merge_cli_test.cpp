@@ -104,7 +104,8 @@ TEST(MergeCli, From_field_rejects_what_is_no_graph_to_merge) {
 }
 
 // --hint-source orders the search by the source's own matchings: the report says so, the frames'
-// graph is the prescribed one, and the written field reads back without compound edges.
+// graph is the prescribed one, and the written field reads back without compound edges and
+// locally meshable (`hexable check`).
 TEST(MergeCli, Hint_source_merges_and_reports_the_hint) {
   const std::string input = std::string(HEXABLE_DATA_DIR) + "/fields/s02c_prism_repaired.vtk";
   const std::string out = temp("s02c_hinted.vtk");
@@ -120,6 +121,9 @@ TEST(MergeCli, Hint_source_merges_and_reports_the_hint) {
   const CliRun f = run("field " + out + " --json");
   ASSERT_EQ(f.status, 0) << f.text();
   EXPECT_EQ(nlohmann::json::parse(f.out)["compound_edges"].get<int>(), 0) << f.out;
+  const CliRun c = run("check " + out + " --json");  // the written field, read back
+  ASSERT_EQ(c.status, 0) << c.text();
+  EXPECT_TRUE(nlohmann::json::parse(c.out)["locally_meshable"].get<bool>()) << c.out;
   const CliRun plain = run("merge " + input + " --from-field --json --no-geometric-order");
   ASSERT_EQ(plain.status, 0) << plain.text();
   EXPECT_EQ(nlohmann::json::parse(plain.out)["hint"], "none");
