@@ -7,23 +7,41 @@ namespace hexable {
 std::vector<BoundaryCycle> boundary_vertex_cycles(const MergeProblem& p) {
   const TetMesh& m = p.mesh;
   std::vector<BoundaryCycle> out;
-  std::vector<int> edges;
+  std::vector<int> edges, singular;
+  // Vertices with a node constraint putting an edge's axis on the normal's (eqs. 5.7-5.9).
+  std::vector<char> normal_node(m.num_vertices(), 0);
+  for (const NodeConstraint& c : p.nodes)
+    for (const AxisElement& n : c.elements)
+      for (const AxisElement& a : c.elements)
+        if (n.axis == kNormalAxis && a.axis != kNormalAxis && dir_axis(a.target) == dir_axis(n.target))
+          normal_node[c.centre] = 1;
   for (int v = 0; v < m.num_vertices(); ++v) {
     if (!m.vertex_boundary[v]) continue;
     edges.clear();
-    bool regular = true;
-    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1] && regular; ++k)
+    singular.clear();
+    bool singular_boundary = false;
+    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
       for (int e : m.tet_edges[m.vert_tets[k]])
         if (m.edges[e][0] == v || m.edges[e][1] == v) {
-          regular = regular && (m.edge_boundary[e] || p.index4[e] == 0);
           if (m.edge_boundary[e]) edges.push_back(e);
+          if (m.edge_boundary[e]) singular_boundary = singular_boundary || p.index4[e] != 0;
+          else if (p.index4[e] != 0) singular.push_back(e);
         }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    if (!regular || edges.size() < 3) continue;
+    for (std::vector<int>* l : {&edges, &singular}) {
+      std::sort(l->begin(), l->end());
+      l->erase(std::unique(l->begin(), l->end()), l->end());
+    }
+    if (edges.size() < 3) continue;
+    std::uint32_t allowed = oct_bit(Oct::identity());
+    if (singular.size() == 1 && !singular_boundary && normal_node[v]) {
+      const int k = p.index4[singular[0]];
+      allowed = oct_bit(Oct::rot(dir_axis(kNormalAxis), k)) | oct_bit(Oct::rot(dir_axis(kNormalAxis), -k));
+    } else if (!singular.empty()) {
+      continue;
+    }
     // Chain the fans: each boundary tetrahedron at v ends the fans of the two boundary edges of
     // its boundary face at v.
-    BoundaryCycle c{v, edges[0], {}};
+    BoundaryCycle c{v, edges[0], {}, allowed};
     std::vector<char> used(edges.size(), 0);
     const int start = m.fan_tets[m.fan_offset[edges[0]]];
     int at = start;

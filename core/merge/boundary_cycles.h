@@ -5,10 +5,15 @@
 // its holonomy is a product of conjugates of the fan holonomies of the interior edges at p
 // (eq. 5.6). Where those are all regular, it is the identity, whatever the boundary edges at p
 // (feature curves and corners included: their fans are on the path, not encircled by it).
-// The constraint is implied by eqs. 5.6-5.9 (it removes no solution), but closes with one
-// unknown matching left where the boundary edges' own constraints (a rotation about the normal,
-// 4 values) leave a choice that only the interior fans decide, many steps later.
+// Where one interior singular edge of index S ends at p on a smooth part of the boundary (no
+// singular boundary edge at p, a `normal` node constraint tying the edge to the normal), it is
+// rot(v, 2 pi idx(p)) with idx(p) = S (Algorithm 3: "the index of an incident interior singular
+// edge"); the sign depends on the edge's orientation against the path's, so both signs are
+// allowed. The constraint is implied by eqs. 5.6-5.9 (it removes no solution), but closes with
+// one unknown matching left where the boundary edges' own constraints (a rotation about the
+// normal, 4 values) leave a choice that only the interior fans decide, many steps later.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "core/merge/merge_problem.h"
@@ -18,11 +23,12 @@ namespace hexable {
 struct BoundaryCycle {
   int vertex = -1;
   int edge = -1;           // a boundary edge at the vertex (for reports)
-  std::vector<int> steps;  // half-faces crossed, in order; their product is the identity
+  std::vector<int> steps;  // half-faces crossed, in order, from the chart of a boundary tetrahedron
+  std::uint32_t allowed = 0;  // the values their product may take (a mask over Oct)
 };
 
-// One cycle per boundary vertex whose incident interior edges are all regular (S(e) = 0) and whose
-// link is a disc; other boundary vertices get none.
+// One cycle per boundary vertex whose link is a disc and whose incident interior edges are all
+// regular (S(e) = 0), or have one singular edge as above; other boundary vertices get none.
 std::vector<BoundaryCycle> boundary_vertex_cycles(const MergeProblem& p);
 
 }  // namespace hexable

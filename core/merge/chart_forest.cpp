@@ -1,5 +1,8 @@
 #include "core/merge/chart_forest.h"
 
+#include <array>
+#include <bit>
+
 namespace hexable {
 
 namespace {
@@ -17,22 +20,24 @@ std::uint8_t move_dirs(std::uint8_t dirs, Oct g) {
 
 }  // namespace
 
+// The inner loops run over set bits only: the masks are subgroups of a few elements (the search
+// calls these for every candidate of every open matching).
 std::uint32_t conjugate_mask(std::uint32_t mask, Oct g) {
   if (mask == kAll) return kAll;
   std::uint32_t out = 0;
   const Oct gi = g.inverse();
-  for (int id = 0; id < Oct::order; ++id)
-    if (mask & (1u << id)) out |= oct_bit(g * Oct::from_id(id) * gi);
+  for (std::uint32_t m = mask; m; m &= m - 1) out |= oct_bit(g * Oct::from_id(std::countr_zero(m)) * gi);
   return out;
 }
 
 std::uint32_t double_coset(std::uint32_t left, Oct r, std::uint32_t right) {
+  if (left == kAll || right == kAll) return kAll;
+  std::uint32_t rr = 0;  // r R
+  for (std::uint32_t m = right; m; m &= m - 1) rr |= oct_bit(r * Oct::from_id(std::countr_zero(m)));
   std::uint32_t out = 0;
-  for (int a = 0; a < Oct::order; ++a) {
-    if (!((left >> a) & 1u)) continue;
-    const Oct ar = Oct::from_id(a) * r;
-    for (int b = 0; b < Oct::order; ++b)
-      if ((right >> b) & 1u) out |= oct_bit(ar * Oct::from_id(b));
+  for (std::uint32_t l = left; l; l &= l - 1) {
+    const Oct a = Oct::from_id(std::countr_zero(l));
+    for (std::uint32_t m = rr; m; m &= m - 1) out |= oct_bit(a * Oct::from_id(std::countr_zero(m)));
   }
   return out;
 }
@@ -54,12 +59,16 @@ std::uint32_t stabilizer_of_dirs(std::uint8_t dirs) {
 }
 
 std::uint32_t centralizer(Oct h) {
-  std::uint32_t out = 0;
-  for (int id = 0; id < Oct::order; ++id) {
-    const Oct g = Oct::from_id(id);
-    if (g * h == h * g) out |= 1u << id;
-  }
-  return out;
+  static const auto table = [] {
+    std::array<std::uint32_t, Oct::order> t{};
+    for (int x = 0; x < Oct::order; ++x)
+      for (int id = 0; id < Oct::order; ++id) {
+        const Oct g = Oct::from_id(id), hx = Oct::from_id(x);
+        if (g * hx == hx * g) t[x] |= 1u << id;
+      }
+    return t;
+  }();
+  return table[h.id()];
 }
 
 ChartForest::ChartForest(const MergeProblem& p) {

@@ -143,8 +143,11 @@ Violation Solver::describe(int c) const {
 bool Solver::probe(int v, int id) {
   const State::Mark saved = s_.mark();
   const long forced = forced_;
+  probing_ = true;
+  probe_read_.clear();
   assign(v, id, DecisionLevels::of(depth() + 1));
   const bool ok = propagate();
+  probing_ = false;
   for (int c : cons_) queued_[c] = 0;
   cons_.clear();
   conflict_ = -1;
@@ -156,8 +159,15 @@ bool Solver::probe(int v, int id) {
 std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
   std::vector<int> out;
   for (int id : reps) {
+    const long key = static_cast<long>(v) * Oct::order + id;
+    if (const auto it = probed_.find(key); it != probed_.end() && still_valid(it->second)) {
+      if (it->second.ok) out.push_back(id);
+      else dropped_why_ |= it->second.why;
+      continue;
+    }
     if (probe(v, id)) {
       out.push_back(id);
+      probed_[key] = {true, {}, clock_, probe_read_};
       continue;
     }
     if (!conflict_why_.has(depth() + 1)) {
@@ -167,6 +177,8 @@ std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
     }
     conflict_why_.remove(depth() + 1);
     dropped_why_ |= conflict_why_;
+    // Levels past the cap are not told apart from the probe's own: not kept then.
+    if (depth() + 1 < DecisionLevels::kCap) probed_[key] = {false, conflict_why_, clock_, probe_read_};
   }
   return out;
 }
@@ -191,7 +203,8 @@ void Solver::prefer(int v, Oct target, std::vector<int>& reps) const {
 // already, its best-fitting gauge is used.
 void Solver::order_by_hint(int v, std::vector<int>& reps, const std::vector<Oct>& hint) const {
   const int h = var_h_[v], i = h / 4, j = m_.opposite[h] / 4;
-  const auto given = [this](int g) { return known(g) ? mat(g).id() : -1; };
+  std::vector<int> given(m_.num_half_faces());
+  for (int g = 0; g < m_.num_half_faces(); ++g) given[g] = known(g) ? mat(g).id() : -1;
   // One relation per chart (r.tets[0] is the start): inside one chart both gauges come from it.
   const GaugeRelation ri = relate_up_to_gauge(p_, i, given, hint);
   const Oct gi = ri.gauge[0];
@@ -210,7 +223,11 @@ void Solver::learn(const DecisionLevels& why, int h) {
   Nogood n;
   for (int k = 1; k <= h; ++k)
     if (why.has(k)) n.literals.push_back({stack_[k - 1].var, s_.value[stack_[k - 1].var]});
+  const std::size_t before = mem_.nogoods.size();
   mem_.add(std::move(n));
+  // A new constraint: the probes kept whose propagation reached its matchings may now end otherwise.
+  if (mem_.nogoods.size() > before)
+    for (const auto& [v, value] : mem_.nogoods.back().literals) touch(v);
 }
 
 // Conflict-directed backjumping: the conflict follows from the decisions in conflict_why_, so
@@ -239,6 +256,8 @@ bool Solver::backtrack() {
     }
     const int id = top.rest.back();
     top.rest.pop_back();
+    // Undone changes are changes to the probes kept (they may have read the undone values).
+    for (std::size_t k = top.mark.changes; k < s_.trail.size(); ++k) touch(s_.trail[k].var);
     s_.undo(top.mark);
     cons_.clear();
     work_.clear();

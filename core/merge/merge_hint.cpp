@@ -12,7 +12,7 @@ std::uint32_t aligned_stabilizer(const MergeProblem& p, int t) { return stabiliz
 
 }  // namespace
 
-GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::function<int(int)>& a,
+GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::vector<int>& a,
                                  const std::vector<Oct>& b) {
   const TetMesh& m = p.mesh;
   GaugeRelation best;
@@ -33,7 +33,7 @@ GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::fu
         const int i = queue[k];
         for (int f = 0; f < 4; ++f) {
           const int h = 4 * i + f, o = m.opposite[h];
-          const int ah = o < 0 ? -1 : a(h);
+          const int ah = o < 0 ? -1 : a[h];
           if (ah < 0) continue;
           const int j = o / 4;
           const int gj = (Oct::from_id(ah) * Oct::from_id(g[i]) * b[h].inverse()).id();
@@ -60,7 +60,8 @@ GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::fu
 bool gauge_equivalent(const MergeProblem& p, const std::vector<Oct>& a, const std::vector<Oct>& b) {
   const TetMesh& m = p.mesh;
   std::vector<char> done(m.num_tets(), 0);
-  const auto given = [&](int h) { return a[h].id(); };
+  std::vector<int> given(a.size());
+  for (std::size_t h = 0; h < a.size(); ++h) given[h] = a[h].id();
   for (int t = 0; t < m.num_tets(); ++t) {
     if (done[t]) continue;
     const GaugeRelation r = relate_up_to_gauge(p, t, given, b);

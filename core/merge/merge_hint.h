@@ -6,7 +6,6 @@
 // the order, and so the number of branches and which of several gauge-inequivalent solutions
 // (5.1.3) comes out: with the source field as hint, the one of the source where it is a solution.
 #pragma once
-#include <functional>
 #include <vector>
 
 #include "core/merge/merge_problem.h"
@@ -21,10 +20,10 @@ struct GaugeRelation {
   int disagreements = 0;     // faces (and stabilizers) that no single choice satisfies, minimised
 };
 
-// Breadth-first from `start` over the interior half-faces h with a(h) >= 0 (the Oct id of a_h),
+// Breadth-first from `start` over the interior half-faces h with a[h] >= 0 (the Oct id of a_h),
 // for every g_start in the stabilizer of start's axes; the choice with the fewest disagreements
 // is kept (the first with none ends the search).
-GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::function<int(int)>& a,
+GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::vector<int>& a,
                                  const std::vector<Oct>& b);
 
 // True if one gauge maps b to a on every interior half-face, each mesh component.

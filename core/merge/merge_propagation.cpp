@@ -30,7 +30,7 @@ Solver::Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, l
   for (const BoundaryCycle& c : cycles_) {
     steps_.insert(steps_.end(), c.steps.begin(), c.steps.end());
     con_off_.push_back(static_cast<int>(steps_.size()));
-    allowed_.push_back(oct_bit(Oct::identity()));
+    allowed_.push_back(c.allowed);
   }
   ncyc_ = ne + static_cast<int>(cycles_.size());
   for (const NodeConstraint& c : p.nodes) {
@@ -57,11 +57,18 @@ Solver::Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, l
       fill_.assign(count.begin(), count.end() - 1);
     }
   }
+  step_var_.resize(steps_.size());
+  step_fwd_.resize(steps_.size());
+  for (std::size_t k = 0; k < steps_.size(); ++k) {
+    step_var_[k] = var_of_[steps_[k]];
+    step_fwd_[k] = step_var_[k] >= 0 && var_h_[step_var_[k]] == steps_[k];
+  }
   s_.value.assign(nv, -1);
   s_.domain.resize(nv);
   s_.why.assign(nv, DecisionLevels{});
   for (int v = 0; v < nv; ++v) s_.domain[v] = face_allowed(p, var_h_[v]);
   s_.charts = ChartForest(p);
+  con_stamp_.assign(num_cons_, 0);
   queued_.assign(num_cons_, 0);
   in_work_.assign(nv, 0);
 }
@@ -90,40 +97,46 @@ bool Solver::process_nogood(int n) {
 bool Solver::process(int c) {
   if (c >= num_cons_) return process_nogood(c - num_cons_);
   if (c >= ncyc_) return process_node(c);
+  // One pass over the steps (the search's hottest loop): the product before the open matching
+  // and after it; a second open matching ends it.
   const int b = con_off_[c], e = con_off_[c + 1];
   int unknown = -1, pos = -1;
-  for (int s = b; s < e; ++s)
-    if (!known(steps_[s])) {
+  Oct before, after;
+  for (int s = b; s < e; ++s) {
+    const int v = step_var_[s];
+    if (v < 0) continue;  // a boundary half-face: the identity
+    const int value = s_.value[v];
+    if (value < 0) {
       if (unknown >= 0) return true;  // two or more undetermined (a fan crosses a face once)
-      unknown = var_of_[steps_[s]];
+      unknown = v;
       pos = s;
+      before = after;
+      after = Oct::identity();
+      continue;
     }
+    const Oct r = Oct::from_id(value);
+    after = (step_fwd_[s] ? r : r.inverse()) * after;
+  }
   // The reasons (the determined matchings' decisions), gathered only when they are recorded.
   const auto reasons = [&] {
     DecisionLevels why;
     for (int s = b; s < e; ++s)
-      if (s != pos && var_of_[steps_[s]] >= 0) why |= s_.why[var_of_[steps_[s]]];
+      if (s != pos && step_var_[s] >= 0) why |= s_.why[step_var_[s]];
     return why;
   };
   if (unknown < 0) {
-    Oct r;
-    for (int s = b; s < e; ++s) r = mat(steps_[s]) * r;
-    if ((allowed_[c] >> r.id()) & 1u) return true;
+    if ((allowed_[c] >> after.id()) & 1u) return true;
     conflict_why_ = reasons();
     return false;
   }
   // Zippering (eq. 5.12): after * R * before must be allowed.
-  Oct before, after;
-  for (int s = b; s < pos; ++s) before = mat(steps_[s]) * before;
-  for (int s = pos + 1; s < e; ++s) after = mat(steps_[s]) * after;
   const Oct ai = after.inverse(), bi = before.inverse();
-  const bool canonical = var_h_[unknown] == steps_[pos];
+  const bool canonical = step_fwd_[pos];
   std::uint32_t mask = 0;
-  for (int id = 0; id < Oct::order; ++id)
-    if ((allowed_[c] >> id) & 1u) {
-      const Oct x = ai * Oct::from_id(id) * bi;
-      mask |= oct_bit(canonical ? x : x.inverse());
-    }
+  for (std::uint32_t a = allowed_[c]; a; a &= a - 1) {
+    const Oct x = ai * Oct::from_id(std::countr_zero(a)) * bi;
+    mask |= oct_bit(canonical ? x : x.inverse());
+  }
   if ((s_.domain[unknown] & mask) == s_.domain[unknown]) return true;
   return restrict(unknown, mask, reasons());
 }

@@ -9,6 +9,7 @@
 #include <deque>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/merge/boundary_cycles.h"
@@ -114,16 +115,20 @@ class Solver {
   // Sets v; `why` (the decisions its value follows from) replaces the domain's reason.
   void assign(int v, int id, const DecisionLevels& why) {
     s_.save(v);
+    touch(v);
     s_.value[v] = static_cast<std::int8_t>(id);
     s_.domain[v] = 1u << id;
     s_.why[v] = why;
     ++s_.assigned;
     const int h = var_h_[v];
-    s_.charts.assign(h / 4, m_.opposite[h] / 4, Oct::from_id(id));
+    // Propagation reads matchings, not charts: a probe, undone right after, leaves them alone.
+    if (!probing_) s_.charts.assign(h / 4, m_.opposite[h] / 4, Oct::from_id(id));
     for (int k = var_con_off_[v]; k < var_con_off_[v + 1]; ++k) push_con(var_cons_[k]);
     for (int n : mem_.of_var[v]) push_con(num_cons_ + n);
-    push_tet_vars(h / 4);
-    push_tet_vars(m_.opposite[h] / 4);
+    if (!probing_) {
+      push_tet_vars(h / 4);
+      push_tet_vars(m_.opposite[h] / 4);
+    }
     if (o_.progress && (s_.assigned & 0xFFFF) == 0)
       o_.progress("matchings: " + std::to_string(s_.assigned) + " of " + std::to_string(var_h_.size()) + " determined");
   }
@@ -132,6 +137,7 @@ class Solver {
     const std::uint32_t d = s_.domain[v] & mask;
     if (d == s_.domain[v]) return true;
     s_.save(v);
+    touch(v);
     s_.domain[v] = d;
     s_.why[v] |= why;
     if (d == 0) {
@@ -141,7 +147,7 @@ class Solver {
     if ((d & (d - 1)) == 0) {
       ++forced_;
       assign(v, std::countr_zero(d), s_.why[v]);
-    } else {
+    } else if (!probing_) {
       push_var(v);
     }
     return true;
@@ -152,6 +158,7 @@ class Solver {
       const int c = cons_.front();
       cons_.pop_front();
       queued_[c] = 0;
+      if (probing_) probe_read_.push_back(c);
       if (!process(c)) {
         conflict_ = c;
         return false;
@@ -180,6 +187,36 @@ class Solver {
     return true;
   }
   std::vector<int> survivors(int v, const std::vector<int>& reps);
+  // Probe results kept between FindBestPatch steps: a probe's outcome and reasons follow from
+  // the matchings read by the constraints it processed, so while none of those constraints has
+  // seen a change (outside probes; undoing at a backtrack and a learned nogood on its matchings
+  // count as changes) since, probing again would repeat it exactly. The search is the same as
+  // without the cache, only cheaper: a step changes a region, most probes lie elsewhere.
+  struct ProbeResult {
+    bool ok = false;
+    DecisionLevels why;     // a failure's reasons, the probe's own level removed
+    long time = 0;          // clock_ when probed
+    std::vector<int> read;  // the constraints it processed
+  };
+  std::unordered_map<long, ProbeResult> probed_;
+  std::vector<long> con_stamp_;  // per constraint (nogoods included): clock_ at the last change of one of its matchings
+  long clock_ = 0;
+  bool probing_ = false;
+  std::vector<int> probe_read_;  // the constraints processed by the running probe
+  void touch(int v) {
+    if (probing_) return;
+    ++clock_;
+    for (int k = var_con_off_[v]; k < var_con_off_[v + 1]; ++k) con_stamp_[var_cons_[k]] = clock_;
+    for (int n : mem_.of_var[v]) {
+      if (num_cons_ + n >= static_cast<int>(con_stamp_.size())) con_stamp_.resize(num_cons_ + n + 1, 0);
+      con_stamp_[num_cons_ + n] = clock_;
+    }
+  }
+  bool still_valid(const ProbeResult& r) const {
+    for (int c : r.read)
+      if (c < static_cast<int>(con_stamp_.size()) && con_stamp_[c] > r.time) return false;
+    return true;
+  }
   void order_by_hint(int v, std::vector<int>& reps, const std::vector<Oct>& hint) const;
   void prefer(int v, Oct target, std::vector<int>& reps) const;
   Violation describe(int c) const;
@@ -210,6 +247,8 @@ class Solver {
   void learn(const DecisionLevels& why, int h);
   std::vector<int> var_of_, var_h_;
   std::vector<int> con_off_, steps_, var_con_off_, var_cons_, fill_;
+  std::vector<int> step_var_;    // per step: the variable of its half-face, or -1
+  std::vector<char> step_fwd_;   // per step: the variable's value is the step's matching (not its inverse)
   std::vector<std::uint32_t> allowed_;
   std::vector<BoundaryCycle> cycles_;
   int num_cons_ = 0, ncyc_ = 0;  // ncyc_: the edge constraints and boundary vertex cycles

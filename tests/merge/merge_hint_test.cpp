@@ -59,7 +59,8 @@ TEST(MergeHint, Gauge_equivalence_holds_under_regauging_and_sees_one_changed_mat
     c[h] = Oct::rot(0, 1) * b[h];
     c[m.opposite[h]] = c[h].inverse();
     EXPECT_FALSE(gauge_equivalent(p, in.reference, c)) << half_face_name(h);
-    const auto given = [&](int x) { return c[x].id(); };
+    std::vector<int> given(c.size());
+    for (std::size_t x = 0; x < c.size(); ++x) given[x] = c[x].id();
     EXPECT_GT(relate_up_to_gauge(p, h / 4, given, in.reference).disagreements, 0) << half_face_name(h);
     ++changed;
   }
