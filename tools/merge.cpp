@@ -77,6 +77,8 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     j["backtracks"] = r.matchings.backtracks;
     j["nogoods"] = r.matchings.nogoods;
     j["levels_skipped"] = r.matchings.levels_skipped;
+    j["probes"] = r.matchings.probes;
+    j["probes_reused"] = r.matchings.probes_reused;
     j["hint"] = o.hint_source ? "source" : r.matchings.geometric_hint ? "geometric" : "none";
     j["constraints_violated"] = r.violations.size();
   }

@@ -161,13 +161,15 @@ std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
   for (int id : reps) {
     const long key = static_cast<long>(v) * Oct::order + id;
     if (const auto it = probed_.find(key); it != probed_.end() && still_valid(it->second)) {
+      ++probes_reused_;
       if (it->second.ok) out.push_back(id);
       else dropped_why_ |= it->second.why;
       continue;
     }
+    ++probes_;
     if (probe(v, id)) {
       out.push_back(id);
-      probed_[key] = {true, {}, clock_, probe_read_};
+      if (o_.keep_probes) probed_[key] = {true, {}, clock_, probe_read_};
       continue;
     }
     if (!conflict_why_.has(depth() + 1)) {
@@ -178,7 +180,7 @@ std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
     conflict_why_.remove(depth() + 1);
     dropped_why_ |= conflict_why_;
     // Levels past the cap are not told apart from the probe's own: not kept then.
-    if (depth() + 1 < DecisionLevels::kCap) probed_[key] = {false, conflict_why_, clock_, probe_read_};
+    if (o_.keep_probes && depth() + 1 < DecisionLevels::kCap) probed_[key] = {false, conflict_why_, clock_, probe_read_};
   }
   return out;
 }
@@ -386,6 +388,8 @@ MergeResult Solver::run() {
   res.forced = forced_;
   res.chosen = chosen_;
   res.decided = decided_;
+  res.probes = probes_;
+  res.probes_reused = probes_reused_;
   res.levels_skipped = jumped_;
   return res;
 }
@@ -398,7 +402,7 @@ MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& optio
     throw Error("merge hint: " + std::to_string(options.hint->size()) + " matchings for " +
                 std::to_string(p.mesh.num_half_faces()) + " half-faces of the problem's mesh");
   MergeResult res;
-  long branches = 0, backtracks = 0, skipped = 0;
+  long branches = 0, backtracks = 0, skipped = 0, probes = 0, reused = 0;
   SearchMemory memory;
   for (const merge_solver::Attempt& a : merge_solver::kAttempts) {
     MergeOptions o = options;
@@ -408,11 +412,15 @@ MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& optio
     branches += res.branches;
     backtracks += res.backtracks;
     skipped += res.levels_skipped;
+    probes += res.probes;
+    reused += res.probes_reused;
     if (res.status != MergeStatus::search_limit || a.max_backtracks == 0 || branches >= options.max_branches) break;
   }
   res.branches = branches;
   res.backtracks = backtracks;
   res.levels_skipped = skipped;
+  res.probes = probes;
+  res.probes_reused = reused;
   res.nogoods = static_cast<long>(memory.nogoods.size());
   res.geometric_hint = !memory.geometric.empty();
   return res;

@@ -53,6 +53,9 @@ struct MergeOptions {
   // Without a hint: order the candidates of faces on boundary fans by geometric_hint() (built at
   // the first branch point, geometric_hint.h).
   bool geometric_order = true;
+  // Reuse probe results between FindBestPatch steps while nothing they read has changed (exact:
+  // the same search, merge_solver.h); off only to test that.
+  bool keep_probes = true;
 };
 
 struct MergeResult {
@@ -64,6 +67,8 @@ struct MergeResult {
   long levels_skipped = 0;         // branch levels jumped over by backjumping (decision_levels.h)
   long forced = 0, chosen = 0;     // matchings fixed by propagation / by gauge choice
   long decided = 0;                // decidable patches: one candidate survived propagation
+  long probes = 0;                 // candidates propagated by FindBestPatch (and undone)
+  long probes_reused = 0;          // probe results reused instead (MergeOptions::keep_probes)
   bool geometric_hint = false;     // the geometric hint was built and ordered some branch point
   std::vector<Violation> unmet;    // when infeasible: the constraints that failed, located
 };

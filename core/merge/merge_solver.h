@@ -274,6 +274,7 @@ class Solver {
   bool growth_ = false;  // free charts may join boundary charts (after the node paths)
   std::map<int, int> conflicts_;
   long forced_ = 0, chosen_ = 0, decided_ = 0, branches_ = 0, backtracks_ = 0, jumped_ = 0;
+  long probes_ = 0, probes_reused_ = 0;
 };
 
 }  // namespace hexable::merge_solver

@@ -179,3 +179,45 @@ RC_GTEST_PROP(ChartMerging, Random_hex_matchings_are_checked_and_order_independe
 
 }  // namespace
 }  // namespace hexable
+
+namespace hexable {
+namespace {
+
+// Probe results kept between FindBestPatch steps (merge_solver.h) are exact: with and without
+// them the search takes the same steps and returns the same matchings. Random hex inputs, each in
+// three candidate orders; floors on the searches that really reused a probe result.
+TEST(ChartMerging, Kept_probe_results_change_no_search_step) {
+  int searches = 0, reusing = 0;
+  long reused = 0, probes = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const std::optional<HexMergeInput> in = test::random_hex_merge_input(seed);
+    if (!in) continue;
+    for (std::uint64_t shuffle : {0u, 1u, 2u}) {
+      MergeOptions kept, fresh;
+      kept.shuffle_seed = fresh.shuffle_seed = shuffle;
+      fresh.keep_probes = false;
+      const MergeResult a = determine_matchings(in->problem, kept), b = determine_matchings(in->problem, fresh);
+      const std::string where = "seed " + std::to_string(seed) + ", shuffle " + std::to_string(shuffle);
+      ASSERT_EQ(a.status, MergeStatus::feasible) << where;
+      EXPECT_EQ(a.status, b.status) << where;
+      EXPECT_EQ(a.branches, b.branches) << where;
+      EXPECT_EQ(a.backtracks, b.backtracks) << where;
+      EXPECT_EQ(a.decided, b.decided) << where;
+      EXPECT_EQ(a.nogoods, b.nogoods) << where;
+      EXPECT_EQ(a.probes + a.probes_reused, b.probes) << where;
+      EXPECT_EQ(b.probes_reused, 0) << where;
+      EXPECT_EQ(a.matching, b.matching) << where;
+      ++searches;
+      reusing += a.probes_reused > 0;
+      reused += a.probes_reused;
+      probes += b.probes;
+    }
+  }
+  std::printf("kept probes: %d searches, %d reuse results, %ld of %ld probes reused\n", searches, reusing, reused, probes);
+  EXPECT_GE(searches, 90);
+  EXPECT_GE(reusing, 30);
+  EXPECT_GE(reused, 20000);
+}
+
+}  // namespace
+}  // namespace hexable

@@ -126,7 +126,11 @@ TEST(MergeCli, Hint_source_merges_and_reports_the_hint) {
   EXPECT_TRUE(nlohmann::json::parse(c.out)["locally_meshable"].get<bool>()) << c.out;
   const CliRun plain = run("merge " + input + " --from-field --json --no-geometric-order");
   ASSERT_EQ(plain.status, 0) << plain.text();
-  EXPECT_EQ(nlohmann::json::parse(plain.out)["hint"], "none");
+  const auto jp = nlohmann::json::parse(plain.out);
+  EXPECT_EQ(jp["hint"], "none");
+  // Probes are counted (merging.md, "Cost per branch").
+  EXPECT_GE(jp["probes"].get<long>(), 0) << plain.out;
+  EXPECT_GE(jp["probes_reused"].get<long>(), 0) << plain.out;
 }
 
 TEST(MergeCli, Bad_inputs_are_errors) {
