@@ -137,18 +137,19 @@ class Solver {
     const std::uint32_t d = s_.domain[v] & mask;
     if (d == s_.domain[v]) return true;
     s_.save(v);
-    touch(v);
     s_.domain[v] = d;
     s_.why[v] |= why;
     if (d == 0) {
+      touch(v);
       conflict_why_ = s_.why[v];
       return false;
     }
     if ((d & (d - 1)) == 0) {
       ++forced_;
-      assign(v, std::countr_zero(d), s_.why[v]);
-    } else if (!probing_) {
-      push_var(v);
+      assign(v, std::countr_zero(d), s_.why[v]);  // which touches v
+    } else {
+      touch(v);
+      if (!probing_) push_var(v);
     }
     return true;
   }

@@ -4,7 +4,9 @@
 #include <optional>
 
 #include "core/cgal/random_hex_mesh.h"
+#include "core/field/field_io.h"
 #include "core/merge/chart_merging.h"
+#include "core/merge/from_field.h"
 #include "core/merge/merge_hint.h"
 #include "core/merge/from_hex.h"
 #include "core/merge/frames.h"
@@ -184,20 +186,26 @@ namespace hexable {
 namespace {
 
 // Probe results kept between FindBestPatch steps (merge_solver.h) are exact: with and without
-// them the search takes the same steps and returns the same matchings. Random hex inputs, each in
-// three candidate orders; floors on the searches that really reused a probe result.
+// them the search takes the same steps and returns the same matchings. Random hex inputs and a
+// HexMe field (s06b repaired by `full` in the evaluation run, copied into data/fields: 7 branch
+// points, the geometric order), each in three candidate orders; floors on the searches that
+// really reused a probe result.
 TEST(ChartMerging, Kept_probe_results_change_no_search_step) {
   int searches = 0, reusing = 0;
-  long reused = 0, probes = 0;
-  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    const std::optional<HexMergeInput> in = test::random_hex_merge_input(seed);
-    if (!in) continue;
+  long reused = 0, probes = 0, field_reused = 0;
+  std::vector<std::pair<std::string, MergeProblem>> inputs;
+  const FieldFile file = read_field(std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk");
+  inputs.push_back({"s06b", merge_problem_from_field(file.mesh, file.field("s06b"), "s06b").problem});
+  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+    if (std::optional<HexMergeInput> in = test::random_hex_merge_input(seed))
+      inputs.push_back({"seed " + std::to_string(seed), std::move(in->problem)});
+  for (const auto& [name, problem] : inputs) {
     for (std::uint64_t shuffle : {0u, 1u, 2u}) {
       MergeOptions kept, fresh;
       kept.shuffle_seed = fresh.shuffle_seed = shuffle;
       fresh.keep_probes = false;
-      const MergeResult a = determine_matchings(in->problem, kept), b = determine_matchings(in->problem, fresh);
-      const std::string where = "seed " + std::to_string(seed) + ", shuffle " + std::to_string(shuffle);
+      const MergeResult a = determine_matchings(problem, kept), b = determine_matchings(problem, fresh);
+      const std::string where = name + ", shuffle " + std::to_string(shuffle);
       ASSERT_EQ(a.status, MergeStatus::feasible) << where;
       EXPECT_EQ(a.status, b.status) << where;
       EXPECT_EQ(a.branches, b.branches) << where;
@@ -211,12 +219,15 @@ TEST(ChartMerging, Kept_probe_results_change_no_search_step) {
       reusing += a.probes_reused > 0;
       reused += a.probes_reused;
       probes += b.probes;
+      if (name == "s06b") field_reused += a.probes_reused;
     }
   }
-  std::printf("kept probes: %d searches, %d reuse results, %ld of %ld probes reused\n", searches, reusing, reused, probes);
+  std::printf("kept probes: %d searches, %d reuse results, %ld of %ld probes reused (%ld on s06b)\n", searches, reusing,
+              reused, probes, field_reused);
   EXPECT_GE(searches, 90);
   EXPECT_GE(reusing, 30);
   EXPECT_GE(reused, 20000);
+  EXPECT_GE(field_reused, 1000);
 }
 
 }  // namespace
