@@ -29,7 +29,7 @@ namespace {
 struct Options {
   std::string input, out, libscof_out, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
   bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false;
-  bool no_geometric_order = false;
+  bool no_geometric_order = false, no_star_zippering = false;
   long max_branches = 200000;
 };
 
@@ -79,6 +79,7 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     j["levels_skipped"] = r.matchings.levels_skipped;
     j["probes"] = r.matchings.probes;
     j["probes_reused"] = r.matchings.probes_reused;
+    j["open_at_singular_vertices"] = r.matchings.open_at_singular_vertices;
     j["hint"] = o.hint_source ? "source" : r.matchings.geometric_hint ? "geometric" : "none";
     j["constraints_violated"] = r.violations.size();
   }
@@ -182,6 +183,7 @@ void run(const Options& o) {
   mo.max_branches = o.max_branches;
   if (o.hint_source) mo.hint = &source;
   mo.geometric_order = !o.no_geometric_order;
+  mo.star_zippering = !o.no_star_zippering;
   if (p.mesh.num_tets() > 200000) mo.progress = [](const std::string& s) { std::fprintf(stderr, "hexable: %s\n", s.c_str()); };
   const VertexTypeTable table = VertexTypeTable::load(o.types);
   const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen, &table);
@@ -217,6 +219,9 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
   sub.add_flag("--no-geometric-order", o->no_geometric_order,
                "Do not order the candidates at boundary fans by the smooth field of the boundary (docs/merging.md, "
                "\"Hints\")");
+  sub.add_flag("--no-star-zippering", o->no_star_zippering,
+               "Do not join the stars of singular vertices to their tubes before the volume forest (docs/merging.md, "
+               "\"Stars of singular vertices\"); for measuring it");
   sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points")
       ->check(CLI::Range(1L, 1000000000L));
   sub.callback([o] { run(*o); });

@@ -3,6 +3,7 @@
 #include "core/merge/geometric_hint.h"
 #include "core/merge/merge_hint.h"
 #include "core/merge/merge_solver.h"
+#include "core/merge/node_paths.h"
 #include "core/util/random.h"
 
 namespace hexable {
@@ -54,9 +55,9 @@ bool Solver::drain(Mode mode) {
   return true;
 }
 
-bool Solver::path_merge(int c) {
-  for (int s = con_off_[ncyc_ + c]; s < con_off_[ncyc_ + c + 1]; ++s) {
-    const int v = var_of_[steps_[s]];
+bool Solver::merge_free(const int* first, const int* last) {
+  for (const int* h = first; h != last; ++h) {
+    const int v = var_of_[*h];
     if (v < 0 || s_.value[v] >= 0) continue;
     const std::vector<int> reps = representatives(v, Mode::path);
     if (reps.size() != 1) continue;
@@ -81,9 +82,22 @@ bool Solver::phases() {
   // normal paths join tubes at nodes and to the boundary before the volume forest exists, while
   // the tetrahedra of their vertex stars are still free (Algorithm 4, lines 1-5 and 13-14).
   for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t c = 0; c < p_.nodes.size(); ++c) {
+    for (int c = 0; c < static_cast<int>(p_.nodes.size()); ++c) {
       const bool arc = p_.nodes[c].kind == NodeKind::tangent || p_.nodes[c].kind == NodeKind::sector;
-      if (arc == (pass == 0) && !path_merge(static_cast<int>(c))) return false;
+      const int* path = steps_.data() + con_off_[ncyc_ + c];
+      if (arc == (pass == 0) && !merge_free(path, steps_.data() + con_off_[ncyc_ + c + 1])) return false;
+    }
+  if (!drain(Mode::strict)) return false;
+  // Stars of singular vertices (docs/merging.md): the star of each vertex of a singular edge
+  // joins its tube through the faces at the vertex, before the volume forest reaches it from
+  // outside. In the link of an interior vertex on one arc (a sphere) the determined faces are then
+  // the two singular fans and a tree, so zippering (eq. 5.12) closes the fan of every other edge
+  // at the vertex in turn; grown from outside, the star left a cycle of open faces around the arc,
+  // whose one value the search had to choose.
+  if (o_.star_zippering)
+    for (int v = 0; v < m_.num_vertices(); ++v) {
+      const std::vector<int> faces = singular_star_faces(m_, p_.index4, v);
+      if (!merge_free(faces.data(), faces.data() + faces.size())) return false;
     }
   if (!drain(Mode::strict)) return false;
   growth_ = true;
@@ -113,7 +127,26 @@ bool Solver::phases() {
       }
     }
   seed(std::move(list));
-  return drain(Mode::strict);
+  if (!drain(Mode::strict)) return false;
+  open_at_start_ = open_at_singular_vertices();
+  return true;
+}
+
+long Solver::open_at_singular_vertices() const {
+  std::vector<char> at(m_.num_vertices(), 0);
+  for (int e = 0; e < m_.num_edges(); ++e)
+    if (p_.index4[e] != 0) at[m_.edges[e][0]] = at[m_.edges[e][1]] = 1;
+  long open = 0;
+  for (int h = 0; h < m_.num_half_faces(); ++h) {
+    const int o = m_.opposite[h];
+    if (o < h || known(h)) continue;  // each interior face once
+    for (int i = 0; i < 4; ++i)
+      if (i != h % 4 && at[m_.tets[h / 4][i]]) {
+        ++open;
+        break;
+      }
+  }
+  return open;
 }
 
 void Solver::seed(std::vector<int> half_faces) {
@@ -391,6 +424,7 @@ MergeResult Solver::run() {
   res.probes = probes_;
   res.probes_reused = probes_reused_;
   res.levels_skipped = jumped_;
+  res.open_at_singular_vertices = open_at_start_;
   return res;
 }
 
@@ -402,13 +436,14 @@ MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& optio
     throw Error("merge hint: " + std::to_string(options.hint->size()) + " matchings for " +
                 std::to_string(p.mesh.num_half_faces()) + " half-faces of the problem's mesh");
   MergeResult res;
-  long branches = 0, backtracks = 0, skipped = 0, probes = 0, reused = 0;
+  long branches = 0, backtracks = 0, skipped = 0, probes = 0, reused = 0, open_first = 0;
   SearchMemory memory;
   for (const merge_solver::Attempt& a : merge_solver::kAttempts) {
     MergeOptions o = options;
     o.max_branches = options.max_branches - branches;  // the caller's limit holds for the sum
     merge_solver::Solver s(p, o, a.probe_budget, a.max_backtracks, memory);
     res = s.run();
+    if (&a == merge_solver::kAttempts) open_first = res.open_at_singular_vertices;
     branches += res.branches;
     backtracks += res.backtracks;
     skipped += res.levels_skipped;
@@ -421,6 +456,7 @@ MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& optio
   res.levels_skipped = skipped;
   res.probes = probes;
   res.probes_reused = reused;
+  res.open_at_singular_vertices = open_first;
   res.nogoods = static_cast<long>(memory.nogoods.size());
   res.geometric_hint = !memory.geometric.empty();
   return res;

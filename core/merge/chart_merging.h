@@ -56,6 +56,10 @@ struct MergeOptions {
   // Reuse probe results between FindBestPatch steps while nothing they read has changed (exact:
   // the same search, merge_solver.h); off only to test that.
   bool keep_probes = true;
+  // Join the star of every vertex of a singular edge to its tube through the faces at the vertex
+  // before the volume forest grows (docs/merging.md, "Stars of singular vertices"); off only to
+  // measure it.
+  bool star_zippering = true;
 };
 
 struct MergeResult {
@@ -70,6 +74,9 @@ struct MergeResult {
   long probes = 0;                 // candidates propagated by FindBestPatch (and undone)
   long probes_reused = 0;          // probe results reused instead (MergeOptions::keep_probes)
   bool geometric_hint = false;     // the geometric hint was built and ordered some branch point
+  // Interior faces at vertices of singular edges still undetermined when the search began (the
+  // first attempt; MergeOptions::star_zippering).
+  long open_at_singular_vertices = 0;
   std::vector<Violation> unmet;    // when infeasible: the constraints that failed, located
 };
 

@@ -170,8 +170,12 @@ class Solver {
   bool process_node(int c);
   std::vector<int> representatives(int v, Mode mode);
   bool drain(Mode mode);
-  bool path_merge(int c);
+  // Sets, in order, each matching of the half-faces [first, last) that is free up to gauge (one
+  // representative, free charts included: constrained chart merging, eqs. 5.10-5.11), each
+  // followed by propagation; false on a conflict.
+  bool merge_free(const int* first, const int* last);
   bool phases();
+  long open_at_singular_vertices() const;
   void seed(std::vector<int> half_faces);
   bool backtrack();
   bool probe(int v, int id);
@@ -275,6 +279,7 @@ class Solver {
   bool growth_ = false;  // free charts may join boundary charts (after the node paths)
   std::map<int, int> conflicts_;
   long forced_ = 0, chosen_ = 0, decided_ = 0, branches_ = 0, backtracks_ = 0, jumped_ = 0;
+  long open_at_start_ = 0;  // open_at_singular_vertices() when the search starts
   long probes_ = 0, probes_reused_ = 0;
 };
 

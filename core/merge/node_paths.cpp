@@ -26,6 +26,39 @@ std::vector<int> StarTree::path_to_root(int tet) const {
   }
 }
 
+std::vector<int> singular_star_faces(const TetMesh& m, const std::vector<int>& index4, int v) {
+  const auto first = m.vert_tets.begin() + m.vert_offset[v], last = m.vert_tets.begin() + m.vert_offset[v + 1];
+  // Position in the star (vert_tets lists it in increasing order, tet_mesh.h).
+  auto index = [&](int t) { return static_cast<std::size_t>(std::lower_bound(first, last, t) - first); };
+  std::vector<char> reached(static_cast<std::size_t>(last - first), 0), done(reached.size(), 0);
+  std::vector<int> queue, faces;
+  for (auto it = first; it != last; ++it)
+    for (int e : m.tet_edges[*it])
+      if (index4[e] != 0 && (m.edges[e][0] == v || m.edges[e][1] == v)) {
+        reached[index(*it)] = 1;
+        queue.push_back(*it);
+        break;
+      }
+  // Each face once, from the tetrahedron taken first: a free tetrahedron joins the chart that
+  // reaches it first.
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const int t = queue[q];
+    done[index(t)] = 1;
+    for (int i = 0; i < 4; ++i) {
+      const int o = m.opposite[4 * t + i];
+      if (m.tets[t][i] == v || o < 0) continue;  // the face opposite v does not contain it
+      const std::size_t u = index(o / 4);
+      if (done[u]) continue;
+      faces.push_back(4 * t + i);
+      if (!reached[u]) {
+        reached[u] = 1;
+        queue.push_back(o / 4);
+      }
+    }
+  }
+  return faces;
+}
+
 StarTree star_tree(const TetMesh& m, int v, int root, const std::vector<int>& group) {
   // 0-1 breadth-first search: entering a tetrahedron of another aligned group costs 1.
   std::vector<int> star(m.vert_tets.begin() + m.vert_offset[v], m.vert_tets.begin() + m.vert_offset[v + 1]);

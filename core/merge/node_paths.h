@@ -24,6 +24,12 @@ struct StarTree {
 };
 StarTree star_tree(const TetMesh& m, int v, int root, const std::vector<int>& group = {});
 
+// The interior faces at vertex v (a half-face each, out of the tetrahedron reached first), breadth
+// first through faces at v from the tetrahedra of the singular edges at v (index4[e] != 0): the
+// order in which chart merging joins the star of v to its tube (docs/merging.md, "Stars of
+// singular vertices"). Empty where no singular edge has v as an end.
+std::vector<int> singular_star_faces(const TetMesh& m, const std::vector<int>& index4, int v);
+
 // The boundary triangles around boundary vertex c, counter-clockwise about the outward normal:
 // boundary half-face, and the next (p) and following (q) vertex after c.
 struct RingTriangle {

@@ -326,6 +326,13 @@ void validate(const TetMesh& m) {
         fail(edge_name(e) + ": fan is not connected after " + tet_name(t));
     }
   }
+  if (static_cast<int>(m.vert_offset.size()) != m.num_vertices() + 1) fail("vertex star offsets size");
+  for (int v = 0; v < m.num_vertices(); ++v)
+    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
+      const int t = m.vert_tets[k];
+      if (std::count(m.tets[t].begin(), m.tets[t].end(), v) != 1) fail(vert_name(v) + ": star lists " + tet_name(t));
+      if (k > m.vert_offset[v] && !(m.vert_tets[k - 1] < t)) fail(vert_name(v) + ": star not in increasing order");
+    }
   if (static_cast<int>(m.tags.vertex.size()) != m.num_vertices() ||
       static_cast<int>(m.tags.edge.size()) != m.num_edges() ||
       static_cast<int>(m.tags.half_face.size()) != m.num_half_faces())

@@ -51,7 +51,7 @@ struct TetMesh {
   std::vector<char> edge_boundary;    // 1 for edges on the boundary surface
   std::vector<int> fan_entry_boundary;  // per boundary edge (else -1): the first tet's boundary half-face
   std::vector<char> vertex_boundary;
-  // Tetrahedra around each vertex: vert_tets[vert_offset[v] .. vert_offset[v+1]).
+  // Tetrahedra around each vertex, in increasing order: vert_tets[vert_offset[v] .. vert_offset[v+1]).
   std::vector<int> vert_offset;
   std::vector<int> vert_tets;
   FeatureTags tags;

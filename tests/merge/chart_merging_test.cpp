@@ -190,15 +190,21 @@ namespace {
 // HexMe field (s06b repaired by `full` in the evaluation run, copied into data/fields: 7 branch
 // points, the geometric order), each in three candidate orders; floors on the searches that
 // really reused a probe result.
-TEST(ChartMerging, Kept_probe_results_change_no_search_step) {
-  int searches = 0, reusing = 0;
-  long reused = 0, probes = 0, field_reused = 0;
+// The repaired HexMe field s06b (data/fields) and the random hex inputs of seeds 1..40.
+std::vector<std::pair<std::string, MergeProblem>> field_and_hex_inputs() {
   std::vector<std::pair<std::string, MergeProblem>> inputs;
   const FieldFile file = read_field(std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk");
   inputs.push_back({"s06b", merge_problem_from_field(file.mesh, file.field("s06b"), "s06b").problem});
   for (std::uint64_t seed = 1; seed <= 40; ++seed)
     if (std::optional<HexMergeInput> in = test::random_hex_merge_input(seed))
       inputs.push_back({"seed " + std::to_string(seed), std::move(in->problem)});
+  return inputs;
+}
+
+TEST(ChartMerging, Kept_probe_results_change_no_search_step) {
+  int searches = 0, reusing = 0;
+  long reused = 0, probes = 0, field_reused = 0;
+  const std::vector<std::pair<std::string, MergeProblem>> inputs = field_and_hex_inputs();
   for (const auto& [name, problem] : inputs) {
     for (std::uint64_t shuffle : {0u, 1u, 2u}) {
       MergeOptions kept, fresh;
@@ -228,6 +234,33 @@ TEST(ChartMerging, Kept_probe_results_change_no_search_step) {
   EXPECT_GE(reusing, 30);
   EXPECT_GE(reused, 20000);
   EXPECT_GE(field_reused, 1000);
+}
+
+// Stars of singular vertices joined to their tubes before the volume forest (docs/merging.md): the
+// same problems stay feasible with checked matchings, and fewer faces at singular vertices are
+// left to the search (on most inputs, not on each: the forest grown afterwards differs too).
+TEST(ChartMerging, Star_zippering_keeps_solutions_and_leaves_fewer_open_faces_at_singular_vertices) {
+  const std::vector<std::pair<std::string, MergeProblem>> inputs = field_and_hex_inputs();
+  int fewer = 0;
+  long open_with = 0, open_without = 0;
+  for (const auto& [name, problem] : inputs) {
+    MergeOptions without;
+    without.star_zippering = false;
+    const MergeResult a = determine_matchings(problem), b = determine_matchings(problem, without);
+    ASSERT_EQ(a.status, MergeStatus::feasible) << name;
+    ASSERT_EQ(b.status, MergeStatus::feasible) << name;
+    EXPECT_TRUE(check_matchings(problem, a.matching).empty()) << name;
+    EXPECT_TRUE(check_matchings(problem, b.matching).empty()) << name;
+    if (name == "s06b") EXPECT_LT(a.open_at_singular_vertices, b.open_at_singular_vertices);
+    fewer += a.open_at_singular_vertices < b.open_at_singular_vertices;
+    open_with += a.open_at_singular_vertices;
+    open_without += b.open_at_singular_vertices;
+  }
+  std::printf("star zippering: %zu inputs, %d with fewer open faces at singular vertices (%ld instead of %ld)\n",
+              inputs.size(), fewer, open_with, open_without);
+  EXPECT_GE(inputs.size(), 30u);
+  EXPECT_GE(fewer, 20);
+  EXPECT_LT(open_with, open_without);
 }
 
 }  // namespace

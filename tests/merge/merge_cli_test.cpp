@@ -133,6 +133,23 @@ TEST(MergeCli, Hint_source_merges_and_reports_the_hint) {
   EXPECT_GE(jp["probes_reused"].get<long>(), 0) << plain.out;
 }
 
+// The stars of singular vertices (merging.md): the report counts the faces at singular vertices
+// left open when the search starts, fewer with the stars joined first (the default) than with
+// --no-star-zippering, on a repaired HexMe field; both merge with checked matchings.
+TEST(MergeCli, Star_zippering_is_reported_and_can_be_turned_off) {
+  const std::string input = std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk";
+  const CliRun a = run("merge " + input + " --from-field --json");
+  const CliRun b = run("merge " + input + " --from-field --json --no-star-zippering");
+  ASSERT_EQ(a.status, 0) << a.text();
+  ASSERT_EQ(b.status, 0) << b.text();
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  for (const auto* j : {&ja, &jb}) {
+    EXPECT_TRUE((*j)["feasible"].get<bool>());
+    EXPECT_EQ((*j)["constraints_violated"].get<int>(), 0);
+  }
+  EXPECT_LT(ja["open_at_singular_vertices"].get<long>(), jb["open_at_singular_vertices"].get<long>()) << a.out << b.out;
+}
+
 TEST(MergeCli, Bad_inputs_are_errors) {
   const CliRun a = run("merge " + std::string(HEXABLE_DATA_DIR) + "/meshes/single_cube.mesh");
   EXPECT_NE(a.status, 0);

@@ -67,12 +67,14 @@ TEST(MergeHint, Gauge_equivalence_holds_under_regauging_and_sees_one_changed_mat
   EXPECT_GE(changed, 20);
 }
 
-// Seeds 1..40 of the random hex inputs and a repaired HexMe field; floors on the inputs merged
+// Seeds 1..80 of the random hex inputs and two repaired HexMe fields; floors on the inputs merged
 // and on those where the search branches (where the hint has something to decide).
 TEST(MergeHint, Search_hinted_by_a_solution_returns_it_up_to_gauge) {
-  std::vector<FieldMergeInput> fields;
-  const FieldFile file = read_field(std::string(HEXABLE_DATA_DIR) + "/fields/s02c_prism_repaired.vtk");
-  fields.push_back(merge_problem_from_field(file.mesh, file.field("s02c"), "s02c"));
+  std::vector<std::pair<std::string, FieldMergeInput>> fields;
+  for (const char* name : {"s02c_prism", "s06b_dodecahedron"}) {
+    const FieldFile file = read_field(std::string(HEXABLE_DATA_DIR) + "/fields/" + name + "_repaired.vtk");
+    fields.push_back({name, merge_problem_from_field(file.mesh, file.field(name), name)});
+  }
   int inputs = 0, branched = 0, differs_unhinted = 0, geometric = 0;
   const auto check = [&](const MergeProblem& p, const std::vector<Oct>& reference, const std::string& name) {
     MergeOptions o;
@@ -90,16 +92,17 @@ TEST(MergeHint, Search_hinted_by_a_solution_returns_it_up_to_gauge) {
     differs_unhinted += !gauge_equivalent(p, plain.matching, reference);
     geometric += plain.geometric_hint;
   };
-  for (const FieldMergeInput& f : fields) check(f.problem, f.reference, "s02c");
-  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+  for (const auto& [name, f] : fields) check(f.problem, f.reference, name);
+  for (std::uint64_t seed = 1; seed <= 80; ++seed)
     if (const auto in = test::random_hex_merge_input(seed)) check(in->problem, in->reference, "seed " + std::to_string(seed));
   std::printf(
       "hinted merges: %d inputs; without the hint %d branch, %d end gauge-inequivalent to the source, %d use the "
       "geometric order\n",
       inputs, branched, differs_unhinted, geometric);
-  EXPECT_GE(inputs, 30);
-  EXPECT_GE(branched, 5);
-  EXPECT_GE(differs_unhinted, 3);  // where the hint decides what the search alone would not
+  // 80 seeds since the star zippering (merging.md): fewer of them branch at boundary fans.
+  EXPECT_GE(inputs, 60);
+  EXPECT_GE(branched, 10);
+  EXPECT_GE(differs_unhinted, 6);  // where the hint decides what the search alone would not
   EXPECT_GE(geometric, 2);  // the geometric order at boundary fans really ordered some of them
 }
 
