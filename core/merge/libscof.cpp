@@ -98,18 +98,18 @@ NodeConstraint sector_constraint(const TetMesh& m, int centre, int x0, int x1, i
 std::string write_libscof(const MergeProblem& p) {
   Writer w(p);
   const TetMesh& m = p.mesh;
-  io::OvmProperty val{"EProp", "int", "edge_valance", {}, 0};
+  io::OvmProperty val{"EProp", "int", "edge_valance", {}, 0, {}};
   for (int e = 0; e < m.num_edges(); ++e) {
     const int q = -p.index4[e];
     if (q < kValanceMin || q > (m.edge_boundary[e] ? kValanceMaxBoundary : kValanceMaxInterior))
       throw Error(edge_name(e) + ": index " + std::to_string(p.index4[e]) + "/4 cannot be written as a libSCOF edge_valance");
     val.tokens.push_back(std::to_string(q));
   }
-  io::OvmProperty cv{"MProp", "vector_vh", "corner_vertices", {}, 0}, cp{"MProp", "vector_vector_hfh", "corner_dual_paths", {}, 0};
-  io::OvmProperty tv{"MProp", "vector_vh", "tangent_continuity_vertices", {}, 0},
-      tp{"MProp", "vector_vector_hfh", "tangent_continuity_dual_paths", {}, 0};
-  io::OvmProperty sv{"MProp", "vector_vh", "sector_vertices", {}, 0}, sa{"MProp", "vector_double", "sector_angles", {}, 0};
-  io::OvmProperty st{"MProp", "vector_int", "hexable_star_constraints", {}, 0};
+  io::OvmProperty cv{"MProp", "vector_vh", "corner_vertices", {}, 0, {}}, cp{"MProp", "vector_vector_hfh", "corner_dual_paths", {}, 0, {}};
+  io::OvmProperty tv{"MProp", "vector_vh", "tangent_continuity_vertices", {}, 0, {}},
+      tp{"MProp", "vector_vector_hfh", "tangent_continuity_dual_paths", {}, 0, {}};
+  io::OvmProperty sv{"MProp", "vector_vh", "sector_vertices", {}, 0, {}}, sa{"MProp", "vector_double", "sector_angles", {}, 0, {}};
+  io::OvmProperty st{"MProp", "vector_int", "hexable_star_constraints", {}, 0, {}};
   int corners = 0, tangents = 0, sectors = 0, stars = 0;
   for (const NodeConstraint& c : p.nodes) {
     switch (c.kind) {
