@@ -90,10 +90,10 @@ bool Solver::phases() {
   if (!drain(Mode::strict)) return false;
   // Stars of singular vertices (docs/merging.md): the star of each vertex of a singular edge
   // joins its tube through the faces at the vertex, before the volume forest reaches it from
-  // outside. In the link of an interior vertex on one arc (a sphere) the determined faces are then
-  // the two singular fans and a tree, so zippering (eq. 5.12) closes the fan of every other edge
-  // at the vertex in turn; grown from outside, the star left a cycle of open faces around the arc,
-  // whose one value the search had to choose.
+  // outside. Where the star's other tetrahedra were free, the determined faces in the link of an
+  // interior vertex on one arc (a sphere) are then the two singular fans and a tree, so zippering
+  // (eq. 5.12) closes the fan of every other edge at the vertex in turn; grown from outside, the
+  // star left a cycle of open faces around the arc, whose one value the search had to choose.
   if (o_.star_zippering)
     for (int v = 0; v < m_.num_vertices(); ++v) {
       const std::vector<int> faces = singular_star_faces(m_, p_.index4, v);
