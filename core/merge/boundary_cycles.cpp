@@ -23,9 +23,12 @@ std::vector<BoundaryCycle> boundary_vertex_cycles(const MergeProblem& p) {
     for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
       for (int e : m.tet_edges[m.vert_tets[k]])
         if (m.edges[e][0] == v || m.edges[e][1] == v) {
-          if (m.edge_boundary[e]) edges.push_back(e);
-          if (m.edge_boundary[e]) singular_boundary = singular_boundary || p.index4[e] != 0;
-          else if (p.index4[e] != 0) singular.push_back(e);
+          if (m.edge_boundary[e]) {
+            edges.push_back(e);
+            singular_boundary = singular_boundary || p.index4[e] != 0;
+          } else if (p.index4[e] != 0) {
+            singular.push_back(e);
+          }
         }
     for (std::vector<int>* l : {&edges, &singular}) {
       std::sort(l->begin(), l->end());

@@ -96,6 +96,7 @@ bool Solver::phases() {
   // star left a cycle of open faces around the arc, whose one value the search had to choose.
   if (o_.star_zippering)
     for (int v = 0; v < m_.num_vertices(); ++v) {
+      if (!on_singular_edge_[v]) continue;
       const std::vector<int> faces = singular_star_faces(m_, p_.index4, v);
       if (!merge_free(faces.data(), faces.data() + faces.size())) return false;
     }
@@ -133,15 +134,12 @@ bool Solver::phases() {
 }
 
 long Solver::open_at_singular_vertices() const {
-  std::vector<char> at(m_.num_vertices(), 0);
-  for (int e = 0; e < m_.num_edges(); ++e)
-    if (p_.index4[e] != 0) at[m_.edges[e][0]] = at[m_.edges[e][1]] = 1;
   long open = 0;
   for (int h = 0; h < m_.num_half_faces(); ++h) {
     const int o = m_.opposite[h];
     if (o < h || known(h)) continue;  // each interior face once
     for (int i = 0; i < 4; ++i)
-      if (i != h % 4 && at[m_.tets[h / 4][i]]) {
+      if (i != h % 4 && on_singular_edge_[m_.tets[h / 4][i]]) {
         ++open;
         break;
       }

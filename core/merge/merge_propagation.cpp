@@ -69,6 +69,9 @@ Solver::Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, l
   for (int v = 0; v < nv; ++v) s_.domain[v] = face_allowed(p, var_h_[v]);
   s_.charts = ChartForest(p);
   con_stamp_.assign(num_cons_, 0);
+  on_singular_edge_.assign(m_.num_vertices(), 0);
+  for (int e = 0; e < ne; ++e)
+    if (p.index4[e] != 0) on_singular_edge_[m_.edges[e][0]] = on_singular_edge_[m_.edges[e][1]] = 1;
   queued_.assign(num_cons_, 0);
   in_work_.assign(nv, 0);
 }

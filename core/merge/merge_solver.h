@@ -280,6 +280,7 @@ class Solver {
   std::map<int, int> conflicts_;
   long forced_ = 0, chosen_ = 0, decided_ = 0, branches_ = 0, backtracks_ = 0, jumped_ = 0;
   long open_at_start_ = 0;  // open_at_singular_vertices() when the search starts
+  std::vector<char> on_singular_edge_;  // per vertex: an end of a singular edge
   long probes_ = 0, probes_reused_ = 0;
 };
 

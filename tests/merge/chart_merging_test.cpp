@@ -179,18 +179,8 @@ RC_GTEST_PROP(ChartMerging, Random_hex_matchings_are_checked_and_order_independe
   }
 }
 
-}  // namespace
-}  // namespace hexable
-
-namespace hexable {
-namespace {
-
-// Probe results kept between FindBestPatch steps (merge_solver.h) are exact: with and without
-// them the search takes the same steps and returns the same matchings. Random hex inputs and a
-// HexMe field (s06b repaired by `full` in the evaluation run, copied into data/fields: 7 branch
-// points, the geometric order), each in three candidate orders; floors on the searches that
-// really reused a probe result.
-// The repaired HexMe field s06b (data/fields) and the random hex inputs of seeds 1..40.
+// The repaired HexMe field s06b (repaired by `full` in the evaluation run, copied into
+// data/fields) and the random hex inputs of seeds 1..40.
 std::vector<std::pair<std::string, MergeProblem>> field_and_hex_inputs() {
   std::vector<std::pair<std::string, MergeProblem>> inputs;
   const FieldFile file = read_field(std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk");
@@ -201,6 +191,9 @@ std::vector<std::pair<std::string, MergeProblem>> field_and_hex_inputs() {
   return inputs;
 }
 
+// Probe results kept between FindBestPatch steps (merge_solver.h) are exact: with and without
+// them the search takes the same steps and returns the same matchings, on field_and_hex_inputs()
+// each in three candidate orders; floors on the searches that really reused a probe result.
 TEST(ChartMerging, Kept_probe_results_change_no_search_step) {
   int searches = 0, reusing = 0;
   long reused = 0, probes = 0, field_reused = 0;
@@ -251,7 +244,9 @@ TEST(ChartMerging, Star_zippering_keeps_solutions_and_leaves_fewer_open_faces_at
     ASSERT_EQ(b.status, MergeStatus::feasible) << name;
     EXPECT_TRUE(check_matchings(problem, a.matching).empty()) << name;
     EXPECT_TRUE(check_matchings(problem, b.matching).empty()) << name;
-    if (name == "s06b") EXPECT_LT(a.open_at_singular_vertices, b.open_at_singular_vertices);
+    if (name == "s06b") {
+      EXPECT_LT(a.open_at_singular_vertices, b.open_at_singular_vertices);
+    }
     fewer += a.open_at_singular_vertices < b.open_at_singular_vertices;
     open_with += a.open_at_singular_vertices;
     open_without += b.open_at_singular_vertices;

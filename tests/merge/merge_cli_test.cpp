@@ -148,6 +148,9 @@ TEST(MergeCli, Star_zippering_is_reported_and_can_be_turned_off) {
     EXPECT_EQ((*j)["constraints_violated"].get<int>(), 0);
   }
   EXPECT_LT(ja["open_at_singular_vertices"].get<long>(), jb["open_at_singular_vertices"].get<long>()) << a.out << b.out;
+  // s06b branches, so FindBestPatch probed (merging.md, "Cost per branch").
+  EXPECT_GT(ja["branches"].get<long>(), 0) << a.out;
+  EXPECT_GT(ja["probes"].get<long>(), 0) << a.out;
 }
 
 TEST(MergeCli, Bad_inputs_are_errors) {
