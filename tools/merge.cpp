@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -18,6 +19,7 @@
 #include "core/merge/libscof.h"
 #include "core/merge/merge_hint.h"
 #include "core/merge/merge_pipeline.h"
+#include "core/merge/renumber.h"
 #include "core/mesh/hex_mesh_io.h"
 #include "core/field/field_io.h"
 #include "core/topology/vertex_type_table.h"
@@ -31,6 +33,7 @@ struct Options {
   bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false;
   bool no_geometric_order = false, no_star_zippering = false;
   long max_branches = 200000;
+  std::uint64_t renumber = 0;  // 0: the input's own numbering
 };
 
 // The graph JSON and its tet mesh beside it (docs/formats.md, "Graph JSON"): `p` carries the
@@ -70,6 +73,7 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
                               {"precheck", issues(r.precheck.failures)},
                               {"precheck_unchecked", issues(r.precheck.unchecked)},
                               {"eq_2_3", r.precheck.eq_2_3.str()}};
+  if (o.renumber) j["renumber_seed"] = o.renumber;
   if (!r.precheck_failed) {
     j["singular_edges"] = r.graph.singular_edges;
     j["node_constraints"] = r.problem.nodes.size();
@@ -80,6 +84,7 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     j["probes"] = r.matchings.probes;
     j["probes_reused"] = r.matchings.probes_reused;
     j["open_at_singular_vertices"] = r.matchings.open_at_singular_vertices;
+    j["completed_by_probe"] = r.matchings.completed_by_probe;
     j["hint"] = o.hint_source ? "source" : r.matchings.geometric_hint ? "geometric" : "none";
     j["constraints_violated"] = r.violations.size();
   }
@@ -108,6 +113,7 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
   for (const auto& w : warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
   std::printf("%s: %d tetrahedra, %d splits (thesis 5.1), eq. 2.3 sum %s\n", o.input.c_str(), input_tets, splits,
               r.precheck.eq_2_3.str().c_str());
+  if (o.renumber) std::printf("  renumbered with seed %llu\n", static_cast<unsigned long long>(o.renumber));
   for (const PrecheckIssue& i : r.precheck.unchecked)
     std::printf("  precheck: not checked: %s: %s\n", i.where.c_str(), i.detail.c_str());
   if (r.precheck_failed) {
@@ -178,6 +184,11 @@ void run(const Options& o) {
     throw Error(o.input + ": give a libSCOF .ovm file, a graph .json file, or a hex mesh with --from-hex");
   }
   const double seconds_read = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_read).count();
+  if (o.renumber) {
+    Renumbering map;
+    p = renumber(p, o.renumber, &map);
+    if (!source.empty()) source = renumbered(source, map);
+  }
   if (!o.libscof_out.empty()) cli::write_output(o.libscof_out, write_libscof(p), {o.input});
   MergeOptions mo;
   mo.max_branches = o.max_branches;
@@ -222,6 +233,11 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
   sub.add_flag("--no-star-zippering", o->no_star_zippering,
                "Do not join the stars of singular vertices to their tubes before the volume forest (docs/merging.md, "
                "\"Stars of singular vertices\"); for measuring it");
+  sub.add_option("--renumber", o->renumber,
+                 "Solve the input under another numbering (seeded: tetrahedra permuted, each one's vertices in another "
+                 "even order; docs/merging.md, \"Numbering\"): the search's cost on that numbering. The files written "
+                 "by -o and --write-libscof are on the renumbered mesh")
+      ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
   sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points")
       ->check(CLI::Range(1L, 1000000000L));
   sub.callback([o] { run(*o); });

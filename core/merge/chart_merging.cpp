@@ -176,8 +176,15 @@ bool Solver::probe(int v, int id) {
   const long forced = forced_;
   probing_ = true;
   probe_read_.clear();
+  ++probe_serial_;
   assign(v, id, DecisionLevels::of(depth() + 1));
   const bool ok = propagate();
+  // A hint asks for its own solution up to gauge (merge_hint.h), which another candidate's
+  // completion need not be: only unhinted searches take one.
+  if (ok && !o_.hint && !completed_failed_ && s_.assigned == static_cast<long>(var_h_.size())) {
+    completed_.resize(m_.num_half_faces());
+    for (int h = 0; h < m_.num_half_faces(); ++h) completed_[h] = mat(h);
+  }
   probing_ = false;
   for (int c : cons_) queued_[c] = 0;
   cons_.clear();
@@ -200,7 +207,8 @@ std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
     ++probes_;
     if (probe(v, id)) {
       out.push_back(id);
-      if (o_.keep_probes) probed_[key] = {true, {}, clock_, probe_read_};
+      if (!completed_.empty()) return out;  // a solution: run() checks and returns it
+      if (o_.keep_probes) probed_[key] = {true, {}, clock_, std::move(probe_read_)};
       continue;
     }
     if (!conflict_why_.has(depth() + 1)) {
@@ -211,7 +219,7 @@ std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
     conflict_why_.remove(depth() + 1);
     dropped_why_ |= conflict_why_;
     // Levels past the cap are not told apart from the probe's own: not kept then.
-    if (o_.keep_probes && depth() + 1 < DecisionLevels::kCap) probed_[key] = {false, conflict_why_, clock_, probe_read_};
+    if (o_.keep_probes && depth() + 1 < DecisionLevels::kCap) probed_[key] = {false, conflict_why_, clock_, std::move(probe_read_)};
   }
   return out;
 }
@@ -353,7 +361,7 @@ MergeResult Solver::run() {
         if (reps.size() > 1 && probed < probe_budget_ && new_patch(v, probed_pairs)) {
           ++probed;
           reps = survivors(v, reps);
-          if (doomed_) break;
+          if (doomed_ || !completed_.empty()) break;
         }
         if (best < 0 || reps.size() < best_reps.size()) {
           best = v;
@@ -365,6 +373,17 @@ MergeResult Solver::run() {
           best_dropped |= dropped_why_;
           if (best_reps.size() <= 1) break;
         }
+      }
+      if (!completed_.empty()) {
+        if (check_matchings(p_, completed_).empty()) {
+          res.status = MergeStatus::feasible;
+          res.matching = std::move(completed_);
+          res.completed_by_probe = true;
+          break;
+        }
+        completed_.clear();
+        completed_failed_ = true;  // a constraint propagation missed: search on
+        continue;
       }
       if (doomed_) {
         conflict_why_ = dropped_why_;

@@ -18,6 +18,8 @@
 //    surviving candidates is branched on, with chronological backtracking; the search is
 //    therefore exhaustive and a solution is found whenever one exists. Where it branches,
 //    eqs. 5.6-5.9 may admit gauge-inequivalent solutions (the underdetermined inputs of 5.1.3).
+//    A probe whose propagation determines every matching without a conflict has found a solution;
+//    an unhinted search returns it (checked) instead of branching on.
 //    The search runs as capped attempts alternating probing and plain branching (caps of 16,
 //    100, 400, 2000 failed branches, then probing with no cap; the caller's max_branches bounds
 //    the branch points of all attempts together): probing suits complete node constraints,
@@ -74,6 +76,7 @@ struct MergeResult {
   long probes = 0;                 // candidates propagated by FindBestPatch (and undone)
   long probes_reused = 0;          // probe results reused instead (MergeOptions::keep_probes)
   bool geometric_hint = false;     // the geometric hint was built and ordered some branch point
+  bool completed_by_probe = false; // a probe's propagation determined every matching (unhinted)
   // Interior faces at vertices of singular edges still undetermined when the search began (the
   // first attempt; MergeOptions::star_zippering).
   long open_at_singular_vertices = 0;

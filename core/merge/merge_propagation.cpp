@@ -73,6 +73,7 @@ Solver::Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, l
   for (int e = 0; e < ne; ++e)
     if (p.index4[e] != 0) on_singular_edge_[m_.edges[e][0]] = on_singular_edge_[m_.edges[e][1]] = 1;
   queued_.assign(num_cons_, 0);
+  read_by_.assign(num_cons_, 0);
   in_work_.assign(nv, 0);
 }
 
@@ -141,7 +142,10 @@ bool Solver::process(int c) {
     mask |= oct_bit(canonical ? x : x.inverse());
   }
   if ((s_.domain[unknown] & mask) == s_.domain[unknown]) return true;
-  return restrict(unknown, mask, reasons());
+  zippering_ = c;
+  const bool ok = restrict(unknown, mask, reasons());
+  zippering_ = -1;
+  return ok;
 }
 
 // A node constraint restricted to the elements whose paths are determined plus those whose one

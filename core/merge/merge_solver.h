@@ -96,7 +96,10 @@ class Solver {
   }
   // Constraint c < num_cons_ is an edge or node constraint, c >= num_cons_ a learned nogood.
   void push_con(int c) {
-    if (c >= static_cast<int>(queued_.size())) queued_.resize(c + 1, 0);
+    if (c >= static_cast<int>(queued_.size())) {
+      queued_.resize(c + 1, 0);
+      read_by_.resize(c + 1, 0);
+    }
     if (!queued_[c]) {
       queued_[c] = 1;
       cons_.push_back(c);
@@ -123,7 +126,8 @@ class Solver {
     const int h = var_h_[v];
     // Propagation reads matchings, not charts: a probe, undone right after, leaves them alone.
     if (!probing_) s_.charts.assign(h / 4, m_.opposite[h] / 4, Oct::from_id(id));
-    for (int k = var_con_off_[v]; k < var_con_off_[v + 1]; ++k) push_con(var_cons_[k]);
+    for (int k = var_con_off_[v]; k < var_con_off_[v + 1]; ++k)
+      if (var_cons_[k] != zippering_) push_con(var_cons_[k]);
     for (int n : mem_.of_var[v]) push_con(num_cons_ + n);
     if (!probing_) {
       push_tet_vars(h / 4);
@@ -154,12 +158,18 @@ class Solver {
     return true;
   }
   bool process(int c);
+  // The edge or cycle constraint whose zippering (eq. 5.12) sets a matching: the matching satisfies
+  // it by construction, so its assignment does not queue it again (-1: none).
+  int zippering_ = -1;
   bool propagate() {
     while (!cons_.empty()) {
       const int c = cons_.front();
       cons_.pop_front();
       queued_[c] = 0;
-      if (probing_) probe_read_.push_back(c);
+      if (probing_ && read_by_[c] != probe_serial_) {
+        read_by_[c] = probe_serial_;
+        probe_read_.push_back(c);
+      }
       if (!process(c)) {
         conflict_ = c;
         return false;
@@ -207,7 +217,13 @@ class Solver {
   std::vector<long> con_stamp_;  // per constraint (nogoods included): clock_ at the last change of one of its matchings
   long clock_ = 0;
   bool probing_ = false;
-  std::vector<int> probe_read_;  // the constraints processed by the running probe
+  std::vector<int> probe_read_;  // the constraints processed by the running probe, each once
+  std::vector<long> read_by_;    // per constraint: the last probe (probe_serial_) that processed it
+  long probe_serial_ = 0;
+  // A probe that determined every matching without a conflict found a solution: its matchings
+  // (checked by check_matchings() before they are returned).
+  std::vector<Oct> completed_;
+  bool completed_failed_ = false;  // one did not pass the check: probes are not taken as solutions
   void touch(int v) {
     if (probing_) return;
     ++clock_;

@@ -153,6 +153,36 @@ TEST(MergeCli, Star_zippering_is_reported_and_can_be_turned_off) {
   EXPECT_GT(ja["probes"].get<long>(), 0) << a.out;
 }
 
+// --renumber solves the input under another numbering: the source hint is carried over (the
+// result is in the source's class), and the written field, read back, has the source's singular
+// edges and node types and is locally meshable, though its tetrahedra are numbered otherwise.
+TEST(MergeCli, Renumbered_merge_keeps_the_graph_of_the_source) {
+  const std::string input = std::string(HEXABLE_DATA_DIR) + "/fields/s02c_prism_repaired.vtk";
+  const std::string out = temp("s02c_renumbered.vtk");
+  std::remove(out.c_str());
+  const CliRun a = run("merge " + input + " --from-field --hint-source --renumber 7 --json -o " + out);
+  ASSERT_EQ(a.status, 0) << a.text();
+  const auto ja = nlohmann::json::parse(a.out);
+  EXPECT_EQ(ja["renumber_seed"].get<int>(), 7);
+  EXPECT_TRUE(ja["feasible"].get<bool>()) << a.out;
+  EXPECT_EQ(ja["constraints_violated"].get<int>(), 0) << a.out;
+  EXPECT_TRUE(ja["same_class_as_source"].get<bool>()) << a.out;
+  const CliRun fs = run("field " + input + " --json"), fo = run("field " + out + " --json");
+  ASSERT_EQ(fs.status, 0) << fs.text();
+  ASSERT_EQ(fo.status, 0) << fo.text();
+  const auto js = nlohmann::json::parse(fs.out), jo = nlohmann::json::parse(fo.out);
+  EXPECT_EQ(jo["interior_singular_edges"], js["interior_singular_edges"]) << fo.out;
+  EXPECT_EQ(jo["node_types"], js["node_types"]) << fo.out;
+  EXPECT_EQ(jo["compound_edges"].get<int>(), 0) << fo.out;
+  const CliRun c = run("check " + out + " --json");
+  ASSERT_EQ(c.status, 0) << c.text();
+  EXPECT_TRUE(nlohmann::json::parse(c.out)["locally_meshable"].get<bool>()) << c.out;
+  const std::string source_mesh = hexable::test::slurp(input), merged_mesh = hexable::test::slurp(out);
+  const auto cells = [](const std::string& t) { return t.substr(t.find("CELLS"), 2000); };
+  ASSERT_NE(merged_mesh.find("CELLS"), std::string::npos) << out;
+  EXPECT_NE(cells(merged_mesh), cells(source_mesh)) << "the written tetrahedra are renumbered";
+}
+
 TEST(MergeCli, Bad_inputs_are_errors) {
   const CliRun a = run("merge " + std::string(HEXABLE_DATA_DIR) + "/meshes/single_cube.mesh");
   EXPECT_NE(a.status, 0);
@@ -160,6 +190,9 @@ TEST(MergeCli, Bad_inputs_are_errors) {
   const CliRun b = run("merge " + temp("missing.ovm"));
   EXPECT_NE(b.status, 0);
   EXPECT_NE(b.text().find("missing.ovm"), std::string::npos) << b.text();
+  const CliRun r = run("merge " + std::string(HEXABLE_DATA_DIR) + "/libscof/kuhn_cube.ovm --renumber 0");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.text().find("--renumber"), std::string::npos) << r.text();
   for (const char* limit : {"-5", "0"}) {
     const CliRun c = run("merge " + std::string(HEXABLE_DATA_DIR) + "/libscof/kuhn_cube.ovm --max-branches " + limit);
     EXPECT_NE(c.status, 0) << limit;

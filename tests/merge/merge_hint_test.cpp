@@ -67,7 +67,7 @@ TEST(MergeHint, Gauge_equivalence_holds_under_regauging_and_sees_one_changed_mat
   EXPECT_GE(changed, 20);
 }
 
-// Seeds 1..80 of the random hex inputs and two repaired HexMe fields; floors on the inputs merged
+// Seeds 1..120 of the random hex inputs and two repaired HexMe fields; floors on the inputs merged
 // and on those where the search branches (where the hint has something to decide).
 TEST(MergeHint, Search_hinted_by_a_solution_returns_it_up_to_gauge) {
   std::vector<std::pair<std::string, FieldMergeInput>> fields;
@@ -93,13 +93,15 @@ TEST(MergeHint, Search_hinted_by_a_solution_returns_it_up_to_gauge) {
     geometric += plain.geometric_hint;
   };
   for (const auto& [name, f] : fields) check(f.problem, f.reference, name);
-  for (std::uint64_t seed = 1; seed <= 80; ++seed)
+  for (std::uint64_t seed = 1; seed <= 120; ++seed)
     if (const auto in = test::random_hex_merge_input(seed)) check(in->problem, in->reference, "seed " + std::to_string(seed));
   std::printf(
       "hinted merges: %d inputs; without the hint %d branch, %d end gauge-inequivalent to the source, %d use the "
       "geometric order\n",
       inputs, branched, differs_unhinted, geometric);
-  // 80 seeds since the star zippering (merging.md): fewer of them branch at boundary fans.
+  // 80 seeds since the star zippering (merging.md): fewer of them branch at boundary fans; 120
+  // since a probe that completes the matchings ends the search (measured: 122 inputs, 50 branch,
+  // 37 differ, 2 use the geometric order, where 80 seeds had 1).
   EXPECT_GE(inputs, 60);
   EXPECT_GE(branched, 10);
   EXPECT_GE(differs_unhinted, 6);  // where the hint decides what the search alone would not

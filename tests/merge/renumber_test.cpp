@@ -1,0 +1,86 @@
+#include <gtest/gtest.h>
+
+#include <optional>
+
+#include "core/field/field_io.h"
+#include "core/merge/chart_merging.h"
+#include "core/merge/from_field.h"
+#include "core/merge/renumber.h"
+#include "tests/support/random_merge_input.h"
+
+namespace hexable {
+namespace {
+
+struct Input {
+  std::string name;
+  MergeProblem problem;
+  std::vector<Oct> reference;  // a solution of the problem's own constraints
+};
+
+// The repaired HexMe field s06b (data/fields) and the random hex inputs of seeds 1..12.
+std::vector<Input> inputs() {
+  std::vector<Input> out;
+  const FieldFile file = read_field(std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk");
+  FieldMergeInput f = merge_problem_from_field(file.mesh, file.field("s06b"), "s06b");
+  out.push_back({"s06b", std::move(f.problem), std::move(f.reference)});
+  for (std::uint64_t seed = 1; seed <= 12; ++seed)
+    if (std::optional<HexMergeInput> in = test::random_hex_merge_input(seed))
+      out.push_back({"seed " + std::to_string(seed), std::move(in->problem), std::move(in->reference)});
+  return out;
+}
+
+// The renumbered problem is the same problem: its mesh and constraints validate, and the
+// reference solution carried by the half-face map satisfies the renumbered constraints. A map
+// that sent a half-face to the wrong side or tetrahedron would break a fan, a path or a node.
+TEST(Renumber, Renumbered_problem_keeps_the_reference_solution) {
+  int checked = 0;
+  long tets = 0, moved = 0, reordered = 0;
+  for (const Input& in : inputs())
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      Renumbering map;
+      const MergeProblem q = renumber(in.problem, seed, &map);
+      validate(q.mesh);
+      validate(q);
+      const std::vector<Violation> v = check_matchings(q, renumbered(in.reference, map));
+      EXPECT_TRUE(v.empty()) << in.name << ", renumbering " << seed << ": " << first_violation(q, v);
+      EXPECT_EQ(numbered_back(renumbered(in.reference, map), map), in.reference) << in.name;
+      tets += in.problem.mesh.num_tets();
+      for (int t = 0; t < in.problem.mesh.num_tets(); ++t) {
+        moved += map.tet[t] != t;
+        reordered += q.mesh.tets[map.tet[t]] != in.problem.mesh.tets[t];
+      }
+      ++checked;
+    }
+  // Measured: 39 renumberings of 13 inputs; 12893 of the tetrahedra moved, 11875 reordered (11 of
+  // the 12 even permutations change the local order).
+  EXPECT_GE(checked, 36);
+  EXPECT_GE(10 * moved, 9 * tets);
+  EXPECT_GE(10 * reordered, 8 * tets);
+}
+
+// Merging under any numbering solves the problem: the search on each renumbering is feasible, and
+// its matchings, numbered back, satisfy the original constraints. Floors on the searches that
+// branched (the ones whose order the numbering changes) and on those a probe completed.
+TEST(Renumber, Merging_a_renumbered_problem_solves_the_original) {
+  int merged = 0, branched = 0, by_probe = 0;
+  for (const Input& in : inputs())
+    for (std::uint64_t seed : {4u, 5u}) {
+      Renumbering map;
+      const MergeProblem q = renumber(in.problem, seed, &map);
+      const MergeResult r = determine_matchings(q);
+      ASSERT_EQ(r.status, MergeStatus::feasible) << in.name << ", renumbering " << seed;
+      const std::vector<Violation> v = check_matchings(in.problem, numbered_back(r.matching, map));
+      EXPECT_TRUE(v.empty()) << in.name << ", renumbering " << seed << ": " << first_violation(in.problem, v);
+      ++merged;
+      branched += r.branches > 0;
+      by_probe += r.completed_by_probe;
+    }
+  // Measured: 26 searches, 8 that branched, 14 ended by a probe that determined every matching
+  // (checked here like the others).
+  EXPECT_GE(merged, 24);
+  EXPECT_GE(branched, 5);
+  EXPECT_GE(by_probe, 8);
+}
+
+}  // namespace
+}  // namespace hexable
