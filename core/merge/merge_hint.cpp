@@ -1,7 +1,5 @@
 #include "core/merge/merge_hint.h"
 
-#include <limits>
-
 #include "core/merge/chart_forest.h"
 
 namespace hexable {
@@ -15,45 +13,63 @@ std::uint32_t aligned_stabilizer(const MergeProblem& p, int t) { return stabiliz
 GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::vector<int>& a,
                                  const std::vector<Oct>& b) {
   const TetMesh& m = p.mesh;
+  // One breadth-first pass for every choice of g_start: along the tree it builds, a_h = g_j b_h
+  // g_i^-1 gives g_j = (a_h P_i) g_start (Q_i b_h^-1), so g_t = P_t g_start Q_t. Every other
+  // half-face met (to a tetrahedron already reached) and every tetrahedron reached is then a test
+  // on g_start alone, counted for each choice below.
+  std::vector<int> index(m.num_tets(), -1);  // position in `tets`
+  std::vector<Oct> left, right;              // P_t, Q_t per entry of tets
+  struct Test {
+    Oct x1, y1, x2, y2;   // x1 g y1 == x2 g y2 (a face), or x1 g y1 in `stab` (a tetrahedron)
+    std::uint32_t stab;   // 0 for a face test
+  };
+  std::vector<Test> tests;
   GaugeRelation best;
-  best.disagreements = -1;
-  std::vector<int> g(m.num_tets(), -1);
-  const std::uint32_t s0 = aligned_stabilizer(p, start);
-  // Pass 0 drops a choice at its first disagreement (where a agrees with b, one choice has none:
-  // the common case of a hint that is a solution, found without walking the wrong choices far);
-  // pass 1 counts them all, a choice ending once it has more than the best so far.
-  for (int pass = 0; pass < 2 && best.disagreements != 0; ++pass)
-    for (int id = 0; id < Oct::order && best.disagreements != 0; ++id) {
-      if (!((s0 >> id) & 1u)) continue;
-      const int limit = pass == 0 ? 0 : best.disagreements < 0 ? std::numeric_limits<int>::max() : best.disagreements;
-      std::vector<int> queue{start};
-      g[start] = id;
-      int bad = 0;
-      for (std::size_t k = 0; k < queue.size() && bad <= limit; ++k) {
-        const int i = queue[k];
-        for (int f = 0; f < 4; ++f) {
-          const int h = 4 * i + f, o = m.opposite[h];
-          const int ah = o < 0 ? -1 : a[h];
-          if (ah < 0) continue;
-          const int j = o / 4;
-          const int gj = (Oct::from_id(ah) * Oct::from_id(g[i]) * b[h].inverse()).id();
-          if (g[j] < 0) {
-            g[j] = gj;
-            queue.push_back(j);
-            if (!((aligned_stabilizer(p, j) >> gj) & 1u)) ++bad;
-          } else if (g[j] != gj) {
-            ++bad;  // seen from both sides: a disagreeing face counts twice, for every choice
-          }
-        }
+  best.tets.push_back(start);
+  left.push_back(Oct::identity());
+  right.push_back(Oct::identity());
+  index[start] = 0;
+  for (std::size_t k = 0; k < best.tets.size(); ++k) {
+    const int i = best.tets[k];
+    const Oct pi = left[k], qi = right[k];
+    for (int f = 0; f < 4; ++f) {
+      const int h = 4 * i + f, o = m.opposite[h];
+      const int ah = o < 0 ? -1 : a[h];
+      if (ah < 0) continue;
+      const int j = o / 4;
+      const Oct pj = Oct::from_id(ah) * pi, qj = qi * b[h].inverse();
+      if (index[j] < 0) {
+        index[j] = static_cast<int>(best.tets.size());
+        best.tets.push_back(j);
+        left.push_back(pj);
+        right.push_back(qj);
+        tests.push_back({pj, qj, pj, qj, aligned_stabilizer(p, j)});
+      } else {
+        // Seen from both sides: a disagreeing face counts twice, for every choice.
+        tests.push_back({left[index[j]], right[index[j]], pj, qj, 0});
       }
-      if (bad <= limit && (best.disagreements < 0 || bad < best.disagreements)) {
-        best.disagreements = bad;
-        best.tets = queue;
-        best.gauge.clear();
-        for (int t : queue) best.gauge.push_back(Oct::from_id(g[t]));
-      }
-      for (int t : queue) g[t] = -1;
     }
+  }
+  // The choice with the fewest failed tests, the first in id order among equals.
+  const std::uint32_t s0 = aligned_stabilizer(p, start);
+  int chosen = -1;
+  best.disagreements = -1;
+  for (int id = 0; id < Oct::order && best.disagreements != 0; ++id) {
+    if (!((s0 >> id) & 1u)) continue;
+    const Oct g = Oct::from_id(id);
+    int bad = 0;
+    for (std::size_t k = 0; k < tests.size() && (best.disagreements < 0 || bad < best.disagreements); ++k) {
+      const Test& t = tests[k];
+      const Oct gj = t.x1 * g * t.y1;
+      bad += t.stab ? !((t.stab >> gj.id()) & 1u) : gj != t.x2 * g * t.y2;
+    }
+    if (best.disagreements < 0 || bad < best.disagreements) {
+      best.disagreements = bad;
+      chosen = id;
+    }
+  }
+  const Oct g = Oct::from_id(chosen);
+  for (std::size_t k = 0; k < best.tets.size(); ++k) best.gauge.push_back(left[k] * g * right[k]);
   return best;
 }
 

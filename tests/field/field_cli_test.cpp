@@ -73,7 +73,7 @@ TEST(FieldCli, Hex2tetFieldMatchesHexmeshReport) {
   const std::string distorted = temp("h2t_twisted_pillow.vtk");
   std::remove(distorted.c_str());
   ASSERT_EQ(run("hexgen --kind pillow --size 4 --seed 1 --twist 0.6 --jitter 0.05 -o " + distorted).status, 0);
-  for (const std::string hex : {std::string(HEXABLE_DATA_DIR) + "/meshes/valence3_edge.vtk",
+  for (const std::string& hex : {std::string(HEXABLE_DATA_DIR) + "/meshes/valence3_edge.vtk",
                                 std::string(HEXABLE_DATA_DIR) + "/meshes/valence5_edge.ovm", distorted}) {
     SCOPED_TRACE(hex);
     const std::string tets = temp("h2t_" + std::filesystem::path(hex).filename().string() + ".vtk");
@@ -98,6 +98,8 @@ TEST(FieldCli, Hex2tetFieldMatchesHexmeshReport) {
     EXPECT_EQ(field["nodes"]["valid"], hexmesh["singular_nodes"]);
     EXPECT_NE(run("hex2tet " + hex + " -o " + hex).status, 0);  // never overwrites its input
     // The distortion is real: the reader warns that the frames alone give other matchings.
-    if (hex == distorted) EXPECT_GT(field["frame_disagreements"].get<int>(), 0);
+    if (hex == distorted) {
+      EXPECT_GT(field["frame_disagreements"].get<int>(), 0);
+    }
   }
 }

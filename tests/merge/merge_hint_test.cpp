@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "core/field/field_io.h"
 #include "core/merge/chart_forest.h"
@@ -65,6 +66,56 @@ TEST(MergeHint, Gauge_equivalence_holds_under_regauging_and_sees_one_changed_mat
     ++changed;
   }
   EXPECT_GE(changed, 20);
+}
+
+// The relation's count is what its gauges miss: on regauged references with a few matchings (and
+// their opposites) changed, from a random start, `disagreements` equals the tetrahedra outside
+// their stabilizer plus the directed faces where a_h != g_j b_h g_i^-1, counted directly from the
+// returned gauges; no change gives none.
+TEST(MergeHint, Relation_counts_what_its_gauges_miss) {
+  int relations = 0, with_misses = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const std::optional<HexMergeInput> in = test::random_hex_merge_input(seed);
+    if (!in) continue;
+    const MergeProblem& p = in->problem;
+    const TetMesh& m = p.mesh;
+    Rng rng(seed);
+    for (int changes = 0; changes <= 3; ++changes) {
+      std::vector<Oct> a = regauge(p, in->reference, rng);
+      for (int k = 0; k < changes; ++k) {
+        const int h = rng.below(m.num_half_faces());
+        if (m.opposite[h] < 0) continue;
+        a[h] = Oct::rot(0, 1) * a[h];
+        a[m.opposite[h]] = a[h].inverse();
+      }
+      std::vector<int> given(a.size());
+      for (std::size_t h = 0; h < a.size(); ++h) given[h] = a[h].id();
+      const int start = rng.below(m.num_tets());
+      const GaugeRelation r = relate_up_to_gauge(p, start, given, in->reference);
+      std::vector<int> at(m.num_tets(), -1);
+      for (std::size_t k = 0; k < r.tets.size(); ++k) at[r.tets[k]] = static_cast<int>(k);
+      const auto misses = [&](const std::vector<Oct>& g) {
+        int n = 0;
+        for (std::size_t k = 1; k < r.tets.size(); ++k)
+          n += !((stabilizer_of_dirs(aligned_dirs(p, r.tets[k])) >> g[k].id()) & 1u);
+        for (int t : r.tets)
+          for (int f = 0; f < 4; ++f) {
+            const int h = 4 * t + f, o = m.opposite[h];
+            if (o >= 0) n += g[at[o / 4]] * in->reference[h] * g[at[t]].inverse() != a[h];
+          }
+        return n;
+      };
+      ASSERT_EQ(r.gauge.size(), r.tets.size());
+      EXPECT_EQ(r.disagreements, misses(r.gauge)) << "seed " << seed << ", " << changes << " changes";
+      if (changes == 0) {
+        EXPECT_EQ(r.disagreements, 0) << "seed " << seed;
+      }
+      ++relations;
+      with_misses += r.disagreements > 0;
+    }
+  }
+  EXPECT_GE(relations, 44);    // measured 48
+  EXPECT_GE(with_misses, 25);  // measured 34
 }
 
 // Seeds 1..120 of the random hex inputs and two repaired HexMe fields; floors on the inputs merged
