@@ -179,26 +179,15 @@ RC_GTEST_PROP(ChartMerging, Random_hex_matchings_are_checked_and_order_independe
   }
 }
 
-// The repaired HexMe field s06b (repaired by `full` in the evaluation run, copied into
-// data/fields) and the random hex inputs of seeds 1..40.
-std::vector<std::pair<std::string, MergeProblem>> field_and_hex_inputs() {
-  std::vector<std::pair<std::string, MergeProblem>> inputs;
-  const FieldFile file = read_field(std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk");
-  inputs.push_back({"s06b", merge_problem_from_field(file.mesh, file.field("s06b"), "s06b").problem});
-  for (std::uint64_t seed = 1; seed <= 40; ++seed)
-    if (std::optional<HexMergeInput> in = test::random_hex_merge_input(seed))
-      inputs.push_back({"seed " + std::to_string(seed), std::move(in->problem)});
-  return inputs;
-}
-
 // Probe results kept between FindBestPatch steps (merge_solver.h) are exact: with and without
-// them the search takes the same steps and returns the same matchings, on field_and_hex_inputs()
-// each in three candidate orders; floors on the searches that really reused a probe result.
+// them the search takes the same steps and returns the same matchings, on s06b and the random hex
+// inputs of seeds 1..40 (test::field_and_hex_inputs) each in three candidate orders; floors on the
+// searches that really reused a probe result.
 TEST(ChartMerging, Kept_probe_results_change_no_search_step) {
   int searches = 0, reusing = 0;
   long reused = 0, probes = 0, field_reused = 0;
-  const std::vector<std::pair<std::string, MergeProblem>> inputs = field_and_hex_inputs();
-  for (const auto& [name, problem] : inputs) {
+  const std::vector<test::NamedMergeInput> inputs = test::field_and_hex_inputs(40);
+  for (const auto& [name, problem, reference] : inputs) {
     for (std::uint64_t shuffle : {0u, 1u, 2u}) {
       MergeOptions kept, fresh;
       kept.shuffle_seed = fresh.shuffle_seed = shuffle;
@@ -233,10 +222,10 @@ TEST(ChartMerging, Kept_probe_results_change_no_search_step) {
 // same problems stay feasible with checked matchings, and fewer faces at singular vertices are
 // left to the search (on most inputs, not on each: the forest grown afterwards differs too).
 TEST(ChartMerging, Star_zippering_keeps_solutions_and_leaves_fewer_open_faces_at_singular_vertices) {
-  const std::vector<std::pair<std::string, MergeProblem>> inputs = field_and_hex_inputs();
+  const std::vector<test::NamedMergeInput> inputs = test::field_and_hex_inputs(40);
   int fewer = 0;
   long open_with = 0, open_without = 0;
-  for (const auto& [name, problem] : inputs) {
+  for (const auto& [name, problem, reference] : inputs) {
     MergeOptions without;
     without.star_zippering = false;
     const MergeResult a = determine_matchings(problem), b = determine_matchings(problem, without);

@@ -1,33 +1,14 @@
 #include <gtest/gtest.h>
 
-#include <optional>
-
-#include "core/field/field_io.h"
 #include "core/merge/chart_merging.h"
-#include "core/merge/from_field.h"
 #include "core/merge/renumber.h"
 #include "tests/support/random_merge_input.h"
 
 namespace hexable {
 namespace {
 
-struct Input {
-  std::string name;
-  MergeProblem problem;
-  std::vector<Oct> reference;  // a solution of the problem's own constraints
-};
-
-// The repaired HexMe field s06b (data/fields) and the random hex inputs of seeds 1..12.
-std::vector<Input> inputs() {
-  std::vector<Input> out;
-  const FieldFile file = read_field(std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk");
-  FieldMergeInput f = merge_problem_from_field(file.mesh, file.field("s06b"), "s06b");
-  out.push_back({"s06b", std::move(f.problem), std::move(f.reference)});
-  for (std::uint64_t seed = 1; seed <= 12; ++seed)
-    if (std::optional<HexMergeInput> in = test::random_hex_merge_input(seed))
-      out.push_back({"seed " + std::to_string(seed), std::move(in->problem), std::move(in->reference)});
-  return out;
-}
+// The repaired HexMe field s06b and the random hex inputs of seeds 1..12, with their references.
+std::vector<test::NamedMergeInput> inputs() { return test::field_and_hex_inputs(12); }
 
 // The renumbered problem is the same problem: its mesh and constraints validate, and the
 // reference solution carried by the half-face map satisfies the renumbered constraints. A map
@@ -35,7 +16,7 @@ std::vector<Input> inputs() {
 TEST(Renumber, Renumbered_problem_keeps_the_reference_solution) {
   int checked = 0;
   long tets = 0, moved = 0, reordered = 0;
-  for (const Input& in : inputs())
+  for (const test::NamedMergeInput& in : inputs())
     for (std::uint64_t seed : {1u, 2u, 3u}) {
       Renumbering map;
       const MergeProblem q = renumber(in.problem, seed, &map);
@@ -63,7 +44,7 @@ TEST(Renumber, Renumbered_problem_keeps_the_reference_solution) {
 // branched (the ones whose order the numbering changes) and on those a probe completed.
 TEST(Renumber, Merging_a_renumbered_problem_solves_the_original) {
   int merged = 0, branched = 0, by_probe = 0;
-  for (const Input& in : inputs())
+  for (const test::NamedMergeInput& in : inputs())
     for (std::uint64_t seed : {4u, 5u}) {
       Renumbering map;
       const MergeProblem q = renumber(in.problem, seed, &map);
