@@ -85,6 +85,7 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     j["probes_reused"] = r.matchings.probes_reused;
     j["open_at_singular_vertices"] = r.matchings.open_at_singular_vertices;
     j["completed_by_probe"] = r.matchings.completed_by_probe;
+    j["confirmed_without_nogoods"] = r.matchings.confirmed_without_nogoods;
     j["hint"] = o.hint_source ? "source" : r.matchings.geometric_hint ? "geometric" : "none";
     j["constraints_violated"] = r.violations.size();
   }

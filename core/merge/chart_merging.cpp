@@ -46,10 +46,10 @@ bool Solver::drain(Mode mode) {
     work_.pop_front();
     in_work_[v] = 0;
     if (s_.value[v] >= 0) continue;
-    const std::vector<int> reps = representatives(v, mode);
-    if (reps.size() != 1) continue;
+    representatives(v, mode, reps_);
+    if (reps_.size() != 1) continue;
     ++chosen_;
-    assign(v, reps[0], s_.why[v]);
+    assign(v, reps_[0], s_.why[v]);
     if (!propagate()) return false;
   }
   return true;
@@ -59,10 +59,10 @@ bool Solver::merge_free(const int* first, const int* last) {
   for (const int* h = first; h != last; ++h) {
     const int v = var_of_[*h];
     if (v < 0 || s_.value[v] >= 0) continue;
-    const std::vector<int> reps = representatives(v, Mode::path);
-    if (reps.size() != 1) continue;
+    representatives(v, Mode::path, reps_);
+    if (reps_.size() != 1) continue;
     ++chosen_;
-    assign(v, reps[0], s_.why[v]);
+    assign(v, reps_[0], s_.why[v]);
     if (!propagate()) return false;
   }
   return true;
@@ -244,8 +244,8 @@ void Solver::prefer(int v, Oct target, std::vector<int>& reps) const {
 // already, its best-fitting gauge is used.
 void Solver::order_by_hint(int v, std::vector<int>& reps, const std::vector<Oct>& hint) const {
   const int h = var_h_[v], i = h / 4, j = m_.opposite[h] / 4;
-  std::vector<int> given(m_.num_half_faces());
-  for (int g = 0; g < m_.num_half_faces(); ++g) given[g] = known(g) ? mat(g).id() : -1;
+  // The current matchings, read by the relation where it walks (not copied for every call).
+  const auto given = [this](int g) { return known(g) ? mat(g).id() : -1; };
   // One relation per chart (r.tets[0] is the start): inside one chart both gauges come from it.
   const GaugeRelation ri = relate_up_to_gauge(p_, i, given, hint);
   const Oct gi = ri.gauge[0];
@@ -260,7 +260,7 @@ void Solver::order_by_hint(int v, std::vector<int>& reps, const std::vector<Oct>
 // The decisions of levels 1..h in `why` as a nogood (levels beyond DecisionLevels::kCap are not
 // told apart: no nogood then).
 void Solver::learn(const DecisionLevels& why, int h) {
-  if (h >= DecisionLevels::kCap) return;
+  if (h >= DecisionLevels::kCap || !mem_.learning) return;
   Nogood n;
   for (int k = 1; k <= h; ++k)
     if (why.has(k)) n.literals.push_back({stack_[k - 1].var, s_.value[stack_[k - 1].var]});
@@ -353,10 +353,11 @@ MergeResult Solver::run() {
         active_stale_ = false;
       }
       const std::size_t num_active = active_.size();
+      std::vector<int> reps;
       for (std::size_t k = 0; k < num_active + static_cast<std::size_t>(total); ++k) {
         const int v = k < num_active ? active_[k] : static_cast<int>(k - num_active);
         if (s_.value[v] >= 0 || (k >= num_active && mem_.activity[v] > 0)) continue;
-        std::vector<int> reps = representatives(v, Mode::relaxed);
+        representatives(v, Mode::relaxed, reps);
         dropped_why_ = DecisionLevels{};
         if (reps.size() > 1 && probed < probe_budget_ && new_patch(v, probed_pairs)) {
           ++probed;
@@ -365,7 +366,7 @@ MergeResult Solver::run() {
         }
         if (best < 0 || reps.size() < best_reps.size()) {
           best = v;
-          best_reps = std::move(reps);
+          std::swap(best_reps, reps);
           // The candidates left are a cover of the domain up to the gauge of the two charts; that
           // argument holds in every sub-assignment (smaller charts have larger gauge groups), so
           // the patch follows from the domain's reasons and those of the dropped candidates.
@@ -455,18 +456,30 @@ MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& optio
   MergeResult res;
   long branches = 0, backtracks = 0, skipped = 0, probes = 0, reused = 0, open_first = 0;
   SearchMemory memory;
-  for (const merge_solver::Attempt& a : merge_solver::kAttempts) {
+  const auto attempt = [&](int probe_budget, long max_backtracks) {
     MergeOptions o = options;
     o.max_branches = options.max_branches - branches;  // the caller's limit holds for the sum
-    merge_solver::Solver s(p, o, a.probe_budget, a.max_backtracks, memory);
+    merge_solver::Solver s(p, o, probe_budget, max_backtracks, memory);
     res = s.run();
-    if (&a == merge_solver::kAttempts) open_first = res.open_at_singular_vertices;
     branches += res.branches;
     backtracks += res.backtracks;
     skipped += res.levels_skipped;
     probes += res.probes;
     reused += res.probes_reused;
+  };
+  for (const merge_solver::Attempt& a : merge_solver::kAttempts) {
+    attempt(a.probe_budget, a.max_backtracks);
+    if (&a == merge_solver::kAttempts) open_first = res.open_at_singular_vertices;
     if (res.status != MergeStatus::search_limit || a.max_backtracks == 0 || branches >= options.max_branches) break;
+  }
+  const long nogoods = static_cast<long>(memory.nogoods.size());
+  // Nogoods prune, they do not prove (nogoods.h): "infeasible" from a search that had any is
+  // confirmed by one that learns none, exhaustive with backjumping alone.
+  if (res.status == MergeStatus::infeasible && nogoods > 0 && branches < options.max_branches) {
+    memory.forget_nogoods();
+    memory.learning = false;
+    attempt(merge_solver::kProbeBudget, 0);
+    res.confirmed_without_nogoods = true;
   }
   res.branches = branches;
   res.backtracks = backtracks;
@@ -474,7 +487,7 @@ MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& optio
   res.probes = probes;
   res.probes_reused = reused;
   res.open_at_singular_vertices = open_first;
-  res.nogoods = static_cast<long>(memory.nogoods.size());
+  res.nogoods = nogoods;
   res.geometric_hint = !memory.geometric.empty();
   return res;
 }

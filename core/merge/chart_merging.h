@@ -28,7 +28,8 @@
 //    are derived constraints that zipper the boundary charts (Algorithm 3). Learning from failed
 //    branches (docs/merging.md, "The search"): every restriction records the decisions it follows
 //    from (decision_levels.h), a conflict jumps back to the deepest of them (conflict-directed
-//    backjumping) and is learned as a nogood kept across attempts (nogoods.h); conflicts bump an
+//    backjumping) and is learned as a nogood, which prunes but proves nothing (nogoods.h: an
+//    "infeasible" reached with nogoods is confirmed without them); conflicts bump an
 //    activity that orders branching. `branches` sums the attempts. A hint (merge_hint.h) only
 //    reorders the candidates of a branch point.
 // Every returned solution passes check_matchings().
@@ -70,6 +71,7 @@ struct MergeResult {
   long branches = 0;               // branch points opened
   long backtracks = 0;
   long nogoods = 0;                // learned from conflicts, kept across attempts (nogoods.h)
+  bool confirmed_without_nogoods = false;  // "infeasible" was searched again without them
   long levels_skipped = 0;         // branch levels jumped over by backjumping (decision_levels.h)
   long forced = 0, chosen = 0;     // matchings fixed by propagation / by gauge choice
   long decided = 0;                // decidable patches: one candidate survived propagation

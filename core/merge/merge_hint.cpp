@@ -2,28 +2,33 @@
 
 #include "core/merge/chart_forest.h"
 
+#include <array>
+#include <bit>
+#include <unordered_map>
+
 namespace hexable {
 
 namespace {
 
 std::uint32_t aligned_stabilizer(const MergeProblem& p, int t) { return stabilizer_of_dirs(aligned_dirs(p, t)); }
 
+constexpr std::uint32_t kAllOct = (1u << Oct::order) - 1;
+
 }  // namespace
 
-GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::vector<int>& a,
+GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::function<int(int)>& a,
                                  const std::vector<Oct>& b) {
   const TetMesh& m = p.mesh;
   // One breadth-first pass for every choice of g_start: along the tree it builds, a_h = g_j b_h
   // g_i^-1 gives g_j = (a_h P_i) g_start (Q_i b_h^-1), so g_t = P_t g_start Q_t. Every other
   // half-face met (to a tetrahedron already reached) and every tetrahedron reached is then a test
-  // on g_start alone, counted for each choice below.
+  // on g_start alone. Tests are counted by what they ask, so the choices are compared at the end
+  // in O(1) per kind of test, not per test: a face x1 g y1 == x2 g y2 asks A g == g B with
+  // A = x2^-1 x1, B = y2 y1^-1 (one of 576 pairs); a tetrahedron x g y in S asks g in x^-1 S y^-1.
   std::vector<int> index(m.num_tets(), -1);  // position in `tets`
   std::vector<Oct> left, right;              // P_t, Q_t per entry of tets
-  struct Test {
-    Oct x1, y1, x2, y2;   // x1 g y1 == x2 g y2 (a face), or x1 g y1 in `stab` (a tetrahedron)
-    std::uint32_t stab;   // 0 for a face test
-  };
-  std::vector<Test> tests;
+  std::array<int, Oct::order * Oct::order> face_tests{};
+  std::unordered_map<std::uint32_t, int> tet_tests;  // mask of the passing choices -> tests
   GaugeRelation best;
   best.tets.push_back(start);
   left.push_back(Oct::identity());
@@ -34,7 +39,7 @@ GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::ve
     const Oct pi = left[k], qi = right[k];
     for (int f = 0; f < 4; ++f) {
       const int h = 4 * i + f, o = m.opposite[h];
-      const int ah = o < 0 ? -1 : a[h];
+      const int ah = o < 0 ? -1 : a(h);
       if (ah < 0) continue;
       const int j = o / 4;
       const Oct pj = Oct::from_id(ah) * pi, qj = qi * b[h].inverse();
@@ -43,10 +48,16 @@ GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::ve
         best.tets.push_back(j);
         left.push_back(pj);
         right.push_back(qj);
-        tests.push_back({pj, qj, pj, qj, aligned_stabilizer(p, j)});
+        if (const std::uint32_t stab = aligned_stabilizer(p, j); stab != kAllOct) {
+          std::uint32_t pass = 0;
+          const Oct pji = pj.inverse(), qji = qj.inverse();
+          for (std::uint32_t s = stab; s; s &= s - 1) pass |= oct_bit(pji * Oct::from_id(std::countr_zero(s)) * qji);
+          ++tet_tests[pass];
+        }
       } else {
         // Seen from both sides: a disagreeing face counts twice, for every choice.
-        tests.push_back({left[index[j]], right[index[j]], pj, qj, 0});
+        const Oct x = pj.inverse() * left[index[j]], y = qj * right[index[j]].inverse();
+        ++face_tests[x.id() * Oct::order + y.id()];
       }
     }
   }
@@ -54,15 +65,15 @@ GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::ve
   const std::uint32_t s0 = aligned_stabilizer(p, start);
   int chosen = -1;
   best.disagreements = -1;
-  for (int id = 0; id < Oct::order && best.disagreements != 0; ++id) {
+  for (int id = 0; id < Oct::order; ++id) {
     if (!((s0 >> id) & 1u)) continue;
     const Oct g = Oct::from_id(id);
     int bad = 0;
-    for (std::size_t k = 0; k < tests.size() && (best.disagreements < 0 || bad < best.disagreements); ++k) {
-      const Test& t = tests[k];
-      const Oct gj = t.x1 * g * t.y1;
-      bad += t.stab ? !((t.stab >> gj.id()) & 1u) : gj != t.x2 * g * t.y2;
-    }
+    for (int x = 0; x < Oct::order; ++x)
+      for (int y = 0; y < Oct::order; ++y)
+        if (const int n = face_tests[x * Oct::order + y]; n && Oct::from_id(x) * g != g * Oct::from_id(y)) bad += n;
+    for (const auto& [pass, n] : tet_tests)
+      if (!((pass >> id) & 1u)) bad += n;
     if (best.disagreements < 0 || bad < best.disagreements) {
       best.disagreements = bad;
       chosen = id;
@@ -71,6 +82,11 @@ GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::ve
   const Oct g = Oct::from_id(chosen);
   for (std::size_t k = 0; k < best.tets.size(); ++k) best.gauge.push_back(left[k] * g * right[k]);
   return best;
+}
+
+GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::vector<int>& a,
+                                 const std::vector<Oct>& b) {
+  return relate_up_to_gauge(p, start, [&a](int h) { return a[h]; }, b);
 }
 
 bool gauge_equivalent(const MergeProblem& p, const std::vector<Oct>& a, const std::vector<Oct>& b) {

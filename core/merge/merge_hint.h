@@ -6,6 +6,7 @@
 // the order, and so the number of branches and which of several gauge-inequivalent solutions
 // (5.1.3) comes out: with the source field as hint, the one of the source where it is a solution.
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "core/merge/merge_problem.h"
@@ -22,8 +23,11 @@ struct GaugeRelation {
 
 // Breadth-first from `start` over the interior half-faces h with a[h] >= 0 (the Oct id of a_h),
 // for every g_start in the stabilizer of start's axes; the choice with the fewest disagreements
-// is kept (the first with none ends the search).
+// is kept, the first in id order among equals (the gauges follow the walk's tree).
 GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::vector<int>& a,
+                                 const std::vector<Oct>& b);
+// The same with a(h) for a[h] (the search reads its current matchings without copying them).
+GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::function<int(int)>& a,
                                  const std::vector<Oct>& b);
 
 // True if one gauge maps b to a on every interior half-face, each mesh component.

@@ -27,13 +27,6 @@ std::uint32_t stabilizer_mask(Dir d) {
   return m;
 }
 
-std::uint8_t aligned_dirs(const MergeProblem& p, int t) {
-  std::uint8_t dirs = 0;
-  if (p.tet_edge[t] >= 0) dirs |= 1u << static_cast<int>(kEdgeAxis);
-  if (p.tet_boundary[t] >= 0) dirs |= 1u << static_cast<int>(kNormalAxis);
-  return dirs;
-}
-
 bool tet_has(const TetMesh& m, int t, int v) {
   const auto& tv = m.tets[t];
   return std::find(tv.begin(), tv.end(), v) != tv.end();

@@ -80,7 +80,13 @@ int path_end(const TetMesh& m, int tet, const std::vector<int>& path);
 
 // The axes that the coordinates of 5.1.2 fix in the chart of tetrahedron t, a bit per Dir: +u if
 // it has a singular edge, +v if it has a boundary face (assign_alignment() first).
-std::uint8_t aligned_dirs(const MergeProblem& p, int t);
+// Inline: the search's hint relation reads it for every tetrahedron of a chart at every branch point.
+inline std::uint8_t aligned_dirs(const MergeProblem& p, int t) {
+  std::uint8_t dirs = 0;
+  if (p.tet_edge[t] >= 0) dirs |= 1u << static_cast<int>(kEdgeAxis);
+  if (p.tet_boundary[t] >= 0) dirs |= 1u << static_cast<int>(kNormalAxis);
+  return dirs;
+}
 
 // True if tetrahedron t has vertex v.
 bool tet_has(const TetMesh& m, int t, int v);

@@ -199,14 +199,14 @@ bool Solver::process_node(int c) {
   return true;
 }
 
-// Candidate values of v up to the gauge of the two charts it would merge: one per double coset
-// G_j r G_i of its allowed values. A free chart (no aligned axis) joins only a chart that reaches
-// the boundary (the volume forest of Algorithm 4 grows from the boundary charts), except
+// Candidate values of v up to the gauge of the two charts it would merge, into `reps`: one per
+// double coset G_j r G_i of its allowed values. A free chart (no aligned axis) joins only a chart
+// that reaches the boundary (the volume forest of Algorithm 4 grows from the boundary charts), except
 // along node paths (constrained chart-merging sets the other matchings of a path first) and when
 // nothing else is left; an empty list means "not now".
-std::vector<int> Solver::representatives(int v, Mode mode) {
+void Solver::representatives(int v, Mode mode, std::vector<int>& reps) {
   const std::uint32_t d = s_.domain[v];
-  std::vector<int> reps;
+  reps.clear();
   const int h = var_h_[v], i = h / 4, j = m_.opposite[h] / 4;
   const ChartForest::Found fi = s_.charts.find(i), fj = s_.charts.find(j);
   if (fi.root == fj.root) {
@@ -217,21 +217,23 @@ std::vector<int> Solver::representatives(int v, Mode mode) {
     if ((d >> smooth) & 1u) reps.push_back(smooth);
     for (int id = 0; id < Oct::order; ++id)
       if (((d >> id) & 1u) && id != smooth) reps.push_back(id);
-    return reps;
+    return;
   }
   const std::uint32_t gj = s_.charts.gauge_at(fj), gi = s_.charts.gauge_at(fi);
   const bool free_i = gi == kAll, free_j = gj == kAll;
   if (free_i || free_j) {
-    if (mode == Mode::strict && (!growth_ || !s_.charts.anchored(free_i ? fj : fi))) return reps;
-    return {std::countr_zero(d)};
+    if (mode == Mode::strict && (!growth_ || !s_.charts.anchored(free_i ? fj : fi))) return;
+    reps.push_back(std::countr_zero(d));
+    return;
   }
+  // Two rigid charts: every double coset is one element (the common case between tubes).
+  const bool rigid = gi == oct_bit(Oct::identity()) && gj == gi;
   std::uint32_t covered = 0;
   for (int id = 0; id < Oct::order; ++id) {
     if (!((d >> id) & 1u) || ((covered >> id) & 1u)) continue;
     reps.push_back(id);
-    covered |= double_coset(gj, Oct::from_id(id), gi);
+    if (!rigid) covered |= double_coset(gj, Oct::from_id(id), gi);
   }
-  return reps;
 }
 
 }  // namespace hexable::merge_solver

@@ -178,7 +178,8 @@ class Solver {
     return true;
   }
   bool process_node(int c);
-  std::vector<int> representatives(int v, Mode mode);
+  void representatives(int v, Mode mode, std::vector<int>& reps);
+  std::vector<int> reps_;  // drain() and merge_free(): representatives() without an allocation per call
   bool drain(Mode mode);
   // Sets, in order, each matching of the half-faces [first, last) that is free up to gauge (one
   // representative, free charts included: constrained chart merging, eqs. 5.10-5.11), each
@@ -248,7 +249,7 @@ class Solver {
   int probe_budget_;
   long max_backtracks_;  // an attempt ends after this many failed branches (0: never)
   // Nogoods and activity, kept across the attempts (nogoods.h): a restart starts where the
-  // failed branches pointed and never repeats a learned failure.
+  // failed branches pointed.
   SearchMemory& mem_;
   std::vector<int> active_;   // the variables with activity, most active first (ties by id)
   bool active_stale_ = true;  // activity changed since active_ was sorted

@@ -1,12 +1,17 @@
 // What the chart-merging search learns from failed branches (chart_merging.cpp, docs/merging.md
-// "The search"), kept across its attempts:
-//  - nogoods: sets of decisions (matching = value) that no solution contains. A conflict whose
-//    reasons are the decisions D (decision_levels.h) gives the nogood D. It holds for the problem,
-//    not only the branch: forced values follow from D, and every gauge choice in the derivation is
-//    without loss of generality in any sub-assignment of it (smaller charts have larger gauge
-//    groups, chart_forest.h) and leaves the decided matchings, inside the charts, unchanged;
-//  - activity (VSIDS-like): the matchings of failed constraints and the decisions of conflicts are
-//    bumped, older bumps decay; branching prefers active matchings. Order only, never the answer.
+// "The search"):
+//  - nogoods, kept across the attempts: sets of decisions (matching = value) learned from
+//    conflicts. A conflict whose reasons are the decisions D (decision_levels.h) gives the nogood
+//    D: forced values follow from D, and every gauge choice in the derivation is without loss of
+//    generality in any sub-assignment of it (smaller charts have larger gauge groups,
+//    chart_forest.h). But the values of D are absolute, in the gauges that earlier gauge choices
+//    fixed, and those carry no decision level: where another path or attempt chooses those gauges
+//    otherwise (its probes decide other patches first), D can exclude every solution. So nogoods
+//    prune and order the search but prove nothing: an "infeasible" reached with nogoods is
+//    confirmed by a search without them (`learning` off; docs/merging.md, "Nogoods");
+//  - activity (VSIDS-like), kept across the attempts: the matchings of failed constraints and the
+//    decisions of conflicts are bumped, older bumps decay; branching prefers active matchings.
+//    Order only, never the answer.
 #pragma once
 #include <cstdint>
 #include <utility>
@@ -25,6 +30,7 @@ struct SearchMemory {
   std::vector<std::vector<int>> of_var;  // per variable: the nogoods it occurs in
   std::vector<double> activity;          // per variable
   double bump = 1;
+  bool learning = true;                  // off: conflicts add no nogoods
   // Not learned but kept across the attempts alike: the geometric hint (geometric_hint.h), built
   // at the first branch point of any attempt; empty if it could not be built.
   std::vector<Oct> geometric;
@@ -42,6 +48,10 @@ struct SearchMemory {
     for (const auto& [v, value] : n.literals) of_var[v].push_back(id);
     nogoods.push_back(std::move(n));
     return id;
+  }
+  void forget_nogoods() {
+    nogoods.clear();
+    for (std::vector<int>& n : of_var) n.clear();
   }
   void bump_var(int v) { activity[v] += bump; }
   // Older bumps decay: later ones weigh more (rescaled before overflow).

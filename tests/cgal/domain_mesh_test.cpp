@@ -60,7 +60,7 @@ TEST(DomainMesh, RejectsBadCellSizesAndDomains) {
 
 TEST(DomainMesh, EstimatedTetCountIsCloseAndBoundsTheSize) {
   using hexable::SimpleDomain;
-  for (const auto [domain, h] : {std::pair{SimpleDomain::ball, 0.2}, std::pair{SimpleDomain::torus, 0.15}}) {
+  for (const auto& [domain, h] : {std::pair{SimpleDomain::ball, 0.2}, std::pair{SimpleDomain::torus, 0.15}}) {
     const double n = static_cast<double>(hexable::mesh_simple_domain(domain, {h, 1}).tets.size());
     EXPECT_NEAR(hexable::estimated_tet_count(domain, h) / n, 1.0, 0.15) << hexable::domain_name(domain) << " " << n;
   }

@@ -179,6 +179,23 @@ RC_GTEST_PROP(ChartMerging, Random_hex_matchings_are_checked_and_order_independe
   }
 }
 
+// Nogoods prune but prove nothing (nogoods.h): with the nogoods of earlier attempts the search
+// calls this feasible input infeasible after 48 branches (found by the property above with fresh
+// seeds, about once in 1,000 cases). The attempt without nogoods that must then confirm it finds
+// a solution, which the checker accepts. (If a change of the search no longer ends here, the
+// last assertion says so: find another such case with fresh seeds.)
+TEST(ChartMerging, Restarts_keep_the_search_complete) {
+  const std::optional<HexMergeInput> in = test::random_hex_merge_input(243221624);
+  ASSERT_TRUE(in.has_value());
+  MergeOptions o;
+  o.shuffle_seed = 255817769;
+  const MergeResult r = determine_matchings(in->problem, o);
+  ASSERT_EQ(r.status, MergeStatus::feasible);
+  EXPECT_TRUE(check_matchings(in->problem, r.matching).empty());
+  EXPECT_GT(r.nogoods, 0);  // measured 162
+  EXPECT_TRUE(r.confirmed_without_nogoods);
+}
+
 // Probe results kept between FindBestPatch steps (merge_solver.h) are exact: with and without
 // them the search takes the same steps and returns the same matchings, on s06b and the random hex
 // inputs of seeds 1..40 (test::field_and_hex_inputs) each in three candidate orders; floors on the

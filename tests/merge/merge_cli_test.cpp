@@ -151,6 +151,8 @@ TEST(MergeCli, Star_zippering_is_reported_and_can_be_turned_off) {
   // s06b branches, so FindBestPatch probed (merging.md, "Cost per branch").
   EXPECT_GT(ja["branches"].get<long>(), 0) << a.out;
   EXPECT_GT(ja["probes"].get<long>(), 0) << a.out;
+  // Feasible: nothing to confirm without nogoods (merging.md, "Nogoods").
+  EXPECT_FALSE(ja["confirmed_without_nogoods"].get<bool>()) << a.out;
 }
 
 // --renumber solves the input under another numbering: the source hint is carried over (the

@@ -71,9 +71,9 @@ TEST(MergeHint, Gauge_equivalence_holds_under_regauging_and_sees_one_changed_mat
 // The relation's count is what its gauges miss: on regauged references with a few matchings (and
 // their opposites) changed, from a random start, `disagreements` equals the tetrahedra outside
 // their stabilizer plus the directed faces where a_h != g_j b_h g_i^-1, counted directly from the
-// returned gauges; no change gives none.
+// returned gauges; no change gives none; no other gauge at the start misses fewer.
 TEST(MergeHint, Relation_counts_what_its_gauges_miss) {
-  int relations = 0, with_misses = 0;
+  int relations = 0, with_misses = 0, choices = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     const std::optional<HexMergeInput> in = test::random_hex_merge_input(seed);
     if (!in) continue;
@@ -107,6 +107,32 @@ TEST(MergeHint, Relation_counts_what_its_gauges_miss) {
       };
       ASSERT_EQ(r.gauge.size(), r.tets.size());
       EXPECT_EQ(r.disagreements, misses(r.gauge)) << "seed " << seed << ", " << changes << " changes";
+      // And it is the best choice at the start: the gauges of each choice g, carried directly along
+      // the same breadth-first tree (tetrahedra in r.tets order, faces 0-3), miss no fewer, and the
+      // first choice in id order with the fewest gives r.gauge.
+      int fewest = -1;
+      std::vector<Oct> first_best;
+      for (int id = 0; id < Oct::order; ++id) {
+        if (!((stabilizer_of_dirs(aligned_dirs(p, start)) >> id) & 1u)) continue;
+        std::vector<Oct> g(r.tets.size());
+        std::vector<char> reached(m.num_tets(), 0);
+        g[0] = Oct::from_id(id);
+        reached[start] = 1;
+        for (std::size_t k = 0; k < r.tets.size(); ++k)
+          for (int f = 0; f < 4; ++f) {
+            const int h = 4 * r.tets[k] + f, o = m.opposite[h];
+            if (o < 0 || reached[o / 4]) continue;
+            reached[o / 4] = 1;
+            g[at[o / 4]] = a[h] * g[k] * in->reference[h].inverse();
+          }
+        if (const int n = misses(g); fewest < 0 || n < fewest) {
+          fewest = n;
+          first_best = g;
+        }
+        ++choices;
+      }
+      EXPECT_EQ(r.disagreements, fewest) << "seed " << seed << ", " << changes << " changes";
+      EXPECT_EQ(r.gauge, first_best) << "seed " << seed << ", " << changes << " changes";
       if (changes == 0) {
         EXPECT_EQ(r.disagreements, 0) << "seed " << seed;
       }
@@ -116,6 +142,7 @@ TEST(MergeHint, Relation_counts_what_its_gauges_miss) {
   }
   EXPECT_GE(relations, 44);    // measured 48
   EXPECT_GE(with_misses, 25);  // measured 34
+  EXPECT_GE(choices, 200);     // start gauges compared: measured 272
 }
 
 // Seeds 1..120 of the random hex inputs and two repaired HexMe fields; floors on the inputs merged
