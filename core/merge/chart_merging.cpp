@@ -475,11 +475,15 @@ MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& optio
   const long nogoods = static_cast<long>(memory.nogoods.size());
   // Nogoods prune, they do not prove (nogoods.h): "infeasible" from a search that had any is
   // confirmed by one that learns none, exhaustive with backjumping alone.
-  if (res.status == MergeStatus::infeasible && nogoods > 0 && branches < options.max_branches) {
-    memory.forget_nogoods();
-    memory.learning = false;
-    attempt(merge_solver::kProbeBudget, 0);
-    res.confirmed_without_nogoods = true;
+  if (res.status == MergeStatus::infeasible && nogoods > 0) {
+    if (branches < options.max_branches) {
+      memory.forget_nogoods();
+      memory.learning = false;
+      attempt(merge_solver::kProbeBudget, 0);
+      res.confirmed_without_nogoods = true;
+    } else {
+      res.status = MergeStatus::search_limit;  // no branch left to confirm it
+    }
   }
   res.branches = branches;
   res.backtracks = backtracks;

@@ -194,6 +194,11 @@ TEST(ChartMerging, Restarts_keep_the_search_complete) {
   EXPECT_TRUE(check_matchings(in->problem, r.matching).empty());
   EXPECT_GT(r.nogoods, 0);  // measured 162
   EXPECT_TRUE(r.confirmed_without_nogoods);
+  // With no branch left for the confirming attempt, the unconfirmed "infeasible" is a limit.
+  o.max_branches = 48;  // what the attempts with nogoods spend
+  const MergeResult capped = determine_matchings(in->problem, o);
+  EXPECT_EQ(capped.status, MergeStatus::search_limit) << merge_status_name(capped.status);
+  EXPECT_FALSE(capped.confirmed_without_nogoods);
 }
 
 // Probe results kept between FindBestPatch steps (merge_solver.h) are exact: with and without
