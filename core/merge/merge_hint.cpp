@@ -12,8 +12,6 @@ namespace {
 
 std::uint32_t aligned_stabilizer(const MergeProblem& p, int t) { return stabilizer_of_dirs(aligned_dirs(p, t)); }
 
-constexpr std::uint32_t kAllOct = (1u << Oct::order) - 1;
-
 }  // namespace
 
 GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::function<int(int)>& a,
@@ -48,7 +46,8 @@ GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::fu
         best.tets.push_back(j);
         left.push_back(pj);
         right.push_back(qj);
-        if (const std::uint32_t stab = aligned_stabilizer(p, j); stab != kAllOct) {
+        if (aligned_dirs(p, j) != 0) {  // else the stabilizer is all of Oct: no test
+          const std::uint32_t stab = aligned_stabilizer(p, j);
           std::uint32_t pass = 0;
           const Oct pji = pj.inverse(), qji = qj.inverse();
           for (std::uint32_t s = stab; s; s &= s - 1) pass |= oct_bit(pji * Oct::from_id(std::countr_zero(s)) * qji);

@@ -201,6 +201,36 @@ TEST(ChartMerging, Restarts_keep_the_search_complete) {
   EXPECT_FALSE(capped.confirmed_without_nogoods);
 }
 
+// The other side of the confirmation: corner constraints of the random hex inputs given the
+// other handedness (two targets swapped, seeds 1..20). Each search must end: feasible with checked
+// matchings, or infeasible, and an "infeasible" reached with nogoods must have been confirmed by
+// the search without them. Floors on the inputs searched and on those where that confirmation ran
+// and agreed.
+TEST(ChartMerging, Infeasible_after_nogoods_is_confirmed_without_them) {
+  int searched = 0, confirmed = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const std::optional<HexMergeInput> in = test::random_hex_merge_input(seed);
+    if (!in) continue;
+    for (std::size_t c = 0; c < in->problem.nodes.size(); ++c) {
+      if (in->problem.nodes[c].kind != NodeKind::corner) continue;
+      MergeProblem p = in->problem;
+      std::swap(p.nodes[c].elements[0].target, p.nodes[c].elements[1].target);
+      const MergeResult r = determine_matchings(p);
+      const std::string where = "seed " + std::to_string(seed) + ", corner " + std::to_string(c);
+      ++searched;
+      ASSERT_NE(r.status, MergeStatus::search_limit) << where;
+      if (r.status == MergeStatus::feasible) {
+        EXPECT_TRUE(check_matchings(p, r.matching).empty()) << where;
+        continue;
+      }
+      EXPECT_EQ(r.confirmed_without_nogoods, r.nogoods > 0) << where;
+      confirmed += r.confirmed_without_nogoods;
+    }
+  }
+  EXPECT_GE(searched, 150);   // measured 186
+  EXPECT_GE(confirmed, 40);   // measured 54
+}
+
 // Probe results kept between FindBestPatch steps (merge_solver.h) are exact: with and without
 // them the search takes the same steps and returns the same matchings, on s06b and the random hex
 // inputs of seeds 1..40 (test::field_and_hex_inputs) each in three candidate orders; floors on the
