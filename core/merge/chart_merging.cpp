@@ -188,6 +188,9 @@ bool Solver::probe(int v, int id) {
   probing_ = false;
   for (int c : cons_) queued_[c] = 0;
   cons_.clear();
+  // A refuted candidate is a conflict like one met by backtracking: an "infeasible" names the
+  // constraints that failed most often, and probes refute most candidates (FindBestPatch).
+  if (!ok && conflict_ >= 0 && conflict_ < num_cons_) ++conflicts_[conflict_];
   conflict_ = -1;
   s_.undo(saved);
   forced_ = forced;

@@ -204,10 +204,11 @@ TEST(ChartMerging, Restarts_keep_the_search_complete) {
 // The other side of the confirmation: corner constraints of the random hex inputs given the
 // other handedness (two targets swapped, seeds 1..20). Each search must end: feasible with checked
 // matchings, or infeasible, and an "infeasible" reached with nogoods must have been confirmed by
-// the search without them. Floors on the inputs searched and on those where that confirmation ran
-// and agreed.
+// the search without them, and every "infeasible" names constraints that failed. Floors on the
+// inputs searched, on those where that confirmation ran and agreed, and on those naming the
+// swapped corner.
 TEST(ChartMerging, Infeasible_after_nogoods_is_confirmed_without_them) {
-  int searched = 0, confirmed = 0;
+  int searched = 0, confirmed = 0, infeasible = 0, named_corner = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const std::optional<HexMergeInput> in = test::random_hex_merge_input(seed);
     if (!in) continue;
@@ -225,10 +226,23 @@ TEST(ChartMerging, Infeasible_after_nogoods_is_confirmed_without_them) {
       }
       EXPECT_EQ(r.confirmed_without_nogoods, r.nogoods > 0) << where;
       confirmed += r.confirmed_without_nogoods;
+      ++infeasible;
+      EXPECT_FALSE(r.unmet.empty()) << where << ": infeasible, but no constraint named";
+      for (const Violation& u : r.unmet) {
+        if (u.kind == ViolationKind::node && u.element == static_cast<int>(c)) {
+          ++named_corner;
+          break;
+        }
+      }
     }
   }
+  std::printf("corners swapped: %d searched, %d infeasible, %d confirmed, %d naming the swapped corner\n", searched, infeasible,
+              confirmed, named_corner);
   EXPECT_GE(searched, 150);   // measured 186
   EXPECT_GE(confirmed, 40);   // measured 54
+  // The swapped corner is set by constrained chart merging (eq. 5.13), so the conflicts mostly
+  // show up elsewhere; the named constraints are where the search failed, not a minimal cause.
+  EXPECT_GE(named_corner, 20);  // measured 29 of 186
 }
 
 // Probe results kept between FindBestPatch steps (merge_solver.h) are exact: with and without
