@@ -128,7 +128,9 @@ HEXABLE_CLAIM(repair_random_balls,
         char time[32];
         std::snprintf(time, sizeof time, "%.2f s", secs);
         v.note(where + ": before " + line(r.before) + "; after " + line(r.after) + "; " + time + "; " +
-               (tighten ? std::to_string(ops[RepairOp::tighten]) + " tightening twists, " : std::string()) +
+               (tighten ? std::to_string(ops[RepairOp::tighten]) + " tightening twists in " +
+                              std::to_string(r.tightening.anneals) + " annealing rounds, "
+                        : std::string()) +
                std::to_string(ops[RepairOp::split]) + " splits, " + std::to_string(ops[RepairOp::collapse]) + " collapses, " +
                std::to_string(ops[RepairOp::decompose]) + " arcs and " + std::to_string(ops[RepairOp::detach_zipper]) +
                " zipper nodes detached" + (opt.decompose_candidates ? "" : " (step 3 off)") + ", " +

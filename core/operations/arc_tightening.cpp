@@ -377,7 +377,9 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
   };
   descend(false);
   // Annealing rounds, each twice as long as the one before, while defects are left, until
-  // `anneal_patience` rounds in a row fail to remove a fifth of them: random one-triangle twists
+  // `anneal_patience` rounds in a row fail to remove a fifth of them or the rounds allowed are
+  // spent (more when few defects are left: uniform random balls still removed the last 2-8 in
+  // their sixth round, docs/repair.md, "Results"): random one-triangle twists
   // at a temperature falling geometrically, on the faces near defects (refreshed every 16
   // sweeps: the defects move slowly), then a greedy descent.
   Rng rng(o.seed);
@@ -397,7 +399,10 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
     if (d < best.defects || (d == best.defects && t < best.potential))
       best = {d, t, f.matching, p.edge, p.vcost};
   };
-  for (int defects = p.defects(), stalled = 0; r.anneals < o.anneal_rounds && defects > 0;) {
+  const auto rounds_allowed = [&o](int defects) {
+    return o.anneal_rounds + (defects <= o.anneal_few_defects ? o.anneal_extra_rounds : 0);
+  };
+  for (int defects = p.defects(), stalled = 0; r.anneals < rounds_allowed(defects) && defects > 0;) {
     const int sweeps = o.anneal_sweeps << std::min(r.anneals, 16);  // each round twice as long
     for (int k = 0; k < sweeps; ++k) {
       const double T = o.anneal_start * std::pow(o.anneal_end / o.anneal_start, k / std::max(1.0, sweeps - 1.0));
@@ -416,8 +421,8 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
     if (5 * left <= 4 * defects) {  // a round counts when it removes a fifth of what is left
       stalled = 0;
       defects = left;
-    } else if (++stalled >= o.anneal_patience) {
-      break;
+    } else if (++stalled >= o.anneal_patience || r.anneals > o.anneal_rounds) {
+      break;  // an extra round (few defects left) that removes too little ends the annealing
     }
   }
   if (p.defects() != best.defects || p.total() != best.potential) {

@@ -38,8 +38,13 @@ struct TighteningOptions {
                                     // traded for other costs (they are opened by step (2) only)
   bool two_triangle_disks = true;   // in the descents after annealing
   int anneal_sweeps = 1000;         // first round (0: greedy only); later rounds double
-  int anneal_rounds = 6;            // at most
+  int anneal_rounds = 6;            // at most, while many defects are left
   int anneal_patience = 2;          // rounds in a row that remove less than a fifth of the defects left
+  // With at most `anneal_few_defects` left after those rounds, up to `anneal_extra_rounds` more,
+  // each of which must remove a fifth of them: few defects make few faces hot, so even the
+  // longer rounds cost little.
+  int anneal_few_defects = 16;
+  int anneal_extra_rounds = 4;
   double anneal_start = 0.6, anneal_end = 0.05;  // temperatures, in potential units
   std::uint64_t seed = 1;
   std::function<void(const std::string&)> progress;  // one line per annealing round, may be empty

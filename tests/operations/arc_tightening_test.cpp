@@ -1,10 +1,12 @@
 // Arc tightening (core/operations/arc_tightening.h), the greedy and annealed disk twists of step
 // (0): on random fields the potential never rises and the cached potential equals a fresh one,
 // the field stays consistent (R_ji = R_ij^-1) and the feature and boundary faces keep their
-// matchings; a small singular loop made by one twist is removed; a seed gives one result.
+// matchings; a small singular loop made by one twist is removed; a seed gives one result; the
+// extra rounds with few defects left finish a ball that six rounds leave short.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include "core/cgal/domain_mesh.h"
 #include "core/field/random_field.h"
 #include "core/operations/arc_tightening.h"
 #include "core/operations/disk_twist.h"
@@ -85,4 +87,31 @@ TEST(ArcTightening, A_seed_gives_one_result) {
   tighten_arcs(m, a, kTable, o);
   tighten_arcs(m, b, kTable, o);
   EXPECT_EQ(a.matching, b.matching);
+}
+
+// The extra annealing rounds with few defects left (arc_tightening.h, docs/repair.md "Fresh
+// seeds"): on the h = 0.30 ball with uniform random field seed 1709557394 and annealing seed
+// 1709557393 the six regular rounds leave 2 non-meshable vertices (the ends of a boundary arc,
+// a class no boundary type has) though round 6 still removed 6 defects; a seventh round
+// removes them. Checked from the field's own meshability, both with and without the extra rounds.
+TEST(ArcTightening, Extra_rounds_with_few_defects_left_finish_the_annealing) {
+  DomainMeshOptions dm;
+  dm.cell_size = 0.3;
+  dm.seed = 1;
+  const TetSoup soup = mesh_simple_domain(SimpleDomain::ball, dm);
+  const TetMesh m = build_tet_mesh(soup.points, soup.tets);
+  const OctField start = field_from_frames(m, uniform_random_frames(m.num_tets(), 1709557394));
+  TighteningOptions o;
+  o.seed = 1709557393;
+  OctField with = start, without = start;
+  const TighteningReport a = tighten_arcs(m, with, kTable, o);
+  o.anneal_extra_rounds = 0;
+  const TighteningReport b = tighten_arcs(m, without, kTable, o);
+  validate(m, with);
+  const MeshabilityCounts ca = check_meshability(m, with, kTable).counts, cb = check_meshability(m, without, kTable).counts;
+  EXPECT_EQ(b.anneals, 6);
+  EXPECT_GT(cb.non_meshable_vertices, 0);  // measured 2
+  EXPECT_GT(a.anneals, 6);                 // measured 7
+  EXPECT_EQ(ca.non_meshable_edges, 0);
+  EXPECT_EQ(ca.non_meshable_vertices, 0);
 }
