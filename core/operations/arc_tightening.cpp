@@ -400,7 +400,7 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
       best = {d, t, f.matching, p.edge, p.vcost};
   };
   const auto rounds_allowed = [&o](int defects) {
-    return o.anneal_rounds + (defects <= o.anneal_few_defects ? o.anneal_extra_rounds : 0);
+    return o.anneal_rounds + (o.anneal_rounds > 0 && defects <= o.anneal_few_defects ? o.anneal_extra_rounds : 0);
   };
   for (int defects = p.defects(), stalled = 0; r.anneals < rounds_allowed(defects) && defects > 0;) {
     const int sweeps = o.anneal_sweeps << std::min(r.anneals, 16);  // each round twice as long
