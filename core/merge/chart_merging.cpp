@@ -188,9 +188,8 @@ bool Solver::probe(int v, int id) {
   probing_ = false;
   for (int c : cons_) queued_[c] = 0;
   cons_.clear();
-  // A refuted candidate is a conflict like one met by backtracking: an "infeasible" names the
-  // constraints that failed most often, and probes refute most candidates (FindBestPatch).
-  if (!ok && conflict_ >= 0 && conflict_ < num_cons_) ++conflicts_[conflict_];
+  // A refuted candidate is a conflict like one met by backtracking: probes refute most candidates.
+  if (!ok) count_conflict(conflict_);
   conflict_ = -1;
   s_.undo(saved);
   forced_ = forced;
@@ -279,7 +278,7 @@ void Solver::learn(const DecisionLevels& why, int h) {
 // values have all failed passes the union of their reasons on (CBJ, docs/merging.md); each step
 // is learned as a nogood.
 bool Solver::backtrack() {
-  if (conflict_ >= 0 && conflict_ < num_cons_) ++conflicts_[conflict_];
+  count_conflict(conflict_);
   bump(conflict_, conflict_why_);
   conflict_ = -1;
   ++backtracks_;
@@ -430,7 +429,8 @@ MergeResult Solver::run() {
     if (!backtrack()) {
       res.status = MergeStatus::infeasible;
       std::vector<std::pair<int, int>> by_count;
-      for (const auto& [c, n] : conflicts_) by_count.push_back({-n, c});
+      for (int c = 0; c < num_cons_; ++c)
+        if (conflicts_[c] > 0) by_count.push_back({-conflicts_[c], c});
       std::sort(by_count.begin(), by_count.end());
       for (std::size_t k = 0; k < by_count.size() && k < 20; ++k) res.unmet.push_back(describe(by_count[k].second));
       break;

@@ -46,8 +46,8 @@ GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::fu
         best.tets.push_back(j);
         left.push_back(pj);
         right.push_back(qj);
-        if (aligned_dirs(p, j) != 0) {  // else the stabilizer is all of Oct: no test
-          const std::uint32_t stab = aligned_stabilizer(p, j);
+        if (const std::uint8_t dirs = aligned_dirs(p, j); dirs != 0) {  // else all of Oct: no test
+          const std::uint32_t stab = stabilizer_of_dirs(dirs);
           std::uint32_t pass = 0;
           const Oct pji = pj.inverse(), qji = qj.inverse();
           for (std::uint32_t s = stab; s; s &= s - 1) pass |= oct_bit(pji * Oct::from_id(std::countr_zero(s)) * qji);

@@ -73,6 +73,7 @@ Solver::Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, l
   for (int e = 0; e < ne; ++e)
     if (p.index4[e] != 0) on_singular_edge_[m_.edges[e][0]] = on_singular_edge_[m_.edges[e][1]] = 1;
   queued_.assign(num_cons_, 0);
+  conflicts_.assign(num_cons_, 0);
   read_by_.assign(num_cons_, 0);
   in_work_.assign(nv, 0);
 }

@@ -7,7 +7,6 @@
 #include <bit>
 #include <cstdint>
 #include <deque>
-#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -294,7 +293,12 @@ class Solver {
   DecisionLevels dropped_why_;
   bool doomed_ = false;
   bool growth_ = false;  // free charts may join boundary charts (after the node paths)
-  std::map<int, int> conflicts_;
+  // Per edge, cycle or node constraint: the conflicts it caused, in backtracking or by refuting a
+  // probed candidate (an "infeasible" names the most frequent).
+  std::vector<int> conflicts_;
+  void count_conflict(int c) {
+    if (c >= 0 && c < num_cons_) ++conflicts_[c];
+  }
   long forced_ = 0, chosen_ = 0, decided_ = 0, branches_ = 0, backtracks_ = 0, jumped_ = 0;
   long open_at_start_ = 0;  // open_at_singular_vertices() when the search starts
   std::vector<char> on_singular_edge_;  // per vertex: an end of a singular edge
