@@ -31,7 +31,7 @@ namespace {
 struct Options {
   std::string input, out, libscof_out, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
   bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false;
-  bool no_geometric_order = false, no_star_zippering = false;
+  bool no_geometric_order = false, no_star_zippering = false, no_patch_search = false;
   long max_branches = 200000;
   std::uint64_t renumber = 0;  // 0: the input's own numbering
 };
@@ -85,6 +85,11 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     j["probes_reused"] = r.matchings.probes_reused;
     j["open_at_singular_vertices"] = r.matchings.open_at_singular_vertices;
     j["completed_by_probe"] = r.matchings.completed_by_probe;
+    const PatchReport& ps = r.matchings.patch;
+    j["patch_search"] = {{"patches", ps.patches},       {"junctions", ps.junctions},
+                         {"branches", ps.branches},     {"backtracks", ps.backtracks},
+                         {"restarts", ps.restarts},     {"status", merge_status_name(ps.status)},
+                         {"solved", ps.solved}};
     j["confirmed_without_nogoods"] = r.matchings.confirmed_without_nogoods;
     j["hint"] = o.hint_source ? "source" : r.matchings.geometric_hint ? "geometric" : "none";
     j["constraints_violated"] = r.violations.size();
@@ -196,6 +201,7 @@ void run(const Options& o) {
   if (o.hint_source) mo.hint = &source;
   mo.geometric_order = !o.no_geometric_order;
   mo.star_zippering = !o.no_star_zippering;
+  mo.patch_search = !o.no_patch_search;
   if (p.mesh.num_tets() > 200000) mo.progress = [](const std::string& s) { std::fprintf(stderr, "hexable: %s\n", s.c_str()); };
   const VertexTypeTable table = VertexTypeTable::load(o.types);
   const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen, &table);
@@ -234,6 +240,9 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
   sub.add_flag("--no-star-zippering", o->no_star_zippering,
                "Do not join the stars of singular vertices to their tubes before the volume forest (docs/merging.md, "
                "\"Stars of singular vertices\"); for measuring it");
+  sub.add_flag("--no-patch-search", o->no_patch_search,
+               "Do not search over patches first (docs/merging.md, \"Patches\"): the search over faces alone; for "
+               "measuring it");
   sub.add_option("--renumber", o->renumber,
                  "Solve the input under another numbering (seeded: tetrahedra permuted, each one's vertices in another "
                  "even order; docs/merging.md, \"Numbering\"): the search's cost on that numbering. The files written "

@@ -22,6 +22,8 @@ namespace merge_solver {
 // Matchings probed per FindBestPatch step, on distinct patches (each probe propagates one
 // candidate and is undone).
 constexpr int kProbeBudget = 64;
+// Branch points of the search over patches before the face search takes over (patch_search.h).
+constexpr long kPatchBranches = 20000;
 
 // The search runs as a short portfolio of exhaustive attempts (a restart keeps completeness: each
 // attempt alone is exhaustive, only capped). Probing decides the patches of complete node
@@ -312,11 +314,32 @@ bool Solver::backtrack() {
   }
 }
 
+// The state after the phases, at the fixpoint the search starts from, handed to the search over
+// patches; the state itself is left as it was for the face search if that one fails.
+bool Solver::solve_patches(MergeResult& res) {
+  if (!propagate() || !drain(Mode::strict)) return false;
+  const long total = static_cast<long>(var_h_.size());
+  for (int v = 0; v < total; ++v) push_var(v);
+  if (!drain(Mode::relaxed) || s_.assigned == total) return false;
+  PatchSearch search(*this);
+  std::vector<Oct> matching;
+  const MergeStatus status = search.run(patch_budget_, matching);
+  res.patch = search.stats();
+  res.patch.status = status;
+  o_.max_branches -= res.patch.branches;  // the caller's limit holds for both searches
+  if (status != MergeStatus::feasible || !check_matchings(p_, matching).empty()) return false;
+  res.status = MergeStatus::feasible;
+  res.matching = std::move(matching);
+  res.patch.solved = true;
+  return true;
+}
+
 MergeResult Solver::run() {
   MergeResult res;
   const long total = static_cast<long>(var_h_.size());
   bool ok = phases();
-  for (;;) {
+  const bool solved = ok && patch_budget_ > 0 && solve_patches(res);
+  while (!solved) {
     ok = ok && propagate() && drain(Mode::strict);
     if (ok && s_.assigned < total) {
       for (int v = 0; v < total; ++v) push_var(v);
@@ -457,14 +480,19 @@ MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& optio
     throw Error("merge hint: " + std::to_string(options.hint->size()) + " matchings for " +
                 std::to_string(p.mesh.num_half_faces()) + " half-faces of the problem's mesh");
   MergeResult res;
+  PatchReport patch;
   long branches = 0, backtracks = 0, skipped = 0, probes = 0, reused = 0, open_first = 0;
   SearchMemory memory;
+  long patch_budget = options.patch_search && !options.hint ? std::min(merge_solver::kPatchBranches, options.max_branches) : 0;
   const auto attempt = [&](int probe_budget, long max_backtracks) {
     MergeOptions o = options;
     o.max_branches = options.max_branches - branches;  // the caller's limit holds for the sum
     merge_solver::Solver s(p, o, probe_budget, max_backtracks, memory);
+    s.search_patches_first(patch_budget);
     res = s.run();
-    branches += res.branches;
+    if (patch_budget > 0) patch = res.patch;
+    patch_budget = 0;
+    branches += res.branches + res.patch.branches;
     backtracks += res.backtracks;
     skipped += res.levels_skipped;
     probes += res.probes;
@@ -490,6 +518,7 @@ MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& optio
   }
   res.branches = branches;
   res.backtracks = backtracks;
+  res.patch = patch;
   res.levels_skipped = skipped;
   res.probes = probes;
   res.probes_reused = reused;

@@ -63,6 +63,17 @@ struct MergeOptions {
   // before the volume forest grows (docs/merging.md, "Stars of singular vertices"); off only to
   // measure it.
   bool star_zippering = true;
+  // Search over patches first (patch_search.h); off only to measure it.
+  bool patch_search = true;
+};
+
+// The search over patches (patch_search.h), run first by the first attempt without a hint.
+struct PatchReport {
+  long patches = 0;    // its variables: classes of open faces tied by zippering
+  long junctions = 0;  // constraints over two or more patches
+  long branches = 0, backtracks = 0, restarts = 0;  // its branch points are in MergeResult::branches too
+  MergeStatus status = MergeStatus::search_limit;  // search_limit: not run, or stopped at its limit
+  bool solved = false;  // the matchings returned are its own (checked like every solution)
 };
 
 struct MergeResult {
@@ -83,6 +94,7 @@ struct MergeResult {
   // first attempt; MergeOptions::star_zippering).
   long open_at_singular_vertices = 0;
   std::vector<Violation> unmet;    // when infeasible: the constraints that failed, located
+  PatchReport patch;
 };
 
 MergeResult determine_matchings(const MergeProblem& p, const MergeOptions& options = {});

@@ -16,6 +16,7 @@
 #include "core/merge/chart_merging.h"
 #include "core/merge/decision_levels.h"
 #include "core/merge/nogoods.h"
+#include "core/merge/patch_search.h"
 #include "core/util/error.h"
 
 namespace hexable::merge_solver {
@@ -81,8 +82,14 @@ class Solver {
   Solver(const MergeProblem& p, const MergeOptions& o, int probe_budget, long max_backtracks, SearchMemory& memory);
 
   MergeResult run();
+  // Before its own search, this attempt tries the search over patches (patch_search.h) with at
+  // most `branches` branch points; its solution, checked, is taken.
+  void search_patches_first(long branches) { patch_budget_ = branches; }
 
  private:
+  friend class PatchSearch;
+  long patch_budget_ = 0;
+  bool solve_patches(MergeResult& res);
   Oct mat(int h) const {
     const int v = var_of_[h];
     if (v < 0) return Oct::identity();

@@ -189,6 +189,7 @@ TEST(ChartMerging, Restarts_keep_the_search_complete) {
   ASSERT_TRUE(in.has_value());
   MergeOptions o;
   o.shuffle_seed = 255817769;
+  o.patch_search = false;  // the attempts of the search over faces (the one over patches merges it)
   const MergeResult r = determine_matchings(in->problem, o);
   ASSERT_EQ(r.status, MergeStatus::feasible);
   EXPECT_TRUE(check_matchings(in->problem, r.matching).empty());
@@ -257,6 +258,7 @@ TEST(ChartMerging, Kept_probe_results_change_no_search_step) {
     for (std::uint64_t shuffle : {0u, 1u, 2u}) {
       MergeOptions kept, fresh;
       kept.shuffle_seed = fresh.shuffle_seed = shuffle;
+      kept.patch_search = fresh.patch_search = false;  // probes are the search over faces'
       fresh.keep_probes = false;
       const MergeResult a = determine_matchings(problem, kept), b = determine_matchings(problem, fresh);
       const std::string where = name + ", shuffle " + std::to_string(shuffle);

@@ -138,8 +138,9 @@ TEST(MergeCli, Hint_source_merges_and_reports_the_hint) {
 // --no-star-zippering, on a repaired HexMe field; both merge with checked matchings.
 TEST(MergeCli, Star_zippering_is_reported_and_can_be_turned_off) {
   const std::string input = std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk";
-  const CliRun a = run("merge " + input + " --from-field --json");
-  const CliRun b = run("merge " + input + " --from-field --json --no-star-zippering");
+  // The search over faces (the one over patches would solve it without probing).
+  const CliRun a = run("merge " + input + " --from-field --json --no-patch-search");
+  const CliRun b = run("merge " + input + " --from-field --json --no-star-zippering --no-patch-search");
   ASSERT_EQ(a.status, 0) << a.text();
   ASSERT_EQ(b.status, 0) << b.text();
   const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);

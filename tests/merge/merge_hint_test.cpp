@@ -162,7 +162,9 @@ TEST(MergeHint, Search_hinted_by_a_solution_returns_it_up_to_gauge) {
     EXPECT_TRUE(check_matchings(p, r.matching).empty()) << name;
     EXPECT_TRUE(gauge_equivalent(p, r.matching, reference)) << name;
     EXPECT_EQ(r.backtracks, 0) << name;  // the hinted candidate never fails: it extends to the hint
-    const MergeResult plain = determine_matchings(p);
+    MergeOptions faces;
+    faces.patch_search = false;  // the geometric order is the search over faces'
+    const MergeResult plain = determine_matchings(p, faces);
     ASSERT_EQ(plain.status, MergeStatus::feasible) << name;
     EXPECT_TRUE(check_matchings(p, plain.matching).empty()) << name;  // with the geometric order too
     ++inputs;

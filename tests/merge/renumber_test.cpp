@@ -39,27 +39,35 @@ TEST(Renumber, Renumbered_problem_keeps_the_reference_solution) {
   EXPECT_GE(10 * reordered, 8 * tets);
 }
 
-// Merging under any numbering solves the problem: the search on each renumbering is feasible, and
-// its matchings, numbered back, satisfy the original constraints. Floors on the searches that
-// branched (the ones whose order the numbering changes) and on those a probe completed.
+// Merging under any numbering solves the problem: both searches (over patches first, and over
+// faces alone) on each renumbering are feasible, and their matchings, numbered back, satisfy the
+// original constraints. Floors on the searches that branched (the ones whose order the numbering
+// changes), on those the search over patches solved and on those a probe of the search over faces
+// completed.
 TEST(Renumber, Merging_a_renumbered_problem_solves_the_original) {
-  int merged = 0, branched = 0, by_probe = 0;
+  int merged = 0, branched = 0, by_patches = 0, by_probe = 0;
   for (const test::NamedMergeInput& in : inputs())
-    for (std::uint64_t seed : {4u, 5u}) {
-      Renumbering map;
-      const MergeProblem q = renumber(in.problem, seed, &map);
-      const MergeResult r = determine_matchings(q);
-      ASSERT_EQ(r.status, MergeStatus::feasible) << in.name << ", renumbering " << seed;
-      const std::vector<Violation> v = check_matchings(in.problem, numbered_back(r.matching, map));
-      EXPECT_TRUE(v.empty()) << in.name << ", renumbering " << seed << ": " << first_violation(in.problem, v);
-      ++merged;
-      branched += r.branches > 0;
-      by_probe += r.completed_by_probe;
-    }
-  // Measured: 26 searches, 8 that branched, 14 ended by a probe that determined every matching
-  // (checked here like the others).
-  EXPECT_GE(merged, 24);
-  EXPECT_GE(branched, 5);
+    for (std::uint64_t seed : {4u, 5u})
+      for (bool patches : {true, false}) {
+        Renumbering map;
+        const MergeProblem q = renumber(in.problem, seed, &map);
+        MergeOptions o;
+        o.patch_search = patches;
+        const MergeResult r = determine_matchings(q, o);
+        const std::string where = in.name + ", renumbering " + std::to_string(seed) + (patches ? "" : ", faces only");
+        ASSERT_EQ(r.status, MergeStatus::feasible) << where;
+        const std::vector<Violation> v = check_matchings(in.problem, numbered_back(r.matching, map));
+        EXPECT_TRUE(v.empty()) << where << ": " << first_violation(in.problem, v);
+        ++merged;
+        branched += r.branches > 0;
+        by_patches += r.patch.solved;
+        by_probe += r.completed_by_probe;
+      }
+  std::printf("renumbered: %d searches, %d branched, %d solved over patches, %d completed by a probe\n", merged, branched,
+              by_patches, by_probe);
+  EXPECT_GE(merged, 48);
+  EXPECT_GE(branched, 10);
+  EXPECT_GE(by_patches, 5);
   EXPECT_GE(by_probe, 8);
 }
 

@@ -1,0 +1,77 @@
+// The search over patches (core/merge/patch_search.h) against the search over faces alone: both
+// are exhaustive, so on every input they must agree on feasibility, and where the search over
+// patches ends by itself its own verdict must be that one (a solution it finds passes
+// check_matchings; "infeasible" from it on a feasible input would mean a without-loss-of-
+// generality step or a folded constraint that loses solutions).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "core/merge/chart_merging.h"
+#include "tests/support/random_merge_input.h"
+
+namespace hexable {
+namespace {
+
+struct Tally {
+  int searched = 0, ran = 0, solved = 0, refuted = 0;
+  long branches = 0, patches = 0;
+};
+
+void compare(const MergeProblem& p, const std::string& where, Tally& t, std::uint64_t shuffle = 0) {
+  MergeOptions patches, faces;
+  patches.shuffle_seed = faces.shuffle_seed = shuffle;
+  faces.patch_search = false;
+  const MergeResult a = determine_matchings(p, patches), b = determine_matchings(p, faces);
+  ++t.searched;
+  ASSERT_NE(b.status, MergeStatus::search_limit) << where;
+  EXPECT_EQ(a.status, b.status) << where;
+  if (a.status == MergeStatus::feasible) {
+    EXPECT_TRUE(check_matchings(p, a.matching).empty()) << where;
+  }
+  EXPECT_FALSE(b.patch.solved) << where;
+  if (a.patch.status == MergeStatus::search_limit) return;  // not run: the phases determined every face
+  ++t.ran;
+  EXPECT_EQ(a.patch.status, b.status) << where << ": the search over patches ends "
+                                      << merge_status_name(a.patch.status);
+  EXPECT_EQ(a.patch.solved, a.patch.status == MergeStatus::feasible) << where << ": its solution was rejected";
+  t.solved += a.patch.solved;
+  t.refuted += a.patch.status == MergeStatus::infeasible;
+  t.branches += a.patch.branches;
+  t.patches += a.patch.patches;
+}
+
+// s06b and the random hex inputs of seeds 1..40, each in three candidate orders of the phases
+// (all feasible), and the same inputs with one corner of the other handedness (seeds 1..20, the
+// inputs of ChartMerging.Infeasible_after_nogoods_is_confirmed_without_them, most infeasible).
+// Floors on the searches where the search over patches ran, solved and refuted.
+TEST(PatchSearch, Agrees_with_the_search_over_faces_on_feasibility) {
+  Tally feasible, swapped;
+  for (const auto& [name, problem, reference] : test::field_and_hex_inputs(40))
+    for (std::uint64_t shuffle : {0u, 1u, 2u}) compare(problem, name + ", shuffle " + std::to_string(shuffle), feasible, shuffle);
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto in = test::random_hex_merge_input(seed);
+    if (!in) continue;
+    for (std::size_t c = 0; c < in->problem.nodes.size(); ++c) {
+      if (in->problem.nodes[c].kind != NodeKind::corner) continue;
+      MergeProblem p = in->problem;
+      std::swap(p.nodes[c].elements[0].target, p.nodes[c].elements[1].target);
+      compare(p, "seed " + std::to_string(seed) + ", corner " + std::to_string(c) + " swapped", swapped);
+    }
+  }
+  for (const auto* t : {&feasible, &swapped})
+    std::printf("%s: %d searches, the search over patches ran on %d (%ld patches, %ld branch points in all), solved %d, "
+                "refuted %d\n",
+                t == &feasible ? "feasible inputs" : "corners swapped", t->searched, t->ran, t->patches, t->branches,
+                t->solved, t->refuted);
+  // Measured: 123 feasible searches, 90 of which reach it, all solved by it (949 branch points);
+  // 186 with a corner swapped, 124 reach it, all refuted by it.
+  EXPECT_GE(feasible.searched, 120);
+  EXPECT_GE(feasible.solved, 80);
+  EXPECT_GE(swapped.searched, 150);
+  EXPECT_GE(swapped.refuted, 110);
+}
+
+}  // namespace
+}  // namespace hexable
