@@ -17,6 +17,7 @@
 #include "core/merge/merge_pipeline.h"
 #include "core/merge/chart_merging.h"
 #include "core/merge/frames.h"
+#include "core/merge/renumber.h"
 #include "core/merge/from_hex.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/tet_edit.h"
@@ -96,15 +97,21 @@ BENCHMARK_MAIN();
 
 // A whole `merge` (read, precheck, splits, matchings, frames, graph check) of the libSCOF text of
 // a field's graph with the field's own constraints (core/merge/from_field.h), read each iteration.
-void merge_libscof(benchmark::State& state, const std::string& text) {
+// `renumber` > 0 solves it under that numbering (merging.md, "Numbering").
+void merge_libscof(benchmark::State& state, const std::string& text, std::uint64_t renumber = 0,
+                   const hexable::MergeOptions& options = {}) {
   static const hexable::VertexTypeTable table = hexable::VertexTypeTable::load(HEXABLE_DATA_DIR "/vertex_types");
   hexable::MergeRun r;
   for (auto _ : state) {
-    r = hexable::run_merge(hexable::read_libscof_text(text, "bench.ovm"), {}, hexable::FrameMethod::eigen, &table);
+    hexable::MergeProblem p = hexable::read_libscof_text(text, "bench.ovm");
+    if (renumber) p = hexable::renumber(p, renumber);
+    r = hexable::run_merge(p, options, hexable::FrameMethod::eigen, &table);
     if (!r.feasible()) state.SkipWithError("not merged");
   }
   state.counters["tets"] = r.problem.mesh.num_tets();
   state.counters["branches"] = static_cast<double>(r.matchings.branches);
+  state.counters["patch_branches"] = static_cast<double>(r.matchings.patch.branches);
+  state.counters["by_patches"] = r.matchings.patch.solved;
   state.counters["graph_matches"] = r.graph.matches;
   state.counters["s_matchings"] = r.seconds.matchings;
   state.counters["s_frames"] = r.seconds.frames;
@@ -131,16 +138,13 @@ BENCHMARK(BM_MergeFieldGraphLibscof)->Arg(1000)->Arg(4000)->Arg(10000)->Unit(ben
 // and three of 34k-37k. Skipped when ../shared is absent.
 const char* const kHexMeFields[] = {"s09u_bridge", "s08b_cross_cyls_dr", "s03b_pentagon", "s07b_notch",
                                     "n12u_limit_cycle_genus0"};
-void BM_MergeHexMeFieldGraph(benchmark::State& state) {
+// The libSCOF text of HexMe field k's graph (cached), or empty without ../shared.
+const std::string& hexme_libscof(benchmark::State& state, int k) {
   static std::map<int, std::string> cache;
-  const int k = static_cast<int>(state.range(0));
   const std::string path = std::string(HEXABLE_SHARED_DIR "/data/hexme/meshes/") + kHexMeFields[k] + ".vtk";
   state.SetLabel(kHexMeFields[k]);
-  if (!std::filesystem::exists(path)) {
-    state.SkipWithError("no ../shared HexMe meshes");
-    return;
-  }
-  if (!cache.count(k)) {
+  if (!cache.count(k) && !std::filesystem::exists(path)) state.SkipWithError("no ../shared HexMe meshes");
+  if (!cache.count(k) && std::filesystem::exists(path)) {
     static const hexable::SignatureTable signatures =
         hexable::load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
     hexable::sh::AlignedField a = hexable::sh::aligned_field(hexable::read_tet_mesh(path).mesh);
@@ -148,6 +152,24 @@ void BM_MergeHexMeFieldGraph(benchmark::State& state) {
     hexable::compact_unused_vertices(a.mesh);
     cache.emplace(k, hexable::write_libscof(hexable::merge_problem_from_field(a.mesh, a.field, kHexMeFields[k]).problem));
   }
-  merge_libscof(state, cache.at(k));
+  static const std::string none;
+  return cache.count(k) ? cache.at(k) : none;
+}
+void BM_MergeHexMeFieldGraph(benchmark::State& state) {
+  const std::string& text = hexme_libscof(state, static_cast<int>(state.range(0)));
+  if (!text.empty()) merge_libscof(state, text);
 }
 BENCHMARK(BM_MergeHexMeFieldGraph)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// s08b (the one that branches most) under numberings 1-4, with the search over patches first
+// (second argument 1) and with the search over faces alone (0): merging.md, "Patches".
+void BM_MergeHexMeRenumbered(benchmark::State& state) {
+  const std::string& text = hexme_libscof(state, 1);
+  hexable::MergeOptions o;
+  o.patch_search = state.range(1) != 0;
+  if (!text.empty()) merge_libscof(state, text, static_cast<std::uint64_t>(state.range(0)), o);
+}
+BENCHMARK(BM_MergeHexMeRenumbered)
+    ->ArgsProduct({{1, 2, 3, 4}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);

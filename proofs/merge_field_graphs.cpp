@@ -57,7 +57,7 @@ struct Source {
 struct MergeTally {
   int sources = 0, meshable = 0, hexme_meshable = 0;
   int merged = 0, frames_match = 0, box_frames_match = 0, hexme_merged = 0, meshable_after = 0;
-  int json_underived = 0;
+  int json_underived = 0, by_patches = 0;
   long compared_edges = 0, interior_singular = 0;
 };
 
@@ -101,10 +101,12 @@ void merge_back(const std::string& what, const std::filesystem::path& out, const
   tally.frames_match += back.matches;
   tally.box_frames_match += back.matches && meshable && !src.hexme;
   tally.meshable_after += meshable;
-  char line[240];
+  tally.by_patches += run.matchings.patch.solved;
+  char line[260];
   std::snprintf(line, sizeof line,
-                ": %d singular edges, %zu constraints, %d splits, %ld branches, %.3f s, frames' graph %s, %slocally meshable",
-                back.singular_edges, run.problem.nodes.size(), run.splits, run.matchings.branches, secs,
+                ": %d singular edges, %zu constraints, %d splits, %ld branches%s, %.3f s, frames' graph %s, %slocally meshable",
+                back.singular_edges, run.problem.nodes.size(), run.splits, run.matchings.branches,
+                run.matchings.patch.solved ? " (over patches)" : "", secs,
                 back.matches ? "matches" : ("differs at " + std::to_string(back.num_mismatches) + " edges").c_str(),
                 meshable ? "" : "not ");
   v.note(what + line);
@@ -213,6 +215,8 @@ HEXABLE_CLAIM(merge_field_graphs,
   v.note(std::to_string(tally.merged) + " of " + std::to_string(inputs) + " inputs merged back exactly (" +
          std::to_string(tally.hexme_merged) + " from HexMe); " + std::to_string(tally.frames_match) +
          " with the frames' graph too; " + std::to_string(tally.meshable_after) + " locally meshable; " + std::to_string(tally.json_underived) +
-         " graph JSON files not derivable from types; " + std::to_string(tally.compared_edges) +
+         " graph JSON files not derivable from types; " + std::to_string(tally.by_patches) +
+         " solved by the search over patches (merging.md, \"Patches\"), the others by the phases alone or the search over "
+         "faces; " + std::to_string(tally.compared_edges) +
          " source edges compared with the solved problems' indices");
 }

@@ -86,9 +86,10 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     j["open_at_singular_vertices"] = r.matchings.open_at_singular_vertices;
     j["completed_by_probe"] = r.matchings.completed_by_probe;
     const PatchReport& ps = r.matchings.patch;
-    j["patch_search"] = {{"patches", ps.patches},       {"junctions", ps.junctions},
+    j["patch_search"] = {{"faces", ps.faces},           {"patches", ps.patches},
+                         {"junctions", ps.junctions},
                          {"branches", ps.branches},     {"backtracks", ps.backtracks},
-                         {"restarts", ps.restarts},     {"status", merge_status_name(ps.status)},
+                         {"restarts", ps.restarts},     {"status", ps.ran ? merge_status_name(ps.status) : "not_run"},
                          {"solved", ps.solved}};
     j["confirmed_without_nogoods"] = r.matchings.confirmed_without_nogoods;
     j["hint"] = o.hint_source ? "source" : r.matchings.geometric_hint ? "geometric" : "none";

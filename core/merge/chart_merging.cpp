@@ -228,37 +228,10 @@ std::vector<int> Solver::survivors(int v, const std::vector<int>& reps) {
   return out;
 }
 
-// Moves to the front the candidate that gives the same solutions up to the gauge of the two
-// charts as `target`: in its double coset (representatives()), inside one chart equal to it.
-void Solver::prefer(int v, Oct target, std::vector<int>& reps) const {
-  const int h = var_h_[v];
-  const ChartForest::Found fi = s_.charts.find(h / 4), fj = s_.charts.find(m_.opposite[h] / 4);
-  const std::uint32_t ci = s_.charts.gauge_at(fi), cj = s_.charts.gauge_at(fj);
-  for (std::size_t k = 0; k < reps.size(); ++k) {
-    const Oct r = Oct::from_id(reps[k]);
-    if (fi.root == fj.root ? r == target : ((double_coset(cj, r, ci) >> target.id()) & 1u)) {
-      std::rotate(reps.begin(), reps.begin() + static_cast<long>(k), reps.begin() + static_cast<long>(k) + 1);
-      return;
-    }
-  }
-}
-
-// The candidate that keeps both charts gauge-equivalent to the hint first (merge_hint.h): the
-// hint's matching across the face, in the charts' gauges. Where a chart disagrees with the hint
-// already, its best-fitting gauge is used.
+// The candidate that keeps both charts gauge-equivalent to the hint first (merge_hint.h).
 void Solver::order_by_hint(int v, std::vector<int>& reps, const std::vector<Oct>& hint) const {
-  const int h = var_h_[v], i = h / 4, j = m_.opposite[h] / 4;
   // The current matchings, read by the relation where it walks (not copied for every call).
-  const auto given = [this](int g) { return known(g) ? mat(g).id() : -1; };
-  // One relation per chart (r.tets[0] is the start): inside one chart both gauges come from it.
-  const GaugeRelation ri = relate_up_to_gauge(p_, i, given, hint);
-  const Oct gi = ri.gauge[0];
-  int at = -1;
-  if (s_.charts.find(i).root == s_.charts.find(j).root)
-    for (std::size_t k = 0; k < ri.tets.size() && at < 0; ++k)
-      if (ri.tets[k] == j) at = static_cast<int>(k);
-  const Oct gj = at >= 0 ? ri.gauge[at] : relate_up_to_gauge(p_, j, given, hint).gauge[0];
-  prefer(v, gj * hint[h] * gi.inverse(), reps);
+  hint_first(p_, s_.charts, var_h_[v], [this](int g) { return known(g) ? mat(g).id() : -1; }, hint, reps);
 }
 
 // The decisions of levels 1..h in `why` as a nogood (levels beyond DecisionLevels::kCap are not
@@ -325,6 +298,7 @@ bool Solver::solve_patches(MergeResult& res) {
   std::vector<Oct> matching;
   const MergeStatus status = search.run(patch_budget_, matching);
   res.patch = search.stats();
+  res.patch.ran = true;
   res.patch.status = status;
   o_.max_branches -= res.patch.branches;  // the caller's limit holds for both searches
   if (status != MergeStatus::feasible || !check_matchings(p_, matching).empty()) return false;

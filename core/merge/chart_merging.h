@@ -11,7 +11,13 @@
 //    continuity and sector paths (MergeSingularArcCharts), boundary edge fans
 //    (MergeBoundaryCharts), node paths and the dual spanning forest grown from the boundary
 //    (MergeVolumeChart);
-//  - when no such step is left, FindBestPatch probes the representatives of undetermined
+//  - when no such step is left, the open faces are searched over as patches first
+//    (patch_search.h: the faces that zippering ties at regular edges are one variable, the fans
+//    and node constraints across patches its constraints; arc consistency, dom/wdeg, restarts),
+//    with at most 20,000 branch points; its solution, checked, is the answer. Otherwise (never so
+//    far on a feasible input, and always where it ends "infeasible", which is not taken as a
+//    proof) the search over faces below decides;
+//  - that search: when no such step is left, FindBestPatch probes the representatives of undetermined
 //    matchings (up to 64 per step): a candidate whose propagation (zippering and node
 //    restriction) fails is dropped, which is sound; a matching left with one candidate is a
 //    decidable patch and is set without branching. Otherwise the matching with the fewest
@@ -69,10 +75,12 @@ struct MergeOptions {
 
 // The search over patches (patch_search.h), run first by the first attempt without a hint.
 struct PatchReport {
-  long patches = 0;    // its variables: classes of open faces tied by zippering
+  long faces = 0;      // the open interior faces it starts from
+  long patches = 0;    // its variables: classes of those faces tied by zippering
   long junctions = 0;  // constraints over two or more patches
   long branches = 0, backtracks = 0, restarts = 0;  // its branch points are in MergeResult::branches too
-  MergeStatus status = MergeStatus::search_limit;  // search_limit: not run, or stopped at its limit
+  bool ran = false;     // false where the phases left no open face, or with a hint
+  MergeStatus status = MergeStatus::search_limit;  // when it ran: search_limit is its limit
   bool solved = false;  // the matchings returned are its own (checked like every solution)
 };
 

@@ -2,6 +2,7 @@
 
 #include "core/merge/chart_forest.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <unordered_map>
@@ -100,6 +101,29 @@ bool gauge_equivalent(const MergeProblem& p, const std::vector<Oct>& a, const st
     for (int u : r.tets) done[u] = 1;
   }
   return true;
+}
+
+void hint_first(const MergeProblem& p, const ChartForest& charts, int h, const std::function<int(int)>& given,
+                const std::vector<Oct>& hint, std::vector<int>& reps) {
+  const int i = h / 4, j = p.mesh.opposite[h] / 4;
+  const ChartForest::Found fi = charts.find(i), fj = charts.find(j);
+  // One relation per chart (r.tets[0] is the start): inside one chart both gauges come from it.
+  const GaugeRelation ri = relate_up_to_gauge(p, i, given, hint);
+  const Oct gi = ri.gauge[0];
+  int at = -1;
+  if (fi.root == fj.root)
+    for (std::size_t k = 0; k < ri.tets.size() && at < 0; ++k)
+      if (ri.tets[k] == j) at = static_cast<int>(k);
+  const Oct gj = at >= 0 ? ri.gauge[at] : relate_up_to_gauge(p, j, given, hint).gauge[0];
+  const Oct target = gj * hint[h] * gi.inverse();
+  const std::uint32_t ci = charts.gauge_at(fi), cj = charts.gauge_at(fj);
+  for (std::size_t k = 0; k < reps.size(); ++k) {
+    const Oct r = Oct::from_id(reps[k]);
+    if (fi.root == fj.root ? r == target : ((double_coset(cj, r, ci) >> target.id()) & 1u)) {
+      std::rotate(reps.begin(), reps.begin() + static_cast<long>(k), reps.begin() + static_cast<long>(k) + 1);
+      return;
+    }
+  }
 }
 
 }  // namespace hexable

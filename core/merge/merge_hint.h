@@ -9,6 +9,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/merge/chart_forest.h"
 #include "core/merge/merge_problem.h"
 
 namespace hexable {
@@ -29,6 +30,14 @@ GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::ve
 // The same with a(h) for a[h] (the search reads its current matchings without copying them).
 GaugeRelation relate_up_to_gauge(const MergeProblem& p, int start, const std::function<int(int)>& a,
                                  const std::vector<Oct>& b);
+
+// Moves to the front of `reps` (candidates for the matching of half-face h, between the charts of
+// its two tetrahedra in `charts`) the one that keeps both charts gauge-equivalent to the hint: in
+// the double coset of the hint's matching across h in the charts' gauges (representatives of the
+// search), inside one chart equal to it. `given` reads the current matchings (-1: open). Where a
+// chart disagrees with the hint already, its best-fitting gauge is used.
+void hint_first(const MergeProblem& p, const ChartForest& charts, int h, const std::function<int(int)>& given,
+                const std::vector<Oct>& hint, std::vector<int>& reps);
 
 // True if one gauge maps b to a on every interior half-face, each mesh component.
 bool gauge_equivalent(const MergeProblem& p, const std::vector<Oct>& a, const std::vector<Oct>& b);

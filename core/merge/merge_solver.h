@@ -246,7 +246,6 @@ class Solver {
     return true;
   }
   void order_by_hint(int v, std::vector<int>& reps, const std::vector<Oct>& hint) const;
-  void prefer(int v, Oct target, std::vector<int>& reps) const;
   Violation describe(int c) const;
 
   const MergeProblem& p_;

@@ -4,6 +4,8 @@
 #include <bit>
 #include <numeric>
 
+#include "core/merge/geometric_hint.h"
+#include "core/merge/merge_hint.h"
 #include "core/merge/merge_solver.h"
 
 namespace hexable::merge_solver {
@@ -11,6 +13,7 @@ namespace hexable::merge_solver {
 namespace {
 
 using Perm = std::array<std::int8_t, 24>;
+constexpr long kGeometricBranches = 100;
 
 Perm identity_perm() {
   Perm p;
@@ -91,25 +94,89 @@ bool PatchSearch::holds(int c) const {
 }
 
 // A fan or cycle with one open patch restricts it to the values that close it (zippering, eq.
-// 5.12, at the level of patches; the patch may cross the fan more than once).
+// 5.12, at the level of patches); with two, each to the values the other can match (arc
+// consistency). Where each open patch crosses the fan once, the product is After Y2 Mid Y1 Before
+// and the values follow from the allowed holonomies directly; a patch crossing it more than once
+// has its values tried one by one.
 bool PatchSearch::fan_step(int c) {
-  int open = -1;
+  int open[2] = {-1, -1}, pos[2] = {-1, -1}, crossings = 0;
   for (int st = s_.con_off_[c]; st < s_.con_off_[c + 1]; ++st) {
     const int v = s_.step_var_[st];
     if (v < 0 || s_.s_.value[v] >= 0) continue;
     const int k = patch_[v];
-    if (val_[k] >= 0 || k == open) continue;
-    if (open >= 0) return true;  // two open patches: nothing to conclude yet
-    open = k;
+    if (val_[k] >= 0) continue;
+    ++crossings;
+    if (k == open[0] || k == open[1]) continue;
+    if (open[1] >= 0) return true;  // three open patches: nothing to conclude yet
+    (open[0] < 0 ? open[0] : open[1]) = k;
+    (pos[0] < 0 ? pos[0] : pos[1]) = st;
   }
-  if (open < 0) return holds(c);
-  std::uint32_t mask = 0;
-  for (std::uint32_t d = dom_[open]; d; d &= d - 1) {
-    val_[open] = static_cast<std::int8_t>(std::countr_zero(d));
-    if (holds(c)) mask |= d & -d;
+  if (open[0] < 0) return holds(c);
+  const int n = open[1] < 0 ? 1 : 2;
+  if (crossings > n) return brute_force_step(c, open[0], open[1]);
+  Oct part[3];  // before the first open step, between the two, after the last
+  for (int st = s_.con_off_[c]; st < s_.con_off_[c + 1]; ++st) {
+    const int v = s_.step_var_[st];
+    if (v < 0 || st == pos[0] || st == pos[1]) continue;
+    const Oct r = Oct::from_id(value_of(v));
+    Oct& p = part[st < pos[0] ? 0 : n == 1 || st < pos[1] ? 1 : 2];
+    p = (s_.step_fwd_[st] ? r : r.inverse()) * p;
   }
-  val_[open] = -1;
-  return restrict(open, mask);
+  // The patch value whose face at step st has step matrix y.
+  const auto patch_value = [this](int st, Oct y) {
+    const int f = (s_.step_fwd_[st] ? y : y.inverse()).id();
+    const Perm& perm = perm_[s_.step_var_[st]];
+    for (int x = 0; x < 24; ++x)
+      if (perm[x] == f) return x;
+    return -1;
+  };
+  const Oct last_inv = part[n].inverse();
+  if (n == 1) {  // After Y Before = g
+    std::uint32_t mask = 0;
+    for (std::uint32_t a = s_.allowed_[c]; a; a &= a - 1)
+      mask |= 1u << patch_value(pos[0], last_inv * Oct::from_id(std::countr_zero(a)) * part[0].inverse());
+    return restrict(open[0], mask);
+  }
+  std::uint32_t s0 = 0, s1 = 0;
+  const Perm& first = perm_[s_.step_var_[pos[0]]];
+  for (std::uint32_t d = dom_[open[0]]; d; d &= d - 1) {
+    const Oct f = Oct::from_id(first[std::countr_zero(d)]);
+    const Oct rest = (part[1] * (s_.step_fwd_[pos[0]] ? f : f.inverse()) * part[0]).inverse();
+    for (std::uint32_t a = s_.allowed_[c]; a; a &= a - 1) {
+      const int y = patch_value(pos[1], last_inv * Oct::from_id(std::countr_zero(a)) * rest);
+      if ((dom_[open[1]] >> y) & 1u) {
+        s0 |= d & -d;
+        s1 |= 1u << y;
+      }
+    }
+  }
+  return restrict(open[0], s0) && (val_[open[1]] >= 0 || restrict(open[1], s1));
+}
+
+// fan_step() where a patch crosses the fan more than once: every value (pair) is tried.
+bool PatchSearch::brute_force_step(int c, int a, int b) {
+  if (b < 0) {
+    std::uint32_t mask = 0;
+    for (std::uint32_t d = dom_[a]; d; d &= d - 1) {
+      val_[a] = static_cast<std::int8_t>(std::countr_zero(d));
+      if (holds(c)) mask |= d & -d;
+    }
+    val_[a] = -1;
+    return restrict(a, mask);
+  }
+  std::uint32_t sa = 0, sb = 0;
+  for (std::uint32_t d = dom_[a]; d; d &= d - 1) {
+    val_[a] = static_cast<std::int8_t>(std::countr_zero(d));
+    for (std::uint32_t e = dom_[b]; e; e &= e - 1) {
+      val_[b] = static_cast<std::int8_t>(std::countr_zero(e));
+      if (holds(c)) {
+        sa |= d & -d;
+        sb |= e & -e;
+      }
+    }
+  }
+  val_[a] = val_[b] = -1;
+  return restrict(a, sa) && (val_[b] >= 0 || restrict(b, sb));
 }
 
 // As Solver::process_node(), with patches for matchings: the elements whose paths are
@@ -161,6 +228,7 @@ bool PatchSearch::restrict(int k, std::uint32_t mask) {
   trail_.push_back({k, val_[k], dom_[k]});
   dom_[k] = d;
   if ((d & (d - 1)) == 0) assign(k, std::countr_zero(d));
+  else queue_junctions(k);  // arc consistency reads domains
   return true;
 }
 
@@ -174,6 +242,10 @@ void PatchSearch::assign(int k, int value) {
     const int v = members_[q], h = s_.var_h_[v];
     charts_.assign(h / 4, s_.m_.opposite[h] / 4, Oct::from_id(perm_[v][value]));
   }
+  queue_junctions(k);
+}
+
+void PatchSearch::queue_junctions(int k) {
   for (int q = patch_con_off_[k]; q < patch_con_off_[k + 1]; ++q)
     if (!queued_[patch_cons_[q]]) {
       queued_[patch_cons_[q]] = 1;
@@ -285,6 +357,7 @@ PatchSearch::PatchSearch(const Solver& s) : s_(s), charts_(s.s_.charts) {
   }
   const int np = static_cast<int>(root_.size());
   stats_.patches = np;
+  stats_.faces = std::count_if(patch_.begin(), patch_.end(), [](int k) { return k >= 0; });
   dom_.assign(np, kAll);
   val_.assign(np, -1);
   std::vector<int> count(np + 1, 0);
@@ -329,13 +402,52 @@ PatchSearch::PatchSearch(const Solver& s) : s_(s), charts_(s.s_.charts) {
   for (int j = 0; j < nj; ++j)
     for (int q = con_patch_off_[j]; q < con_patch_off_[j + 1]; ++q) patch_cons_[pc[con_patches_[q]]++] = j;
   queued_.assign(nj, 0);
-  weight_.assign(nj, 1);
   patch_weight_.assign(np, 0);
   for (int k = 0; k < np; ++k) patch_weight_[k] = patch_con_off_[k + 1] - patch_con_off_[k];
 }
 
+// The first attempt tries first, at its first kGeometricBranches branch points, the candidate that
+// agrees with the smooth field of the boundary (geometric_hint.h, as the search over faces does at
+// boundary fans): of the gauge-inequivalent solutions (5.1.3) it looks for one near the smoothest.
+// Later branch points and restarted attempts follow the failures instead: the relation walks
+// whole charts, a few milliseconds per branch point on 40k tetrahedra.
+void PatchSearch::order_geometric(int k, std::vector<int>& cands) const {
+  if (!s_.o_.geometric_order || stats_.restarts > 0 || stats_.branches > kGeometricBranches) return;
+  const int h = s_.var_h_[root_[k]];
+  SearchMemory& mem = s_.mem_;
+  if (!mem.geometric_built) {
+    mem.geometric = geometric_hint(s_.p_);
+    mem.geometric_built = true;
+  }
+  if (mem.geometric.empty()) return;
+  const auto given = [this](int g) {
+    const int v = s_.var_of_[g];
+    return v < 0 || value_of(v) >= 0 ? mat(g).id() : -1;
+  };
+  hint_first(s_.p_, charts_, h, given, mem.geometric, cands);
+}
+
+// The open patch with the fewest candidates per weight (its junctions and their failures:
+// dom/wdeg), its candidates into `best`; -1 when every patch is set.
+int PatchSearch::choose(std::vector<int>& best) {
+  int pick = -1;
+  double score = 0;
+  best.clear();
+  for (int k = 0; k < static_cast<int>(root_.size()); ++k) {
+    if (val_[k] >= 0) continue;
+    candidates(k, cands_);
+    const double sc = static_cast<double>(cands_.size()) / static_cast<double>(1 + patch_weight_[k]);
+    if (pick < 0 || cands_.size() <= 1 || sc < score) {
+      pick = k;
+      score = sc;
+      std::swap(best, cands_);
+      if (best.size() <= 1) break;
+    }
+  }
+  return pick;
+}
+
 MergeStatus PatchSearch::run(long max_branches, std::vector<Oct>& matching) {
-  const int np = static_cast<int>(root_.size());
   for (int c : unary_)
     if (!(c >= s_.ncyc_ ? node_step(c) : fan_step(c))) return MergeStatus::infeasible;
   for (int j = 0; j < static_cast<int>(con_.size()); ++j) queue_.push_back(j), queued_[j] = 1;
@@ -348,24 +460,10 @@ MergeStatus PatchSearch::run(long max_branches, std::vector<Oct>& matching) {
     std::size_t next;
   };
   std::vector<Level> stack;
-  std::vector<int> cands, best;
+  std::vector<int> best;
   long cap = 64, in_attempt = 0;
   for (;;) {
-    // Choose: the open patch with the fewest candidates per weight of its junctions.
-    int pick = -1;
-    double score = 0;
-    best.clear();
-    for (int k = 0; k < np; ++k) {
-      if (val_[k] >= 0) continue;
-      candidates(k, cands);
-      const double sc = static_cast<double>(cands.size()) / static_cast<double>(1 + patch_weight_[k]);
-      if (pick < 0 || cands.size() <= 1 || sc < score) {
-        pick = k;
-        score = sc;
-        std::swap(best, cands);
-        if (best.size() <= 1) break;
-      }
-    }
+    const int pick = choose(best);
     bool ok = true;
     if (pick < 0) {
       matching.assign(s_.m_.num_half_faces(), Oct::identity());
@@ -383,6 +481,7 @@ MergeStatus PatchSearch::run(long max_branches, std::vector<Oct>& matching) {
       if (s_.o_.progress && stats_.branches % 1000 == 0)
         s_.o_.progress("patches: " + std::to_string(stats_.branches) + " branch points, " +
                        std::to_string(stats_.restarts) + " restarts");
+      order_geometric(pick, best);
       stack.push_back({trail_.size(), charts_.mark(), pick, best, 1});
       assign(pick, best[0]);
       ok = propagate();
@@ -391,7 +490,6 @@ MergeStatus PatchSearch::run(long max_branches, std::vector<Oct>& matching) {
       ++stats_.backtracks;
       ++in_attempt;
       if (failed_ >= 0) {
-        ++weight_[failed_];
         for (int q = con_patch_off_[failed_]; q < con_patch_off_[failed_ + 1]; ++q) ++patch_weight_[con_patches_[q]];
       }
       if (in_attempt >= cap) {

@@ -8,8 +8,9 @@
 // domain. A branch point then costs a pass over a patch's junctions instead of a propagation over
 // every face it zippers, so a search of thousands of branches takes milliseconds.
 //
-// The search itself: forward checking (a constraint with one open patch restricts it, node
-// constraints on subsets as in merge_propagation.cpp), the fewest candidates up to the gauge of
+// The search itself: propagation at the level of patches (a fan with one open patch restricts it,
+// a fan with two is made arc consistent, node constraints restrict on subsets as in
+// merge_propagation.cpp), the fewest candidates up to the gauge of
 // the two charts first (ChartForest: one representative per double coset, the same
 // without-loss-of-generality argument as the face search) weighted by the failures of their
 // constraints (dom/wdeg), and restarts with doubling caps that keep the weights. It is exact: a
@@ -41,10 +42,14 @@ class PatchSearch {
   bool holds(int c) const;  // constraint c < ncyc (a fan or cycle) with every patch set
   bool node_step(int c);    // node constraint: restricts each patch its determined elements fix
   bool fan_step(int c);
+  bool brute_force_step(int c, int a, int b);
   bool restrict(int k, std::uint32_t mask);
   void assign(int k, int value);
+  void queue_junctions(int k);
   bool propagate();
   void candidates(int k, std::vector<int>& out) const;
+  int choose(std::vector<int>& best);
+  void order_geometric(int k, std::vector<int>& cands) const;
   void undo(std::size_t trail, std::size_t charts);
 
   const Solver& s_;
@@ -57,8 +62,8 @@ class PatchSearch {
   std::vector<int> patch_con_off_, patch_cons_;   // per patch: its junctions
   std::vector<std::int8_t> val_;
   std::vector<std::uint32_t> dom_;
-  std::vector<long> weight_;       // per junction: failures; per patch the sum (dom/wdeg)
-  std::vector<long> patch_weight_;
+  std::vector<long> patch_weight_;  // per patch: its junctions and their failures (dom/wdeg)
+  std::vector<int> cands_;          // choose()'s buffer
   struct Change {
     int k;
     std::int8_t val;

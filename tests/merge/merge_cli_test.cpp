@@ -156,6 +156,31 @@ TEST(MergeCli, Star_zippering_is_reported_and_can_be_turned_off) {
   EXPECT_FALSE(ja["confirmed_without_nogoods"].get<bool>()) << a.out;
 }
 
+// The search over patches (merging.md, "Patches") solves s06b from its field and says so; with
+// --no-patch-search it does not run and the search over faces merges it, also checked.
+TEST(MergeCli, Patch_search_is_reported_and_can_be_turned_off) {
+  const std::string input = std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk";
+  const CliRun a = run("merge " + input + " --from-field --json");
+  const CliRun b = run("merge " + input + " --from-field --json --no-patch-search");
+  ASSERT_EQ(a.status, 0) << a.text();
+  ASSERT_EQ(b.status, 0) << b.text();
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  for (const auto* j : {&ja, &jb}) {
+    EXPECT_TRUE((*j)["feasible"].get<bool>());
+    EXPECT_EQ((*j)["constraints_violated"].get<int>(), 0);
+  }
+  const auto& pa = ja["patch_search"];
+  EXPECT_EQ(pa["status"], "feasible") << a.out;
+  EXPECT_TRUE(pa["solved"].get<bool>()) << a.out;
+  EXPECT_GT(pa["branches"].get<long>(), 0) << a.out;  // s06b branches: the search over patches did
+  EXPECT_LT(pa["patches"].get<long>(), pa["faces"].get<long>()) << a.out;
+  EXPECT_EQ(ja["branches"].get<long>(), pa["branches"].get<long>()) << a.out;  // no face search after it
+  EXPECT_EQ(ja["probes"].get<long>(), 0) << a.out;
+  EXPECT_EQ(jb["patch_search"]["status"], "not_run") << b.out;
+  EXPECT_FALSE(jb["patch_search"]["solved"].get<bool>()) << b.out;
+  EXPECT_GT(jb["probes"].get<long>(), 0) << b.out;
+}
+
 // --renumber solves the input under another numbering: the source hint is carried over (the
 // result is in the source's class), and the written field, read back, has the source's singular
 // edges and node types and is locally meshable, though its tetrahedra are numbered otherwise.

@@ -4,8 +4,10 @@
 // check_matchings; "infeasible" from it on a feasible input would mean a without-loss-of-
 // generality step or a folded constraint that loses solutions).
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "core/merge/chart_merging.h"
@@ -31,7 +33,7 @@ void compare(const MergeProblem& p, const std::string& where, Tally& t, std::uin
     EXPECT_TRUE(check_matchings(p, a.matching).empty()) << where;
   }
   EXPECT_FALSE(b.patch.solved) << where;
-  if (a.patch.status == MergeStatus::search_limit) return;  // not run: the phases determined every face
+  if (!a.patch.ran) return;  // the phases determined every face
   ++t.ran;
   EXPECT_EQ(a.patch.status, b.status) << where << ": the search over patches ends "
                                       << merge_status_name(a.patch.status);
@@ -65,12 +67,38 @@ TEST(PatchSearch, Agrees_with_the_search_over_faces_on_feasibility) {
                 "refuted %d\n",
                 t == &feasible ? "feasible inputs" : "corners swapped", t->searched, t->ran, t->patches, t->branches,
                 t->solved, t->refuted);
-  // Measured: 123 feasible searches, 90 of which reach it, all solved by it (949 branch points);
+  // Measured: 123 feasible searches, 90 of which reach it, all solved by it (86 branch points);
   // 186 with a corner swapped, 124 reach it, all refuted by it.
   EXPECT_GE(feasible.searched, 120);
   EXPECT_GE(feasible.solved, 80);
   EXPECT_GE(swapped.searched, 150);
   EXPECT_GE(swapped.refuted, 110);
+}
+
+// The same comparison on fresh random hex inputs, with one corner of the other handedness in
+// about half of those that have a corner (most of them then infeasible): the search over patches, where it runs, ends as
+// the search over faces does, and a solution of it passes the checker.
+RC_GTEST_PROP(PatchSearch, Random_hex_inputs_end_as_the_search_over_faces_ends, ()) {
+  const auto mesh_seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
+  const bool swap = *rc::gen::arbitrary<bool>();
+  const std::optional<HexMergeInput> in = test::random_hex_merge_input(mesh_seed);
+  RC_PRE(in.has_value());
+  MergeProblem p = in->problem;
+  int corner = -1;
+  for (std::size_t c = 0; c < p.nodes.size() && swap && corner < 0; ++c)
+    if (p.nodes[c].kind == NodeKind::corner) corner = static_cast<int>(c);
+  if (corner >= 0) std::swap(p.nodes[corner].elements[0].target, p.nodes[corner].elements[1].target);
+  MergeOptions faces;
+  faces.patch_search = false;
+  const MergeResult a = determine_matchings(p), b = determine_matchings(p, faces);
+  RC_ASSERT(b.status != MergeStatus::search_limit);
+  RC_ASSERT(a.status == b.status);
+  if (a.status == MergeStatus::feasible) RC_ASSERT(check_matchings(p, a.matching).empty());
+  RC_CLASSIFY(a.patch.ran, "patches searched");
+  RC_CLASSIFY(corner >= 0, "corner swapped");
+  if (!a.patch.ran) return;
+  RC_ASSERT(a.patch.status == b.status);
+  RC_ASSERT(a.patch.solved == (a.patch.status == MergeStatus::feasible));
 }
 
 }  // namespace
