@@ -57,7 +57,7 @@ struct Source {
 struct MergeTally {
   int sources = 0, meshable = 0, hexme_meshable = 0;
   int merged = 0, frames_match = 0, box_frames_match = 0, hexme_merged = 0, meshable_after = 0;
-  int json_underived = 0, by_patches = 0;
+  int json_underived = 0, by_patches = 0, after_patches = 0;
   long compared_edges = 0, interior_singular = 0;
 };
 
@@ -102,6 +102,7 @@ void merge_back(const std::string& what, const std::filesystem::path& out, const
   tally.box_frames_match += back.matches && meshable && !src.hexme;
   tally.meshable_after += meshable;
   tally.by_patches += run.matchings.patch.solved;
+  tally.after_patches += run.matchings.patch.ran && !run.matchings.patch.solved;
   char line[260];
   std::snprintf(line, sizeof line,
                 ": %d singular edges, %zu constraints, %d splits, %ld branches%s, %.3f s, frames' graph %s, %slocally meshable",
@@ -216,7 +217,7 @@ HEXABLE_CLAIM(merge_field_graphs,
          std::to_string(tally.hexme_merged) + " from HexMe); " + std::to_string(tally.frames_match) +
          " with the frames' graph too; " + std::to_string(tally.meshable_after) + " locally meshable; " + std::to_string(tally.json_underived) +
          " graph JSON files not derivable from types; " + std::to_string(tally.by_patches) +
-         " solved by the search over patches (merging.md, \"Patches\"), the others by the phases alone or the search over "
-         "faces; " + std::to_string(tally.compared_edges) +
+         " solved by the search over patches (merging.md, \"Patches\"), " + std::to_string(tally.after_patches) +
+         " by the search over faces after it, the others by the phases alone; " + std::to_string(tally.compared_edges) +
          " source edges compared with the solved problems' indices");
 }

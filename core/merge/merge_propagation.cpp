@@ -179,14 +179,8 @@ bool Solver::process_node(int c) {
   for (int i = 0; i < n; ++i) {
     const int v = ev[i];
     if (v < 0 || s_.value[v] >= 0) continue;
-    std::uint32_t subset = known_set;
-    bool first = true;
-    for (int j = 0; j < n; ++j)
-      if (ev[j] == v) {
-        subset |= 1u << j;
-        first = first && j >= i;
-      }
-    if (!first || std::popcount(subset) < 2) continue;
+    const std::uint32_t subset = node_subset(ev, n, i, known_set);
+    if (!subset) continue;
     const std::uint32_t d = s_.domain[v];
     std::uint32_t mask = 0;
     for (int id = 0; id < Oct::order; ++id) {

@@ -43,6 +43,20 @@ bool node_holds(const NodeConstraint& c, const F& mat, std::uint32_t subset = ~0
   return false;
 }
 
+// The elements of a node constraint that restrict the unknown element i waits for (owner[j]: the
+// one undetermined matching or patch on element j's path, -1 if none): those of `known` and every
+// element with the same owner; 0 unless i is the first of them and they are at least two (one
+// element alone holds for some rotation).
+inline std::uint32_t node_subset(const int* owner, int n, int i, std::uint32_t known) {
+  std::uint32_t subset = known;
+  for (int j = 0; j < n; ++j)
+    if (owner[j] == owner[i]) {
+      if (j < i) return 0;
+      subset |= 1u << j;
+    }
+  return std::popcount(subset) < 2 ? 0 : subset;
+}
+
 enum class Mode { strict, relaxed, path };
 
 // The search state, undoable: probes and backtracking return to a mark instead of copying it.

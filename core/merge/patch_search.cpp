@@ -202,14 +202,8 @@ bool PatchSearch::node_step(int c) {
   for (int i = 0; i < n; ++i) {
     const int k = ep[i];
     if (k < 0 || val_[k] >= 0) continue;
-    std::uint32_t subset = known_set;
-    bool first = true;
-    for (int j = 0; j < n; ++j)
-      if (ep[j] == k) {
-        subset |= 1u << j;
-        first = first && j >= i;
-      }
-    if (!first || std::popcount(subset) < 2) continue;
+    const std::uint32_t subset = node_subset(ep, n, i, known_set);
+    if (!subset) continue;
     std::uint32_t mask = 0;
     for (std::uint32_t d = dom_[k]; d; d &= d - 1) {
       val_[k] = static_cast<std::int8_t>(std::countr_zero(d));
@@ -372,7 +366,7 @@ PatchSearch::PatchSearch(const Solver& s) : s_(s), charts_(s.s_.charts) {
   for (int v = 0; v < nv; ++v)
     if (patch_[v] >= 0) members_[count[patch_[v]]++] = v;
   // Junctions: constraints reading two or more patches. One that reads one is folded into its
-  // domain here, once (forward checking would only ever repeat it).
+  // domain at the start of run(), once (propagating it again would only repeat it).
   std::vector<int> last(np, -1), pats;
   con_patch_off_.push_back(0);
   for (int c = 0; c < s.num_cons_; ++c) {

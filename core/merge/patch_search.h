@@ -6,15 +6,16 @@
 // more than one patch (the junctions), the boundary vertex cycles and the node constraints
 // (eqs. 5.6-5.9) that read more than one; what the fans crossing one patch ask is folded into its
 // domain. A branch point then costs a pass over a patch's junctions instead of a propagation over
-// every face it zippers, so a search of thousands of branches takes milliseconds.
+// every face it zippers (s16b, 37k tetrahedra: about a millisecond instead of ten).
 //
 // The search itself: propagation at the level of patches (a fan with one open patch restricts it,
 // a fan with two is made arc consistent, node constraints restrict on subsets as in
-// merge_propagation.cpp), the fewest candidates up to the gauge of
-// the two charts first (ChartForest: one representative per double coset, the same
-// without-loss-of-generality argument as the face search) weighted by the failures of their
-// constraints (dom/wdeg), and restarts with doubling caps that keep the weights. It is exact: a
-// solution assigns every face, and the caller checks it with check_matchings().
+// merge_propagation.cpp); the patch with the fewest candidates up to the gauge of the two charts
+// it joins (ChartForest: one representative per double coset, the same without-loss-of-generality
+// argument as the search over faces) per weight of its junctions and their failures (dom/wdeg)
+// first; the first attempt's first branch points ordered by the smooth field of the boundary;
+// restarts with doubling caps that keep the weights. It is exact: a solution assigns every face,
+// and the caller checks it with check_matchings().
 #pragma once
 #include <array>
 #include <cstdint>

@@ -133,52 +133,49 @@ TEST(MergeCli, Hint_source_merges_and_reports_the_hint) {
   EXPECT_GE(jp["probes_reused"].get<long>(), 0) << plain.out;
 }
 
+// `merge s06b --from-field --json` with `options` (the repaired HexMe field with an interior arc):
+// the report, checked to be a feasible merge whose matchings violate nothing.
+nlohmann::json merge_s06b(const std::string& options) {
+  const CliRun r = run("merge " + std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk --from-field --json" +
+                       options);
+  EXPECT_EQ(r.status, 0) << r.text();
+  if (r.status != 0) return {};
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["feasible"].get<bool>()) << r.out;
+  EXPECT_EQ(j["constraints_violated"].get<int>(), 0) << r.out;
+  return j;
+}
+
 // The stars of singular vertices (merging.md): the report counts the faces at singular vertices
 // left open when the search starts, fewer with the stars joined first (the default) than with
 // --no-star-zippering, on a repaired HexMe field; both merge with checked matchings.
 TEST(MergeCli, Star_zippering_is_reported_and_can_be_turned_off) {
-  const std::string input = std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk";
   // The search over faces (the one over patches would solve it without probing).
-  const CliRun a = run("merge " + input + " --from-field --json --no-patch-search");
-  const CliRun b = run("merge " + input + " --from-field --json --no-star-zippering --no-patch-search");
-  ASSERT_EQ(a.status, 0) << a.text();
-  ASSERT_EQ(b.status, 0) << b.text();
-  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
-  for (const auto* j : {&ja, &jb}) {
-    EXPECT_TRUE((*j)["feasible"].get<bool>());
-    EXPECT_EQ((*j)["constraints_violated"].get<int>(), 0);
-  }
-  EXPECT_LT(ja["open_at_singular_vertices"].get<long>(), jb["open_at_singular_vertices"].get<long>()) << a.out << b.out;
+  const nlohmann::json ja = merge_s06b(" --no-patch-search"), jb = merge_s06b(" --no-star-zippering --no-patch-search");
+  ASSERT_FALSE(ja.is_null() || jb.is_null());
+  EXPECT_LT(ja["open_at_singular_vertices"].get<long>(), jb["open_at_singular_vertices"].get<long>()) << ja << jb;
   // s06b branches, so FindBestPatch probed (merging.md, "Cost per branch").
-  EXPECT_GT(ja["branches"].get<long>(), 0) << a.out;
-  EXPECT_GT(ja["probes"].get<long>(), 0) << a.out;
+  EXPECT_GT(ja["branches"].get<long>(), 0) << ja;
+  EXPECT_GT(ja["probes"].get<long>(), 0) << ja;
   // Feasible: nothing to confirm without nogoods (merging.md, "Nogoods").
-  EXPECT_FALSE(ja["confirmed_without_nogoods"].get<bool>()) << a.out;
+  EXPECT_FALSE(ja["confirmed_without_nogoods"].get<bool>()) << ja;
 }
 
 // The search over patches (merging.md, "Patches") solves s06b from its field and says so; with
 // --no-patch-search it does not run and the search over faces merges it, also checked.
 TEST(MergeCli, Patch_search_is_reported_and_can_be_turned_off) {
-  const std::string input = std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk";
-  const CliRun a = run("merge " + input + " --from-field --json");
-  const CliRun b = run("merge " + input + " --from-field --json --no-patch-search");
-  ASSERT_EQ(a.status, 0) << a.text();
-  ASSERT_EQ(b.status, 0) << b.text();
-  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
-  for (const auto* j : {&ja, &jb}) {
-    EXPECT_TRUE((*j)["feasible"].get<bool>());
-    EXPECT_EQ((*j)["constraints_violated"].get<int>(), 0);
-  }
+  const nlohmann::json ja = merge_s06b(""), jb = merge_s06b(" --no-patch-search");
+  ASSERT_FALSE(ja.is_null() || jb.is_null());
   const auto& pa = ja["patch_search"];
-  EXPECT_EQ(pa["status"], "feasible") << a.out;
-  EXPECT_TRUE(pa["solved"].get<bool>()) << a.out;
-  EXPECT_GT(pa["branches"].get<long>(), 0) << a.out;  // s06b branches: the search over patches did
-  EXPECT_LT(pa["patches"].get<long>(), pa["faces"].get<long>()) << a.out;
-  EXPECT_EQ(ja["branches"].get<long>(), pa["branches"].get<long>()) << a.out;  // no face search after it
-  EXPECT_EQ(ja["probes"].get<long>(), 0) << a.out;
-  EXPECT_EQ(jb["patch_search"]["status"], "not_run") << b.out;
-  EXPECT_FALSE(jb["patch_search"]["solved"].get<bool>()) << b.out;
-  EXPECT_GT(jb["probes"].get<long>(), 0) << b.out;
+  EXPECT_EQ(pa["status"], "feasible") << ja;
+  EXPECT_TRUE(pa["solved"].get<bool>()) << ja;
+  EXPECT_GT(pa["branches"].get<long>(), 0) << ja;  // s06b branches: the search over patches did
+  EXPECT_LT(pa["patches"].get<long>(), pa["faces"].get<long>()) << ja;
+  EXPECT_EQ(ja["branches"].get<long>(), pa["branches"].get<long>()) << ja;  // no face search after it
+  EXPECT_EQ(ja["probes"].get<long>(), 0) << ja;
+  EXPECT_EQ(jb["patch_search"]["status"], "not_run") << jb;
+  EXPECT_FALSE(jb["patch_search"]["solved"].get<bool>()) << jb;
+  EXPECT_GT(jb["probes"].get<long>(), 0) << jb;
 }
 
 // --renumber solves the input under another numbering: the source hint is carried over (the
