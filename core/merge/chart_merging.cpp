@@ -288,12 +288,16 @@ bool Solver::backtrack() {
 }
 
 // The state after the phases, at the fixpoint the search starts from, handed to the search over
-// patches; the state itself is left as it was for the face search if that one fails.
-bool Solver::solve_patches(MergeResult& res) {
-  if (!propagate() || !drain(Mode::strict)) return false;
+// patches; the state itself is left as it was for the face search if that one fails. `ok` turns
+// false on a conflict before it (the face search then ends as without it).
+bool Solver::solve_patches(MergeResult& res, bool& ok) {
+  ok = propagate() && drain(Mode::strict);
   const long total = static_cast<long>(var_h_.size());
-  for (int v = 0; v < total; ++v) push_var(v);
-  if (!drain(Mode::relaxed) || s_.assigned == total) return false;
+  if (ok) {
+    for (int v = 0; v < total; ++v) push_var(v);
+    ok = drain(Mode::relaxed);
+  }
+  if (!ok || s_.assigned == total) return false;
   PatchSearch search(*this);
   std::vector<Oct> matching;
   const MergeStatus status = search.run(patch_budget_, matching);
@@ -312,7 +316,7 @@ MergeResult Solver::run() {
   MergeResult res;
   const long total = static_cast<long>(var_h_.size());
   bool ok = phases();
-  const bool solved = ok && patch_budget_ > 0 && solve_patches(res);
+  const bool solved = ok && patch_budget_ > 0 && solve_patches(res, ok);
   while (!solved) {
     ok = ok && propagate() && drain(Mode::strict);
     if (ok && s_.assigned < total) {

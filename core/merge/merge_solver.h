@@ -103,7 +103,7 @@ class Solver {
  private:
   friend class PatchSearch;
   long patch_budget_ = 0;
-  bool solve_patches(MergeResult& res);
+  bool solve_patches(MergeResult& res, bool& ok);
   Oct mat(int h) const {
     const int v = var_of_[h];
     if (v < 0) return Oct::identity();
