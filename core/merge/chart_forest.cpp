@@ -42,6 +42,30 @@ std::uint32_t double_coset(std::uint32_t left, Oct r, std::uint32_t right) {
   return out;
 }
 
+void chart_continuing_first(std::uint32_t d, int smooth, std::vector<int>& out) {
+  out.clear();
+  if ((d >> smooth) & 1u) out.push_back(smooth);
+  for (std::uint32_t m = d; m; m &= m - 1)
+    if (std::countr_zero(m) != smooth) out.push_back(std::countr_zero(m));
+}
+
+void double_coset_representatives(std::uint32_t d, std::uint32_t gi, std::uint32_t gj, std::vector<int>& out) {
+  out.clear();
+  if (gi == kAll || gj == kAll) {
+    if (d) out.push_back(std::countr_zero(d));
+    return;
+  }
+  // Two rigid charts: every double coset is one element (the common case between tubes).
+  const bool rigid = gi == oct_bit(Oct::identity()) && gj == gi;
+  std::uint32_t covered = 0;
+  for (std::uint32_t m = d; m; m &= m - 1) {
+    const int id = std::countr_zero(m);
+    if ((covered >> id) & 1u) continue;
+    out.push_back(id);
+    if (!rigid) covered |= double_coset(gj, Oct::from_id(id), gi);
+  }
+}
+
 std::uint32_t stabilizer_of_dirs(std::uint8_t dirs) {
   static const auto table = [] {
     std::vector<std::uint32_t> t(64, 0);

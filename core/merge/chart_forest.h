@@ -60,6 +60,14 @@ class ChartForest {
 std::uint32_t conjugate_mask(std::uint32_t mask, Oct g);
 // The double coset L r R: every a r b with a in mask `left` and b in mask `right`.
 std::uint32_t double_coset(std::uint32_t left, Oct r, std::uint32_t right);
+// Candidates up to gauge for an undetermined matching with allowed values `d` (eqs. 5.10-5.11),
+// into `out`, in the order the searches try them. Inside one chart every value, the one
+// continuing the chart's coordinates (`smooth`: trivial holonomy about the cycles through the
+// face) first: away from singular edges it is the answer. Between two charts with gauge groups
+// gi (the chart the matching leaves) and gj: one value per double coset gj r gi, a single one if
+// either chart is free (its group is all of Oct).
+void chart_continuing_first(std::uint32_t d, int smooth, std::vector<int>& out);
+void double_coset_representatives(std::uint32_t d, std::uint32_t gi, std::uint32_t gj, std::vector<int>& out);
 // Elements fixing every Dir in a 6-bit set.
 std::uint32_t stabilizer_of_dirs(std::uint8_t dirs);
 // Elements commuting with h.

@@ -205,30 +205,13 @@ void Solver::representatives(int v, Mode mode, std::vector<int>& reps) {
   const int h = var_h_[v], i = h / 4, j = m_.opposite[h] / 4;
   const ChartForest::Found fi = s_.charts.find(i), fj = s_.charts.find(j);
   if (fi.root == fj.root) {
-    // Inside one chart, the value continuing the chart's coordinates (trivial holonomy about the
-    // cycles through this face) comes first: away from singular edges it is the answer, and the
-    // other values are tried only when it fails.
-    const int smooth = (fj.x * fi.x.inverse()).id();
-    if ((d >> smooth) & 1u) reps.push_back(smooth);
-    for (int id = 0; id < Oct::order; ++id)
-      if (((d >> id) & 1u) && id != smooth) reps.push_back(id);
+    chart_continuing_first(d, (fj.x * fi.x.inverse()).id(), reps);
     return;
   }
   const std::uint32_t gj = s_.charts.gauge_at(fj), gi = s_.charts.gauge_at(fi);
   const bool free_i = gi == kAll, free_j = gj == kAll;
-  if (free_i || free_j) {
-    if (mode == Mode::strict && (!growth_ || !s_.charts.anchored(free_i ? fj : fi))) return;
-    reps.push_back(std::countr_zero(d));
-    return;
-  }
-  // Two rigid charts: every double coset is one element (the common case between tubes).
-  const bool rigid = gi == oct_bit(Oct::identity()) && gj == gi;
-  std::uint32_t covered = 0;
-  for (int id = 0; id < Oct::order; ++id) {
-    if (!((d >> id) & 1u) || ((covered >> id) & 1u)) continue;
-    reps.push_back(id);
-    if (!rigid) covered |= double_coset(gj, Oct::from_id(id), gi);
-  }
+  if ((free_i || free_j) && mode == Mode::strict && (!growth_ || !s_.charts.anchored(free_i ? fj : fi))) return;
+  double_coset_representatives(d, gi, gj, reps);
 }
 
 }  // namespace hexable::merge_solver

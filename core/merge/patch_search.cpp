@@ -114,21 +114,11 @@ bool PatchSearch::fan_step(int c) {
   if (open[0] < 0) return holds(c);
   const int n = open[1] < 0 ? 1 : 2;
   if (crossings > n) return brute_force_step(c, open[0], open[1]);
-  Oct part[3];  // before the first open step, between the two, after the last
-  for (int st = s_.con_off_[c]; st < s_.con_off_[c + 1]; ++st) {
-    const int v = s_.step_var_[st];
-    if (v < 0 || st == pos[0] || st == pos[1]) continue;
-    const Oct r = Oct::from_id(value_of(v));
-    Oct& p = part[st < pos[0] ? 0 : n == 1 || st < pos[1] ? 1 : 2];
-    p = (s_.step_fwd_[st] ? r : r.inverse()) * p;
-  }
+  Oct part[3];
+  fan_parts(c, pos, part);
   // The patch value whose face at step st has step matrix y.
   const auto patch_value = [this](int st, Oct y) {
-    const int f = (s_.step_fwd_[st] ? y : y.inverse()).id();
-    const Perm& perm = perm_[s_.step_var_[st]];
-    for (int x = 0; x < 24; ++x)
-      if (perm[x] == f) return x;
-    return -1;
+    return static_cast<int>(inv_perm_[s_.step_var_[st]][(s_.step_fwd_[st] ? y : y.inverse()).id()]);
   };
   const Oct last_inv = part[n].inverse();
   if (n == 1) {  // After Y Before = g
@@ -143,6 +133,7 @@ bool PatchSearch::fan_step(int c) {
     const Oct f = Oct::from_id(first[std::countr_zero(d)]);
     const Oct rest = (part[1] * (s_.step_fwd_[pos[0]] ? f : f.inverse()) * part[0]).inverse();
     for (std::uint32_t a = s_.allowed_[c]; a; a &= a - 1) {
+      // After Y2 Mid Y1 Before = g
       const int y = patch_value(pos[1], last_inv * Oct::from_id(std::countr_zero(a)) * rest);
       if ((dom_[open[1]] >> y) & 1u) {
         s0 |= d & -d;
@@ -151,6 +142,20 @@ bool PatchSearch::fan_step(int c) {
     }
   }
   return restrict(open[0], s0) && (val_[open[1]] >= 0 || restrict(open[1], s1));
+}
+
+// The products of the determined steps of fan or cycle c around its open steps pos[0] < pos[1]
+// (pos[1] = -1: one open step): before the first, between the two, after the last (part[1] with
+// one open step), so that the fan's product is part[2] Y2 part[1] Y1 part[0].
+void PatchSearch::fan_parts(int c, const int pos[2], Oct part[3]) const {
+  const bool one = pos[1] < 0;
+  for (int st = s_.con_off_[c]; st < s_.con_off_[c + 1]; ++st) {
+    const int v = s_.step_var_[st];
+    if (v < 0 || st == pos[0] || st == pos[1]) continue;
+    const Oct r = Oct::from_id(value_of(v));
+    Oct& p = part[st < pos[0] ? 0 : one || st < pos[1] ? 1 : 2];
+    p = (s_.step_fwd_[st] ? r : r.inverse()) * p;
+  }
 }
 
 // fan_step() where a patch crosses the fan more than once: every value (pair) is tried.
@@ -274,29 +279,10 @@ void PatchSearch::undo(std::size_t trail, std::size_t charts) {
 // One candidate per double coset of the gauge groups of the two charts the patch joins, as
 // Solver::representatives() does for a face; inside one chart the chart-continuing value first.
 void PatchSearch::candidates(int k, std::vector<int>& out) const {
-  out.clear();
-  const std::uint32_t d = dom_[k];
   const int h = s_.var_h_[root_[k]];
   const ChartForest::Found fi = charts_.find(h / 4), fj = charts_.find(s_.m_.opposite[h] / 4);
-  if (fi.root == fj.root) {
-    const int smooth = (fj.x * fi.x.inverse()).id();
-    if ((d >> smooth) & 1u) out.push_back(smooth);
-    for (std::uint32_t m = d; m; m &= m - 1)
-      if (std::countr_zero(m) != smooth) out.push_back(std::countr_zero(m));
-    return;
-  }
-  const std::uint32_t gj = charts_.gauge_at(fj), gi = charts_.gauge_at(fi);
-  if (gi == kAll || gj == kAll) {
-    out.push_back(std::countr_zero(d));
-    return;
-  }
-  std::uint32_t covered = 0;
-  for (std::uint32_t m = d; m; m &= m - 1) {
-    const int id = std::countr_zero(m);
-    if ((covered >> id) & 1u) continue;
-    out.push_back(id);
-    covered |= double_coset(gj, Oct::from_id(id), gi);
-  }
+  if (fi.root == fj.root) chart_continuing_first(dom_[k], (fj.x * fi.x.inverse()).id(), out);
+  else double_coset_representatives(dom_[k], charts_.gauge_at(fi), charts_.gauge_at(fj), out);
 }
 
 PatchSearch::PatchSearch(const Solver& s) : s_(s), charts_(s.s_.charts) {
@@ -307,36 +293,26 @@ PatchSearch::PatchSearch(const Solver& s) : s_(s), charts_(s.s_.charts) {
   Ties ties(nv);
   for (int c = 0; c < s.ncyc_; ++c) {
     if (std::popcount(s.allowed_[c]) != 1) continue;
-    int a = -1, b = -1, sa = -1, sb = -1, count = 0;
+    int pos[2] = {-1, -1}, count = 0;
     for (int st = s.con_off_[c]; st < s.con_off_[c + 1] && count <= 2; ++st)
-      if (open(s.step_var_[st])) {
-        ++count;
-        (a < 0 ? a : b) = s.step_var_[st];
-        (sa < 0 ? sa : sb) = st;
-      }
-    if (count != 2 || a == b) continue;
-    // value of b for each value x of a: the fan product after b, b, between, a, before a.
-    Oct before, mid, after;
-    for (int st = s.con_off_[c]; st < s.con_off_[c + 1]; ++st) {
-      const int v = s.step_var_[st];
-      if (v < 0 || st == sa || st == sb) continue;
-      const Oct r = Oct::from_id(s.s_.value[v]);
-      Oct& part = st < sa ? before : st < sb ? mid : after;
-      part = (s.step_fwd_[st] ? r : r.inverse()) * part;
-    }
-    const Oct target = Oct::from_id(std::countr_zero(s.allowed_[c]));
+      if (open(s.step_var_[st])) (count++ == 0 ? pos[0] : pos[1]) = st;
+    if (count != 2) continue;  // a fan crosses a face once, so the two are two faces
+    // The value of the second for each value x of the first: part[2] Y2 part[1] Y1 part[0] = g.
+    Oct part[3];
+    fan_parts(c, pos, part);
+    const Oct g = Oct::from_id(std::countr_zero(s.allowed_[c]));
     Perm f;
     for (int x = 0; x < 24; ++x) {
       const Oct ra = Oct::from_id(x);
-      const Oct xa = s.step_fwd_[sa] ? ra : ra.inverse();
-      // after * Xb * mid * Xa * before = target
-      const Oct xb = after.inverse() * target * (mid * xa * before).inverse();
-      f[x] = static_cast<std::int8_t>((s.step_fwd_[sb] ? xb : xb.inverse()).id());
+      const Oct y1 = s.step_fwd_[pos[0]] ? ra : ra.inverse();
+      const Oct y2 = part[2].inverse() * g * (part[1] * y1 * part[0]).inverse();
+      f[x] = static_cast<std::int8_t>((s.step_fwd_[pos[1]] ? y2 : y2.inverse()).id());
     }
-    ties.tie(a, b, f);
+    ties.tie(s.step_var_[pos[0]], s.step_var_[pos[1]], f);
   }
   patch_.assign(nv, -1);
   perm_.assign(nv, identity_perm());
+  inv_perm_.assign(nv, identity_perm());
   std::vector<int> of_root(nv, -1);
   for (int v = 0; v < nv; ++v) {
     if (!open(v)) continue;
@@ -348,6 +324,7 @@ PatchSearch::PatchSearch(const Solver& s) : s_(s), charts_(s.s_.charts) {
     patch_[v] = of_root[r];
     perm_[v] = ties.rel[v];
     if (r == v) perm_[v] = identity_perm();
+    inv_perm_[v] = invert(perm_[v]);
   }
   const int np = static_cast<int>(root_.size());
   stats_.patches = np;

@@ -44,6 +44,7 @@ class PatchSearch {
   bool node_step(int c);    // node constraint: restricts each patch its determined elements fix
   bool fan_step(int c);
   bool brute_force_step(int c, int a, int b);
+  void fan_parts(int c, const int pos[2], Oct part[3]) const;
   bool restrict(int k, std::uint32_t mask);
   void assign(int k, int value);
   void queue_junctions(int k);
@@ -56,6 +57,7 @@ class PatchSearch {
   const Solver& s_;
   std::vector<int> patch_;         // per variable: its patch (-1: determined before)
   std::vector<Perm> perm_;         // per variable: its value as a function of its patch's
+  std::vector<Perm> inv_perm_;     // and the patch's value as a function of its own
   std::vector<int> root_;          // per patch: the variable whose value is the patch's
   std::vector<int> member_off_, members_;  // per patch: its variables
   std::vector<int> con_;           // junctions: constraint ids of the solver
