@@ -213,6 +213,7 @@ HEXABLE_CLAIM(merge_field_graphs,
                                                     std::to_string(2 * kBoxes - tally.box_frames_match) + " box inputs");
   v.floor(tally.frames_match, 2 * kBoxes + 14, "merged fields whose frames' graph is the prescribed one");
   v.floor(tally.meshable_after, 2 * kBoxes + 14, "merged fields read back that are locally meshable");
+  v.floor(tally.by_patches, 6, "inputs solved by the search over patches (merging.md, \"Patches\")");
   v.note(std::to_string(tally.merged) + " of " + std::to_string(inputs) + " inputs merged back exactly (" +
          std::to_string(tally.hexme_merged) + " from HexMe); " + std::to_string(tally.frames_match) +
          " with the frames' graph too; " + std::to_string(tally.meshable_after) + " locally meshable; " + std::to_string(tally.json_underived) +

@@ -161,10 +161,13 @@ TEST(MergeCli, Star_zippering_is_reported_and_can_be_turned_off) {
   EXPECT_FALSE(ja["confirmed_without_nogoods"].get<bool>()) << ja;
 }
 
-// The search over patches (merging.md, "Patches") solves s06b from its field and says so; with
-// --no-patch-search it does not run and the search over faces merges it, also checked.
+// The search over patches (merging.md, "Patches") solves s06b from its field and says so; the
+// field it writes, read back by `check` and `field`, is locally meshable with the source's node
+// types. With --no-patch-search it does not run and the search over faces merges it.
 TEST(MergeCli, Patch_search_is_reported_and_can_be_turned_off) {
-  const nlohmann::json ja = merge_s06b(""), jb = merge_s06b(" --no-patch-search");
+  const std::string out = temp("s06b_patches.vtk");
+  std::remove(out.c_str());
+  const nlohmann::json ja = merge_s06b(" -o " + out), jb = merge_s06b(" --no-patch-search");
   ASSERT_FALSE(ja.is_null() || jb.is_null());
   const auto& pa = ja["patch_search"];
   EXPECT_EQ(pa["status"], "feasible") << ja;
@@ -173,6 +176,15 @@ TEST(MergeCli, Patch_search_is_reported_and_can_be_turned_off) {
   EXPECT_LT(pa["patches"].get<long>(), pa["faces"].get<long>()) << ja;
   EXPECT_EQ(ja["branches"].get<long>(), pa["branches"].get<long>()) << ja;  // no face search after it
   EXPECT_EQ(ja["probes"].get<long>(), 0) << ja;
+  const CliRun check = run("check " + out + " --json"), field = run("field " + out + " --json");
+  const CliRun source = run("field " + std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk --json");
+  ASSERT_EQ(check.status, 0) << check.text();
+  ASSERT_EQ(field.status, 0) << field.text();
+  ASSERT_EQ(source.status, 0) << source.text();
+  EXPECT_TRUE(nlohmann::json::parse(check.out)["locally_meshable"].get<bool>()) << check.out;
+  const auto types = nlohmann::json::parse(field.out)["node_types"];
+  EXPECT_FALSE(types.empty()) << field.out;
+  EXPECT_EQ(types, nlohmann::json::parse(source.out)["node_types"]) << field.out;
   EXPECT_EQ(jb["patch_search"]["status"], "not_run") << jb;
   EXPECT_FALSE(jb["patch_search"]["solved"].get<bool>()) << jb;
   EXPECT_GT(jb["probes"].get<long>(), 0) << jb;

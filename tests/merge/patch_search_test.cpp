@@ -75,30 +75,45 @@ TEST(PatchSearch, Agrees_with_the_search_over_faces_on_feasibility) {
   EXPECT_GE(swapped.refuted, 110);
 }
 
-// The same comparison on fresh random hex inputs, with one corner of the other handedness in
-// about half of those that have a corner (most of them then infeasible): the search over patches, where it runs, ends as
-// the search over faces does, and a solution of it passes the checker.
-RC_GTEST_PROP(PatchSearch, Random_hex_inputs_end_as_the_search_over_faces_ends, ()) {
-  const auto mesh_seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
-  const bool swap = *rc::gen::arbitrary<bool>();
-  const std::optional<HexMergeInput> in = test::random_hex_merge_input(mesh_seed);
-  RC_PRE(in.has_value());
-  MergeProblem p = in->problem;
-  int corner = -1;
-  for (std::size_t c = 0; c < p.nodes.size() && swap && corner < 0; ++c)
-    if (p.nodes[c].kind == NodeKind::corner) corner = static_cast<int>(c);
-  if (corner >= 0) std::swap(p.nodes[corner].elements[0].target, p.nodes[corner].elements[1].target);
-  MergeOptions faces;
-  faces.patch_search = false;
-  const MergeResult a = determine_matchings(p), b = determine_matchings(p, faces);
-  RC_ASSERT(b.status != MergeStatus::search_limit);
-  RC_ASSERT(a.status == b.status);
-  if (a.status == MergeStatus::feasible) RC_ASSERT(check_matchings(p, a.matching).empty());
-  RC_CLASSIFY(a.patch.ran, "patches searched");
-  RC_CLASSIFY(corner >= 0, "corner swapped");
-  if (!a.patch.ran) return;
-  RC_ASSERT(a.patch.status == b.status);
-  RC_ASSERT(a.patch.solved == (a.patch.status == MergeStatus::feasible));
+// The same comparison on random hex inputs drawn by rapidcheck (RC_PARAMS seeds them; CI fixes
+// the seed, scripts/fresh-seeds.sh draws one), each as it is (feasible) and, where it has a
+// corner, with its first corner of the other handedness (most of those infeasible): the search
+// over patches, where it runs, ends as the search over faces does, and a solution of it passes
+// the checker. Floors, per 100 cases, on the searches where it solved and where it refuted.
+TEST(PatchSearch, Random_hex_inputs_end_as_the_search_over_faces_ends) {
+  int cases = 0, solved = 0, refuted = 0;
+  const auto compare = [&](const MergeProblem& p) {
+    MergeOptions faces;
+    faces.patch_search = false;
+    const MergeResult a = determine_matchings(p), b = determine_matchings(p, faces);
+    RC_ASSERT(b.status != MergeStatus::search_limit);
+    RC_ASSERT(a.status == b.status);
+    if (a.status == MergeStatus::feasible) RC_ASSERT(check_matchings(p, a.matching).empty());
+    if (!a.patch.ran) return;
+    RC_ASSERT(a.patch.status == b.status);
+    RC_ASSERT(a.patch.solved == (a.patch.status == MergeStatus::feasible));
+    solved += a.patch.solved;
+    refuted += a.patch.status == MergeStatus::infeasible;
+  };
+  const bool ok = rc::check("the search over patches ends as the search over faces", [&] {
+    const auto mesh_seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
+    const std::optional<HexMergeInput> in = test::random_hex_merge_input(mesh_seed);
+    RC_PRE(in.has_value());
+    ++cases;
+    compare(in->problem);
+    for (std::size_t c = 0; c < in->problem.nodes.size(); ++c)
+      if (in->problem.nodes[c].kind == NodeKind::corner) {
+        MergeProblem p = in->problem;
+        std::swap(p.nodes[c].elements[0].target, p.nodes[c].elements[1].target);
+        compare(p);
+        break;
+      }
+  });
+  EXPECT_TRUE(ok);
+  std::printf("random hex inputs: %d cases, the search over patches solved %d and refuted %d\n", cases, solved, refuted);
+  // Measured per 100 cases with six seeds (the CI seed among them): solved 70-79, refuted 5-15.
+  EXPECT_GE(100 * solved, 40 * cases);
+  EXPECT_GE(100 * refuted, 3 * cases);
 }
 
 }  // namespace

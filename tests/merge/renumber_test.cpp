@@ -45,7 +45,8 @@ TEST(Renumber, Renumbered_problem_keeps_the_reference_solution) {
 // changes), on those the search over patches solved and on those a probe of the search over faces
 // completed.
 TEST(Renumber, Merging_a_renumbered_problem_solves_the_original) {
-  int merged = 0, branched = 0, by_patches = 0, by_probe = 0;
+  int merged = 0, by_patches = 0, by_probe = 0;
+  int branched[2] = {0, 0};  // over faces alone, over patches first
   for (const test::NamedMergeInput& in : inputs())
     for (std::uint64_t seed : {4u, 5u})
       for (bool patches : {true, false}) {
@@ -59,14 +60,16 @@ TEST(Renumber, Merging_a_renumbered_problem_solves_the_original) {
         const std::vector<Violation> v = check_matchings(in.problem, numbered_back(r.matching, map));
         EXPECT_TRUE(v.empty()) << where << ": " << first_violation(in.problem, v);
         ++merged;
-        branched += r.branches > 0;
+        branched[patches] += r.branches > 0;
         by_patches += r.patch.solved;
         by_probe += r.completed_by_probe;
       }
-  std::printf("renumbered: %d searches, %d branched, %d solved over patches, %d completed by a probe\n", merged, branched,
-              by_patches, by_probe);
+  std::printf("renumbered: %d searches, %d and %d branched (over faces alone, over patches first), %d solved over patches, "
+              "%d completed by a probe\n",
+              merged, branched[0], branched[1], by_patches, by_probe);
   EXPECT_GE(merged, 48);
-  EXPECT_GE(branched, 10);
+  EXPECT_GE(branched[0], 5);
+  EXPECT_GE(branched[1], 5);
   EXPECT_GE(by_patches, 5);
   EXPECT_GE(by_probe, 8);
 }
