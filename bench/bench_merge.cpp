@@ -11,18 +11,18 @@
 #include "core/cgal/delaunay.h"
 #include "core/cgal/random_hex_mesh.h"
 #include "core/field/sh/aligned_field.h"
-#include "core/merge/field_graph_input.h"
-#include "core/merge/from_field.h"
-#include "core/merge/libscof.h"
+#include "core/merge/inputs/field_graph_input.h"
+#include "core/merge/inputs/from_field.h"
+#include "core/merge/io/libscof.h"
 #include "core/merge/merge_pipeline.h"
-#include "core/merge/chart_merging.h"
-#include "core/merge/frames.h"
-#include "core/merge/renumber.h"
-#include "core/merge/from_hex.h"
+#include "core/merge/solver/chart_merging.h"
+#include "core/merge/frames/frames.h"
+#include "core/merge/problem/renumber.h"
+#include "core/merge/inputs/from_hex.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/tet_edit.h"
 #include "core/mesh/tet_mesh_io.h"
-#include "core/operations/correction_driver.h"
+#include "core/repair/correction_driver.h"
 
 namespace {
 
@@ -96,7 +96,7 @@ BENCHMARK(BM_AveragingFrames)->Arg(16)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
 
 // A whole `merge` (read, precheck, splits, matchings, frames, graph check) of the libSCOF text of
-// a field's graph with the field's own constraints (core/merge/from_field.h), read each iteration.
+// a field's graph with the field's own constraints (core/merge/inputs/from_field.h), read each iteration.
 // `renumber` > 0 solves it under that numbering (merging.md, "Numbering").
 void merge_libscof(benchmark::State& state, const std::string& text, std::uint64_t renumber = 0,
                    const hexable::MergeOptions& options = {}) {

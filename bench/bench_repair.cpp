@@ -1,5 +1,5 @@
 // Benchmarks of the frame field correction (docs/performance.md, "Frame field repair"): the
-// meshability check and the whole driver (core/operations/correction_driver.h) on smooth random
+// meshability check and the whole driver (core/repair/correction_driver.h) on smooth random
 // fields over jittered split hex grids of 6k to 300k tetrahedra, the sizes of thesis Table 7.1.
 // One thread is the thesis's setting; run with OMP_NUM_THREADS=1 to compare.
 #include <benchmark/benchmark.h>
@@ -9,11 +9,11 @@
 #include "core/field/random_field.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
-#include "core/operations/correction_driver.h"
-#include "core/operations/edge_collapse.h"
-#include "core/operations/node_decomposition.h"
-#include "core/operations/zipper_unzip.h"
-#include "core/operations/zipper_zip.h"
+#include "core/repair/correction_driver.h"
+#include "core/repair/edits/edge_collapse.h"
+#include "core/repair/defects/node_decomposition.h"
+#include "core/repair/defects/zipper_unzip.h"
+#include "core/repair/defects/zipper_zip.h"
 
 namespace {
 using namespace hexable;
@@ -77,7 +77,7 @@ BENCHMARK(BM_CorrectWithTightening)
     ->Args({6, 0})->Args({10, 0})->Args({23, 0})->Args({6, 1})->Args({10, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// One mesh edit with its field transfer (core/operations/edge_collapse.h): the rebuild of the
+// One mesh edit with its field transfer (core/repair/edits/edge_collapse.h): the rebuild of the
 // whole mesh dominates, so the time grows with the mesh, not the edit. The driver batches
 // disjoint collapses into one rebuild.
 void BM_EdgeSplitWithField(benchmark::State& state) {

@@ -1,4 +1,4 @@
-// Fuzz target: the graph JSON reader (core/merge/graph_json.h) and the derivation of node
+// Fuzz target: the graph JSON reader (core/merge/io/graph_json.h) and the derivation of node
 // constraints from vertex types, on arbitrary bytes read as the file data/meshes/fuzz.json. Only
 // the graph part is fuzzed: an input naming another mesh than the fixed valence5_edge_tets.vtk is
 // skipped (a fuzzer must not read arbitrary files). Either the reader throws hexable::Error, or
@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/merge/chart_merging.h"
-#include "core/merge/graph_json.h"
+#include "core/merge/solver/chart_merging.h"
+#include "core/merge/io/graph_json.h"
 #include "core/topology/vertex_type_table.h"
 #include "core/util/error.h"
 

@@ -1,10 +1,10 @@
-// Fuzz target: the libSCOF reader (core/merge/libscof.h) on arbitrary bytes. Either it parses, and
+// Fuzz target: the libSCOF reader (core/merge/io/libscof.h) on arbitrary bytes. Either it parses, and
 // then writing and re-reading keeps the tetrahedra, edge indices and constraint count, or it
 // throws hexable::Error; nothing else.
 #include <cstdint>
 #include <string>
 
-#include "core/merge/libscof.h"
+#include "core/merge/io/libscof.h"
 #include "core/util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,4 +1,4 @@
-// Fuzz target: the frame field correction (core/operations/correction_driver.h) with step (0),
+// Fuzz target: the frame field correction (core/repair/correction_driver.h) with step (0),
 // arc tightening, on arbitrary matchings. The bytes choose, for each interior face of a fixed
 // split 2 x 1 x 1 hex grid (48 tetrahedra; the lower x side a feature surface), a group element
 // applied as a one-triangle twist of the constant field, and the annealing seed. Whatever the
@@ -10,8 +10,8 @@
 
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
-#include "core/operations/correction_driver.h"
-#include "core/operations/edge_collapse.h"
+#include "core/repair/correction_driver.h"
+#include "core/repair/edits/edge_collapse.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hexable;

@@ -1,12 +1,12 @@
 // Graphs extracted from fields merge back (issue 16; thesis 5.1): the inputs of [LZC+18] are
 // singularity graphs of fields on tet meshes that are not splits of hexahedra. Two sources of
-// locally meshable fields (checked on the field file read back, core/operations/meshability.h):
-//  - the identity field on Delaunay meshes of random boxes (core/merge/field_graph_input.h):
+// locally meshable fields (checked on the field file read back, core/repair/check/meshability.h):
+//  - the identity field on Delaunay meshes of random boxes (core/merge/inputs/field_graph_input.h):
 //    boundary arcs only, the box's twelve edges and eight corners;
 //  - small HexMe meshes (thesis ch. 6) with the smooth feature-aligned field (7.4, 7.6.1)
 //    repaired by `repair --method full` (7.4.1): interior arcs, interior and boundary nodes.
 // Each field's graph goes two ways, each through its file and read back:
-//  - libSCOF, with the node constraints read off the field's matchings (core/merge/from_field.h);
+//  - libSCOF, with the node constraints read off the field's matchings (core/merge/inputs/from_field.h);
 //  - graph JSON, node types only, whose constraints the reader derives from the types and the
 //    geometry at the node (typed_nodes.h); where that derivation fails it is counted, a finding.
 // The merged field is written to a file and read back; checked: feasible, the file's matchings satisfy the
@@ -25,15 +25,15 @@
 #include "core/cgal/delaunay.h"
 #include "core/field/field_io.h"
 #include "core/field/sh/aligned_field.h"
-#include "core/merge/field_graph_input.h"
-#include "core/merge/from_field.h"
-#include "core/merge/graph_json.h"
-#include "core/merge/libscof.h"
+#include "core/merge/inputs/field_graph_input.h"
+#include "core/merge/inputs/from_field.h"
+#include "core/merge/io/graph_json.h"
+#include "core/merge/io/libscof.h"
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/tet_edit.h"
 #include "core/mesh/tet_mesh_io.h"
-#include "core/operations/correction_driver.h"
-#include "core/operations/meshability.h"
+#include "core/repair/correction_driver.h"
+#include "core/repair/check/meshability.h"
 #include "core/util/error.h"
 #include "proofs/harness/claim.h"
 

@@ -12,7 +12,7 @@
 #include <algorithm>
 
 #include "core/cgal/random_hex_mesh.h"
-#include "core/merge/from_hex.h"
+#include "core/merge/inputs/from_hex.h"
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"

@@ -11,9 +11,9 @@
 #include <array>
 #include <string>
 
-#include "core/merge/chart_merging.h"
-#include "core/merge/from_hex.h"
-#include "core/merge/libscof.h"
+#include "core/merge/solver/chart_merging.h"
+#include "core/merge/inputs/from_hex.h"
+#include "core/merge/io/libscof.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/tet_mesh.h"
 #include "proofs/harness/claim.h"

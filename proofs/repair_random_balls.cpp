@@ -23,7 +23,7 @@
 #include "core/cgal/domain_mesh.h"
 #include "core/field/field_io.h"
 #include "core/field/random_field.h"
-#include "core/operations/correction_driver.h"
+#include "core/repair/correction_driver.h"
 #include "core/util/error.h"
 #include "proofs/harness/claim.h"
 

@@ -1,4 +1,4 @@
-// `hexable check FIELD [--json]`: the local meshability check (core/operations/meshability.h)
+// `hexable check FIELD [--json]`: the local meshability check (core/repair/check/meshability.h)
 // of a field file as it stands, with the counts `hexable repair --json` reports as `after` for
 // the file it wrote (docs/formats.md, "Check report"). The matchings are the file's when it has
 // a `matching` array, else derived from the frames. One report object, built in steps, so that
@@ -10,7 +10,7 @@
 
 #include "core/field/field_hopf_poincare.h"
 #include "core/field/field_io.h"
-#include "core/operations/meshability_json.h"
+#include "core/repair/io/meshability_json.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 

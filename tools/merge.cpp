@@ -12,14 +12,15 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "core/merge/field_graph_input.h"
-#include "core/merge/from_field.h"
-#include "core/merge/from_hex.h"
-#include "core/merge/graph_json.h"
-#include "core/merge/libscof.h"
-#include "core/merge/merge_hint.h"
+#include "core/merge/inputs/field_graph_input.h"
+#include "core/merge/inputs/from_field.h"
+#include "core/merge/inputs/from_hex.h"
+#include "core/merge/io/graph_json.h"
+#include "core/mesh/tet_mesh_io.h"
+#include "core/merge/io/libscof.h"
+#include "core/merge/solver/merge_hint.h"
 #include "core/merge/merge_pipeline.h"
-#include "core/merge/renumber.h"
+#include "core/merge/problem/renumber.h"
 #include "core/mesh/hex_mesh_io.h"
 #include "core/field/field_io.h"
 #include "core/topology/vertex_type_table.h"

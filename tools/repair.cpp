@@ -1,4 +1,4 @@
-// `hexable repair FILE`: the frame field correction of thesis 7.4.1 (core/operations/
+// `hexable repair FILE`: the frame field correction of thesis 7.4.1 (core/repair/
 // correction_driver.h) on a tet mesh with a field from the file or a seeded random one; counts
 // of non-meshable elements before and after, the operations done, the time. Progress on stderr.
 // `--method` picks the method compared in thesis 7.6.1 (method_options, docs/repair.md).
@@ -16,10 +16,10 @@
 #include "core/field/field_io.h"
 #include "core/field/random_field.h"
 #include "core/field/sh/aligned_field.h"
-#include "core/merge/field_frames.h"
+#include "core/merge/frames/field_frames.h"
 #include "core/mesh/tet_edit.h"
-#include "core/operations/correction_driver.h"
-#include "core/operations/meshability_json.h"
+#include "core/repair/correction_driver.h"
+#include "core/repair/io/meshability_json.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 

@@ -14,7 +14,7 @@
 #include "core/field/field_io.h"
 #include "core/field/sh/aligned_field.h"
 #include "core/mesh/tet_mesh_io.h"
-#include "core/operations/meshability.h"
+#include "core/repair/check/meshability.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 

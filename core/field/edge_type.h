@@ -44,7 +44,7 @@ std::vector<EdgeType> edge_types(const TetMesh& m, const OctField& f);  // OpenM
 
 // Geometry helpers shared by the field code (rotations: core/util/rotation.h).
 Dir closest_dir(const Vec3& v);
-// Angle pieces of the valence computation, shared with the sector code of core/operations/:
+// Angle pieces of the valence computation, shared with the sector code of core/repair/check/:
 // the twist of the frame of j about the unit vector u relative to the matched frame of i
 // (r_ji the matching from j to i), the interior angle of tetrahedron t at its edge {a, b}, and
 // the valence v >= min_valence with v == residue (mod 4) nearest to angle / (pi/2).

@@ -8,7 +8,7 @@
 // side. Its parametric angle is the sum of the triangle angles at v minus the frame twists about
 // the normal; the quarter-turn difference between the frame axis of {v, x_0} transported to the
 // last chart and the axis of {v, x_k} there gives its valence mod 4, the angle the valence (as
-// for edge sectors, core/operations/edge_sectors.h, and the edge types of edge_type.h). Once
+// for edge sectors, core/repair/check/edge_sectors.h, and the edge types of edge_type.h). Once
 // around v with no cut, the walk is closed through the tetrahedra around {v, x_0} back to the
 // first chart: the class mod 4 is then the loop's holonomy about the normal, exact.
 #pragma once

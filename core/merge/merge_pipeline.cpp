@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "core/merge/mesh_split.h"
+#include "core/merge/inputs/mesh_split.h"
 
 namespace hexable {
 

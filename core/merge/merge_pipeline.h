@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/merge/chart_merging.h"
-#include "core/merge/frames.h"
-#include "core/merge/graph_precheck.h"
+#include "core/merge/solver/chart_merging.h"
+#include "core/merge/frames/frames.h"
+#include "core/merge/problem/graph_precheck.h"
 #include "core/merge/verify_graph.h"
 
 namespace hexable {

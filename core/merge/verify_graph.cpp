@@ -4,7 +4,7 @@
 #include "core/field/field_io.h"
 #include "core/field/singularity_graph.h"
 #include "core/io/vtk_legacy.h"
-#include "core/merge/frames.h"
+#include "core/merge/frames/frames.h"
 #include "core/util/error.h"
 
 #include <sstream>

@@ -9,7 +9,7 @@
 #include "core/field/edge_type.h"
 #include "core/field/field_io.h"
 #include "core/field/oct_field.h"
-#include "core/merge/merge_problem.h"
+#include "core/merge/problem/merge_problem.h"
 
 namespace hexable {
 

@@ -8,7 +8,7 @@
 
 #include "core/mesh/hex_mesh.h"
 #include "core/mesh/hopf_poincare.h"
-#include "core/mesh/singularity_graph.h"
+#include "core/mesh/hex_singularity_graph.h"
 #include "core/mesh/vertex_links.h"
 #include "core/topology/vertex_type_table.h"
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/mesh/hex_mesh.h"
-#include "core/mesh/singularity_graph.h"
+#include "core/mesh/hex_singularity_graph.h"
 #include "core/util/rational.h"
 
 namespace hexable {

@@ -1,7 +1,7 @@
 // Mesh-changing edge operations on a tet mesh with its feature tags (thesis 7.3.2, 7.4.1 step 1:
 // edge splits [JHW+14] and edge collapses [LLX+12]; 5.1 "Splitting the input mesh" for chart
 // merging). The mesh is rebuilt with build_tet_mesh(), and every new tetrahedron and half-face
-// records where it comes from, so that a field can be carried across (core/operations/
+// records where it comes from, so that a field can be carried across (core/repair/edits/
 // edge_collapse.h). Vertex ids stay valid: splits append vertices, a collapsed vertex is left
 // unused (compact_unused_vertices() drops such vertices when the ids no longer matter).
 //
@@ -32,7 +32,7 @@
 
 namespace hexable {
 
-// The raw split on a tetrahedron list, shared with core/merge/mesh_split.cpp: each tetrahedron
+// The raw split on a tetrahedron list, shared with core/merge/inputs/mesh_split.cpp: each tetrahedron
 // containing a and b keeps its slot with b replaced by `mid` and gets a twin appended with a
 // replaced by `mid`. `twin_of` (if given) gets, per twin, the slot it was cut from.
 void split_tets_at_edge(std::vector<std::array<int, 4>>& tets, int a, int b, int mid,

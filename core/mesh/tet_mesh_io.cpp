@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/io/file_extension.h"
+#include "core/io/vtk_legacy.h"
 #include "core/mesh/feature_tags.h"
 #include "core/util/error.h"
 
@@ -197,6 +198,14 @@ TetMeshFile read_tet_mesh(const std::string& path) {
   if (ext == ".mesh") return tet_mesh_from_medit(io::read_medit(path), path);
   if (ext == ".ovm") return tet_mesh_from_ovm(io::read_ovm(path), path);
   throw Error(path + ": unknown tet mesh format (expected .vtk, .mesh or .ovm)");
+}
+
+std::string write_tet_mesh_vtk(const TetMesh& m) {
+  io::VtkLegacy vtk;
+  vtk.title = "hexable tet mesh";
+  vtk.points = m.points;
+  for (const auto& t : m.tets) vtk.add_cell(10, t);
+  return io::write_vtk_legacy(vtk);
 }
 
 }  // namespace hexable

@@ -31,4 +31,8 @@ TetMeshFile tet_mesh_from_medit(const io::Medit& medit, const std::string& file)
 // OVM: every polyhedron must have 4 triangular half-faces; vertex order from geometry.
 TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file);
 
+// The tetrahedra of m as legacy VTK (cell type 10), without features or a field: the mesh that a
+// graph JSON file names (docs/formats.md, "Graph JSON").
+std::string write_tet_mesh_vtk(const TetMesh& m);
+
 }  // namespace hexable

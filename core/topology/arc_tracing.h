@@ -1,6 +1,6 @@
 // Arcs of a singularity graph, traced once for hex meshes (thesis 2.1.2) and for octahedral
 // fields on tet meshes (4.2, 7.2.2-7.2.3). The graphs differ only in which vertices are nodes
-// (core/mesh/singularity_graph.h, core/field/singularity_graph.h decide that); given the
+// (core/mesh/hex_singularity_graph.h, core/field/singularity_graph.h decide that); given the
 // singular edges and the nodes, an arc is a maximal chain of singular edges whose inner
 // vertices are not nodes, and a closed arc is a cycle of singular edges without a node.
 //

@@ -1,6 +1,6 @@
 // Matching the singular edges seen at a vertex with the singular link vertices of a hex-mesh
 // vertex type (thesis 2.1.3): the one search shared by chart merging, which derives node
-// constraints from a given type (core/merge/typed_nodes.h), and by the field singularity graph,
+// constraints from a given type (core/merge/problem/typed_nodes.h), and by the field singularity graph,
 // which looks up a node's types from what the field shows (core/field/node_type.h).
 //
 // A link vertex of the type is singular when its valence is not 4 inside the link, not 2 on the

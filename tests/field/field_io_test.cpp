@@ -12,7 +12,7 @@
 #include "core/field/random_field.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
-#include "core/operations/correction_driver.h"
+#include "core/repair/correction_driver.h"
 #include "tests/support/error_of.h"
 
 using namespace hexable;

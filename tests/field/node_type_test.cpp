@@ -14,7 +14,7 @@
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
-#include "core/operations/meshability.h"
+#include "core/repair/check/meshability.h"
 
 using namespace hexable;
 

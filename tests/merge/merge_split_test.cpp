@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "core/merge/libscof.h"
+#include "core/merge/io/libscof.h"
 #include "core/merge/merge_pipeline.h"
-#include "core/merge/mesh_split.h"
-#include "core/merge/node_paths.h"
+#include "core/merge/inputs/mesh_split.h"
+#include "core/merge/problem/node_paths.h"
 #include "core/util/error.h"
 #include "tests/support/cli_run.h"
 

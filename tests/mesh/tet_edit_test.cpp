@@ -1,12 +1,12 @@
 // Edge split and collapse on tet meshes with feature tags (core/mesh/tet_edit.h): each collapse
 // condition refuses the case it is for, with a reason naming it; allowed edits rebuild a valid
-// mesh; the raw split is the one chart merging uses (core/merge/mesh_split.cpp).
+// mesh; the raw split is the one chart merging uses (core/merge/inputs/mesh_split.cpp).
 #include <gtest/gtest.h>
 
 #include "core/field/oct_field.h"
 #include "core/mesh/tet_edit.h"
-#include "core/operations/edge_collapse.h"
-#include "tests/operations/feature_cube.h"
+#include "core/repair/edits/edge_collapse.h"
+#include "tests/repair/fixtures/feature_cube.h"
 
 namespace {
 

@@ -2,7 +2,7 @@
 
 #include "core/cgal/random_hex_mesh.h"
 #include "core/field/field_io.h"
-#include "core/merge/from_field.h"
+#include "core/merge/inputs/from_field.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/generate/pillow.h"
 #include "core/util/error.h"

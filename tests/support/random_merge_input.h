@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/merge/from_hex.h"
+#include "core/merge/inputs/from_hex.h"
 
 namespace hexable::test {
 

@@ -156,7 +156,7 @@ def thesis_cell(kind, method):
 def evaluation_md(s):
     lines = ["# Evaluation summary", "",
              "%d meshes, fields: %s. Locally meshable at edges: no non-meshable edge; at vertices: no non-meshable "
-             "edge or vertex (core/operations/meshability.h). Thesis figures: Fig. 7.17, of 189 HexMe models, from "
+             "edge or vertex (core/repair/check/meshability.h). Thesis figures: Fig. 7.17, of 189 HexMe models, from "
              "feature-aligned fields ([RSL16]); `full` and `thesis` are both set beside the thesis's method." %
              (s["meshes"], s["field"]), "",
              "| method | meshes | jobs ok | edges meshable | thesis | vertices meshable | thesis | counts from check | "

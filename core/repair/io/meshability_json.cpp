@@ -1,0 +1,16 @@
+#include "core/repair/io/meshability_json.h"
+
+namespace hexable {
+
+nlohmann::ordered_json meshability_counts_json(const MeshabilityCounts& c) {
+  return {{"non_meshable_edges", c.non_meshable_edges},
+          {"non_meshable_vertices", c.non_meshable_vertices},
+          {"zipper_nodes", c.zipper_nodes},
+          {"compound_edges", c.compound_edges},
+          {"polar_wedges", c.polar_wedges},
+          {"feature_polar_sectors", c.feature_polar_sectors}};
+}
+
+bool locally_meshable(const MeshabilityCounts& c) { return c == MeshabilityCounts{}; }
+
+}  // namespace hexable

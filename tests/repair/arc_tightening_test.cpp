@@ -1,0 +1,117 @@
+// Arc tightening (core/repair/arc_tightening.h), the greedy and annealed disk twists of step
+// (0): on random fields the potential never rises and the cached potential equals a fresh one,
+// the field stays consistent (R_ji = R_ij^-1) and the feature and boundary faces keep their
+// matchings; a small singular loop made by one twist is removed; a seed gives one result; the
+// extra rounds with few defects left finish a ball that six rounds leave short.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include "core/cgal/domain_mesh.h"
+#include "core/field/random_field.h"
+#include "core/repair/arc_tightening.h"
+#include "core/repair/edits/disk_twist.h"
+#include "core/repair/check/meshability.h"
+#include "tests/repair/fixtures/feature_cube.h"
+
+namespace {
+
+using namespace hexable;
+
+const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+
+const TetMesh& cube() {
+  static const HexSplit s = test::feature_cube(2, 0.15, 1);
+  return s.mesh;
+}
+
+}  // namespace
+
+RC_GTEST_PROP(ArcTightening, Tightening_never_raises_the_potential_and_keeps_features, ()) {
+  const TetMesh& m = cube();
+  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
+  OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+  const OctField start = f;
+  TighteningOptions o;
+  o.anneal_sweeps = *rc::gen::inRange(0, 60);
+  o.anneal_rounds = *rc::gen::inRange(0, 3);
+  o.two_triangle_disks = *rc::gen::arbitrary<bool>();
+  o.seed = seed;
+  const TighteningReport r = tighten_arcs(m, f, kTable, o);
+  validate(m, f);
+  RC_ASSERT(r.potential_before == tightening_potential(m, start, kTable, o));
+  RC_ASSERT(r.potential_after == tightening_potential(m, f, kTable, o));
+  if (o.anneal_sweeps == 0) RC_ASSERT(r.potential_after <= r.potential_before);
+  for (int h = 0; h < m.num_half_faces(); ++h)
+    if (m.opposite[h] < 0 || m.tags.half_face[h] >= 0) RC_ASSERT(f.matching[h] == start.matching[h]);
+  // Feature-curve edges lie on no twisted triangle, so their types are those of the start.
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (m.tags.edge[e] >= 0) RC_ASSERT(edge_type(m, f, e).holonomy == edge_type(m, start, e).holonomy);
+}
+
+TEST(ArcTightening, Greedy_descent_removes_a_singular_loop_of_one_triangle) {
+  const HexSplit s = test::feature_cube(2);
+  TetMesh m = s.mesh;
+  m.tags = {};
+  m.tags.vertex.assign(m.num_vertices(), -1);
+  m.tags.edge.assign(m.num_edges(), -1);
+  m.tags.half_face.assign(m.num_half_faces(), -1);
+  OctField f = field_from_frames(m, std::vector<Quat>(m.num_tets(), Quat{1, 0, 0, 0}));
+  // Twist one interior triangle off the boundary: its three edges become a singular loop.
+  int h = -1;
+  for (int x = 0; x < m.num_half_faces() && h < 0; ++x) {
+    if (m.opposite[x] < 0) continue;
+    bool inside = true;
+    for (int e : half_face_edges(m, x)) inside = inside && !m.edge_boundary[e];
+    if (inside) h = x;
+  }
+  ASSERT_GE(h, 0);
+  const long untwisted = tightening_potential(m, f, kTable);  // the cube's edges are boundary arcs
+  const Oct r = f.matching[h] * Oct::rot(0, 1).inverse();
+  f.matching[h] = r;
+  f.matching[m.opposite[h]] = r.inverse();
+  int singular = 0;
+  for (int e : half_face_edges(m, h)) singular += edge_type(m, f, e).kind != EdgeKind::regular;
+  ASSERT_EQ(singular, 3);
+  const TighteningReport rep = tighten_arcs(m, f, kTable);
+  EXPECT_GT(rep.potential_before, untwisted);
+  EXPECT_EQ(rep.potential_after, untwisted);
+  for (int e : half_face_edges(m, h)) EXPECT_EQ(edge_type(m, f, e).kind, EdgeKind::regular) << edge_name(e);
+}
+
+TEST(ArcTightening, A_seed_gives_one_result) {
+  const TetMesh& m = cube();
+  TighteningOptions o;
+  o.anneal_sweeps = 300;
+  o.seed = 7;
+  OctField a = field_from_frames(m, uniform_random_frames(m.num_tets(), 3)), b = a;
+  tighten_arcs(m, a, kTable, o);
+  tighten_arcs(m, b, kTable, o);
+  EXPECT_EQ(a.matching, b.matching);
+}
+
+// The extra annealing rounds with few defects left (arc_tightening.h, docs/repair.md "Fresh
+// seeds"): on the h = 0.30 ball with uniform random field seed 1709557394 and annealing seed
+// 1709557393 the six regular rounds leave 2 non-meshable vertices (the ends of a boundary arc,
+// a class no boundary type has) though round 6 still removed 6 defects; a seventh round
+// removes them. Checked from the field's own meshability, both with and without the extra rounds.
+TEST(ArcTightening, Extra_rounds_with_few_defects_left_finish_the_annealing) {
+  DomainMeshOptions dm;
+  dm.cell_size = 0.3;
+  dm.seed = 1;
+  const TetSoup soup = mesh_simple_domain(SimpleDomain::ball, dm);
+  const TetMesh m = build_tet_mesh(soup.points, soup.tets);
+  const OctField start = field_from_frames(m, uniform_random_frames(m.num_tets(), 1709557394));
+  TighteningOptions o;
+  o.seed = 1709557393;
+  OctField with = start, without = start;
+  const TighteningReport a = tighten_arcs(m, with, kTable, o);
+  o.anneal_extra_rounds = 0;
+  const TighteningReport b = tighten_arcs(m, without, kTable, o);
+  validate(m, with);
+  const MeshabilityCounts ca = check_meshability(m, with, kTable).counts, cb = check_meshability(m, without, kTable).counts;
+  EXPECT_EQ(b.anneals, 6);
+  EXPECT_GT(cb.non_meshable_vertices, 0);  // measured 2
+  EXPECT_GT(a.anneals, 6);                 // measured 7
+  EXPECT_EQ(ca.non_meshable_edges, 0);
+  EXPECT_EQ(ca.non_meshable_vertices, 0);
+}
