@@ -31,9 +31,12 @@ if(HEXABLE_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# Where the checked-in data and the shared thesis material live, for tests and claims.
+# The checked-in data (tables, small meshes, the HexMe meshes of the tests and claims): tests,
+# claims and the CLI's defaults read nothing outside the source tree.
 set(HEXABLE_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
-set(HEXABLE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared")
+# The full HexMe set (a folder of *.vtk tet meshes), read only by the benchmarks that say so;
+# empty: those benchmarks report the folder missing and skip.
+set(HEXABLE_HEXME_DIR "$ENV{HEXABLE_HEXME_DIR}" CACHE PATH "A folder of HexMe tet meshes for the benchmarks")
 
 enable_testing()
 include(GoogleTest)

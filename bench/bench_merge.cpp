@@ -23,6 +23,7 @@
 #include "core/mesh/tet_edit.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/operations/correction_driver.h"
+#include "bench/support/hexme_dir.h"
 
 namespace {
 
@@ -134,17 +135,17 @@ void BM_MergeFieldGraphLibscof(benchmark::State& state) {
 BENCHMARK(BM_MergeFieldGraphLibscof)->Arg(1000)->Arg(4000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 // The graphs of aligned fields repaired to local meshability (`repair --aligned`) on HexMe meshes
-// (../shared): the largest at most 60k tetrahedra (s09u), the one with the most branches (s08b),
-// and three of 34k-37k. Skipped when ../shared is absent.
+// (from the folder HEXABLE_HEXME_DIR, bench/support/hexme_dir.h): the largest at most 60k
+// tetrahedra (s09u), the one with the most branches (s08b), and three of 34k-37k. Skipped, saying
+// so, when the folder does not have them.
 const char* const kHexMeFields[] = {"s09u_bridge", "s08b_cross_cyls_dr", "s03b_pentagon", "s07b_notch",
                                     "n12u_limit_cycle_genus0"};
-// The libSCOF text of HexMe field k's graph (cached), or empty without ../shared.
+// The libSCOF text of HexMe field k's graph (cached), or empty without the HexMe folder.
 const std::string& hexme_libscof(benchmark::State& state, int k) {
   static std::map<int, std::string> cache;
-  const std::string path = std::string(HEXABLE_SHARED_DIR "/data/hexme/meshes/") + kHexMeFields[k] + ".vtk";
   state.SetLabel(kHexMeFields[k]);
-  if (!cache.count(k) && !std::filesystem::exists(path)) state.SkipWithError("no ../shared HexMe meshes");
-  if (!cache.count(k) && std::filesystem::exists(path)) {
+  const std::string path = cache.count(k) ? "" : hexable::bench::hexme_mesh(state, kHexMeFields[k] + std::string(".vtk"));
+  if (!path.empty()) {
     static const hexable::SignatureTable signatures =
         hexable::load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
     hexable::sh::AlignedField a = hexable::sh::aligned_field(hexable::read_tet_mesh(path).mesh);

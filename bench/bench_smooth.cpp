@@ -1,13 +1,14 @@
 // Benchmarks of the feature-aligned smooth field generator (core/field/sh/, `hexable smooth`;
 // figures in docs/performance.md, run with OMP_NUM_THREADS=1 for one core): the whole
 // aligned_field() (splits, constraints, least squares, projection, refinement, cells and
-// matchings) on Freudenthal grid boxes of about 100k and 1M tetrahedra and on the three largest
-// shared HexMe meshes.
+// matchings) on Freudenthal grid boxes of about 100k and 1M tetrahedra and on three of the
+// largest HexMe meshes (from the folder HEXABLE_HEXME_DIR, bench/support/hexme_dir.h).
 #include <benchmark/benchmark.h>
 
 #include "core/field/sh/aligned_field.h"
 #include "core/mesh/generate/tet_grid.h"
 #include "core/mesh/tet_mesh_io.h"
+#include "bench/support/hexme_dir.h"
 
 namespace {
 using namespace hexable;
@@ -34,7 +35,9 @@ void BM_SmoothGrid(benchmark::State& state) {
 BENCHMARK(BM_SmoothGrid)->Arg(26)->Arg(55)->Unit(benchmark::kSecond)->Iterations(1);
 
 void BM_SmoothHexMe(benchmark::State& state, const char* name) {
-  const TetMesh m = read_tet_mesh(std::string(HEXABLE_DATA_DIR) + "/../../shared/data/hexme/meshes/" + name).mesh;
+  const std::string path = bench::hexme_mesh(state, name);
+  if (path.empty()) return;
+  const TetMesh m = read_tet_mesh(path).mesh;
   sh::AlignedField a;
   for (auto _ : state) a = sh::aligned_field(m);
   report(state, m, a);

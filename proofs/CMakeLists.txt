@@ -5,7 +5,7 @@ file(GLOB HEXABLE_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(hexable_proofs OBJECT ${HEXABLE_HARNESS_SOURCES} ${HEXABLE_CLAIM_SOURCES})
 target_link_libraries(hexable_proofs PUBLIC hexable_cgal hexable_enumerate hexable_core)
 target_compile_definitions(hexable_proofs PRIVATE
-  HEXABLE_DATA_DIR="${HEXABLE_DATA_DIR}" HEXABLE_SHARED_DIR="${HEXABLE_SHARED_DIR}")
+  HEXABLE_DATA_DIR="${HEXABLE_DATA_DIR}")
 
 # Each claim also runs on its own under ctest.
 foreach(src ${HEXABLE_CLAIM_SOURCES})

@@ -41,8 +41,9 @@ ReadBack read_back(const sh::AlignedField& a) {
 HEXABLE_CLAIM(field_aligned_boxes,
               "The feature-aligned smooth field, read back from its file, has every boundary and feature "
               "triangle aligned to a frame axis within 1e-6 degrees, and is constant (no singular edge) on "
-              "axis-aligned boxes: 8 random grid boxes, HexMe s01c, and aligned on 4 curved HexMe meshes",
-              "thesis 7.4 (line 1309), 7.6.1 (lines 1461-1475), 5.1.4 (alignment constraints)", true) {
+              "axis-aligned boxes: 8 random grid boxes, HexMe s01c, and aligned on 4 curved HexMe meshes and "
+              "an industrial part (i10c)",
+              "thesis 7.4, 7.6.1, 5.1.4 (alignment constraints)", true) {
   Rng rng(ctx.seed);
   int boxes = 0, meshes = 0, singular_meshes = 0;
   long triangles = 0;
@@ -56,13 +57,13 @@ HEXABLE_CLAIM(field_aligned_boxes,
     triangles += r.alignment.count;
     ++boxes;
   }
-  const std::string dir = ctx.shared_dir + "/data/hexme/meshes/";
-  if (!std::filesystem::exists(dir + "s01c_cube.vtk")) {
-    v.fail("missing " + dir + "s01c_cube.vtk (the shared HexMe meshes)");
-    return;
-  }
+  const std::string dir = ctx.data_dir + "/hexme/";
   for (const char* file : {"s01c_cube.vtk", "s02c_prism.vtk", "s04c_tetrahedron.vtk", "s10c_cyl_cutsphere.vtk",
-                           "n14c_octahedron.vtk"}) {
+                           "n14c_octahedron.vtk", "i10c_simp.vtk"}) {
+    if (!std::filesystem::exists(dir + file)) {
+      v.fail("missing " + dir + file + " (data/hexme/README.md)");
+      continue;
+    }
     const ReadBack r = read_back(sh::aligned_field(read_tet_mesh(dir + file).mesh));
     if (std::string(file) == "s01c_cube.vtk") {
       v.check(r.singular == 0, std::string(file) + ": " + std::to_string(r.singular) + " singular edges");
@@ -73,7 +74,7 @@ HEXABLE_CLAIM(field_aligned_boxes,
     triangles += r.alignment.count;
     ++meshes;
   }
-  v.check(boxes >= 9 && meshes >= 5, "too few meshes checked");
+  v.check(boxes >= 9 && meshes >= 6, "too few meshes checked");
   v.check(singular_meshes >= 2, "the curved meshes gave constant fields: the alignment check saw no singularity");
   v.note(std::to_string(boxes) + " boxes constant, " + std::to_string(meshes) + " HexMe meshes (" +
          std::to_string(singular_meshes) + " with singular edges), " + std::to_string(triangles) +

@@ -142,12 +142,14 @@ HEXABLE_CLAIM(merge_field_graphs,
     src.name = "box " + std::to_string(s) + " (seed " + std::to_string(seed) + ", " + std::to_string(src.mesh.num_tets()) + " tets)";
     sources.push_back(std::move(src));
   }
-  const std::string hexme = ctx.shared_dir + "/data/hexme/meshes/";
+  const std::string hexme = ctx.data_dir + "/hexme/";
   const char* kHexMe[] = {"s01c_cube", "s02c_prism", "s04c_tetrahedron", "s06c_dodecahedron", "s06u_dodecahedron",
                           "s06b_dodecahedron", "n11c_limit_cycle", "s03c_pentagon", "s02u_prism", "n12c_limit_cycle_genus0"};
-  if (!std::filesystem::exists(hexme + "s01c_cube.vtk")) v.fail("missing " + hexme + " (the shared HexMe meshes)");
   for (const char* name : kHexMe) {
-    if (!std::filesystem::exists(hexme + name + ".vtk")) continue;
+    if (!std::filesystem::exists(hexme + name + ".vtk")) {
+      v.fail("missing " + hexme + name + ".vtk (data/hexme/README.md)");
+      continue;
+    }
     sh::AlignedField a = sh::aligned_field(read_tet_mesh(hexme + name + ".vtk").mesh);
     correct_field(a.mesh, a.field, signatures, method_options(RepairMethod::full));
     compact_unused_vertices(a.mesh);

@@ -14,7 +14,6 @@ HEXABLE_COMMAND(verify, "Check every claim of the thesis that hexable implements
     std::string json_path;
     std::uint64_t seed = 1;
     std::string data_dir = HEXABLE_DATA_DIR;
-    std::string shared_dir = HEXABLE_DATA_DIR "/../../shared";
     bool list = false, quiet = false;
   };
   auto opt = std::make_shared<Options>();
@@ -22,9 +21,7 @@ HEXABLE_COMMAND(verify, "Check every claim of the thesis that hexable implements
   sub.add_option("--json", opt->json_path, "Also write the report as JSON to FILE ('-' for stdout)");
   sub.add_option("--seed", opt->seed, "Seed for the claims that sample (printed in the report)")
       ->capture_default_str();
-  sub.add_option("--data", opt->data_dir, "The data/ folder with the generated tables")
-      ->capture_default_str();
-  sub.add_option("--shared", opt->shared_dir, "The shared/ folder (thesis, HexMe meshes)")
+  sub.add_option("--data", opt->data_dir, "The data/ folder: the generated tables, meshes, data/hexme/")
       ->capture_default_str();
   sub.add_flag("--list", opt->list, "List the claims and exit");
   sub.add_flag("-q,--quiet", opt->quiet, "Print only the summary table");
@@ -44,7 +41,7 @@ HEXABLE_COMMAND(verify, "Check every claim of the thesis that hexable implements
         selected.push_back(c);
       }
     }
-    ClaimContext ctx{opt->seed, opt->data_dir, opt->shared_dir};
+    ClaimContext ctx{opt->seed, opt->data_dir};
     std::cout << "hexable verify: " << selected.size() << " claims, seed " << ctx.seed << "\n";
     const auto runs = run_claims(selected, ctx, std::cout, !opt->quiet);
     std::cout << "\n";

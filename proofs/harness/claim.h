@@ -12,8 +12,7 @@ namespace hexable::proofs {
 
 struct ClaimContext {
   std::uint64_t seed = 1;   // claims that sample derive all randomness from this seed
-  std::string data_dir;     // the checked-in data/ folder
-  std::string shared_dir;   // ../shared (thesis, HexMe meshes); may be absent
+  std::string data_dir;     // the checked-in data/ folder (tables, meshes, data/hexme/)
 };
 
 // Collects the outcome of one claim: every check() is one case; the first few failures are kept

@@ -14,16 +14,14 @@
 #include "core/util/random.h"
 #include "core/util/rotation.h"
 #include "tests/support/error_of.h"
+#include "tests/support/hexme_data.h"
 
 namespace sh = hexable::sh;
 using hexable::TetMesh;
 
 namespace {
 
-TetMesh hexme(const std::string& name) {
-  const std::string path = std::string(HEXABLE_SHARED_DIR) + "/data/hexme/meshes/" + name;
-  return hexable::read_tet_mesh(path).mesh;
-}
+TetMesh hexme(const std::string& name) { return hexable::read_tet_mesh(hexable::test::hexme_mesh(name)).mesh; }
 
 std::vector<int> singular_edges(const TetMesh& m, const hexable::OctField& f) {
   return sh::singular_edges(m, hexable::edge_types(m, f));

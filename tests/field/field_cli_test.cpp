@@ -12,7 +12,7 @@
 #include "core/mesh/hex_to_tet.h"
 #include "core/field/field_io.h"
 #include "tests/support/cli_run.h"
-#include "tests/support/shared_data.h"
+#include "tests/support/hexme_data.h"
 
 using namespace hexable;
 
@@ -42,7 +42,7 @@ TEST(FieldCli, HexInducedFileReproducesTheHexGraph) {
 }
 
 TEST(FieldCli, RandomFieldOnHexMePrintsSeedAndKeys) {
-  const std::string mesh = hexable::test::shared_file("data/hexme/meshes/s01c_cube.vtk");
+  const std::string mesh = hexable::test::hexme_mesh("s01c_cube.vtk");
   const CliRun r = run("field " + mesh + " --random 5 --json");
   ASSERT_EQ(r.status, 0) << r.text();
   const auto j = nlohmann::json::parse(r.out);

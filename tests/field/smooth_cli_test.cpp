@@ -6,16 +6,17 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/cli_run.h"
+#include "tests/support/hexme_data.h"
 
 namespace {
 using hexable::test::CliRun;
 CliRun run(const std::string& args) { return hexable::test::run_hexable(args); }
 std::string temp(const std::string& name) { return (hexable::test::scratch_dir() / name).string(); }
-const std::string kPrism = std::string(HEXABLE_SHARED_DIR) + "/data/hexme/meshes/s02c_prism.vtk";
+std::string prism() { return hexable::test::hexme_mesh("s02c_prism.vtk"); }
 }  // namespace
 
 TEST(SmoothCli, Report_field_bytes_and_read_back) {
-  const CliRun first = run("smooth " + kPrism + " -o " + temp("one.vtk") + " --json --quiet");
+  const CliRun first = run("smooth " + prism() + " -o " + temp("one.vtk") + " --json --quiet");
   ASSERT_EQ(first.status, 0) << first.text();
   const auto j = nlohmann::json::parse(first.out);
   EXPECT_EQ(j["tetrahedra"], 225);
@@ -25,7 +26,7 @@ TEST(SmoothCli, Report_field_bytes_and_read_back) {
   EXPECT_LE(j["energy"]["after_refinement"].get<double>(), j["energy"]["before_refinement"].get<double>());
   EXPECT_EQ(j["singular_edge_count"].get<std::size_t>(), j["singular_edges"].size());
   EXPECT_EQ(j["constrained_vertices"]["corner"], 6);
-  const CliRun second = run("smooth " + kPrism + " -o " + temp("two.vtk") + " --quiet");
+  const CliRun second = run("smooth " + prism() + " -o " + temp("two.vtk") + " --quiet");
   ASSERT_EQ(second.status, 0) << second.text();
   EXPECT_EQ(hexable::test::slurp(temp("one.vtk")), hexable::test::slurp(temp("two.vtk")));
   const CliRun back = run("field " + temp("one.vtk") + " --json");
@@ -35,10 +36,10 @@ TEST(SmoothCli, Report_field_bytes_and_read_back) {
 }
 
 TEST(SmoothCli, Repair_aligned_and_bad_input) {
-  const CliRun r = run("repair " + kPrism + " --aligned --json --quiet");
+  const CliRun r = run("repair " + prism() + " --aligned --json --quiet");
   ASSERT_EQ(r.status, 0) << r.text();
   EXPECT_EQ(nlohmann::json::parse(r.out)["frames"], "aligned");
-  const CliRun both = run("repair " + kPrism + " --aligned --random 3");
+  const CliRun both = run("repair " + prism() + " --aligned --random 3");
   EXPECT_NE(both.status, 0);
   const std::string bad = temp("bad.vtk");
   std::ofstream(bad) << "# vtk DataFile Version 2.0\nbad\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n"

@@ -7,7 +7,7 @@
 
 #include "core/util/error.h"
 #include "tests/support/error_of.h"
-#include "tests/support/shared_data.h"
+#include "tests/support/hexme_data.h"
 
 namespace {
 
@@ -96,7 +96,7 @@ TEST(VtkLegacy, WriteThenReadGivesTheSameData) {
 }
 
 TEST(VtkLegacy, ReadsAHexMeTetMesh) {
-  const std::string path = hexable::test::shared_file("data/hexme/meshes/n01c_cross_cyls_sr.vtk");
+  const std::string path = hexable::test::hexme_mesh("n01c_cross_cyls_sr.vtk");
   const auto v = read_vtk_legacy(path);
   EXPECT_EQ(v.points.size(), 667u);
   EXPECT_EQ(v.num_cells(), 3411);

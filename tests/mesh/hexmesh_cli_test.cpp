@@ -12,7 +12,7 @@
 
 #include "core/io/vtk_legacy.h"
 #include "tests/support/cli_run.h"
-#include "tests/support/shared_data.h"
+#include "tests/support/hexme_data.h"
 
 namespace {
 
@@ -97,7 +97,7 @@ TEST(HexmeshCli, ErrorsAreClear) {
   EXPECT_NE(r.text().find("/nonexistent/x.mesh: cannot open file"), std::string::npos) << r.text();
   r = run(mesh("valence3_edge.vtk") + "x");
   EXPECT_NE(r.text().find("unknown hex mesh format"), std::string::npos) << r.text();
-  r = run(hexable::test::shared_file("data/hexme/meshes/n01c_cross_cyls_sr.vtk"));
+  r = run(hexable::test::hexme_mesh("n01c_cross_cyls_sr.vtk"));
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.text().find("skipped 3411 cells that are not hexahedra"), std::string::npos) << r.text();
   EXPECT_NE(r.text().find("the mesh has no hexahedra"), std::string::npos) << r.text();

@@ -9,7 +9,7 @@
 
 #include "core/util/error.h"
 #include "tests/support/error_of.h"
-#include "tests/support/shared_data.h"
+#include "tests/support/hexme_data.h"
 
 using namespace hexable;
 
@@ -25,7 +25,7 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST(TetMeshIo, HexMeCubeHasFeatureTags) {
-  const std::string path = hexable::test::shared_file("data/hexme/meshes/s01c_cube.vtk");
+  const std::string path = hexable::test::hexme_mesh("s01c_cube.vtk");
   const TetMeshFile f = read_tet_mesh(path);
   validate(f.mesh);
   int points = 0, curves = 0, surfaces = 0;
@@ -37,6 +37,37 @@ TEST(TetMeshIo, HexMeCubeHasFeatureTags) {
   int boundary = 0;
   for (int o : f.mesh.opposite) boundary += o < 0;
   EXPECT_EQ(surfaces, boundary);  // every boundary triangle lies on a CAD face
+}
+
+// An industrial part (HexMe i10, a CAD model of a mechanical part): every feature cell of the
+// file becomes a tag, and the tags sit where the CAD puts them.
+TEST(TetMeshIo, HexMeIndustrialPartKeepsEveryFeatureCell) {
+  const std::string path = hexable::test::hexme_mesh("i10c_simp.vtk");
+  const auto vtk = hexable::io::read_vtk_legacy(path);
+  int file_points = 0, file_curves = 0, file_surfaces = 0;
+  for (const int t : vtk.cell_types) {
+    file_points += t == 1;
+    file_curves += t == 3;
+    file_surfaces += t == 5;
+  }
+  const TetMeshFile f = read_tet_mesh(path);
+  validate(f.mesh);
+  int points = 0, curves = 0, surfaces = 0, boundary = 0, curves_on_boundary = 0;
+  for (int t : f.mesh.tags.vertex) points += t >= 0;
+  for (int e = 0; e < f.mesh.num_edges(); ++e) {
+    curves += f.mesh.tags.edge[e] >= 0;
+    curves_on_boundary += f.mesh.tags.edge[e] >= 0 && f.mesh.edge_boundary[e];
+  }
+  for (int h = 0; h < f.mesh.num_half_faces(); ++h) {
+    surfaces += f.mesh.tags.half_face[h] >= 0;
+    boundary += f.mesh.opposite[h] < 0;
+  }
+  EXPECT_EQ(points, file_points);
+  EXPECT_EQ(points, 19);
+  EXPECT_EQ(curves, file_curves);
+  EXPECT_EQ(curves_on_boundary, curves);  // a solid part: every CAD curve on its surface
+  EXPECT_EQ(surfaces, file_surfaces);
+  EXPECT_EQ(surfaces, boundary);
 }
 
 TEST(TetMeshIo, MeditAndOvmTets) {
