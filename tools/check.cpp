@@ -12,12 +12,13 @@
 #include "core/field/field_io.h"
 #include "core/operations/meshability_json.h"
 #include "core/util/error.h"
+#include "tools/check_graph.h"
 #include "tools/command.h"
 
 namespace {
 
 struct Options {
-  std::string file, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
+  std::string file, graph_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
   bool json = false;
 };
 
@@ -44,6 +45,7 @@ void run(const Options& o) {
   const OctField f = in.field(o.file);
   const Meshability r = check_meshability(in.mesh, f, load_interior_signatures(o.vertex_types));
   const nlohmann::ordered_json j = check_report(o.file, in, r);
+  if (!o.graph_out.empty()) cli::write_output(o.graph_out, cli::write_check_graph_vtk(in.mesh, r), {o.file});
   if (o.json) {
     std::cout << j.dump() << "\n";
     return;
@@ -73,5 +75,7 @@ HEXABLE_COMMAND(check, "Local meshability check of a field file (the counts of r
       ->required();
   sub.add_option("--vertex-types", o->vertex_types, "Vertex type tables: interior.json (boundary.json beside it) or their folder");
   sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.add_option("--graph-out", o->graph_out,
+                 "Write the singularity graph with the non-meshable edges, feature curves and boundary as legacy VTK");
   sub.callback([o] { run(*o); });
 }

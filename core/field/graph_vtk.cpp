@@ -6,7 +6,7 @@
 
 namespace hexable {
 
-std::string write_graph_vtk(const TetMesh& m, const FieldGraph& g) {
+io::VtkLegacy graph_vtk(const TetMesh& m, const FieldGraph& g) {
   io::VtkLegacy vtk;
   vtk.title = "hexable field singularity graph";
   vtk.points.assign(m.points.begin(), m.points.end());
@@ -36,7 +36,9 @@ std::string write_graph_vtk(const TetMesh& m, const FieldGraph& g) {
     type.values.push_back(type_number(n));
   }
   for (auto* a : {&index, &compound, &boundary, &cls, &type}) vtk.cell_data.push_back(std::move(*a));
-  return io::write_vtk_legacy(vtk);
+  return vtk;
 }
+
+std::string write_graph_vtk(const TetMesh& m, const FieldGraph& g) { return io::write_vtk_legacy(graph_vtk(m, g)); }
 
 }  // namespace hexable

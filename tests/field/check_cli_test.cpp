@@ -12,6 +12,7 @@
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/hexme_data.h"
 
 using namespace hexable;
 
@@ -115,4 +116,47 @@ TEST(CheckCli, FramesOnlyFilesAndBadFilesAreReported) {
   const auto missing = hexable::test::run_hexable("check " + temp("does_not_exist.vtk"));
   EXPECT_NE(missing.status, 0);
   EXPECT_NE(missing.text().find("does_not_exist.vtk"), std::string::npos) << missing.text();
+}
+
+// `check --graph-out`: the file holds the check's graph and verdicts (docs/formats.md, "Check
+// graph"), counted against the check's own report, the field's report and the mesh read back.
+TEST(CheckCli, GraphOutHoldsTheGraphTheNonMeshableEdgesFeaturesAndBoundary) {
+  const std::string field = temp("prism_random.vtk");
+  const auto made = hexable::test::run_hexable("field " + hexable::test::hexme_mesh("s02c_prism.vtk") +
+                                               " --random 3 --field-out " + field);
+  ASSERT_EQ(made.status, 0) << made.text();
+  const nlohmann::json report = run_to_file("field " + field, temp("prism_field.json"));
+  const nlohmann::json check = run_to_file("check " + field + " --graph-out " + temp("prism_graph.vtk"),
+                                           temp("prism_check.json"));
+  const io::VtkLegacy g = io::read_vtk_legacy(temp("prism_graph.vtk"));
+  const auto* part = g.find_cell_data("part");
+  const auto* defect = g.find_cell_data("defect");
+  const auto* cls = g.find_cell_data("node_class");
+  ASSERT_TRUE(part && defect && cls);
+  constexpr int kCellType[5] = {4, 1, 3, 3, 5};  // poly-line, vertex, line, line, triangle
+  int count[5] = {}, invalid = 0, defects = 0;
+  for (int c = 0; c < g.num_cells(); ++c) {
+    const int p = static_cast<int>(part->values[c]);
+    ASSERT_TRUE(p >= 0 && p < 5) << "cell " << c;
+    ++count[p];
+    invalid += p == 1 && cls->values[c] != 0;
+    defects += p == 2 && defect->values[c] > 0;
+    EXPECT_EQ(g.cell_types[c], kCellType[p]) << "cell " << c;
+  }
+  const FieldFile in = read_field(field);
+  int tagged = 0, boundary = 0;
+  for (const int t : in.mesh.tags.edge) tagged += t >= 0;
+  for (const int o : in.mesh.opposite) boundary += o < 0;
+  EXPECT_EQ(count[0], report["arcs"].get<int>());
+  EXPECT_EQ(count[1], report["nodes"]["valid"].get<int>() + report["nodes"]["zipper"].get<int>() +
+                          report["nodes"]["invalid"].get<int>());
+  EXPECT_EQ(invalid, report["nodes"]["zipper"].get<int>() + report["nodes"]["invalid"].get<int>());
+  EXPECT_EQ(count[2], check["counts"]["non_meshable_edges"].get<int>());
+  EXPECT_EQ(defects, count[2]);
+  EXPECT_GT(count[2], 0);  // a uniform random field: many non-meshable edges
+  EXPECT_EQ(count[3], tagged);
+  EXPECT_GT(tagged, 0);
+  EXPECT_EQ(count[4], boundary);
+  const auto self = hexable::test::run_hexable("check " + field + " --graph-out " + field);
+  EXPECT_NE(self.status, 0);  // the input is never overwritten
 }
