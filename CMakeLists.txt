@@ -38,6 +38,12 @@ set(HEXABLE_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
 # empty: those benchmarks report the folder missing and skip.
 set(HEXABLE_HEXME_DIR "$ENV{HEXABLE_HEXME_DIR}" CACHE PATH "A folder of HexMe tet meshes for the benchmarks")
 
+# The tests of the workflow scripts run on Debian's interpreter, the one with the packages of
+# scripts/install-deps.sh (python3-matplotlib), before any other python3 on the PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+
 enable_testing()
 include(GoogleTest)
 # Everything ctest runs (each folder adds its executables), and nothing else: scripts/test.sh

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hexable needs. Idempotent: quiet when all are present.
+# --hexme adds what the workflow needs to mesh a HexMe checkout (`--config hexme=DIR`): Debian's
+# gmsh 4.8.4 with its Python module, and PyYAML for the models' meta/*.yaml.
 set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
@@ -7,6 +9,12 @@ PACKAGES=(
   libnauty2-dev libomp-14-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev liblbfgspp-dev
   snakemake python3-matplotlib
 )
+for arg in "$@"; do
+  case "$arg" in
+    --hexme) PACKAGES+=(python3-gmsh python3-yaml) ;;
+    *) echo "install-deps: unknown option $arg (--hexme)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

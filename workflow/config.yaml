@@ -1,6 +1,14 @@
 # Defaults of workflow/Snakefile; override any key with `--config KEY=VALUE`.
 # Paths are relative to the directory snakemake runs in (the repository root in the README).
-meshes: ../shared/data/hexme/meshes   # a folder of HexMe-style .vtk tet meshes
+meshes: data/hexme                   # a folder of HexMe-style .vtk tet meshes (the small checked-in set)
+# Or mesh a HexMe checkout (github.com/cgg-bern/hex-me-if-you-can: meta/*.yaml, original/) with
+# gmsh (python3-gmsh; `scripts/install-deps.sh --hexme`) into OUT/meshes/ first: its folder here.
+hexme: ""
+gmsh_threads: 1                       # gmsh's General.NumThreads (HexMe used 8; HXT varies with it)
+select: "*"                           # only the meshes whose name matches this glob, e.g. 'n0*b_*'
+# Per mesh and method, a PNG of the singularity graph before and after the repair (with
+# `field: aligned` and the check on), linked from summary.md.
+pictures: yes
 out: results                          # everything the workflow writes goes below this folder
 hexable: build/hexable                # the CLI built by CMake
 # Field each method starts from: `aligned` runs `hexable smooth` (feature-aligned smooth field,
@@ -19,6 +27,8 @@ limits:
   repair: {minutes: 20, mem_mb: 4000}
   check: {minutes: 5, mem_mb: 4000}
   mesh: {minutes: 10, mem_mb: 4000}
+  gmsh: {minutes: 30, mem_mb: 8000}
+  picture: {minutes: 5, mem_mb: 4000}
 # The `stress` target: uniform random fields (`hexable repair --random SEED`) on CGAL balls of
 # these cell sizes, seeds first .. first + count - 1 (thousands on a cluster).
 stress:

@@ -2,8 +2,11 @@
 
 evaluation: per method, the share of meshes locally meshable at edges and at vertices (thesis
 Fig. 7.17, first two columns), the same per HexMe category (variant c/u/b, model set s/n; the
-categories of Fig. 7.20), and per-mesh time; the thesis's figures beside ours. Writes
-PREFIX.json, PREFIX.md and the plots PREFIX_{meshability,categories,time}.{svg,png}.
+categories of Fig. 7.20), and per-mesh time; the thesis's figures beside ours; with meshes made
+by gmsh from a HexMe checkout, gmsh's version and the models it could not mesh; per mesh and
+method a link to the picture of the singularity graph before and after. Writes PREFIX.json and
+PREFIX.md first, then the plots PREFIX_{meshability,categories,time}.{svg,png}: whatever the jobs
+did (all of them failed, say), every file is written and the failures are listed.
 
 stress: per ball size, the share of random fields that end locally meshable, the invariants
 checked (mesh and field valid: the repair validates both and fails otherwise; final counts equal
@@ -102,11 +105,29 @@ def time_stats(xs):
     return {"total": round(sum(xs), 2), "p50": percentile(xs, 50), "p90": percentile(xs, 90), "max": max(xs)}
 
 
-def evaluation(repairs, checks, field):
+def meshing(records):
+    """The gmsh jobs of a HexMe checkout: gmsh's version(s), how many made a mesh, the others."""
+    if not records:
+        return None
+    recs = [load(p) for p in records]
+    ok = [r for r in recs if r.get("status") == "ok"]
+    versions = sorted({(r.get("report") or {}).get("gmsh") for r in ok} - {None})
+    failed = [{"mesh": r.get("mesh"), "status": r.get("status"), "why": last_line(r.get("stderr_tail"))}
+              for r in recs if r.get("status") != "ok"]
+    return {"gmsh": versions, "meshes": len(recs), "meshed": len(ok), "failed": sorted(failed, key=lambda f: f["mesh"])}
+
+
+def last_line(text):
+    lines = [line for line in (text or "").splitlines() if line.strip()]
+    return lines[-1] if lines else ""
+
+
+def evaluation(repairs, checks, field, meshes=(), pictures=()):
     rep = by_key(repairs, ("mesh", "method"))
     chk = by_key(checks, ("mesh", "method"))
+    pic = by_key(pictures, ("mesh", "method"))
     methods = list(dict.fromkeys(k[1] for k in rep))
-    meshes = sorted(dict.fromkeys(k[0] for k in rep))
+    meshes_made, meshes = meshes, sorted(dict.fromkeys(k[0] for k in rep))
     per_mesh, summary, categories = [], {}, {}
     for method in methods:
         cases = []
@@ -115,7 +136,9 @@ def evaluation(repairs, checks, field):
             if r is None:
                 continue
             c = outcome(r, chk.get((mesh, method)))
-            c.update({"mesh": mesh, "method": method, "tetrahedra": (r.get("report") or {}).get("tetrahedra")})
+            p = pic.get((mesh, method))
+            c.update({"mesh": mesh, "method": method, "tetrahedra": (r.get("report") or {}).get("tetrahedra"),
+                      "picture": "pictures/%s/%s.png" % (mesh, method) if p and p.get("status") == "ok" else None})
             cases.append(c)
         per_mesh += cases
         statuses = {}
@@ -140,8 +163,8 @@ def evaluation(repairs, checks, field):
             g: {"edges": share(cs, "edge_meshable"), "vertices": share(cs, "vertex_meshable")}
             for g, cs in sorted(groups.items())
         }
-    return {"field": field, "meshes": len(meshes), "methods": summary, "categories": categories,
-            "thesis": THESIS, "per_mesh": per_mesh}
+    return {"field": field, "meshes": len(meshes), "meshing": meshing(meshes_made), "methods": summary,
+            "categories": categories, "thesis": THESIS, "per_mesh": per_mesh}
 
 
 def pct(x):
@@ -158,7 +181,14 @@ def evaluation_md(s):
              "%d meshes, fields: %s. Locally meshable at edges: no non-meshable edge; at vertices: no non-meshable "
              "edge or vertex (core/operations/meshability.h). Thesis figures: Fig. 7.17, of 189 HexMe models, from "
              "feature-aligned fields ([RSL16]); `full` and `thesis` are both set beside the thesis's method." %
-             (s["meshes"], s["field"]), "",
+             (s["meshes"], s["field"]), ""]
+    if s.get("meshing"):
+        g = s["meshing"]
+        lines += ["Meshes made from a HexMe checkout by gmsh %s (`workflow/scripts/hexme_mesh.py`): %d of %d meshed." %
+                  (", ".join(g["gmsh"]) or "(no run succeeded)", g["meshed"], g["meshes"]), ""]
+        lines += ["- %s: gmsh job %s: %s" % (f["mesh"], f["status"], f["why"] or "-") for f in g["failed"]]
+        lines += [""] if g["failed"] else []
+    lines += [
              "| method | meshes | jobs ok | edges meshable | thesis | vertices meshable | thesis | counts from check | "
              "check disagrees | wall total / p50 / max (s) | CPU total (s) |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -180,14 +210,17 @@ def evaluation_md(s):
     if failed:
         lines += ["", "## Jobs that did not succeed", ""]
         lines += ["- %s %s: %s" % (c["mesh"], c["method"], c["status"]) for c in failed]
-    lines += ["", "## Per mesh", "", "| mesh | method | status | edges / vertices left | wall s | CPU s |",
-              "|---|---|---|---|---|---|"]
+    lines += ["", "## Per mesh", "", "Pictures: the singularity graph of the aligned field and after the method "
+              "(thesis Fig. 7.18; -1/4 green, +1/4 blue, non-meshable black, invalid nodes red, features grey).", "",
+              "| mesh | method | status | edges / vertices left | wall s | CPU s | graph |",
+              "|---|---|---|---|---|---|---|"]
     for c in sorted(s["per_mesh"], key=lambda c: (c["mesh"], c["method"])):
         left = "-" if not c["counts"] else "%d / %d" % (c["counts"]["non_meshable_edges"],
                                                        c["counts"]["non_meshable_vertices"])
-        lines.append("| %s | %s | %s | %s | %s | %s |" % (
+        lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (
             c["mesh"], c["method"], c["status"], left, "-" if c["seconds"] is None else "%.1f" % c["seconds"],
-            "-" if c.get("cpu_seconds") is None else "%.1f" % c["cpu_seconds"]))
+            "-" if c.get("cpu_seconds") is None else "%.1f" % c["cpu_seconds"],
+            "[before / after](%s)" % c["picture"] if c.get("picture") else "-"))
     return "\n".join(lines) + "\n"
 
 
@@ -197,11 +230,27 @@ def save(fig, prefix, name):
 
 
 def evaluation_plots(s, prefix):
+    """The three plots; a plot that cannot be drawn is replaced by one saying why, so that every
+    output exists. Returns the reasons, for summary.md."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    problems = []
+    for name, plot in (("meshability", meshability_plot), ("categories", categories_plot), ("time", time_plot)):
+        fig, ax = plt.subplots(figsize=(7, 3.5))
+        try:
+            plot(s, ax)
+        except Exception as e:  # noqa: BLE001 -- a plot must never cost the summary
+            problems.append("%s plot: %s" % (name, e))
+            fig.clf()
+            fig.text(0.5, 0.5, "no %s plot: %s" % (name, e), ha="center", wrap=True)
+        save(fig, prefix, name)
+        plt.close(fig)
+    return problems
+
+
+def meshability_plot(s, ax):
     methods = list(s["methods"])
-    fig, ax = plt.subplots(figsize=(7, 3.5))
     width = 0.2
     for i, kind in enumerate(("edges", "vertices")):
         xs = [j + (2 * i - 1.5) * width for j in range(len(methods))]
@@ -213,10 +262,11 @@ def evaluation_plots(s, prefix):
     ax.set_ylabel("meshes locally meshable (%)")
     ax.set_ylim(0, 105)
     ax.legend(fontsize=7, ncol=2)
-    save(fig, prefix, "meshability")
-    plt.close(fig)
+
+
+def categories_plot(s, ax):
+    methods = list(s["methods"])
     groups = sorted({g for m in methods for g in s["categories"][m]})
-    fig, ax = plt.subplots(figsize=(8, 3.5))
     width = 0.8 / max(1, len(methods))
     for i, m in enumerate(methods):
         vals = [100 * (s["categories"][m].get(g, {}).get("vertices", {}).get("share") or 0) for g in groups]
@@ -224,20 +274,27 @@ def evaluation_plots(s, prefix):
     ax.set_xticks([j + 0.4 - width / 2 for j in range(len(groups))], groups)
     ax.set_ylabel("locally meshable at vertices (%)")
     ax.set_ylim(0, 105)
-    ax.legend(fontsize=7)
-    save(fig, prefix, "categories")
-    plt.close(fig)
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for m in methods:
-        cs = [c for c in s["per_mesh"] if c["method"] == m and c["seconds"] is not None and c["tetrahedra"]]
-        ax.scatter([c["tetrahedra"] for c in cs], [max(c["seconds"], 1e-3) for c in cs], s=10, label=m)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    if methods:
+        ax.legend(fontsize=7)
+
+
+def time_plot(s, ax):
+    """Repair time over size, of the jobs that ran (log-log; linear axes and a note when none did)."""
+    drawn = 0
+    for m in s["methods"]:
+        cs = [c for c in s["per_mesh"] if c["method"] == m and c["status"] == "ok" and c["seconds"] is not None
+              and c["tetrahedra"]]
+        if cs:
+            ax.scatter([c["tetrahedra"] for c in cs], [max(c["seconds"], 1e-3) for c in cs], s=10, label=m)
+            drawn += len(cs)
+    if drawn:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.legend(fontsize=7)
+    else:
+        ax.text(0.5, 0.5, "no repair job succeeded", ha="center", va="center", transform=ax.transAxes)
     ax.set_xlabel("tetrahedra")
     ax.set_ylabel("repair job time (s)")
-    ax.legend(fontsize=7)
-    save(fig, prefix, "time")
-    plt.close(fig)
 
 
 def stress(repairs, checks):
@@ -297,22 +354,31 @@ def main(argv):
     ap.add_argument("--no-plots", action="store_true")
     ap.add_argument("--repairs", nargs="*", default=[])
     ap.add_argument("--checks", nargs="*", default=[])
+    ap.add_argument("--meshes", nargs="*", default=[])
+    ap.add_argument("--pictures", nargs="*", default=[])
     a = ap.parse_args(argv)
     if a.kind == "evaluation":
-        s = evaluation(a.repairs, a.checks, a.field)
-        md = evaluation_md(s)
+        s = evaluation(a.repairs, a.checks, a.field, a.meshes, a.pictures)
+        write_summary(a.prefix, s, evaluation_md(s))
         if not a.no_plots:
-            evaluation_plots(s, a.prefix)
+            problems = evaluation_plots(s, a.prefix)
+            if problems:
+                s["plot_problems"] = problems
+                write_summary(a.prefix, s, evaluation_md(s) + "\n## Plots not drawn\n\n" +
+                              "".join("- %s\n" % p for p in problems))
     else:
         s, failures = stress(a.repairs, a.checks)
-        md = stress_md(s)
         with open(a.failures, "w") as f:
             f.write("".join(line + "\n" for line in failures))
-    with open(a.prefix + ".json", "w") as f:
-        json.dump(s, f, indent=1)
-    with open(a.prefix + ".md", "w") as f:
-        f.write(md)
+        write_summary(a.prefix, s, stress_md(s))
     return 0
+
+
+def write_summary(prefix, s, md):
+    with open(prefix + ".json", "w") as f:
+        json.dump(s, f, indent=1)
+    with open(prefix + ".md", "w") as f:
+        f.write(md)
 
 
 if __name__ == "__main__":

@@ -87,6 +87,37 @@ class Aggregation(unittest.TestCase):
         self.assertIn("hexable mesh ball -o b.vtk && hexable repair b.vtk --random 2", failures[0])
         self.assertIn("failed", failures[1])
 
+    def test_a_run_where_every_job_failed_still_writes_the_summary_and_every_plot(self):
+        repairs = [self.write("r%d.json" % i, repair(m, method, status, seconds=0.0))
+                   for i, (m, method, status) in enumerate((("s01c_cube", "full", "skipped"), ("s01c_cube", "llx12", "failed"),
+                                                            ("n02u_x", "full", "timeout"), ("n02u_x", "llx12", "skipped")))]
+        prefix = os.path.join(self.dir.name, "summary")
+        self.assertEqual(aggregate.main(["evaluation", "--prefix", prefix, "--field", "aligned", "--repairs", *repairs]), 0)
+        s = aggregate.load(prefix + ".json")
+        self.assertEqual(s["methods"]["full"]["statuses"], {"skipped": 1, "timeout": 1})
+        self.assertNotIn("plot_problems", s)  # drawn, not replaced by a note
+        for plot in ("meshability", "categories", "time"):
+            for ext in ("svg", "png"):
+                self.assertGreater(os.path.getsize("%s_%s.%s" % (prefix, plot, ext)), 0, plot + "." + ext)
+        md = open(prefix + ".md").read()
+        for line in ("s01c_cube full: skipped", "s01c_cube llx12: failed", "n02u_x full: timeout"):
+            self.assertIn(line, md)
+
+    def test_gmsh_version_failed_models_and_picture_links(self):
+        made = self.write("m1.json", {"mesh": "s01c_cube", "status": "ok", "report": {"gmsh": "4.8.4"}})
+        bad = self.write("m2.json", {"mesh": "n05c_x", "status": "failed", "stderr_tail": "Info\nhexme_mesh: n05c_x: boom\n"})
+        pic = self.write("p.json", {"mesh": "s01c_cube", "method": "full", "status": "ok"})
+        rep = self.write("r.json", repair("s01c_cube", "full", "ok"))
+        skipped = self.write("r2.json", repair("n05c_x", "full", "skipped"))
+        s = aggregate.evaluation([rep, skipped], [], "aligned", [made, bad], [pic])
+        self.assertEqual(s["meshing"]["gmsh"], ["4.8.4"])
+        self.assertEqual((s["meshing"]["meshed"], s["meshing"]["meshes"]), (1, 2))
+        md = aggregate.evaluation_md(s)
+        self.assertIn("by gmsh 4.8.4", md)
+        self.assertIn("- n05c_x: gmsh job failed: hexme_mesh: n05c_x: boom", md)
+        self.assertIn("| s01c_cube | full | ok | 0 / 0 | 1.0 | - | [before / after](pictures/s01c_cube/full.png) |", md)
+        self.assertIn("| n05c_x | full | skipped | - | 1.0 | - | - |", md)
+
     def test_percentiles_are_nearest_rank(self):
         self.assertEqual(aggregate.percentile([5, 1, 3, 2, 4], 50), 3)
         self.assertEqual(aggregate.percentile([1, 2, 3, 4, 5, 6, 7, 8, 9, 10], 90), 9)

@@ -1,9 +1,10 @@
 """End-to-end tests of workflow/Snakefile on two tiny meshes (ctest `workflow.dry`,
-`workflow.evaluation`, `workflow.stress`).
+`workflow.evaluation`, `workflow.stress`, `workflow.all_fail`).
 
 The meshes are CGAL balls and tori made by `hexable mesh`, named as HexMe meshes so that the
 categories are read; fields are feature-aligned (`field: aligned`, `hexable smooth`), as in the
-evaluation. Usage: test_workflow.py HEXABLE {dry|evaluation|stress}
+evaluation. `all_fail` gives it two files that are no meshes: every job fails or is skipped, and
+the summary must still be written. Usage: test_workflow.py HEXABLE {dry|evaluation|stress|all_fail}
 """
 import json
 import os
@@ -27,14 +28,20 @@ def expect(ok, what):
         sys.exit("workflow test: " + what)
 
 
-def setup(hexable, d):
+def setup(hexable, d, broken=False):
     os.makedirs(os.path.join(d, "meshes"))
-    sh([hexable, "mesh", "ball", "--cell-size", "0.6", "-o", "meshes/s90u_ball.vtk"], d)
-    sh([hexable, "mesh", "torus", "--cell-size", "0.5", "-o", "meshes/n90b_torus.vtk"], d)
+    if broken:
+        for name in ("s90u_ball", "n90b_torus"):
+            with open(os.path.join(d, "meshes", name + ".vtk"), "w") as f:
+                f.write("# vtk DataFile Version 2.0\nnot a mesh\nASCII\nDATASET POLYDATA\n")
+    else:
+        sh([hexable, "mesh", "ball", "--cell-size", "0.6", "-o", "meshes/s90u_ball.vtk"], d)
+        sh([hexable, "mesh", "torus", "--cell-size", "0.5", "-o", "meshes/n90b_torus.vtk"], d)
     with open(os.path.join(d, "test.yaml"), "w") as f:
         json.dump({"meshes": "meshes", "out": "out", "hexable": hexable, "field": "aligned",
-                   "methods": METHODS, "check": "auto",
-                   "limits": {k: {"minutes": 5, "mem_mb": 4000} for k in ("field", "repair", "check", "mesh")},
+                   "methods": METHODS, "check": "auto", "hexme": "", "select": "*", "pictures": True,
+                   "limits": {k: {"minutes": 5, "mem_mb": 4000}
+                              for k in ("field", "repair", "check", "mesh", "gmsh", "picture")},
                    "stress": {"cell_sizes": [0.6], "seed_first": 1, "seed_count": 2, "method": "full"}}, f)
 
 
@@ -50,7 +57,7 @@ def load(d, path):
 def dry(d):
     out = snakemake(d, "-n", "all", "stress")
     # Per mesh and method one repair and one check job, one summary; per seed one of each, a ball.
-    for rule, n in (("repair", 8), ("check", 8), ("summary", 1), ("ball", 1), ("stress_repair", 2),
+    for rule, n in (("repair", 8), ("check", 8), ("field_check", 2), ("picture", 8), ("summary", 1), ("ball", 1), ("stress_repair", 2),
                     ("stress_check", 2), ("stress_summary", 1)):
         expect(("rule %s:" % rule) in out and out.count("rule %s:" % rule) == n,
                "dry run: expected %d jobs of rule %s\n%s" % (n, rule, out[-2000:]))
@@ -76,6 +83,15 @@ def evaluation(d):
             expect(os.path.getsize(os.path.join(d, "out/summary_%s.%s" % (plot, ext))) > 0, "no plot %s.%s" % (plot, ext))
     md = open(os.path.join(d, "out/summary.md")).read()
     expect("189/189" in md and "| full | variant b |" in md, "summary.md: no thesis figure or category table")
+    # A picture per mesh and method, each linked from its row; its graph files drawn from the checks.
+    for mesh in ("s90u_ball", "n90b_torus"):
+        for m in METHODS:
+            png = "pictures/%s/%s.png" % (mesh, m)
+            with open(os.path.join(d, "out", png), "rb") as f:
+                expect(f.read(8) == b"\x89PNG\r\n\x1a\n", "no picture " + png)
+            expect("[before / after](%s)" % png in md, "summary.md does not link " + png)
+        graph = open(os.path.join(d, "out/check/%s/field.graph.vtk" % mesh)).read()
+        expect("SCALARS part" in graph, "the field's graph file has no `part` array")
     # Nothing is recomputed when nothing changed.
     again = snakemake(d, "-n", "all")
     expect("Nothing to be done" in again, "a second run would recompute:\n" + again[-1500:])
@@ -91,11 +107,27 @@ def stress(d):
     expect(failures == s["failures"] == 2 - meshable, "failures.txt has %d cases, summary %d" % (failures, s["failures"]))
 
 
+def all_fail(d):
+    snakemake(d, "all")
+    s = load(d, "out/summary.json")
+    for m, r in s["methods"].items():
+        expect(r["statuses"] == {"skipped": 2}, "summary: %s jobs %s, not 2 skipped" % (m, r["statuses"]))
+    expect("plot_problems" not in s, "plots not drawn: %s" % s.get("plot_problems"))
+    for plot in ("meshability", "categories", "time"):
+        for ext in ("svg", "png"):
+            expect(os.path.getsize(os.path.join(d, "out/summary_%s.%s" % (plot, ext))) > 0, "no plot %s.%s" % (plot, ext))
+    md = open(os.path.join(d, "out/summary.md")).read()
+    for mesh in ("s90u_ball", "n90b_torus"):
+        expect(load(d, "out/field/%s.json" % mesh)["status"] == "failed", "the field job of %s did not fail" % mesh)
+        for m in METHODS:
+            expect("- %s %s: skipped" % (mesh, m) in md, "summary.md does not list %s %s" % (mesh, m))
+
+
 def main(argv):
     hexable, kind = os.path.abspath(argv[0]), argv[1]
     with tempfile.TemporaryDirectory(prefix="hexable_workflow_") as d:
-        setup(hexable, d)
-        {"dry": dry, "evaluation": evaluation, "stress": stress}[kind](d)
+        setup(hexable, d, broken=kind == "all_fail")
+        {"dry": dry, "evaluation": evaluation, "stress": stress, "all_fail": all_fail}[kind](d)
     print("workflow test %s: ok" % kind)
     return 0
 
