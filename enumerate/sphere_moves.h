@@ -1,4 +1,4 @@
-// The two moves of Theorem 1 (thesis 7.2.3, lines 1141-1144) on the sphere link of an
+// The two moves of Theorem 1 (thesis 7.2.3) on the sphere link of an
 // interior node. Zipping a +1/4 arc is an edge collapse: two link vertices (hex edges) merge
 // into one, of valence p + q - 4, and the two triangles between them (quad sectors) disappear.
 // Zipping a -1/4 arc is an edge split: a valence-4 link vertex is inserted on a link edge, the

@@ -7,7 +7,7 @@
 HEXABLE_CLAIM(group_admissible_compound,
               "10 elements are admissible and 14 compound; every compound element is a product "
               "of two non-identity admissible elements",
-              "thesis 4.2 and 7.2.2, lines 1118-1130 ([JHW+14])", false) {
+              "thesis 4.2 and 7.2.2 ([JHW+14])", false) {
   using hexable::Oct;
   int admissible = 0, compound = 0;
   for (int i = 0; i < 24; ++i) {

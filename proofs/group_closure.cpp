@@ -4,7 +4,7 @@
 #include "proofs/harness/claim.h"
 
 HEXABLE_CLAIM(group_closure, "The 24 rotations of the cube are closed under products (24^2 pairs)",
-              "thesis 4.2, lines 313-356", false) {
+              "thesis 4.2", false) {
   using hexable::Oct;
   for (int a = 0; a < 24; ++a)
     for (int b = 0; b < 24; ++b) {

@@ -17,7 +17,7 @@ constexpr int kMinSingularMeshes = 250;
 HEXABLE_CLAIM(hex_hopf_poincare,
               "Eq. 2.3 sums to exactly 0 and eq. 2.4 equals the Euler characteristic of every "
               "boundary component, on 400 random hex meshes with manifold vertex links",
-              "thesis 2.1.4, eq. 2.3 and eq. 2.4, lines 150-158", true) {
+              "thesis 2.1.4, eq. 2.3 and eq. 2.4", true) {
   hexable::Rng rng(ctx.seed);
   std::map<int, long> interior_valences;
   long hexes = 0, nodes = 0, open_arcs = 0, closed_arcs = 0, components = 0;

@@ -13,7 +13,7 @@
 HEXABLE_CLAIM(hex_vertex_types,
               "Every vertex of 300 random hex meshes whose edges and hexahedra are within the table "
               "bounds is found in the vertex type tables, and no vertex outside them is",
-              "thesis 2.1.3, lines 118-146", true) {
+              "thesis 2.1.3", true) {
   const auto table = hexable::VertexTypeTable::load(ctx.data_dir + "/vertex_types");
   hexable::Rng rng(ctx.seed);
   std::map<std::string, long> seen;

@@ -58,7 +58,7 @@ bool only_full_turns(const hexable::GraphCheck& g) {
 HEXABLE_CLAIM(merge_from_hex,
               "merge --from-hex is feasible, passes the checker of eqs. 5.6-5.9 and reproduces the hex "
               "singularity graph exactly, on 20 seeded random hex meshes (grids, pillowed grids, tet splits)",
-              "thesis 5.1.1-5.1.4, eqs. 5.6-5.9 and 5.14, lines 436-709", true) {
+              "thesis 5.1.1-5.1.4, eqs. 5.6-5.9 and 5.14", true) {
   hexable::Rng rng(ctx.seed);
   constexpr int kCases = 20;
   long tets = 0, singular = 0, branches = 0;

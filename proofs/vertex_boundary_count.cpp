@@ -12,7 +12,7 @@
 HEXABLE_CLAIM(vertex_boundary_count,
               "there are 237 boundary vertex types (B={1..4}, D={3,4,5}, H=8) with mirror images "
               "distinct, 151 with mirror images identified; the checked-in table is the enumeration",
-              "thesis 2.1.3, lines 130-134 ([LZC+18])", false) {
+              "thesis 2.1.3 ([LZC+18])", false) {
   namespace en = hexable::enumerate;
   const auto fresh = en::boundary_types({});
   const int distinct = static_cast<int>(fresh.types.size());

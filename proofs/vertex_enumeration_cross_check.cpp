@@ -33,7 +33,7 @@ std::set<LinkCode> table_codes(const hexable::VertexTypeList& list) {
 HEXABLE_CLAIM(vertex_enumeration_cross_check,
               "two disc generators (shelling, vertex addition) give the same 237 boundary types; coning the "
               "shelling generator's discs gives exactly the 11 interior types",
-              "thesis 2.1.3, lines 117-134", false) {
+              "thesis 2.1.3", false) {
   using namespace hexable;
   namespace en = hexable::enumerate;
   const auto table = VertexTypeTable::load(ctx.data_dir + "/vertex_types");

@@ -10,7 +10,7 @@
 HEXABLE_CLAIM(vertex_interior_signatures,
               "of the 19 signatures (i,j,k) with 3i+2j+k=12, exactly 11 are realized by a sphere "
               "triangulation with degrees 3..5, each by exactly one (and the checked-in table is it)",
-              "thesis 2.1.3, eq. 2.2, lines 121-128", false) {
+              "thesis 2.1.3, eq. 2.2", false) {
   const auto fresh = hexable::enumerate::interior_types({});
   std::map<std::vector<int>, std::vector<std::string>> by_signature;
   for (const auto& e : fresh.types) {

@@ -41,7 +41,7 @@ void check_list(const VertexTypeTable& table, const VertexTypeList& list, const 
 HEXABLE_CLAIM(vertex_nauty_agrees,
               "nauty's canonical labelling and the orientation-aware code give the same classes: "
               "nauty classes = {type, mirror}, nauty reflections = achiral types",
-              "thesis 2.1.3, lines 117-134; nauty 2.8 densenauty", false) {
+              "thesis 2.1.3; nauty 2.8 densenauty", false) {
   const auto table = VertexTypeTable::load(ctx.data_dir + "/vertex_types");
   check_list(table, table.interior(), "table", v);
   check_list(table, table.boundary(), "table", v);

@@ -25,7 +25,7 @@ bool in(const std::vector<int>& set, int x) { return std::find(set.begin(), set.
 HEXABLE_CLAIM(vertex_table_validity,
               "every table entry is a simplicial sphere (chi=2) or disc (chi=1) within its bounds, with "
               "correct valences, boundary, mirror and eq. 2.3 term; no two entries are isomorphic",
-              "thesis 2.1.3 and eq. 2.3, lines 117-146", false) {
+              "thesis 2.1.3 and eq. 2.3", false) {
   using namespace hexable;
   const auto table = VertexTypeTable::load(ctx.data_dir + "/vertex_types");
   for (const auto* list : {&table.interior(), &table.boundary()}) {

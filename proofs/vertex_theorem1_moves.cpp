@@ -1,4 +1,4 @@
-// Theorem 1 (thesis 7.2.3, lines 1141-1144): every meshable node type arises from the regular
+// Theorem 1 (thesis 7.2.3): every meshable node type arises from the regular
 // node (the octahedron, signature (0,6,0)) by zipping +-1/4 arcs, i.e. by edge collapses and
 // edge splits of its sphere link (enumerate/sphere_moves.h). Checked for the 11 interior types
 // by breadth-first search over sphere links, which gives a shortest move sequence to each:
@@ -91,7 +91,7 @@ std::string path_to(const std::map<LinkCode, Node>& seen, const LinkCode& target
 HEXABLE_CLAIM(vertex_theorem1_moves,
               "every interior vertex type is reachable from the octahedron by edge collapses and "
               "splits (zipping +-1/4 arcs); shortest sequences reported with valences <= 5 and <= 6",
-              "thesis 7.2.3, Theorem 1, lines 1141-1144", false) {
+              "thesis 7.2.3, Theorem 1", false) {
   const auto table = hexable::VertexTypeTable::load(ctx.data_dir + "/vertex_types");
   // Degrees <= 5 force at most 12 vertices; with valence 6 allowed, 14 leaves room above the
   // icosahedron's 12.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates docs/aligned_hexme.md: on every shared HexMe mesh, `hexable smooth MESH --json`
+# Regenerates docs/aligned_hexme.md: on every HexMe mesh of $HEXABLE_HEXME_DIR, `hexable smooth MESH --json`
 # (the generated feature-aligned field) and `hexable repair MESH --aligned --json` with and
 # without step (0) (`--no-tighten`). Long (the repairs): run once, with nice.
 # Usage: scripts/aligned-hexme.sh [BUILD_DIR [JOBS]] > docs/aligned_hexme.md
@@ -7,8 +7,10 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${1:-$ROOT/build}"
 JOBS="${2:-$(nproc)}"
-MESHES="$ROOT/../shared/data/hexme/meshes"
-[ -d "$MESHES" ] || { echo "aligned-hexme: $MESHES not found" >&2; exit 1; }
+# The full HexMe set (data/hexme/ has only the tests' meshes): a folder of HexMe .vtk meshes,
+# e.g. out/meshes of the workflow run on a HexMe checkout (workflow/README.md).
+MESHES="${HEXABLE_HEXME_DIR:-}"
+[ -d "$MESHES" ] || { echo "aligned-hexme: set HEXABLE_HEXME_DIR to a folder of HexMe meshes ('$MESHES' is none)" >&2; exit 1; }
 TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT
 for kind in smooth repair norepair; do mkdir -p "$TMP/$kind"; done

@@ -4,7 +4,7 @@
 // without tags is treated as all boundary = feature surface. Creases are decided by geometry,
 // not by curve tags: an edge is a crease when two of its feature triangles' normal lines differ
 // by more than `crease_deg`; tagged curve segments that are not creases are the seams of
-// periodic CAD surfaces (../shared/data/hexme/README.md) and constrain nothing.
+// periodic CAD surfaces (data/hexme/README.md) and constrain nothing.
 // Per vertex, its feature triangles fall into sectors joined across non-crease edges:
 //  - one sector: an axis along the area-weighted sector normal (one free angle);
 //  - two sectors: an axis along the crease tangent n1 x n2 (one free angle);
