@@ -31,9 +31,18 @@ if(HEXABLE_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# Where the checked-in data and the shared thesis material live, for tests and claims.
+# The checked-in data (tables, small meshes, the HexMe meshes of the tests and claims): tests,
+# claims and the CLI's defaults read nothing outside the source tree.
 set(HEXABLE_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
-set(HEXABLE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared")
+# The full HexMe set (a folder of *.vtk tet meshes), read only by the benchmarks that say so;
+# empty: those benchmarks report the folder missing and skip.
+set(HEXABLE_HEXME_DIR "$ENV{HEXABLE_HEXME_DIR}" CACHE PATH "A folder of HexMe tet meshes for the benchmarks")
+
+# The tests of the workflow scripts run on Debian's interpreter, the one with the packages of
+# scripts/install-deps.sh (python3-matplotlib), before any other python3 on the PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 
 enable_testing()
 include(GoogleTest)
