@@ -31,7 +31,7 @@ const io::VtkArray* four_component_array(const io::VtkLegacy& vtk, const char* n
 int half_face_of(const TetMesh& m, const io::VtkLegacy& vtk, int c, int t, int i) {
   const auto& p = vtk.points[vtk.cell(c)[i]];
   for (int j = 0; j < 4; ++j)
-    if (m.points[m.tets[t][j]] == Vec3{p[0], p[1], p[2]}) return 4 * t + j;
+    if (m.points[m.tets[t][j]] == Vec3{p[0], p[1], p[2]}) return half_face(t, j);
   throw Error("internal: cell " + std::to_string(c) + " does not match " + tet_name(t));
 }
 
@@ -136,7 +136,7 @@ std::string write_field_vtk(const TetMesh& m, const OctField& f) {
   for (int t = 0; t < m.num_tets(); ++t) {
     vtk.add_cell(kTetType, m.tets[t]);
     frames.values.insert(frames.values.end(), f.frames[t].begin(), f.frames[t].end());
-    for (int i = 0; i < 4; ++i) matching.values.push_back(f.matching[4 * t + i].id());
+    for (int i = 0; i < 4; ++i) matching.values.push_back(f.matching[half_face(t, i)].id());
     ids.values.push_back(0);
   }
   // Feature cells (thesis 6.2), so that a repaired field keeps its constraints; their `frame`

@@ -20,7 +20,7 @@ void locally_aligned_smooth_field(const TetMesh& m, const std::vector<Oct>& matc
       const Quat q = frames[t];
       Quat sum = q;
       for (int l = 0; l < 4; ++l) {
-        const int h = 4 * t + l, o = m.opposite[h];
+        const int h = half_face(t, l), o = m.opposite[h];
         if (o < 0) continue;
         const Quat e = quat_mul(frames[o / 4], signed_lifts ? lifts[h] : matching[h].quaternion());
         const double s = !signed_lifts && quat_dot(e, q) < 0 ? -1 : 1;
@@ -34,7 +34,7 @@ void locally_aligned_smooth_field(const TetMesh& m, const std::vector<Oct>& matc
 Quat project_to_constrained_faces(const TetMesh& m, int t, const Quat& q0) {
   Quat q = q0;
   for (int l = 0; l < 4; ++l) {
-    const int h = 4 * t + l;
+    const int h = half_face(t, l);
     if (!constrained_face(m, h)) continue;
     // The nearest frame whose axis nearest to the normal lies along it: F (s e_k) = n.
     const Vec3 n = m.half_face_normal(h);

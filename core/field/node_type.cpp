@@ -37,10 +37,9 @@ namespace {
 
 // The boundary half-face (v, x, .) that starts the sector after edge {v, x}.
 int face_after(const TetMesh& m, int v, int x) {
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     for (int i = 0; i < 4; ++i) {
-      const int h = 4 * t + i;
+      const int h = half_face(t, i);
       if (m.tets[t][i] != v && m.opposite[h] < 0 && face_from_vertex(m, h, v)[1] == x) return h;
     }
   }
@@ -58,9 +57,9 @@ bool visible_ring(const TetMesh& m, const OctField& f, int v, const std::vector<
     // Start after the smallest boundary neighbour: the walk's axis comparisons then do not
     // depend on the numbering of the tetrahedra.
     int first = -1;
-    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
+    for (int t : vertex_tets(m, v))
       for (int i = 0; i < 4; ++i) {
-        const int t = m.vert_tets[k], h = 4 * t + i;
+        const int h = half_face(t, i);
         if (m.tets[t][i] == v || m.opposite[h] >= 0) continue;
         const int x = face_from_vertex(m, h, v)[1];
         if (first < 0 || x < first) first = x;

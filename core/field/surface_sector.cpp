@@ -17,7 +17,7 @@ double angle_at(const TetMesh& m, int v, int p, int q) {
 // The face of tetrahedron t other than `cur` that contains v and x.
 int other_face(const TetMesh& m, int t, int cur, int v, int x) {
   for (int i = 0; i < 4; ++i) {
-    const int h = 4 * t + i, y = m.tets[t][i];
+    const int h = half_face(t, i), y = m.tets[t][i];
     if (h != cur && y != v && y != x) return h;
   }
   return -1;

@@ -93,7 +93,7 @@ void check_wedges(const std::vector<Vec3>& p, const std::vector<std::array<int, 
 // normal of f to the outward normal of the face triangle (opposite the cell centre).
 Quat tet_frame(const TetMesh& m, int t, int la, int lb, int f) {
   const Vec3 e = unit(sub(m.points[m.tets[t][1]], m.points[m.tets[t][0]]));
-  Vec3 n = m.half_face_normal(4 * t + 3);
+  Vec3 n = m.half_face_normal(half_face(t, 3));
   const double d = dot(n, e);  // zero up to rounding: the triangle contains the edge
   for (int k = 0; k < 3; ++k) n[k] -= d * e[k];
   n = unit(n);
@@ -188,7 +188,7 @@ HexSplit split_hexes(const std::vector<Vec3>& points, const std::vector<std::arr
   // hexahedron h.
   out.matching.assign(out.mesh.num_half_faces(), Oct::identity());
   for (int t = 0; t < out.mesh.num_tets(); ++t)
-    if (out.mesh.opposite[4 * t + 3] >= 0) out.matching[4 * t + 3] = quad_transition[6 * (t / 24) + (t % 24) / 4];
+    if (out.mesh.opposite[half_face(t, 3)] >= 0) out.matching[half_face(t, 3)] = quad_transition[6 * (t / 24) + (t % 24) / 4];
   return out;
 }
 

@@ -29,7 +29,7 @@ Draft draft_of(const TetMesh& m) {
   d.faces.resize(m.num_tets());
   for (int t = 0; t < m.num_tets(); ++t) {
     d.source[t] = t;
-    for (int i = 0; i < 4; ++i) d.faces[t][i] = {4 * t + i, -1};
+    for (int i = 0; i < 4; ++i) d.faces[t][i] = {half_face(t, i), -1};
   }
   for (int e = 0; e < m.num_edges(); ++e)
     if (m.tags.edge[e] >= 0) d.edge_tag[pair_of(m.edges[e][0], m.edges[e][1])] = m.tags.edge[e];
@@ -85,20 +85,19 @@ struct Link {
 
 Link vertex_link(const TetMesh& m, int v, int omega) {
   Link l;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     const int i = static_cast<int>(std::find(m.tets[t].begin(), m.tets[t].end(), v) - m.tets[t].begin());
-    auto f = m.half_face_vertices(4 * t + i);
+    auto f = m.half_face_vertices(half_face(t, i));
     for (int x : f) l.vertices.push_back(x);
     for (int j = 0; j < 3; ++j) l.edges.push_back(pair_of(f[j], f[(j + 1) % 3]));
     std::sort(f.begin(), f.end());
     l.triangles.push_back(f);
     for (int j = 0; j < 4; ++j) {
-      if (j == i || m.opposite[4 * t + j] >= 0) continue;
+      if (j == i || m.opposite[half_face(t, j)] >= 0) continue;
       // A boundary face (v, x, y): the cone adds omega, (x, omega), (y, omega), (x, y, omega).
       std::array<int, 3> g = {omega, -1, -1};
       int s = 1;
-      for (int x : m.half_face_vertices(4 * t + j))
+      for (int x : m.half_face_vertices(half_face(t, j)))
         if (x != v) g[s++] = x;
       l.vertices.push_back(omega);
       l.edges.push_back(pair_of(g[1], omega));
@@ -189,8 +188,7 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
   if (m.vertex_boundary[a] && !m.edge_boundary[e]) return what + "a boundary vertex would move into the interior";
   // Feature curves and surfaces at a.
   std::vector<int> curve_edges, surface_tags, fan_surface_tags;
-  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, a)) {
     for (int x : m.tet_edges[t])
       if ((m.edges[x][0] == a || m.edges[x][1] == a) && tagged(m.tags.edge, x)) curve_edges.push_back(x);
     for (int i = 0; i < 4; ++i)
@@ -203,7 +201,8 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
     for (int x : curve_edges)
       if (m.tags.edge[x] != m.tags.edge[e]) return what + vert_name(a) + " is where two feature curves meet";
   }
-  const int off = m.fan_offset[e], n = m.fan_size(e);
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
   for (int k = 0; k < n; ++k) {
     const int x = m.fan_exit[off + k];
     if (tagged(m.tags.half_face, x)) fan_surface_tags.push_back(m.tags.half_face[x]);
@@ -223,11 +222,11 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
     return what + "the link condition fails (the collapse would pinch the mesh)";
   // Merged faces and edges of each tetrahedron of the fan.
   for (int k = 0; k < n; ++k) {
-    const int t = m.fan_tets[off + k];
+    const int t = fan.tets[k];
     int ha = -1, hb = -1;  // the faces opposite b (containing a) and opposite a
     for (int i = 0; i < 4; ++i) {
-      if (m.tets[t][i] == b) ha = 4 * t + i;
-      if (m.tets[t][i] == a) hb = 4 * t + i;
+      if (m.tets[t][i] == b) ha = half_face(t, i);
+      if (m.tets[t][i] == a) hb = half_face(t, i);
     }
     if (m.opposite[ha] < 0 || m.opposite[hb] < 0)
       return what + "merged faces of " + tet_name(t) + " disagree: one is on the boundary";
@@ -241,8 +240,7 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
     }
   }
   // Orientation of the tetrahedra that stay.
-  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, a)) {
     if (std::find(m.tets[t].begin(), m.tets[t].end(), b) != m.tets[t].end()) continue;
     std::array<Vec3, 4> p;
     for (int i = 0; i < 4; ++i) p[i] = m.points[m.tets[t][i] == a ? b : m.tets[t][i]];
@@ -256,8 +254,8 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
 std::vector<int> collapse_region(const TetMesh& m, const Collapse& c) {
   std::vector<int> out;
   for (int v : m.edges[c.edge])
-    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
-      for (int x : m.tets[m.vert_tets[k]]) out.push_back(x);
+    for (int t : vertex_tets(m, v))
+      for (int x : m.tets[t]) out.push_back(x);
   return sorted_unique(std::move(out));
 }
 
@@ -275,14 +273,14 @@ TetEdit collapse_edges(const TetMesh& m, const std::vector<Collapse>& collapses)
     }
     const int a = c.remove, b = m.edges[c.edge][0] == a ? m.edges[c.edge][1] : m.edges[c.edge][0];
     target[a] = b;
-    const int off = m.fan_offset[c.edge];
+    const EdgeFan fan = edge_fan(m, c.edge);
     for (int k = 0; k < m.fan_size(c.edge); ++k) {
-      const int t = m.fan_tets[off + k];
+      const int t = fan.tets[k];
       deleted[t] = 1;
       int ha = -1, hb = -1;
       for (int i = 0; i < 4; ++i) {
-        if (m.tets[t][i] == b) ha = 4 * t + i;
-        if (m.tets[t][i] == a) hb = 4 * t + i;
+        if (m.tets[t][i] == b) ha = half_face(t, i);
+        if (m.tets[t][i] == a) hb = half_face(t, i);
       }
       // The neighbours across the merged faces now face each other through t.
       const int na = m.opposite[ha], nb = m.opposite[hb];
@@ -310,8 +308,8 @@ TetEdit collapse_edges(const TetMesh& m, const std::vector<Collapse>& collapses)
 
 std::vector<int> vertex_edges(const TetMesh& m, int v) {
   std::vector<int> out;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
-    for (int e : m.tet_edges[m.vert_tets[k]])
+  for (int t : vertex_tets(m, v))
+    for (int e : m.tet_edges[t])
       if (m.edges[e][0] == v || m.edges[e][1] == v) out.push_back(e);
   return sorted_unique(std::move(out));
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "core/util/error.h"
@@ -145,8 +146,8 @@ void build_edges(TetMesh& m) {
   std::vector<int> all_b;
   for (int a = 0; a < nv; ++a) {
     nbr.clear();
-    for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k)
-      for (int b : m.tets[m.vert_tets[k]])
+    for (int t : vertex_tets(m, a))
+      for (int b : m.tets[t])
         if (b > a) nbr.push_back(b);
     std::sort(nbr.begin(), nbr.end());
     nbr.erase(std::unique(nbr.begin(), nbr.end()), nbr.end());
@@ -186,7 +187,7 @@ void build_fans(TetMesh& m) {
     // Walk backwards (through the entry faces) to the boundary, or once around.
     int start = any_tet[e];
     for (int steps = 0;; ++steps) {
-      const int entry = 4 * start + fan_sides(m.tets[start], a, b)[1];
+      const int entry = half_face(start, fan_sides(m.tets[start], a, b)[1]);
       const int prev = m.opposite[entry];
       if (prev < 0) {
         m.edge_boundary[e] = 1;
@@ -202,7 +203,7 @@ void build_fans(TetMesh& m) {
       if (k == n)
         throw Error(edge_name(e) + " (" + vert_name(a) + " " + vert_name(b) +
                     "): its tetrahedra do not form one fan (non-manifold edge)");
-      const int exit = 4 * t + fan_sides(m.tets[t], a, b)[0];
+      const int exit = half_face(t, fan_sides(m.tets[t], a, b)[0]);
       m.fan_tets[m.fan_offset[e] + k] = t;
       m.fan_exit[m.fan_offset[e] + k] = exit;
       ++k;
@@ -260,8 +261,7 @@ TetMesh build_tet_mesh(std::vector<Vec3> points, std::vector<std::array<int, 4>>
 int find_edge(const TetMesh& m, int a, int b) {
   if (a > b) std::swap(a, b);
   if (a < 0 || b >= m.num_vertices()) return -1;
-  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, a)) {
     for (int i = 0; i < 6; ++i) {
       const int e = m.tet_edges[t][i];
       if (m.edges[e][0] == a && m.edges[e][1] == b) return e;
@@ -274,9 +274,9 @@ int find_face(const TetMesh& m, int a, int b, int c) {
   if (a < 0 || a >= m.num_vertices()) return -1;
   std::array<int, 3> want = {a, b, c};
   std::sort(want.begin(), want.end());
-  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k)
+  for (int t : vertex_tets(m, a))
     for (int i = 0; i < 4; ++i) {
-      const int h = 4 * m.vert_tets[k] + i;
+      const int h = half_face(t, i);
       auto f = m.half_face_vertices(h);
       std::sort(f.begin(), f.end());
       if (f == want) return m.opposite[h] >= 0 ? std::min(h, m.opposite[h]) : h;
@@ -311,9 +311,10 @@ void validate(const TetMesh& m) {
   for (int e = 0; e < m.num_edges(); ++e) {
     const int a = m.edges[e][0], b = m.edges[e][1];
     if (!(a < b)) fail(edge_name(e) + ": endpoints not increasing");
-    const int n = m.fan_size(e);
+    const EdgeFan fan = edge_fan(m, e);
+    const int n = fan.size();
     for (int k = 0; k < n; ++k) {
-      const int t = m.fan_tets[m.fan_offset[e] + k], x = m.fan_exit[m.fan_offset[e] + k];
+      const int t = fan.tets[k], x = fan.exits[k];
       const auto& tv = m.tets[t];
       if (std::count(tv.begin(), tv.end(), a) != 1 || std::count(tv.begin(), tv.end(), b) != 1)
         fail(edge_name(e) + ": fan " + tet_name(t) + " does not contain the edge");
@@ -322,17 +323,18 @@ void validate(const TetMesh& m) {
       const bool last = k + 1 == n;
       if (last && m.edge_boundary[e] != (next < 0))
         fail(edge_name(e) + ": boundary flag disagrees with its fan");
-      if (next >= 0 && next / 4 != m.fan_tets[m.fan_offset[e] + (last ? 0 : k + 1)])
+      if (next >= 0 && next / 4 != fan.tets[last ? 0 : k + 1])
         fail(edge_name(e) + ": fan is not connected after " + tet_name(t));
     }
   }
   if (static_cast<int>(m.vert_offset.size()) != m.num_vertices() + 1) fail("vertex star offsets size");
-  for (int v = 0; v < m.num_vertices(); ++v)
-    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-      const int t = m.vert_tets[k];
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    const std::span<const int> star = vertex_tets(m, v);
+    for (int t : star)
       if (std::count(m.tets[t].begin(), m.tets[t].end(), v) != 1) fail(vert_name(v) + ": star lists " + tet_name(t));
-      if (k > m.vert_offset[v] && !(m.vert_tets[k - 1] < t)) fail(vert_name(v) + ": star not in increasing order");
-    }
+    if (std::adjacent_find(star.begin(), star.end(), std::greater_equal<int>()) != star.end())
+      fail(vert_name(v) + ": star not in increasing order");
+  }
   if (static_cast<int>(m.tags.vertex.size()) != m.num_vertices() ||
       static_cast<int>(m.tags.edge.size()) != m.num_edges() ||
       static_cast<int>(m.tags.half_face.size()) != m.num_half_faces())

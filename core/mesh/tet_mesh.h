@@ -6,6 +6,8 @@
 // the derived invariants (tests call it after every construction).
 #pragma once
 #include <array>
+#include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -65,6 +67,27 @@ struct TetMesh {
   std::array<int, 3> half_face_vertices(int h) const;  // outward orientation
   Vec3 half_face_normal(int h) const;                   // outward, unit length
 };
+
+// Iteration over the connectivity: plain inline views of the arrays above, nothing stored.
+// Half-face i of tetrahedron t: the face opposite its local vertex i.
+inline constexpr int half_face(int t, int i) { return 4 * t + i; }
+
+// The star of vertex v: the tetrahedra containing it, in increasing order.
+inline std::span<const int> vertex_tets(const TetMesh& m, int v) {
+  return {m.vert_tets.data() + m.vert_offset[v], m.vert_tets.data() + m.vert_offset[v + 1]};
+}
+
+// The fan of edge e in the order of TetMesh::fan_tets: tets[k], and exits[k], the half-face of
+// tets[k] through which the fan passes to tets[(k + 1) % size()].
+struct EdgeFan {
+  std::span<const int> tets;
+  std::span<const int> exits;
+  int size() const { return static_cast<int>(tets.size()); }
+};
+inline EdgeFan edge_fan(const TetMesh& m, int e) {
+  const std::size_t off = m.fan_offset[e], n = m.fan_size(e);
+  return {{m.fan_tets.data() + off, n}, {m.fan_exit.data() + off, n}};
+}
 
 // Builds the connectivity of `points` and `tets`. Errors (hexable::Error naming the element):
 // vertex ids out of range, repeated vertices in a tetrahedron, duplicate tetrahedra,

@@ -45,15 +45,16 @@ EdgeState edge_state(const TetMesh& m, const OctField& f, int e) {
 // defects are left to steps (1)-(5); annealing near them is wasted, so they are neither hot nor
 // counted among the defects that keep the annealing going.
 bool fixed_cost(const TetMesh& m, const OctField& f, int e, int cost) {
-  const int off = m.fan_offset[e], n = m.fan_size(e);
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
   bool any = false;
-  for (int k = 0; k < n && !any; ++k) any = twistable_face(m, m.fan_exit[k + off]);
+  for (int k = 0; k < n && !any; ++k) any = twistable_face(m, fan.exits[k]);
   if (!any) return true;
   if (cost < 3) return false;
   for (const EdgeSector& s : edge_sectors(m, f, e)) {
     if (s.aligned && s.valence != 0) continue;
     bool inside = false;
-    for (int k = 0; k + 1 < s.count && !inside; ++k) inside = twistable_face(m, m.fan_exit[off + (s.first + k) % n]);
+    for (int k = 0; k + 1 < s.count && !inside; ++k) inside = twistable_face(m, fan.exits[(s.first + k) % n]);
     if (!inside) return true;
   }
   return false;
@@ -355,13 +356,14 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
       for (int x = 0; x < m.num_edges(); ++x) {
         if (m.edge_boundary[x] || p.edge[x].cost || (!m.tags.edge.empty() && m.tags.edge[x] >= 0)) continue;
         // A pair needs a dirty triangle, and every triangle at x is the exit face of a fan tet.
+        const EdgeFan fan = edge_fan(m, x);
         bool any = false;
-        for (int k = m.fan_offset[x]; k < m.fan_offset[x + 1] && !any; ++k) any = dirty(half_face_edges(m, m.fan_exit[k]));
+        for (int k = 0; k < fan.size() && !any; ++k) any = dirty(half_face_edges(m, fan.exits[k]));
         if (!any) continue;
         const int a = m.edges[x][0], b = m.edges[x][1];
         ring.clear();
-        for (int k = m.fan_offset[x]; k < m.fan_offset[x + 1]; ++k)
-          for (int v : m.half_face_vertices(m.fan_exit[k]))
+        for (int h : fan.exits)
+          for (int v : m.half_face_vertices(h))
             if (v != a && v != b) ring.push_back(v);
         front.clear(), back.clear();
         for (int v : ring) front.push_back(oriented_half_face(m, a, b, v)), back.push_back(oriented_half_face(m, b, a, v));

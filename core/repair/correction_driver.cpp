@@ -27,15 +27,16 @@ struct Run {
   CorrectionReport& r;
   const CorrectionOptions& o;
   void say(const std::string& s) const {
-    if (o.progress) o.progress(s);
+    if (options.progress) options.progress(s);
   }
   void failed(RepairAttempt op, const std::string& why) {
-    ++r.failures[op];
-    if (r.first_reasons.size() < 8) r.first_reasons.push_back(std::string(repair_attempt_name(op)) + ": " + why);
+    ++report.failures[op];
+    if (report.first_reasons.size() < 8)
+      report.first_reasons.push_back(std::string(repair_attempt_name(op)) + ": " + why);
   }
   void record(RepairStep step, int repaired, int left, const Meshability& now) {
     const bool in_rounds = step != RepairStep::tighten && step != RepairStep::tighten_again && step != RepairStep::smoothing;
-    r.steps.push_back({in_rounds ? r.rounds : 0, step, repaired, left, now.counts});
+    report.steps.push_back({in_rounds ? report.rounds : 0, step, repaired, left, now.counts});
   }
 };
 
@@ -117,10 +118,11 @@ int split_single_tet_wedges(TetMesh& m, OctField& f, const SignatureTable& table
   std::vector<int> to_split;
   for (int e = 0; e < m.num_edges(); ++e) {
     if (now.edge[e] != EdgeDefect::polar_wedge) continue;
-    const int off = m.fan_offset[e], n = m.fan_size(e);
+    const EdgeFan fan = edge_fan(m, e);
+    const int n = fan.size();
     for (const EdgeSector& s : edge_sectors(m, f, e)) {
       if (!s.aligned || s.valence != 0 || s.count != 1) continue;
-      const int t = m.fan_tets[off + s.first % n];
+      const int t = fan.tets[s.first % n];
       std::vector<int> cd;
       for (int x : m.tets[t])
         if (x != m.edges[e][0] && x != m.edges[e][1]) cd.push_back(x);

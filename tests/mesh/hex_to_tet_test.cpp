@@ -77,7 +77,7 @@ TEST(HexToTet, Frames_align_hex_edges_and_quad_normals) {
   const HexSplit s = split_hexes(h.points, h.hexes);
   for (int t = 0; t < s.mesh.num_tets(); ++t) {
     const Vec3 e = unit(sub(s.mesh.points[s.mesh.tets[t][1]], s.mesh.points[s.mesh.tets[t][0]]));
-    const Vec3 n = rotate_inverse(s.frames[t], s.mesh.half_face_normal(4 * t + 3));
+    const Vec3 n = rotate_inverse(s.frames[t], s.mesh.half_face_normal(half_face(t, 3)));
     EXPECT_NEAR(std::abs(dot(n, dir_vector(kHexFaceNormal[(t % 24) / 4]))), 1, 1e-9) << tet_name(t);
     const Vec3 pe = rotate_inverse(s.frames[t], e);
     EXPECT_NEAR(std::abs(pe[dir_axis(closest_dir(pe))]), 1, 1e-9) << tet_name(t);

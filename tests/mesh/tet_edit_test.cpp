@@ -105,7 +105,7 @@ TEST(TetEdit, InteriorCollapseRebuildsAValidMeshAndLeavesTheVertexUnused) {
   ASSERT_TRUE(o.repaired) << o.reason;
   validate_mesh_and_field(m, f);
   EXPECT_EQ(m.num_tets(), s.mesh.num_tets() - fan);
-  EXPECT_EQ(m.vert_offset[a + 1] - m.vert_offset[a], 0);
+  EXPECT_TRUE(vertex_tets(m, a).empty());
   const int before = m.num_vertices();
   const std::vector<int> map = compact_unused_vertices(m);
   EXPECT_EQ(map[a], -1);

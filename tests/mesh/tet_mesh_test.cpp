@@ -93,10 +93,11 @@ TEST(TetMesh, FansAreCounterClockwiseAndClosedInside) {
     // to the next, one full turn in total.
     const Vec3 a = m.points[m.edges[e][0]], b = m.points[m.edges[e][1]];
     const Vec3 d = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const int n = m.fan_size(e);
+    const EdgeFan fan = edge_fan(m, e);
+    const int n = fan.size();
     double total = 0;
     for (int k = 0; k < n; ++k) {
-      const int t0 = m.fan_tets[m.fan_offset[e] + k], t1 = m.fan_tets[m.fan_offset[e] + (k + 1) % n];
+      const int t0 = fan.tets[k], t1 = fan.tets[(k + 1) % n];
       Vec3 c0 = {0, 0, 0}, c1 = {0, 0, 0};
       for (int v : m.tets[t0])
         for (int i = 0; i < 3; ++i) c0[i] += (m.points[v][i] - a[i]) / 4;

@@ -97,7 +97,7 @@ TEST(MeshRepairs, SingleTetrahedronWedgeIsSplitAndOpened) {
       if (m.edge_boundary[e] || dihedral(m, t, x, y) > M_PI / 4) continue;
       std::vector<int> faces;
       for (int i = 0; i < 4; ++i)
-        if (m.tets[t][i] != x && m.tets[t][i] != y) faces.push_back(4 * t + i);
+        if (m.tets[t][i] != x && m.tets[t][i] != y) faces.push_back(half_face(t, i));
       if (m.opposite[faces[0]] < 0 || m.opposite[faces[1]] < 0) continue;
       for (int h : faces) m.tags.half_face[h] = m.tags.half_face[m.opposite[h]] = 7;
       if (edge_defect(m, f, e, edge_type(m, f, e)) == EdgeDefect::polar_wedge) {

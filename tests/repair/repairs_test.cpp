@@ -160,8 +160,8 @@ TEST(FrameSmoothing, KeepsMatchingsAndAlignsBoundaryFrames) {
   EXPECT_EQ(f.matching, matching);
   for (int t = 0; t < s.mesh.num_tets(); ++t)
     for (int l = 0; l < 4; ++l) {
-      if (s.mesh.opposite[4 * t + l] >= 0) continue;
-      const Vec3 n = s.mesh.half_face_normal(4 * t + l);
+      if (s.mesh.opposite[half_face(t, l)] >= 0) continue;
+      const Vec3 n = s.mesh.half_face_normal(half_face(t, l));
       const Vec3 a = rotate(f.frames[t], dir_vector(closest_dir(rotate_inverse(f.frames[t], n))));
       EXPECT_NEAR(a[0] * n[0] + a[1] * n[1] + a[2] * n[2], 1.0, 1e-3) << tet_name(t);
     }

@@ -60,8 +60,7 @@ std::vector<int> singular_edges(const TetMesh& m, const std::vector<EdgeType>& t
       if (t.index4 != 0) out.push_back(e);
     } else {
       double angle = 0;
-      for (int k = m.fan_offset[e]; k < m.fan_offset[e + 1]; ++k)
-        angle += dihedral(m, m.fan_tets[k], m.edges[e][0], m.edges[e][1]);
+      for (int x : edge_fan(m, e).tets) angle += dihedral(m, x, m.edges[e][0], m.edges[e][1]);
       const int geometric = std::max(1, static_cast<int>(std::lround(angle / (std::numbers::pi / 2))));
       if (t.valence != geometric) out.push_back(e);
     }
@@ -112,8 +111,7 @@ AlignmentStats curve_alignment(const TetMesh& m, const std::vector<Quat>& frames
   for (int e = 0; e < m.num_edges(); ++e) {
     if (m.tags.edge[e] < 0 || !c.crease[e]) continue;
     const Vec3 d = sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]);
-    for (int k = m.fan_offset[e]; k < m.fan_offset[e + 1]; ++k) {
-      const int t = m.fan_tets[k];
+    for (int t : edge_fan(m, e).tets) {
       for (int h : feature_half_faces(m, t)) {
         const auto fv = m.half_face_vertices(h);
         if (std::count(fv.begin(), fv.end(), m.edges[e][0]) && std::count(fv.begin(), fv.end(), m.edges[e][1])) {

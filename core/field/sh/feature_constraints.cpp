@@ -22,7 +22,7 @@ bool is_feature_half_face(const TetMesh& m, int h) { return m.opposite[h] < 0 ||
 std::vector<int> feature_half_faces(const TetMesh& m, int t) {
   std::vector<int> out;
   for (int i = 0; i < 4; ++i)
-    if (is_feature_half_face(m, 4 * t + i)) out.push_back(4 * t + i);
+    if (is_feature_half_face(m, half_face(t, i))) out.push_back(half_face(t, i));
   return out;
 }
 

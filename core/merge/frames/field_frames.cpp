@@ -20,17 +20,18 @@ struct EdgeAxis {
 // The axis of admissible edge e in the chart of every fan tetrahedron, in fan order: from the
 // tetrahedron EdgeType names, forward around an interior fan, backward along a boundary one.
 std::vector<Dir> fan_axes(const TetMesh& m, const OctField& f, int e, const EdgeType& type) {
-  const int off = m.fan_offset[e], n = m.fan_size(e);
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
   std::vector<Dir> d(n);
   int start = 0;
-  while (m.fan_tets[off + start] != type.axis_tet) ++start;
+  while (fan.tets[start] != type.axis_tet) ++start;
   d[start] = type.axis;
   if (type.boundary) {
-    for (int k = start - 1; k >= 0; --k) d[k] = f.matching[m.fan_exit[off + k]].inverse().apply(d[k + 1]);
+    for (int k = start - 1; k >= 0; --k) d[k] = f.matching[fan.exits[k]].inverse().apply(d[k + 1]);
   } else {
     for (int s = 0; s + 1 < n; ++s) {
       const int k = (start + s) % n;
-      d[(k + 1) % n] = f.matching[m.fan_exit[off + k]].apply(d[k]);
+      d[(k + 1) % n] = f.matching[fan.exits[k]].apply(d[k]);
     }
   }
   return d;
@@ -62,9 +63,9 @@ MatchedFrames frames_for_matchings(const TetMesh& m, OctField& f) {
   std::vector<int> normal(n, kNone);  // Dir of the boundary normal's frame axis
   for (int t = 0; t < n; ++t)
     for (int i = 0; i < 4 && p.tet_boundary[t] < 0; ++i)
-      if (m.opposite[4 * t + i] < 0) {
-        p.tet_boundary[t] = 4 * t + i;
-        normal[t] = static_cast<int>(closest_dir(rotate_inverse(f.frames[t], m.half_face_normal(4 * t + i))));
+      if (m.opposite[half_face(t, i)] < 0) {
+        p.tet_boundary[t] = half_face(t, i);
+        normal[t] = static_cast<int>(closest_dir(rotate_inverse(f.frames[t], m.half_face_normal(half_face(t, i)))));
       }
   // Edge axes per tetrahedron; the first fan tetrahedron of an interior edge claims it first.
   std::vector<EdgeAxis> chosen(n);
@@ -79,10 +80,10 @@ MatchedFrames frames_for_matchings(const TetMesh& m, OctField& f) {
   for (int pass = 0; pass < 2; ++pass)
     for (int e = 0; e < m.num_edges(); ++e) {
       if (axes[e].empty()) continue;
-      const int off = m.fan_offset[e];
-      if (pass == 0 && !types[e].boundary) offer(m.fan_tets[off], e, axes[e][0]);
+      const EdgeFan fan = edge_fan(m, e);
+      if (pass == 0 && !types[e].boundary) offer(fan.tets[0], e, axes[e][0]);
       if (pass == 1)
-        for (int k = 0; k < m.fan_size(e); ++k) offer(m.fan_tets[off + k], e, axes[e][k]);
+        for (int k = 0; k < m.fan_size(e); ++k) offer(fan.tets[k], e, axes[e][k]);
     }
   std::vector<Oct> gauge(n);
   for (int t = 0; t < n; ++t) {
@@ -104,7 +105,7 @@ MatchedFrames frames_for_matchings(const TetMesh& m, OctField& f) {
   }
   for (int e = 0; e < m.num_edges(); ++e) {
     if (axes[e].empty() || types[e].boundary) continue;
-    const Dir first = gauge[m.fan_tets[m.fan_offset[e]]].apply(axes[e][0]);
+    const Dir first = gauge[edge_fan(m, e).tets[0]].apply(axes[e][0]);
     p.index4[e] = first == Dir::NegX ? -types[e].index4 : types[e].index4;
   }
   const OctField gauged = change_gauge(m, f, gauge);

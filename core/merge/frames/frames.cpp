@@ -77,10 +77,10 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
       const int t = q.front();
       q.pop_front();
       for (int i = 0; i < 4; ++i) {
-        const int o = m.opposite[4 * t + i];
+        const int o = m.opposite[half_face(t, i)];
         if (o < 0 || seen[o / 4]) continue;
         seen[o / 4] = 1;
-        set(4 * t + i, 1);
+        set(half_face(t, i), 1);
         q.push_back(o / 4);
       }
     }
@@ -111,22 +111,23 @@ std::vector<Quat> signed_lifts(const MergeProblem& p, const std::vector<Oct>& ma
       const int e = work.front();
       work.pop_front();
       if (m.edge_boundary[e]) continue;  // open fans: no holonomy to sign
-      const int off = m.fan_offset[e], n = m.fan_size(e);
+      const EdgeFan fan = edge_fan(m, e);
+      const int n = fan.size();
       int open = -1, count = 0;
       for (int k = 0; k < n; ++k)
-        if (sign[m.fan_exit[off + k]] == 0) {
+        if (sign[fan.exits[k]] == 0) {
           open = k;
           ++count;
         }
       if (count != 1) continue;
       Quat prod{1, 0, 0, 0};
       for (int k = 0; k < n; ++k) {
-        const int h = m.fan_exit[off + k];
+        const int h = fan.exits[k];
         prod = quat_mul(lift(h, k == open ? 1 : sign[h]), prod);
       }
       const double ang = M_PI / 4 * p.index4[e];
       const Quat target{std::cos(ang), std::sin(ang), 0, 0};
-      const int h = m.fan_exit[off + open];
+      const int h = fan.exits[open];
       set(h, quat_dot(prod, target) >= 0 ? 1 : -1);
       push_face_edges(h);
     }
@@ -156,7 +157,7 @@ std::vector<Quat> smooth_frames(const MergeProblem& p, const std::vector<Oct>& m
       const int t = bfs.front();
       bfs.pop_front();
       for (int i = 0; i < 4; ++i) {
-        const int h = 4 * t + i, o = m.opposite[h];
+        const int h = half_face(t, i), o = m.opposite[h];
         if (o < 0 || seen[o / 4]) continue;
         seen[o / 4] = 1;
         q[o / 4] =

@@ -25,7 +25,7 @@ OctField carry_field(const TetMesh& m0, const OctField& f0, const TetMesh& m, co
     const int a = parent[h / 4], b = parent[o / 4];
     if (a == b) continue;
     for (int i = 0; i < 4; ++i)
-      if (m0.opposite[4 * a + i] >= 0 && m0.opposite[4 * a + i] / 4 == b) f.matching[h] = f0.matching[4 * a + i];
+      if (m0.opposite[half_face(a, i)] >= 0 && m0.opposite[half_face(a, i)] / 4 == b) f.matching[h] = f0.matching[half_face(a, i)];
   }
   return f;
 }
@@ -62,15 +62,16 @@ FieldMergeInput merge_problem_from_field(const TetMesh& m0, const OctField& f0, 
     if (t.kind != EdgeKind::admissible || (t.index4 != p.index4[e] && t.index4 != -p.index4[e]))
       throw Error(where + ": " + edge_name(e) + " of the split mesh has index " + quarter_string(t.index4) + ", not " +
                   quarter_string(p.index4[e]));
-    const int off = m.fan_offset[e], n = m.fan_size(e);
+    const EdgeFan fan = edge_fan(m, e);
+    const int n = fan.size();
     int k0 = 0;
-    while (m.fan_tets[off + k0] != t.axis_tet) ++k0;
+    while (fan.tets[k0] != t.axis_tet) ++k0;
     std::vector<Dir> d(n);
     d[k0] = t.index4 == p.index4[e] ? t.axis : make_dir(dir_axis(t.axis), -dir_sign(t.axis));
-    for (int k = k0; k + 1 < n; ++k) d[k + 1] = f.matching[m.fan_exit[off + k]].apply(d[k]);
-    for (int k = k0; k > 0; --k) d[k - 1] = f.matching[m.fan_exit[off + k - 1]].inverse().apply(d[k]);
+    for (int k = k0; k + 1 < n; ++k) d[k + 1] = f.matching[fan.exits[k]].apply(d[k]);
+    for (int k = k0; k > 0; --k) d[k - 1] = f.matching[fan.exits[k - 1]].inverse().apply(d[k]);
     for (int k = 0; k < n; ++k)
-      if (p.tet_edge[m.fan_tets[off + k]] == e) edge_dir[m.fan_tets[off + k]] = d[k];
+      if (p.tet_edge[fan.tets[k]] == e) edge_dir[fan.tets[k]] = d[k];
   }
   // Gauge of 5.1.2: the edge axis to +u, the boundary normal's nearest axis to +v.
   std::vector<Oct> gauge(m.num_tets());

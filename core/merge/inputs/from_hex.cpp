@@ -49,15 +49,14 @@ void add_node_constraints(MergeProblem& p, int v, const std::vector<Oct>& soluti
   std::vector<Elem> elems;
   std::vector<int> seen;
   int normal_tet = -1;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     if (normal_tet < 0 && p.tet_boundary[t] >= 0 && m.tets[t][p.tet_boundary[t] % 4] != v) normal_tet = t;
     for (int j = 0; j < 6; ++j) {
       const int e = m.tet_edges[t][j];
       if (p.index4[e] == 0 || (m.edges[e][0] != v && m.edges[e][1] != v)) continue;
       if (std::find(seen.begin(), seen.end(), e) != seen.end()) continue;
       seen.push_back(e);
-      const int first = m.fan_tets[m.fan_offset[e]];
+      const int first = edge_fan(m, e).tets[0];
       const Dir out = m.edges[e][0] == v ? kEdgeAxis : neg(kEdgeAxis);
       elems.push_back({{first, {}, out, out}, m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0],
                        static_cast<bool>(m.edge_boundary[e])});
@@ -106,8 +105,7 @@ void add_node_constraints(MergeProblem& p, int v, const std::vector<Oct>& soluti
   // The rest in one chart: a tree of the star rooted at the first element.
   const int root = on_boundary && normal_tet >= 0 ? normal_tet : elems[0].el.tet;
   std::vector<int> group(m.num_tets(), -1);
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     group[t] = p.tet_edge[t] >= 0 ? p.tet_edge[t] : p.tet_boundary[t] >= 0 ? m.num_edges() + t : -1;
   }
   const StarTree tree = star_tree(m, v, root, group);

@@ -24,8 +24,8 @@ std::pair<std::vector<int>, std::vector<int>> conflict(const TetMesh& m, const s
     if (idx[e] != 0) edges.push_back({m.edges[e][0], m.edges[e][1]});
   }
   for (int i = 0; i < 4; ++i)
-    if (m.opposite[4 * t + i] < 0) {
-      const auto f = m.half_face_vertices(4 * t + i);
+    if (m.opposite[half_face(t, i)] < 0) {
+      const auto f = m.half_face_vertices(half_face(t, i));
       faces.push_back({f[0], f[1], f[2]});
     }
   if (edges.size() >= 2) return {edges[0], edges[1]};
@@ -226,7 +226,7 @@ class Rerouter {
         return x;
       }
       for (int i = 0; i < 4; ++i) {
-        const int h = 4 * x + i, o = m.opposite[h];
+        const int h = half_face(x, i), o = m.opposite[h];
         if (o < 0 || via.count(o / 4) || parent_[o / 4] != t) continue;
         via[o / 4] = h;
         queue.push_back(o / 4);
@@ -237,8 +237,8 @@ class Rerouter {
   // The half-face of piece x into a piece of input tetrahedron t, or -1.
   int crossing(int x, int t) const {
     for (int i = 0; i < 4; ++i) {
-      const int o = now_.mesh.opposite[4 * x + i];
-      if (o >= 0 && parent_[o / 4] == t) return 4 * x + i;
+      const int o = now_.mesh.opposite[half_face(x, i)];
+      if (o >= 0 && parent_[o / 4] == t) return half_face(x, i);
     }
     return -1;
   }

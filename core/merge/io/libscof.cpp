@@ -61,7 +61,7 @@ struct Writer {
         // My half-face of this face in t is the outward one, the OVM half-face x the inward:
         // both belong to t.
         for (int k = 0; k < 4; ++k)
-          if (sorted_face(m.half_face_vertices(4 * t + k)) == sorted_face(v)) hf[4 * t + k] = x;
+          if (sorted_face(m.half_face_vertices(half_face(t, k))) == sorted_face(v)) hf[half_face(t, k)] = x;
       }
       ovm.polyhedra.add(cell, 0);
     }
@@ -201,7 +201,7 @@ struct PathReader {
     if (v.size() != 3) return -1;
     const auto f = sorted_face({v[0], v[1], v[2]});
     for (int k = 0; k < 4; ++k)
-      if (sorted_face(m.half_face_vertices(4 * t + k)) == f) return 4 * t + k;
+      if (sorted_face(m.half_face_vertices(half_face(t, k))) == f) return half_face(t, k);
     return -1;
   }
   PathReading read(const std::vector<long>& xs, int start, bool entering) const {

@@ -20,8 +20,8 @@ std::vector<BoundaryCycle> boundary_vertex_cycles(const MergeProblem& p) {
     edges.clear();
     singular.clear();
     bool singular_boundary = false;
-    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
-      for (int e : m.tet_edges[m.vert_tets[k]])
+    for (int t : vertex_tets(m, v))
+      for (int e : m.tet_edges[t])
         if (m.edges[e][0] == v || m.edges[e][1] == v) {
           if (m.edge_boundary[e]) {
             edges.push_back(e);
@@ -46,27 +46,28 @@ std::vector<BoundaryCycle> boundary_vertex_cycles(const MergeProblem& p) {
     // its boundary face at v.
     BoundaryCycle c{v, edges[0], {}, allowed};
     std::vector<char> used(edges.size(), 0);
-    const int start = m.fan_tets[m.fan_offset[edges[0]]];
+    const int start = edge_fan(m, edges[0]).tets[0];
     int at = start;
     bool closed = false;
     for (std::size_t n = 0; n < edges.size(); ++n) {
       int next = -1;
       bool forward = true;
       for (std::size_t i = 0; i < edges.size() && next < 0; ++i) {
-        const int e = edges[i], off = m.fan_offset[e], sz = m.fan_size(e);
+        const EdgeFan fan = edge_fan(m, edges[i]);
         if (used[i] || (n == 0 && i != 0)) continue;
-        if (m.fan_tets[off] == at) next = static_cast<int>(i);
-        else if (m.fan_tets[off + sz - 1] == at) next = static_cast<int>(i), forward = false;
+        if (fan.tets.front() == at) next = static_cast<int>(i);
+        else if (fan.tets.back() == at) next = static_cast<int>(i), forward = false;
       }
       if (next < 0) break;
       used[next] = 1;
-      const int e = edges[next], off = m.fan_offset[e], sz = m.fan_size(e);
+      const EdgeFan fan = edge_fan(m, edges[next]);
+      const int sz = fan.size();
       if (forward) {
-        for (int k = 0; k < sz - 1; ++k) c.steps.push_back(m.fan_exit[off + k]);
-        at = m.fan_tets[off + sz - 1];
+        for (int k = 0; k < sz - 1; ++k) c.steps.push_back(fan.exits[k]);
+        at = fan.tets.back();
       } else {
-        for (int k = sz - 2; k >= 0; --k) c.steps.push_back(m.opposite[m.fan_exit[off + k]]);
-        at = m.fan_tets[off];
+        for (int k = sz - 2; k >= 0; --k) c.steps.push_back(m.opposite[fan.exits[k]]);
+        at = fan.tets.front();
       }
       if (at == start) {
         closed = n + 1 == edges.size();

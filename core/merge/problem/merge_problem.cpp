@@ -49,10 +49,10 @@ void assign_alignment(MergeProblem& p) {
       p.tet_edge[t] = e;
     }
     for (int i = 0; i < 4; ++i) {
-      if (m.opposite[4 * t + i] >= 0) continue;
+      if (m.opposite[half_face(t, i)] >= 0) continue;
       if (p.tet_boundary[t] >= 0)
         throw Error(tet_name(t) + ": has two boundary faces; split the mesh first (thesis 5.1)");
-      p.tet_boundary[t] = 4 * t + i;
+      p.tet_boundary[t] = half_face(t, i);
     }
     const int e = p.tet_edge[t], h = p.tet_boundary[t];
     if (e >= 0 && h >= 0) {
@@ -141,9 +141,10 @@ std::vector<Violation> check_matchings(const MergeProblem& p, const std::vector<
                      "matching " + matching[h].name() + " does not fix the axis of " + edge_name(p.tet_edge[h / 4]) + " (C2)"});
   }
   for (int e = 0; e < m.num_edges(); ++e) {
-    const int off = m.fan_offset[e], n = m.fan_size(e);
+    const EdgeFan fan = edge_fan(m, e);
+    const int n = fan.size();
     Oct r;
-    for (int k = 0; k < (m.edge_boundary[e] ? n - 1 : n); ++k) r = matching[m.fan_exit[off + k]] * r;
+    for (int k = 0; k < (m.edge_boundary[e] ? n - 1 : n); ++k) r = matching[fan.exits[k]] * r;
     if (!(edge_allowed(p, e) & oct_bit(r)))
       out.push_back({ViolationKind::edge_holonomy, e,
                      "fan product " + r.name() + " for index " + std::to_string(p.index4[e]) + "/4 (eq. 5.6)"});

@@ -27,7 +27,8 @@ std::vector<int> StarTree::path_to_root(int tet) const {
 }
 
 std::vector<int> singular_star_faces(const TetMesh& m, const std::vector<int>& index4, int v) {
-  const auto first = m.vert_tets.begin() + m.vert_offset[v], last = m.vert_tets.begin() + m.vert_offset[v + 1];
+  const std::span<const int> star = vertex_tets(m, v);
+  const auto first = star.begin(), last = star.end();
   // Position in the star (vert_tets lists it in increasing order, tet_mesh.h).
   auto index = [&](int t) { return static_cast<std::size_t>(std::lower_bound(first, last, t) - first); };
   std::vector<char> reached(static_cast<std::size_t>(last - first), 0), done(reached.size(), 0);
@@ -45,11 +46,11 @@ std::vector<int> singular_star_faces(const TetMesh& m, const std::vector<int>& i
     const int t = queue[q];
     done[index(t)] = 1;
     for (int i = 0; i < 4; ++i) {
-      const int o = m.opposite[4 * t + i];
+      const int o = m.opposite[half_face(t, i)];
       if (m.tets[t][i] == v || o < 0) continue;  // the face opposite v does not contain it
       const std::size_t u = index(o / 4);
       if (done[u]) continue;
-      faces.push_back(4 * t + i);
+      faces.push_back(half_face(t, i));
       if (!reached[u]) {
         reached[u] = 1;
         queue.push_back(o / 4);
@@ -61,7 +62,8 @@ std::vector<int> singular_star_faces(const TetMesh& m, const std::vector<int>& i
 
 StarTree star_tree(const TetMesh& m, int v, int root, const std::vector<int>& group) {
   // 0-1 breadth-first search: entering a tetrahedron of another aligned group costs 1.
-  std::vector<int> star(m.vert_tets.begin() + m.vert_offset[v], m.vert_tets.begin() + m.vert_offset[v + 1]);
+  const std::span<const int> in_star = vertex_tets(m, v);
+  std::vector<int> star(in_star.begin(), in_star.end());
   std::sort(star.begin(), star.end());
   const int n = static_cast<int>(star.size());
   auto index = [&](int t) { return static_cast<int>(std::lower_bound(star.begin(), star.end(), t) - star.begin()); };
@@ -83,7 +85,7 @@ StarTree star_tree(const TetMesh& m, int v, int root, const std::vector<int>& gr
     s.parent_tet.push_back(par_tet[ti]);
     for (int k = 0; k < 4; ++k) {
       if (m.tets[t][k] == v) continue;  // the face opposite v does not contain it
-      const int o = m.opposite[4 * t + k];
+      const int o = m.opposite[half_face(t, k)];
       if (o < 0) continue;
       const int u = o / 4, ui = index(u);
       const int w = (grp(u) != -1 && grp(u) != grp(t)) ? 1 : 0;
@@ -100,10 +102,9 @@ StarTree star_tree(const TetMesh& m, int v, int root, const std::vector<int>& gr
 
 std::vector<RingTriangle> boundary_ring(const TetMesh& m, int c) {
   std::vector<RingTriangle> all;
-  for (int k = m.vert_offset[c]; k < m.vert_offset[c + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, c)) {
     for (int i = 0; i < 4; ++i) {
-      const int h = 4 * t + i;
+      const int h = half_face(t, i);
       if (m.opposite[h] >= 0 || m.tets[t][i] == c) continue;
       const auto f = m.half_face_vertices(h);
       const int at = static_cast<int>(std::find(f.begin(), f.end(), c) - f.begin());
@@ -137,11 +138,12 @@ SectorWalk sector_walk(const TetMesh& m, int c, int x0, int x1) {
       return w;
     }
     const int e = find_edge(m, c, cur.q);
-    const int off = m.fan_offset[e], n = m.fan_size(e);
-    if (m.fan_tets[off] == cur.half_face / 4) {
-      for (int k = 0; k + 1 < n; ++k) w.path.push_back(m.fan_exit[off + k]);
+    const EdgeFan fan = edge_fan(m, e);
+    const int n = fan.size();
+    if (fan.tets[0] == cur.half_face / 4) {
+      for (int k = 0; k + 1 < n; ++k) w.path.push_back(fan.exits[k]);
     } else {
-      for (int k = n - 2; k >= 0; --k) w.path.push_back(m.opposite[m.fan_exit[off + k]]);
+      for (int k = n - 2; k >= 0; --k) w.path.push_back(m.opposite[fan.exits[k]]);
     }
     i = (i + 1) % ring.size();
   }

@@ -30,7 +30,7 @@ MergeProblem renumber(const MergeProblem& p, std::uint64_t seed, Renumbering* ou
     for (int k = 0; k < 4; ++k) {
       tets[map.tet[t]][k] = m.tets[t][r[k]];
       // Half-face i is opposite local vertex i: it follows its vertex.
-      map.half_face[4 * t + r[k]] = 4 * map.tet[t] + k;
+      map.half_face[half_face(t, r[k])] = half_face(map.tet[t], k);
     }
   }
   MergeProblem q;

@@ -27,13 +27,13 @@ struct StarEdge {
 std::vector<StarEdge> star_edges(const MergeProblem& p, int v) {
   const TetMesh& m = p.mesh;
   std::vector<StarEdge> out;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    for (int e : m.tet_edges[m.vert_tets[k]]) {
+  for (int t : vertex_tets(m, v)) {
+    for (int e : m.tet_edges[t]) {
       if (p.index4[e] == 0 || (m.edges[e][0] != v && m.edges[e][1] != v)) continue;
       if (std::any_of(out.begin(), out.end(), [&](const StarEdge& s) { return s.e == e; })) continue;
       const int far = m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0];
       out.push_back({e, far, static_cast<bool>(m.edge_boundary[e]), p.index4[e], unit(sub(m.points[far], m.points[v])),
-                     m.edges[e][0] == v ? kEdgeAxis : neg(kEdgeAxis), m.fan_tets[m.fan_offset[e]]});
+                     m.edges[e][0] == v ? kEdgeAxis : neg(kEdgeAxis), edge_fan(m, e).tets[0]});
     }
   }
   std::sort(out.begin(), out.end(), [](const StarEdge& a, const StarEdge& b) { return a.far < b.far; });
@@ -155,8 +155,7 @@ NodeConstraint corner(const MergeProblem& p, int v, const StarEdge* sx[3], const
   };
   int common = -1;
   double best = 0;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     const double s = inside(t);
     if (s >= 0 && (common < 0 || s > best)) common = t, best = s;
   }
@@ -169,7 +168,7 @@ NodeConstraint corner(const MergeProblem& p, int v, const StarEdge* sx[3], const
     const int t = q.front();
     q.pop_front();
     for (int k = 0; k < 4; ++k) {
-      const int o = m.opposite[4 * t + k];
+      const int o = m.opposite[half_face(t, k)];
       if (m.tets[t][k] == v || o < 0 || parent.count(o / 4) || inside(o / 4) < 0) continue;
       parent[o / 4] = {o, t};
       q.push_back(o / 4);
@@ -178,14 +177,13 @@ NodeConstraint corner(const MergeProblem& p, int v, const StarEdge* sx[3], const
   std::vector<AxisElement> els;
   const Dir target[3] = {Dir::PosX, Dir::PosY, Dir::PosZ};
   for (int i = 0; i < 3; ++i) {
-    const int off = m.fan_offset[sx[i]->e];
     std::vector<int> best_path;
     int from = -1;
-    for (int k = off; k < m.fan_offset[sx[i]->e + 1]; ++k) {
-      if (!parent.count(m.fan_tets[k])) continue;
+    for (int ft : edge_fan(m, sx[i]->e).tets) {
+      if (!parent.count(ft)) continue;
       std::vector<int> path;
-      for (int t = m.fan_tets[k]; t != common; t = parent[t].second) path.push_back(parent[t].first);
-      if (from < 0 || path.size() < best_path.size()) from = m.fan_tets[k], best_path = path;
+      for (int t = ft; t != common; t = parent[t].second) path.push_back(parent[t].first);
+      if (from < 0 || path.size() < best_path.size()) from = ft, best_path = path;
     }
     if (from < 0)
       throw Error(name + ": the tetrahedra inside it do not reach " + edge_name(sx[i]->e) +

@@ -21,10 +21,9 @@ FeatureSector walk_sector(const TetMesh& m, const OctField& f, int v, int h0) {
 
 std::vector<FeatureSector> feature_sectors(const TetMesh& m, const OctField& f, int v) {
   std::vector<FeatureSector> out;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     for (int i = 0; i < 4; ++i) {
-      const int h = 4 * t + i;
+      const int h = half_face(t, i);
       if (m.tets[t][i] == v || !surface_face(m, h)) continue;
       if (curve_edge(m, v, face_from_vertex(m, h, v)[1])) out.push_back(walk_sector(m, f, v, h));
     }

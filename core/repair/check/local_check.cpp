@@ -13,7 +13,8 @@ struct LocalClass {
 
 // Vertex v checked on its star alone (a ball or half ball, so always a valid tet mesh).
 LocalClass star_class(const TetMesh& m, const OctField& f, int v, const SignatureTable& table) {
-  std::vector<int> tets(m.vert_tets.begin() + m.vert_offset[v], m.vert_tets.begin() + m.vert_offset[v + 1]);
+  const std::span<const int> star = vertex_tets(m, v);
+  std::vector<int> tets(star.begin(), star.end());
   std::sort(tets.begin(), tets.end());
   // Vertices and tetrahedra keep their relative order, so that edge orientations (smaller id
   // first), fan starts and every tie broken by id are the same as in the whole mesh.
@@ -33,7 +34,7 @@ LocalClass star_class(const TetMesh& m, const OctField& f, int v, const Signatur
   OctField sf;
   sf.frames.resize(tets.size());
   sf.matching.assign(sub.num_half_faces(), Oct::identity());
-  for (std::size_t k = 0; k < tets.size(); ++k) {
+  for (int k = 0; k < sub.num_tets(); ++k) {
     sf.frames[k] = f.frames[tets[k]];
     for (int i = 0; i < 4; ++i)
       if (sub.opposite[4 * k + i] >= 0) sf.matching[4 * k + i] = f.matching[4 * tets[k] + i];

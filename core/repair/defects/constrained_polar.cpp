@@ -16,14 +16,14 @@ namespace {
 // Root chart -> chart of each star tetrahedron, through faces containing v.
 std::map<int, Oct> star_transport(const TetMesh& m, const OctField& f, int v) {
   std::map<int, Oct> r;
-  std::vector<int> queue = {m.vert_tets[m.vert_offset[v]]};
+  std::vector<int> queue = {vertex_tets(m, v)[0]};
   r[queue[0]] = Oct::identity();
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const int t = queue[q];
     for (int i = 0; i < 4; ++i) {
-      const int o = m.opposite[4 * t + i];
+      const int o = m.opposite[half_face(t, i)];
       if (m.tets[t][i] == v || o < 0 || r.count(o / 4)) continue;
-      r[o / 4] = f.matching[4 * t + i] * r.at(t);
+      r[o / 4] = f.matching[half_face(t, i)] * r.at(t);
       queue.push_back(o / 4);
     }
   }
@@ -52,7 +52,7 @@ std::vector<ConstrainedSector> constrained_polar_sectors(const TetMesh& m, const
   for (int e : edges) {
     if (!on_feature_curve(m, e)) continue;
     const int w = m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0];
-    const int t = m.fan_tets[m.fan_offset[e]];
+    const int t = edge_fan(m, e).tets[0];
     feature_dirs.push_back(T.at(t).inverse().apply(chart_dir(f, t, sub(m.points[w], m.points[v]))));
   }
   if (feature_dirs.empty()) return out;
@@ -70,7 +70,7 @@ std::vector<ConstrainedSector> constrained_polar_sectors(const TetMesh& m, const
     if (m.edge_boundary[e] || on_feature_curve(m, e)) continue;
     const EdgeType te = edge_type(m, f, e);
     if (te.kind != EdgeKind::admissible) continue;
-    const int t = m.fan_tets[m.fan_offset[e]];
+    const int t = edge_fan(m, e).tets[0];
     singular.push_back({e, T.at(t).inverse().apply(outward_axis_in(m, f, te, e, v, t)), te.index4});
   }
   for (const Singular& s : singular) {
@@ -102,8 +102,8 @@ RepairOutcome repair_constrained_polar(const TetMesh& m, OctField& f, int v, con
   const std::size_t before = sectors.size();
   if (before == 0) return {false, vert_name(v) + ": no constrained polar sector", {}};
   std::map<int, int> other_before;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
-    for (int w : m.tets[m.vert_tets[k]])
+  for (int t : vertex_tets(m, v))
+    for (int w : m.tets[t])
       if (!other_before.count(w)) other_before[w] = local_counts(m, f, {w}, table).other();
   RepairOutcome out = unzip_triangle_at(m, f, v, [&](int x, int y) {
     return constrained_polar_sectors(m, f, v).size() < before &&

@@ -60,9 +60,10 @@ std::vector<int> fan_disk(const TetMesh& m, int v, const std::vector<int>& path)
 }  // namespace
 
 Dir outward_axis_in(const TetMesh& m, const OctField& f, const EdgeType& type, int e, int v, int t) {
-  const int off = m.fan_offset[e], n = m.fan_size(e);
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
   for (int k = 0; k < n; ++k)
-    if (m.fan_tets[off + k] == t) {
+    if (fan.tets[k] == t) {
       const Dir a = fan_transport(m, f, e, 0, k).apply(type.axis);
       return m.edges[e][0] == v ? a : opposite(a);
     }
@@ -74,17 +75,17 @@ std::vector<PartnerPath> find_partners(const TetMesh& m, const OctField& f, int 
   const EdgeType t0 = edge_type(m, f, e0);
   if (t0.kind != EdgeKind::admissible || t0.boundary || (m.edges[e0][0] != v && m.edges[e0][1] != v)) return {};
   const int a = m.edges[e0][0] == v ? m.edges[e0][1] : m.edges[e0][0];
-  const std::vector<int> star(m.vert_tets.begin() + m.vert_offset[v], m.vert_tets.begin() + m.vert_offset[v + 1]);
+  const std::span<const int> star = vertex_tets(m, v);
   auto rank = [&](int t) { return static_cast<int>(std::lower_bound(star.begin(), star.end(), t) - star.begin()); };
   const int n = static_cast<int>(star.size());
   std::vector<Oct> transport(n);  // R_P: chart c0 -> chart of star[k]
   std::vector<int> parent(n, -2);
   std::vector<int> queue;
-  const int fan0 = m.fan_offset[e0];
-  const Dir out0 = outward_axis_in(m, f, t0, e0, v, m.fan_tets[fan0]);
+  const EdgeFan fan0 = edge_fan(m, e0);
+  const Dir out0 = outward_axis_in(m, f, t0, e0, v, fan0.tets[0]);
   const Dir search = kind == PartnerKind::continuation ? opposite(out0) : out0;
-  for (int k = 0; k < m.fan_size(e0); ++k) {
-    const int r = rank(m.fan_tets[fan0 + k]);
+  for (int k = 0; k < fan0.size(); ++k) {
+    const int r = rank(fan0.tets[k]);
     transport[r] = fan_transport(m, f, e0, 0, k);
     parent[r] = -1;
     queue.push_back(r);
@@ -124,7 +125,7 @@ std::vector<PartnerPath> find_partners(const TetMesh& m, const OctField& f, int 
     const Vec3 d = rotate(f.frames[t], dir_vector(transport[r].apply(search)));
     for (int i = 0; i < 4; ++i) {
       if (m.tets[t][i] == v) continue;  // the face opposite v leaves the star
-      const int h = 4 * t + i, o = m.opposite[h];
+      const int h = half_face(t, i), o = m.opposite[h];
       if (o < 0 || on_feature_surface(m, h)) continue;
       const int r2 = rank(o / 4);
       if (parent[r2] != -2 || dot(m.half_face_normal(h), d) <= min_cos) continue;

@@ -43,8 +43,7 @@ bool twist_inside(const TetMesh& m, OctField& f, int v, const FeatureSector& s, 
     const int x = face_from_vertex(m, s.faces[i], v)[1];  // the inner edge {v, x_i}
     const int e = find_edge(m, v, x);
     if (edge_type(m, f, e).kind != EdgeKind::regular) continue;
-    for (int k = m.fan_offset[e]; k < m.fan_offset[e + 1]; ++k) {
-      const int h = m.fan_exit[k];
+    for (int h : edge_fan(m, e).exits) {
       if (surface_face(m, h)) continue;
       const auto tri = m.half_face_vertices(h);
       int y = -1;

@@ -17,8 +17,7 @@ namespace {
 // Interior admissible edges at v off feature curves, in id order.
 std::vector<int> singular_edges_at(const TetMesh& m, const OctField& f, int v) {
   std::vector<int> out;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     for (int i = 0; i < 6; ++i) {
       const int e = m.tet_edges[t][i];
       if (m.edges[e][0] != v && m.edges[e][1] != v) continue;

@@ -22,10 +22,9 @@ RepairOutcome unzip_triangle_at(const TetMesh& m, OctField& f, int v, const std:
                                 const std::vector<int>& movable, int* candidates) {
   RepairOutcome out;
   int tried = 0;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     for (int i = 0; i < 4; ++i) {
-      const int h = 4 * t + i;
+      const int h = half_face(t, i);
       // Faces containing v, each triangle once (from the half-face with the larger opposite).
       if (m.tets[t][i] == v || m.opposite[h] < h || on_feature_surface(m, h)) continue;
       const std::array<int, 3> tri = half_face_edges(m, h);

@@ -10,8 +10,8 @@ namespace hexable {
 RepairOutcome open_zipper_sector(const TetMesh& m, OctField& f, int p, const SignatureTable& table) {
   // Non-zipper defects of p's neighbours before any twist: the twist may add only zipper nodes.
   std::map<int, int> other_before;
-  for (int k = m.vert_offset[p]; k < m.vert_offset[p + 1]; ++k)
-    for (int w : m.tets[m.vert_tets[k]])
+  for (int t : vertex_tets(m, p))
+    for (int w : m.tets[t])
       if (w != p && !other_before.count(w)) other_before[w] = local_counts(m, f, {w}, table).other();
   RepairOutcome out = unzip_triangle_at(m, f, p, [&](int x, int y) {
     return local_non_meshable_vertices(m, f, {p}, table) == 0 &&

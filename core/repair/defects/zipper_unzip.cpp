@@ -38,8 +38,8 @@ Strip grow_strip(const TetMesh& m, int a, int p, const Vec3& u, int max_triangle
     const Vec3& from = grow_x ? px : py;
     int best = -1, best_h = -1;
     double best_cos = min_cos;
-    for (int k = m.fan_offset[e]; k < m.fan_offset[e + 1]; ++k)
-      for (int z : m.tets[m.fan_tets[k]]) {
+    for (int t : edge_fan(m, e).tets)
+      for (int z : m.tets[t]) {
         if (z == x || z == y || std::count(s.vertices.begin(), s.vertices.end(), z)) continue;
         const double c = dot(unit(sub(m.points[z], from)), u);
         const int h = oriented_half_face(m, y, x, z);
@@ -68,7 +68,7 @@ RepairOutcome unzip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph&
   const int a = arcs[0][1];
   const int e0 = find_edge(m, p, a);
   const EdgeType t0 = edge_type(m, f, e0);
-  const int c0 = m.fan_tets[m.fan_offset[e0]];
+  const int c0 = edge_fan(m, e0).tets[0];
   const Vec3 along = rotate(f.frames[c0], dir_vector(outward_axis_in(m, f, t0, e0, p, c0)));
   const Strip s = grow_strip(m, a, p, Vec3{-along[0], -along[1], -along[2]}, max_triangles);
   if (!s.failure.empty()) {

@@ -19,13 +19,14 @@ TwistOutcome twist_disk_to(const TetMesh& m, OctField& f, const std::vector<int>
     out.failure = edge_name(e) + " is not an interior edge";
     return out;
   }
-  const int off = m.fan_offset[e], n = m.fan_size(e);
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
   // The disk face in e's fan: crossing it forward from its W tetrahedron, or entering it.
   int ref = -1, start = -1;
   bool forward = false;
   for (int i = 0; i < static_cast<int>(disk.size()); ++i)
     for (int k = 0; k < n; ++k) {
-      const int x = m.fan_exit[off + k];
+      const int x = fan.exits[k];
       if (x != disk[i] && m.opposite[x] != disk[i]) continue;
       if (ref >= 0) {
         out.failure = edge_name(e) + " is inside the disk, not on its boundary";

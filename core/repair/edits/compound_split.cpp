@@ -14,9 +14,10 @@ RepairOutcome split_edge(const TetMesh& m, OctField& f, int e1) {
     out.reason = edge_name(e1) + (d == EdgeDefect::none ? " is meshable" : " has a polar wedge (polar_wedge.h)");
     return out;
   }
-  const int off = m.fan_offset[e1], n = m.fan_size(e1);
+  const EdgeFan fan = edge_fan(m, e1);
+  const int n = fan.size();
   std::vector<int> faces;
-  for (int k = 0; k < (m.edge_boundary[e1] ? n - 1 : n); ++k) faces.push_back(m.fan_exit[off + k]);
+  for (int k = 0; k < (m.edge_boundary[e1] ? n - 1 : n); ++k) faces.push_back(fan.exits[k]);
   return best_triangle_twist(m, f, e1, faces);
 }
 

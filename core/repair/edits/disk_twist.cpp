@@ -44,13 +44,14 @@ std::vector<std::pair<int, int>> edge_incidence(const TetMesh& m, const std::vec
 // crossing `from`; returns the transport (chart of from's tet -> chart of to's tet) or fails.
 bool w_side_transport(const TetMesh& m, const OctField& f, int e, int from, int to, Oct& out,
                       std::string& why) {
-  const int off = m.fan_offset[e], n = m.fan_size(e);
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
   const bool closed = !m.edge_boundary[e];
   int pos = -1;
   bool forward = false;
   for (int k = 0; k < n; ++k) {
-    if (m.fan_exit[off + k] == from) pos = k, forward = false;  // crossing `from` goes forward
-    if (m.fan_exit[off + k] == m.opposite[from]) pos = (k + 1) % n, forward = true;
+    if (fan.exits[k] == from) pos = k, forward = false;  // crossing `from` goes forward
+    if (fan.exits[k] == m.opposite[from]) pos = (k + 1) % n, forward = true;
   }
   if (pos < 0) {
     why = half_face_name(from) + " is not in the fan of " + edge_name(e);
@@ -60,7 +61,7 @@ bool w_side_transport(const TetMesh& m, const OctField& f, int e, int from, int 
   for (int steps = 0; steps < n; ++steps) {
     if (forward) {
       if (!closed && pos == n - 1) break;
-      const int x = m.fan_exit[off + pos];
+      const int x = fan.exits[pos];
       if (x == to) return out = r, true;
       if (m.opposite[x] == to) break;
       r = f.matching[x] * r;
@@ -68,9 +69,9 @@ bool w_side_transport(const TetMesh& m, const OctField& f, int e, int from, int 
     } else {
       if (!closed && pos == 0) break;
       const int prev = (pos + n - 1) % n;
-      const int x = m.opposite[m.fan_exit[off + prev]];
+      const int x = m.opposite[fan.exits[prev]];
       if (x == to) return out = r, true;
-      if (m.fan_exit[off + prev] == to) break;
+      if (fan.exits[prev] == to) break;
       r = f.matching[x] * r;
       pos = prev;
     }

@@ -53,10 +53,10 @@ RepairOutcome split_mesh_edge(TetMesh& m, OctField& f, int e) {
 std::string collapse_field_refusal(const TetMesh& m, const OctField& f, const Collapse& c) {
   if (c.edge < 0 || c.edge >= m.num_edges() || (m.edges[c.edge][0] != c.remove && m.edges[c.edge][1] != c.remove))
     return collapse_refusal(m, c);  // names the bad argument
-  const int a = c.remove, b = kept_end(m, c), off = m.fan_offset[c.edge];
+  const int a = c.remove, b = kept_end(m, c);
   std::vector<int> third;
-  for (int k = 0; k < m.fan_size(c.edge); ++k)
-    for (int x : m.tets[m.fan_tets[off + k]])
+  for (int t : edge_fan(m, c.edge).tets)
+    for (int x : m.tets[t])
       if (x != a && x != b) third.push_back(x);
   std::sort(third.begin(), third.end());
   third.erase(std::unique(third.begin(), third.end()), third.end());

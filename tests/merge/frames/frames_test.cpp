@@ -34,7 +34,7 @@ TEST(MergeFrames, Lifted_holonomies_are_the_prescribed_rotations) {
     for (int e = 0; e < m.num_edges(); ++e) {
       if (m.edge_boundary[e]) continue;
       Quat prod{1, 0, 0, 0};
-      for (int k = 0; k < m.fan_size(e); ++k) prod = quat_mul(lifts[m.fan_exit[m.fan_offset[e] + k]], prod);
+      for (int h : edge_fan(m, e).exits) prod = quat_mul(lifts[h], prod);
       const double half = M_PI / 8 * in.problem.index4[e];
       const Quat want{std::cos(half * 2), std::sin(half * 2), 0, 0};
       singular += in.problem.index4[e] != 0;

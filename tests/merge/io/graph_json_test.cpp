@@ -107,9 +107,9 @@ std::vector<int> holonomy_classes(const MergeProblem& p, const std::vector<Oct>&
   const TetMesh& m = p.mesh;
   std::vector<int> out;
   for (int e = 0; e < m.num_edges(); ++e) {
+    const EdgeFan fan = edge_fan(m, e);
     Oct r;
-    for (int k = 0; k < (m.edge_boundary[e] ? m.fan_size(e) - 1 : m.fan_size(e)); ++k)
-      r = matching[m.fan_exit[m.fan_offset[e] + k]] * r;
+    for (int k = 0; k < (m.edge_boundary[e] ? fan.size() - 1 : fan.size()); ++k) r = matching[fan.exits[k]] * r;
     out.push_back(static_cast<int>(r.cls()));
   }
   return out;

@@ -147,8 +147,8 @@ RC_GTEST_PROP(EdgeEdits, Edge_collapse_keeps_a_valid_mesh_and_field, ()) {
   const auto before = types_by_pair(m, f);
   const auto before_class = classes_by_pair(m, f);
   std::vector<char> near(m.num_vertices(), 0);  // the vertices of the star of a
-  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k)
-    for (int x : m.tets[m.vert_tets[k]]) near[x] = 1;
+  for (int t : vertex_tets(m, a))
+    for (int x : m.tets[t]) near[x] = 1;
   const RepairOutcome o = collapse_mesh_edge(m, f, c);
   RC_ASSERT(o.repaired);
   validate_mesh_and_field(m, f);
