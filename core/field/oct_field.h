@@ -44,4 +44,11 @@ void validate(const TetMesh& m, const OctField& f);
 // F'_i = F_i g_i^-1 and R'_ij = g_j R_ij g_i^-1. The field itself (axes in space) is unchanged.
 OctField change_gauge(const TetMesh& m, const OctField& f, const std::vector<Oct>& g);
 
+// Sets R_ij = r on the interior half-face h and R_ji = r^-1 on its opposite, keeping the field
+// consistent (the edit every matching repair of 7.3 makes).
+inline void set_matching(const TetMesh& m, OctField& f, int h, Oct r) {
+  f.matching[h] = r;
+  f.matching[m.opposite[h]] = r.inverse();
+}
+
 }  // namespace hexable

@@ -309,9 +309,7 @@ struct Twister {
     const long limit = std::max(0L, u > 0 ? static_cast<long>(std::floor(-T * std::log(u))) : 1000000L);
     if (cached_bound(half_face_edges(m, h)) > limit) return false;
     saved.assign(1, f.matching[h]);
-    const Oct next = saved[0] * g.inverse();
-    f.matching[h] = next;
-    f.matching[m.opposite[h]] = next.inverse();
+    set_matching(m, f, h, saved[0] * g.inverse());
     if (evaluate(limit + 1) <= limit) {
       p.commit(boundary, now, verts, vnew);
       return true;

@@ -66,9 +66,7 @@ TEST(ArcTightening, Greedy_descent_removes_a_singular_loop_of_one_triangle) {
   }
   ASSERT_GE(h, 0);
   const long untwisted = tightening_potential(m, f, kTable);  // the cube's edges are boundary arcs
-  const Oct r = f.matching[h] * Oct::rot(0, 1).inverse();
-  f.matching[h] = r;
-  f.matching[m.opposite[h]] = r.inverse();
+  set_matching(m, f, h, f.matching[h] * Oct::rot(0, 1).inverse());
   int singular = 0;
   for (int e : half_face_edges(m, h)) singular += edge_type(m, f, e).kind != EdgeKind::regular;
   ASSERT_EQ(singular, 3);

@@ -56,8 +56,7 @@ TEST(MeshRepairs, CollapseRefusesToFuseTwoSingularEdges) {
   OctField f = field_from_frames(m, g.split.frames);
   const int h = find_face(m, vertex_at(m, {2, 2, 2}), vertex_at(m, {2, 2, 3}), vertex_at(m, {1.5, 2, 2.5}));
   ASSERT_GE(h, 0);
-  f.matching[h] = f.matching[h] * Oct::from_id(12);
-  f.matching[m.opposite[h]] = f.matching[h].inverse();
+  set_matching(m, f, h, f.matching[h] * Oct::from_id(12));
   const int e = find_edge(m, vertex_at(m, {2, 2, 2}), vertex_at(m, {2, 2, 3}));
   ASSERT_EQ(edge_type(m, f, e).kind, EdgeKind::compound);
   const TetMesh m0 = m;

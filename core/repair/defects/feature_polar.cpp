@@ -17,11 +17,6 @@ namespace {
 
 bool surface_face(const TetMesh& m, int h) { return is_surface_face(m, h, SurfaceKind::boundary_and_features); }
 
-void set_face(const TetMesh& m, OctField& f, int h, Oct r) {
-  f.matching[h] = r;
-  f.matching[m.opposite[h]] = r.inverse();
-}
-
 bool off_features(const TetMesh& m, int y) {
   if (m.vertex_boundary[y] || m.tags.vertex[y] >= 0) return false;
   for (int k = m.vert_offset[y]; k < m.vert_offset[y + 1]; ++k) {
@@ -54,13 +49,13 @@ bool twist_inside(const TetMesh& m, OctField& f, int v, const FeatureSector& s, 
       const std::array<int, 3> edges = half_face_edges(m, h);
       const Oct saved = f.matching[h];
       for (int id = 1; id < Oct::order; ++id) {
-        set_face(m, f, h, saved * Oct::from_id(id).inverse());
+        set_matching(m, f, h, saved * Oct::from_id(id).inverse());
         if (feature_polar_sectors(m, f, v) < polar && count_edge_defects(m, f, edges) == 0) {
           const EdgeType arc = edge_type(m, f, find_edge(m, v, y));
           const int score = arc.kind == EdgeKind::admissible && arc.index4 == -1 ? 1 : 0;
           if (score > best_score) best_score = score, best_h = h, best_r = f.matching[h];
         }
-        set_face(m, f, h, saved);
+        set_matching(m, f, h, saved);
       }
     }
   }
@@ -71,7 +66,7 @@ bool twist_inside(const TetMesh& m, OctField& f, int v, const FeatureSector& s, 
                              : std::to_string(tried) + " triangles tried, no twist opens the sector with meshable edges");
     return false;
   }
-  set_face(m, f, best_h, best_r);
+  set_matching(m, f, best_h, best_r);
   for (int e : half_face_edges(m, best_h)) out.changed_edges.push_back(e);
   return true;
 }

@@ -9,15 +9,6 @@
 
 namespace hexable {
 
-namespace {
-
-void set_face(const TetMesh& m, OctField& f, int h, Oct r) {
-  f.matching[h] = r;
-  f.matching[m.opposite[h]] = r.inverse();
-}
-
-}  // namespace
-
 RepairOutcome unzip_triangle_at(const TetMesh& m, OctField& f, int v, const std::function<bool(int, int)>& accept,
                                 const std::vector<int>& movable, int* candidates) {
   RepairOutcome out;
@@ -44,14 +35,14 @@ RepairOutcome unzip_triangle_at(const TetMesh& m, OctField& f, int v, const std:
       const Oct saved = f.matching[h];
       for (int axis = 0; axis < 3; ++axis)
         for (int q : {1, -1}) {
-          set_face(m, f, h, saved * Oct::rot(axis, q).inverse());
+          set_matching(m, f, h, saved * Oct::rot(axis, q).inverse());
           if (count_edge_defects(m, f, tri) <= edges_before && accept(x, y)) {
             out.repaired = true;
             out.changed_edges.assign(tri.begin(), tri.end());
             if (candidates) *candidates = tried;
             return out;
           }
-          set_face(m, f, h, saved);
+          set_matching(m, f, h, saved);
         }
     }
   }

@@ -165,8 +165,7 @@ DiskSection disk_section(const TetMesh& m, const OctField& f, const std::vector<
 void apply_disk_section(const TetMesh& m, OctField& f, const DiskSection& s) {
   for (std::size_t i = 0; i < s.half_faces.size(); ++i) {
     const int h = s.half_faces[i];
-    f.matching[h] = f.matching[h] * s.h[i].inverse();
-    f.matching[m.opposite[h]] = f.matching[h].inverse();
+    set_matching(m, f, h, f.matching[h] * s.h[i].inverse());
   }
 }
 

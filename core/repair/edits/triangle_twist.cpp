@@ -13,11 +13,6 @@ int defects(const TetMesh& m, const OctField& f, const std::array<int, 3>& edges
   return d;
 }
 
-void set_face(const TetMesh& m, OctField& f, int h, Oct r) {
-  f.matching[h] = r;
-  f.matching[m.opposite[h]] = r.inverse();
-}
-
 }  // namespace
 
 RepairOutcome best_triangle_twist(const TetMesh& m, OctField& f, int e, const std::vector<int>& faces) {
@@ -35,15 +30,15 @@ RepairOutcome best_triangle_twist(const TetMesh& m, OctField& f, int e, const st
     const int before = defects(m, f, tri);
     const Oct saved = f.matching[h];
     for (int id = 1; id < Oct::order; ++id) {
-      set_face(m, f, h, saved * Oct::from_id(id).inverse());  // R' = R h^-1 (disk_twist.h)
+      set_matching(m, f, h, saved * Oct::from_id(id).inverse());  // R' = R h^-1 (disk_twist.h)
       const int after = defects(m, f, tri);
       if (after < before && after < best && edge_defect(m, f, e, edge_type(m, f, e)) == EdgeDefect::none)
         best = after, best_h = h, best_r = f.matching[h];
-      set_face(m, f, h, saved);
+      set_matching(m, f, h, saved);
     }
   }
   if (best_h >= 0) {
-    set_face(m, f, best_h, best_r);
+    set_matching(m, f, best_h, best_r);
     out.repaired = true;
     for (int x : half_face_edges(m, best_h)) out.changed_edges.push_back(x);
     return out;
