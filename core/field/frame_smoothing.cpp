@@ -1,13 +1,14 @@
 #include "core/field/frame_smoothing.h"
 
 #include "core/field/edge_type.h"
+#include "core/mesh/feature_tags.h"
 
 namespace hexable {
 
 namespace {
 
 bool constrained_face(const TetMesh& m, int h) {
-  return m.opposite[h] < 0 || (!m.tags.half_face.empty() && m.tags.half_face[h] >= 0);
+  return m.opposite[h] < 0 || on_feature_surface(m, h);
 }
 
 }  // namespace

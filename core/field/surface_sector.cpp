@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/field/edge_type.h"
+#include "core/mesh/feature_tags.h"
 
 namespace hexable {
 
@@ -31,7 +32,7 @@ Vec3 in_plane(Vec3 d, Dir normal) {
 }  // namespace
 
 bool is_surface_face(const TetMesh& m, int h, SurfaceKind kind) {
-  return m.opposite[h] < 0 || (kind == SurfaceKind::boundary_and_features && m.tags.half_face[h] >= 0);
+  return m.opposite[h] < 0 || (kind == SurfaceKind::boundary_and_features && on_feature_surface(m, h));
 }
 
 std::array<int, 3> face_from_vertex(const TetMesh& m, int h, int v) {

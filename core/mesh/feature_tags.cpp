@@ -38,4 +38,11 @@ void apply_feature_tags(TetMesh& m, const std::vector<TaggedCell>& cells) {
   }
 }
 
+std::vector<char> feature_curve_vertices(const TetMesh& m) {
+  std::vector<char> on(m.num_vertices(), 0);
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (on_feature_curve(m, e)) on[m.edges[e][0]] = on[m.edges[e][1]] = 1;
+  return on;
+}
+
 }  // namespace hexable

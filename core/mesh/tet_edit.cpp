@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/mesh/feature_tags.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -49,8 +50,8 @@ TetEdit rebuild(const TetMesh& m, Draft d) {
   for (int t = 0; t < n.num_tets(); ++t)
     for (int i = 0; i < 4; ++i) {
       const FaceSource s = d.faces[t][i];
-      out.face_source[4 * t + i] = s;
-      n.tags.half_face[4 * t + i] = s.half_face >= 0 ? m.tags.half_face[s.half_face] : -1;
+      out.face_source[half_face(t, i)] = s;
+      n.tags.half_face[half_face(t, i)] = s.half_face >= 0 ? m.tags.half_face[s.half_face] : -1;
     }
   n.tags.vertex = std::move(d.vertex_tag);
   n.tags.vertex.resize(n.num_vertices(), -1);
@@ -124,8 +125,6 @@ double longest_edge(const std::array<Vec3, 4>& p) {
   return l;
 }
 
-bool tagged(const std::vector<int>& tags, int i) { return tags[i] >= 0; }
-
 }  // namespace
 
 void split_tets_at_edge(std::vector<std::array<int, 4>>& tets, int a, int b, int mid, std::vector<int>* twin_of) {
@@ -184,19 +183,19 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
   const int a = c.remove, b = m.edges[e][0] == a ? m.edges[e][1] : m.edges[e][0];
   const std::string what = edge_name(e) + " (" + vert_name(a) + " into " + vert_name(b) + "): ";
   if (m.edges[e][0] != a && m.edges[e][1] != a) return what + vert_name(a) + " is not an end of the edge";
-  if (tagged(m.tags.vertex, a)) return what + vert_name(a) + " is a feature point";
+  if (is_feature_point(m, a)) return what + vert_name(a) + " is a feature point";
   if (m.vertex_boundary[a] && !m.edge_boundary[e]) return what + "a boundary vertex would move into the interior";
   // Feature curves and surfaces at a.
   std::vector<int> curve_edges, surface_tags, fan_surface_tags;
   for (int t : vertex_tets(m, a)) {
     for (int x : m.tet_edges[t])
-      if ((m.edges[x][0] == a || m.edges[x][1] == a) && tagged(m.tags.edge, x)) curve_edges.push_back(x);
+      if ((m.edges[x][0] == a || m.edges[x][1] == a) && on_feature_curve(m, x)) curve_edges.push_back(x);
     for (int i = 0; i < 4; ++i)
-      if (m.tets[t][i] != a && tagged(m.tags.half_face, 4 * t + i)) surface_tags.push_back(m.tags.half_face[4 * t + i]);
+      if (m.tets[t][i] != a && on_feature_surface(m, half_face(t, i))) surface_tags.push_back(m.tags.half_face[half_face(t, i)]);
   }
   curve_edges = sorted_unique(std::move(curve_edges));
   if (!curve_edges.empty()) {
-    if (!tagged(m.tags.edge, e)) return what + vert_name(a) + " is on a feature curve and the edge is not";
+    if (!on_feature_curve(m, e)) return what + vert_name(a) + " is on a feature curve and the edge is not";
     if (curve_edges.size() != 2) return what + vert_name(a) + " is an end or a junction of feature curves";
     for (int x : curve_edges)
       if (m.tags.edge[x] != m.tags.edge[e]) return what + vert_name(a) + " is where two feature curves meet";
@@ -204,8 +203,8 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
   const EdgeFan fan = edge_fan(m, e);
   const int n = fan.size();
   for (int k = 0; k < n; ++k) {
-    const int x = m.fan_exit[off + k];
-    if (tagged(m.tags.half_face, x)) fan_surface_tags.push_back(m.tags.half_face[x]);
+    const int x = fan.exits[k];
+    if (on_feature_surface(m, x)) fan_surface_tags.push_back(m.tags.half_face[x]);
   }
   if (m.edge_boundary[e]) fan_surface_tags.push_back(m.tags.half_face[m.fan_entry_boundary[e]]);
   surface_tags = sorted_unique(std::move(surface_tags));
@@ -235,7 +234,7 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
     for (int x : m.tets[t]) {
       if (x == a || x == b) continue;
       const int ea = find_edge(m, a, x), eb = find_edge(m, b, x);
-      if (tagged(m.tags.edge, ea) && tagged(m.tags.edge, eb))
+      if (on_feature_curve(m, ea) && on_feature_curve(m, eb))
         return what + "merged edges " + edge_name(ea) + " and " + edge_name(eb) + " are both on feature curves";
     }
   }

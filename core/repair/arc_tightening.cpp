@@ -4,6 +4,7 @@
 #include <cmath>
 #include <span>
 
+#include "core/mesh/feature_tags.h"
 #include "core/repair/edits/disk_twist.h"
 #include "core/repair/check/edge_sectors.h"
 #include "core/repair/defects/feature_polar.h"
@@ -16,9 +17,9 @@ namespace {
 
 bool twistable_face(const TetMesh& m, int h) {
   if (h < 0 || m.opposite[h] < 0) return false;
-  if (!m.tags.half_face.empty() && m.tags.half_face[h] >= 0) return false;
+  if (on_feature_surface(m, h)) return false;
   for (int e : half_face_edges(m, h))
-    if (!m.tags.edge.empty() && m.tags.edge[e] >= 0) return false;
+    if (on_feature_curve(m, e)) return false;
   return true;
 }
 
@@ -87,10 +88,7 @@ struct Potential {
     std::vector<int> fill(vedge_offset.begin(), vedge_offset.end() - 1);
     for (int e = 0; e < m.num_edges(); ++e)
       for (int v : m.edges[e]) vedge[fill[v]++] = e;
-    on_curve.assign(m.num_vertices(), 0);
-    if (!m.tags.edge.empty())
-      for (int e = 0; e < m.num_edges(); ++e)
-        if (m.tags.edge[e] >= 0) on_curve[m.edges[e][0]] = on_curve[m.edges[e][1]] = 1;
+    on_curve = feature_curve_vertices(m);
     const std::vector<int> none;
     const std::vector<EdgeState> no_states;
     for (int v = 0; v < m.num_vertices(); ++v) vcost[v] = vertex_cost(v, none, no_states);
@@ -352,7 +350,7 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
       if (!two_triangles) continue;
       std::vector<int> ring, front, back;  // third vertices of the triangles around x, their faces
       for (int x = 0; x < m.num_edges(); ++x) {
-        if (m.edge_boundary[x] || p.edge[x].cost || (!m.tags.edge.empty() && m.tags.edge[x] >= 0)) continue;
+        if (m.edge_boundary[x] || p.edge[x].cost || on_feature_curve(m, x)) continue;
         // A pair needs a dirty triangle, and every triangle at x is the exit face of a fan tet.
         const EdgeFan fan = edge_fan(m, x);
         bool any = false;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "core/mesh/feature_tags.h"
 #include "core/mesh/tet_edit.h"
 #include "core/repair/arc_tightening.h"
 #include "core/repair/edits/compound_split.h"
@@ -190,12 +191,11 @@ int feature_polar(TetMesh& m, OctField& f, const SignatureTable& table, Meshabil
 
 // On a feature surface, curve or the boundary: the vertices step (3) queues (7.4.1).
 std::vector<char> feature_vertices(const TetMesh& m) {
-  std::vector<char> on(m.vertex_boundary.begin(), m.vertex_boundary.end());
-  for (int h = 0; h < static_cast<int>(m.tags.half_face.size()); ++h)
-    if (m.tags.half_face[h] >= 0)
+  std::vector<char> on = feature_curve_vertices(m);
+  for (int v = 0; v < m.num_vertices(); ++v) on[v] = on[v] || m.vertex_boundary[v];
+  for (int h = 0; h < m.num_half_faces(); ++h)
+    if (on_feature_surface(m, h))
       for (int v : m.half_face_vertices(h)) on[v] = 1;
-  for (int e = 0; e < static_cast<int>(m.tags.edge.size()); ++e)
-    if (m.tags.edge[e] >= 0) on[m.edges[e][0]] = on[m.edges[e][1]] = 1;
   return on;
 }
 
@@ -259,10 +259,7 @@ int decompose_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, 
 // may create type 2 ones, 7.4.1), then types 2 and 3. Returns the repairs; `left` the sectors left.
 int constrained_sectors(const TetMesh& m, OctField& f, const SignatureTable& table, Run& run, int& left) {
   left = 0;
-  if (m.tags.edge.empty()) return 0;
-  std::vector<char> on_curve(m.num_vertices(), 0);
-  for (int e = 0; e < m.num_edges(); ++e)
-    if (m.tags.edge[e] >= 0) on_curve[m.edges[e][0]] = on_curve[m.edges[e][1]] = 1;
+  const std::vector<char> on_curve = feature_curve_vertices(m);
   int done = 0;
   for (int type = 1; type <= 3; ++type)
     for (int v = 0; v < m.num_vertices(); ++v) {

@@ -7,6 +7,7 @@
 
 #include "core/field/edge_type.h"
 #include "core/field/sh/sh_frame.h"
+#include "core/mesh/feature_tags.h"
 #include "core/mesh/tet_edit.h"
 #include "core/util/rotation.h"
 
@@ -109,7 +110,7 @@ AlignmentStats face_alignment(const TetMesh& m, const std::vector<Quat>& frames,
 AlignmentStats curve_alignment(const TetMesh& m, const std::vector<Quat>& frames, const FeatureConstraints& c) {
   AlignmentStats s;
   for (int e = 0; e < m.num_edges(); ++e) {
-    if (m.tags.edge[e] < 0 || !c.crease[e]) continue;
+    if (!on_feature_curve(m, e) || !c.crease[e]) continue;
     const Vec3 d = sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]);
     for (int t : edge_fan(m, e).tets) {
       for (int h : feature_half_faces(m, t)) {

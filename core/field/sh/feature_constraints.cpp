@@ -6,6 +6,7 @@
 #include <numeric>
 #include <span>
 
+#include "core/mesh/feature_tags.h"
 #include "core/util/rotation.h"
 #include "core/util/error.h"
 #include "core/util/union_find.h"
@@ -17,7 +18,7 @@ const char* constraint_kind_name(ConstraintKind k) {
   return names[static_cast<int>(k)];
 }
 
-bool is_feature_half_face(const TetMesh& m, int h) { return m.opposite[h] < 0 || m.tags.half_face[h] >= 0; }
+bool is_feature_half_face(const TetMesh& m, int h) { return m.opposite[h] < 0 || on_feature_surface(m, h); }
 
 std::vector<int> feature_half_faces(const TetMesh& m, int t) {
   std::vector<int> out;
@@ -90,7 +91,7 @@ FeatureConstraints feature_constraints(const TetMesh& m, const ConstraintOptions
       for (std::size_t b = a + 1; b < fs.size(); ++b)
         if (std::abs(dot(normal[fs[a]], normal[fs[b]])) < cos_crease) out.crease[e] = 1;
     out.crease_edges += out.crease[e];
-    if (m.tags.edge[e] >= 0) {
+    if (on_feature_curve(m, e)) {
       ++out.curve_edges;
       out.seam_edges += !out.crease[e];
     }

@@ -3,13 +3,14 @@
 #include <cmath>
 
 #include "core/field/edge_type.h"
+#include "core/mesh/feature_tags.h"
 
 namespace hexable {
 
 namespace {
 
 bool feature_face(const TetMesh& m, int h) {
-  return !m.tags.half_face.empty() && m.tags.half_face[h] >= 0;
+  return on_feature_surface(m, h);
 }
 
 EdgeSector sector(const TetMesh& m, const OctField& f, int e, int first, int count, int entry, int exit) {

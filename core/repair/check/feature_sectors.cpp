@@ -1,5 +1,7 @@
 #include "core/repair/check/feature_sectors.h"
 
+#include "core/mesh/feature_tags.h"
+
 #include <algorithm>
 
 namespace hexable {
@@ -10,7 +12,7 @@ bool surface_face(const TetMesh& m, int h) { return is_surface_face(m, h, Surfac
 
 bool curve_edge(const TetMesh& m, int a, int b) {
   const int e = find_edge(m, a, b);
-  return e >= 0 && m.tags.edge[e] >= 0;
+  return e >= 0 && on_feature_curve(m, e);
 }
 
 FeatureSector walk_sector(const TetMesh& m, const OctField& f, int v, int h0) {

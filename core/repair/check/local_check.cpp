@@ -37,22 +37,14 @@ LocalClass star_class(const TetMesh& m, const OctField& f, int v, const Signatur
   for (int k = 0; k < sub.num_tets(); ++k) {
     sf.frames[k] = f.frames[tets[k]];
     for (int i = 0; i < 4; ++i)
-      if (sub.opposite[4 * k + i] >= 0) sf.matching[4 * k + i] = f.matching[4 * tets[k] + i];
+      if (sub.opposite[half_face(k, i)] >= 0) sf.matching[half_face(k, i)] = f.matching[half_face(tets[k], i)];
   }
-  if (!m.tags.half_face.empty()) {
-    sub.tags.half_face.assign(sub.num_half_faces(), -1);
-    for (std::size_t k = 0; k < tets.size(); ++k)
-      for (int i = 0; i < 4; ++i) sub.tags.half_face[4 * k + i] = m.tags.half_face[4 * tets[k] + i];
-  }
-  if (!m.tags.edge.empty()) {
-    sub.tags.edge.assign(sub.num_edges(), -1);
-    for (int e = 0; e < sub.num_edges(); ++e)
-      sub.tags.edge[e] = m.tags.edge[find_edge(m, global[sub.edges[e][0]], global[sub.edges[e][1]])];
-  }
-  if (!m.tags.vertex.empty()) {
-    sub.tags.vertex.assign(sub.num_vertices(), -1);
-    for (int v = 0; v < sub.num_vertices(); ++v) sub.tags.vertex[v] = m.tags.vertex[global[v]];
-  }
+  // The tags of the star (build_tet_mesh sized them, feature_tags.h).
+  for (int k = 0; k < sub.num_tets(); ++k)
+    for (int i = 0; i < 4; ++i) sub.tags.half_face[half_face(k, i)] = m.tags.half_face[half_face(tets[k], i)];
+  for (int e = 0; e < sub.num_edges(); ++e)
+    sub.tags.edge[e] = m.tags.edge[find_edge(m, global[sub.edges[e][0]], global[sub.edges[e][1]])];
+  for (int v = 0; v < sub.num_vertices(); ++v) sub.tags.vertex[v] = m.tags.vertex[global[v]];
   const Meshability r = check_meshability(sub, sf, table);
   LocalClass c;
   c.non_meshable = !r.vertex_ok[local.at(v)];

@@ -47,13 +47,9 @@ Meshability check_meshability(const TetMesh& m, const OctField& f, const Signatu
   }
   // Feature-feature polar sectors (7.3.3): two feature curves leaving v along one frame axis.
   std::vector<int> on_curve;
-  if (!m.tags.edge.empty()) {
-    std::vector<char> mark(m.num_vertices(), 0);
-    for (int e = 0; e < ne; ++e)
-      if (m.tags.edge[e] >= 0) mark[m.edges[e][0]] = mark[m.edges[e][1]] = 1;
-    for (int v = 0; v < m.num_vertices(); ++v)
-      if (mark[v]) on_curve.push_back(v);
-  }
+  const std::vector<char> mark = feature_curve_vertices(m);
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (mark[v]) on_curve.push_back(v);
   std::vector<int> polar(on_curve.size(), 0);
   const int nc = static_cast<int>(on_curve.size());
 #pragma omp parallel for schedule(static)

@@ -5,7 +5,7 @@
 #include <map>
 
 #include "core/repair/defects/dual_path_search.h"
-#include "core/repair/check/feature_lookup.h"
+#include "core/mesh/feature_tags.h"
 #include "core/repair/check/local_check.h"
 #include "core/repair/defects/vertex_triangle_unzip.h"
 
@@ -38,7 +38,6 @@ Dir chart_dir(const OctField& f, int t, const Vec3& world) {
 
 std::vector<ConstrainedSector> constrained_polar_sectors(const TetMesh& m, const OctField& f, int v) {
   std::vector<ConstrainedSector> out;
-  if (m.tags.edge.empty()) return out;
   const std::map<int, Oct> T = star_transport(m, f, v);
   std::vector<int> edges;  // edges at v
   for (const auto& [t, unused] : T)
@@ -58,8 +57,8 @@ std::vector<ConstrainedSector> constrained_polar_sectors(const TetMesh& m, const
   if (feature_dirs.empty()) return out;
   for (const auto& [t, tr] : T)
     for (int i = 0; i < 4; ++i)
-      if (m.tets[t][i] != v && on_feature_surface(m, 4 * t + i))
-        normals.push_back(tr.inverse().apply(chart_dir(f, t, m.half_face_normal(4 * t + i))));
+      if (m.tets[t][i] != v && on_feature_surface(m, half_face(t, i)))
+        normals.push_back(tr.inverse().apply(chart_dir(f, t, m.half_face_normal(half_face(t, i)))));
   struct Singular {
     int e;
     Dir out;

@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "core/repair/edits/disk_twist.h"
-#include "core/repair/check/feature_lookup.h"
+#include "core/mesh/feature_tags.h"
 #include "core/util/error.h"
 
 namespace hexable {

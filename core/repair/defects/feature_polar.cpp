@@ -4,6 +4,7 @@
 
 #include "core/field/edge_type.h"
 #include "core/field/surface_sector.h"
+#include "core/mesh/feature_tags.h"
 #include "core/mesh/tet_edit.h"
 #include "core/repair/edits/disk_twist.h"
 #include "core/repair/edits/edge_collapse.h"
@@ -18,13 +19,12 @@ namespace {
 bool surface_face(const TetMesh& m, int h) { return is_surface_face(m, h, SurfaceKind::boundary_and_features); }
 
 bool off_features(const TetMesh& m, int y) {
-  if (m.vertex_boundary[y] || m.tags.vertex[y] >= 0) return false;
-  for (int k = m.vert_offset[y]; k < m.vert_offset[y + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  if (m.vertex_boundary[y] || is_feature_point(m, y)) return false;
+  for (int t : vertex_tets(m, y)) {
     for (int i = 0; i < 4; ++i)
-      if (m.tets[t][i] != y && m.tags.half_face[4 * t + i] >= 0) return false;
+      if (m.tets[t][i] != y && on_feature_surface(m, half_face(t, i))) return false;
     for (int e : m.tet_edges[t])
-      if ((m.edges[e][0] == y || m.edges[e][1] == y) && m.tags.edge[e] >= 0) return false;
+      if ((m.edges[e][0] == y || m.edges[e][1] == y) && on_feature_curve(m, e)) return false;
   }
   return true;
 }

@@ -6,7 +6,7 @@
 #include "core/repair/edits/arc_zip.h"
 #include "core/repair/defects/dual_path_search.h"
 #include "core/repair/edits/edge_collapse.h"
-#include "core/repair/check/feature_lookup.h"
+#include "core/mesh/feature_tags.h"
 #include "core/repair/check/local_check.h"
 #include "core/repair/check/meshability.h"
 

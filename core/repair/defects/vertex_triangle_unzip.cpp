@@ -4,7 +4,7 @@
 
 #include "core/repair/edits/disk_twist.h"
 #include "core/repair/edits/edge_collapse.h"
-#include "core/repair/check/feature_lookup.h"
+#include "core/mesh/feature_tags.h"
 #include "core/repair/check/meshability.h"
 
 namespace hexable {

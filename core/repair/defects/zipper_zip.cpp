@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mesh/feature_tags.h"
 #include "core/repair/edits/arc_zip.h"
 #include "core/repair/check/meshability.h"
 
@@ -74,7 +75,7 @@ RepairOutcome zip_zipper_node(const TetMesh& m, OctField& f, const FieldGraph& g
     return out;
   }
   for (int x : disk)
-    if (!m.tags.half_face.empty() && m.tags.half_face[x] >= 0) {
+    if (on_feature_surface(m, x)) {
       out.reason = vert_name(p) + ": the strip between its arcs crosses feature face " + half_face_name(x);
       return out;
     }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/field/edge_type.h"
+#include "core/mesh/feature_tags.h"
 #include "core/repair/check/meshability.h"
 #include "core/util/error.h"
 
@@ -99,7 +100,7 @@ void validate_mesh_and_field(const TetMesh& m, const OctField& f) {
   for (const auto& e : m.edges) ++degree[e[0]], ++degree[e[1]];
   for (int v = 0; v < m.num_vertices(); ++v) {
     if (!used[v]) {
-      if (m.tags.vertex[v] >= 0) fail(vert_name(v) + " is unused but tagged as a feature point");
+      if (is_feature_point(m, v)) fail(vert_name(v) + " is unused but tagged as a feature point");
       continue;
     }
     // Link of v: degree[v] vertices, (3 F + boundary faces) / 2 edges, F triangles.

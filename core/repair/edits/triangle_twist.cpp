@@ -1,5 +1,6 @@
 #include "core/repair/edits/triangle_twist.h"
 
+#include "core/mesh/feature_tags.h"
 #include "core/repair/edits/disk_twist.h"
 #include "core/repair/check/meshability.h"
 
@@ -20,11 +21,11 @@ RepairOutcome best_triangle_twist(const TetMesh& m, OctField& f, int e, const st
   int candidates = 0, best_h = -1, best = 4;
   Oct best_r;
   for (int h : faces) {
-    if (m.opposite[h] < 0 || (!m.tags.half_face.empty() && m.tags.half_face[h] >= 0)) continue;
+    if (m.opposite[h] < 0 || on_feature_surface(m, h)) continue;
     const std::array<int, 3> tri = half_face_edges(m, h);
     bool free = true;
     for (int x : tri)
-      if (x != e) free = free && !m.edge_boundary[x] && (m.tags.edge.empty() || m.tags.edge[x] < 0);
+      if (x != e) free = free && !m.edge_boundary[x] && !on_feature_curve(m, x);
     if (!free) continue;
     ++candidates;
     const int before = defects(m, f, tri);

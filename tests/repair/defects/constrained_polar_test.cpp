@@ -20,7 +20,6 @@ using hexable::test::vertex_at;
 const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 void tag_edge(TetMesh& m, int e) {
-  if (m.tags.edge.empty()) m.tags.edge.assign(m.num_edges(), -1);
   m.tags.edge[e] = 1;
 }
 
