@@ -37,7 +37,7 @@ BENCHMARK(BM_FieldSingularityGraph)->Unit(benchmark::kMillisecond);
 // With the vertex-type tables: every node looked up (core/field/node_type.h).
 void BM_FieldSingularityGraphTyped(benchmark::State& state) {
   const Fixture& f = fixture();
-  static const SignatureTable table = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types");
+  static const SignatureTable table = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types");
   for (auto _ : state) benchmark::DoNotOptimize(field_singularity_graph(f.split.mesh, f.field, table));
 }
 BENCHMARK(BM_FieldSingularityGraphTyped)->Unit(benchmark::kMillisecond);

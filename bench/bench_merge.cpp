@@ -146,7 +146,7 @@ const std::string& hexme_libscof(benchmark::State& state, int k) {
   if (!cache.count(k) && !std::filesystem::exists(path)) state.SkipWithError("no ../shared HexMe meshes");
   if (!cache.count(k) && std::filesystem::exists(path)) {
     static const hexable::SignatureTable signatures =
-        hexable::load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+        hexable::load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
     hexable::sh::AlignedField a = hexable::sh::aligned_field(hexable::read_tet_mesh(path).mesh);
     hexable::correct_field(a.mesh, a.field, signatures, hexable::method_options(hexable::RepairMethod::full));
     hexable::compact_unused_vertices(a.mesh);

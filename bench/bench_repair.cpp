@@ -30,7 +30,7 @@ const HexSplit& grid(int n) {
 }
 
 const SignatureTable& table() {
-  static const SignatureTable t = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+  static const SignatureTable t = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
   return t;
 }
 

@@ -15,7 +15,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hexable;
-  static const SignatureTable table = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+  static const SignatureTable table = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
   static const TetMesh base = [] {
     const HexMesh h = jittered_grid(2, 1, 1, 0.1, 3);
     TetMesh m = split_hexes(h.points, h.hexes).mesh;

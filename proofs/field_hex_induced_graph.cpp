@@ -131,7 +131,7 @@ HEXABLE_CLAIM(field_hex_induced_graph,
               "random hex mesh with a valid split among 450 (as generated, jittered, twisted)",
               "thesis 4.2-4.3 (lines 330-400), 5.1.1 eq. 5.1-5.2, 2.1.4 eq. 2.3", true) {
   Rng rng(ctx.seed);
-  const SignatureTable table = load_interior_signatures(ctx.data_dir + "/vertex_types/interior.json");
+  const SignatureTable table = load_signature_tables(ctx.data_dir + "/vertex_types/interior.json");
   int generated = 0, nonmanifold = 0, invalid = 0, compared = 0, full_turn_meshes = 0, derived_wrong = 0;
   long tets = 0;
   std::map<int, int> valences;

@@ -92,7 +92,7 @@ HEXABLE_CLAIM(field_hopf_poincare,
               "Every locally meshable field hexable produces (hex-induced, chart-merged, repaired random fields) "
               "satisfies eq. 2.3 with node terms from the nodes' vertex types",
               "thesis 2.1.4 eq. 2.3 (lines 140-160), 2.1.3, 7.2.3", true) {
-  const SignatureTable table = load_interior_signatures(ctx.data_dir + "/vertex_types");
+  const SignatureTable table = load_signature_tables(ctx.data_dir + "/vertex_types");
   Rng rng(ctx.seed);
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("hexable_field_hopf_poincare_" + std::to_string(getpid()) + ".vtk")).string();

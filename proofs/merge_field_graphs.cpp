@@ -122,7 +122,7 @@ HEXABLE_CLAIM(merge_field_graphs,
               "whose matchings read back from its file have the same graph",
               "thesis 5.1.1-5.1.4, 7.4.1, issue 16", true) {
   const VertexTypeTable table = VertexTypeTable::load(ctx.data_dir + "/vertex_types");
-  const SignatureTable signatures = load_interior_signatures(ctx.data_dir + "/vertex_types/interior.json");
+  const SignatureTable signatures = load_signature_tables(ctx.data_dir + "/vertex_types/interior.json");
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() /
       ("hexable_merge_field_graphs_" + std::to_string(ctx.seed) + "_" + std::to_string(getpid()));

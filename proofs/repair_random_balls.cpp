@@ -79,7 +79,7 @@ HEXABLE_CLAIM(repair_random_balls,
               "correction steps (1)-(5); steps (1)-(5) alone keep mesh and matchings consistent, "
               "never increase the compound and non-meshable edges and lower the non-meshable vertices",
               "thesis 7.4.1, Fig. 7.19", true) {
-  const SignatureTable table = load_interior_signatures(ctx.data_dir + "/vertex_types/interior.json");
+  const SignatureTable table = load_signature_tables(ctx.data_dir + "/vertex_types/interior.json");
   // Three balls, two fields on the two coarser ones and one on the finest, each run twice.
   constexpr int kCases = 10;
   int cases = 0;

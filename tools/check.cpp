@@ -42,7 +42,7 @@ void run(const Options& o) {
   using namespace hexable;
   const FieldFile in = read_field(o.file);
   const OctField f = in.field(o.file);
-  const Meshability r = check_meshability(in.mesh, f, load_interior_signatures(o.vertex_types));
+  const Meshability r = check_meshability(in.mesh, f, load_signature_tables(o.vertex_types));
   const nlohmann::ordered_json j = check_report(o.file, in, r);
   if (o.json) {
     std::cout << j.dump() << "\n";

@@ -118,7 +118,7 @@ void run(const Options& o) {
     throw Error(o.file + ": no 'frame' cell array; give --random SEED, --smooth-random SEED, --aligned or --qtn FILE");
   }
   const OctField f = file_matchings ? in.field(o.file) : field_from_frames(in.mesh, frames, &in.warnings);
-  const SignatureTable table = load_interior_signatures(o.vertex_types);
+  const SignatureTable table = load_signature_tables(o.vertex_types);
   const FieldGraph g = field_singularity_graph(in.mesh, f, table);
   const std::optional<HexHopfPoincare> hp = field_hopf_poincare(g);
   auto j = report(in.mesh, g);

@@ -111,7 +111,7 @@ void run(const Options& o) {
   opt.tightening.seed = o.anneal_seed;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const int tets_before = in.mesh.num_tets();
-  const SignatureTable table = load_interior_signatures(o.vertex_types);
+  const SignatureTable table = load_signature_tables(o.vertex_types);
   const auto t0 = std::chrono::steady_clock::now();
   const CorrectionReport r = correct_field(in.mesh, f, table, opt);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

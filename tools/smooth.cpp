@@ -44,7 +44,7 @@ void run(const Options& o) {
   const sh::AlignedField a = sh::aligned_field(in.mesh, ao);
   const TetMesh& m = a.mesh;
   const auto t1 = Clock::now();
-  const Meshability mesh_check = check_meshability(m, a.field, load_interior_signatures(o.vertex_types));
+  const Meshability mesh_check = check_meshability(m, a.field, load_signature_tables(o.vertex_types));
   const double seconds_check = std::chrono::duration<double>(Clock::now() - t1).count();
   if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(m, a.field), {o.file});
 

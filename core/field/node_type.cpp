@@ -18,7 +18,7 @@ SignatureTable index_vertex_types(std::shared_ptr<const VertexTypeTable> types) 
   return t;
 }
 
-SignatureTable load_interior_signatures(const std::string& path) {
+SignatureTable load_signature_tables(const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path p(path);
   const fs::path dir = fs::is_directory(p) ? p : p.parent_path();

@@ -35,7 +35,7 @@ struct SignatureTable {
 
 // The tables in the folder of `path` (interior.json, or the folder itself) with boundary.json
 // beside it; empty when interior.json is absent, hexable::Error when a present table is broken.
-SignatureTable load_interior_signatures(const std::string& path);
+SignatureTable load_signature_tables(const std::string& path);
 SignatureTable index_vertex_types(std::shared_ptr<const VertexTypeTable> types);
 
 // The entry of the interior type with i = plus, k = minus; -1 when it is not in the table.

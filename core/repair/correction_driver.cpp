@@ -24,9 +24,11 @@ namespace hexable {
 
 namespace {
 
-struct Run {
-  CorrectionReport& r;
-  const CorrectionOptions& o;
+// One correction in progress: the report being written, the options it runs with, and the
+// progress, failure and step records every step makes.
+struct CorrectionRun {
+  CorrectionReport& report;
+  const CorrectionOptions& options;
   void say(const std::string& s) const {
     if (options.progress) options.progress(s);
   }
@@ -60,7 +62,7 @@ std::vector<int> edges_at(const TetMesh& m, int a, int b) {
 // collapses with disjoint regions (one rebuild each). A collapse is kept only when the edges at
 // the merged vertex have fewer defects than those at both ends before; edges touching the
 // boundary are left to the split of step (1b).
-int collapse_compound_edges(TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, Run& run) {
+int collapse_compound_edges(TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, CorrectionRun& run) {
   int done = 0;
   for (int pass = 0; pass < 8; ++pass) {
     std::vector<char> used(m.num_vertices(), 0);
@@ -106,7 +108,7 @@ int collapse_compound_edges(TetMesh& m, OctField& f, const SignatureTable& table
       if (!kept.empty()) collapse_mesh_edges(m, f, kept);
     }
     done += static_cast<int>(kept.size());
-    run.r.operations[RepairOp::collapse] += static_cast<int>(kept.size());
+    run.report.operations[RepairOp::collapse] += static_cast<int>(kept.size());
     now = check_meshability(m, f, table);
     if (kept.empty()) break;
   }
@@ -115,7 +117,7 @@ int collapse_compound_edges(TetMesh& m, OctField& f, const SignatureTable& table
 
 // Step (1b): polar sector wedges of a single tetrahedron (a, b, c, d) have no triangle inside;
 // splitting the opposite edge {c, d} makes one, (a, b, mid), for the wedge repair of step (1c).
-int split_single_tet_wedges(TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, Run& run) {
+int split_single_tet_wedges(TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, CorrectionRun& run) {
   std::vector<int> to_split;
   for (int e = 0; e < m.num_edges(); ++e) {
     if (now.edge[e] != EdgeDefect::polar_wedge) continue;
@@ -136,17 +138,17 @@ int split_single_tet_wedges(TetMesh& m, OctField& f, const SignatureTable& table
   TetEdit edit = split_edges(m, to_split);
   f = transfer_field(f, edit);
   m = std::move(edit.mesh);
-  run.r.operations[RepairOp::wedge_split] += static_cast<int>(to_split.size());
+  run.report.operations[RepairOp::wedge_split] += static_cast<int>(to_split.size());
   now = check_meshability(m, f, table);
   return static_cast<int>(to_split.size());
 }
 
 // Step (1c): split every remaining non-meshable edge (compound_split.h), open every polar sector
 // wedge with a triangle inside (polar_wedge.h).
-int meshable_edges(const TetMesh& m, OctField& f, const Meshability& now, Run& run) {
+int meshable_edges(const TetMesh& m, OctField& f, const Meshability& now, CorrectionRun& run) {
   int done = 0;
-  if (run.o.splits == EdgeSplits::none) return 0;
-  const bool compound_only = run.o.splits == EdgeSplits::compound;
+  if (run.options.splits == EdgeSplits::none) return 0;
+  const bool compound_only = run.options.splits == EdgeSplits::compound;
   for (int e = 0; e < m.num_edges(); ++e) {
     if (now.edge[e] == EdgeDefect::none || (compound_only && now.edge[e] != EdgeDefect::compound)) continue;
     // An earlier repair this round may have changed the edge: look again.
@@ -156,7 +158,7 @@ int meshable_edges(const TetMesh& m, OctField& f, const Meshability& now, Run& r
     const RepairOutcome o = split ? split_edge(m, f, e) : repair_polar_wedge(m, f, e);
     if (o.repaired) {
       ++done;
-      ++run.r.operations[split ? RepairOp::split : RepairOp::polar_wedge];
+      ++run.report.operations[split ? RepairOp::split : RepairOp::polar_wedge];
     } else {
       run.failed(split ? RepairAttempt::split : RepairAttempt::polar_wedge, o.reason);
     }
@@ -166,10 +168,8 @@ int meshable_edges(const TetMesh& m, OctField& f, const Meshability& now, Run& r
 
 // Step (2): feature-feature polar sectors (feature_polar.h), at vertices on feature curves in id
 // order; twice at most per vertex (an interior feature surface has a sector on each side).
-int feature_polar(TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, Run& run, int& left) {
-  std::vector<char> on_curve(m.num_vertices(), 0);
-  for (int e = 0; e < m.num_edges(); ++e)
-    if (m.tags.edge[e] >= 0) on_curve[m.edges[e][0]] = on_curve[m.edges[e][1]] = 1;
+int feature_polar(TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, CorrectionRun& run, int& left) {
+  const std::vector<char> on_curve = feature_curve_vertices(m);
   int done = 0;
   left = 0;
   for (int v = 0; v < static_cast<int>(on_curve.size()); ++v) {
@@ -184,7 +184,7 @@ int feature_polar(TetMesh& m, OctField& f, const SignatureTable& table, Meshabil
     }
     left += feature_polar_sectors(m, f, v);
   }
-  run.r.operations[RepairOp::feature_polar] += done;
+  run.report.operations[RepairOp::feature_polar] += done;
   if (done) now = check_meshability(m, f, table);
   return done;
 }
@@ -203,7 +203,7 @@ std::vector<char> feature_vertices(const TetMesh& m) {
 // takes a random order); on features through a queue, fewer incident singular edges first, with
 // the neighbours a repair invalidates (Fig. 7.15) pushed back, each vertex tried at most twice.
 // Each vertex: detach an arc, else detach a zipper node (arcs take priority, 7.3.3).
-int decompose_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, const Meshability& now, Run& run) {
+int decompose_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, const Meshability& now, CorrectionRun& run) {
   std::vector<char> zipper(m.num_vertices(), 0);
   for (const FieldNode& n : now.graph.nodes) zipper[n.vertex] = n.cls == NodeClass::zipper;
   std::vector<int> singular(m.num_vertices(), 0);
@@ -211,17 +211,17 @@ int decompose_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, 
     if (now.graph.types[e].kind != EdgeKind::regular) ++singular[m.edges[e][0]], ++singular[m.edges[e][1]];
   const std::vector<char> on_feature = feature_vertices(m);
   DecompositionOptions d;
-  d.max_candidates = run.o.decompose_candidates;
+  d.max_candidates = run.options.decompose_candidates;
   int done = 0;
   auto repair = [&](int v) -> RepairOutcome {
     const RepairOutcome arc = detach_singular_arc(m, f, v, table, d);
     if (arc.repaired) {
-      ++run.r.operations[RepairOp::decompose];
+      ++run.report.operations[RepairOp::decompose];
       return arc;
     }
     const RepairOutcome zip = detach_zipper_node(m, f, v, table, d);
     if (zip.repaired) {
-      ++run.r.operations[RepairOp::detach_zipper];
+      ++run.report.operations[RepairOp::detach_zipper];
       return zip;
     }
     run.failed(RepairAttempt::decompose, arc.reason);
@@ -257,7 +257,7 @@ int decompose_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, 
 
 // Step (4): constrained polar sectors at vertices on feature curves, type 1 first (its repair
 // may create type 2 ones, 7.4.1), then types 2 and 3. Returns the repairs; `left` the sectors left.
-int constrained_sectors(const TetMesh& m, OctField& f, const SignatureTable& table, Run& run, int& left) {
+int constrained_sectors(const TetMesh& m, OctField& f, const SignatureTable& table, CorrectionRun& run, int& left) {
   left = 0;
   const std::vector<char> on_curve = feature_curve_vertices(m);
   int done = 0;
@@ -269,7 +269,7 @@ int constrained_sectors(const TetMesh& m, OctField& f, const SignatureTable& tab
       const RepairOutcome o = repair_constrained_polar(m, f, v, table);
       if (o.repaired) {
         ++done;
-        ++run.r.operations[RepairOp::constrained_polar];
+        ++run.report.operations[RepairOp::constrained_polar];
       } else {
         run.failed(RepairAttempt::constrained_polar, o.reason);
       }
@@ -284,11 +284,11 @@ int constrained_sectors(const TetMesh& m, OctField& f, const SignatureTable& tab
 // Strategies: S2 unzipping (primary in the thesis), S1 zipping, then S3 polar-sector repair if
 // enabled. A node is skipped when an earlier repair this round changed an edge at it (its arcs
 // in the graph are then out of date).
-int zipper_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, const Meshability& now, Run& run) {
+int zipper_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, const Meshability& now, CorrectionRun& run) {
   std::vector<char> touched(m.num_vertices(), 0);
   const ZipperSelection sel = select_zipper_nodes(now.graph);
   std::vector<int> order = sel.selected;
-  if (run.o.all_zipper_nodes) order.insert(order.end(), sel.rest.begin(), sel.rest.end());
+  if (run.options.all_zipper_nodes) order.insert(order.end(), sel.rest.begin(), sel.rest.end());
   int done = 0;
   for (int p : order) {
     if (touched[p]) continue;
@@ -298,7 +298,7 @@ int zipper_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, con
       const RepairOutcome z = zip_zipper_node(m, f, now.graph, p);
       if (z.repaired) o = z, op = RepairOp::zip;
     }
-    if (!o.repaired && run.o.polar_sector_repair) {
+    if (!o.repaired && run.options.polar_sector_repair) {
       const RepairOutcome s3 = open_zipper_sector(m, f, p, table);
       if (s3.repaired) o = s3, op = RepairOp::polar_sector;
     }
@@ -307,7 +307,7 @@ int zipper_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, con
       continue;
     }
     ++done;
-    ++run.r.operations[op];
+    ++run.report.operations[op];
     for (int e : o.changed_edges) touched[m.edges[e][0]] = touched[m.edges[e][1]] = 1;
   }
   return done;
@@ -315,15 +315,15 @@ int zipper_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, con
 
 // Step (0) (arc_tightening.h), run first and, if asked, once more after the rounds; the report
 // adds up the twists and rounds, potential_before is the first run's, potential_after the last's.
-void tighten(const TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, Run& run, RepairStep step) {
-  TighteningOptions to = run.o.tightening;
-  if (!to.progress) to.progress = run.o.progress;
+void tighten(const TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, CorrectionRun& run, RepairStep step) {
+  TighteningOptions to = run.options.tightening;
+  if (!to.progress) to.progress = run.options.progress;
   const TighteningReport t = tighten_arcs(m, f, table, to);
-  TighteningReport& total = run.r.tightening;
+  TighteningReport& total = run.report.tightening;
   if (total.sweeps + total.anneals == 0) total.potential_before = t.potential_before;
   total.potential_after = t.potential_after;
   total.twists += t.twists, total.sweeps += t.sweeps, total.anneals += t.anneals, total.proposals += t.proposals;
-  run.r.operations[RepairOp::tighten] += t.twists;
+  run.report.operations[RepairOp::tighten] += t.twists;
   now = check_meshability(m, f, table);
   run.record(step, t.twists, now.counts.non_meshable_edges + now.counts.non_meshable_vertices, now);
   run.say(std::string(repair_step_name(step)) + ": " + std::to_string(t.twists) + " disk twists in " +
@@ -375,7 +375,7 @@ CorrectionOptions method_options(RepairMethod method) {
 CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& table,
                                const CorrectionOptions& options) {
   CorrectionReport r;
-  Run run{r, options};
+  CorrectionRun run{r, options};
   Meshability now = check_meshability(m, f, table);
   r.before = now.counts;
   r.hopf_poincare_before = now.hopf_poincare;

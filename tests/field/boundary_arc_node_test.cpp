@@ -13,7 +13,7 @@ namespace {
 using namespace hexable;
 
 TEST(FieldGraph, Interior_arcs_through_boundary_vertices_are_invalid_nodes) {
-  const SignatureTable table = load_interior_signatures(std::string(HEXABLE_DATA_DIR) + "/vertex_types/interior.json");
+  const SignatureTable table = load_signature_tables(std::string(HEXABLE_DATA_DIR) + "/vertex_types/interior.json");
   const TetMesh m = tet_grid(4, 4, 4);
   int touching = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {

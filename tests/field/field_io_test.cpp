@@ -70,7 +70,7 @@ RC_GTEST_PROP(FieldIo, Writing_and_reading_keeps_frames_and_matchings, ()) {
 // are. Over seeds, at least some repairs must leave such faces (else nothing is tested).
 TEST(FieldIo, RepairedFieldsRoundTripExactly) {
   const HexSplit s = grid(3);
-  const SignatureTable table = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+  const SignatureTable table = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
   int disagreeing = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));

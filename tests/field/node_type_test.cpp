@@ -20,7 +20,7 @@ using namespace hexable;
 
 namespace {
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types");
 
 struct Induced {
   HexMesh hex;

@@ -18,7 +18,7 @@ using namespace hexable;
 
 namespace {
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types");
 
 struct Summary {
   std::map<std::array<int, 2>, std::array<int, 3>> edges;  // kind, index4, valence per vertex pair

@@ -17,7 +17,7 @@ namespace {
 
 using namespace hexable;
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 const TetMesh& cube() {
   static const HexSplit s = test::feature_cube(2, 0.15, 1);

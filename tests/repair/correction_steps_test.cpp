@@ -14,7 +14,7 @@ namespace {
 
 using namespace hexable;
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 // The steps of round 1 in the order run.
 std::vector<RepairStep> round_one(const CorrectionReport& r) {

@@ -22,7 +22,7 @@ using hexable::test::CompoundDisk;
 using hexable::test::StripGrid;
 using hexable::test::vertex_at;
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 int compound_edges(const TetMesh& m, const OctField& f) {
   int n = 0;

@@ -18,7 +18,7 @@ namespace {
 
 using namespace hexable;
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 // The operations with a nonzero count.
 std::vector<RepairOp> done(const CorrectionReport& r) {

@@ -44,7 +44,7 @@ Cut cut(int n, const std::array<Vec3, 3>& tri, Oct r) {
   return c;
 }
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 }  // namespace
 

@@ -17,7 +17,7 @@ using hexable::test::CutField;
 using hexable::test::cut_field;
 using hexable::test::vertex_at;
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 void tag_edge(TetMesh& m, int e) {
   m.tags.edge[e] = 1;

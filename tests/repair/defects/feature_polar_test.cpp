@@ -22,7 +22,7 @@ using namespace hexable;
 using hexable::test::feature_cube;
 using hexable::test::vertex_at;
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 struct Vee {
   HexSplit s = feature_cube(2);

@@ -19,7 +19,7 @@ namespace {
 
 using namespace hexable;
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 HexSplit grid() {
   const HexMesh h = jittered_grid(2, 2, 2, 0.15, 4);

@@ -17,7 +17,7 @@ using namespace hexable;
 using hexable::test::CutField;
 using hexable::test::cut_field;
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 bool is_zipper(const Meshability& r, int v) {
   for (const FieldNode& n : r.graph.nodes)
