@@ -1,4 +1,4 @@
-// Graphs extracted from fields merge back (issue 16; thesis 5.1): the inputs of [LZC+18] are
+// Graphs extracted from fields merge back (thesis 5.1): the inputs of [LZC+18] are
 // singularity graphs of fields on tet meshes that are not splits of hexahedra. Two sources of
 // locally meshable fields (checked on the field file read back, core/repair/check/meshability.h):
 //  - the identity field on Delaunay meshes of random boxes (core/merge/inputs/field_graph_input.h):

@@ -1,4 +1,4 @@
-// Chart merging on hex-induced inputs (thesis 5.1, issue 6): the singularity graph of a hex mesh
+// Chart merging on hex-induced inputs (thesis 5.1): the singularity graph of a hex mesh
 // is globally meshable, so DetermineMatchings must find matchings (feasible), the checker of
 // eqs. 5.6-5.9 must accept them, and the field with eigen-relaxed frames (5.1.4) must have
 // exactly the prescribed singularity graph, edge by edge. Inputs are seeded random hex meshes

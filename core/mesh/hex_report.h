@@ -1,4 +1,4 @@
-// The report of `hexable hexmesh`: the JSON with exactly the keys later checks parse (issue 4)
+// The report of `hexable hexmesh`: the JSON with exactly the keys later checks parse
 // and the short readable summary, from a HexAnalysis (vertex types only if it was made with a
 // table).
 #pragma once

@@ -1,4 +1,4 @@
-// A repaired field survives its file (issue 14): `hexable repair -o` writes frames and
+// A repaired field survives its file: `hexable repair -o` writes frames and
 // matchings, `hexable check` on that file reports the repair's `after` counts, and `hexable
 // field` shows the repaired field (its matchings, not ones re-derived from the frames). The
 // reports are compared as written to disk.

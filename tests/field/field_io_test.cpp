@@ -1,7 +1,7 @@
-// The field format with matchings (issue 14): writing and reading a field gives the same frames
-// to the last bit and the same matchings, for random fields and for repaired ones (whose
-// matchings the frames do not derive); frames-only files keep working; malformed `matching`
-// arrays are errors naming the file, cell and half-face; `.qtn` frames.
+// The field format with matchings (docs/formats.md, "The field format"): writing and reading a
+// field gives the same frames to the last bit and the same matchings, for random fields and for
+// repaired ones (whose matchings the frames do not derive); frames-only files keep working;
+// malformed `matching` arrays are errors naming the file, cell and half-face; `.qtn` frames.
 #include "core/field/field_io.h"
 
 #include <gtest/gtest.h>
