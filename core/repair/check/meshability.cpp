@@ -1,5 +1,6 @@
 #include "core/repair/check/meshability.h"
 
+#include "core/mesh/feature_tags.h"
 #include "core/repair/check/edge_sectors.h"
 #include "core/repair/check/feature_sectors.h"
 
