@@ -147,7 +147,7 @@ const std::string& hexme_libscof(benchmark::State& state, int k) {
   const std::string path = cache.count(k) ? "" : hexable::bench::hexme_mesh(state, kHexMeFields[k] + std::string(".vtk"));
   if (!path.empty()) {
     static const hexable::SignatureTable signatures =
-        hexable::load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+        hexable::load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
     hexable::sh::AlignedField a = hexable::sh::aligned_field(hexable::read_tet_mesh(path).mesh);
     hexable::correct_field(a.mesh, a.field, signatures, hexable::method_options(hexable::RepairMethod::full));
     hexable::compact_unused_vertices(a.mesh);

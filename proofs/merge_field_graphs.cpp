@@ -1,4 +1,4 @@
-// Graphs extracted from fields merge back (issue 16; thesis 5.1): the inputs of [LZC+18] are
+// Graphs extracted from fields merge back (thesis 5.1): the inputs of [LZC+18] are
 // singularity graphs of fields on tet meshes that are not splits of hexahedra. Two sources of
 // locally meshable fields (checked on the field file read back, core/repair/check/meshability.h):
 //  - the identity field on Delaunay meshes of random boxes (core/merge/inputs/field_graph_input.h):
@@ -122,7 +122,7 @@ HEXABLE_CLAIM(merge_field_graphs,
               "whose matchings read back from its file have the same graph",
               "thesis 5.1.1-5.1.4, 7.4.1, issue 16", true) {
   const VertexTypeTable table = VertexTypeTable::load(ctx.data_dir + "/vertex_types");
-  const SignatureTable signatures = load_interior_signatures(ctx.data_dir + "/vertex_types/interior.json");
+  const SignatureTable signatures = load_signature_tables(ctx.data_dir + "/vertex_types/interior.json");
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() /
       ("hexable_merge_field_graphs_" + std::to_string(ctx.seed) + "_" + std::to_string(getpid()));

@@ -1,13 +1,14 @@
 #include "core/field/frame_smoothing.h"
 
 #include "core/field/edge_type.h"
+#include "core/mesh/feature_tags.h"
 
 namespace hexable {
 
 namespace {
 
 bool constrained_face(const TetMesh& m, int h) {
-  return m.opposite[h] < 0 || (!m.tags.half_face.empty() && m.tags.half_face[h] >= 0);
+  return m.opposite[h] < 0 || on_feature_surface(m, h);
 }
 
 }  // namespace
@@ -20,7 +21,7 @@ void locally_aligned_smooth_field(const TetMesh& m, const std::vector<Oct>& matc
       const Quat q = frames[t];
       Quat sum = q;
       for (int l = 0; l < 4; ++l) {
-        const int h = 4 * t + l, o = m.opposite[h];
+        const int h = half_face(t, l), o = m.opposite[h];
         if (o < 0) continue;
         const Quat e = quat_mul(frames[o / 4], signed_lifts ? lifts[h] : matching[h].quaternion());
         const double s = !signed_lifts && quat_dot(e, q) < 0 ? -1 : 1;
@@ -34,7 +35,7 @@ void locally_aligned_smooth_field(const TetMesh& m, const std::vector<Oct>& matc
 Quat project_to_constrained_faces(const TetMesh& m, int t, const Quat& q0) {
   Quat q = q0;
   for (int l = 0; l < 4; ++l) {
-    const int h = 4 * t + l;
+    const int h = half_face(t, l);
     if (!constrained_face(m, h)) continue;
     // The nearest frame whose axis nearest to the normal lies along it: F (s e_k) = n.
     const Vec3 n = m.half_face_normal(h);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/field/edge_type.h"
+#include "core/mesh/feature_tags.h"
 
 namespace hexable {
 
@@ -17,7 +18,7 @@ double angle_at(const TetMesh& m, int v, int p, int q) {
 // The face of tetrahedron t other than `cur` that contains v and x.
 int other_face(const TetMesh& m, int t, int cur, int v, int x) {
   for (int i = 0; i < 4; ++i) {
-    const int h = 4 * t + i, y = m.tets[t][i];
+    const int h = half_face(t, i), y = m.tets[t][i];
     if (h != cur && y != v && y != x) return h;
   }
   return -1;
@@ -31,7 +32,7 @@ Vec3 in_plane(Vec3 d, Dir normal) {
 }  // namespace
 
 bool is_surface_face(const TetMesh& m, int h, SurfaceKind kind) {
-  return m.opposite[h] < 0 || (kind == SurfaceKind::boundary_and_features && m.tags.half_face[h] >= 0);
+  return m.opposite[h] < 0 || (kind == SurfaceKind::boundary_and_features && on_feature_surface(m, h));
 }
 
 std::array<int, 3> face_from_vertex(const TetMesh& m, int h, int v) {

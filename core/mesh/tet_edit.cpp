@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/mesh/feature_tags.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -29,7 +30,7 @@ Draft draft_of(const TetMesh& m) {
   d.faces.resize(m.num_tets());
   for (int t = 0; t < m.num_tets(); ++t) {
     d.source[t] = t;
-    for (int i = 0; i < 4; ++i) d.faces[t][i] = {4 * t + i, -1};
+    for (int i = 0; i < 4; ++i) d.faces[t][i] = {half_face(t, i), -1};
   }
   for (int e = 0; e < m.num_edges(); ++e)
     if (m.tags.edge[e] >= 0) d.edge_tag[pair_of(m.edges[e][0], m.edges[e][1])] = m.tags.edge[e];
@@ -49,8 +50,8 @@ TetEdit rebuild(const TetMesh& m, Draft d) {
   for (int t = 0; t < n.num_tets(); ++t)
     for (int i = 0; i < 4; ++i) {
       const FaceSource s = d.faces[t][i];
-      out.face_source[4 * t + i] = s;
-      n.tags.half_face[4 * t + i] = s.half_face >= 0 ? m.tags.half_face[s.half_face] : -1;
+      out.face_source[half_face(t, i)] = s;
+      n.tags.half_face[half_face(t, i)] = s.half_face >= 0 ? m.tags.half_face[s.half_face] : -1;
     }
   n.tags.vertex = std::move(d.vertex_tag);
   n.tags.vertex.resize(n.num_vertices(), -1);
@@ -85,20 +86,19 @@ struct Link {
 
 Link vertex_link(const TetMesh& m, int v, int omega) {
   Link l;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     const int i = static_cast<int>(std::find(m.tets[t].begin(), m.tets[t].end(), v) - m.tets[t].begin());
-    auto f = m.half_face_vertices(4 * t + i);
+    auto f = m.half_face_vertices(half_face(t, i));
     for (int x : f) l.vertices.push_back(x);
     for (int j = 0; j < 3; ++j) l.edges.push_back(pair_of(f[j], f[(j + 1) % 3]));
     std::sort(f.begin(), f.end());
     l.triangles.push_back(f);
     for (int j = 0; j < 4; ++j) {
-      if (j == i || m.opposite[4 * t + j] >= 0) continue;
+      if (j == i || m.opposite[half_face(t, j)] >= 0) continue;
       // A boundary face (v, x, y): the cone adds omega, (x, omega), (y, omega), (x, y, omega).
       std::array<int, 3> g = {omega, -1, -1};
       int s = 1;
-      for (int x : m.half_face_vertices(4 * t + j))
+      for (int x : m.half_face_vertices(half_face(t, j)))
         if (x != v) g[s++] = x;
       l.vertices.push_back(omega);
       l.edges.push_back(pair_of(g[1], omega));
@@ -124,8 +124,6 @@ double longest_edge(const std::array<Vec3, 4>& p) {
   for (const auto& e : kTetEdge) l = std::max(l, norm(sub(p[e[1]], p[e[0]])));
   return l;
 }
-
-bool tagged(const std::vector<int>& tags, int i) { return tags[i] >= 0; }
 
 }  // namespace
 
@@ -185,28 +183,28 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
   const int a = c.remove, b = m.edges[e][0] == a ? m.edges[e][1] : m.edges[e][0];
   const std::string what = edge_name(e) + " (" + vert_name(a) + " into " + vert_name(b) + "): ";
   if (m.edges[e][0] != a && m.edges[e][1] != a) return what + vert_name(a) + " is not an end of the edge";
-  if (tagged(m.tags.vertex, a)) return what + vert_name(a) + " is a feature point";
+  if (is_feature_point(m, a)) return what + vert_name(a) + " is a feature point";
   if (m.vertex_boundary[a] && !m.edge_boundary[e]) return what + "a boundary vertex would move into the interior";
   // Feature curves and surfaces at a.
   std::vector<int> curve_edges, surface_tags, fan_surface_tags;
-  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, a)) {
     for (int x : m.tet_edges[t])
-      if ((m.edges[x][0] == a || m.edges[x][1] == a) && tagged(m.tags.edge, x)) curve_edges.push_back(x);
+      if ((m.edges[x][0] == a || m.edges[x][1] == a) && on_feature_curve(m, x)) curve_edges.push_back(x);
     for (int i = 0; i < 4; ++i)
-      if (m.tets[t][i] != a && tagged(m.tags.half_face, 4 * t + i)) surface_tags.push_back(m.tags.half_face[4 * t + i]);
+      if (m.tets[t][i] != a && on_feature_surface(m, half_face(t, i))) surface_tags.push_back(m.tags.half_face[half_face(t, i)]);
   }
   curve_edges = sorted_unique(std::move(curve_edges));
   if (!curve_edges.empty()) {
-    if (!tagged(m.tags.edge, e)) return what + vert_name(a) + " is on a feature curve and the edge is not";
+    if (!on_feature_curve(m, e)) return what + vert_name(a) + " is on a feature curve and the edge is not";
     if (curve_edges.size() != 2) return what + vert_name(a) + " is an end or a junction of feature curves";
     for (int x : curve_edges)
       if (m.tags.edge[x] != m.tags.edge[e]) return what + vert_name(a) + " is where two feature curves meet";
   }
-  const int off = m.fan_offset[e], n = m.fan_size(e);
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
   for (int k = 0; k < n; ++k) {
-    const int x = m.fan_exit[off + k];
-    if (tagged(m.tags.half_face, x)) fan_surface_tags.push_back(m.tags.half_face[x]);
+    const int x = fan.exits[k];
+    if (on_feature_surface(m, x)) fan_surface_tags.push_back(m.tags.half_face[x]);
   }
   if (m.edge_boundary[e]) fan_surface_tags.push_back(m.tags.half_face[m.fan_entry_boundary[e]]);
   surface_tags = sorted_unique(std::move(surface_tags));
@@ -223,11 +221,11 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
     return what + "the link condition fails (the collapse would pinch the mesh)";
   // Merged faces and edges of each tetrahedron of the fan.
   for (int k = 0; k < n; ++k) {
-    const int t = m.fan_tets[off + k];
+    const int t = fan.tets[k];
     int ha = -1, hb = -1;  // the faces opposite b (containing a) and opposite a
     for (int i = 0; i < 4; ++i) {
-      if (m.tets[t][i] == b) ha = 4 * t + i;
-      if (m.tets[t][i] == a) hb = 4 * t + i;
+      if (m.tets[t][i] == b) ha = half_face(t, i);
+      if (m.tets[t][i] == a) hb = half_face(t, i);
     }
     if (m.opposite[ha] < 0 || m.opposite[hb] < 0)
       return what + "merged faces of " + tet_name(t) + " disagree: one is on the boundary";
@@ -236,13 +234,12 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
     for (int x : m.tets[t]) {
       if (x == a || x == b) continue;
       const int ea = find_edge(m, a, x), eb = find_edge(m, b, x);
-      if (tagged(m.tags.edge, ea) && tagged(m.tags.edge, eb))
+      if (on_feature_curve(m, ea) && on_feature_curve(m, eb))
         return what + "merged edges " + edge_name(ea) + " and " + edge_name(eb) + " are both on feature curves";
     }
   }
   // Orientation of the tetrahedra that stay.
-  for (int k = m.vert_offset[a]; k < m.vert_offset[a + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, a)) {
     if (std::find(m.tets[t].begin(), m.tets[t].end(), b) != m.tets[t].end()) continue;
     std::array<Vec3, 4> p;
     for (int i = 0; i < 4; ++i) p[i] = m.points[m.tets[t][i] == a ? b : m.tets[t][i]];
@@ -256,8 +253,8 @@ std::string collapse_refusal(const TetMesh& m, const Collapse& c) {
 std::vector<int> collapse_region(const TetMesh& m, const Collapse& c) {
   std::vector<int> out;
   for (int v : m.edges[c.edge])
-    for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
-      for (int x : m.tets[m.vert_tets[k]]) out.push_back(x);
+    for (int t : vertex_tets(m, v))
+      for (int x : m.tets[t]) out.push_back(x);
   return sorted_unique(std::move(out));
 }
 
@@ -275,14 +272,14 @@ TetEdit collapse_edges(const TetMesh& m, const std::vector<Collapse>& collapses)
     }
     const int a = c.remove, b = m.edges[c.edge][0] == a ? m.edges[c.edge][1] : m.edges[c.edge][0];
     target[a] = b;
-    const int off = m.fan_offset[c.edge];
+    const EdgeFan fan = edge_fan(m, c.edge);
     for (int k = 0; k < m.fan_size(c.edge); ++k) {
-      const int t = m.fan_tets[off + k];
+      const int t = fan.tets[k];
       deleted[t] = 1;
       int ha = -1, hb = -1;
       for (int i = 0; i < 4; ++i) {
-        if (m.tets[t][i] == b) ha = 4 * t + i;
-        if (m.tets[t][i] == a) hb = 4 * t + i;
+        if (m.tets[t][i] == b) ha = half_face(t, i);
+        if (m.tets[t][i] == a) hb = half_face(t, i);
       }
       // The neighbours across the merged faces now face each other through t.
       const int na = m.opposite[ha], nb = m.opposite[hb];
@@ -310,8 +307,8 @@ TetEdit collapse_edges(const TetMesh& m, const std::vector<Collapse>& collapses)
 
 std::vector<int> vertex_edges(const TetMesh& m, int v) {
   std::vector<int> out;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k)
-    for (int e : m.tet_edges[m.vert_tets[k]])
+  for (int t : vertex_tets(m, v))
+    for (int e : m.tet_edges[t])
       if (m.edges[e][0] == v || m.edges[e][1] == v) out.push_back(e);
   return sorted_unique(std::move(out));
 }

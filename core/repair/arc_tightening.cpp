@@ -4,6 +4,7 @@
 #include <cmath>
 #include <span>
 
+#include "core/mesh/feature_tags.h"
 #include "core/repair/edits/disk_twist.h"
 #include "core/repair/check/edge_sectors.h"
 #include "core/repair/defects/feature_polar.h"
@@ -16,9 +17,9 @@ namespace {
 
 bool twistable_face(const TetMesh& m, int h) {
   if (h < 0 || m.opposite[h] < 0) return false;
-  if (!m.tags.half_face.empty() && m.tags.half_face[h] >= 0) return false;
+  if (on_feature_surface(m, h)) return false;
   for (int e : half_face_edges(m, h))
-    if (!m.tags.edge.empty() && m.tags.edge[e] >= 0) return false;
+    if (on_feature_curve(m, e)) return false;
   return true;
 }
 
@@ -45,15 +46,16 @@ EdgeState edge_state(const TetMesh& m, const OctField& f, int e) {
 // defects are left to steps (1)-(5); annealing near them is wasted, so they are neither hot nor
 // counted among the defects that keep the annealing going.
 bool fixed_cost(const TetMesh& m, const OctField& f, int e, int cost) {
-  const int off = m.fan_offset[e], n = m.fan_size(e);
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
   bool any = false;
-  for (int k = 0; k < n && !any; ++k) any = twistable_face(m, m.fan_exit[k + off]);
+  for (int k = 0; k < n && !any; ++k) any = twistable_face(m, fan.exits[k]);
   if (!any) return true;
   if (cost < 3) return false;
   for (const EdgeSector& s : edge_sectors(m, f, e)) {
     if (s.aligned && s.valence != 0) continue;
     bool inside = false;
-    for (int k = 0; k + 1 < s.count && !inside; ++k) inside = twistable_face(m, m.fan_exit[off + (s.first + k) % n]);
+    for (int k = 0; k + 1 < s.count && !inside; ++k) inside = twistable_face(m, fan.exits[(s.first + k) % n]);
     if (!inside) return true;
   }
   return false;
@@ -86,10 +88,7 @@ struct Potential {
     std::vector<int> fill(vedge_offset.begin(), vedge_offset.end() - 1);
     for (int e = 0; e < m.num_edges(); ++e)
       for (int v : m.edges[e]) vedge[fill[v]++] = e;
-    on_curve.assign(m.num_vertices(), 0);
-    if (!m.tags.edge.empty())
-      for (int e = 0; e < m.num_edges(); ++e)
-        if (m.tags.edge[e] >= 0) on_curve[m.edges[e][0]] = on_curve[m.edges[e][1]] = 1;
+    on_curve = feature_curve_vertices(m);
     const std::vector<int> none;
     const std::vector<EdgeState> no_states;
     for (int v = 0; v < m.num_vertices(); ++v) vcost[v] = vertex_cost(v, none, no_states);
@@ -308,9 +307,7 @@ struct Twister {
     const long limit = std::max(0L, u > 0 ? static_cast<long>(std::floor(-T * std::log(u))) : 1000000L);
     if (cached_bound(half_face_edges(m, h)) > limit) return false;
     saved.assign(1, f.matching[h]);
-    const Oct next = saved[0] * g.inverse();
-    f.matching[h] = next;
-    f.matching[m.opposite[h]] = next.inverse();
+    set_matching(m, f, h, saved[0] * g.inverse());
     if (evaluate(limit + 1) <= limit) {
       p.commit(boundary, now, verts, vnew);
       return true;
@@ -353,15 +350,16 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
       if (!two_triangles) continue;
       std::vector<int> ring, front, back;  // third vertices of the triangles around x, their faces
       for (int x = 0; x < m.num_edges(); ++x) {
-        if (m.edge_boundary[x] || p.edge[x].cost || (!m.tags.edge.empty() && m.tags.edge[x] >= 0)) continue;
+        if (m.edge_boundary[x] || p.edge[x].cost || on_feature_curve(m, x)) continue;
         // A pair needs a dirty triangle, and every triangle at x is the exit face of a fan tet.
+        const EdgeFan fan = edge_fan(m, x);
         bool any = false;
-        for (int k = m.fan_offset[x]; k < m.fan_offset[x + 1] && !any; ++k) any = dirty(half_face_edges(m, m.fan_exit[k]));
+        for (int k = 0; k < fan.size() && !any; ++k) any = dirty(half_face_edges(m, fan.exits[k]));
         if (!any) continue;
         const int a = m.edges[x][0], b = m.edges[x][1];
         ring.clear();
-        for (int k = m.fan_offset[x]; k < m.fan_offset[x + 1]; ++k)
-          for (int v : m.half_face_vertices(m.fan_exit[k]))
+        for (int h : fan.exits)
+          for (int v : m.half_face_vertices(h))
             if (v != a && v != b) ring.push_back(v);
         front.clear(), back.clear();
         for (int v : ring) front.push_back(oriented_half_face(m, a, b, v)), back.push_back(oriented_half_face(m, b, a, v));

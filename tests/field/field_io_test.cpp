@@ -1,7 +1,7 @@
-// The field format with matchings (issue 14): writing and reading a field gives the same frames
-// to the last bit and the same matchings, for random fields and for repaired ones (whose
-// matchings the frames do not derive); frames-only files keep working; malformed `matching`
-// arrays are errors naming the file, cell and half-face; `.qtn` frames.
+// The field format with matchings (docs/formats.md, "The field format"): writing and reading a
+// field gives the same frames to the last bit and the same matchings, for random fields and for
+// repaired ones (whose matchings the frames do not derive); frames-only files keep working;
+// malformed `matching` arrays are errors naming the file, cell and half-face; `.qtn` frames.
 #include "core/field/field_io.h"
 
 #include <gtest/gtest.h>
@@ -70,7 +70,7 @@ RC_GTEST_PROP(FieldIo, Writing_and_reading_keeps_frames_and_matchings, ()) {
 // are. Over seeds, at least some repairs must leave such faces (else nothing is tested).
 TEST(FieldIo, RepairedFieldsRoundTripExactly) {
   const HexSplit s = grid(3);
-  const SignatureTable table = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+  const SignatureTable table = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
   int disagreeing = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));

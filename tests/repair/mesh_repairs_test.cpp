@@ -22,7 +22,7 @@ using hexable::test::CompoundDisk;
 using hexable::test::StripGrid;
 using hexable::test::vertex_at;
 
-const SignatureTable kTable = load_interior_signatures(HEXABLE_DATA_DIR "/vertex_types/interior.json");
+const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
 int compound_edges(const TetMesh& m, const OctField& f) {
   int n = 0;
@@ -56,8 +56,7 @@ TEST(MeshRepairs, CollapseRefusesToFuseTwoSingularEdges) {
   OctField f = field_from_frames(m, g.split.frames);
   const int h = find_face(m, vertex_at(m, {2, 2, 2}), vertex_at(m, {2, 2, 3}), vertex_at(m, {1.5, 2, 2.5}));
   ASSERT_GE(h, 0);
-  f.matching[h] = f.matching[h] * Oct::from_id(12);
-  f.matching[m.opposite[h]] = f.matching[h].inverse();
+  set_matching(m, f, h, f.matching[h] * Oct::from_id(12));
   const int e = find_edge(m, vertex_at(m, {2, 2, 2}), vertex_at(m, {2, 2, 3}));
   ASSERT_EQ(edge_type(m, f, e).kind, EdgeKind::compound);
   const TetMesh m0 = m;
@@ -97,7 +96,7 @@ TEST(MeshRepairs, SingleTetrahedronWedgeIsSplitAndOpened) {
       if (m.edge_boundary[e] || dihedral(m, t, x, y) > M_PI / 4) continue;
       std::vector<int> faces;
       for (int i = 0; i < 4; ++i)
-        if (m.tets[t][i] != x && m.tets[t][i] != y) faces.push_back(4 * t + i);
+        if (m.tets[t][i] != x && m.tets[t][i] != y) faces.push_back(half_face(t, i));
       if (m.opposite[faces[0]] < 0 || m.opposite[faces[1]] < 0) continue;
       for (int h : faces) m.tags.half_face[h] = m.tags.half_face[m.opposite[h]] = 7;
       if (edge_defect(m, f, e, edge_type(m, f, e)) == EdgeDefect::polar_wedge) {

@@ -1,5 +1,7 @@
 #include "core/repair/check/feature_sectors.h"
 
+#include "core/mesh/feature_tags.h"
+
 #include <algorithm>
 
 namespace hexable {
@@ -10,7 +12,7 @@ bool surface_face(const TetMesh& m, int h) { return is_surface_face(m, h, Surfac
 
 bool curve_edge(const TetMesh& m, int a, int b) {
   const int e = find_edge(m, a, b);
-  return e >= 0 && m.tags.edge[e] >= 0;
+  return e >= 0 && on_feature_curve(m, e);
 }
 
 FeatureSector walk_sector(const TetMesh& m, const OctField& f, int v, int h0) {
@@ -21,10 +23,9 @@ FeatureSector walk_sector(const TetMesh& m, const OctField& f, int v, int h0) {
 
 std::vector<FeatureSector> feature_sectors(const TetMesh& m, const OctField& f, int v) {
   std::vector<FeatureSector> out;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     for (int i = 0; i < 4; ++i) {
-      const int h = 4 * t + i;
+      const int h = half_face(t, i);
       if (m.tets[t][i] == v || !surface_face(m, h)) continue;
       if (curve_edge(m, v, face_from_vertex(m, h, v)[1])) out.push_back(walk_sector(m, f, v, h));
     }

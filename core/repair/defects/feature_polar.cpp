@@ -4,6 +4,7 @@
 
 #include "core/field/edge_type.h"
 #include "core/field/surface_sector.h"
+#include "core/mesh/feature_tags.h"
 #include "core/mesh/tet_edit.h"
 #include "core/repair/edits/disk_twist.h"
 #include "core/repair/edits/edge_collapse.h"
@@ -17,19 +18,13 @@ namespace {
 
 bool surface_face(const TetMesh& m, int h) { return is_surface_face(m, h, SurfaceKind::boundary_and_features); }
 
-void set_face(const TetMesh& m, OctField& f, int h, Oct r) {
-  f.matching[h] = r;
-  f.matching[m.opposite[h]] = r.inverse();
-}
-
 bool off_features(const TetMesh& m, int y) {
-  if (m.vertex_boundary[y] || m.tags.vertex[y] >= 0) return false;
-  for (int k = m.vert_offset[y]; k < m.vert_offset[y + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  if (m.vertex_boundary[y] || is_feature_point(m, y)) return false;
+  for (int t : vertex_tets(m, y)) {
     for (int i = 0; i < 4; ++i)
-      if (m.tets[t][i] != y && m.tags.half_face[4 * t + i] >= 0) return false;
+      if (m.tets[t][i] != y && on_feature_surface(m, half_face(t, i))) return false;
     for (int e : m.tet_edges[t])
-      if ((m.edges[e][0] == y || m.edges[e][1] == y) && m.tags.edge[e] >= 0) return false;
+      if ((m.edges[e][0] == y || m.edges[e][1] == y) && on_feature_curve(m, e)) return false;
   }
   return true;
 }
@@ -43,8 +38,7 @@ bool twist_inside(const TetMesh& m, OctField& f, int v, const FeatureSector& s, 
     const int x = face_from_vertex(m, s.faces[i], v)[1];  // the inner edge {v, x_i}
     const int e = find_edge(m, v, x);
     if (edge_type(m, f, e).kind != EdgeKind::regular) continue;
-    for (int k = m.fan_offset[e]; k < m.fan_offset[e + 1]; ++k) {
-      const int h = m.fan_exit[k];
+    for (int h : edge_fan(m, e).exits) {
       if (surface_face(m, h)) continue;
       const auto tri = m.half_face_vertices(h);
       int y = -1;
@@ -55,13 +49,13 @@ bool twist_inside(const TetMesh& m, OctField& f, int v, const FeatureSector& s, 
       const std::array<int, 3> edges = half_face_edges(m, h);
       const Oct saved = f.matching[h];
       for (int id = 1; id < Oct::order; ++id) {
-        set_face(m, f, h, saved * Oct::from_id(id).inverse());
+        set_matching(m, f, h, saved * Oct::from_id(id).inverse());
         if (feature_polar_sectors(m, f, v) < polar && count_edge_defects(m, f, edges) == 0) {
           const EdgeType arc = edge_type(m, f, find_edge(m, v, y));
           const int score = arc.kind == EdgeKind::admissible && arc.index4 == -1 ? 1 : 0;
           if (score > best_score) best_score = score, best_h = h, best_r = f.matching[h];
         }
-        set_face(m, f, h, saved);
+        set_matching(m, f, h, saved);
       }
     }
   }
@@ -72,7 +66,7 @@ bool twist_inside(const TetMesh& m, OctField& f, int v, const FeatureSector& s, 
                              : std::to_string(tried) + " triangles tried, no twist opens the sector with meshable edges");
     return false;
   }
-  set_face(m, f, best_h, best_r);
+  set_matching(m, f, best_h, best_r);
   for (int e : half_face_edges(m, best_h)) out.changed_edges.push_back(e);
   return true;
 }

@@ -4,28 +4,18 @@
 
 #include "core/repair/edits/disk_twist.h"
 #include "core/repair/edits/edge_collapse.h"
-#include "core/repair/check/feature_lookup.h"
+#include "core/mesh/feature_tags.h"
 #include "core/repair/check/meshability.h"
 
 namespace hexable {
-
-namespace {
-
-void set_face(const TetMesh& m, OctField& f, int h, Oct r) {
-  f.matching[h] = r;
-  f.matching[m.opposite[h]] = r.inverse();
-}
-
-}  // namespace
 
 RepairOutcome unzip_triangle_at(const TetMesh& m, OctField& f, int v, const std::function<bool(int, int)>& accept,
                                 const std::vector<int>& movable, int* candidates) {
   RepairOutcome out;
   int tried = 0;
-  for (int k = m.vert_offset[v]; k < m.vert_offset[v + 1]; ++k) {
-    const int t = m.vert_tets[k];
+  for (int t : vertex_tets(m, v)) {
     for (int i = 0; i < 4; ++i) {
-      const int h = 4 * t + i;
+      const int h = half_face(t, i);
       // Faces containing v, each triangle once (from the half-face with the larger opposite).
       if (m.tets[t][i] == v || m.opposite[h] < h || on_feature_surface(m, h)) continue;
       const std::array<int, 3> tri = half_face_edges(m, h);
@@ -45,14 +35,14 @@ RepairOutcome unzip_triangle_at(const TetMesh& m, OctField& f, int v, const std:
       const Oct saved = f.matching[h];
       for (int axis = 0; axis < 3; ++axis)
         for (int q : {1, -1}) {
-          set_face(m, f, h, saved * Oct::rot(axis, q).inverse());
+          set_matching(m, f, h, saved * Oct::rot(axis, q).inverse());
           if (count_edge_defects(m, f, tri) <= edges_before && accept(x, y)) {
             out.repaired = true;
             out.changed_edges.assign(tri.begin(), tri.end());
             if (candidates) *candidates = tried;
             return out;
           }
-          set_face(m, f, h, saved);
+          set_matching(m, f, h, saved);
         }
     }
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/field/edge_type.h"
+#include "core/mesh/feature_tags.h"
 #include "core/repair/check/meshability.h"
 #include "core/util/error.h"
 
@@ -53,10 +54,10 @@ RepairOutcome split_mesh_edge(TetMesh& m, OctField& f, int e) {
 std::string collapse_field_refusal(const TetMesh& m, const OctField& f, const Collapse& c) {
   if (c.edge < 0 || c.edge >= m.num_edges() || (m.edges[c.edge][0] != c.remove && m.edges[c.edge][1] != c.remove))
     return collapse_refusal(m, c);  // names the bad argument
-  const int a = c.remove, b = kept_end(m, c), off = m.fan_offset[c.edge];
+  const int a = c.remove, b = kept_end(m, c);
   std::vector<int> third;
-  for (int k = 0; k < m.fan_size(c.edge); ++k)
-    for (int x : m.tets[m.fan_tets[off + k]])
+  for (int t : edge_fan(m, c.edge).tets)
+    for (int x : m.tets[t])
       if (x != a && x != b) third.push_back(x);
   std::sort(third.begin(), third.end());
   third.erase(std::unique(third.begin(), third.end()), third.end());
@@ -99,7 +100,7 @@ void validate_mesh_and_field(const TetMesh& m, const OctField& f) {
   for (const auto& e : m.edges) ++degree[e[0]], ++degree[e[1]];
   for (int v = 0; v < m.num_vertices(); ++v) {
     if (!used[v]) {
-      if (m.tags.vertex[v] >= 0) fail(vert_name(v) + " is unused but tagged as a feature point");
+      if (is_feature_point(m, v)) fail(vert_name(v) + " is unused but tagged as a feature point");
       continue;
     }
     // Link of v: degree[v] vertices, (3 F + boundary faces) / 2 edges, F triangles.
