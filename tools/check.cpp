@@ -1,8 +1,9 @@
-// `hexable check FIELD [--json]`: the local meshability check (core/repair/check/meshability.h)
+// `hexable check FIELD [--json] [--one-ring [--vertices all|nodes|singular]]`: the local meshability check (core/repair/check/meshability.h)
 // of a field file as it stands, with the counts `hexable repair --json` reports as `after` for
 // the file it wrote (docs/formats.md, "Check report"). The matchings are the file's when it has
 // a `matching` array, else derived from the frames. One report object, built in steps, so that
 // further checks of a field file (eq. 2.3, node types) add their keys in one place.
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,8 @@
 
 #include "core/field/field_hopf_poincare.h"
 #include "core/field/field_io.h"
+#include "core/param/one_ring_json.h"
+#include "core/param/one_ring_vertices.h"
 #include "core/repair/io/meshability_json.h"
 #include "core/util/error.h"
 #include "tools/command.h"
@@ -18,8 +21,22 @@ namespace {
 
 struct Options {
   std::string file, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
-  bool json = false;
+  bool json = false, one_ring = false;
+  std::string vertices = "singular";
 };
+
+// The one-ring seamless-map test (core/param/one_ring.h) at the vertices --vertices selects.
+nlohmann::ordered_json one_ring_report(const hexable::FieldFile& in, const hexable::OctField& f,
+                                       const hexable::Meshability& r, const std::string& which) {
+  using namespace hexable;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<int> vs = one_ring_vertices(in.mesh, r.graph, parse_one_ring_vertices(which));
+  const std::vector<OneRingResult> results = one_ring_tests(in.mesh, f, r.graph.types, vs);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::ordered_json j = one_ring_json(results, r.graph, seconds);
+  j["vertices"] = which;
+  return j;
+}
 
 nlohmann::ordered_json check_report(const std::string& file, const hexable::FieldFile& in,
                                     const hexable::Meshability& r) {
@@ -43,7 +60,8 @@ void run(const Options& o) {
   const FieldFile in = read_field(o.file);
   const OctField f = in.field(o.file);
   const Meshability r = check_meshability(in.mesh, f, load_interior_signatures(o.vertex_types));
-  const nlohmann::ordered_json j = check_report(o.file, in, r);
+  nlohmann::ordered_json j = check_report(o.file, in, r);
+  if (o.one_ring) j["one_ring"] = one_ring_report(in, f, r, o.vertices);
   if (o.json) {
     std::cout << j.dump() << "\n";
     return;
@@ -63,6 +81,14 @@ void run(const Options& o) {
     std::printf("  eq. 2.3: %s\n", j["counts"]["hopf_poincare"]["total"].get<std::string>().c_str());
   else
     std::printf("  eq. 2.3: not defined (a node is not typed from the tables, or an arc is compound)\n");
+  if (!o.one_ring) return;
+  const auto& one = j["one_ring"];
+  std::printf("  one-ring test (%s vertices): %d tested, %d passed (%d exact), %d failed, %.2f s\n",
+              o.vertices.c_str(), one["tested"].get<int>(), one["passed"].get<int>(), one["exact"].get<int>(),
+              one["failed"].get<int>(), one["seconds"].get<double>());
+  for (const auto& x : one["failures"])
+    std::printf("    v%d (%s): %s\n", x["vertex"].get<int>(), x["class"].get<std::string>().c_str(),
+                x["reason"].get<std::string>().c_str());
 }
 
 }  // namespace
@@ -73,5 +99,8 @@ HEXABLE_COMMAND(check, "Local meshability check of a field file (the counts of r
       ->required();
   sub.add_option("--vertex-types", o->vertex_types, "Vertex type tables: interior.json (boundary.json beside it) or their folder");
   sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.add_flag("--one-ring", o->one_ring, "Also run the one-ring seamless-map test (thesis 7.5.1/7.6.1, docs/meshability.md)");
+  sub.add_option("--vertices", o->vertices, "Vertices for --one-ring: all, nodes or singular (default: singular and feature vertices)")
+      ->check(CLI::IsMember({"all", "nodes", "singular"}));
   sub.callback([o] { run(*o); });
 }
