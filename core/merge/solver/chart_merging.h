@@ -63,7 +63,7 @@ struct MergeOptions {
   // the first branch point, geometric_hint.h).
   bool geometric_order = true;
   // Reuse probe results between FindBestPatch steps while nothing they read has changed (exact:
-  // the same search, merge_solver.h); off only to test that.
+  // the same search, solver.h); off only to test that.
   bool keep_probes = true;
   // Join the star of every vertex of a singular edge to its tube through the faces at the vertex
   // before the volume forest grows (docs/merging.md, "Stars of singular vertices"); off only to
@@ -84,18 +84,32 @@ struct PatchReport {
   bool solved = false;  // the matchings returned are its own (checked like every solution)
 };
 
-struct MergeResult {
-  MergeStatus status = MergeStatus::infeasible;
-  std::vector<Oct> matching;       // per half-face, when feasible
-  long branches = 0;               // branch points opened
-  long backtracks = 0;
-  long nogoods = 0;                // learned from conflicts, kept across attempts (nogoods.h)
-  bool confirmed_without_nogoods = false;  // "infeasible" was searched again without them
+// What the searches spent; MergeResult sums it over the attempts.
+struct SearchEffort {
+  long branches = 0;               // branch points opened (of both searches)
+  long backtracks = 0;             // failed branches of the search over faces
   long levels_skipped = 0;         // branch levels jumped over by backjumping (decision_levels.h)
-  long forced = 0, chosen = 0;     // matchings fixed by propagation / by gauge choice
-  long decided = 0;                // decidable patches: one candidate survived propagation
   long probes = 0;                 // candidates propagated by FindBestPatch (and undone)
   long probes_reused = 0;          // probe results reused instead (MergeOptions::keep_probes)
+  SearchEffort& operator+=(const SearchEffort& o) {
+    branches += o.branches;
+    backtracks += o.backtracks;
+    levels_skipped += o.levels_skipped;
+    probes += o.probes;
+    probes_reused += o.probes_reused;
+    return *this;
+  }
+};
+
+struct MergeResult : SearchEffort {
+  MergeStatus status = MergeStatus::infeasible;
+  std::vector<Oct> matching;       // per half-face, when feasible
+  long nogoods = 0;                // learned from conflicts, kept across attempts (nogoods.h)
+  bool confirmed_without_nogoods = false;  // "infeasible" was searched again without them
+  // Of the last attempt: matchings fixed by propagation / by gauge choice, and decidable patches
+  // (one candidate survived propagation).
+  long forced = 0, chosen = 0;
+  long decided = 0;
   bool geometric_hint = false;     // the geometric hint was built and ordered some branch point
   bool completed_by_probe = false; // a probe's propagation determined every matching (unhinted)
   // Interior faces at vertices of singular edges still undetermined when the search began (the

@@ -1,5 +1,5 @@
 // Sets of decision levels for conflict-directed backjumping (Prosser's CBJ) in the chart-merging
-// search (chart_merging.cpp). Every domain restriction records the levels of the decisions it
+// search (face_search.cpp). Every domain restriction records the levels of the decisions it
 // follows from; a failed branch then names the decisions that caused it, and the search jumps
 // back to the deepest of them instead of trying every value in between (docs/merging.md, "The
 // search"). Level 0 is the root (no decision), level k the k-th open branch point.

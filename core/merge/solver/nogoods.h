@@ -1,4 +1,4 @@
-// What the chart-merging search learns from failed branches (chart_merging.cpp, docs/merging.md
+// What the chart-merging search learns from failed branches (face_search.cpp, docs/merging.md
 // "The search"):
 //  - nogoods, kept across the attempts: sets of decisions (matching = value) learned from
 //    conflicts. A conflict whose reasons are the decisions D (decision_levels.h) gives the nogood
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/group/octahedral.h"
+#include "core/merge/solver/geometric_hint.h"
 
 namespace hexable {
 
@@ -32,9 +33,17 @@ struct SearchMemory {
   double bump = 1;
   bool learning = true;                  // off: conflicts add no nogoods
   // Not learned but kept across the attempts alike: the geometric hint (geometric_hint.h), built
-  // at the first branch point of any attempt; empty if it could not be built.
+  // by geometric_order() at the first branch point that either search orders by it; empty if it
+  // could not be built.
   std::vector<Oct> geometric;
   bool geometric_built = false;
+  const std::vector<Oct>& geometric_order(const MergeProblem& p) {
+    if (!geometric_built) {
+      geometric = geometric_hint(p);
+      geometric_built = true;
+    }
+    return geometric;
+  }
 
   void resize(int num_vars) {
     if (static_cast<int>(of_var.size()) != num_vars) {

@@ -4,9 +4,8 @@
 #include <bit>
 #include <numeric>
 
-#include "core/merge/solver/geometric_hint.h"
 #include "core/merge/solver/merge_hint.h"
-#include "core/merge/solver/merge_solver.h"
+#include "core/merge/solver/node_restriction.h"
 
 namespace hexable::merge_solver {
 
@@ -69,28 +68,24 @@ struct Ties {
 }  // namespace
 
 int PatchSearch::value_of(int v) const {
-  const int known = s_.s_.value[v];
+  const int known = state_.value(v);
   if (known >= 0) return known;
   const int k = patch_[v];
   return val_[k] < 0 ? -1 : perm_[v][val_[k]];
 }
 
 Oct PatchSearch::mat(int h) const {
-  const int v = s_.var_of_[h];
-  if (v < 0) return Oct::identity();
-  const Oct r = Oct::from_id(value_of(v));
-  return s_.var_h_[v] == h ? r : r.inverse();
+  const int v = sys_.var_of[h];
+  return v < 0 ? Oct::identity() : sys_.matching(h, value_of(v));
 }
 
 bool PatchSearch::holds(int c) const {
   Oct prod;
-  for (int st = s_.con_off_[c]; st < s_.con_off_[c + 1]; ++st) {
-    const int v = s_.step_var_[st];
-    if (v < 0) continue;
-    const Oct r = Oct::from_id(value_of(v));
-    prod = (s_.step_fwd_[st] ? r : r.inverse()) * prod;
+  for (int st = sys_.con_off[c]; st < sys_.con_off[c + 1]; ++st) {
+    const int v = sys_.step_var[st];
+    if (v >= 0) prod = sys_.step_matching(st, value_of(v)) * prod;
   }
-  return (s_.allowed_[c] >> prod.id()) & 1u;
+  return (sys_.allowed[c] >> prod.id()) & 1u;
 }
 
 // A fan or cycle with one open patch restricts it to the values that close it (zippering, eq.
@@ -100,9 +95,9 @@ bool PatchSearch::holds(int c) const {
 // has its values tried one by one.
 bool PatchSearch::fan_step(int c) {
   int open[2] = {-1, -1}, pos[2] = {-1, -1}, crossings = 0;
-  for (int st = s_.con_off_[c]; st < s_.con_off_[c + 1]; ++st) {
-    const int v = s_.step_var_[st];
-    if (v < 0 || s_.s_.value[v] >= 0) continue;
+  for (int st = sys_.con_off[c]; st < sys_.con_off[c + 1]; ++st) {
+    const int v = sys_.step_var[st];
+    if (v < 0 || !state_.open(v)) continue;
     const int k = patch_[v];
     if (val_[k] >= 0) continue;
     ++crossings;
@@ -118,21 +113,20 @@ bool PatchSearch::fan_step(int c) {
   fan_parts(c, pos, part);
   // The patch value whose face at step st has step matrix y.
   const auto patch_value = [this](int st, Oct y) {
-    return static_cast<int>(inv_perm_[s_.step_var_[st]][(s_.step_fwd_[st] ? y : y.inverse()).id()]);
+    return static_cast<int>(inv_perm_[sys_.step_var[st]][(sys_.step_fwd[st] ? y : y.inverse()).id()]);
   };
   const Oct last_inv = part[n].inverse();
   if (n == 1) {  // After Y Before = g
     std::uint32_t mask = 0;
-    for (std::uint32_t a = s_.allowed_[c]; a; a &= a - 1)
+    for (std::uint32_t a = sys_.allowed[c]; a; a &= a - 1)
       mask |= 1u << patch_value(pos[0], last_inv * Oct::from_id(std::countr_zero(a)) * part[0].inverse());
     return restrict(open[0], mask);
   }
   std::uint32_t s0 = 0, s1 = 0;
-  const Perm& first = perm_[s_.step_var_[pos[0]]];
+  const Perm& first = perm_[sys_.step_var[pos[0]]];
   for (std::uint32_t d = dom_[open[0]]; d; d &= d - 1) {
-    const Oct f = Oct::from_id(first[std::countr_zero(d)]);
-    const Oct rest = (part[1] * (s_.step_fwd_[pos[0]] ? f : f.inverse()) * part[0]).inverse();
-    for (std::uint32_t a = s_.allowed_[c]; a; a &= a - 1) {
+    const Oct rest = (part[1] * sys_.step_matching(pos[0], first[std::countr_zero(d)]) * part[0]).inverse();
+    for (std::uint32_t a = sys_.allowed[c]; a; a &= a - 1) {
       // After Y2 Mid Y1 Before = g
       const int y = patch_value(pos[1], last_inv * Oct::from_id(std::countr_zero(a)) * rest);
       if ((dom_[open[1]] >> y) & 1u) {
@@ -149,12 +143,11 @@ bool PatchSearch::fan_step(int c) {
 // one open step), so that the fan's product is part[2] Y2 part[1] Y1 part[0].
 void PatchSearch::fan_parts(int c, const int pos[2], Oct part[3]) const {
   const bool one = pos[1] < 0;
-  for (int st = s_.con_off_[c]; st < s_.con_off_[c + 1]; ++st) {
-    const int v = s_.step_var_[st];
+  for (int st = sys_.con_off[c]; st < sys_.con_off[c + 1]; ++st) {
+    const int v = sys_.step_var[st];
     if (v < 0 || st == pos[0] || st == pos[1]) continue;
-    const Oct r = Oct::from_id(value_of(v));
     Oct& p = part[st < pos[0] ? 0 : one || st < pos[1] ? 1 : 2];
-    p = (s_.step_fwd_[st] ? r : r.inverse()) * p;
+    p = sys_.step_matching(st, value_of(v)) * p;
   }
 }
 
@@ -187,15 +180,15 @@ bool PatchSearch::brute_force_step(int c, int a, int b) {
 // As Solver::process_node(), with patches for matchings: the elements whose paths are
 // determined, together with those whose open matchings all lie in one patch, restrict that patch.
 bool PatchSearch::node_step(int c) {
-  const NodeConstraint& nc = s_.p_.nodes[c - s_.ncyc_];
+  const NodeConstraint& nc = sys_.node(c);
   const int n = static_cast<int>(nc.elements.size());
   int ep[16];
   std::uint32_t known_set = 0;
   for (int i = 0; i < n; ++i) {
     ep[i] = -1;
     for (int h : nc.elements[i].path) {
-      const int v = s_.var_of_[h];
-      if (v < 0 || s_.s_.value[v] >= 0) continue;
+      const int v = sys_.var_of[h];
+      if (v < 0 || !state_.open(v)) continue;
       const int k = patch_[v];
       if (val_[k] >= 0) continue;
       ep[i] = ep[i] == -1 || ep[i] == k ? k : -2;
@@ -238,8 +231,8 @@ void PatchSearch::assign(int k, int value) {
   val_[k] = static_cast<std::int8_t>(value);
   dom_[k] = 1u << value;
   for (int q = member_off_[k]; q < member_off_[k + 1]; ++q) {
-    const int v = members_[q], h = s_.var_h_[v];
-    charts_.assign(h / 4, s_.m_.opposite[h] / 4, Oct::from_id(perm_[v][value]));
+    const int v = members_[q], h = sys_.var_h[v];
+    charts_.assign(h / 4, sys_.mesh.opposite[h] / 4, Oct::from_id(perm_[v][value]));
   }
   queue_junctions(k);
 }
@@ -257,7 +250,7 @@ bool PatchSearch::propagate() {
     const int j = queue_[q];
     queued_[j] = 0;
     const int c = con_[j];
-    if (!(c >= s_.ncyc_ ? node_step(c) : fan_step(c))) {
+    if (!(c >= sys_.first_node ? node_step(c) : fan_step(c))) {
       failed_ = j;
       for (std::size_t r = q + 1; r < queue_.size(); ++r) queued_[queue_[r]] = 0;
       queue_.clear();
@@ -279,36 +272,37 @@ void PatchSearch::undo(std::size_t trail, std::size_t charts) {
 // One candidate per double coset of the gauge groups of the two charts the patch joins, as
 // Solver::representatives() does for a face; inside one chart the chart-continuing value first.
 void PatchSearch::candidates(int k, std::vector<int>& out) const {
-  const int h = s_.var_h_[root_[k]];
-  const ChartForest::Found fi = charts_.find(h / 4), fj = charts_.find(s_.m_.opposite[h] / 4);
+  const int h = sys_.var_h[root_[k]];
+  const ChartForest::Found fi = charts_.find(h / 4), fj = charts_.find(sys_.mesh.opposite[h] / 4);
   if (fi.root == fj.root) chart_continuing_first(dom_[k], (fj.x * fi.x.inverse()).id(), out);
   else double_coset_representatives(dom_[k], charts_.gauge_at(fi), charts_.gauge_at(fj), out);
 }
 
-PatchSearch::PatchSearch(const Solver& s) : s_(s), charts_(s.s_.charts) {
-  const int nv = static_cast<int>(s.var_h_.size());
-  const auto open = [&](int v) { return v >= 0 && s.s_.value[v] < 0; };
+PatchSearch::PatchSearch(const ConstraintSystem& sys, const SearchState& state, const MergeOptions& o,
+                         SearchMemory& memory)
+    : sys_(sys), state_(state), o_(o), mem_(memory), charts_(state.charts()) {
+  const int nv = sys.num_vars();
+  const auto open = [&](int v) { return v >= 0 && state.open(v); };
   // Ties: a fan or cycle with a single allowed holonomy and two open faces (each crossed once)
   // gives one of them as a bijection of the other.
   Ties ties(nv);
-  for (int c = 0; c < s.ncyc_; ++c) {
-    if (std::popcount(s.allowed_[c]) != 1) continue;
+  for (int c = 0; c < sys.first_node; ++c) {
+    if (std::popcount(sys.allowed[c]) != 1) continue;
     int pos[2] = {-1, -1}, count = 0;
-    for (int st = s.con_off_[c]; st < s.con_off_[c + 1] && count <= 2; ++st)
-      if (open(s.step_var_[st])) (count++ == 0 ? pos[0] : pos[1]) = st;
+    for (int st = sys.con_off[c]; st < sys.con_off[c + 1] && count <= 2; ++st)
+      if (open(sys.step_var[st])) (count++ == 0 ? pos[0] : pos[1]) = st;
     if (count != 2) continue;  // a fan crosses a face once, so the two are two faces
     // The value of the second for each value x of the first: part[2] Y2 part[1] Y1 part[0] = g.
     Oct part[3];
     fan_parts(c, pos, part);
-    const Oct g = Oct::from_id(std::countr_zero(s.allowed_[c]));
+    const Oct g = Oct::from_id(std::countr_zero(sys.allowed[c]));
     Perm f;
     for (int x = 0; x < 24; ++x) {
-      const Oct ra = Oct::from_id(x);
-      const Oct y1 = s.step_fwd_[pos[0]] ? ra : ra.inverse();
+      const Oct y1 = sys.step_matching(pos[0], x);
       const Oct y2 = part[2].inverse() * g * (part[1] * y1 * part[0]).inverse();
-      f[x] = static_cast<std::int8_t>((s.step_fwd_[pos[1]] ? y2 : y2.inverse()).id());
+      f[x] = static_cast<std::int8_t>((sys.step_fwd[pos[1]] ? y2 : y2.inverse()).id());
     }
-    ties.tie(s.step_var_[pos[0]], s.step_var_[pos[1]], f);
+    ties.tie(sys.step_var[pos[0]], sys.step_var[pos[1]], f);
   }
   patch_.assign(nv, -1);
   perm_.assign(nv, identity_perm());
@@ -335,7 +329,7 @@ PatchSearch::PatchSearch(const Solver& s) : s_(s), charts_(s.s_.charts) {
   for (int v = 0; v < nv; ++v)
     if (patch_[v] >= 0) {
       ++count[patch_[v] + 1];
-      dom_[patch_[v]] &= preimage(perm_[v], s.s_.domain[v]);
+      dom_[patch_[v]] &= preimage(perm_[v], state.domain(v));
     }
   for (int k = 0; k < np; ++k) count[k + 1] += count[k];
   member_off_ = count;
@@ -346,10 +340,10 @@ PatchSearch::PatchSearch(const Solver& s) : s_(s), charts_(s.s_.charts) {
   // domain at the start of run(), once (propagating it again would only repeat it).
   std::vector<int> last(np, -1), pats;
   con_patch_off_.push_back(0);
-  for (int c = 0; c < s.num_cons_; ++c) {
+  for (int c = 0; c < sys.num_constraints; ++c) {
     pats.clear();
-    for (int st = s.con_off_[c]; st < s.con_off_[c + 1]; ++st) {
-      const int v = s.step_var_[st];
+    for (int st = sys.con_off[c]; st < sys.con_off[c + 1]; ++st) {
+      const int v = sys.step_var[st];
       if (!open(v) || last[patch_[v]] == c) continue;
       last[patch_[v]] = c;
       pats.push_back(patch_[v]);
@@ -383,19 +377,15 @@ PatchSearch::PatchSearch(const Solver& s) : s_(s), charts_(s.s_.charts) {
 // Later branch points and restarted attempts follow the failures instead: the relation walks
 // whole charts, a few milliseconds per branch point on 40k tetrahedra.
 void PatchSearch::order_geometric(int k, std::vector<int>& cands) const {
-  if (!s_.o_.geometric_order || stats_.restarts > 0 || stats_.branches > kGeometricBranches) return;
-  const int h = s_.var_h_[root_[k]];
-  SearchMemory& mem = s_.mem_;
-  if (!mem.geometric_built) {
-    mem.geometric = geometric_hint(s_.p_);
-    mem.geometric_built = true;
-  }
-  if (mem.geometric.empty()) return;
+  if (!o_.geometric_order || stats_.restarts > 0 || stats_.branches > kGeometricBranches) return;
+  const int h = sys_.var_h[root_[k]];
+  const std::vector<Oct>& geometric = mem_.geometric_order(sys_.problem);
+  if (geometric.empty()) return;
   const auto given = [this](int g) {
-    const int v = s_.var_of_[g];
+    const int v = sys_.var_of[g];
     return v < 0 || value_of(v) >= 0 ? mat(g).id() : -1;
   };
-  hint_first(s_.p_, charts_, h, given, mem.geometric, cands);
+  hint_first(sys_.problem, charts_, h, given, geometric, cands);
 }
 
 // The open patch with the fewest candidates per weight (its junctions and their failures:
@@ -420,7 +410,7 @@ int PatchSearch::choose(std::vector<int>& best) {
 
 MergeStatus PatchSearch::run(long max_branches, std::vector<Oct>& matching) {
   for (int c : unary_)
-    if (!(c >= s_.ncyc_ ? node_step(c) : fan_step(c))) return MergeStatus::infeasible;
+    if (!(c >= sys_.first_node ? node_step(c) : fan_step(c))) return MergeStatus::infeasible;
   for (int j = 0; j < static_cast<int>(con_.size()); ++j) queue_.push_back(j), queued_[j] = 1;
   if (!propagate()) return MergeStatus::infeasible;
   const std::size_t root_trail = trail_.size(), root_charts = charts_.mark();
@@ -437,8 +427,8 @@ MergeStatus PatchSearch::run(long max_branches, std::vector<Oct>& matching) {
     const int pick = choose(best);
     bool ok = true;
     if (pick < 0) {
-      matching.assign(s_.m_.num_half_faces(), Oct::identity());
-      for (int h = 0; h < s_.m_.num_half_faces(); ++h) matching[h] = mat(h);
+      matching.assign(sys_.mesh.num_half_faces(), Oct::identity());
+      for (int h = 0; h < sys_.mesh.num_half_faces(); ++h) matching[h] = mat(h);
       return MergeStatus::feasible;
     }
     if (best.empty()) {
@@ -449,9 +439,9 @@ MergeStatus PatchSearch::run(long max_branches, std::vector<Oct>& matching) {
       ok = propagate();
     } else {
       if (++stats_.branches > max_branches) return MergeStatus::search_limit;
-      if (s_.o_.progress && stats_.branches % 1000 == 0)
-        s_.o_.progress("patches: " + std::to_string(stats_.branches) + " branch points, " +
-                       std::to_string(stats_.restarts) + " restarts");
+      if (o_.progress && stats_.branches % 1000 == 0)
+        o_.progress("patches: " + std::to_string(stats_.branches) + " branch points, " +
+                    std::to_string(stats_.restarts) + " restarts");
       order_geometric(pick, best);
       stack.push_back({trail_.size(), charts_.mark(), pick, best, 1});
       assign(pick, best[0]);

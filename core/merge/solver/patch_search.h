@@ -9,13 +9,15 @@
 // every face it zippers (s16b, 37k tetrahedra: about a millisecond instead of ten).
 //
 // The search itself: propagation at the level of patches (a fan with one open patch restricts it,
-// a fan with two is made arc consistent, node constraints restrict on subsets as in
-// merge_propagation.cpp); the patch with the fewest candidates up to the gauge of the two charts
-// it joins (ChartForest: one representative per double coset, the same without-loss-of-generality
-// argument as the search over faces) per weight of its junctions and their failures (dom/wdeg)
-// first; the first attempt's first branch points ordered by the smooth field of the boundary;
-// restarts with doubling caps that keep the weights. It is exact: a solution assigns every face,
-// and the caller checks it with check_matchings().
+// a fan with two is made arc consistent, node constraints restrict on subsets as in the search
+// over faces, node_restriction.h); the patch with the fewest candidates up to the gauge of the two
+// charts it joins (ChartForest: one representative per double coset, the same without-loss-of-
+// generality argument as the search over faces) per weight of its junctions and their failures
+// (dom/wdeg) first; the first attempt's first branch points ordered by the smooth field of the
+// boundary; restarts with doubling caps that keep the weights. It is exact: a solution assigns
+// every face, and the caller checks it with check_matchings(). It reads the solver's constraints
+// and its state after the phases through const references and changes neither: its own state is
+// the patches' values and domains with a copy of the chart forest.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -23,14 +25,17 @@
 
 #include "core/merge/problem/chart_forest.h"
 #include "core/merge/solver/chart_merging.h"
+#include "core/merge/solver/constraint_system.h"
+#include "core/merge/solver/nogoods.h"
+#include "core/merge/solver/search_state.h"
 
 namespace hexable::merge_solver {
 
-class Solver;
-
 class PatchSearch {
  public:
-  explicit PatchSearch(const Solver& s);
+  // The patches of the open variables of `state`; `memory` caches the geometric hint
+  // (nogoods.h), the one thing written outside the search.
+  PatchSearch(const ConstraintSystem& sys, const SearchState& state, const MergeOptions& o, SearchMemory& memory);
   // feasible (then `matching` holds one per half-face), infeasible (the tree was exhausted) or
   // search_limit after `max_branches` branch points.
   MergeStatus run(long max_branches, std::vector<Oct>& matching);
@@ -54,7 +59,10 @@ class PatchSearch {
   void order_geometric(int k, std::vector<int>& cands) const;
   void undo(std::size_t trail, std::size_t charts);
 
-  const Solver& s_;
+  const ConstraintSystem& sys_;
+  const SearchState& state_;  // after the phases: the variables determined before
+  const MergeOptions& o_;
+  SearchMemory& mem_;
   std::vector<int> patch_;         // per variable: its patch (-1: determined before)
   std::vector<Perm> perm_;         // per variable: its value as a function of its patch's
   std::vector<Perm> inv_perm_;     // and the patch's value as a function of its own

@@ -246,7 +246,7 @@ TEST(ChartMerging, Infeasible_after_nogoods_is_confirmed_without_them) {
   EXPECT_GE(named_corner, 20);  // measured 29 of 186
 }
 
-// Probe results kept between FindBestPatch steps (merge_solver.h) are exact: with and without
+// Probe results kept between FindBestPatch steps (solver.h) are exact: with and without
 // them the search takes the same steps and returns the same matchings, on s06b and the random hex
 // inputs of seeds 1..40 (test::field_and_hex_inputs) each in three candidate orders; floors on the
 // searches that really reused a probe result.
