@@ -1,4 +1,4 @@
-// Verification of a merged field (issue 6): the singularity graph of the octahedral field
+// Verification of a merged field: the singularity graph of the octahedral field
 // (frames + matchings, core/field/) equals the prescribed one edge by edge -- every prescribed
 // singular edge is admissible with the prescribed index, every other edge regular -- and the
 // aligned axes follow the singular edges and boundary normals (C1, C2).

@@ -1,4 +1,4 @@
-// Frames that agree with given matchings, for any field (issue 14): the fixed-matching frames of
+// Frames that agree with given matchings, for any field: the fixed-matching frames of
 // thesis 5.1.4 (eigen_frames, frames.h) that chart merging computes, applied to a field whose
 // matchings were edited (a repair) and whose frames therefore no longer derive them.
 // eigen_frames wants the coordinate choice of 5.1.2 (a singular edge along +u in its

@@ -1,4 +1,4 @@
-// The graph JSON of a field (issue 16): the singularity graph of an octahedral field on a tet
+// The graph JSON of a field: the singularity graph of an octahedral field on a tet
 // mesh that is not a split of hexahedra, as the inputs of [LZC+18] were made (graphs extracted
 // from fields). The field fixes the index of every edge (edge types, thesis 4.2) and the vertex
 // type (2.1.3) of every node (core/field/node_type.h: what the field shows at the node). Written

@@ -1,4 +1,4 @@
-// Feasible chart-merging inputs from octahedral fields (issue 16): the singularity graph of a
+// Feasible chart-merging inputs from octahedral fields: the singularity graph of a
 // locally meshable field on any tet mesh, with node constraints (5.1.1, C4) read off the field's
 // own matchings, the way the inputs of [LZC+18] were extracted from fields. The mesh is split as
 // 5.1 requires (the field carried to the pieces: a piece keeps its tetrahedron's frame, faces

@@ -1,4 +1,4 @@
-// Feasible chart-merging inputs from hex meshes (issue 6, `--from-hex`): the 24-tetrahedra split
+// Feasible chart-merging inputs from hex meshes (`--from-hex`): the 24-tetrahedra split
 // of every hexahedron (core/mesh/hex_to_tet.h) with the hex edge indices on the hex edges, and the
 // node constraints of 5.1.1 (C4) read off the hexahedra at each vertex of the singularity graph.
 // The IGM of the hex mesh (thesis 4.3) gives combinatorial matchings -- identity inside a

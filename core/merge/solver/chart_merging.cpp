@@ -24,19 +24,17 @@ constexpr long kPatchBranches = 20000;
 
 // The search runs as a short portfolio of exhaustive attempts (a restart keeps completeness: each
 // attempt alone is exhaustive, only capped). Probing decides the patches of complete node
-// constraints (hex-induced inputs: a few branches where plain branching needs thousands), but
-// costs a propagation per probe and can order the branching badly where the constraints leave
-// freedom (graph JSON inputs with underived node relations: 107 plain branches, > 1000 probed).
+// constraints in a few branches where plain branching needs many, but costs a propagation per
+// probe and can order the branching badly where the constraints leave freedom (graph JSON inputs
+// with underived node relations), where plain branching does better.
 struct Attempt {
   int probe_budget;
   long max_backtracks;  // 0: none (the last attempt, within the caller's limit on branch points)
 };
 // Caps grow by about 5x per attempt, alternating the two orders, so an input that one order solves
-// with f failed branches costs O(f) in all (fields' graphs, issue 16: 23 probed branches after a
-// failed plain attempt before). The caps count failed branches (backtracks), not branch points: an
-// attempt that keeps choosing well is never restarted, however many patches it has to choose
-// (s16u with its source as hint: 72 branches and no backtrack, where caps on branch points
-// restarted it twice and it took 190).
+// with f failed branches costs O(f) in all. The caps count failed branches (backtracks), not
+// branch points: an attempt that keeps choosing well is never restarted, however many patches it
+// has to choose (docs/performance.md has the measurements behind both choices).
 constexpr Attempt kAttempts[] = {{kProbeBudget, 16}, {0, 100}, {kProbeBudget, 400}, {0, 2000}, {kProbeBudget, 0}};
 
 }  // namespace

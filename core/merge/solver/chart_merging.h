@@ -15,8 +15,7 @@
 //    (patch_search.h: the faces that zippering ties at regular edges are one variable, the fans
 //    and node constraints across patches its constraints; arc consistency, dom/wdeg, restarts),
 //    with at most 20,000 branch points; its solution, checked, is the answer. Where it ends
-//    otherwise ("infeasible" is not taken as a proof; on no feasible input measured has it failed)
-//    the search over faces decides:
+//    otherwise (its "infeasible" is not taken as a proof) the search over faces decides:
 //  - in that search, FindBestPatch probes the representatives of undetermined
 //    matchings (up to 64 per step): a candidate whose propagation (zippering and node
 //    restriction) fails is dropped, which is sound; a matching left with one candidate is a

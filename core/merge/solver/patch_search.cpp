@@ -375,7 +375,7 @@ PatchSearch::PatchSearch(const ConstraintSystem& sys, const SearchState& state, 
 // agrees with the smooth field of the boundary (geometric_hint.h, as the search over faces does at
 // boundary fans): of the gauge-inequivalent solutions (5.1.3) it looks for one near the smoothest.
 // Later branch points and restarted attempts follow the failures instead: the relation walks
-// whole charts, a few milliseconds per branch point on 40k tetrahedra.
+// whole charts, too slow for every branch point of a long search.
 void PatchSearch::order_geometric(int k, std::vector<int>& cands) const {
   if (!o_.geometric_order || stats_.restarts > 0 || stats_.branches > kGeometricBranches) return;
   const int h = sys_.var_h[root_[k]];

@@ -6,7 +6,7 @@
 // more than one patch (the junctions), the boundary vertex cycles and the node constraints
 // (eqs. 5.6-5.9) that read more than one; what the fans crossing one patch ask is folded into its
 // domain. A branch point then costs a pass over a patch's junctions instead of a propagation over
-// every face it zippers (s16b, 37k tetrahedra: about a millisecond instead of ten).
+// every face it zippers.
 //
 // The search itself: propagation at the level of patches (a fan with one open patch restricts it,
 // a fan with two is made arc consistent, node constraints restrict on subsets as in the search
