@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/mesh/feature_tags.h"
 #include "core/param/jacobian_energy.h"
 
 namespace hexable {
@@ -38,12 +39,10 @@ Eigen::Matrix3d jacobian(const Eigen::VectorXd& x, int i) {
   return unflatten(x.segment<9>(9 * i));
 }
 
-bool tagged(const std::vector<int>& tags, int i) { return i < static_cast<int>(tags.size()) && tags[i] >= 0; }
-
 // The exact shortcut of one_ring.h: an interior vertex off every feature, trivial monodromy on
 // its star (exact group arithmetic), every edge of field valence 4.
 bool trivial_star(const TetMesh& m, const OctField& f, const std::vector<EdgeType>& types, int v) {
-  if (m.vertex_boundary[v] || tagged(m.tags.vertex, v)) return false;
+  if (m.vertex_boundary[v] || is_feature_point(m, v)) return false;
   const int begin = m.vert_offset[v], end = m.vert_offset[v + 1];
   std::vector<Oct> g(end - begin);
   std::vector<char> set(end - begin, 0);
@@ -58,8 +57,8 @@ bool trivial_star(const TetMesh& m, const OctField& f, const std::vector<EdgeTyp
     const int i = queue[q], t = m.vert_tets[begin + i];
     for (int k = 0; k < 4; ++k) {
       if (m.tets[t][k] == v) continue;
-      const int h = 4 * t + k, o = m.opposite[h];
-      if (tagged(m.tags.half_face, h)) return false;
+      const int h = half_face(t, k), o = m.opposite[h];
+      if (on_feature_surface(m, h)) return false;
       const int j = index(m.half_face_tet(o));
       const Oct gj = f.matching[h] * g[i];
       if (!set[j]) {
@@ -72,7 +71,7 @@ bool trivial_star(const TetMesh& m, const OctField& f, const std::vector<EdgeTyp
     for (int k = 0; k < 6; ++k) {
       const int e = m.tet_edges[t][k];
       if (m.edges[e][0] != v && m.edges[e][1] != v) continue;
-      if (tagged(m.tags.edge, e) || types[e].kind != EdgeKind::regular || types[e].valence != 4) return false;
+      if (on_feature_curve(m, e) || types[e].kind != EdgeKind::regular || types[e].valence != 4) return false;
     }
   }
   return static_cast<int>(queue.size()) == end - begin;

@@ -1,5 +1,6 @@
 #include "core/param/one_ring_vertices.h"
 
+#include "core/mesh/feature_tags.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -17,13 +18,12 @@ std::vector<int> one_ring_vertices(const TetMesh& m, const FieldGraph& g, OneRin
   if (which == OneRingVertices::nodes)
     for (const FieldNode& node : g.nodes) pick[node.vertex] = 1;
   if (which == OneRingVertices::singular) {
-    auto tagged = [](const std::vector<int>& tags, int i) { return i < static_cast<int>(tags.size()) && tags[i] >= 0; };
-    for (int v = 0; v < n; ++v) pick[v] = m.vertex_boundary[v] || tagged(m.tags.vertex, v);
+    for (int v = 0; v < n; ++v) pick[v] = m.vertex_boundary[v] || is_feature_point(m, v);
     for (int e = 0; e < m.num_edges(); ++e)
-      if (g.types[e].kind != EdgeKind::regular || tagged(m.tags.edge, e))
+      if (g.types[e].kind != EdgeKind::regular || on_feature_curve(m, e))
         pick[m.edges[e][0]] = pick[m.edges[e][1]] = 1;
     for (int h = 0; h < m.num_half_faces(); ++h)
-      if (tagged(m.tags.half_face, h))
+      if (on_feature_surface(m, h))
         for (int w : m.half_face_vertices(h)) pick[w] = 1;
   }
   std::vector<int> out;

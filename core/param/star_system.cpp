@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mesh/feature_tags.h"
 #include "core/util/rotation_eigen.h"
 
 namespace hexable {
@@ -79,8 +80,6 @@ int local_index(const StarSystem& s, int t) {
   return static_cast<int>(std::lower_bound(s.tets.begin(), s.tets.end(), t) - s.tets.begin());
 }
 
-bool tagged(const std::vector<int>& tags, int i) { return i < static_cast<int>(tags.size()) && tags[i] >= 0; }
-
 void add_face_constraints(const TetMesh& m, const OctField& f, StarSystem& s, RowBuilder& rows) {
   const int v = s.vertex;
   for (int i = 0; i < static_cast<int>(s.tets.size()); ++i) {
@@ -88,9 +87,9 @@ void add_face_constraints(const TetMesh& m, const OctField& f, StarSystem& s, Ro
     const Eigen::Matrix3d frame_t = to_eigen(quat_to_matrix(f.frames[t])).transpose();  // J_i at the start
     for (int k = 0; k < 4; ++k) {
       if (k == s.vertex_slot[i]) continue;  // the face opposite v is not in the star's interior
-      const int h = 4 * t + k, o = m.opposite[h];
+      const int h = half_face(t, k), o = m.opposite[h];
       const auto b = face_basis(m, h, v);
-      if (o < 0 || tagged(m.tags.half_face, h)) {
+      if (o < 0 || on_feature_surface(m, h)) {
         if (o >= 0 && o < h) continue;  // a feature face is aligned from its lower half-face
         const Dir normal = closest_dir(from_eigen(Eigen::Vector3d(frame_t * to_eigen(m.half_face_normal(h)))));
         const int axis = dir_axis(normal);
@@ -120,8 +119,8 @@ void add_edges(const TetMesh& m, const OctField& f, const std::vector<EdgeType>&
   for (int e : seen) {
     StarEdge se{e, m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0], m.edge_boundary[e] != 0,
                 types[e].kind, types[e].valence, {}};
-    for (int k = m.fan_offset[e]; k < m.fan_offset[e + 1]; ++k) se.fan.push_back(local_index(s, m.fan_tets[k]));
-    if (tagged(m.tags.edge, e)) {
+    for (int t : edge_fan(m, e).tets) se.fan.push_back(local_index(s, t));
+    if (on_feature_curve(m, e)) {
       // The curve edge on the frame axis nearest it, in the first tetrahedron of its fan.
       const int i = se.fan.front();
       const Eigen::Matrix3d frame_t = to_eigen(quat_to_matrix(f.frames[s.tets[i]])).transpose();
@@ -141,7 +140,8 @@ StarSystem build_star_system(const TetMesh& m, const OctField& f, const std::vec
   StarSystem s;
   s.vertex = v;
   s.boundary = m.vertex_boundary[v] != 0;
-  s.tets.assign(m.vert_tets.begin() + m.vert_offset[v], m.vert_tets.begin() + m.vert_offset[v + 1]);
+  const std::span<const int> star = vertex_tets(m, v);
+  s.tets.assign(star.begin(), star.end());
   const int n = static_cast<int>(s.tets.size());
   s.initial.resize(9 * n);
   double total = 0;

@@ -17,8 +17,8 @@ ConstraintSystem::ConstraintSystem(const MergeProblem& p) : problem(p), mesh(p.m
   const int ne = mesh.num_edges();
   con_off.push_back(0);
   for (int e = 0; e < ne; ++e) {
-    const int off = mesh.fan_offset[e], n = mesh.fan_size(e);
-    for (int k = 0; k < (mesh.edge_boundary[e] ? n - 1 : n); ++k) steps.push_back(mesh.fan_exit[off + k]);
+    const EdgeFan fan = edge_fan(mesh, e);
+    for (int k = 0; k < (mesh.edge_boundary[e] ? fan.size() - 1 : fan.size()); ++k) steps.push_back(fan.exits[k]);
     con_off.push_back(static_cast<int>(steps.size()));
     allowed.push_back(edge_allowed(p, e));
   }

@@ -104,7 +104,7 @@ class Solver {
   }
   void push_tet_vars(int t) {
     for (int i = 0; i < 4; ++i)
-      if (sys_.var_of[4 * t + i] >= 0) push_var(sys_.var_of[4 * t + i]);
+      if (sys_.var_of[half_face(t, i)] >= 0) push_var(sys_.var_of[half_face(t, i)]);
   }
   // Sets v; `why` (the decisions its value follows from) replaces the domain's reason.
   void assign(int v, int id, const DecisionLevels& why) {

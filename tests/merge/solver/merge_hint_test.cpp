@@ -100,7 +100,7 @@ TEST(MergeHint, Relation_counts_what_its_gauges_miss) {
           n += !((stabilizer_of_dirs(aligned_dirs(p, r.tets[k])) >> g[k].id()) & 1u);
         for (int t : r.tets)
           for (int f = 0; f < 4; ++f) {
-            const int h = 4 * t + f, o = m.opposite[h];
+            const int h = half_face(t, f), o = m.opposite[h];
             if (o >= 0) n += g[at[o / 4]] * in->reference[h] * g[at[t]].inverse() != a[h];
           }
         return n;
@@ -223,10 +223,10 @@ TEST(GeometricHint, Boundary_fans_are_the_faces_with_a_boundary_edge) {
     for (int v : m.tets[t]) touches = touches || m.vertex_boundary[v];
     for (int i = 0; i < 4; ++i) {
       if (in.problem.tet_boundary[t] >= 0) {
-        EXPECT_TRUE(on_boundary_fan(m, 4 * t + i)) << tet_name(t);
+        EXPECT_TRUE(on_boundary_fan(m, half_face(t, i))) << tet_name(t);
       }
       if (!touches) {
-        EXPECT_FALSE(on_boundary_fan(m, 4 * t + i)) << tet_name(t);
+        EXPECT_FALSE(on_boundary_fan(m, half_face(t, i))) << tet_name(t);
       }
     }
     boundary_tets += in.problem.tet_boundary[t] >= 0;
