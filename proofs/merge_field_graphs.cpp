@@ -120,7 +120,7 @@ HEXABLE_CLAIM(merge_field_graphs,
               "on Delaunay boxes; aligned fields on HexMe meshes repaired to local meshability), written as libSCOF "
               "with the field's node constraints and as graph JSON with node types and read back, merges to a field "
               "whose matchings read back from its file have the same graph",
-              "thesis 5.1.1-5.1.4, 7.4.1, issue 16", true) {
+              "thesis 5.1.1-5.1.4, 7.4.1", true) {
   const VertexTypeTable table = VertexTypeTable::load(ctx.data_dir + "/vertex_types");
   const SignatureTable signatures = load_signature_tables(ctx.data_dir + "/vertex_types/interior.json");
   const std::filesystem::path dir =
