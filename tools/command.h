@@ -3,6 +3,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 namespace hexable::cli {
 
@@ -14,10 +15,12 @@ struct CommandRegistrar {
 
 void add_all_commands(CLI::App& app);  // in name order
 
-// Writes `text` to `path`, or to stdout when path is "-" or empty. Refuses to overwrite an
-// input file given in `inputs` (nothing the user gave is overwritten).
-void write_output(const std::string& path, const std::string& text,
-                  const std::vector<std::string>& inputs = {});
+// Writes `text` to `path`, or to stdout when path is "-" or empty, and says "wrote PATH" on
+// stderr when `announce`. Refuses to overwrite an input file given in `inputs` (the commands
+// check their outputs up front with OutputPlan, tools/outputs.h; this is the last guard). A
+// failed write names the system's reason.
+void write_output(const std::string& path, const std::string& text, const std::vector<std::string>& inputs = {},
+                  bool announce = true);
 
 }  // namespace hexable::cli
 

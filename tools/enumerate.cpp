@@ -8,6 +8,7 @@
 #include "enumerate/svg_drawing.h"
 #include "enumerate/vertex_types.h"
 #include "tools/command.h"
+#include "tools/outputs.h"
 
 namespace {
 
@@ -53,6 +54,7 @@ HEXABLE_COMMAND(enumerate, "Enumerate the interior and boundary vertex types; wr
       ->capture_default_str();
   sub.callback([opt] {
     namespace en = hexable::enumerate;
+    hexable::cli::OutputPlan().folder(opt->out, "--out").folder(opt->svg, "--svg").check();
     opt->bounds.interior_valences = parse_valences(opt->interior, "interior");
     opt->bounds.boundary_valences = parse_valences(opt->boundary, "boundary");
     const auto interior = en::interior_types(opt->bounds);
@@ -64,8 +66,10 @@ HEXABLE_COMMAND(enumerate, "Enumerate the interior and boundary vertex types; wr
       std::filesystem::create_directories(opt->svg);
       for (const auto* list : {&interior, &boundary})
         for (const auto& e : list->types)
-          hexable::cli::write_output(opt->svg + "/" + e.id + ".svg", en::vertex_type_svg(e, list->kind));
-      hexable::cli::write_output(opt->svg + "/README.md", en::vertex_type_gallery(interior, boundary));
+          hexable::cli::write_output(opt->svg + "/" + e.id + ".svg", en::vertex_type_svg(e, list->kind), {}, false);
+      hexable::cli::write_output(opt->svg + "/README.md", en::vertex_type_gallery(interior, boundary), {}, false);
+      std::cerr << "hexable: wrote " << interior.types.size() + boundary.types.size() << " drawings and README.md into "
+                << opt->svg << "\n";
     }
     std::cout << "interior types: " << interior.types.size() << " (mirror images identified: "
               << en::mirror_identified_count(interior) << ")\n"

@@ -18,6 +18,7 @@
 #include "core/field/singularity_graph.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/outputs.h"
 
 namespace {
 
@@ -98,6 +99,7 @@ void run(const Options& o) {
   using namespace hexable;
   if ((o.random != 0) + (o.smooth != 0) + o.aligned > 1)
     throw Error("--random, --smooth-random and --aligned exclude each other");
+  cli::OutputPlan().input(o.file).input(o.qtn).output(o.graph_out, "--graph-out").output(o.field_out, "--field-out").check();
   FieldFile in = read_field(o.file);
   std::string source = "file";
   std::vector<Quat> frames = in.frames;

@@ -13,6 +13,7 @@
 #include "core/mesh/hex_to_tet.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/outputs.h"
 
 namespace {
 struct Options {
@@ -32,6 +33,7 @@ HEXABLE_COMMAND(hex2tet, "Split a hex mesh into tets carrying the hex-induced fr
   sub.callback([o] {
     using namespace hexable;
     if (!(o->perturb >= 0)) throw Error("--perturb must be a non-negative angle");
+    cli::OutputPlan().input(o->hex).output(o->out, "-o").output(o->qtn, "--qtn").check();
     const HexMeshInput in = read_hex_mesh(o->hex);
     for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
     HexSplit s = split_hexes(in.mesh.points, in.mesh.hexes);

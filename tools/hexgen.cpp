@@ -11,6 +11,7 @@
 #include "core/mesh/hex_mesh_io.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/outputs.h"
 
 HEXABLE_COMMAND(hexgen, "Write a seeded random hex mesh (grid, pillowed grid, tet split, random mix)") {
   struct Options {
@@ -29,6 +30,7 @@ HEXABLE_COMMAND(hexgen, "Write a seeded random hex mesh (grid, pillowed grid, te
   sub.add_option("--jitter", opt->jitter, "Then move each vertex by up to this fraction of its shortest edge");
   sub.add_option("-o,--out", opt->out, "Output file: .vtk, .mesh or .ovm")->required();
   sub.callback([opt] {
+    hexable::cli::OutputPlan().output(opt->out, "-o").check();
     if (opt->size < 1 || opt->size > 200) throw hexable::Error("--size must be within 1..200");
     if (!std::isfinite(opt->twist)) throw hexable::Error("--twist must be a finite angle");
     if (!(opt->jitter >= 0 && opt->jitter < 0.5)) throw hexable::Error("--jitter must be within [0, 0.5)");

@@ -8,6 +8,7 @@
 #include "core/mesh/hex_mesh_io.h"
 #include "core/mesh/hex_report.h"
 #include "tools/command.h"
+#include "tools/outputs.h"
 
 HEXABLE_COMMAND(hexmesh, "Analyse a hex mesh (.mesh, .vtk, .ovm): singularity graph, vertex types, eq. 2.3/2.4") {
   struct Options {
@@ -21,6 +22,7 @@ HEXABLE_COMMAND(hexmesh, "Analyse a hex mesh (.mesh, .vtk, .ovm): singularity gr
   sub.add_option("--types", opt->types, "Folder with the vertex type tables interior.json and boundary.json")
       ->capture_default_str();
   sub.callback([opt] {
+    hexable::cli::OutputPlan().input(opt->file).output(opt->graph_out, "--graph-out").check();
     const auto table = hexable::VertexTypeTable::load(opt->types);
     const auto input = hexable::read_hex_mesh(opt->file);
     for (const auto& w : input.warnings) std::cerr << "hexable: warning: " << w << "\n";

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -26,28 +27,58 @@
 #include "core/topology/vertex_type_table.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/outputs.h"
 
 namespace {
 
 struct Options {
   std::string input, out, libscof_out, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
-  bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false;
+  bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false, force = false;
   bool no_geometric_order = false, no_star_zippering = false, no_patch_search = false;
   long max_branches = 200000;
   std::uint64_t renumber = 0;  // 0: the input's own numbering
 };
 
+// A file made before or during the run, written only once the run has succeeded.
+struct PendingFile {
+  std::string path, text;
+};
+
+// The tet mesh written beside the graph JSON `path` (same stem, .vtk).
+std::string graph_mesh_path(const std::string& path) {
+  const std::filesystem::path json(path);
+  if (json.extension() != ".json") throw hexable::Error(path + " (--write-graph): the graph file must end in .json");
+  return std::filesystem::path(json).replace_extension(".vtk").string();
+}
+
 // The graph JSON and its tet mesh beside it (docs/formats.md, "Graph JSON"): `p` carries the
 // mesh and index4 of the graph as it was read (before the splits of 5.1).
-void write_graph(const std::string& path, const hexable::MergeProblem& p, const std::vector<hexable::GraphNode>& nodes,
-                 const std::string& input) {
+void add_graph_files(std::vector<PendingFile>& files, const std::string& path, const hexable::MergeProblem& p,
+                     const std::vector<hexable::GraphNode>& nodes) {
   using namespace hexable;
-  const std::filesystem::path json(path);
-  if (json.extension() != ".json") throw Error(path + ": the graph file must end in .json");
-  const std::filesystem::path mesh = std::filesystem::path(json).replace_extension(".vtk");
-  const std::string text = write_graph_json(p, nodes, mesh.filename().string());
-  cli::write_output(mesh.string(), write_tet_mesh_vtk(p.mesh), {input});
-  cli::write_output(path, text, {input});
+  const std::string mesh = graph_mesh_path(path);
+  files.push_back({mesh, write_tet_mesh_vtk(p.mesh)});
+  files.push_back({path, write_graph_json(p, nodes, std::filesystem::path(mesh).filename().string())});
+}
+
+// The tet mesh a graph JSON input names ("mesh", relative to the JSON's folder), checked before
+// reading so that a JSON moved without its mesh says so; "" when the JSON itself cannot be read
+// (its reader then names the problem).
+std::string graph_json_mesh(const std::string& path) {
+  nlohmann::json doc;
+  try {
+    std::ifstream in(path);
+    doc = nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return "";
+  }
+  if (!doc.is_object() || !doc.contains("mesh") || !doc["mesh"].is_string()) return "";
+  const std::string name = doc["mesh"].get<std::string>();
+  const std::string mesh = (std::filesystem::path(path).parent_path() / name).string();
+  if (!std::filesystem::exists(mesh))
+    throw hexable::Error(path + " names its tet mesh \"" + name + "\" (its \"mesh\" key), which is not at " + mesh +
+                         ": keep the mesh beside the graph JSON (merge --write-graph writes both)");
+  return mesh;
 }
 
 // The answer: precheck failures (before solving), or the matchings, frames and graph check.
@@ -156,34 +187,56 @@ void run(const Options& o) {
     throw Error("--write-graph needs --from-hex or --from-field (the graph of a hex mesh or of a field)");
   if (o.hint_source && !o.from_hex && !o.from_field)
     throw Error("--hint-source needs --from-hex or --from-field (the source whose matchings order the search)");
+  const bool graph_input = !o.from_hex && !o.from_field && ends_with(".json");
+  cli::OutputPlan()
+      .input(o.input)
+      .input(graph_input ? graph_json_mesh(o.input) : "")
+      .output(o.out, "-o")
+      .output(o.libscof_out, "--write-libscof")
+      .output(o.graph_out, "--write-graph")
+      .output(o.graph_out.empty() ? "" : graph_mesh_path(o.graph_out), "the tet mesh of --write-graph", false)
+      .force(o.force)
+      .check();
+  std::vector<PendingFile> files;
+  // An optional output that cannot be made is a warning; the merge goes on.
+  auto optional_graph = [&](auto make) {
+    try {
+      make();
+    } catch (const Error& e) {
+      const std::string w = "--write-graph: not written: " + std::string(e.what());
+      if (o.json) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
+      hex.warnings.push_back(w);
+    }
+  };
   std::vector<Oct> source;  // the source's matchings in the coordinates of 5.1.2 (merge_hint.h)
   if (o.from_hex) {
     hex = read_hex_mesh(o.input);
     HexMergeInput in = merge_problem_from_hex(hex.mesh);
     p = in.problem;
     source = std::move(in.reference);
-    if (!o.graph_out.empty()) write_graph(o.graph_out, p, hex_graph_nodes(hex.mesh, VertexTypeTable::load(o.types)), o.input);
+    if (!o.graph_out.empty())
+      optional_graph([&] { add_graph_files(files, o.graph_out, p, hex_graph_nodes(hex.mesh, VertexTypeTable::load(o.types))); });
   } else if (o.from_field) {
     // As --from-hex: constraints read off the field's own matchings (exact); --write-graph writes
     // the graph with its node types, whose constraints the graph JSON reader derives anew.
     const FieldFile file = read_field(o.input);
     hex.warnings = file.warnings;
     const OctField field = file.field(o.input);
-    if (!o.graph_out.empty()) {
-      const auto types = std::make_shared<const VertexTypeTable>(VertexTypeTable::load(o.types));
-      const FieldGraphInput in = field_graph_input(file.mesh, field, index_vertex_types(types), o.input);
-      MergeProblem graph;
-      graph.mesh = file.mesh;
-      graph.index4 = in.index4;
-      write_graph(o.graph_out, graph, in.nodes, o.input);
-    }
+    if (!o.graph_out.empty()) optional_graph([&] {
+        const auto types = std::make_shared<const VertexTypeTable>(VertexTypeTable::load(o.types));
+        const FieldGraphInput in = field_graph_input(file.mesh, field, index_vertex_types(types), o.input);
+        MergeProblem graph;
+        graph.mesh = file.mesh;
+        graph.index4 = in.index4;
+        add_graph_files(files, o.graph_out, graph, in.nodes);
+      });
     FieldMergeInput in = merge_problem_from_field(file.mesh, field, o.input);
     p = std::move(in.problem);
     read_splits = in.splits;
     source = std::move(in.reference);
   } else if (ends_with(".ovm")) {
     p = read_libscof(o.input);
-  } else if (ends_with(".json")) {
+  } else if (graph_input) {
     GraphInput g = read_graph_json(o.input, VertexTypeTable::load(o.types));
     p = std::move(g.problem);
     read_splits = g.splits;
@@ -197,7 +250,7 @@ void run(const Options& o) {
     p = renumber(p, o.renumber, &map);
     if (!source.empty()) source = renumbered(source, map);
   }
-  if (!o.libscof_out.empty()) cli::write_output(o.libscof_out, write_libscof(p), {o.input});
+  if (!o.libscof_out.empty()) files.push_back({o.libscof_out, write_libscof(p)});
   MergeOptions mo;
   mo.max_branches = o.max_branches;
   if (o.hint_source) mo.hint = &source;
@@ -210,9 +263,10 @@ void run(const Options& o) {
   int same_class = -1;
   if (r.feasible() && !source.empty() && static_cast<int>(source.size()) == r.problem.mesh.num_half_faces())
     same_class = gauge_equivalent(r.problem, r.field.matching, source) ? 1 : 0;
+  // Files first, the report last: a run whose write fails prints no report.
+  if (!o.out.empty() && r.feasible()) files.insert(files.begin(), {o.out, write_field_vtk(r.problem.mesh, r.field)});
+  for (const PendingFile& f : files) cli::write_output(f.path, f.text, {o.input});
   print_report(o, r, p.mesh.num_tets(), read_splits, hex.warnings, seconds_read, same_class);
-  if (!o.out.empty() && r.feasible())
-    cli::write_output(o.out, write_field_vtk(r.problem.mesh, r.field), {o.input});
 }
 
 }  // namespace
@@ -230,6 +284,8 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
       ->excludes(hex);
   sub.add_option("-o,--out", o->out, "Write the field (tet mesh + frame array) as legacy VTK");
   sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.add_flag("--force", o->force,
+               "Replace files the command writes without their being named (the tet mesh beside --write-graph)");
   sub.add_flag("--averaging", o->averaging, "Frames by Algorithm 5 (iterative averaging) instead of eigen relaxation");
   sub.add_option("--types", o->types,
                  "Folder with the vertex type tables (interior.json, boundary.json): graph JSON input, --write-graph, precheck");

@@ -5,6 +5,7 @@
 #include "core/cgal/domain_mesh.h"
 #include "core/io/vtk_legacy.h"
 #include "tools/command.h"
+#include "tools/outputs.h"
 
 HEXABLE_COMMAND(mesh, "Tet-mesh a simple domain (ball, torus) for stress tests; HexMe-style VTK") {
   struct Options {
@@ -19,6 +20,7 @@ HEXABLE_COMMAND(mesh, "Tet-mesh a simple domain (ball, torus) for stress tests; 
                  "Refuse cell sizes whose estimated tetrahedron count is above this")->capture_default_str();
   sub.add_option("-o,--out", opt->out, "Output .vtk file ('-' for stdout)")->required();
   sub.callback([opt] {
+    hexable::cli::OutputPlan().output(opt->out, "-o").check();
     const auto domain = hexable::parse_simple_domain(opt->domain);
     const double estimate = hexable::estimated_tet_count(domain, opt->mesh.cell_size);
     if (estimate > 1e6 && estimate <= opt->mesh.max_tets)

@@ -22,6 +22,7 @@
 #include "core/repair/io/meshability_json.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/outputs.h"
 
 namespace {
 
@@ -77,6 +78,7 @@ void run(const Options& o) {
   if (o.rounds < 1) throw Error("--rounds must be at least 1");
   if (o.smoothing < 0) throw Error("--smoothing must not be negative");
   if (o.decompose < 0) throw Error("--decompose-candidates must not be negative");
+  cli::OutputPlan().input(o.file).output(o.out, "-o").check();
   FieldFile in = read_field(o.file);
   const bool random = o.random || o.smooth;
   OctField f;

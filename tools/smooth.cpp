@@ -17,6 +17,7 @@
 #include "core/repair/check/meshability.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/outputs.h"
 
 namespace {
 
@@ -33,6 +34,7 @@ nlohmann::ordered_json alignment_json(const hexable::sh::AlignmentStats& s) {
 void run(const Options& o) {
   using namespace hexable;
   using Clock = std::chrono::steady_clock;
+  cli::OutputPlan().input(o.file).output(o.out, "-o").check();
   const auto t0 = Clock::now();
   TetMeshFile in = read_tet_mesh(o.file);
   for (const auto& w : in.warnings)

@@ -7,6 +7,7 @@
 #include "core/util/error.h"
 #include "proofs/harness/runner.h"
 #include "tools/command.h"
+#include "tools/outputs.h"
 
 HEXABLE_COMMAND(verify, "Check every claim of the thesis that hexable implements; print a report") {
   struct Options {
@@ -34,6 +35,7 @@ HEXABLE_COMMAND(verify, "Check every claim of the thesis that hexable implements
       for (const auto& c : all_claims()) std::cout << c.name << "  " << c.statement << "\n";
       return;
     }
+    hexable::cli::OutputPlan().output(opt->json_path, "--json").check();
     std::vector<const Claim*> selected;
     if (opt->only.empty()) {
       for (const auto& c : all_claims()) selected.push_back(&c);
