@@ -13,23 +13,24 @@
 #include "core/repair/io/meshability_json.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
+#include "tools/mesh_kind.h"
 
 namespace {
 
 struct Options {
-  std::string file, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
+  std::string file, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   bool json = false;
 };
 
 nlohmann::ordered_json check_report(const std::string& file, const hexable::FieldFile& in,
                                     const hexable::Meshability& r) {
-  nlohmann::ordered_json j = {{"format", "hexable-check"},
-                              {"version", 1},
-                              {"file", file},
-                              {"vertices", in.mesh.num_vertices()},
-                              {"tetrahedra", in.mesh.num_tets()},
-                              {"matchings", in.matching.empty() ? "frames" : "file"},
-                              {"frame_disagreements", in.frame_disagreements}};
+  nlohmann::ordered_json j = hexable::cli::report_head("check");
+  j.update(nlohmann::ordered_json{{"file", file},
+                                  {"vertices", in.mesh.num_vertices()},
+                                  {"tetrahedra", in.mesh.num_tets()},
+                                  {"matchings", in.matching.empty() ? "frames" : "file"},
+                                  {"frame_disagreements", in.frame_disagreements}});
   j["locally_meshable"] = hexable::locally_meshable(r.counts);
   j["counts"] = hexable::meshability_counts_json(r.counts);
   // Eq. 2.3 of the field's graph (thesis 2.1.4), defined when every node is typed from the tables.
@@ -40,7 +41,7 @@ nlohmann::ordered_json check_report(const std::string& file, const hexable::Fiel
 
 void run(const Options& o) {
   using namespace hexable;
-  const FieldFile in = read_field(o.file);
+  const FieldFile in = cli::read_field_of(o.file, "check");
   const OctField f = in.field(o.file);
   const Meshability r = check_meshability(in.mesh, f, load_interior_signatures(o.vertex_types));
   const nlohmann::ordered_json j = check_report(o.file, in, r);
@@ -71,7 +72,7 @@ HEXABLE_COMMAND(check, "Local meshability check of a field file (the counts of r
   auto o = std::make_shared<Options>();
   sub.add_option("FIELD", o->file, "Field file (legacy VTK with 'frame' and, if written by hexable, 'matching')")
       ->required();
-  sub.add_option("--vertex-types", o->vertex_types, "Vertex type tables: interior.json (boundary.json beside it) or their folder");
+  hexable::cli::add_vertex_types_option(sub, o->vertex_types);
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.callback([o] { run(*o); });
 }

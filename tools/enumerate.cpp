@@ -8,6 +8,7 @@
 #include "enumerate/svg_drawing.h"
 #include "enumerate/vertex_types.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
 #include "tools/outputs.h"
 
 namespace {
@@ -42,7 +43,7 @@ HEXABLE_COMMAND(enumerate, "Enumerate the interior and boundary vertex types; wr
     hexable::enumerate::EnumerationBounds bounds;
   };
   auto opt = std::make_shared<Options>();
-  sub.add_option("--out", opt->out, "Write interior.json and boundary.json into DIR")->required();
+  hexable::cli::add_output_option(sub, opt->out, "Write interior.json and boundary.json into this folder (created)")->required();
   sub.add_option("--svg", opt->svg, "Also draw every type as DIR/<id>.svg, with the gallery DIR/README.md");
   sub.add_option("--interior-valences", opt->interior, "Allowed valences of interior hex edges (D), comma-separated")
       ->capture_default_str();

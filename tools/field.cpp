@@ -18,12 +18,14 @@
 #include "core/field/singularity_graph.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
+#include "tools/mesh_kind.h"
 #include "tools/outputs.h"
 
 namespace {
 
 struct Options {
-  std::string file, qtn, graph_out, field_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
+  std::string file, qtn, graph_out, field_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   std::uint64_t random = 0, smooth = 0;
   bool json = false, aligned = false;
 };
@@ -100,7 +102,7 @@ void run(const Options& o) {
   if ((o.random != 0) + (o.smooth != 0) + o.aligned > 1)
     throw Error("--random, --smooth-random and --aligned exclude each other");
   cli::OutputPlan().input(o.file).input(o.qtn).output(o.graph_out, "--graph-out").output(o.field_out, "--field-out").check();
-  FieldFile in = read_field(o.file);
+  FieldFile in = cli::read_field_of(o.file, "field");
   std::string source = "file";
   std::vector<Quat> frames = in.frames;
   const bool file_matchings = !in.matching.empty() && !o.random && !o.smooth && !o.aligned && o.qtn.empty();
@@ -126,7 +128,9 @@ void run(const Options& o) {
   auto j = report(in.mesh, g);
   j["node_types"] = type_counts(table, g);
   j["hopf_poincare"] = hopf_poincare_json(hp);
-  nlohmann::ordered_json head = {{"file", o.file}, {"frames", source}};
+  nlohmann::ordered_json head = cli::report_head("field");
+  head["file"] = o.file;
+  head["frames"] = source;
   if (o.random || o.smooth) head["seed"] = o.random ? o.random : o.smooth;
   head["matchings"] = file_matchings ? "file" : "frames";
   head["frame_disagreements"] = file_matchings ? in.frame_disagreements : 0;
@@ -149,6 +153,7 @@ void run(const Options& o) {
   std::printf("\n");
   for (const char* key : {"interior_singular_edges", "boundary_singular_edges"}) {
     std::printf("  %s:", key);
+    if (head[key].empty()) std::printf(" none");
     for (const auto& [k, v] : head[key].items()) std::printf(" %s: %d", k.c_str(), v.get<int>());
     std::printf("\n");
   }
@@ -168,8 +173,10 @@ void run(const Options& o) {
 HEXABLE_COMMAND(field, "Edge types and singularity graph of an octahedral field on a tet mesh") {
   auto o = std::make_shared<Options>();
   sub.add_option("FILE", o->file, "Tet mesh (.vtk, .mesh, .ovm), with or without a 'frame' array")->required();
-  auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)");
-  auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)");
+  auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)")
+                ->check(hexable::cli::seed_check());
+  auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)")
+                ->check(hexable::cli::seed_check());
   auto* q = sub.add_option("--qtn", o->qtn, "Frames from an AlgoHex-style .qtn file (w x y z per cell)");
   auto* a = sub.add_flag("--aligned", o->aligned,
                          "Smooth feature-aligned field ([RSL16], as `hexable smooth`; splits tetrahedra with two feature faces)");
@@ -178,7 +185,7 @@ HEXABLE_COMMAND(field, "Edge types and singularity graph of an octahedral field 
   q->excludes(a);
   sub.add_option("--graph-out", o->graph_out, "Write the singularity graph as legacy VTK");
   sub.add_option("--field-out", o->field_out, "Write the field (mesh, frames, matchings) as legacy VTK");
-  sub.add_option("--vertex-types", o->vertex_types, "Vertex type tables: interior.json (boundary.json beside it) or their folder");
+  hexable::cli::add_vertex_types_option(sub, o->vertex_types);
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.callback([o] { run(*o); });
 }

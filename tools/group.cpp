@@ -5,6 +5,7 @@
 
 #include "core/group/octahedral.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
 
 namespace {
 
@@ -24,7 +25,10 @@ nlohmann::ordered_json group_json() {
     for (int j = 0; j < Oct::order; ++j) row.push_back((g * Oct::from_id(j)).id());
     mult.push_back(row);
   }
-  return {{"elements", elements}, {"multiplication", mult}};
+  nlohmann::ordered_json j = hexable::cli::report_head("group");
+  j["elements"] = elements;
+  j["multiplication"] = mult;
+  return j;
 }
 
 void print_table() {

@@ -11,6 +11,7 @@
 #include "core/mesh/hex_mesh_io.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
 #include "tools/outputs.h"
 
 HEXABLE_COMMAND(hexgen, "Write a seeded random hex mesh (grid, pillowed grid, tet split, random mix)") {
@@ -21,14 +22,15 @@ HEXABLE_COMMAND(hexgen, "Write a seeded random hex mesh (grid, pillowed grid, te
     double twist = 0, jitter = 0;
   };
   auto opt = std::make_shared<Options>();
-  sub.add_option("--kind", opt->kind, "grid, pillow (a pillowed grid), tet-split, or random (the test mix)")
-      ->capture_default_str();
-  sub.add_option("--seed", opt->seed, "Seed (printed)")->capture_default_str();
+  sub.add_option("--kind", opt->kind, "One of grid, pillow (a pillowed grid), tet-split, random (the test mix)")
+      ->capture_default_str()
+      ->check(hexable::cli::choice_check({"grid", "pillow", "tet-split", "random"}));
+  sub.add_option("--seed", opt->seed, "Seed (printed)")->capture_default_str()->check(hexable::cli::seed_check());
   sub.add_option("--size", opt->size, "Grid cells per axis (grid, pillow) or Delaunay points (tet-split)")
       ->capture_default_str();
   sub.add_option("--twist", opt->twist, "Then twist about the vertical axis by this angle (radians) over the height");
   sub.add_option("--jitter", opt->jitter, "Then move each vertex by up to this fraction of its shortest edge");
-  sub.add_option("-o,--out", opt->out, "Output file: .vtk, .mesh or .ovm")->required();
+  hexable::cli::add_output_option(sub, opt->out, "Output file: .vtk, .mesh or .ovm")->required();
   sub.callback([opt] {
     hexable::cli::OutputPlan().output(opt->out, "-o").check();
     if (opt->size < 1 || opt->size > 200) throw hexable::Error("--size must be within 1..200");
@@ -44,10 +46,8 @@ HEXABLE_COMMAND(hexgen, "Write a seeded random hex mesh (grid, pillowed grid, te
     } else if (opt->kind == "tet-split") {
       if (opt->size < 4) throw hexable::Error("--size must be at least 4 points for tet-split");
       r = {hexable::random_tet_split(rng, opt->size), "tet split"};
-    } else if (opt->kind == "random") {
+    } else {  // random (--kind is checked while parsing)
       r = hexable::random_hex_mesh(rng);
-    } else {
-      throw hexable::Error("unknown --kind '" + opt->kind + "' (grid, pillow, tet-split, random)");
     }
     if (opt->twist != 0) {
       r.mesh = hexable::twisted(std::move(r.mesh), opt->twist);

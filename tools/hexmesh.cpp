@@ -8,23 +8,24 @@
 #include "core/mesh/hex_mesh_io.h"
 #include "core/mesh/hex_report.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
+#include "tools/mesh_kind.h"
 #include "tools/outputs.h"
 
 HEXABLE_COMMAND(hexmesh, "Analyse a hex mesh (.mesh, .vtk, .ovm): singularity graph, vertex types, eq. 2.3/2.4") {
   struct Options {
-    std::string file, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
+    std::string file, graph_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
   sub.add_option("FILE", opt->file, "Hex mesh: MEDIT .mesh, legacy VTK .vtk or OpenVolumeMesh .ovm")->required();
   sub.add_flag("--json", opt->json, "Print the report as JSON");
   sub.add_option("--graph-out", opt->graph_out, "Write the singularity graph as legacy VTK lines to this file");
-  sub.add_option("--types", opt->types, "Folder with the vertex type tables interior.json and boundary.json")
-      ->capture_default_str();
+  hexable::cli::add_vertex_types_option(sub, opt->vertex_types);
   sub.callback([opt] {
     hexable::cli::OutputPlan().input(opt->file).output(opt->graph_out, "--graph-out").check();
-    const auto table = hexable::VertexTypeTable::load(opt->types);
-    const auto input = hexable::read_hex_mesh(opt->file);
+    const auto table = hexable::VertexTypeTable::load(hexable::cli::vertex_types_folder(opt->vertex_types));
+    const auto input = hexable::cli::read_hex_mesh_of(opt->file, "hexmesh");
     for (const auto& w : input.warnings) std::cerr << "hexable: warning: " << w << "\n";
     const auto analysis = hexable::analyze_hex_mesh(input.mesh, &table);
     if (!opt->graph_out.empty())
@@ -32,7 +33,12 @@ HEXABLE_COMMAND(hexmesh, "Analyse a hex mesh (.mesh, .vtk, .ovm): singularity gr
                                  hexable::io::write_vtk_legacy(hexable::singularity_graph_vtk(input.mesh, analysis.topo, analysis.graph)),
                                  {opt->file});
     if (opt->json)
-      std::cout << hexable::hex_report_json(analysis).dump(1) << "\n";
+    {
+      nlohmann::ordered_json j = hexable::cli::report_head("hexmesh");
+      j["file"] = opt->file;
+      j.update(nlohmann::ordered_json(hexable::hex_report_json(analysis)));
+      std::cout << j.dump(1) << "\n";
+    }
     else
       std::cout << hexable::hex_report_text(analysis);
   });

@@ -27,12 +27,14 @@
 #include "core/topology/vertex_type_table.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
+#include "tools/mesh_kind.h"
 #include "tools/outputs.h"
 
 namespace {
 
 struct Options {
-  std::string input, out, libscof_out, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
+  std::string input, out, libscof_out, graph_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false, force = false;
   bool no_geometric_order = false, no_star_zippering = false, no_patch_search = false;
   long max_branches = 200000;
@@ -95,7 +97,8 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     for (const PrecheckIssue& i : list) a.push_back({{"check", i.check}, {"where", i.where}, {"detail", i.detail}});
     return a;
   };
-  nlohmann::ordered_json j = {{"input", o.input},
+  nlohmann::ordered_json j = cli::report_head("merge");
+  j.update(nlohmann::ordered_json{{"file", o.input},
                               {"feasible", feasible},
                               {"status", r.precheck_failed ? "precheck" : merge_status_name(r.matchings.status)},
                               {"graph_matches", feasible && r.graph.matches},
@@ -104,7 +107,7 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
                               {"splits", splits},
                               {"precheck", issues(r.precheck.failures)},
                               {"precheck_unchecked", issues(r.precheck.unchecked)},
-                              {"eq_2_3", r.precheck.eq_2_3.str()}};
+                              {"eq_2_3", r.precheck.eq_2_3.str()}});
   if (o.renumber) j["renumber_seed"] = o.renumber;
   if (!r.precheck_failed) {
     j["singular_edges"] = r.graph.singular_edges;
@@ -188,6 +191,7 @@ void run(const Options& o) {
   if (o.hint_source && !o.from_hex && !o.from_field)
     throw Error("--hint-source needs --from-hex or --from-field (the source whose matchings order the search)");
   const bool graph_input = !o.from_hex && !o.from_field && ends_with(".json");
+  const std::string tables = cli::vertex_types_folder(o.vertex_types);
   cli::OutputPlan()
       .input(o.input)
       .input(graph_input ? graph_json_mesh(o.input) : "")
@@ -210,20 +214,23 @@ void run(const Options& o) {
   };
   std::vector<Oct> source;  // the source's matchings in the coordinates of 5.1.2 (merge_hint.h)
   if (o.from_hex) {
-    hex = read_hex_mesh(o.input);
+    hex = cli::read_hex_mesh_of(o.input, "merge --from-hex");
     HexMergeInput in = merge_problem_from_hex(hex.mesh);
     p = in.problem;
     source = std::move(in.reference);
     if (!o.graph_out.empty())
-      optional_graph([&] { add_graph_files(files, o.graph_out, p, hex_graph_nodes(hex.mesh, VertexTypeTable::load(o.types))); });
+      optional_graph([&] {
+        const VertexTypeTable types = VertexTypeTable::load(tables);
+        add_graph_files(files, o.graph_out, p, hex_graph_nodes(hex.mesh, types));
+      });
   } else if (o.from_field) {
     // As --from-hex: constraints read off the field's own matchings (exact); --write-graph writes
     // the graph with its node types, whose constraints the graph JSON reader derives anew.
-    const FieldFile file = read_field(o.input);
+    const FieldFile file = cli::read_field_of(o.input, "merge --from-field");
     hex.warnings = file.warnings;
     const OctField field = file.field(o.input);
     if (!o.graph_out.empty()) optional_graph([&] {
-        const auto types = std::make_shared<const VertexTypeTable>(VertexTypeTable::load(o.types));
+        const auto types = std::make_shared<const VertexTypeTable>(VertexTypeTable::load(tables));
         const FieldGraphInput in = field_graph_input(file.mesh, field, index_vertex_types(types), o.input);
         MergeProblem graph;
         graph.mesh = file.mesh;
@@ -237,12 +244,14 @@ void run(const Options& o) {
   } else if (ends_with(".ovm")) {
     p = read_libscof(o.input);
   } else if (graph_input) {
-    GraphInput g = read_graph_json(o.input, VertexTypeTable::load(o.types));
+    GraphInput g = read_graph_json(o.input, VertexTypeTable::load(tables));
     p = std::move(g.problem);
     read_splits = g.splits;
     hex.warnings = std::move(g.warnings);  // of the tet mesh file, reported like a hex mesh's
   } else {
-    throw Error(o.input + ": give a libSCOF .ovm file, a graph .json file, or a hex mesh with --from-hex");
+    throw Error(o.input + ": merge reads a libSCOF .ovm file or a graph .json file as they are; give --from-field for a "
+                          "field file (a tet mesh with frames, as smooth, repair and hex2tet write) or --from-hex for a "
+                          "hex mesh");
   }
   const double seconds_read = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_read).count();
   if (o.renumber) {
@@ -258,7 +267,7 @@ void run(const Options& o) {
   mo.star_zippering = !o.no_star_zippering;
   mo.patch_search = !o.no_patch_search;
   if (p.mesh.num_tets() > 200000) mo.progress = [](const std::string& s) { std::fprintf(stderr, "hexable: %s\n", s.c_str()); };
-  const VertexTypeTable table = VertexTypeTable::load(o.types);
+  const VertexTypeTable table = VertexTypeTable::load(tables);
   const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen, &table);
   int same_class = -1;
   if (r.feasible() && !source.empty() && static_cast<int>(source.size()) == r.problem.mesh.num_half_faces())
@@ -282,13 +291,12 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
                "INPUT is a field file (docs/formats.md): its singularity graph with the node constraints of its own "
                "matchings; --write-graph needs it locally meshable (nodes typed from the tables)")
       ->excludes(hex);
-  sub.add_option("-o,--out", o->out, "Write the field (tet mesh + frame array) as legacy VTK");
+  hexable::cli::add_output_option(sub, o->out, "Write the field (tet mesh, frames, matchings) as legacy VTK");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--force", o->force,
                "Replace files the command writes without their being named (the tet mesh beside --write-graph)");
   sub.add_flag("--averaging", o->averaging, "Frames by Algorithm 5 (iterative averaging) instead of eigen relaxation");
-  sub.add_option("--types", o->types,
-                 "Folder with the vertex type tables (interior.json, boundary.json): graph JSON input, --write-graph, precheck");
+  hexable::cli::add_vertex_types_option(sub, o->vertex_types);
   sub.add_flag("--hint-source", o->hint_source,
                "With --from-hex or --from-field: at branch points try first the candidate that agrees with the source's "
                "own matchings up to gauge (order only; the answer is checked as always; docs/merging.md, \"Hints\")");
@@ -305,6 +313,7 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
                  "Solve the input under another numbering (seeded: tetrahedra permuted, each one's vertices in another "
                  "even order; docs/merging.md, \"Numbering\"): the search's cost on that numbering. The files written "
                  "by -o and --write-libscof are on the renumbered mesh")
+      ->check(hexable::cli::seed_check())
       ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
   sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points")
       ->check(CLI::Range(1L, 1000000000L));

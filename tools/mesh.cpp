@@ -5,6 +5,7 @@
 #include "core/cgal/domain_mesh.h"
 #include "core/io/vtk_legacy.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
 #include "tools/outputs.h"
 
 HEXABLE_COMMAND(mesh, "Tet-mesh a simple domain (ball, torus) for stress tests; HexMe-style VTK") {
@@ -15,10 +16,12 @@ HEXABLE_COMMAND(mesh, "Tet-mesh a simple domain (ball, torus) for stress tests; 
   auto opt = std::make_shared<Options>();
   sub.add_option("domain", opt->domain, "ball (radius 1) or torus (radii 1 and 0.4)")->required();
   sub.add_option("--cell-size", opt->mesh.cell_size, "Target edge length")->capture_default_str();
-  sub.add_option("--seed", opt->mesh.seed, "Seed of the mesher's random choices")->capture_default_str();
+  sub.add_option("--seed", opt->mesh.seed, "Seed of the mesher's random choices")
+      ->capture_default_str()
+      ->check(hexable::cli::seed_check());
   sub.add_option("--max-tets", opt->mesh.max_tets,
                  "Refuse cell sizes whose estimated tetrahedron count is above this")->capture_default_str();
-  sub.add_option("-o,--out", opt->out, "Output .vtk file ('-' for stdout)")->required();
+  hexable::cli::add_output_option(sub, opt->out, "Output .vtk file ('-' for stdout)")->required();
   sub.callback([opt] {
     hexable::cli::OutputPlan().output(opt->out, "-o").check();
     const auto domain = hexable::parse_simple_domain(opt->domain);

@@ -1,5 +1,7 @@
 #include "tools/mesh_kind.h"
 
+#include <iostream>
+
 #include "core/util/error.h"
 
 namespace hexable::cli {
@@ -43,6 +45,7 @@ auto with_hex_hint(const std::string& path, const std::string& command, Read rea
 HexMeshInput read_hex_mesh_of(const std::string& path, const std::string& command) {
   HexMeshInput in = read_hex_mesh(path);
   if (!in.mesh.hexes.empty()) return in;
+  for (const auto& w : in.warnings) std::cerr << "hexable: warning: " << w << "\n";  // the cells skipped
   const int tets = tetrahedra_in(path);
   if (tets == 0) throw Error(path + ": the mesh has no hexahedra");
   throw Error(path + ": the mesh has no hexahedra; it is a tet mesh (" + std::to_string(tets) + " tetrahedra) and `" +

@@ -22,19 +22,21 @@
 #include "core/repair/io/meshability_json.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
+#include "tools/mesh_kind.h"
 #include "tools/outputs.h"
 
 namespace {
 
 struct Options {
-  std::string file, out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
+  std::string file, out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   std::uint64_t random = 0, smooth = 0;
   int anneal = hexable::TighteningOptions{}.anneal_sweeps;
   std::uint64_t anneal_seed = 1;
   int rounds = 4, smoothing = 0, decompose = 4;
   bool json = false, quiet = false, aligned = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
   bool keep_frames = false;
-  hexable::RepairMethod method = hexable::RepairMethod::full;
+  std::string method = "full";
   bool decompose_given = false;
 };
 
@@ -79,7 +81,8 @@ void run(const Options& o) {
   if (o.smoothing < 0) throw Error("--smoothing must not be negative");
   if (o.decompose < 0) throw Error("--decompose-candidates must not be negative");
   cli::OutputPlan().input(o.file).output(o.out, "-o").check();
-  FieldFile in = read_field(o.file);
+  FieldFile in = cli::read_field_of(o.file, "repair");
+  const int tets_input = in.mesh.num_tets();
   const bool random = o.random || o.smooth;
   OctField f;
   if (random) {
@@ -101,7 +104,10 @@ void run(const Options& o) {
   }
   for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
   // --no-tighten turns `full` into `thesis` (docs/repair.md, "Methods"); the report names what ran.
-  const RepairMethod method = o.no_tighten && o.method == RepairMethod::full ? RepairMethod::thesis : o.method;
+  RepairMethod chosen = RepairMethod::full;
+  for (RepairMethod m : {RepairMethod::full, RepairMethod::thesis, RepairMethod::llx12, RepairMethod::jhw14})
+    if (o.method == repair_method_name(m)) chosen = m;
+  const RepairMethod method = o.no_tighten && chosen == RepairMethod::full ? RepairMethod::thesis : chosen;
   CorrectionOptions opt = method_options(method);
   opt.max_rounds = o.rounds;
   opt.smoothing_iterations = o.smoothing;
@@ -135,7 +141,11 @@ void run(const Options& o) {
   for (std::size_t i = 0; i < r.operations.size(); ++i) ops[repair_op_name(r.operations.key(i))] = r.operations.n[i];
   for (std::size_t i = 0; i < r.failures.size(); ++i)
     if (r.failures.n[i]) fails[repair_attempt_name(r.failures.key(i))] = r.failures.n[i];
-  nlohmann::ordered_json j = {{"file", o.file}, {"tetrahedra", tets_before}, {"tetrahedra_after", in.mesh.num_tets()}};
+  nlohmann::ordered_json j = cli::report_head("repair");
+  j.update(nlohmann::ordered_json{{"file", o.file},
+                                  {"input_tetrahedra", tets_input},
+                                  {"tetrahedra", tets_before},
+                                  {"tetrahedra_after", in.mesh.num_tets()}});
   if (random) {
     j["frames"] = o.random ? "random" : "smooth-random";
     j["seed"] = o.random ? o.random : o.smooth;
@@ -181,8 +191,11 @@ void run(const Options& o) {
     std::cout << j.dump() << "\n";
     return;
   }
-  std::printf("%s: %d tetrahedra (%d after), %d rounds, %.2f s\n", o.file.c_str(), tets_before, in.mesh.num_tets(),
-              r.rounds, seconds);
+  std::printf("%s: %d tetrahedra", o.file.c_str(), tets_input);
+  if (tets_before != tets_input)
+    std::printf(", %d after the smooth field's splits (no tetrahedron with two feature faces)", tets_before);
+  std::printf(", %d after the repair, %d round%s of steps (1)-(5), %.2f s\n", in.mesh.num_tets(), r.rounds,
+              r.rounds == 1 ? "" : "s", seconds);
   for (const char* side : {"before", "after"})
     std::printf("  %-6s %d non-meshable edges, %d non-meshable vertices, %d zipper nodes, %d compound edges\n", side,
                 j[side]["non_meshable_edges"].get<int>(), j[side]["non_meshable_vertices"].get<int>(),
@@ -198,26 +211,26 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   auto o = std::make_shared<Options>();
   sub.add_option("FILE", o->file, "Tet mesh (.vtk, .mesh, .ovm), with a 'frame' array unless a random field is asked")
       ->required();
-  auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)");
-  auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)");
+  auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)")
+                ->check(hexable::cli::seed_check());
+  auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)")
+                ->check(hexable::cli::seed_check());
   auto* a = sub.add_flag("--aligned", o->aligned,
                          "Smooth feature-aligned field ([RSL16], as `hexable smooth`; splits tetrahedra with two feature faces)");
   r->excludes(s)->excludes(a);
   s->excludes(a);
-  const std::map<std::string, hexable::RepairMethod> methods = {{"full", hexable::RepairMethod::full},
-                                                                 {"thesis", hexable::RepairMethod::thesis},
-                                                                 {"llx12", hexable::RepairMethod::llx12},
-                                                                 {"jhw14", hexable::RepairMethod::jhw14}};
   sub.add_option("--method", o->method,
-                 "full: step (0) then steps (1)-(5) (default); thesis: steps (1)-(5) alone (= --no-tighten); "
-                 "llx12: collapse of compound edges only; jhw14: split of compound edges only (docs/repair.md)")
-      ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case));
-  sub.add_option("-o,--output", o->out, "Write the repaired mesh and field (frames, matchings, feature cells) as legacy VTK");
+                 "One of full, thesis, llx12, jhw14 (docs/repair.md, \"Methods\"). full: step (0) then steps (1)-(5) "
+                 "(the default); thesis: steps (1)-(5) alone (= --no-tighten); llx12: collapse of compound edges only; "
+                 "jhw14: split of compound edges only")
+      ->check(hexable::cli::choice_check({"full", "thesis", "llx12", "jhw14"}));
+  hexable::cli::add_output_option(sub, o->out,
+                                  "Write the repaired mesh and field (frames, matchings, feature cells) as legacy VTK");
   sub.add_option("--rounds", o->rounds, "Maximum rounds of steps (1)-(5) (default 4)");
   sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");
   auto* decompose = sub.add_option("--decompose-candidates", o->decompose,
                                    "Step (3): arc detachments tried per non-meshable vertex, 0 skips it (default 4)");
-  sub.add_option("--vertex-types", o->vertex_types, "Vertex type tables: interior.json (boundary.json beside it) or their folder");
+  hexable::cli::add_vertex_types_option(sub, o->vertex_types);
   sub.add_flag("--polar-sector-repair", o->polar_sector_repair,
                "Step (5): try S3 (polar-sector repair) when S2 and S1 fail; it adds two zipper nodes");
   sub.add_flag("--selected-zippers-only", o->selected_zippers,
@@ -231,7 +244,9 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_option("--anneal", o->anneal, "Step (0): sweeps of the first annealing round (later rounds double)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  sub.add_option("--anneal-seed", o->anneal_seed, "Step (0): seed of the annealing")->capture_default_str();
+  sub.add_option("--anneal-seed", o->anneal_seed, "Step (0): seed of the annealing")
+      ->capture_default_str()
+      ->check(hexable::cli::seed_check());
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");
   sub.callback([o, decompose] {
     o->decompose_given = decompose->count() > 0;

@@ -13,16 +13,19 @@
 #include "core/field/edge_type.h"
 #include "core/field/field_io.h"
 #include "core/field/sh/aligned_field.h"
+#include "core/mesh/tet_edit.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/repair/check/meshability.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
+#include "tools/mesh_kind.h"
 #include "tools/outputs.h"
 
 namespace {
 
 struct Options {
-  std::string file, out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
+  std::string file, out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   double crease_deg = hexable::sh::ConstraintOptions{}.crease_deg;
   bool json = false, quiet = false;
 };
@@ -36,7 +39,7 @@ void run(const Options& o) {
   using Clock = std::chrono::steady_clock;
   cli::OutputPlan().input(o.file).output(o.out, "-o").check();
   const auto t0 = Clock::now();
-  TetMeshFile in = read_tet_mesh(o.file);
+  TetMeshFile in = cli::read_tet_mesh_of(o.file, "smooth");
   for (const auto& w : in.warnings)
     if (!o.quiet) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
   const double seconds_read = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -45,20 +48,25 @@ void run(const Options& o) {
   if (!o.quiet) ao.smooth.progress = [](const std::string& s) { std::fprintf(stderr, "hexable smooth: %s\n", s.c_str()); };
   const sh::AlignedField a = sh::aligned_field(in.mesh, ao);
   const TetMesh& m = a.mesh;
+  // The mesh as written, without the unused copies of repeated points the reader left (every
+  // command reading the file would warn of them again); tetrahedra and half-faces are kept.
+  TetMesh written = m;
+  compact_unused_vertices(written);
   const auto t1 = Clock::now();
-  const Meshability mesh_check = check_meshability(m, a.field, load_interior_signatures(o.vertex_types));
+  const Meshability mesh_check = check_meshability(written, a.field, load_interior_signatures(o.vertex_types));
   const double seconds_check = std::chrono::duration<double>(Clock::now() - t1).count();
-  if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(m, a.field), {o.file});
+  if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(written, a.field), {o.file});
 
   const std::vector<EdgeType>& types = mesh_check.graph.types;
-  const std::vector<int> singular = sh::singular_edges(m, types);
+  const std::vector<int> singular = sh::singular_edges(written, types);
   int compound = 0;
   for (const EdgeType& t : types) compound += t.kind == EdgeKind::compound;
   const sh::FeatureConstraints& c = a.constraints;
   const sh::SmoothStats& s = a.smooth;
   nlohmann::ordered_json kinds = nlohmann::ordered_json::object();
   for (int k = 0; k < 4; ++k) kinds[sh::constraint_kind_name(static_cast<sh::ConstraintKind>(k))] = c.count[k];
-  nlohmann::ordered_json j = {
+  nlohmann::ordered_json j = cli::report_head("smooth");
+  j.update(nlohmann::ordered_json{
       {"file", o.file},
       {"tetrahedra", in.mesh.num_tets()},
       {"splits", a.splits},
@@ -95,7 +103,7 @@ void run(const Options& o) {
         {"refinement", s.seconds_refine},
         {"cells", a.seconds_cells},
         {"meshability", seconds_check},
-        {"total", std::chrono::duration<double>(Clock::now() - t0).count()}}}};
+        {"total", std::chrono::duration<double>(Clock::now() - t0).count()}}}});
   if (o.json) {
     std::cout << j.dump() << "\n";
     return;
@@ -115,11 +123,11 @@ void run(const Options& o) {
 HEXABLE_COMMAND(smooth, "Smooth feature-aligned octahedral field ([RSL16]) with its matchings") {
   auto o = std::make_shared<Options>();
   sub.add_option("MESH", o->file, "Tet mesh (.vtk, .mesh, .ovm); HexMe feature tags are used")->required();
-  sub.add_option("-o,--output", o->out, "Write the (split) mesh and field: frames, matchings, feature cells (legacy VTK)");
+  hexable::cli::add_output_option(sub, o->out, "Write the (split) mesh and field: frames, matchings, feature cells (legacy VTK)");
   sub.add_option("--crease-angle", o->crease_deg, "Feature triangles folding more than this (degrees) meet at a crease")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 89.0));
-  sub.add_option("--vertex-types", o->vertex_types, "Interior vertex type table (JSON)");
+  hexable::cli::add_vertex_types_option(sub, o->vertex_types);
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");
   sub.callback([o] { run(*o); });

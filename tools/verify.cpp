@@ -7,6 +7,7 @@
 #include "core/util/error.h"
 #include "proofs/harness/runner.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
 #include "tools/outputs.h"
 
 HEXABLE_COMMAND(verify, "Check every claim of the thesis that hexable implements; print a report") {
@@ -22,7 +23,8 @@ HEXABLE_COMMAND(verify, "Check every claim of the thesis that hexable implements
   sub.add_option("--claim", opt->only, "Run only these claims (by name; repeatable)");
   sub.add_option("--json", opt->json_path, "Also write the report as JSON to FILE ('-' for stdout)");
   sub.add_option("--seed", opt->seed, "Seed for the claims that sample (printed in the report)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(hexable::cli::seed_check());
   sub.add_option("--data", opt->data_dir, "The data/ folder with the generated tables")
       ->capture_default_str();
   sub.add_option("--shared", opt->shared_dir, "The shared/ folder (thesis, HexMe meshes)")
@@ -51,8 +53,11 @@ HEXABLE_COMMAND(verify, "Check every claim of the thesis that hexable implements
     const auto runs = run_claims(selected, ctx, std::cout, !opt->quiet);
     std::cout << "\n";
     print_table(runs, std::cout);
-    if (!opt->json_path.empty())
-      hexable::cli::write_output(opt->json_path, report_json(runs, ctx).dump(2) + "\n");
+    if (!opt->json_path.empty()) {
+      nlohmann::ordered_json j = hexable::cli::report_head("verify");
+      j.update(nlohmann::ordered_json(report_json(runs, ctx)));
+      hexable::cli::write_output(opt->json_path, j.dump(2) + "\n");
+    }
     for (const auto& r : runs)
       if (!r.passed()) throw CLI::RuntimeError(1);
   });

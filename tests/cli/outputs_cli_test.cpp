@@ -65,12 +65,11 @@ TEST(OutputsCli, Every_command_refuses_a_missing_folder_before_working) {
            {"hex2tet " + kHex + " -o " + missing + "t.vtk", "warning"},
            {"hex2tet " + kHex + " -o " + work("t.vtk") + " --qtn " + missing + "t.qtn", "warning"},
            {"hexmesh " + kHex + " --graph-out " + missing + "g.vtk", "warning"},
-           {"enumerate --out " + missing + "sub", "warning"},
            {"verify --claim group_closure --json " + missing + "r.json", "claim"}}) {
     expect_refused(args, why, progress);
     ++cases;
   }
-  EXPECT_EQ(cases, 14);
+  EXPECT_EQ(cases, 13);  // enumerate creates its folder: refused under a file, below
 }
 
 TEST(OutputsCli, A_folder_that_is_a_file_is_refused) {
