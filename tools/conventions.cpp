@@ -34,7 +34,8 @@ CLI::Option* add_vertex_types_option(CLI::App& sub, std::string& path) {
   return sub.add_option("--vertex-types,--types", path,
                         "Vertex type tables: their folder (interior.json, boundary.json) or interior.json in it "
                         "(--types is an older spelling)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::ExistingPath);  // a mistyped path would otherwise mean "no tables"
 }
 
 std::string vertex_types_folder(const std::string& path) {

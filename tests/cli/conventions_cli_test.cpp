@@ -8,19 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/cli_run.h"
+#include "tests/cli/cli_inputs.h"
 
 namespace {
 
 using hexable::test::CliRun;
 using hexable::test::run_hexable;
-
-const std::string kData = HEXABLE_DATA_DIR;
-const std::string kHex = kData + "/meshes/valence3_edge.vtk";
-const std::string kTets = kData + "/meshes/valence5_edge_tets.vtk";
-const std::string kField = kData + "/fields/s02c_prism_repaired.vtk";
-
-std::string work(const std::string& name) { return (hexable::test::scratch_dir("work") / name).string(); }
+using namespace hexable::test;  // the inputs and work()
 
 TEST(ConventionsCli, Every_json_report_has_format_version_and_file) {
   struct Case {
@@ -112,7 +106,8 @@ TEST(ConventionsCli, Exit_status_is_0_answer_1_bad_input_2_usage) {
   EXPECT_NE(help.out.find("Exit status: 0 an answer"), std::string::npos) << help.out;
   EXPECT_EQ(run_hexable("group").status, 0);
   for (const std::string& usage : std::vector<std::string>{"", "nosuchcommand", "group --nosuchoption", "hexmesh", "repair " + kTets + " --rounds x",
-                                   "smooth " + kTets + " --crease-angle 95"}) {
+                                   "smooth " + kTets + " --crease-angle 95",
+                                   "check " + kField + " --vertex-types " + work("no_tables")}) {
     const CliRun r = run_hexable(usage);
     EXPECT_EQ(r.status, 2) << usage << "\n" << r.text();
   }

@@ -10,20 +10,14 @@
 #include <vector>
 
 #include "core/io/vtk_legacy.h"
-#include "tests/support/cli_run.h"
+#include "tests/cli/cli_inputs.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using hexable::test::CliRun;
 using hexable::test::run_hexable;
-
-const std::string kData = HEXABLE_DATA_DIR;
-const std::string kHex = kData + "/meshes/valence3_edge.vtk";
-const std::string kTets = kData + "/meshes/valence5_edge_tets.vtk";
-const std::string kField = kData + "/fields/s02c_prism_repaired.vtk";
-
-std::string work(const std::string& name) { return (hexable::test::scratch_dir("work") / name).string(); }
+using namespace hexable::test;  // the inputs and work()
 
 // `args` fails with status 1 and an error holding every one of `parts`.
 void expect_error(const std::string& args, const std::vector<std::string>& parts) {

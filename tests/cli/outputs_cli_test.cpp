@@ -11,18 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/cli_run.h"
+#include "tests/cli/cli_inputs.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using hexable::test::CliRun;
 using hexable::test::run_hexable;
-
-const std::string kData = HEXABLE_DATA_DIR;
-const std::string kHex = kData + "/meshes/valence3_edge.vtk";
-const std::string kTets = kData + "/meshes/valence5_edge_tets.vtk";
-const std::string kField = kData + "/fields/s02c_prism_repaired.vtk";
+using namespace hexable::test;  // the inputs and work()
 
 // The names of the files in `dir` and below it.
 std::vector<std::string> files_in(const fs::path& dir) {
@@ -45,8 +41,6 @@ void expect_refused(const std::string& args, const std::string& reason, const st
   EXPECT_EQ(r.err.find("wrote"), std::string::npos) << r.err;
   EXPECT_EQ(files_in(dir), before);
 }
-
-std::string work(const std::string& name) { return (hexable::test::scratch_dir("work") / name).string(); }
 
 TEST(OutputsCli, Every_command_refuses_a_missing_folder_before_working) {
   const std::string missing = work("nodir") + "/";
