@@ -17,11 +17,14 @@
 #include "core/util/error.h"
 #include "tools/check_graph.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
+#include "tools/mesh_kind.h"
+#include "tools/outputs.h"
 
 namespace {
 
 struct Options {
-  std::string file, graph_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types/interior.json";
+  std::string file, graph_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   bool json = false, one_ring = false;
   std::string vertices = "singular";
 };
@@ -41,13 +44,12 @@ nlohmann::ordered_json one_ring_report(const hexable::FieldFile& in, const hexab
 
 nlohmann::ordered_json check_report(const std::string& file, const hexable::FieldFile& in,
                                     const hexable::Meshability& r) {
-  nlohmann::ordered_json j = {{"format", "hexable-check"},
-                              {"version", 1},
-                              {"file", file},
-                              {"vertices", in.mesh.num_vertices()},
-                              {"tetrahedra", in.mesh.num_tets()},
-                              {"matchings", in.matching.empty() ? "frames" : "file"},
-                              {"frame_disagreements", in.frame_disagreements}};
+  nlohmann::ordered_json j = hexable::cli::report_head("check");
+  j.update(nlohmann::ordered_json{{"file", file},
+                                  {"vertices", in.mesh.num_vertices()},
+                                  {"tetrahedra", in.mesh.num_tets()},
+                                  {"matchings", in.matching.empty() ? "frames" : "file"},
+                                  {"frame_disagreements", in.frame_disagreements}});
   j["locally_meshable"] = hexable::locally_meshable(r.counts);
   j["counts"] = hexable::meshability_counts_json(r.counts);
   // Eq. 2.3 of the field's graph (thesis 2.1.4), defined when every node is typed from the tables.
@@ -58,7 +60,8 @@ nlohmann::ordered_json check_report(const std::string& file, const hexable::Fiel
 
 void run(const Options& o) {
   using namespace hexable;
-  const FieldFile in = read_field(o.file);
+  cli::OutputPlan().input(o.file).output(o.graph_out, "--graph-out").check();
+  const FieldFile in = cli::read_field_of(o.file, "check");
   const OctField f = in.field(o.file);
   const Meshability r = check_meshability(in.mesh, f, load_signature_tables(o.vertex_types));
   nlohmann::ordered_json j = check_report(o.file, in, r);
@@ -99,7 +102,7 @@ HEXABLE_COMMAND(check, "Local meshability check of a field file (the counts of r
   auto o = std::make_shared<Options>();
   sub.add_option("FIELD", o->file, "Field file (legacy VTK with 'frame' and, if written by hexable, 'matching')")
       ->required();
-  sub.add_option("--vertex-types", o->vertex_types, "Vertex type tables: interior.json (boundary.json beside it) or their folder");
+  hexable::cli::add_vertex_types_option(sub, o->vertex_types);
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_option("--graph-out", o->graph_out,
                  "Write the singularity graph with the non-meshable edges, feature curves and boundary as legacy VTK");

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -26,28 +27,60 @@
 #include "core/topology/vertex_type_table.h"
 #include "core/util/error.h"
 #include "tools/command.h"
+#include "tools/conventions.h"
+#include "tools/mesh_kind.h"
+#include "tools/outputs.h"
 
 namespace {
 
 struct Options {
-  std::string input, out, libscof_out, graph_out, types = HEXABLE_DATA_DIR "/vertex_types";
-  bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false;
+  std::string input, out, libscof_out, graph_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
+  bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false, force = false;
   bool no_geometric_order = false, no_star_zippering = false, no_patch_search = false;
   long max_branches = 200000;
   std::uint64_t renumber = 0;  // 0: the input's own numbering
 };
 
+// A file made before or during the run, written only once the run has succeeded.
+struct PendingFile {
+  std::string path, text;
+};
+
+// The tet mesh written beside the graph JSON `path` (same stem, .vtk).
+std::string graph_mesh_path(const std::string& path) {
+  const std::filesystem::path json(path);
+  if (json.extension() != ".json") throw hexable::Error(path + " (--write-graph): the graph file must end in .json");
+  return std::filesystem::path(json).replace_extension(".vtk").string();
+}
+
 // The graph JSON and its tet mesh beside it (docs/formats.md, "Graph JSON"): `p` carries the
 // mesh and index4 of the graph as it was read (before the splits of 5.1).
-void write_graph(const std::string& path, const hexable::MergeProblem& p, const std::vector<hexable::GraphNode>& nodes,
-                 const std::string& input) {
+void add_graph_files(std::vector<PendingFile>& files, const std::string& path, const hexable::MergeProblem& p,
+                     const std::vector<hexable::GraphNode>& nodes) {
   using namespace hexable;
-  const std::filesystem::path json(path);
-  if (json.extension() != ".json") throw Error(path + ": the graph file must end in .json");
-  const std::filesystem::path mesh = std::filesystem::path(json).replace_extension(".vtk");
-  const std::string text = write_graph_json(p, nodes, mesh.filename().string());
-  cli::write_output(mesh.string(), write_tet_mesh_vtk(p.mesh), {input});
-  cli::write_output(path, text, {input});
+  const std::string mesh = graph_mesh_path(path);
+  files.push_back({mesh, write_tet_mesh_vtk(p.mesh)});
+  files.push_back({path, write_graph_json(p, nodes, std::filesystem::path(mesh).filename().string())});
+}
+
+// The tet mesh a graph JSON input names ("mesh", relative to the JSON's folder), checked before
+// reading so that a JSON moved without its mesh says so; "" when the JSON itself cannot be read
+// (its reader then names the problem).
+std::string graph_json_mesh(const std::string& path) {
+  nlohmann::json doc;
+  try {
+    std::ifstream in(path);
+    doc = nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return "";
+  }
+  if (!doc.is_object() || !doc.contains("mesh") || !doc["mesh"].is_string()) return "";
+  const std::string name = doc["mesh"].get<std::string>();
+  const std::string mesh = (std::filesystem::path(path).parent_path() / name).string();
+  if (!std::filesystem::exists(mesh))
+    throw hexable::Error(path + " names its tet mesh \"" + name + "\" (its \"mesh\" key), which is not at " + mesh +
+                         ": keep the mesh beside the graph JSON (merge --write-graph writes both)");
+  return mesh;
 }
 
 // The answer: precheck failures (before solving), or the matchings, frames and graph check.
@@ -64,7 +97,8 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
     for (const PrecheckIssue& i : list) a.push_back({{"check", i.check}, {"where", i.where}, {"detail", i.detail}});
     return a;
   };
-  nlohmann::ordered_json j = {{"input", o.input},
+  nlohmann::ordered_json j = cli::report_head("merge");
+  j.update(nlohmann::ordered_json{{"file", o.input},
                               {"feasible", feasible},
                               {"status", r.precheck_failed ? "precheck" : merge_status_name(r.matchings.status)},
                               {"graph_matches", feasible && r.graph.matches},
@@ -73,7 +107,7 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
                               {"splits", splits},
                               {"precheck", issues(r.precheck.failures)},
                               {"precheck_unchecked", issues(r.precheck.unchecked)},
-                              {"eq_2_3", r.precheck.eq_2_3.str()}};
+                              {"eq_2_3", r.precheck.eq_2_3.str()}});
   if (o.renumber) j["renumber_seed"] = o.renumber;
   if (!r.precheck_failed) {
     j["singular_edges"] = r.graph.singular_edges;
@@ -156,40 +190,68 @@ void run(const Options& o) {
     throw Error("--write-graph needs --from-hex or --from-field (the graph of a hex mesh or of a field)");
   if (o.hint_source && !o.from_hex && !o.from_field)
     throw Error("--hint-source needs --from-hex or --from-field (the source whose matchings order the search)");
+  const bool graph_input = !o.from_hex && !o.from_field && ends_with(".json");
+  const std::string tables = cli::vertex_types_folder(o.vertex_types);
+  cli::OutputPlan()
+      .input(o.input)
+      .input(graph_input ? graph_json_mesh(o.input) : "")
+      .output(o.out, "-o")
+      .output(o.libscof_out, "--write-libscof")
+      .output(o.graph_out, "--write-graph")
+      .output(o.graph_out.empty() ? "" : graph_mesh_path(o.graph_out), "the tet mesh of --write-graph", false)
+      .force(o.force)
+      .check();
+  std::vector<PendingFile> files;
+  // An optional output that cannot be made is a warning; the merge goes on.
+  auto optional_graph = [&](auto make) {
+    try {
+      make();
+    } catch (const Error& e) {
+      const std::string w = "--write-graph: not written: " + std::string(e.what());
+      if (o.json) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
+      hex.warnings.push_back(w);
+    }
+  };
   std::vector<Oct> source;  // the source's matchings in the coordinates of 5.1.2 (merge_hint.h)
   if (o.from_hex) {
-    hex = read_hex_mesh(o.input);
+    hex = cli::read_hex_mesh_of(o.input, "merge --from-hex");
     HexMergeInput in = merge_problem_from_hex(hex.mesh);
     p = in.problem;
     source = std::move(in.reference);
-    if (!o.graph_out.empty()) write_graph(o.graph_out, p, hex_graph_nodes(hex.mesh, VertexTypeTable::load(o.types)), o.input);
+    if (!o.graph_out.empty())
+      optional_graph([&] {
+        const VertexTypeTable types = VertexTypeTable::load(tables);
+        add_graph_files(files, o.graph_out, p, hex_graph_nodes(hex.mesh, types));
+      });
   } else if (o.from_field) {
     // As --from-hex: constraints read off the field's own matchings (exact); --write-graph writes
     // the graph with its node types, whose constraints the graph JSON reader derives anew.
-    const FieldFile file = read_field(o.input);
+    const FieldFile file = cli::read_field_of(o.input, "merge --from-field");
     hex.warnings = file.warnings;
     const OctField field = file.field(o.input);
-    if (!o.graph_out.empty()) {
-      const auto types = std::make_shared<const VertexTypeTable>(VertexTypeTable::load(o.types));
-      const FieldGraphInput in = field_graph_input(file.mesh, field, index_vertex_types(types), o.input);
-      MergeProblem graph;
-      graph.mesh = file.mesh;
-      graph.index4 = in.index4;
-      write_graph(o.graph_out, graph, in.nodes, o.input);
-    }
+    if (!o.graph_out.empty()) optional_graph([&] {
+        const auto types = std::make_shared<const VertexTypeTable>(VertexTypeTable::load(tables));
+        const FieldGraphInput in = field_graph_input(file.mesh, field, index_vertex_types(types), o.input);
+        MergeProblem graph;
+        graph.mesh = file.mesh;
+        graph.index4 = in.index4;
+        add_graph_files(files, o.graph_out, graph, in.nodes);
+      });
     FieldMergeInput in = merge_problem_from_field(file.mesh, field, o.input);
     p = std::move(in.problem);
     read_splits = in.splits;
     source = std::move(in.reference);
   } else if (ends_with(".ovm")) {
     p = read_libscof(o.input);
-  } else if (ends_with(".json")) {
-    GraphInput g = read_graph_json(o.input, VertexTypeTable::load(o.types));
+  } else if (graph_input) {
+    GraphInput g = read_graph_json(o.input, VertexTypeTable::load(tables));
     p = std::move(g.problem);
     read_splits = g.splits;
     hex.warnings = std::move(g.warnings);  // of the tet mesh file, reported like a hex mesh's
   } else {
-    throw Error(o.input + ": give a libSCOF .ovm file, a graph .json file, or a hex mesh with --from-hex");
+    throw Error(o.input + ": merge reads a libSCOF .ovm file or a graph .json file as they are; give --from-field for a "
+                          "field file (a tet mesh with frames, as smooth, repair and hex2tet write) or --from-hex for a "
+                          "hex mesh");
   }
   const double seconds_read = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_read).count();
   if (o.renumber) {
@@ -197,7 +259,7 @@ void run(const Options& o) {
     p = renumber(p, o.renumber, &map);
     if (!source.empty()) source = renumbered(source, map);
   }
-  if (!o.libscof_out.empty()) cli::write_output(o.libscof_out, write_libscof(p), {o.input});
+  if (!o.libscof_out.empty()) files.push_back({o.libscof_out, write_libscof(p)});
   MergeOptions mo;
   mo.max_branches = o.max_branches;
   if (o.hint_source) mo.hint = &source;
@@ -205,14 +267,15 @@ void run(const Options& o) {
   mo.star_zippering = !o.no_star_zippering;
   mo.patch_search = !o.no_patch_search;
   if (p.mesh.num_tets() > 200000) mo.progress = [](const std::string& s) { std::fprintf(stderr, "hexable: %s\n", s.c_str()); };
-  const VertexTypeTable table = VertexTypeTable::load(o.types);
+  const VertexTypeTable table = VertexTypeTable::load(tables);
   const MergeRun r = run_merge(p, mo, o.averaging ? FrameMethod::averaging : FrameMethod::eigen, &table);
   int same_class = -1;
   if (r.feasible() && !source.empty() && static_cast<int>(source.size()) == r.problem.mesh.num_half_faces())
     same_class = gauge_equivalent(r.problem, r.field.matching, source) ? 1 : 0;
+  // Files first, the report last: a run whose write fails prints no report.
+  if (!o.out.empty() && r.feasible()) files.insert(files.begin(), {o.out, write_field_vtk(r.problem.mesh, r.field)});
+  for (const PendingFile& f : files) cli::write_output(f.path, f.text, {o.input});
   print_report(o, r, p.mesh.num_tets(), read_splits, hex.warnings, seconds_read, same_class);
-  if (!o.out.empty() && r.feasible())
-    cli::write_output(o.out, write_field_vtk(r.problem.mesh, r.field), {o.input});
 }
 
 }  // namespace
@@ -228,11 +291,12 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
                "INPUT is a field file (docs/formats.md): its singularity graph with the node constraints of its own "
                "matchings; --write-graph needs it locally meshable (nodes typed from the tables)")
       ->excludes(hex);
-  sub.add_option("-o,--out", o->out, "Write the field (tet mesh + frame array) as legacy VTK");
+  hexable::cli::add_output_option(sub, o->out, "Write the field (tet mesh, frames, matchings) as legacy VTK");
   sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.add_flag("--force", o->force,
+               "Replace files the command writes without their being named (the tet mesh beside --write-graph)");
   sub.add_flag("--averaging", o->averaging, "Frames by Algorithm 5 (iterative averaging) instead of eigen relaxation");
-  sub.add_option("--types", o->types,
-                 "Folder with the vertex type tables (interior.json, boundary.json): graph JSON input, --write-graph, precheck");
+  hexable::cli::add_vertex_types_option(sub, o->vertex_types);
   sub.add_flag("--hint-source", o->hint_source,
                "With --from-hex or --from-field: at branch points try first the candidate that agrees with the source's "
                "own matchings up to gauge (order only; the answer is checked as always; docs/merging.md, \"Hints\")");
@@ -249,6 +313,7 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
                  "Solve the input under another numbering (seeded: tetrahedra permuted, each one's vertices in another "
                  "even order; docs/merging.md, \"Numbering\"): the search's cost on that numbering. The files written "
                  "by -o and --write-libscof are on the renumbered mesh")
+      ->check(hexable::cli::seed_check())
       ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
   sub.add_option("--max-branches", o->max_branches, "Give up (status search_limit) after this many branch points")
       ->check(CLI::Range(1L, 1000000000L));
