@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/util/error.h"
 
@@ -9,49 +10,121 @@ namespace hexable {
 
 namespace {
 
-// The sum of twist angles, each 2 atan2(s, w) with w >= 0, with a single atan2: the product of
-// the complex numbers w + i s, normalised, with the turns it makes around the origin counted
-// (each factor turns it by at most pi/2, so a crossing of the negative real axis is a change of
-// sign of the imaginary part while the real part is negative).
+// The product of the complex numbers w + i s of a fan's twists (each 2 atan2(s, w) with w >= 0),
+// with the turns it makes around the origin counted: each factor turns it by at most pi/2, so a
+// crossing of the negative real axis is a change of sign of the imaginary part while the real
+// part is negative. Its angle is the sum of the twists with a single atan2.
 class TwistSum {
  public:
+  // The reference: the product normalised after every factor (max-norm 1), so it never
+  // underflows. twist() and every decision the fast sum below cannot make use it.
   void add(double w, double s) {
     if (w == 0 && s == 0) return;  // no twist defined: counted as 0, like atan2(0, 0)
+    multiply(w, s);
+    const double inv = 1 / std::max(std::abs(re_), std::abs(im_));
+    re_ *= inv, im_ *= inv;
+  }
+  // The same product without the division: rescaled by 2^500 (exactly) when it gets small. Its
+  // angle differs from the reference's by rounding only (bounded in edge_valence below), unless
+  // a factor is tiny (no relative accuracy left) or the product ends on the negative real axis,
+  // where an atan2 of -0 and of +0 differ by 2 pi: then `trusted()` is false.
+  void add_fast(double w, double s) {
+    if (w == 0 && s == 0) return;
+    tiny_ |= std::max(std::abs(w), std::abs(s)) < 0x1p-60;
+    multiply(w, s);
+    if (std::max(std::abs(re_), std::abs(im_)) < 0x1p-500) re_ *= 0x1p500, im_ *= 0x1p500;
+  }
+  bool trusted() const { return !tiny_ && !(re_ < 0 && std::abs(im_) <= 1e-9 * -re_); }
+  double angle() const { return 2 * (std::atan2(im_, re_) + 2 * M_PI * turns_); }
+
+ private:
+  void multiply(double w, double s) {
     const double re = re_ * w - im_ * s, im = re_ * s + im_ * w;
     if (re < 0) {
       if (im_ >= 0 && im < 0) ++turns_;
       else if (im_ < 0 && im >= 0) --turns_;
     }
-    const double inv = 1 / std::max(std::abs(re), std::abs(im));
-    re_ = re * inv, im_ = im * inv;
+    re_ = re, im_ = im;
   }
-  double angle() const { return 2 * (std::atan2(im_, re_) + 2 * M_PI * turns_); }
-
- private:
   double re_ = 1, im_ = 0;
   int turns_ = 0;
+  bool tiny_ = false;
 };
 
-// Twist about the unit vector u of the residual rotation W = q_j (q_i q(R_ji))^*, the turn of
-// the frame of j relative to the matched frame of i, added to `sum`.
-void add_twist(TwistSum& sum, const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u) {
-  // Only the scalar part of W and its vector part along u matter.
-  const Quat a = quat_mul(qi, r_ji.quaternion());
-  double w = qj[0] * a[0] + qj[1] * a[1] + qj[2] * a[2] + qj[3] * a[3];
-  const Vec3 v = {a[0] * qj[1] - qj[0] * a[1] - (qj[2] * a[3] - qj[3] * a[2]),
-                  a[0] * qj[2] - qj[0] * a[2] - (qj[3] * a[1] - qj[1] * a[3]),
-                  a[0] * qj[3] - qj[0] * a[3] - (qj[1] * a[2] - qj[2] * a[1])};
-  double along = v[0] * u[0] + v[1] * u[1] + v[2] * u[2];
-  if (w < 0) w = -w, along = -along;
-  sum.add(w, along);
+// Two fan steps at once, one in each lane: GCC and Clang vector extensions, SSE2 on x86-64.
+// Each lane performs exactly the scalar operations, so both give the same bits.
+using Lanes = double __attribute__((vector_size(16)));
+using LaneMask = decltype(Lanes{} < Lanes{});  // 64-bit integer lanes
+
+// (w, s) -> (-w, -s) where w < 0 (not at w == -0, like the scalar test).
+inline void make_w_nonnegative(double& w, double& s) {
+  if (w < 0) w = -w, s = -s;
+}
+inline void make_w_nonnegative(Lanes& w, Lanes& s) {
+  const LaneMask flip = (w < 0) & LaneMask{INT64_MIN, INT64_MIN};
+  w = reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(w) ^ flip);
+  s = reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(s) ^ flip);
+}
+
+// The twist about the unit vector u of the residual rotation W = q_j (q_i r)^*, r = q(R_ji), the
+// turn of the frame of j relative to the matched frame of i, as the pair (w, s) of TwistSum
+// (w >= 0). T is double or Lanes; quaternions are given component by component.
+template <class T>
+void twist_factor(const T* qi, const T* qj, const T* r, const Vec3& u, T& w, T& s) {
+  // a = q_i r (quat_mul), then only the scalar part of W and its vector part along u matter.
+  const T a[4] = {qi[0] * r[0] - qi[1] * r[1] - qi[2] * r[2] - qi[3] * r[3],
+                  qi[0] * r[1] + qi[1] * r[0] + qi[2] * r[3] - qi[3] * r[2],
+                  qi[0] * r[2] - qi[1] * r[3] + qi[2] * r[0] + qi[3] * r[1],
+                  qi[0] * r[3] + qi[1] * r[2] - qi[2] * r[1] + qi[3] * r[0]};
+  w = qj[0] * a[0] + qj[1] * a[1] + qj[2] * a[2] + qj[3] * a[3];
+  const T v0 = a[0] * qj[1] - qj[0] * a[1] - (qj[2] * a[3] - qj[3] * a[2]);
+  const T v1 = a[0] * qj[2] - qj[0] * a[2] - (qj[3] * a[1] - qj[1] * a[3]);
+  const T v2 = a[0] * qj[3] - qj[0] * a[3] - (qj[1] * a[2] - qj[2] * a[1]);
+  s = v0 * u[0] + v1 * u[1] + v2 * u[2];
+  make_w_nonnegative(w, s);
+}
+
+// The group's per-element tables, read in the inner loops without a call per element.
+struct GroupTables {
+  std::array<Quat, Oct::order> quat;
+  std::array<std::array<Dir, 6>, Oct::order> action;
+};
+const GroupTables& group_tables() {
+  static const GroupTables t = [] {
+    GroupTables g;
+    for (int id = 0; id < Oct::order; ++id) {
+      const Oct r = Oct::from_id(id);
+      g.quat[id] = r.quaternion();
+      for (int d = 0; d < 6; ++d) g.action[id][d] = r.apply(static_cast<Dir>(d));
+    }
+    return g;
+  }();
+  return t;
+}
+
+// The reference twist sum along the first `steps` steps of the fan of e (all of them for an
+// interior edge, all but the closing one for a boundary edge).
+double reference_twists(const TetMesh& m, const OctField& f, int e, const Vec3& u, int steps) {
+  const GroupTables& g = group_tables();
+  const int off = m.fan_offset[e], n = m.fan_size(e);
+  TwistSum sum;
+  for (int k = 0; k < steps; ++k) {
+    const int i = m.fan_tets[off + k], j = m.fan_tets[off + (k + 1) % n];
+    double w, s;
+    twist_factor(f.frames[i].data(), f.frames[j].data(), g.quat[f.matching[m.opposite[m.fan_exit[off + k]]].id()].data(), u, w, s);
+    sum.add(w, s);
+  }
+  return sum.angle();
 }
 
 }  // namespace
 
 double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u) {
-  TwistSum s;
-  add_twist(s, qi, qj, r_ji, u);
-  return s.angle();
+  double w, s;
+  twist_factor(qi.data(), qj.data(), group_tables().quat[r_ji.id()].data(), u, w, s);
+  TwistSum sum;
+  sum.add(w, s);
+  return sum.angle();
 }
 
 // Interior angle of tetrahedron t at its edge {a, b}.
@@ -89,11 +162,60 @@ Vec3 world_axis(const Quat& q, Dir d) {
   return c;
 }
 
+// The fast twist sum of the first `steps` steps of the fan at `off` (n tetrahedra), with the
+// same factors as reference_twists, two steps at a time.
+TwistSum fast_twists(const TetMesh& m, const OctField& f, const GroupTables& g, int off, int n, int steps,
+                     const Vec3& u) {
+  const int* tets = m.fan_tets.data() + off;
+  const int* exits = m.fan_exit.data() + off;
+  const auto matched = [&](int k) -> const Quat& { return g.quat[f.matching[m.opposite[exits[k]]].id()]; };
+  TwistSum sum;
+  int k = 0;
+  for (; k + 1 < steps; k += 2) {
+    const Quat &q0 = f.frames[tets[k]], &q1 = f.frames[tets[k + 1]], &q2 = f.frames[tets[k + 2 < n ? k + 2 : 0]];
+    const Quat &r0 = matched(k), &r1 = matched(k + 1);
+    Lanes qi[4], qj[4], r[4], w, s;
+    for (int c = 0; c < 4; ++c) qi[c] = Lanes{q0[c], q1[c]}, qj[c] = Lanes{q1[c], q2[c]}, r[c] = Lanes{r0[c], r1[c]};
+    twist_factor(qi, qj, r, u, w, s);
+    sum.add_fast(w[0], s[0]);
+    sum.add_fast(w[1], s[1]);
+  }
+  if (k < steps) {
+    double w, s;
+    twist_factor(f.frames[tets[k]].data(), f.frames[tets[k + 1 < n ? k + 1 : 0]].data(), matched(k).data(), u, w, s);
+    sum.add_fast(w, s);
+  }
+  return sum;
+}
+
+// nearest_valence(base - the reference twist sum, ...), decided from the fast sum where that is
+// safe. Both sums multiply the same factors; a complex product in double precision (no fused
+// operations) is within sqrt(5) u of the exact one in relative norm (u = 2^-53), and the
+// reference's rescaling moves the angle of its product by at most u more, so the two angles
+// differ by less than 7 u per step plus a few rounding units of |angle| in the final sums:
+// below 1e-11 for fans of up to 10^4 tetrahedra, far inside kTolerance. nearest_valence is
+// monotone in the angle, so when the ends of [angle - kTolerance, angle + kTolerance] give the
+// same valence, the reference's angle gives it too. Else (a random field's angle that close to
+// a half-way point between valences, about once in 10^9 edges) the reference decides.
+int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u, double base, int steps,
+                 const TwistSum& fast, int residue, int min_valence) {
+  constexpr double kTolerance = 1e-9;
+  if (fast.trusted() && steps <= 10000) {
+    const double angle = base - fast.angle();
+    const int v = nearest_valence(angle - kTolerance, residue, min_valence);
+    if (v == nearest_valence(angle + kTolerance, residue, min_valence)) return v;
+  }
+  return nearest_valence(base - reference_twists(m, f, e, u, steps), residue, min_valence);
+}
+
 EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
+  const GroupTables& g = group_tables();
   EdgeType t;
   const int off = m.fan_offset[e], n = m.fan_size(e);
-  t.axis_tet = m.fan_tets[off];
-  t.holonomy = holonomy(m, f, e, 0);
+  const int* tets = m.fan_tets.data() + off;
+  const int* exits = m.fan_exit.data() + off;
+  t.axis_tet = tets[0];
+  for (int k = 0; k < n; ++k) t.holonomy = f.matching[exits[k]] * t.holonomy;  // holonomy(m, f, e)
   t.valence = 4;
   const bool identity = t.holonomy.is_identity();
   if (!identity && !t.holonomy.admissible()) {
@@ -106,15 +228,9 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   // An identity holonomy is a whole number of full turns: valence 4, or 8 and more when the
   // angle defect is a full turn or more (thesis 4.2, "To detect edge types of high valence").
   const Vec3 u = unit(ev);
-  TwistSum twists;
-  for (int k = 0; k < n; ++k) {
-    const int x = m.fan_exit[off + k];
-    const int i = m.fan_tets[off + k], j = m.fan_tets[off + (k + 1) % n];
-    add_twist(twists, f.frames[i], f.frames[j], f.matching[m.opposite[x]], u);
-  }
-  const double angle = 2 * M_PI - twists.angle();
+  const TwistSum twists = fast_twists(m, f, g, off, n, n, u);
   if (identity) {
-    t.valence = static_cast<std::int16_t>(nearest_valence(angle, 0, 4));
+    t.valence = static_cast<std::int16_t>(edge_valence(m, f, e, u, 2 * M_PI, n, twists, 0, 4));
     if (t.valence == 4) return t;
   }
   t.kind = EdgeKind::admissible;
@@ -129,15 +245,15 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   Dir d = identity ? closest_dir(rotate_inverse(f.frames[t.axis_tet], ev)) : make_dir(t.holonomy.frame_axis(), 1);
   double best = -1, aligned = 0;
   for (int k = 0; k < n; ++k) {
-    const int tk = m.fan_tets[off + k];
+    const int tk = tets[k];
     const double a = dot(ev, world_axis(f.frames[tk], d));
     if (std::abs(a) > best) best = std::abs(a), aligned = a, t.axis_tet = tk, t.axis = d;
-    d = f.matching[m.fan_exit[off + k]].apply(d);
+    d = g.action[f.matching[exits[k]].id()][static_cast<int>(d)];
   }
   const int sign = aligned >= 0 ? 1 : -1;
   if (sign < 0) t.axis = make_dir(dir_axis(t.axis), -dir_sign(t.axis));
   // rot(axis, q) is a turn of sign*q quarters about a -> b, i.e. index4 == sign*q (mod 4).
-  if (!identity) t.valence = static_cast<std::int16_t>(nearest_valence(angle, 4 - sign * q, 2));
+  if (!identity) t.valence = static_cast<std::int16_t>(edge_valence(m, f, e, u, 2 * M_PI, n, twists, 4 - sign * q, 2));
   t.index4 = static_cast<std::int16_t>(4 - t.valence);
   return t;
 }
@@ -165,17 +281,12 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
   }
   const int quarter = quarter_turns(moved, n1, d);  // from the transported normal to the end normal
   const Vec3 u = unit(ev);
+  const GroupTables& g = group_tables();
   double angle = 0;
   for (int k = 0; k < n; ++k) angle += dihedral(m, m.fan_tets[off + k], a, b);
-  TwistSum twists;
-  for (int k = 0; k + 1 < n; ++k) {
-    const int x = m.fan_exit[off + k];
-    add_twist(twists, f.frames[m.fan_tets[off + k]], f.frames[m.fan_tets[off + k + 1]],
-              f.matching[m.opposite[x]], u);
-  }
-  angle -= twists.angle();
   // The normals of a boundary edge of valence v differ by a turn of (v - 2) quarters.
-  t.valence = static_cast<std::int16_t>(nearest_valence(angle, 2 + quarter, 1));
+  const TwistSum twists = fast_twists(m, f, g, off, n, n - 1, u);
+  t.valence = static_cast<std::int16_t>(edge_valence(m, f, e, u, angle, n - 1, twists, 2 + quarter, 1));
   t.index4 = static_cast<std::int16_t>(2 - t.valence);
   if (t.index4 != 0) {
     t.kind = EdgeKind::admissible;
