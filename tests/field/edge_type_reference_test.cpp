@@ -193,7 +193,7 @@ TEST(EdgeTypeReference, Edge_types_agree_with_an_independent_reading_of_the_rule
                                  : jittered_grid(1 + rng.below(3), 1 + rng.below(3), 1 + rng.below(2), 0.2, rng.fork());
     const HexSplit s = split_hexes(h.points, h.hexes);
     OctField f{s.frames, s.matching};  // hex-induced, exact matchings
-    switch (rng.below(shape == 0 && h.hexes.size() >= 5 ? 5 : 4)) {
+    switch (rng.below(shape == 0 ? 5 : 4)) {  // winding frames about the centre edge of a fan
       case 0: break;
       case 1: f = field_from_frames(s.mesh, uniform_random_frames(s.mesh.num_tets(), rng.fork())); break;
       case 2: f = field_from_frames(s.mesh, smooth_random_frames(s.mesh, rng.fork())); break;
