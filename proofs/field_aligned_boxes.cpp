@@ -17,9 +17,12 @@
 namespace {
 
 using namespace hexable;
+using hexable::proofs::Verdict;
 
 struct ReadBack {
   int singular = 0;
+  int interior_edges = 0;    // the edges that could be singular
+  int boundary_faces = 0;    // each is a feature triangle the alignment must have measured
   sh::AlignmentStats alignment;
 };
 
@@ -33,7 +36,18 @@ ReadBack read_back(const sh::AlignedField& a) {
   ReadBack r;
   r.singular = static_cast<int>(sh::singular_edges(in.mesh, edge_types(in.mesh, f)).size());
   r.alignment = sh::face_alignment(in.mesh, in.frames, sh::feature_constraints(in.mesh));
+  for (int e = 0; e < in.mesh.num_edges(); ++e) r.interior_edges += !in.mesh.edge_boundary[e];
+  for (int h : in.mesh.opposite) r.boundary_faces += h < 0;
   return r;
+}
+
+// The alignment bound is empty on a mesh where no feature triangle was measured: every boundary
+// triangle must be among the measured ones.
+void check_alignment(Verdict& v, const ReadBack& r, const std::string& name) {
+  v.check(r.alignment.max_deg < 1e-6, name + ": alignment " + std::to_string(r.alignment.max_deg) + " degrees");
+  v.check(r.alignment.count >= r.boundary_faces, name + ": " + std::to_string(r.alignment.count) +
+                                                     " feature triangle sides measured, fewer than its " +
+                                                     std::to_string(r.boundary_faces) + " boundary triangles");
 }
 
 }  // namespace
@@ -45,17 +59,17 @@ HEXABLE_CLAIM(field_aligned_boxes,
               "an industrial part (i10c)",
               "thesis 7.4, 7.6.1, 5.1.4 (alignment constraints)", true) {
   Rng rng(ctx.seed);
-  int boxes = 0, meshes = 0, singular_meshes = 0;
-  long triangles = 0;
+  int singular_meshes = 0;
+  long triangles = 0, constant_edges = 0;
   for (int i = 0; i < 8; ++i) {
     const int nx = 1 + rng.below(5), ny = 1 + rng.below(5), nz = 1 + rng.below(5);
     const double h = rng.uniform(0.1, 2);
     const std::string name = "grid " + std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz);
     const ReadBack r = read_back(sh::aligned_field(tet_grid(nx, ny, nz, h)));
     v.check(r.singular == 0, name + ": " + std::to_string(r.singular) + " singular edges");
-    v.check(r.alignment.max_deg < 1e-6, name + ": alignment " + std::to_string(r.alignment.max_deg) + " degrees");
+    check_alignment(v, r, name);
     triangles += r.alignment.count;
-    ++boxes;
+    constant_edges += r.interior_edges;
   }
   const std::string dir = ctx.data_dir + "/hexme/";
   for (const char* file : {"s01c_cube.vtk", "s02c_prism.vtk", "s04c_tetrahedron.vtk", "s10c_cyl_cutsphere.vtk",
@@ -67,16 +81,15 @@ HEXABLE_CLAIM(field_aligned_boxes,
     const ReadBack r = read_back(sh::aligned_field(read_tet_mesh(dir + file).mesh));
     if (std::string(file) == "s01c_cube.vtk") {
       v.check(r.singular == 0, std::string(file) + ": " + std::to_string(r.singular) + " singular edges");
-      ++boxes;
+      constant_edges += r.interior_edges;
     }
-    v.check(r.alignment.max_deg < 1e-6, std::string(file) + ": alignment " + std::to_string(r.alignment.max_deg) + " degrees");
+    check_alignment(v, r, file);
     singular_meshes += r.singular > 0;
     triangles += r.alignment.count;
-    ++meshes;
   }
-  v.check(boxes >= 9 && meshes >= 6, "too few meshes checked");
+  // The boxes' interior edges are where a singular edge could appear; s01c alone has thousands.
+  v.floor(constant_edges, 1000, "interior edges of boxes found regular");
   v.check(singular_meshes >= 2, "the curved meshes gave constant fields: the alignment check saw no singularity");
-  v.note(std::to_string(boxes) + " boxes constant, " + std::to_string(meshes) + " HexMe meshes (" +
-         std::to_string(singular_meshes) + " with singular edges), " + std::to_string(triangles) +
+  v.note(std::to_string(singular_meshes) + " curved meshes with singular edges, " + std::to_string(triangles) +
          " feature triangle sides aligned");
 }

@@ -3,6 +3,11 @@
 // edge splits of its sphere link (enumerate/sphere_moves.h). Checked for the 11 interior types
 // by breadth-first search over sphere links, which gives a shortest move sequence to each:
 // once with every intermediate link inside valences 3..5, once allowing valence 6.
+// The search's results inside valences 3..5 are checked against a derivation that shares no
+// code with it: sphere links with valences 3..5 are the 11 types, one per signature (eq. 2.2),
+// and a move changes valences locally, so the signatures of the links one move before a type
+// are read off the type's own link (predecessor_signatures below) and a search over the 11
+// signatures gives which types are reachable and how far.
 #include <algorithm>
 #include <map>
 #include <queue>
@@ -35,6 +40,103 @@ std::string describe(const VertexLink& s) {
   std::string out;
   for (const auto& [d, c] : hist) out += (out.empty() ? "" : " ") + std::to_string(d) + "^" + std::to_string(c);
   return "[" + out + "]";
+}
+
+// The neighbours of each link vertex in rotation order, from the oriented triangles.
+std::vector<std::vector<int>> rings(const VertexLink& s) {
+  std::vector<std::map<int, int>> next(s.num_vertices);  // around u: v -> w for triangle (u, v, w)
+  for (const auto& t : s.triangles)
+    for (int k = 0; k < 3; ++k) next[t[k]][t[(k + 1) % 3]] = t[(k + 2) % 3];
+  std::vector<std::vector<int>> ring(s.num_vertices);
+  for (int u = 0; u < s.num_vertices; ++u) {
+    const int start = next[u].begin()->first;
+    int w = start;
+    do {
+      ring[u].push_back(w);
+      w = next[u].at(w);
+    } while (w != start && ring[u].size() <= next[u].size());
+  }
+  return ring;
+}
+
+// (i, j, k): the link vertices of valence 3, 4, 5; empty when a valence is outside 3..5.
+std::vector<int> signature_of(const std::vector<int>& degrees) {
+  std::vector<int> sig(3, 0);
+  for (int d : degrees) {
+    if (d < 3 || d > 5) return {};
+    ++sig[d - 3];
+  }
+  return sig;
+}
+
+// The signatures inside valences 3..5 of the links S that one move takes to `t`:
+//  - S collapses to t: t's vertex y (valence m) splits into a and b, two neighbours c, d of y
+//    become the apexes of the edge ab; a takes the arc of y's ring from c to d, b the rest, so
+//    the valences are gap + 2 for a and m - gap + 2 for b, c and d gain one;
+//  - an edge split of S gives t (with_edge_splits): t's new vertex x has valence 4, its ring
+//    (a, c, b, d); S has x removed, the edge ab back (a and b not adjacent in t), c and d lose one.
+std::vector<std::vector<int>> predecessor_signatures(const VertexLink& t, bool with_edge_splits) {
+  const auto ring = rings(t);
+  std::vector<int> deg;
+  for (const auto& r : ring) deg.push_back(static_cast<int>(r.size()));
+  std::vector<std::vector<int>> out;
+  const auto add = [&](std::vector<int> d) {
+    if (auto sig = signature_of(d); !sig.empty()) out.push_back(std::move(sig));
+  };
+  for (int y = 0; y < t.num_vertices; ++y) {
+    const int m = deg[y];
+    for (int i = 0; i < m; ++i)
+      for (int j = i + 1; j < m; ++j) {
+        std::vector<int> d = deg;
+        ++d[ring[y][i]];
+        ++d[ring[y][j]];
+        d[y] = j - i + 2;
+        d.push_back(m - (j - i) + 2);
+        add(d);
+      }
+  }
+  for (int x = 0; x < t.num_vertices && with_edge_splits; ++x) {
+    if (deg[x] != 4) continue;
+    for (int r = 0; r < 2; ++r) {
+      const int a = ring[x][r], b = ring[x][r + 2];
+      if (std::count(ring[a].begin(), ring[a].end(), b)) continue;
+      std::vector<int> d = deg;
+      --d[ring[x][r + 1]];
+      --d[ring[x][(r + 3) % 4]];
+      d.erase(d.begin() + x);
+      add(d);
+    }
+  }
+  return out;
+}
+
+// Moves from the octahedron to each type inside valences 3..5, by the predecessor signatures
+// (edges both ways when `undirected`); a type missing from the result is unreachable.
+std::map<std::string, int> signature_distances(const hexable::VertexTypeList& types, bool with_edge_splits,
+                                               bool undirected) {
+  std::map<std::vector<int>, std::string> id_of;
+  for (const auto& e : types.types) id_of[e.signature] = e.id;
+  std::map<std::string, std::vector<std::string>> forward;
+  for (const auto& e : types.types)
+    for (const auto& sig : predecessor_signatures(e.link(), with_edge_splits)) {
+      const auto it = id_of.find(sig);
+      if (it == id_of.end()) continue;  // no sphere link has that signature (eq. 2.2 and 2.1.3)
+      forward[it->second].push_back(e.id);
+      if (undirected) forward[e.id].push_back(it->second);
+    }
+  std::map<std::string, int> dist;
+  const auto start = id_of.find({0, 6, 0});
+  if (start == id_of.end()) return dist;
+  std::queue<std::string> todo;
+  dist[start->second] = 0;
+  todo.push(start->second);
+  while (!todo.empty()) {
+    const std::string c = todo.front();
+    todo.pop();
+    for (const auto& n : forward[c])
+      if (dist.emplace(n, dist[c] + 1).second) todo.push(n);
+  }
+  return dist;
 }
 
 struct Node {
@@ -99,8 +201,11 @@ HEXABLE_CLAIM(vertex_theorem1_moves,
   const auto within6 = explore(6, 14);
   v.note("links reachable: " + std::to_string(within5.size()) + " with valences <= 5, " +
          std::to_string(within6.size()) + " with valences <= 6 and <= 14 vertices");
-  std::string need6;
+  std::string need6, unreachable_by_signatures;
+  const auto by_signatures = signature_distances(table.interior(), true, false);
   for (const auto& e : table.interior().types) {
+    const auto derived = by_signatures.find(e.id);
+    if (derived == by_signatures.end()) unreachable_by_signatures += (unreachable_by_signatures.empty() ? "" : " ") + e.id;
     const LinkCode code = code_of(e.link());
     const bool in5 = within5.count(code) > 0, in6 = within6.count(code) > 0;
     v.check(in6, e.id + " is not reachable even with valence 6");
@@ -109,6 +214,11 @@ HEXABLE_CLAIM(vertex_theorem1_moves,
     const std::string p6 = path_to(within6, code, len6);
     if (in5) {
       const std::string p5 = path_to(within5, code, len5);
+      v.check(derived != by_signatures.end() && derived->second == len5,
+              e.id + ": " + std::to_string(len5) + " moves within 3..5 by the search, " +
+                  (derived == by_signatures.end() ? std::string("unreachable")
+                                                  : std::to_string(derived->second)) +
+                  " by the signatures");
       v.note(e.id + " " + describe(e.link()) + ": " + std::to_string(len5) + " moves within 3..5: " + p5 +
              (len6 < len5 ? "; " + std::to_string(len6) + " moves with valence 6: " + p6 : ""));
     } else {
@@ -117,10 +227,11 @@ HEXABLE_CLAIM(vertex_theorem1_moves,
              " moves through valence 6: " + p6);
     }
   }
-  // Within valences 3..5 the moves reach 9 of the 11 types; exactly I08 [3^2 5^6] and the
-  // icosahedron I11 [5^12] need a valence-6 step (as the claim's statement in the README says).
-  v.check(need6 == "I08 I11", "the types that need an intermediate valence-6 link are '" + need6 +
-                                  "', not I08 and the icosahedron I11");
+  // Within valences 3..5 the moves reach 9 of the 11 types: the search and the signatures must
+  // name the same two (I08 [3^2 5^6] and the icosahedron I11 [5^12] with the table's ids).
+  v.check(!need6.empty() && need6 == unreachable_by_signatures,
+          "the types that need an intermediate valence-6 link are '" + need6 + "' by the search, '" +
+              unreachable_by_signatures + "' by the signatures");
   v.note("types that need an intermediate valence-6 link: " + need6);
 
   // Reading "edge split" instead as the inverse of a collapse (a vertex split), the moves are
@@ -152,10 +263,15 @@ HEXABLE_CLAIM(vertex_theorem1_moves,
     for (const auto& n : graph[c])
       if (dist.emplace(n, dist[c] + 1).second) todo.push(n);
   }
+  const auto collapses_only = signature_distances(table.interior(), false, true);
   std::string line = "with vertex splits (inverse collapses) inside valences 3..5, distance from the octahedron:";
   for (const auto& e : table.interior().types) {
     const auto it = dist.find(code_of(e.link()));
-    line += " " + e.id + "=" + (it == dist.end() ? std::string("unreachable") : std::to_string(it->second));
+    const auto derived = collapses_only.find(e.id);
+    const int d = it == dist.end() ? -1 : it->second, want = derived == collapses_only.end() ? -1 : derived->second;
+    v.check(d == want, e.id + ": distance " + std::to_string(d) + " by the collapse graph, " + std::to_string(want) +
+                           " by the signatures (-1: unreachable)");
+    line += " " + e.id + "=" + (d < 0 ? std::string("unreachable") : std::to_string(d));
   }
   v.note(line);
 }

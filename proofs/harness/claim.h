@@ -16,7 +16,8 @@ struct ClaimContext {
 };
 
 // Collects the outcome of one claim: every check() is one case; the first few failures are kept
-// with their messages; note() adds a line to the report (counts, tables, witnesses).
+// with their messages; note() adds a line to the report (counts, tables, witnesses). A claim
+// that checked no case has shown nothing and does not pass.
 class Verdict {
  public:
   bool check(bool ok, const std::string& what_failed);
@@ -29,7 +30,7 @@ class Verdict {
 
   std::int64_t cases() const { return cases_; }
   std::int64_t failed_cases() const { return failed_; }
-  bool passed() const { return failed_ == 0; }
+  bool passed() const { return failed_ == 0 && cases_ > 0; }
   const std::vector<std::string>& notes() const { return notes_; }
   const std::vector<std::string>& failures() const { return failures_; }
 

@@ -27,6 +27,7 @@ std::vector<ClaimRun> run_claims(const std::vector<const Claim*>& claims, const 
     if (detailed) {
       for (const auto& n : run.verdict.notes()) progress << "  " << n << "\n";
       for (const auto& f : run.verdict.failures()) progress << "  FAILED: " << f << "\n";
+      if (run.verdict.cases() == 0) progress << "  FAILED: no case was checked\n";
       if (!run.error.empty()) progress << "  ERROR: " << run.error << "\n";
       progress << "  " << run.verdict.cases() << " cases, " << run.verdict.failed_cases()
                << " failed: " << (run.passed() ? "PASS" : "FAIL") << "\n";
@@ -66,6 +67,7 @@ nlohmann::json report_json(const std::vector<ClaimRun>& runs, const ClaimContext
                         {"failures", r.verdict.failures()}};
     if (r.claim->samples) c["seed"] = ctx.seed;
     if (!r.error.empty()) c["error"] = r.error;
+    if (r.verdict.cases() == 0) c["failures"].push_back("no case was checked");
     passed += r.passed();
     claims.push_back(std::move(c));
   }

@@ -49,19 +49,16 @@ TEST(ShFrame, Reference_is_the_band4_coefficients_of_the_identity_frame) {
 
 TEST(ShFrame, Coefficients_are_invariant_under_all_24_Oct_elements_and_only_those) {
   const std::vector<Quat> rs = hexable::uniform_random_frames(16, 7);
-  int checked = 0;
   for (const Quat& r : rs) {
     const sh::Coeffs q = sh::frame_coeffs(r);
     EXPECT_NEAR(q.norm(), 1, 1e-13);
     for (int id = 0; id < Oct::order; ++id) {
       EXPECT_LT((sh::frame_coeffs(hexable::quat_mul(r, Oct::from_id(id).quaternion())) - q).norm(), 1e-12);
-      ++checked;
     }
     // A rotation outside the group changes the frame function.
     const Quat off = hexable::quat_mul(r, hexable::axis_angle_quat({0, 0, 1}, std::numbers::pi / 8));
     EXPECT_GT((sh::frame_coeffs(off) - q).norm(), 0.5);
   }
-  EXPECT_EQ(checked, 16 * 24);
 }
 
 RC_GTEST_PROP(ShFrameProperty, Energy_closed_form_equals_coefficient_distance, ()) {

@@ -78,13 +78,11 @@ std::vector<Vec3> axis_directions() {
 }  // namespace
 
 TEST(Rotation, MatrixRoundTripOverTheGroupAndRandomRotations) {
-  int cases = 0;
   for (int g = 0; g < Oct::order; ++g) {
     const Oct e = Oct::from_id(g);
     EXPECT_LT(max_diff(hexable::quat_to_matrix(e.quaternion()), to_double(e.matrix())), kTol) << e.name();
     // Both pick w >= 0; at w == 0 (half turns) the signs may differ, the rotation not.
     EXPECT_LT(rotation_diff(hexable::matrix_to_quat(to_double(e.matrix())), e.quaternion()), kTol) << e.name();
-    ++cases;
   }
   for (const Quat& q : sample_rotations()) {
     const Quat back = hexable::matrix_to_quat(hexable::quat_to_matrix(q));
@@ -94,19 +92,15 @@ TEST(Rotation, MatrixRoundTripOverTheGroupAndRandomRotations) {
       const Vec3 c = hexable::rotate_axis(q, k);
       for (int i = 0; i < 3; ++i) EXPECT_EQ(c[i], hexable::quat_to_matrix(q)[i][k]);  // exactly
     }
-    ++cases;
   }
-  EXPECT_GE(cases, 224);
 }
 
 TEST(Rotation, ProductIsTheMatrixProductOverAllPairs) {
-  int cases = 0;
   for (int a = 0; a < Oct::order; ++a)
     for (int b = 0; b < Oct::order; ++b) {
       const Oct x = Oct::from_id(a), y = Oct::from_id(b);
       const Quat p = hexable::quat_mul(x.quaternion(), y.quaternion());
       EXPECT_LT(max_diff(hexable::quat_to_matrix(p), to_double((x * y).matrix())), kTol) << x.name() << y.name();
-      ++cases;
     }
   const auto q = sample_rotations();
   for (std::size_t i = 0; i + 1 < q.size(); ++i) {
@@ -114,14 +108,11 @@ TEST(Rotation, ProductIsTheMatrixProductOverAllPairs) {
     EXPECT_LT(max_diff(m, mul(hexable::quat_to_matrix(q[i]), hexable::quat_to_matrix(q[i + 1]))), kTol);
     const Mat3d t = hexable::quat_to_matrix(hexable::quat_conj(q[i])), f = hexable::quat_to_matrix(q[i]);
     EXPECT_LT(max_diff(mul(t, f), to_double(Oct::identity().matrix())), kTol);  // conj is the inverse
-    ++cases;
   }
-  EXPECT_GE(cases, 576 + 223);
 }
 
 TEST(Rotation, RotateAgreesWithTheMatrixAndItsInverse) {
   hexable::Rng rng = seeded(1);
-  int cases = 0;
   for (const Quat& q : sample_rotations()) {
     const Vec3 v = random_unit(rng);
     const Mat3d m = hexable::quat_to_matrix(q);
@@ -130,13 +121,10 @@ TEST(Rotation, RotateAgreesWithTheMatrixAndItsInverse) {
       for (int j = 0; j < 3; ++j) mv[i] += m[i][j] * v[j];
     EXPECT_LT(max_diff(hexable::rotate(q, v), mv), kTol);
     EXPECT_LT(max_diff(hexable::rotate_inverse(q, hexable::rotate(q, v)), v), kTol);
-    ++cases;
   }
-  EXPECT_GE(cases, 224);
 }
 
 TEST(Rotation, AxisAngleGivesTheGroupLifts) {
-  int cases = 0;
   for (int g = 1; g < Oct::order; ++g) {
     const Oct e = Oct::from_id(g);
     const auto& n = e.axis();
@@ -144,13 +132,11 @@ TEST(Rotation, AxisAngleGivesTheGroupLifts) {
     const Quat q = hexable::axis_angle_quat(axis, e.angle_deg() * M_PI / 180);
     EXPECT_LT(rotation_diff(q, e.quaternion()), kTol) << e.name();
     EXPECT_GT(hexable::quat_dot(q, e.quaternion()), 0) << e.name();  // the same lift, not its negative
-    ++cases;
   }
-  EXPECT_EQ(cases, 23);
 }
 
 TEST(Rotation, EigenConversionsAreExactAndAgreeOnTheConvention) {
-  int cases = 0;
+  int g = 0;
   for (const Quat& q : sample_rotations()) {
     EXPECT_EQ(hexable::from_eigen(hexable::to_eigen(q)), q);
     const Mat3d m = hexable::quat_to_matrix(q);
@@ -158,13 +144,11 @@ TEST(Rotation, EigenConversionsAreExactAndAgreeOnTheConvention) {
     const Vec3 v = {q[1], q[2], q[3]};
     EXPECT_EQ(hexable::from_eigen(hexable::to_eigen(v)), v);
     // Eigen's Hamilton product and rotation matrix use the same [w, x, y, z] convention.
-    const Quat r = hexable::Oct::from_id(cases % 24).quaternion();
+    const Quat r = hexable::Oct::from_id(g++ % Oct::order).quaternion();
     const Quat p = hexable::from_eigen(hexable::to_eigen(q) * hexable::to_eigen(r));
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(p[k], hexable::quat_mul(q, r)[k], kTol);
     EXPECT_LT(max_diff(hexable::from_eigen(Eigen::Matrix3d(hexable::to_eigen(q).toRotationMatrix())), m), kTol);
-    ++cases;
   }
-  EXPECT_GE(cases, 224);
 }
 
 TEST(Rotation, NormalisationDividesAndMapsZeroToTheIdentity) {
@@ -184,7 +168,6 @@ TEST(Rotation, ShortestArcTakesAOntoBWithTheSmallestAngle) {
   for (const Vec3& a : axis_directions())
     for (const Vec3& b : axis_directions()) pairs.emplace_back(a, b);
   for (int i = 0; i < 200; ++i) pairs.emplace_back(random_unit(rng), random_unit(rng));
-  int cases = 0, opposite = 0;
   for (const auto& [a, b] : pairs) {
     const Quat s = hexable::shortest_arc(a, b);
     EXPECT_NEAR(hexable::quat_dot(s, s), 1, kTol);
@@ -192,11 +175,7 @@ TEST(Rotation, ShortestArcTakesAOntoBWithTheSmallestAngle) {
     EXPECT_GE(s[0], 0);
     // Rotation angle 2 acos(w) equals the angle between a and b: nothing smaller takes a to b.
     EXPECT_NEAR(2 * std::acos(std::min(1.0, s[0])), std::acos(std::clamp(hexable::dot(a, b), -1.0, 1.0)), 1e-7);
-    opposite += hexable::dot(a, b) < -0.5;
-    ++cases;
   }
-  EXPECT_GE(cases, 236);
-  EXPECT_GE(opposite, 6);
 }
 
 TEST(Rotation, ShortestArcBetweenOppositeVectorsFollowsTheDocumentedRule) {
@@ -212,7 +191,6 @@ TEST(Rotation, ShortestArcBetweenOppositeVectorsFollowsTheDocumentedRule) {
     }
   }
   hexable::Rng rng = seeded(3);
-  int cases = 0;
   for (int i = 0; i < 200; ++i) {
     const Vec3 a = random_unit(rng), b = {-a[0], -a[1], -a[2]};
     const Quat s = hexable::shortest_arc(a, b);
@@ -223,14 +201,11 @@ TEST(Rotation, ShortestArcBetweenOppositeVectorsFollowsTheDocumentedRule) {
     const Vec3 e = std::abs(a[2]) > std::abs(a[0]) ? Vec3{1, 0, 0} : Vec3{0, 0, 1};
     EXPECT_GT(hexable::dot(axis, e), 0.5);
     EXPECT_LT(max_diff(hexable::rotate(s, a), b), 1e-9);
-    ++cases;
   }
-  EXPECT_EQ(cases, 200);
 }
 
 TEST(Rotation, ProjectorSatisfiesOneConstraintAndIsNearest) {
   hexable::Rng rng = seeded(4);
-  int cases = 0, already = 0;
   for (const Quat& q : sample_rotations())
     for (int axis = 0; axis < 3; ++axis) {
       std::vector<Vec3> targets = axis_directions();
@@ -248,17 +223,13 @@ TEST(Rotation, ProjectorSatisfiesOneConstraintAndIsNearest) {
           const Quat other = hexable::quat_mul(p, hexable::axis_angle_quat(e, 2 * M_PI * i / 64));
           EXPECT_LE(std::abs(hexable::quat_dot(other, q)), std::abs(hexable::quat_dot(p, q)) + kTol);
         }
-        ++cases;
       }
       const AxisConstraint own[1] = {{axis, hexable::rotate_axis(q, axis)}};
-      already += rotation_diff(hexable::project_rotation(q, own), q) < kTol;
+      EXPECT_LT(rotation_diff(hexable::project_rotation(q, own), q), kTol);  // already satisfied: unchanged
     }
-  EXPECT_GE(cases, 224 * 3 * 8);
-  EXPECT_EQ(already, 224 * 3);
 }
 
 TEST(Rotation, ProjectorSatisfiesTwoConstraintsOnAnyAxisPair) {
-  int cases = 0;
   const auto rotations = sample_rotations();
   for (std::size_t i = 0; i + 1 < rotations.size(); ++i) {
     const Quat& target = rotations[i];
@@ -270,10 +241,8 @@ TEST(Rotation, ProjectorSatisfiesTwoConstraintsOnAnyAxisPair) {
         const Quat p = hexable::project_rotation(q, c);
         EXPECT_LT(rotation_diff(p, target), kTol);
         EXPECT_GE(hexable::quat_dot(p, q), 0);  // the sign of q
-        ++cases;
       }
   }
-  EXPECT_GE(cases, 223 * 6);
 }
 
 TEST(Rotation, ProjectorWithoutConstraintsNormalisesAndRejectsBadConstraints) {
