@@ -9,8 +9,10 @@
 //    kind. Step (3), the costly one, runs there on the smallest ball and on the middle one's
 //    first field only, to keep the claim within seconds.
 // Both runs must leave a valid mesh and field (R_ji = R_ij^-1) and final counts equal to the
-// check of the field written to a file and read back (recheck() below); the claim fails when it
-// checked fewer than its ten repairs. The annealing seed is the claim's seed.
+// check of the field written to a file and read back (recheck() below). Every case must start
+// with work to do (non-meshable edges), and the floors are on the work done: the twists,
+// splits and collapses, detachments and zips applied over all cases. The annealing seed is the
+// claim's seed.
 #include <unistd.h>
 
 #include <chrono>
@@ -81,8 +83,12 @@ HEXABLE_CLAIM(repair_random_balls,
               "thesis 7.4.1, Fig. 7.19", true) {
   const SignatureTable table = load_signature_tables(ctx.data_dir + "/vertex_types/interior.json");
   // Three balls, two fields on the two coarser ones and one on the finest, each run twice.
-  constexpr int kCases = 10;
-  int cases = 0;
+  OperationCounts done{};
+  const auto sum = [&done](std::initializer_list<RepairOp> ops) {
+    std::int64_t n = 0;
+    for (RepairOp op : ops) n += done[op];
+    return n;
+  };
   for (double h : {0.3, 0.2, 0.15}) {
     DomainMeshOptions o;
     o.cell_size = h;
@@ -114,7 +120,8 @@ HEXABLE_CLAIM(repair_random_balls,
         v.check(invalid.empty(), where + ": mesh or field invalid after the repair: " + invalid);
         const Meshability fresh = recheck(mk, f, table, where);
         v.check(r.after == fresh.counts, where + ": final counts differ from the check of the file written and read back");
-        ++cases;
+        v.check(r.before.non_meshable_edges > 0, where + ": the random field was locally meshable before the repair");
+        for (std::size_t i = 0; i < OperationCounts::size(); ++i) done.n[i] += r.operations.n[i];
         if (tighten) {
           v.check(r.after.non_meshable_edges == 0 && r.after.non_meshable_vertices == 0,
                   where + ": not locally meshable at the end: " + line(r.after) + "; left: " + left_by_kind(fresh));
@@ -139,5 +146,8 @@ HEXABLE_CLAIM(repair_random_balls,
       }
     }
   }
-  v.check(cases >= kCases, "only " + std::to_string(cases) + " repairs checked, fewer than " + std::to_string(kCases));
+  v.floor(sum({RepairOp::tighten}), 100000, "tightening twists applied (step 0)");
+  v.floor(sum({RepairOp::split, RepairOp::collapse, RepairOp::wedge_split}), 1000, "splits and collapses applied (step 1)");
+  v.floor(sum({RepairOp::decompose, RepairOp::detach_zipper}), 4, "arcs and zipper nodes detached (step 3)");
+  v.floor(sum({RepairOp::zip, RepairOp::unzip, RepairOp::polar_sector}), 1, "zips, unzips and polar sectors applied (step 5)");
 }
