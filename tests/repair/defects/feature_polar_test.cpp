@@ -115,7 +115,8 @@ TEST(FeaturePolar, DriverStepTwoOpensIt) {
 RC_GTEST_PROP(FeaturePolar, Feature_polar_repair_opens_the_sector_or_says_why, ()) {
   static const HexSplit cube = feature_cube(2, 0.15);
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
-  const int kind = *rc::gen::inRange(0, 3);
+  const int kind = *rc::gen::element(0, 1, 2);  // uniform: gen::inRange scales with the size
+  RC_TAG(kind);
   TetMesh m = cube.mesh;
   OctField f = field_from_frames(m, kind == 0   ? perturbed_frames(cube.frames, 1.2, seed)
                                     : kind == 1 ? smooth_random_frames(m, seed)

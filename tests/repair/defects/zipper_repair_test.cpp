@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <array>
+#include <cstdio>
+
 #include "core/repair/check/meshability.h"
 #include "core/repair/defects/zipper_polar.h"
 #include "core/repair/defects/zipper_selection.h"
@@ -27,33 +30,51 @@ bool is_zipper(const Meshability& r, int v) {
 
 }  // namespace
 
-RC_GTEST_PROP(ZipperZip, Zipping_a_zipper_node_makes_both_arcs_regular_or_restores_the_field, ()) {
-  const int n = *rc::gen::inRange(1, 3);
-  const std::array<int, 3> hex = {*rc::gen::inRange(0, n), *rc::gen::inRange(0, n), *rc::gen::inRange(0, n)};
-  const int face = *rc::gen::inRange(0, 6), corner = *rc::gen::inRange(0, 4), q = *rc::gen::element(-1, 1);
-  const int tets = 24 * n * n * n;
-  std::vector<Oct> gauge;
-  for (int id : *rc::gen::container<std::vector<int>>(tets, rc::gen::inRange(0, 24))) gauge.push_back(Oct::from_id(id));
-  CutField c = cut_field(n, hex, face, corner, q, gauge);
-  const TetMesh& m = c.split.mesh;
-  const Meshability before = check_meshability(m, c.field, kTable);
-  RC_ASSERT(is_zipper(before, c.centre));
-  const std::vector<std::vector<int>> arcs = arcs_from(before.graph, c.centre);
-  const std::vector<Oct> start = c.field.matching;
-  const RepairOutcome o = zip_zipper_node(m, c.field, before.graph, c.centre);
-  validate(m, c.field);
-  RC_CLASSIFY(o.repaired);
-  if (!o.repaired) {
-    RC_ASSERT(!o.reason.empty());
-    RC_ASSERT(c.field.matching == start);
-    return;
+// The grid size n (1 or 2) and the cut's place are drawn uniformly (gen::element and a
+// resized gen::inRange do not scale with rapidcheck's size), the gauge over all 24 elements;
+// floors per grid size on the cases (a third) and on the zips done (a quarter).
+TEST(ZipperZip, Zipping_a_zipper_node_makes_both_arcs_regular_or_restores_the_field) {
+  std::array<int, 3> cases{}, zipped{};
+  const bool ok = rc::check("zipping a zipper node makes both arcs regular or restores the field", [&] {
+    const int n = *rc::gen::element(1, 2);
+    const auto place = [n] { return *rc::gen::resize(100, rc::gen::inRange(0, n)); };
+    const std::array<int, 3> hex = {place(), place(), place()};
+    const int face = *rc::gen::element(0, 1, 2, 3, 4, 5), corner = *rc::gen::element(0, 1, 2, 3);
+    const int q = *rc::gen::element(-1, 1);
+    const int tets = 24 * n * n * n;
+    std::vector<Oct> gauge;
+    for (int id : *rc::gen::container<std::vector<int>>(tets, rc::gen::resize(100, rc::gen::inRange(0, 24))))
+      gauge.push_back(Oct::from_id(id));
+    CutField c = cut_field(n, hex, face, corner, q, gauge);
+    const TetMesh& m = c.split.mesh;
+    const Meshability before = check_meshability(m, c.field, kTable);
+    RC_ASSERT(is_zipper(before, c.centre));
+    const std::vector<std::vector<int>> arcs = arcs_from(before.graph, c.centre);
+    const std::vector<Oct> start = c.field.matching;
+    const RepairOutcome o = zip_zipper_node(m, c.field, before.graph, c.centre);
+    validate(m, c.field);
+    RC_TAG(n, o.repaired);
+    ++cases[n];
+    if (!o.repaired) {
+      RC_ASSERT(!o.reason.empty());
+      RC_ASSERT(c.field.matching == start);
+      return;
+    }
+    for (const std::vector<int>& arc : arcs)
+      for (std::size_t i = 0; i + 1 < arc.size(); ++i)
+        RC_ASSERT(edge_type(m, c.field, find_edge(m, arc[i], arc[i + 1])).kind == EdgeKind::regular);
+    const Meshability after = check_meshability(m, c.field, kTable);
+    RC_ASSERT(after.counts.zipper_nodes < before.counts.zipper_nodes);
+    RC_ASSERT(after.counts.non_meshable_edges <= before.counts.non_meshable_edges);
+    ++zipped[n];
+  });
+  EXPECT_TRUE(ok);
+  const int all = cases[1] + cases[2];
+  std::printf("zipper zip: n=1 %d cases %d zipped, n=2 %d cases %d zipped\n", cases[1], zipped[1], cases[2], zipped[2]);
+  for (int n : {1, 2}) {
+    EXPECT_GE(3 * cases[n], all) << "n = " << n;
+    EXPECT_GE(4 * zipped[n], cases[n]) << "n = " << n;
   }
-  for (const std::vector<int>& arc : arcs)
-    for (std::size_t i = 0; i + 1 < arc.size(); ++i)
-      RC_ASSERT(edge_type(m, c.field, find_edge(m, arc[i], arc[i + 1])).kind == EdgeKind::regular);
-  const Meshability after = check_meshability(m, c.field, kTable);
-  RC_ASSERT(after.counts.zipper_nodes < before.counts.zipper_nodes);
-  RC_ASSERT(after.counts.non_meshable_edges <= before.counts.non_meshable_edges);
 }
 
 TEST(ZipperUnzip, UnzipsTheStreamlineBelowAZipperNodeToTheBoundary) {

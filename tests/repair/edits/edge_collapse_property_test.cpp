@@ -77,16 +77,24 @@ std::vector<Collapse> allowed_collapses(const TetMesh& m, const OctField& f) {
   return out;
 }
 
+// The field's kind (random_field) drawn uniformly and tagged: gen::inRange scales with
+// rapidcheck's size and would draw the uniform random fields only in the last cases.
+int draw_kind() {
+  const int kind = *rc::gen::element(0, 1, 2);
+  RC_TAG(kind);
+  return kind;
+}
+
 }  // namespace
 
 RC_GTEST_PROP(EdgeEdits, Edge_split_keeps_a_valid_mesh_and_field, ()) {
   const HexSplit& s = cube();
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
   TetMesh m = s.mesh;
-  OctField f = random_field(s, *rc::gen::inRange(0, 3), seed);
+  OctField f = random_field(s, draw_kind(), seed);
   const auto before = types_by_pair(m, f);
   const auto nodes_before = interior_nodes(m, f);
-  const int e = *rc::gen::inRange(0, m.num_edges());
+  const int e = *rc::gen::resize(100, rc::gen::inRange(0, m.num_edges()));
   const int a = m.edges[e][0], b = m.edges[e][1];
   const RepairOutcome o = split_mesh_edge(m, f, e);
   RC_ASSERT(o.repaired);
@@ -120,9 +128,9 @@ RC_GTEST_PROP(EdgeEdits, Edge_split_keeps_a_valid_mesh_and_field, ()) {
 RC_GTEST_PROP(EdgeEdits, Refused_collapses_leave_mesh_and_field_untouched, ()) {
   const HexSplit& s = cube();
   TetMesh m = s.mesh;
-  OctField f = random_field(s, *rc::gen::inRange(0, 3), *rc::gen::inRange<std::uint64_t>(1, 1u << 30));
-  const int e = *rc::gen::inRange(0, m.num_edges());
-  const int a = m.edges[e][*rc::gen::inRange(0, 2)];
+  OctField f = random_field(s, draw_kind(), *rc::gen::inRange<std::uint64_t>(1, 1u << 30));
+  const int e = *rc::gen::resize(100, rc::gen::inRange(0, m.num_edges()));
+  const int a = m.edges[e][*rc::gen::element(0, 1)];
   const std::string why = collapse_field_refusal(m, f, {e, a});
   const OctField f0 = f;
   const RepairOutcome o = collapse_mesh_edge(m, f, {e, a});
@@ -139,7 +147,7 @@ RC_GTEST_PROP(EdgeEdits, Edge_collapse_keeps_a_valid_mesh_and_field, ()) {
   const HexSplit& s = cube();
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
   TetMesh m = s.mesh;
-  OctField f = random_field(s, *rc::gen::inRange(0, 3), seed);
+  OctField f = random_field(s, draw_kind(), seed);
   const std::vector<Collapse> allowed = allowed_collapses(m, f);
   RC_ASSERT(!allowed.empty());  // the feature cube always has interior edges that collapse
   const Collapse c = *rc::gen::elementOf(allowed);
