@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <cstdio>
+
 #include "core/cgal/domain_mesh.h"
 #include "core/field/random_field.h"
 #include "core/repair/arc_tightening.h"
@@ -26,26 +28,42 @@ const TetMesh& cube() {
 
 }  // namespace
 
-RC_GTEST_PROP(ArcTightening, Tightening_never_raises_the_potential_and_keeps_features, ()) {
-  const TetMesh& m = cube();
-  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
-  OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
-  const OctField start = f;
-  TighteningOptions o;
-  o.anneal_sweeps = *rc::gen::inRange(0, 60);
-  o.anneal_rounds = *rc::gen::inRange(0, 3);
-  o.two_triangle_disks = *rc::gen::arbitrary<bool>();
-  o.seed = seed;
-  const TighteningReport r = tighten_arcs(m, f, kTable, o);
-  validate(m, f);
-  RC_ASSERT(r.potential_before == tightening_potential(m, start, kTable, o));
-  RC_ASSERT(r.potential_after == tightening_potential(m, f, kTable, o));
-  if (o.anneal_sweeps == 0) RC_ASSERT(r.potential_after <= r.potential_before);
-  for (int h = 0; h < m.num_half_faces(); ++h)
-    if (m.opposite[h] < 0 || m.tags.half_face[h] >= 0) RC_ASSERT(f.matching[h] == start.matching[h]);
-  // Feature-curve edges lie on no twisted triangle, so their types are those of the start.
-  for (int e = 0; e < m.num_edges(); ++e)
-    if (m.tags.edge[e] >= 0) RC_ASSERT(edge_type(m, f, e).holonomy == edge_type(m, start, e).holonomy);
+// Greedy only (where the potential must not rise) or with annealing, drawn by gen::element
+// (gen::inRange(0, 60) scales with rapidcheck's size and gave 0 sweeps in about 8 cases of
+// 100); floors over the run: greedy runs in a third of the cases, and in most of them the
+// potential fell (the uniform random field has defects to remove).
+TEST(ArcTightening, Tightening_never_raises_the_potential_and_keeps_features) {
+  int cases = 0, greedy_cases = 0, greedy_lowered = 0;
+  const bool ok = rc::check("tightening never raises the potential and keeps features", [&] {
+    const TetMesh& m = cube();
+    const auto seed = *rc::gen::resize(100, rc::gen::inRange<std::uint64_t>(1, 1u << 30));
+    OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+    const OctField start = f;
+    TighteningOptions o;
+    const bool greedy = *rc::gen::element(false, true);
+    o.anneal_sweeps = greedy ? 0 : *rc::gen::resize(100, rc::gen::inRange(1, 60));
+    o.anneal_rounds = *rc::gen::element(0, 1, 2);
+    o.two_triangle_disks = *rc::gen::element(false, true);
+    o.seed = seed;
+    RC_TAG(greedy ? "greedy" : "annealed");
+    const TighteningReport r = tighten_arcs(m, f, kTable, o);
+    validate(m, f);
+    RC_ASSERT(r.potential_before == tightening_potential(m, start, kTable, o));
+    RC_ASSERT(r.potential_after == tightening_potential(m, f, kTable, o));
+    if (greedy) RC_ASSERT(r.potential_after <= r.potential_before);
+    for (int h = 0; h < m.num_half_faces(); ++h)
+      if (m.opposite[h] < 0 || m.tags.half_face[h] >= 0) RC_ASSERT(f.matching[h] == start.matching[h]);
+    // Feature-curve edges lie on no twisted triangle, so their types are those of the start.
+    for (int e = 0; e < m.num_edges(); ++e)
+      if (m.tags.edge[e] >= 0) RC_ASSERT(edge_type(m, f, e).holonomy == edge_type(m, start, e).holonomy);
+    ++cases;
+    greedy_cases += greedy;
+    greedy_lowered += greedy && r.potential_after < r.potential_before;
+  });
+  EXPECT_TRUE(ok);
+  std::printf("tightening: %d cases, %d greedy, %d of them lowered the potential\n", cases, greedy_cases, greedy_lowered);
+  EXPECT_GE(3 * greedy_cases, cases);
+  EXPECT_GE(2 * greedy_lowered, greedy_cases);
 }
 
 TEST(ArcTightening, Greedy_descent_removes_a_singular_loop_of_one_triangle) {
