@@ -106,12 +106,13 @@ const GroupTables& group_tables() {
 // interior edge, all but the closing one for a boundary edge).
 double reference_twists(const TetMesh& m, const OctField& f, int e, const Vec3& u, int steps) {
   const GroupTables& g = group_tables();
-  const int off = m.fan_offset[e], n = m.fan_size(e);
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
   TwistSum sum;
   for (int k = 0; k < steps; ++k) {
-    const int i = m.fan_tets[off + k], j = m.fan_tets[off + (k + 1) % n];
+    const int i = fan.tets[k], j = fan.tets[(k + 1) % n];
     double w, s;
-    twist_factor(f.frames[i].data(), f.frames[j].data(), g.quat[f.matching[m.opposite[m.fan_exit[off + k]]].id()].data(), u, w, s);
+    twist_factor(f.frames[i].data(), f.frames[j].data(), g.quat[f.matching[m.opposite[fan.exits[k]]].id()].data(), u, w, s);
     sum.add(w, s);
   }
   return sum.angle();
@@ -162,12 +163,13 @@ Vec3 world_axis(const Quat& q, Dir d) {
   return c;
 }
 
-// The fast twist sum of the first `steps` steps of the fan at `off` (n tetrahedra), with the
-// same factors as reference_twists, two steps at a time.
-TwistSum fast_twists(const TetMesh& m, const OctField& f, const GroupTables& g, int off, int n, int steps,
+// The fast twist sum of the first `steps` steps of `fan`, with the same factors as
+// reference_twists, two steps at a time.
+TwistSum fast_twists(const TetMesh& m, const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps,
                      const Vec3& u) {
-  const int* tets = m.fan_tets.data() + off;
-  const int* exits = m.fan_exit.data() + off;
+  const int n = fan.size();
+  const int* tets = fan.tets.data();
+  const int* exits = fan.exits.data();
   const auto matched = [&](int k) -> const Quat& { return g.quat[f.matching[m.opposite[exits[k]]].id()]; };
   TwistSum sum;
   int k = 0;
@@ -211,9 +213,10 @@ int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u, doub
 EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   const GroupTables& g = group_tables();
   EdgeType t;
-  const int off = m.fan_offset[e], n = m.fan_size(e);
-  const int* tets = m.fan_tets.data() + off;
-  const int* exits = m.fan_exit.data() + off;
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
+  const int* tets = fan.tets.data();
+  const int* exits = fan.exits.data();
   t.axis_tet = tets[0];
   for (int k = 0; k < n; ++k) t.holonomy = f.matching[exits[k]] * t.holonomy;  // holonomy(m, f, e)
   t.valence = 4;
@@ -228,7 +231,7 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   // An identity holonomy is a whole number of full turns: valence 4, or 8 and more when the
   // angle defect is a full turn or more (thesis 4.2, "To detect edge types of high valence").
   const Vec3 u = unit(ev);
-  const TwistSum twists = fast_twists(m, f, g, off, n, n, u);
+  const TwistSum twists = fast_twists(m, f, g, fan, n, u);
   if (identity) {
     t.valence = static_cast<std::int16_t>(edge_valence(m, f, e, u, 2 * M_PI, n, twists, 0, 4));
     if (t.valence == 4) return t;
@@ -261,14 +264,15 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
 EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
   EdgeType t;
   t.boundary = true;
-  const int off = m.fan_offset[e], n = m.fan_size(e);
-  const int first = m.fan_tets[off], last = m.fan_tets[off + n - 1];
+  const EdgeFan fan = edge_fan(m, e);
+  const int n = fan.size();
+  const int first = fan.tets[0], last = fan.tets[n - 1];
   t.axis_tet = last;
   t.holonomy = fan_transport(m, f, e, 0, n - 1);
   const int a = m.edges[e][0], b = m.edges[e][1];
   const Vec3 ev = sub(m.points[b], m.points[a]);
   const Dir n0 = closest_dir(rotate_inverse(f.frames[first], m.half_face_normal(m.fan_entry_boundary[e])));
-  const Dir n1 = closest_dir(rotate_inverse(f.frames[last], m.half_face_normal(m.fan_exit[off + n - 1])));
+  const Dir n1 = closest_dir(rotate_inverse(f.frames[last], m.half_face_normal(fan.exits[n - 1])));
   // The edge lies in the boundary, so its axis is the one nearest to it among those orthogonal
   // to the end normal axis.
   Vec3 chart_e = rotate_inverse(f.frames[last], ev);
@@ -283,9 +287,9 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
   const Vec3 u = unit(ev);
   const GroupTables& g = group_tables();
   double angle = 0;
-  for (int k = 0; k < n; ++k) angle += dihedral(m, m.fan_tets[off + k], a, b);
+  for (int tk : fan.tets) angle += dihedral(m, tk, a, b);
   // The normals of a boundary edge of valence v differ by a turn of (v - 2) quarters.
-  const TwistSum twists = fast_twists(m, f, g, off, n, n - 1, u);
+  const TwistSum twists = fast_twists(m, f, g, fan, n - 1, u);
   t.valence = static_cast<std::int16_t>(edge_valence(m, f, e, u, angle, n - 1, twists, 2 + quarter, 1));
   t.index4 = static_cast<std::int16_t>(2 - t.valence);
   if (t.index4 != 0) {
@@ -327,8 +331,8 @@ Vec3 dir_vector(Dir d) {
 
 Oct fan_transport(const TetMesh& m, const OctField& f, int e, int from, int to) {
   Oct r;
-  const int off = m.fan_offset[e], n = m.fan_size(e);
-  for (int k = from; k < to; ++k) r = f.matching[m.fan_exit[off + k % n]] * r;
+  const EdgeFan fan = edge_fan(m, e);
+  for (int k = from; k < to; ++k) r = f.matching[fan.exits[k % fan.size()]] * r;
   return r;
 }
 

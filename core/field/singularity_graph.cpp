@@ -30,8 +30,7 @@ struct Star {
 };
 
 void star_charts(const TetMesh& m, const OctField& f, int v, std::span<const int> targets, Star& s) {
-  const int begin = m.vert_offset[v], end = m.vert_offset[v + 1];
-  s.tets = {m.vert_tets.data() + begin, static_cast<std::size_t>(end - begin)};
+  s.tets = vertex_tets(m, v);
   s.transport.assign(s.tets.size(), Oct::identity());
   s.seen.assign(s.tets.size(), 0);
   s.queue.assign(1, 0);
@@ -42,12 +41,12 @@ void star_charts(const TetMesh& m, const OctField& f, int v, std::span<const int
     const int k = s.queue[q], t = s.tets[k];
     for (int i = 0; i < 4; ++i) {
       if (m.tets[t][i] == v) continue;  // the face opposite v does not contain v
-      const int o = m.opposite[4 * t + i];
+      const int o = m.opposite[half_face(t, i)];
       if (o < 0) continue;
       const int k2 = s.index(o / 4);
       if (s.seen[k2]) continue;
       s.seen[k2] = 1;
-      s.transport[k2] = f.matching[4 * t + i] * s.transport[k];
+      s.transport[k2] = f.matching[half_face(t, i)] * s.transport[k];
       s.queue.push_back(k2);
       for (int x : targets) missing -= x == o / 4;
     }
@@ -149,8 +148,8 @@ std::vector<int> node_type_candidates(const TetMesh& m, const OctField& f, const
                                       const FieldGraph& g, const FieldNode& n) {
   if (!n.boundary || n.cls != NodeClass::valid) return n.type >= 0 ? std::vector<int>{n.type} : std::vector<int>{};
   std::vector<int> ev;  // the singular edges at the node, ascending as in the graph
-  for (int k = m.vert_offset[n.vertex]; k < m.vert_offset[n.vertex + 1]; ++k)
-    for (int e : m.tet_edges[m.vert_tets[k]])
+  for (int t : vertex_tets(m, n.vertex))
+    for (int e : m.tet_edges[t])
       if ((m.edges[e][0] == n.vertex || m.edges[e][1] == n.vertex) && g.types[e].kind != EdgeKind::regular) ev.push_back(e);
   std::sort(ev.begin(), ev.end());
   ev.erase(std::unique(ev.begin(), ev.end()), ev.end());
