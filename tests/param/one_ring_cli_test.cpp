@@ -1,0 +1,87 @@
+// `hexable check FIELD --one-ring` (docs/formats.md, "check"): the one-ring seamless-map test
+// of thesis 7.6.1 from the command line. A hex-induced field is meshable by construction, so
+// every vertex passes; a uniform random field has compound edges, whose vertices fail by name;
+// without --one-ring the report is the one of before. Reports are read back from their files.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/field/field_io.h"
+#include "core/field/random_field.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/hex_to_tet.h"
+#include "tests/support/cli_run.h"
+
+using namespace hexable;
+
+namespace {
+
+// A field file of the 24-tetrahedra split of an edge fan of `valence` hexahedra: the
+// hex-induced frames (random = false) or uniform random ones of the same mesh.
+std::string fan_field(int valence, bool random) {
+  const HexMesh h = hex_edge_fan(valence);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const std::vector<Quat> frames = random ? uniform_random_frames(s.mesh.num_tets(), 11) : s.frames;
+  const std::string path = (test::scratch_dir() / (random ? "random.vtk" : "fan.vtk")).string();
+  std::ofstream(path) << write_field_vtk(s.mesh, field_from_frames(s.mesh, frames));
+  return path;
+}
+
+// `hexable check ARGS --json`, the report written to a file and read back from it.
+nlohmann::json check_json(const std::string& args) {
+  const auto r = test::run_hexable("check " + args + " --json");
+  EXPECT_EQ(r.status, 0) << args << "\n" << r.text();
+  const std::string out = (test::scratch_dir() / "report.json").string();
+  std::ofstream(out) << r.out;
+  std::ifstream in(out);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(OneRingCli, EveryVertexOfAHexInducedFieldPasses) {
+  for (int valence : {3, 5}) {
+    const std::string file = fan_field(valence, false);
+    const nlohmann::json j = check_json(file + " --one-ring --vertices all");
+    const nlohmann::json& o = j["one_ring"];
+    SCOPED_TRACE("valence " + std::to_string(valence));
+    EXPECT_EQ(o["vertices"], "all");
+    // Every vertex of the split is in a tetrahedron: all are tested.
+    EXPECT_EQ(o["tested"], j["vertices"]);
+    EXPECT_EQ(o["passed"], o["tested"]);
+    EXPECT_EQ(o["failed"], 0);
+    EXPECT_TRUE(o["failures"].empty());
+    EXPECT_LE(o["exact"].get<int>(), o["passed"].get<int>());
+    // The singular vertices of the fan's axis are solved, not passed by the exact shortcut.
+    EXPECT_LT(o["exact"].get<int>(), o["passed"].get<int>());
+  }
+}
+
+TEST(OneRingCli, VerticesOfCompoundEdgesFailByName) {
+  const std::string file = fan_field(4, true);
+  const nlohmann::json j = check_json(file + " --one-ring");
+  ASSERT_GT(j["counts"]["compound_edges"].get<int>(), 0);  // what makes the case hard
+  const nlohmann::json& o = j["one_ring"];
+  EXPECT_EQ(o["vertices"], "singular");
+  EXPECT_EQ(o["passed"].get<int>() + o["failed"].get<int>(), o["tested"].get<int>());
+  ASSERT_GT(o["failed"].get<int>(), 0);
+  ASSERT_EQ(o["failures"].size(), o["failed"].get<std::size_t>());
+  int compound = 0;
+  for (const auto& f : o["failures"]) {
+    EXPECT_TRUE(f.contains("vertex") && f.contains("reason") && f.contains("class")) << f.dump();
+    compound += f["failure"] == "compound_edge";
+  }
+  EXPECT_GT(compound, 0);
+}
+
+TEST(OneRingCli, WithoutTheOptionTheReportIsUnchangedAndBadSelectionsAreUsageErrors) {
+  const std::string file = fan_field(5, false);
+  nlohmann::json with = check_json(file + " --one-ring");
+  const nlohmann::json without = check_json(file);
+  EXPECT_FALSE(without.contains("one_ring"));
+  with.erase("one_ring");
+  EXPECT_EQ(with, without);
+  const auto bad = test::run_hexable("check " + file + " --one-ring --vertices some");
+  EXPECT_EQ(bad.status, 2) << bad.text();
+}
