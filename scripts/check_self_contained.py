@@ -2,8 +2,9 @@
 outside the clone (ctest `clone.self_contained`). A user's clone has nothing beside it: what
 they need is in data/ (data/hexme/README.md). Scans the sources and build files of what ctest
 and `hexable verify` run, the scripts the README names and the README's command lines for
-paths into a folder beside the checkout (`../shared`, `/work/shared`) or above the data folder
-(`HEXABLE_DATA_DIR "/..`), and prints each hit as FILE:LINE.
+paths into a folder beside the checkout (a parent-relative path to the development machine's
+shared material, or its absolute path) or above the data folder, by the pattern OUTSIDE below,
+and prints each hit as FILE:LINE.
 
 Usage: check_self_contained.py SOURCE_DIR
 """

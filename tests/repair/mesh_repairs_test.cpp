@@ -12,6 +12,7 @@
 #include "core/repair/edits/edge_collapse.h"
 #include "core/repair/check/edge_sectors.h"
 #include "tests/repair/fixtures/feature_cube.h"
+#include "tests/repair/fixtures/single_step_options.h"
 #include "tests/repair/fixtures/compound_disk.h"
 #include "tests/repair/fixtures/strip_fixture.h"
 
@@ -68,10 +69,7 @@ TEST(MeshRepairs, CollapseRefusesToFuseTwoSingularEdges) {
 
 TEST(MeshRepairs, DriverCollapsesInteriorCompoundEdgesAndSplitsTheRest) {
   CompoundDisk z;
-  CorrectionOptions o;
-  o.tighten = false;  // step (1) itself, not step (0)
-  o.decompose_candidates = 0;
-  o.max_rounds = 1;
+  const CorrectionOptions o = test::single_step_options();  // step (1) itself
   const CorrectionReport r = correct_field(z.m, z.f, kTable, o);
   validate_mesh_and_field(z.m, z.f);
   EXPECT_GE(r.operations[RepairOp::collapse], 1);
@@ -106,10 +104,7 @@ TEST(MeshRepairs, SingleTetrahedronWedgeIsSplitAndOpened) {
       }
     }
   ASSERT_GE(a, 0) << "no thin tetrahedron makes a polar wedge";
-  CorrectionOptions o;
-  o.tighten = false;  // step (1) itself, not step (0)
-  o.decompose_candidates = 0;
-  o.max_rounds = 1;
+  const CorrectionOptions o = test::single_step_options();  // step (1) itself
   const int tets = m.num_tets();
   const CorrectionReport r = correct_field(m, f, kTable, o);
   validate_mesh_and_field(m, f);

@@ -15,6 +15,7 @@
 #include "core/repair/edits/edge_collapse.h"
 #include "core/repair/defects/feature_polar.h"
 #include "tests/repair/fixtures/feature_cube.h"
+#include "tests/repair/fixtures/single_step_options.h"
 
 namespace {
 
@@ -93,10 +94,7 @@ TEST(FeaturePolar, RepairReportsWhyAndLeavesTheInputWithoutAPolarSector) {
 
 TEST(FeaturePolar, DriverStepTwoOpensIt) {
   Vee z;
-  CorrectionOptions o;
-  o.tighten = false;  // step (2) itself, not step (0)
-  o.decompose_candidates = 0;
-  o.max_rounds = 1;
+  const CorrectionOptions o = test::single_step_options();  // step (2) itself
   const CorrectionReport r = correct_field(z.m, z.f, kTable, o);
   validate_mesh_and_field(z.m, z.f);
   EXPECT_EQ(r.operations[RepairOp::feature_polar], 1);
