@@ -36,6 +36,25 @@ class TwistSum {
   }
   bool trusted() const { return !tiny_ && !(re_ < 0 && std::abs(im_) <= 1e-9 * -re_); }
   double angle() const { return 2 * (std::atan2(im_, re_) + 2 * M_PI * turns_); }
+  // nearest_valence(2 pi - angle(), residue, min_valence) without an atan2, or 0 when the product
+  // lies within 1e-9 (in angle/2) of a line where the valence changes. With phi = angle() / 2 =
+  // theta + 2 pi turns (theta = atan2(im, re) in (-pi, pi]) and x = (2 pi - 2 phi) / (pi/2), the
+  // valence of residue r (0..3) is the smallest r + 4j >= min_valence with x <= r + 4j + 2: it
+  // changes where phi = beta - k pi, beta = (2 - r) pi/4, i.e. on the line through the origin at
+  // angle beta. The side of that line (the sign of c = |z| sin(theta - beta)) and the quadrant of z
+  // give floor((theta - beta) / pi), so the valence, exactly; only a trusted() sum may ask.
+  int interior_valence(int residue, int min_valence) const {
+    static constexpr double kCos[4] = {0, M_SQRT1_2, 1, M_SQRT1_2}, kSin[4] = {1, M_SQRT1_2, 0, -M_SQRT1_2};
+    const int r = ((residue % 4) + 4) % 4;
+    const double c = im_ * kCos[r] - re_ * kSin[r];
+    if (!(std::abs(c) > 1e-9 * (std::abs(re_) + std::abs(im_)))) return 0;
+    // theta - beta lies in (-3 pi/2, 5 pi/4]: in (-2pi, -pi) or (0, pi) when c > 0, the first only
+    // for theta < -pi/2; in (-pi, 0) or (pi, 2 pi) when c < 0, the second only for theta > 3 pi/4.
+    const int floor_half_turns = c > 0 ? (re_ < 0 && im_ < 0 ? -2 : 0) : (re_ < 0 && im_ >= 0 ? 1 : -1);
+    int v = r;
+    while (v < min_valence) v += 4;
+    return std::max(v, r - 4 * (2 * turns_ + floor_half_turns));
+  }
 
  private:
   void multiply(double w, double s) {
@@ -198,14 +217,20 @@ TwistSum fast_twists(const TetMesh& m, const OctField& f, const GroupTables& g, 
 // below 1e-11 for fans of up to 10^4 tetrahedra, far inside kTolerance. nearest_valence is
 // monotone in the angle, so when the ends of [angle - kTolerance, angle + kTolerance] give the
 // same valence, the reference's angle gives it too. Else (a random field's angle that close to
-// a half-way point between valences, about once in 10^9 edges) the reference decides.
+// a half-way point between valences, about once in 10^9 edges) the reference decides. For an
+// interior edge (base 2 pi) the fast sum's side of the nearest line where the valence changes
+// says the same without an atan2 (TwistSum::interior_valence, a margin of 2e-9 in the angle).
 int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u, double base, int steps,
                  const TwistSum& fast, int residue, int min_valence) {
   constexpr double kTolerance = 1e-9;
   if (fast.trusted() && steps <= 10000) {
-    const double angle = base - fast.angle();
-    const int v = nearest_valence(angle - kTolerance, residue, min_valence);
-    if (v == nearest_valence(angle + kTolerance, residue, min_valence)) return v;
+    if (base == 2 * M_PI) {
+      if (const int v = fast.interior_valence(residue, min_valence)) return v;
+    } else {
+      const double angle = base - fast.angle();
+      const int v = nearest_valence(angle - kTolerance, residue, min_valence);
+      if (v == nearest_valence(angle + kTolerance, residue, min_valence)) return v;
+    }
   }
   return nearest_valence(base - reference_twists(m, f, e, u, steps), residue, min_valence);
 }
