@@ -34,6 +34,17 @@ void BM_FieldSingularityGraph(benchmark::State& state) {
 }
 BENCHMARK(BM_FieldSingularityGraph)->Unit(benchmark::kMillisecond);
 
+// The same into one FieldGraph kept across calls (its arrays reused: no fresh pages).
+void BM_FieldSingularityGraphReused(benchmark::State& state) {
+  const Fixture& f = fixture();
+  FieldGraph g;
+  for (auto _ : state) {
+    field_singularity_graph(f.split.mesh, f.field, {}, g);
+    benchmark::DoNotOptimize(g.arcs.data());
+  }
+}
+BENCHMARK(BM_FieldSingularityGraphReused)->Unit(benchmark::kMillisecond);
+
 // With the vertex-type tables: every node looked up (core/field/node_type.h).
 void BM_FieldSingularityGraphTyped(benchmark::State& state) {
   const Fixture& f = fixture();

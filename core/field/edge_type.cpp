@@ -371,10 +371,15 @@ EdgeType edge_type(const TetMesh& m, const OctField& f, int e) {
   return m.edge_boundary[e] ? boundary_type(m, f, e) : interior_type(m, f, e);
 }
 
-std::vector<EdgeType> edge_types(const TetMesh& m, const OctField& f) {
-  std::vector<EdgeType> types(m.num_edges());
+void edge_types(const TetMesh& m, const OctField& f, std::vector<EdgeType>& types) {
+  types.resize(m.num_edges());
 #pragma omp parallel for schedule(static)
   for (int e = 0; e < m.num_edges(); ++e) types[e] = edge_type(m, f, e);
+}
+
+std::vector<EdgeType> edge_types(const TetMesh& m, const OctField& f) {
+  std::vector<EdgeType> types;
+  edge_types(m, f, types);
   return types;
 }
 

@@ -41,6 +41,7 @@ Oct fan_transport(const TetMesh& m, const OctField& f, int e, int from, int to);
 
 EdgeType edge_type(const TetMesh& m, const OctField& f, int e);
 std::vector<EdgeType> edge_types(const TetMesh& m, const OctField& f);  // OpenMP, deterministic
+void edge_types(const TetMesh& m, const OctField& f, std::vector<EdgeType>& types);  // into `types`, reusing it
 
 // Geometry helpers shared by the field code (rotations: core/util/rotation.h).
 Dir closest_dir(const Vec3& v);

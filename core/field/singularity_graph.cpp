@@ -158,30 +158,42 @@ std::vector<int> node_type_candidates(const TetMesh& m, const OctField& f, const
   return boundary_node_types(m, f, table, n.vertex, ev, types);
 }
 
-FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const SignatureTable& table) {
-  FieldGraph g;
+void field_singularity_graph(const TetMesh& m, const OctField& f, const SignatureTable& table, FieldGraph& g) {
   g.vertex_types = table.types;
-  g.types = edge_types(m, f);
+  edge_types(m, f, g.types);
   const int nv = m.num_vertices(), ne = m.num_edges();
-  // What the arc tracer needs of each edge, in a buffer kept between calls: on a million tets a
-  // fresh one costs more in page faults (and in the heap trimming it sets off) than the tracing
-  // itself (docs/performance.md, "One arc tracer").
-  thread_local std::vector<EdgeIndex> index;
+  // What the arc tracer and the node pass need, in buffers kept between calls: on a million tets
+  // fresh ones cost more in page faults (and in the heap trimming they set off) than the tracing
+  // itself (docs/performance.md, "One arc tracer"). Read through references, so that the
+  // parallel region below sees the calling thread's buffers.
+  struct Buffers {
+    std::vector<EdgeIndex> index;
+    SingularIncidence inc;
+    std::vector<char> is_node;
+    std::vector<std::vector<FieldNode>> blocks;
+  };
+  thread_local Buffers buffers;
+  std::vector<EdgeIndex>& index = buffers.index;
+  SingularIncidence& inc = buffers.inc;
+  std::vector<char>& is_node = buffers.is_node;
+  std::vector<std::vector<FieldNode>>& blocks = buffers.blocks;
   index.resize(ne);
   for (int e = 0; e < ne; ++e) {
     const EdgeType& t = g.types[e];
     index[e] = {t.index4, t.kind != EdgeKind::regular, t.boundary};
   }
-  const SingularIncidence inc = singular_incidence(nv, m.edges, index);
+  singular_incidence(nv, m.edges, index, inc);
   // Nodes, in parallel over contiguous blocks of vertices; the blocks' nodes are joined in block
   // order, so the node list is in vertex order for any number of threads.
-  std::vector<char> is_node(nv, 0);
-  std::vector<std::vector<FieldNode>> block_nodes;
+  is_node.assign(nv, 0);
 #pragma omp parallel
   {
 #pragma omp single
-    block_nodes.resize(omp_get_num_threads());
-    std::vector<FieldNode>& nodes = block_nodes[omp_get_thread_num()];
+    {
+      blocks.resize(omp_get_num_threads());
+      for (std::vector<FieldNode>& b : blocks) b.clear();
+    }
+    std::vector<FieldNode>& nodes = blocks[omp_get_thread_num()];
     std::vector<EdgeType> local;
 #pragma omp for schedule(static)
     for (int v = 0; v < nv; ++v) {
@@ -196,11 +208,17 @@ FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const Si
       }
     }
   }
+  g.nodes.clear();
   std::size_t num_nodes = 0;
-  for (const auto& b : block_nodes) num_nodes += b.size();
+  for (const auto& b : blocks) num_nodes += b.size();
   g.nodes.reserve(num_nodes);
-  for (const auto& b : block_nodes) g.nodes.insert(g.nodes.end(), b.begin(), b.end());
+  for (const auto& b : blocks) g.nodes.insert(g.nodes.end(), b.begin(), b.end());
   trace_arcs(m.edges, index, inc, is_node, g);
+}
+
+FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f, const SignatureTable& table) {
+  FieldGraph g;
+  field_singularity_graph(m, f, table, g);
   return g;
 }
 

@@ -57,6 +57,9 @@ struct FieldGraph : SingularArcs {
 
 FieldGraph field_singularity_graph(const TetMesh& m, const OctField& f,
                                    const SignatureTable& table = {});
+// The same into `g`, reusing its arrays: callers that recompute the graph of one mesh keep one
+// FieldGraph and spare the page faults of fresh arrays (docs/performance.md).
+void field_singularity_graph(const TetMesh& m, const OctField& f, const SignatureTable& table, FieldGraph& g);
 
 // The classification above for one vertex v, given its singular edges `edges` (at least one)
 // and their types: false when v is a pass-through vertex of an arc, else true with `node` set.

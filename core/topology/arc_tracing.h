@@ -39,6 +39,9 @@ struct SingularIncidence {
 
 SingularIncidence singular_incidence(int num_vertices, std::span<const std::array<int, 2>> ends,
                                      std::span<const EdgeIndex> index);
+// The same into `inc`, reusing its arrays (callers that trace repeatedly keep one).
+void singular_incidence(int num_vertices, std::span<const std::array<int, 2>> ends, std::span<const EdgeIndex> index,
+                        SingularIncidence& inc);
 
 struct SingularArc {
   int first_edge = 0, num_edges = 0;  // SingularArcs::arc_edges[first_edge ..], in order along the arc
