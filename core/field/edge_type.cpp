@@ -106,6 +106,7 @@ void twist_factor(const T* qi, const T* qj, const T* r, const Vec3& u, T& w, T& 
 // The group's per-element tables, read in the inner loops without a call per element.
 struct GroupTables {
   std::array<Quat, Oct::order> quat;
+  std::array<Quat, Oct::order> inverse_quat;  // quat of the inverse element
   std::array<std::array<Dir, 6>, Oct::order> action;
 };
 const GroupTables& group_tables() {
@@ -114,6 +115,7 @@ const GroupTables& group_tables() {
     for (int id = 0; id < Oct::order; ++id) {
       const Oct r = Oct::from_id(id);
       g.quat[id] = r.quaternion();
+      g.inverse_quat[id] = r.inverse().quaternion();
       for (int d = 0; d < 6; ++d) g.action[id][d] = r.apply(static_cast<Dir>(d));
     }
     return g;
@@ -183,13 +185,14 @@ Vec3 world_axis(const Quat& q, Dir d) {
 }
 
 // The fast twist sum of the first `steps` steps of `fan`, with the same factors as
-// reference_twists, two steps at a time.
-TwistSum fast_twists(const TetMesh& m, const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps,
-                     const Vec3& u) {
+// reference_twists, two steps at a time. The matching back through exit k, R_ji on the opposite
+// half-face, is read as the inverse of R_ij (the field's invariant, validate()), which spares a
+// random read of TetMesh::opposite per step.
+TwistSum fast_twists(const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps, const Vec3& u) {
   const int n = fan.size();
   const int* tets = fan.tets.data();
   const int* exits = fan.exits.data();
-  const auto matched = [&](int k) -> const Quat& { return g.quat[f.matching[m.opposite[exits[k]]].id()]; };
+  const auto matched = [&](int k) -> const Quat& { return g.inverse_quat[f.matching[exits[k]].id()]; };
   TwistSum sum;
   int k = 0;
   for (; k + 1 < steps; k += 2) {
@@ -256,7 +259,7 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   // An identity holonomy is a whole number of full turns: valence 4, or 8 and more when the
   // angle defect is a full turn or more (thesis 4.2, "To detect edge types of high valence").
   const Vec3 u = unit(ev);
-  const TwistSum twists = fast_twists(m, f, g, fan, n, u);
+  const TwistSum twists = fast_twists(f, g, fan, n, u);
   if (identity) {
     t.valence = static_cast<std::int16_t>(edge_valence(m, f, e, u, 2 * M_PI, n, twists, 0, 4));
     if (t.valence == 4) return t;
@@ -314,7 +317,7 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
   double angle = 0;
   for (int tk : fan.tets) angle += dihedral(m, tk, a, b);
   // The normals of a boundary edge of valence v differ by a turn of (v - 2) quarters.
-  const TwistSum twists = fast_twists(m, f, g, fan, n - 1, u);
+  const TwistSum twists = fast_twists(f, g, fan, n - 1, u);
   t.valence = static_cast<std::int16_t>(edge_valence(m, f, e, u, angle, n - 1, twists, 2 + quarter, 1));
   t.index4 = static_cast<std::int16_t>(2 - t.valence);
   if (t.index4 != 0) {
