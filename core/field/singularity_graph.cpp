@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "core/util/error.h"
+#include "core/field/star_charts.h"
 
 namespace hexable {
 
@@ -12,49 +12,21 @@ namespace {
 
 Dir opposite_dir(Dir d) { return make_dir(dir_axis(d), -dir_sign(d)); }
 
-// Charts of the star of v reached from its first tetrahedron through faces containing v, in
-// breadth-first order: transport[k] maps the root chart to the chart of star tetrahedron k. The
-// search stops once the tetrahedra asked for are reached (the transports found are those of the
-// whole search); the buffers are reused between vertices.
-struct Star {
-  std::span<const int> tets;  // ascending (build_vertex_stars)
-  std::vector<Oct> transport;
-  std::vector<char> seen;
-  std::vector<int> queue;
-  int index(int t) const {
-    const auto it = std::lower_bound(tets.begin(), tets.end(), t);
-    if (it == tets.end() || *it != t) throw Error(tet_name(t) + " is not in the vertex star");
-    return static_cast<int>(it - tets.begin());
-  }
-  Oct to_chart(int t) const { return transport[index(t)]; }
-};
-
-void star_charts(const TetMesh& m, const OctField& f, int v, std::span<const int> targets, Star& s) {
-  s.tets = vertex_tets(m, v);
-  s.transport.assign(s.tets.size(), Oct::identity());
-  s.seen.assign(s.tets.size(), 0);
-  s.queue.assign(1, 0);
-  s.seen[0] = 1;
+// The charts of the star of v (star_charts.h) until the tetrahedra asked for are reached: their
+// transports are those of the whole walk.
+void star_charts(const TetMesh& m, const OctField& f, int v, std::span<const int> targets, StarCharts& s) {
+  const int root = vertex_tets(m, v)[0];
   std::size_t missing = 0;
-  for (int t : targets) missing += !s.seen[s.index(t)];
-  for (std::size_t q = 0; q < s.queue.size() && missing > 0; ++q) {
-    const int k = s.queue[q], t = s.tets[k];
-    for (int i = 0; i < 4; ++i) {
-      if (m.tets[t][i] == v) continue;  // the face opposite v does not contain v
-      const int o = m.opposite[half_face(t, i)];
-      if (o < 0) continue;
-      const int k2 = s.index(o / 4);
-      if (s.seen[k2]) continue;
-      s.seen[k2] = 1;
-      s.transport[k2] = f.matching[half_face(t, i)] * s.transport[k];
-      s.queue.push_back(k2);
-      for (int x : targets) missing -= x == o / 4;
-    }
-  }
+  for (int t : targets) missing += t != root;
+  walk_star(m, f, v, s, [&](int, int to, Oct, bool first) {
+    if (first)
+      for (int x : targets) missing -= x == s.tets[to];
+    return missing > 0;
+  });
 }
 
 // The axis of admissible edge e leaving vertex v, in the root chart of the star.
-Dir outward_axis(const TetMesh& m, const Star& s, const EdgeType& t, int e, int v) {
+Dir outward_axis(const TetMesh& m, const StarCharts& s, const EdgeType& t, int e, int v) {
   const Dir a = s.to_chart(t.axis_tet).inverse().apply(t.axis);
   return m.edges[e][0] == v ? a : opposite_dir(a);
 }
@@ -96,7 +68,7 @@ bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& 
   }
   std::array<Dir, 3> out{};
   if (compound == 0 && (n == 2 || n == 3)) {
-    thread_local Star s;
+    thread_local StarCharts s;
     std::array<int, 3> targets{};
     for (int k = 0; k < n; ++k) targets[k] = types[k].axis_tet;
     star_charts(m, f, v, {targets.data(), static_cast<std::size_t>(n)}, s);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/field/star_charts.h"
 #include "core/mesh/feature_tags.h"
 #include "core/param/jacobian_energy.h"
 
@@ -43,38 +44,22 @@ Eigen::Matrix3d jacobian(const Eigen::VectorXd& x, int i) {
 // its star (exact group arithmetic), every edge of field valence 4.
 bool trivial_star(const TetMesh& m, const OctField& f, const std::vector<EdgeType>& types, int v) {
   if (m.vertex_boundary[v] || is_feature_point(m, v)) return false;
-  const int begin = m.vert_offset[v], end = m.vert_offset[v + 1];
-  std::vector<Oct> g(end - begin);
-  std::vector<char> set(end - begin, 0);
-  auto index = [&](int t) {
-    return static_cast<int>(std::lower_bound(m.vert_tets.begin() + begin, m.vert_tets.begin() + end, t) -
-                            (m.vert_tets.begin() + begin));
-  };
-  // Faces through v of tetrahedron t: those opposite its other vertices.
-  std::vector<int> queue = {0};
-  set[0] = 1;
-  for (std::size_t q = 0; q < queue.size(); ++q) {
-    const int i = queue[q], t = m.vert_tets[begin + i];
-    for (int k = 0; k < 4; ++k) {
-      if (m.tets[t][k] == v) continue;
-      const int h = half_face(t, k), o = m.opposite[h];
-      if (on_feature_surface(m, h)) return false;
-      const int j = index(m.half_face_tet(o));
-      const Oct gj = f.matching[h] * g[i];
-      if (!set[j]) {
-        set[j] = 1, g[j] = gj;
-        queue.push_back(j);
-      } else if (g[j] != gj) {
+  const auto regular_edges_at_v = [&](int t) {
+    for (int e : m.tet_edges[t])
+      if ((m.edges[e][0] == v || m.edges[e][1] == v) &&
+          (on_feature_curve(m, e) || types[e].kind != EdgeKind::regular || types[e].valence != 4))
         return false;
-      }
-    }
-    for (int k = 0; k < 6; ++k) {
-      const int e = m.tet_edges[t][k];
-      if (m.edges[e][0] != v && m.edges[e][1] != v) continue;
-      if (on_feature_curve(m, e) || types[e].kind != EdgeKind::regular || types[e].valence != 4) return false;
-    }
-  }
-  return static_cast<int>(queue.size()) == end - begin;
+    return true;
+  };
+  if (!regular_edges_at_v(vertex_tets(m, v)[0])) return false;
+  // Charts by the walk of star_charts.h: every face through v off the features, and every path
+  // to a tetrahedron giving it the same chart.
+  thread_local StarCharts s;
+  const bool walked = walk_star(m, f, v, s, [&](int h, int to, Oct r, bool first) {
+    if (on_feature_surface(m, h)) return false;
+    return first ? regular_edges_at_v(s.tets[to]) : s.transport[to] == r;
+  });
+  return walked && s.queue.size() == s.tets.size();
 }
 
 double energy(const StarSystem& s, const Eigen::VectorXd& x, double mu) {
