@@ -238,8 +238,7 @@ int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u, doub
   return nearest_valence(base - reference_twists(m, f, e, u, steps), residue, min_valence);
 }
 
-EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
-  const GroupTables& g = group_tables();
+EdgeType interior_type(const TetMesh& m, const OctField& f, const GroupTables& g, int e) {
   EdgeType t;
   const EdgeFan fan = edge_fan(m, e);
   const int n = fan.size();
@@ -289,7 +288,7 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, int e) {
   return t;
 }
 
-EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
+EdgeType boundary_type(const TetMesh& m, const OctField& f, const GroupTables& g, int e) {
   EdgeType t;
   t.boundary = true;
   const EdgeFan fan = edge_fan(m, e);
@@ -313,7 +312,6 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
   }
   const int quarter = quarter_turns(moved, n1, d);  // from the transported normal to the end normal
   const Vec3 u = unit(ev);
-  const GroupTables& g = group_tables();
   double angle = 0;
   for (int tk : fan.tets) angle += dihedral(m, tk, a, b);
   // The normals of a boundary edge of valence v differ by a turn of (v - 2) quarters.
@@ -325,6 +323,11 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, int e) {
     t.axis = d;
   }
   return t;
+}
+
+// The group's tables passed in: the guard of their function-local static is not free per edge.
+EdgeType type_of(const TetMesh& m, const OctField& f, const GroupTables& g, int e) {
+  return m.edge_boundary[e] ? boundary_type(m, f, g, e) : interior_type(m, f, g, e);
 }
 
 }  // namespace
@@ -370,14 +373,14 @@ Oct holonomy(const TetMesh& m, const OctField& f, int e, int start) {
   return fan_transport(m, f, e, start, start + n);
 }
 
-EdgeType edge_type(const TetMesh& m, const OctField& f, int e) {
-  return m.edge_boundary[e] ? boundary_type(m, f, e) : interior_type(m, f, e);
-}
+EdgeType edge_type(const TetMesh& m, const OctField& f, int e) { return type_of(m, f, group_tables(), e); }
 
 void edge_types(const TetMesh& m, const OctField& f, std::vector<EdgeType>& types) {
   types.resize(m.num_edges());
+  const GroupTables& g = group_tables();
 #pragma omp parallel for schedule(static)
-  for (int e = 0; e < m.num_edges(); ++e) types[e] = edge_type(m, f, e);
+  for (int e = 0; e < m.num_edges(); ++e)
+    types[e] = type_of(m, f, g, e);
 }
 
 std::vector<EdgeType> edge_types(const TetMesh& m, const OctField& f) {
