@@ -2,11 +2,13 @@
 #include "core/field/singularity_graph.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/field/oct_field.h"
+#include "core/field/random_field.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
@@ -146,4 +148,46 @@ TEST(FieldGraph, CompoundCutGivesCompoundArcAndNodes) {
   const auto node = std::find_if(g.nodes.begin(), g.nodes.end(), [&](const FieldNode& n) { return n.vertex == c.top; });
   ASSERT_NE(node, g.nodes.end());
   EXPECT_EQ(node->cls, NodeClass::compound);
+}
+
+// A FieldGraph reused for another mesh and field, after a call on more threads (whose node
+// lists and arrays the buffers keep), holds exactly the graph a fresh call gives.
+TEST(FieldGraph, A_reused_graph_equals_a_fresh_one) {
+  const HexMesh hb = jittered_grid(5, 4, 4, 0.2, 1), hs = jittered_grid(3, 2, 2, 0.2, 2);
+  const HexSplit big = split_hexes(hb.points, hb.hexes), small = split_hexes(hs.points, hs.hexes);
+  const OctField fb = field_from_frames(big.mesh, uniform_random_frames(big.mesh.num_tets(), 4));
+  const OctField fs = field_from_frames(small.mesh, uniform_random_frames(small.mesh.num_tets(), 5));
+  const int before = omp_get_max_threads();
+  FieldGraph g;
+  omp_set_num_threads(3);
+  field_singularity_graph(big.mesh, fb, {}, g);
+  omp_set_num_threads(1);
+  const std::size_t big_nodes = g.nodes.size(), big_arcs = g.arcs.size();
+  field_singularity_graph(small.mesh, fs, {}, g);
+  const FieldGraph fresh = field_singularity_graph(small.mesh, fs);
+  omp_set_num_threads(before);
+  ASSERT_GT(big_nodes, fresh.nodes.size());
+  ASSERT_GT(big_arcs, fresh.arcs.size());
+  ASSERT_GT(fresh.arcs.size(), 10u);
+  ASSERT_EQ(g.types.size(), fresh.types.size());
+  for (std::size_t e = 0; e < g.types.size(); ++e) {
+    const EdgeType &a = g.types[e], &b = fresh.types[e];
+    EXPECT_TRUE(a.kind == b.kind && a.boundary == b.boundary && a.axis == b.axis && a.holonomy == b.holonomy &&
+                a.index4 == b.index4 && a.valence == b.valence && a.axis_tet == b.axis_tet)
+        << edge_name(static_cast<int>(e));
+  }
+  ASSERT_EQ(g.nodes.size(), fresh.nodes.size());
+  for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+    EXPECT_EQ(g.nodes[i].vertex, fresh.nodes[i].vertex);
+    EXPECT_EQ(g.nodes[i].cls, fresh.nodes[i].cls);
+  }
+  ASSERT_EQ(g.arcs.size(), fresh.arcs.size());
+  for (std::size_t i = 0; i < g.arcs.size(); ++i) {
+    EXPECT_EQ(g.arcs[i].first_edge, fresh.arcs[i].first_edge);
+    EXPECT_EQ(g.arcs[i].num_edges, fresh.arcs[i].num_edges);
+    EXPECT_EQ(g.arcs[i].closed, fresh.arcs[i].closed);
+  }
+  EXPECT_EQ(g.arc_edges, fresh.arc_edges);
+  EXPECT_EQ(g.arc_vertices, fresh.arc_vertices);
+  EXPECT_EQ(g.edge_arc, fresh.edge_arc);
 }
