@@ -3,6 +3,8 @@
 // mesh; the raw split is the one chart merging uses (core/merge/inputs/mesh_split.cpp).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "core/field/oct_field.h"
 #include "core/mesh/tet_edit.h"
 #include "core/repair/edits/edge_collapse.h"
@@ -114,21 +116,41 @@ TEST(TetEdit, InteriorCollapseRebuildsAValidMeshAndLeavesTheVertexUnused) {
   EXPECT_EQ(m.tags.vertex[map[vertex_at(s.mesh, {0, 0, 0})]], s.mesh.tags.vertex[vertex_at(s.mesh, {0, 0, 0})]);
 }
 
+// Collapses along the feature curves of the cube. On the split grid itself each one is refused:
+// by the geometry (the 24-split's tetrahedra at a curve vertex flatten) or at a corner of the
+// cube (a feature point), never by the curve. So each curve edge {a, b} is first split at its
+// midpoint m, and m is collapsed into a along the curve: the collapse the conditions allow, after
+// which {a, b} is a curve edge again. A floor: every curve edge.
 TEST(TetEdit, CollapseAlongAFeatureCurveKeepsTheCurve) {
   const HexSplit s = feature_cube(2);
-  TetMesh m = s.mesh;
-  OctField f = regular_field(s);
-  const int a = vertex_at(m, {1, 0, 0}), b = vertex_at(m, {2, 0, 0});
-  const int curve = m.tags.edge[find_edge(m, a, b)];
-  const RepairOutcome o = collapse_mesh_edge(m, f, {find_edge(m, a, b), a});
-  if (!o.repaired) {
-    // Only the geometry may refuse here: the feature conditions allow a collapse along a curve.
-    EXPECT_EQ(o.reason.find("feature"), std::string::npos) << o.reason;
-    return;
+  int curve_edges = 0, collapsed = 0;
+  for (int e = 0; e < s.mesh.num_edges(); ++e) {
+    const int curve = s.mesh.tags.edge[e];
+    if (curve < 0) continue;
+    ++curve_edges;
+    const int a = s.mesh.edges[e][0], b = s.mesh.edges[e][1];
+    for (int x : {a, b}) {
+      TetMesh m = s.mesh;
+      OctField f = regular_field(s);
+      const RepairOutcome o = collapse_mesh_edge(m, f, {e, x});
+      ASSERT_FALSE(o.repaired) << edge_name(e);
+      if (s.mesh.tags.vertex[x] < 0) EXPECT_EQ(o.reason.find("feature"), std::string::npos) << o.reason;
+    }
+    TetMesh m = s.mesh;
+    OctField f = regular_field(s);
+    ASSERT_TRUE(split_mesh_edge(m, f, e).repaired) << edge_name(e);
+    const int mid = m.num_vertices() - 1, half = find_edge(m, mid, a);
+    ASSERT_EQ(m.tags.edge[half], curve) << edge_name(e);
+    const RepairOutcome o = collapse_mesh_edge(m, f, {half, mid});
+    EXPECT_TRUE(o.repaired) << edge_name(e) << ": " << o.reason;
+    if (!o.repaired) continue;
+    ++collapsed;
+    validate_mesh_and_field(m, f);
+    EXPECT_EQ(m.tags.edge[find_edge(m, a, b)], curve) << edge_name(e);
   }
-  validate_mesh_and_field(m, f);
-  const int c = vertex_at(m, {0, 0, 0});
-  EXPECT_EQ(m.tags.edge[find_edge(m, c, b)], curve);
+  std::printf("collapses along feature curves: %d of %d curve edges\n", collapsed, curve_edges);
+  EXPECT_GE(collapsed, curve_edges);
+  EXPECT_GE(curve_edges, 24);  // the cube's 12 edges, of 2 grid edges each
 }
 
 TEST(TetEdit, CollapseOfAFlatteningEdgeIsRefused) {

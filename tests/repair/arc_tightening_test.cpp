@@ -30,10 +30,11 @@ const TetMesh& cube() {
 
 // Greedy only (where the potential must not rise) or with annealing, drawn by gen::element
 // (gen::inRange(0, 60) scales with rapidcheck's size and gave 0 sweeps in about 8 cases of
-// 100); floors over the run: greedy runs in a third of the cases, and in most of them the
-// potential fell (the uniform random field has defects to remove).
+// 100); on every case the non-meshable edges and vertices (check_meshability) do not rise.
+// Floors over the run: greedy runs in a third of the cases, and in most of them the potential
+// fell; in nine cases of ten the non-meshable count fell (the uniform random field has defects to remove).
 TEST(ArcTightening, Tightening_never_raises_the_potential_and_keeps_features) {
-  int cases = 0, greedy_cases = 0, greedy_lowered = 0;
+  int cases = 0, greedy_cases = 0, greedy_lowered = 0, fewer_defects = 0;
   const bool ok = rc::check("tightening never raises the potential and keeps features", [&] {
     const TetMesh& m = cube();
     const auto seed = *rc::gen::resize(100, rc::gen::inRange<std::uint64_t>(1, 1u << 30));
@@ -56,14 +57,21 @@ TEST(ArcTightening, Tightening_never_raises_the_potential_and_keeps_features) {
     // Feature-curve edges lie on no twisted triangle, so their types are those of the start.
     for (int e = 0; e < m.num_edges(); ++e)
       if (m.tags.edge[e] >= 0) RC_ASSERT(edge_type(m, f, e).holonomy == edge_type(m, start, e).holonomy);
+    const MeshabilityCounts c0 = check_meshability(m, start, kTable).counts, c1 = check_meshability(m, f, kTable).counts;
+    const int defects_before = c0.non_meshable_edges + c0.non_meshable_vertices;
+    const int defects_after = c1.non_meshable_edges + c1.non_meshable_vertices;
+    RC_ASSERT(defects_after <= defects_before);
+    fewer_defects += defects_after < defects_before;
     ++cases;
     greedy_cases += greedy;
     greedy_lowered += greedy && r.potential_after < r.potential_before;
   });
   EXPECT_TRUE(ok);
-  std::printf("tightening: %d cases, %d greedy, %d of them lowered the potential\n", cases, greedy_cases, greedy_lowered);
+  std::printf("tightening: %d cases, %d greedy, %d of them lowered the potential; %d with fewer non-meshable elements\n",
+              cases, greedy_cases, greedy_lowered, fewer_defects);
   EXPECT_GE(3 * greedy_cases, cases);
   EXPECT_GE(2 * greedy_lowered, greedy_cases);
+  EXPECT_GE(10 * fewer_defects, 9 * cases);
 }
 
 TEST(ArcTightening, Greedy_descent_removes_a_singular_loop_of_one_triangle) {

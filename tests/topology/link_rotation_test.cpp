@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include "tests/support/random_link.h"
+
 using hexable::LinkRotation;
 using hexable::LinkShape;
 using hexable::VertexLink;
+using hexable::test::LinkKind;
+using hexable::test::scrambled;
 
 namespace {
 bool accepted(const VertexLink& l) {
@@ -71,4 +75,39 @@ RC_GTEST_PROP(LinkRotationProperty, Arbitrary_triangle_soup_never_crashes, ()) {
     const int edges = (3 * r.num_triangles + r.boundary_length) / 2;
     RC_ASSERT(n - edges + r.num_triangles == (r.shape == LinkShape::sphere ? 2 : 1));
   }
+}
+
+// Spheres and discs built to be valid (random soups almost never are), scrambled, and the same
+// with one triangle reversed: exactly the first two are accepted, with their shape, valences,
+// boundary length and Euler's formula. Kinds and sizes unsized (gen::element, gen::resize), with
+// floors per kind.
+TEST(LinkRotationProperty, Accepts_exactly_the_constructed_spheres_and_discs) {
+  int per_kind[3] = {0, 0, 0};
+  const bool ok = rc::check("link rotations of constructed links", [&] {
+    const auto kind = *rc::gen::element(LinkKind::sphere, LinkKind::disc, LinkKind::flipped);
+    const int n = *rc::gen::resize(100, rc::gen::inRange(3, 31));
+    hexable::Rng rng(*rc::gen::resize(100, rc::gen::arbitrary<std::uint32_t>()));
+    if (kind == LinkKind::sphere && n < 4) RC_DISCARD("a sphere has at least 4 vertices");
+    const VertexLink l = scrambled(random_link(rng, kind, n), rng);
+    RC_TAG(static_cast<int>(kind));
+    LinkRotation r;
+    const bool accepted = build_link_rotation(l, r);
+    if (kind == LinkKind::flipped) {
+      RC_ASSERT(!accepted);
+    } else {
+      RC_ASSERT(accepted);
+      RC_ASSERT(r.shape == (kind == LinkKind::sphere ? LinkShape::sphere : LinkShape::disc));
+      RC_ASSERT(r.num_triangles == static_cast<int>(l.triangles.size()));
+      int valences = 0;
+      for (int x = 0; x < n; ++x) valences += r.valence[x];
+      RC_ASSERT(valences == 3 * r.num_triangles);
+      const int edges = (3 * r.num_triangles + r.boundary_length) / 2;
+      RC_ASSERT(n - edges + r.num_triangles == (kind == LinkKind::sphere ? 2 : 1));
+      RC_ASSERT((r.boundary_length == 0) == (kind == LinkKind::sphere));
+      RC_ASSERT(static_cast<int>(r.boundary_cycle().size()) == r.boundary_length);
+    }
+    ++per_kind[static_cast<int>(kind)];
+  });
+  EXPECT_TRUE(ok);
+  for (int k = 0; k < 3; ++k) EXPECT_GE(per_kind[k], 20) << "kind " << k;
 }

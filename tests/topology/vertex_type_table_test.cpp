@@ -12,30 +12,17 @@
 #include "core/util/error.h"
 #include "core/util/random.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/random_link.h"
 
 using hexable::VertexLink;
 using hexable::VertexTypeTable;
+using hexable::test::LinkKind;
+using hexable::test::scrambled;
 
 namespace {
 const VertexTypeTable& table() {
   static const VertexTypeTable t = VertexTypeTable::load(HEXABLE_DATA_DIR "/vertex_types");
   return t;
-}
-
-// The same link under a random vertex renaming, triangle order and rotation of each triangle.
-VertexLink scrambled(const VertexLink& l, hexable::Rng& rng) {
-  std::vector<int> perm(l.num_vertices);
-  std::iota(perm.begin(), perm.end(), 0);
-  for (int i = l.num_vertices - 1; i > 0; --i) std::swap(perm[i], perm[rng.below(i + 1)]);
-  VertexLink out{l.num_vertices, {}};
-  for (const auto& t : l.triangles) {
-    std::array<int, 3> r{perm[t[0]], perm[t[1]], perm[t[2]]};
-    std::rotate(r.begin(), r.begin() + rng.below(3), r.end());
-    out.triangles.push_back(r);
-  }
-  for (int i = static_cast<int>(out.triangles.size()) - 1; i > 0; --i)
-    std::swap(out.triangles[i], out.triangles[rng.below(i + 1)]);
-  return out;
 }
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
@@ -96,9 +83,32 @@ RC_GTEST_PROP(VertexTypeTableProperty, Classify_accepts_any_input_and_agrees_wit
   const auto raw = *rc::gen::container<std::vector<int>>(rc::gen::inRange(-1, 12));
   VertexLink l{n, {}};
   for (std::size_t i = 0; i + 2 < raw.size(); i += 3) l.triangles.push_back({raw[i], raw[i + 1], raw[i + 2]});
-  const auto* a = table().classify_entry(l);
-  const auto* b = table().classify_by_code(l);
-  RC_ASSERT(a == b);
+  RC_ASSERT(table().classify_entry(l) == table().classify_by_code(l));
+}
+
+// Random soups are almost never spheres or discs, so the shortcut met only rejections there:
+// links built valid (tests/support/random_link.h), scrambled, of 4-12 vertices drawn unsized.
+// The shortcut agrees with the code, a table entry found has the link's shape and triangle count,
+// and each class (sphere or disc, in the tables or not) is met often enough.
+TEST(VertexTypeTableProperty, Shortcut_agrees_with_code_on_constructed_links) {
+  int classes[2][2] = {{0, 0}, {0, 0}};  // [disc][in the tables]
+  const bool ok = rc::check("classification of constructed spheres and discs", [&] {
+    const bool disc = *rc::gen::arbitrary<bool>();
+    const int n = *rc::gen::resize(100, rc::gen::inRange(4, 13));
+    hexable::Rng rng(*rc::gen::resize(100, rc::gen::arbitrary<std::uint32_t>()));
+    const VertexLink l = scrambled(random_link(rng, disc ? LinkKind::disc : LinkKind::sphere, n), rng);
+    const auto* e = table().classify_entry(l);
+    RC_ASSERT(e == table().classify_by_code(l));
+    RC_TAG(disc ? "disc" : "sphere", e ? "in the tables" : "not in the tables");
+    if (e) {
+      RC_ASSERT(e->boundary.empty() == !disc);
+      RC_ASSERT(e->num_hexahedra == static_cast<int>(l.triangles.size()));
+    }
+    ++classes[disc][e != nullptr];
+  });
+  EXPECT_TRUE(ok);
+  for (int d = 0; d < 2; ++d)
+    for (int in = 0; in < 2; ++in) EXPECT_GE(classes[d][in], 8) << (d ? "discs" : "spheres") << (in ? " in" : " not in") << " the tables";
 }
 
 TEST(VertexTypeTable, Load_errors_name_the_file) {

@@ -8,7 +8,9 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 
 #include "core/field/random_field.h"
 #include "core/repair/correction_driver.h"
@@ -107,34 +109,47 @@ TEST(FeaturePolar, DriverStepTwoOpensIt) {
   EXPECT_EQ(step2->left, 0);
 }
 
-// On random fields (perturbed hex-induced, smooth, uniform) over the jittered feature cube, every vertex with a polar
-// sector gets it opened (one fewer there, mesh and field valid) or a reason with the input
-// untouched.
-RC_GTEST_PROP(FeaturePolar, Feature_polar_repair_opens_the_sector_or_says_why, ()) {
+// On random fields (perturbed hex-induced, smooth, uniform: the kind drawn by gen::element,
+// uniform over the run) over the jittered feature cube, every vertex with a polar sector gets it
+// opened (one fewer there, mesh and field valid) or a reason with the input untouched. Floors
+// per kind on the cases that had a polar sector, and on the repairs done.
+TEST(FeaturePolar, Feature_polar_repair_opens_the_sector_or_says_why) {
   static const HexSplit cube = feature_cube(2, 0.15);
-  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
-  const int kind = *rc::gen::element(0, 1, 2);  // uniform: gen::inRange scales with the size
-  RC_TAG(kind);
-  TetMesh m = cube.mesh;
-  OctField f = field_from_frames(m, kind == 0   ? perturbed_frames(cube.frames, 1.2, seed)
-                                    : kind == 1 ? smooth_random_frames(m, seed)
-                                                : uniform_random_frames(m.num_tets(), seed));
-  std::vector<int> polar;
-  for (int v = 0; v < m.num_vertices(); ++v)
-    if (feature_polar_sectors(m, f, v) > 0) polar.push_back(v);
-  RC_PRE(!polar.empty());
-  const int v = *rc::gen::elementOf(polar);
-  const int before = feature_polar_sectors(m, f, v);
-  const OctField f0 = f;
-  const RepairOutcome o = repair_feature_polar_sector(m, f, v);
-  if (!o.repaired) {
-    RC_TAG("refused");
-    RC_ASSERT(!o.reason.empty());
-    RC_ASSERT(m.tets == cube.mesh.tets);
-    RC_ASSERT(f.matching == f0.matching);
-    return;
+  std::array<int, 3> cases{}, repaired{};
+  const bool ok = rc::check("feature polar repair opens the sector or says why", [&] {
+    const auto seed = *rc::gen::resize(100, rc::gen::inRange<std::uint64_t>(1, 1u << 30));
+    const int kind = *rc::gen::element(0, 1, 2);
+    RC_TAG(kind);
+    TetMesh m = cube.mesh;
+    OctField f = field_from_frames(m, kind == 0   ? perturbed_frames(cube.frames, 1.2, seed)
+                                      : kind == 1 ? smooth_random_frames(m, seed)
+                                                  : uniform_random_frames(m.num_tets(), seed));
+    std::vector<int> polar;
+    for (int v = 0; v < m.num_vertices(); ++v)
+      if (feature_polar_sectors(m, f, v) > 0) polar.push_back(v);
+    if (polar.empty()) return;
+    ++cases[kind];
+    const int v = *rc::gen::elementOf(polar);
+    const int before = feature_polar_sectors(m, f, v);
+    const OctField f0 = f;
+    const RepairOutcome o = repair_feature_polar_sector(m, f, v);
+    if (!o.repaired) {
+      RC_TAG("refused");
+      RC_ASSERT(!o.reason.empty());
+      RC_ASSERT(m.tets == cube.mesh.tets);
+      RC_ASSERT(f.matching == f0.matching);
+      return;
+    }
+    RC_TAG("repaired");
+    validate_mesh_and_field(m, f);
+    RC_ASSERT(feature_polar_sectors(m, f, v) < before);
+    ++repaired[kind];
+  });
+  EXPECT_TRUE(ok);
+  std::printf("feature polar: cases with a polar sector %d %d %d, repaired %d %d %d (perturbed, smooth, uniform)\n",
+              cases[0], cases[1], cases[2], repaired[0], repaired[1], repaired[2]);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GE(cases[k], 15) << "kind " << k;
+    EXPECT_GE(repaired[k], 8) << "kind " << k;
   }
-  RC_TAG("repaired");
-  validate_mesh_and_field(m, f);
-  RC_ASSERT(feature_polar_sectors(m, f, v) < before);
 }

@@ -5,6 +5,8 @@
 // detachments apply (a floor on them is asserted), zipper nodes on random fields.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "core/field/random_field.h"
 #include "core/mesh/generate/grid.h"
 #include "core/mesh/hex_to_tet.h"
@@ -139,4 +141,6 @@ TEST(NodeDecomposition, ZipperDetachmentOnlyTradesOtherDefectsForZipperNodes) {
     }
   }
   RecordProperty("repaired", repaired);
+  std::printf("zipper detachment: %d repaired\n", repaired);
+  EXPECT_GE(repaired, 3);  // measured 3 on these seeds
 }

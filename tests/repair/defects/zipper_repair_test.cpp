@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <string>
 
 #include "core/repair/check/meshability.h"
 #include "core/repair/defects/zipper_polar.h"
@@ -103,26 +104,36 @@ TEST(ZipperUnzip, ReportsWhyAVertexThatIsNotAFundamentalZipperNodeIsRefused) {
   EXPECT_EQ(c.field.matching, start);
 }
 
+// Every face, corner and sign of the cut on the 2x2x2 grid: the sector opened (the centre
+// meshable, no defect added) or a reason with the field as it was; a floor on the openings.
 TEST(ZipperPolar, OpensTheSectorOfAZipperNodeOrSaysWhy) {
-  for (int face = 0; face < 6; ++face) {
-    CutField c = cut_field(2, {0, 0, 0}, face, 3, -1);
-    const TetMesh& m = c.split.mesh;
-    const Meshability before = check_meshability(m, c.field, kTable);
-    ASSERT_TRUE(is_zipper(before, c.centre));
-    const std::vector<Oct> start = c.field.matching;
-    const RepairOutcome o = open_zipper_sector(m, c.field, c.centre, kTable);
-    validate(m, c.field);
-    const Meshability after = check_meshability(m, c.field, kTable);
-    if (o.repaired) {
-      EXPECT_TRUE(after.vertex_ok[c.centre]) << "face " << face;
-      EXPECT_LE(after.counts.non_meshable_edges, before.counts.non_meshable_edges);
-      EXPECT_LE(after.counts.non_meshable_vertices - after.counts.zipper_nodes,
-                before.counts.non_meshable_vertices - before.counts.zipper_nodes);
-    } else {
-      EXPECT_FALSE(o.reason.empty());
-      EXPECT_EQ(c.field.matching, start);
-    }
-  }
+  int cases = 0, opened = 0;
+  for (int face = 0; face < 6; ++face)
+    for (int corner = 0; corner < 4; ++corner)
+      for (int q : {-1, 1}) {
+        CutField c = cut_field(2, {0, 0, 0}, face, corner, q);
+        const TetMesh& m = c.split.mesh;
+        const Meshability before = check_meshability(m, c.field, kTable);
+        ASSERT_TRUE(is_zipper(before, c.centre));
+        const std::vector<Oct> start = c.field.matching;
+        const RepairOutcome o = open_zipper_sector(m, c.field, c.centre, kTable);
+        validate(m, c.field);
+        const Meshability after = check_meshability(m, c.field, kTable);
+        const std::string where = "face " + std::to_string(face) + ", corner " + std::to_string(corner) + ", q " + std::to_string(q);
+        ++cases;
+        if (o.repaired) {
+          ++opened;
+          EXPECT_TRUE(after.vertex_ok[c.centre]) << where;
+          EXPECT_LE(after.counts.non_meshable_edges, before.counts.non_meshable_edges) << where;
+          EXPECT_LE(after.counts.non_meshable_vertices - after.counts.zipper_nodes,
+                    before.counts.non_meshable_vertices - before.counts.zipper_nodes) << where;
+        } else {
+          EXPECT_FALSE(o.reason.empty()) << where;
+          EXPECT_EQ(c.field.matching, start) << where;
+        }
+      }
+  std::printf("zipper polar: %d of %d cut fields opened\n", opened, cases);
+  EXPECT_GE(opened, 40);  // measured: all 48
 }
 
 TEST(ZipperSelection, AnOddChainGivesItsLastNodeAndLongSegmentsTheirNode) {
