@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <array>
 #include <cstdio>
 
 #include "core/cgal/domain_mesh.h"
@@ -21,10 +22,12 @@ using namespace hexable;
 
 const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
-const TetMesh& cube() {
+const HexSplit& split_cube() {
   static const HexSplit s = test::feature_cube(2, 0.15, 1);
-  return s.mesh;
+  return s;
 }
+
+const TetMesh& cube() { return split_cube().mesh; }
 
 }  // namespace
 
@@ -35,10 +38,17 @@ const TetMesh& cube() {
 // fell; in nine cases of ten the non-meshable count fell (the uniform random field has defects to remove).
 TEST(ArcTightening, Tightening_never_raises_the_potential_and_keeps_features) {
   int cases = 0, greedy_cases = 0, greedy_lowered = 0, fewer_defects = 0;
+  std::array<int, 3> per_kind{};
   const bool ok = rc::check("tightening never raises the potential and keeps features", [&] {
     const TetMesh& m = cube();
     const auto seed = *rc::gen::resize(100, rc::gen::inRange<std::uint64_t>(1, 1u << 30));
-    OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+    // Perturbed hex-induced frames have few defects (a tightening that made new ones would show
+    // there), smooth and uniform random ones many.
+    const int kind = *rc::gen::element(0, 1, 2);
+    RC_TAG(kind);
+    OctField f = field_from_frames(m, kind == 0   ? perturbed_frames(split_cube().frames, 0.5, seed)
+                                      : kind == 1 ? smooth_random_frames(m, seed)
+                                                  : uniform_random_frames(m.num_tets(), seed));
     const OctField start = f;
     TighteningOptions o;
     const bool greedy = *rc::gen::element(false, true);
@@ -62,6 +72,7 @@ TEST(ArcTightening, Tightening_never_raises_the_potential_and_keeps_features) {
     const int defects_after = c1.non_meshable_edges + c1.non_meshable_vertices;
     RC_ASSERT(defects_after <= defects_before);
     fewer_defects += defects_after < defects_before;
+    ++per_kind[kind];
     ++cases;
     greedy_cases += greedy;
     greedy_lowered += greedy && r.potential_after < r.potential_before;
@@ -71,7 +82,9 @@ TEST(ArcTightening, Tightening_never_raises_the_potential_and_keeps_features) {
               cases, greedy_cases, greedy_lowered, fewer_defects);
   EXPECT_GE(3 * greedy_cases, cases);
   EXPECT_GE(2 * greedy_lowered, greedy_cases);
-  EXPECT_GE(10 * fewer_defects, 9 * cases);
+  std::printf("tightening: %d perturbed hex-induced, %d smooth, %d uniform random fields\n", per_kind[0], per_kind[1], per_kind[2]);
+  EXPECT_GE(2 * fewer_defects, cases);
+  for (int k = 0; k < 3; ++k) EXPECT_GE(per_kind[k], 20) << "field kind " << k;
 }
 
 TEST(ArcTightening, Greedy_descent_removes_a_singular_loop_of_one_triangle) {
