@@ -96,8 +96,12 @@ class BruteForce {
     return found;
   }
   long visited() const { return visited_; }
-  // The constraints, for any matchings (a sanity test on a known solution).
+  // Whether given matchings (one per half-face: a known solution, the solver's answer) are
+  // inverse across every interior face and meet every constraint.
   bool satisfied(const std::vector<Oct>& matching) {
+    if (static_cast<int>(matching.size()) != m_.num_half_faces()) return false;
+    for (int h = 0; h < m_.num_half_faces(); ++h)
+      if (m_.opposite[h] >= 0 && matching[m_.opposite[h]] != matching[h].inverse()) return false;
     matching_ = matching;
     for (const auto& list : closing_)
       for (const Check& c : list)
