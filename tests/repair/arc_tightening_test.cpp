@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <array>
 #include <cstdio>
 
 #include "core/cgal/domain_mesh.h"
@@ -21,23 +22,33 @@ using namespace hexable;
 
 const SignatureTable kTable = load_signature_tables(HEXABLE_DATA_DIR "/vertex_types/interior.json");
 
-const TetMesh& cube() {
+const HexSplit& split_cube() {
   static const HexSplit s = test::feature_cube(2, 0.15, 1);
-  return s.mesh;
+  return s;
 }
+
+const TetMesh& cube() { return split_cube().mesh; }
 
 }  // namespace
 
 // Greedy only (where the potential must not rise) or with annealing, drawn by gen::element
 // (gen::inRange(0, 60) scales with rapidcheck's size and gave 0 sweeps in about 8 cases of
-// 100); floors over the run: greedy runs in a third of the cases, and in most of them the
-// potential fell (the uniform random field has defects to remove).
+// 100); on every case the non-meshable edges and vertices (check_meshability) do not rise.
+// Floors over the run: greedy runs in a third of the cases, and in most of them the potential
+// fell; in nine cases of ten the non-meshable count fell (the uniform random field has defects to remove).
 TEST(ArcTightening, Tightening_never_raises_the_potential_and_keeps_features) {
-  int cases = 0, greedy_cases = 0, greedy_lowered = 0;
+  int cases = 0, greedy_cases = 0, greedy_lowered = 0, fewer_defects = 0;
+  std::array<int, 3> per_kind{};
   const bool ok = rc::check("tightening never raises the potential and keeps features", [&] {
     const TetMesh& m = cube();
     const auto seed = *rc::gen::resize(100, rc::gen::inRange<std::uint64_t>(1, 1u << 30));
-    OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+    // Perturbed hex-induced frames have few defects (a tightening that made new ones would show
+    // there), smooth and uniform random ones many.
+    const int kind = *rc::gen::element(0, 1, 2);
+    RC_TAG(kind);
+    OctField f = field_from_frames(m, kind == 0   ? perturbed_frames(split_cube().frames, 0.5, seed)
+                                      : kind == 1 ? smooth_random_frames(m, seed)
+                                                  : uniform_random_frames(m.num_tets(), seed));
     const OctField start = f;
     TighteningOptions o;
     const bool greedy = *rc::gen::element(false, true);
@@ -56,14 +67,24 @@ TEST(ArcTightening, Tightening_never_raises_the_potential_and_keeps_features) {
     // Feature-curve edges lie on no twisted triangle, so their types are those of the start.
     for (int e = 0; e < m.num_edges(); ++e)
       if (m.tags.edge[e] >= 0) RC_ASSERT(edge_type(m, f, e).holonomy == edge_type(m, start, e).holonomy);
+    const MeshabilityCounts c0 = check_meshability(m, start, kTable).counts, c1 = check_meshability(m, f, kTable).counts;
+    const int defects_before = c0.non_meshable_edges + c0.non_meshable_vertices;
+    const int defects_after = c1.non_meshable_edges + c1.non_meshable_vertices;
+    RC_ASSERT(defects_after <= defects_before);
+    fewer_defects += defects_after < defects_before;
+    ++per_kind[kind];
     ++cases;
     greedy_cases += greedy;
     greedy_lowered += greedy && r.potential_after < r.potential_before;
   });
   EXPECT_TRUE(ok);
-  std::printf("tightening: %d cases, %d greedy, %d of them lowered the potential\n", cases, greedy_cases, greedy_lowered);
+  std::printf("tightening: %d cases, %d greedy, %d of them lowered the potential; %d with fewer non-meshable elements\n",
+              cases, greedy_cases, greedy_lowered, fewer_defects);
   EXPECT_GE(3 * greedy_cases, cases);
   EXPECT_GE(2 * greedy_lowered, greedy_cases);
+  std::printf("tightening: %d perturbed hex-induced, %d smooth, %d uniform random fields\n", per_kind[0], per_kind[1], per_kind[2]);
+  EXPECT_GE(2 * fewer_defects, cases);
+  for (int k = 0; k < 3; ++k) EXPECT_GE(per_kind[k], 20) << "field kind " << k;
 }
 
 TEST(ArcTightening, Greedy_descent_removes_a_singular_loop_of_one_triangle) {
