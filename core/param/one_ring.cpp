@@ -8,7 +8,9 @@
 #include <numbers>
 
 #include "core/mesh/feature_tags.h"
+#include "core/param/alignment_space.h"
 #include "core/param/jacobian_energy.h"
+#include "core/param/star_start.h"
 
 namespace hexable {
 
@@ -21,6 +23,15 @@ const char* one_ring_failure_name(OneRingFailure f) {
     case OneRingFailure::inverted: return "inverted";
     case OneRingFailure::wrong_side: return "wrong_side";
     case OneRingFailure::edge_angle: return "edge_angle";
+  }
+  return "?";
+}
+
+const char* one_ring_start_name(OneRingStart s) {
+  switch (s) {
+    case OneRingStart::frames: return "frames";
+    case OneRingStart::conforming: return "conforming";
+    case OneRingStart::charts: return "charts";
   }
   return "?";
 }
@@ -77,8 +88,8 @@ bool trivial_star(const TetMesh& m, const OctField& f, const std::vector<EdgeTyp
   return static_cast<int>(queue.size()) == end - begin;
 }
 
-double energy(const StarSystem& s, const Eigen::VectorXd& x, double mu) {
-  double e = 0;
+double energy(const StarSystem& s, const Eigen::VectorXd& x, double mu, double ws = 0) {
+  double e = ws > 0 ? ws * x.dot(s.smoothness * x) : 0;
   for (std::size_t i = 0; i < s.tets.size(); ++i) e += s.weight[i] * symmetric_dirichlet(jacobian(x, static_cast<int>(i)));
   if (!std::isfinite(e)) return e;
   return e + mu * (s.c * x).squaredNorm();
@@ -86,12 +97,14 @@ double energy(const StarSystem& s, const Eigen::VectorXd& x, double mu) {
 
 // One stage of the continuation at penalty mu: projected Newton with a non-inverting line
 // search. Returns the number of Newton steps taken.
-int newton_stage(const StarSystem& s, const SpMat& ctc, Eigen::VectorXd& x, double mu, const OneRingOptions& o) {
+// Steps move in the span of `basis` (alignment_space.h), which keeps the hard alignment rows.
+int newton_stage(const StarSystem& s, const SpMat& ctc, const SpMat& basis, Eigen::VectorXd& x, double mu,
+                 double ws, const OneRingOptions& o) {
   const int n = static_cast<int>(s.tets.size());
   Eigen::SimplicialLDLT<SpMat> ldlt;
   int steps = 0;
   for (; steps < o.newton_per_stage; ++steps) {
-    Eigen::VectorXd g = 2 * mu * (ctc * x);
+    Eigen::VectorXd g = 2 * mu * (ctc * x) + 2 * ws * (s.smoothness * x);
     std::vector<Eigen::Triplet<double>> t;
     t.reserve(81 * n);
     for (int i = 0; i < n; ++i) {
@@ -104,20 +117,20 @@ int newton_stage(const StarSystem& s, const SpMat& ctc, Eigen::VectorXd& x, doub
     }
     SpMat h(9 * n, 9 * n);
     h.setFromTriplets(t.begin(), t.end());
-    h += (2 * mu) * ctc;
-    ldlt.compute(h);
+    h += (2 * mu) * ctc + (2 * ws) * s.smoothness;
+    ldlt.compute(SpMat(basis.transpose() * h * basis));
     if (ldlt.info() != Eigen::Success) break;
-    const Eigen::VectorXd d = -ldlt.solve(g);
+    const Eigen::VectorXd d = -(basis * ldlt.solve(basis.transpose() * g));
     const double decrement = -g.dot(d);
     if (!(decrement > 1e-14)) break;
     double step = 1;
     for (int i = 0; i < n; ++i)
       step = std::min(step, 0.8 * max_noninverting_step(jacobian(x, i), unflatten(d.segment<9>(9 * i))));
-    const double e0 = energy(s, x, mu);
+    const double e0 = energy(s, x, mu, ws);
     bool accepted = false;
     for (int k = 0; k < 40 && !accepted; ++k, step *= 0.5) {
       const Eigen::VectorXd y = x + step * d;
-      if (energy(s, y, mu) <= e0 - 1e-4 * step * decrement) {
+      if (energy(s, y, mu, ws) <= e0 - 1e-4 * step * decrement) {
         x = y;
         accepted = true;
       }
@@ -165,6 +178,68 @@ void describe_unmet(const TetMesh& m, const StarSystem& s, const Eigen::VectorXd
   }
 }
 
+// The smallest det J_i and its tetrahedron.
+std::pair<double, int> min_det(const StarSystem& s, const Eigen::VectorXd& x) {
+  std::pair<double, int> out{std::numeric_limits<double>::infinity(), -1};
+  for (std::size_t i = 0; i < s.tets.size(); ++i) {
+    const double d = jacobian(x, static_cast<int>(i)).determinant();
+    if (d < out.first) out = {d, static_cast<int>(i)};
+  }
+  return out;
+}
+
+// The verdict on the map x once the continuation has met the tolerance: projected onto C x = 0,
+// injective, every aligned face on its inner side, every edge angle the field's.
+void verdict(const StarSystem& s, Eigen::VectorXd x, const OneRingOptions& o, OneRingResult& r) {
+  project(s, x);
+  r.projected_residual = s.c.rows() ? (s.c * x).cwiseAbs().maxCoeff() : 0;
+  const auto [det, worst] = min_det(s, x);
+  r.min_det = det;
+  if (!(r.min_det > o.min_det)) {
+    r.failure = OneRingFailure::inverted;
+    r.reason = "the conforming map inverts " + tet_name(s.tets[worst]) + ": det J = " + fmt(r.min_det);
+    return;
+  }
+  for (const StarSide& side : s.sides) {
+    const double u = (jacobian(x, side.tet) * s.offset[side.tet].col(side.slot))[side.axis];
+    if (!(side.sign * u < 0)) {
+      r.failure = OneRingFailure::wrong_side;
+      r.reason = "aligned face " + half_face_name(side.half_face) + ": its tetrahedron maps to the outer side of its plane";
+      return;
+    }
+  }
+  for (std::size_t k = 0; k < s.edges.size(); ++k) {
+    const double angle = image_edge_angle(s, x, static_cast<int>(k));
+    const double want = s.edges[k].valence * std::numbers::pi / 2;
+    if (std::abs(angle - want) > o.angle_tolerance) {
+      r.failure = OneRingFailure::edge_angle;
+      r.reason = "edge " + edge_name(s.edges[k].edge) + ": image angle " + fmt(angle / (std::numbers::pi / 2)) +
+                 " x pi/2, field valence " + std::to_string(s.edges[k].valence);
+      return;
+    }
+  }
+  r.failure = OneRingFailure::none;
+  r.passed = true;
+}
+
+// The continuation from the start x (det J_i > 0), then the verdict.
+void optimise(const TetMesh& m, const StarSystem& s, Eigen::VectorXd x, const OneRingOptions& o, OneRingResult& r) {
+  const AlignmentSpace space = hard_alignment(s, x, o.min_det);
+  const SpMat ctc = SpMat(s.c.transpose()) * SpMat(s.c);
+  r.residual = s.c.rows() ? (s.c * x).cwiseAbs().maxCoeff() : 0;
+  double ws = o.smoothness_start;
+  for (double mu = o.penalty_start; r.residual > o.tolerance && mu <= o.penalty_max; mu *= o.penalty_factor) {
+    r.newton_steps += newton_stage(s, ctc, space.basis, x, mu, ws, o);
+    ws *= o.smoothness_factor;
+    r.residual = (s.c * x).cwiseAbs().maxCoeff();
+  }
+  if (r.residual > o.tolerance) {
+    describe_unmet(m, s, x, r);
+    return;
+  }
+  verdict(s, x, o, r);
+}
+
 }  // namespace
 
 OneRingResult one_ring_test(const TetMesh& m, const OctField& f, const std::vector<EdgeType>& types, int v,
@@ -185,50 +260,27 @@ OneRingResult one_ring_test(const TetMesh& m, const OctField& f, const std::vect
                  "): no frame axis is fixed by it, so its image lies on no hex edge";
       return r;
     }
-  Eigen::VectorXd x = s.initial;
-  const SpMat ctc = SpMat(s.c.transpose()) * SpMat(s.c);
-  r.residual = s.c.rows() ? (s.c * x).cwiseAbs().maxCoeff() : 0;
-  for (double mu = o.penalty_start; r.residual > o.tolerance && mu <= o.penalty_max; mu *= o.penalty_factor) {
-    r.newton_steps += newton_stage(s, ctc, x, mu, o);
-    r.residual = (s.c * x).cwiseAbs().maxCoeff();
-  }
-  if (r.residual > o.tolerance) {
-    describe_unmet(m, s, x, r);
-    return r;
-  }
-  project(s, x);
-  r.projected_residual = s.c.rows() ? (s.c * x).cwiseAbs().maxCoeff() : 0;
-  r.min_det = std::numeric_limits<double>::infinity();
-  int worst = -1;
-  for (std::size_t i = 0; i < s.tets.size(); ++i) {
-    const double d = jacobian(x, static_cast<int>(i)).determinant();
-    if (d < r.min_det) r.min_det = d, worst = static_cast<int>(i);
-  }
-  if (!(r.min_det > o.min_det)) {
-    r.failure = OneRingFailure::inverted;
-    r.reason = "the conforming map inverts " + tet_name(s.tets[worst]) + ": det J = " + fmt(r.min_det);
-    return r;
-  }
-  for (const StarSide& side : s.sides) {
-    const double u = (jacobian(x, side.tet) * s.offset[side.tet].col(side.slot))[side.axis];
-    if (!(side.sign * u < 0)) {
-      r.failure = OneRingFailure::wrong_side;
-      r.reason = "aligned face " + half_face_name(side.half_face) + ": its tetrahedron maps to the outer side of its plane";
-      return r;
+  OneRingResult out = r;  // the first failure, with the Newton steps of every start tried
+  int steps = 0;
+  bool tried = false;
+  for (const OneRingStart start : o.starts) {
+    Eigen::VectorXd x = start == OneRingStart::charts ? chart_start(m, f, s) : s.initial;
+    if (start == OneRingStart::conforming) {
+      project(s, x);
+      if (!(min_det(s, x).first > o.min_det)) continue;  // not a start of the barrier method
     }
-  }
-  for (std::size_t k = 0; k < s.edges.size(); ++k) {
-    const double angle = image_edge_angle(s, x, static_cast<int>(k));
-    const double want = s.edges[k].valence * std::numbers::pi / 2;
-    if (std::abs(angle - want) > o.angle_tolerance) {
-      r.failure = OneRingFailure::edge_angle;
-      r.reason = "edge " + edge_name(s.edges[k].edge) + ": image angle " + fmt(angle / (std::numbers::pi / 2)) +
-                 " x pi/2, field valence " + std::to_string(s.edges[k].valence);
-      return r;
+    OneRingResult attempt = r;
+    attempt.start = start;
+    optimise(m, s, x, o, attempt);
+    steps += attempt.newton_steps;
+    if (attempt.passed) {
+      attempt.newton_steps = steps;
+      return attempt;
     }
+    if (!tried) out = attempt, tried = true;
   }
-  r.passed = true;
-  return r;
+  out.newton_steps = steps;
+  return out;
 }
 
 std::vector<OneRingResult> one_ring_tests(const TetMesh& m, const OctField& f, const std::vector<EdgeType>& types,

@@ -29,13 +29,23 @@
 
 namespace hexable {
 
+// Starts of the optimisation, tried in order until one gives a map that passes (every one that
+// passes is a certificate, so the verdict is "meshable" as soon as one does): J_i = F_i^T (the
+// frames), `conforming` the frames projected onto C x = 0 (the seamless map of [NRP11] in the
+// gauge of the frames; a start only when it inverts no tetrahedron), `charts` the frames
+// re-derived from one tetrahedron along the matchings (star_start.h).
+enum class OneRingStart : std::uint8_t { frames, conforming, charts };
+const char* one_ring_start_name(OneRingStart s);
+
 struct OneRingOptions {
   double penalty_start = 1, penalty_factor = 10, penalty_max = 1e11;
+  double smoothness_start = 1, smoothness_factor = 0.1;  // w_S of 7.5.1, decreased per stage
   int newton_per_stage = 30;
   double tolerance = 1e-7;    // max |C x| before the projection
   double min_det = 1e-8;      // det J_i after the projection (J of unit scale)
   double angle_tolerance = 1e-3;  // radians; image angles are multiples of pi/2 up to round-off
   bool exact_shortcut = true;
+  std::vector<OneRingStart> starts = {OneRingStart::frames, OneRingStart::conforming, OneRingStart::charts};
 };
 
 enum class OneRingFailure : std::uint8_t { none, compound_edge, integrability, alignment, inverted, wrong_side, edge_angle };
@@ -50,7 +60,8 @@ struct OneRingResult {
   double residual = 0;            // max |C x| when the continuation stopped
   double projected_residual = 0;  // after the projection
   double min_det = 0;             // min det J_i after the projection
-  int newton_steps = 0;
+  int newton_steps = 0;           // over all starts tried
+  OneRingStart start = OneRingStart::frames;  // the start that passed, or the first one tried
   std::string reason;             // for a failure: the constraint not met, naming the element
 };
 

@@ -8,9 +8,11 @@ nlohmann::ordered_json one_ring_json(const std::vector<OneRingResult>& results, 
   std::unordered_map<int, const FieldNode*> node;
   for (const FieldNode& n : g.nodes) node[n.vertex] = &n;
   int passed = 0, exact = 0;
+  nlohmann::ordered_json by_start = {{"frames", 0}, {"conforming", 0}, {"charts", 0}};
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
   for (const OneRingResult& r : results) {
     passed += r.passed, exact += r.exact;
+    if (r.passed && !r.exact) by_start[one_ring_start_name(r.start)] = by_start[one_ring_start_name(r.start)].get<int>() + 1;
     if (r.passed) continue;
     const auto it = node.find(r.vertex);
     nlohmann::ordered_json type = nullptr;
@@ -26,6 +28,7 @@ nlohmann::ordered_json one_ring_json(const std::vector<OneRingResult>& results, 
   }
   const int tested = static_cast<int>(results.size());
   return {{"tested", tested}, {"passed", passed}, {"failed", tested - passed}, {"exact", exact},
+          {"passed_by_start", by_start},
           {"seconds", seconds}, {"failures", failures}};
 }
 

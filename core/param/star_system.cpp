@@ -58,6 +58,21 @@ class RowBuilder {
     for (int c = 0; c < 3; ++c) add(9 * i + 3 * axis + c, b[c]);
     ++rows_;
   }
+  // Smoothness: the 9 rows of J_j - R J_i, accumulated into L as D^T D.
+  void smooth(int i, int j, const Eigen::Matrix3d& r) {
+    Eigen::Matrix<double, 9, 18> d = Eigen::Matrix<double, 9, 18>::Zero();
+    for (int row = 0; row < 3; ++row)
+      for (int c = 0; c < 3; ++c) {
+        d(3 * row + c, 9 + 3 * row + c) = 1;
+        for (int k = 0; k < 3; ++k) d(3 * row + c, 3 * k + c) = -r(row, k);
+      }
+    const Eigen::Matrix<double, 18, 18> l = d.transpose() * d;
+    const int base[2] = {9 * i, 9 * j};
+    for (int a = 0; a < 18; ++a)
+      for (int b = 0; b < 18; ++b)
+        if (l(a, b) != 0) l_.emplace_back(base[a / 9] + a % 9, base[b / 9] + b % 9, l(a, b));
+    ++faces_;
+  }
   void close_group(StarConstraint kind, int element) {
     s_.groups.push_back({kind, element, first_, rows_ - first_});
     first_ = rows_;
@@ -65,6 +80,9 @@ class RowBuilder {
   void finish(int cols) {
     s_.c.resize(rows_, cols);
     s_.c.setFromTriplets(t_.begin(), t_.end());
+    s_.smoothness.resize(cols, cols);
+    s_.smoothness.setFromTriplets(l_.begin(), l_.end());
+    if (faces_ > 0) s_.smoothness /= faces_;
   }
 
  private:
@@ -72,8 +90,8 @@ class RowBuilder {
     if (value != 0) t_.emplace_back(rows_, col, value);
   }
   StarSystem& s_;
-  std::vector<Eigen::Triplet<double>> t_;
-  int rows_ = 0, first_ = 0;
+  std::vector<Eigen::Triplet<double>> t_, l_;
+  int rows_ = 0, first_ = 0, faces_ = 0;
 };
 
 int local_index(const StarSystem& s, int t) {
@@ -100,6 +118,7 @@ void add_face_constraints(const TetMesh& m, const OctField& f, StarSystem& s, Ro
       if (o < 0 || o < h) continue;
       const Eigen::Matrix3d r = oct_matrix(f.matching[h]);
       for (const auto& e : b) rows.integrability(i, local_index(s, m.half_face_tet(o)), r, e);
+      rows.smooth(i, local_index(s, m.half_face_tet(o)), r);
       rows.close_group(StarConstraint::integrability, h);
     }
   }

@@ -62,6 +62,10 @@ struct StarSystem {
   std::vector<StarEdge> edges;
   std::vector<StarSide> sides;                      // per aligned face, from its own tetrahedron
   Eigen::VectorXd initial;                          // J_i = F_i^T, flattened row-major per tetrahedron
+  // The smoothness term E_S of 7.5.1 as the quadratic form x^T L x: over the star's interior
+  // faces, |J_j - R_ij J_i|_F^2 (the matched Jacobians' jump, the discrete |grad J|^2), divided
+  // by the number of faces so that it is of unit scale like the other terms.
+  Eigen::SparseMatrix<double> smoothness;
 };
 
 // `types` are edge_types(m, f) of the whole mesh.
