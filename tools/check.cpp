@@ -3,7 +3,6 @@
 // the file it wrote (docs/formats.md, "Check report"). The matchings are the file's when it has
 // a `matching` array, else derived from the frames. One report object, built in steps, so that
 // further checks of a field file (eq. 2.3, node types) add their keys in one place.
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,14 +10,13 @@
 
 #include "core/field/field_hopf_poincare.h"
 #include "core/field/field_io.h"
-#include "core/param/one_ring_json.h"
-#include "core/param/one_ring_vertices.h"
 #include "core/repair/io/meshability_json.h"
 #include "core/util/error.h"
 #include "tools/check_graph.h"
 #include "tools/command.h"
 #include "tools/conventions.h"
 #include "tools/mesh_kind.h"
+#include "tools/one_ring_report.h"
 #include "tools/outputs.h"
 
 namespace {
@@ -28,19 +26,6 @@ struct Options {
   bool json = false, one_ring = false;
   std::string vertices = "singular";
 };
-
-// The one-ring seamless-map test (core/param/one_ring.h) at the vertices --vertices selects.
-nlohmann::ordered_json one_ring_report(const hexable::FieldFile& in, const hexable::OctField& f,
-                                       const hexable::Meshability& r, const std::string& which) {
-  using namespace hexable;
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<int> vs = one_ring_vertices(in.mesh, r.graph, parse_one_ring_vertices(which));
-  const std::vector<OneRingResult> results = one_ring_tests(in.mesh, f, r.graph.types, vs);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::ordered_json j = one_ring_json(results, r.graph, seconds);
-  j["vertices"] = which;
-  return j;
-}
 
 nlohmann::ordered_json check_report(const std::string& file, const hexable::FieldFile& in,
                                     const hexable::Meshability& r) {
@@ -65,7 +50,7 @@ void run(const Options& o) {
   const OctField f = in.field(o.file);
   const Meshability r = check_meshability(in.mesh, f, load_signature_tables(o.vertex_types));
   nlohmann::ordered_json j = check_report(o.file, in, r);
-  if (o.one_ring) j["one_ring"] = one_ring_report(in, f, r, o.vertices);
+  if (o.one_ring) j["one_ring"] = cli::one_ring_report(in.mesh, f, r, o.vertices);
   if (!o.graph_out.empty()) cli::write_output(o.graph_out, cli::write_check_graph_vtk(in.mesh, r), {o.file});
   if (o.json) {
     std::cout << j.dump() << "\n";

@@ -20,6 +20,7 @@
 #include "core/mesh/tet_edit.h"
 #include "core/repair/correction_driver.h"
 #include "core/repair/io/meshability_json.h"
+#include "tools/one_ring_report.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 #include "tools/conventions.h"
@@ -34,6 +35,8 @@ struct Options {
   int anneal = hexable::TighteningOptions{}.anneal_sweeps;
   std::uint64_t anneal_seed = 1;
   int rounds = 4, smoothing = 0, decompose = 4;
+  bool one_ring = false;
+  std::string vertices = "singular";
   bool json = false, quiet = false, aligned = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
   bool keep_frames = false;
   std::string method = "full";
@@ -187,6 +190,8 @@ void run(const Options& o) {
                      {"left", s.left}, {"after", meshability_counts_json(s.after)}});
   j["steps"] = steps;
   j["seconds"] = seconds;
+  // The one-ring test as the final vertex test, beside the table verdict of `after`.
+  if (o.one_ring) j["one_ring"] = cli::one_ring_report(in.mesh, f, check_meshability(in.mesh, f, table), o.vertices);
   if (o.json) {
     std::cout << j.dump() << "\n";
     return;
@@ -200,6 +205,11 @@ void run(const Options& o) {
     std::printf("  %-6s %d non-meshable edges, %d non-meshable vertices, %d zipper nodes, %d compound edges\n", side,
                 j[side]["non_meshable_edges"].get<int>(), j[side]["non_meshable_vertices"].get<int>(),
                 j[side]["zipper_nodes"].get<int>(), j[side]["compound_edges"].get<int>());
+  if (o.one_ring)
+    std::printf("  one-ring test (%s vertices): %d tested, %d passed, %d failed; the table verdict meshable and the "
+                "one-ring failed at %d\n", o.vertices.c_str(), j["one_ring"]["tested"].get<int>(),
+                j["one_ring"]["passed"].get<int>(), j["one_ring"]["failed"].get<int>(),
+                j["one_ring"]["verdicts"]["table_only"].get<int>());
   std::printf("  operations:");
   for (const auto& [k, v] : ops.items()) std::printf(" %s %d", k.c_str(), v.get<int>());
   std::printf("\n");
@@ -238,6 +248,10 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_flag("--keep-frames", o->keep_frames,
                "Keep the repair's frames instead of recomputing frames for the final matchings (thesis 5.1.4)");
   sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.add_flag("--one-ring", o->one_ring,
+               "Also run the one-ring seamless-map test on the repaired field (docs/meshability.md); both verdicts in the report");
+  sub.add_option("--vertices", o->vertices, "Vertices for --one-ring: all, nodes or singular (default)")
+      ->check(CLI::IsMember({"all", "nodes", "singular"}));
   sub.add_flag("--no-tighten", o->no_tighten,
                "Skip step (0), arc tightening by greedy and annealed disk twists (not in the thesis): run steps "
                "(1)-(5) alone");

@@ -4,6 +4,7 @@
 // without --one-ring the report is the one of before. Reports are read back from their files.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -84,4 +85,25 @@ TEST(OneRingCli, WithoutTheOptionTheReportIsUnchangedAndBadSelectionsAreUsageErr
   EXPECT_EQ(with, without);
   const auto bad = test::run_hexable("check " + file + " --one-ring --vertices some");
   EXPECT_EQ(bad.status, 2) << bad.text();
+}
+
+// OpenMP over vertices, each result a function of its star alone: the report (but its wall time)
+// is the same with 1 and 2 threads, on a field with passing and failing vertices.
+TEST(OneRingCli, TheReportIsTheSameForOneAndTwoThreads) {
+  const char* before = std::getenv("OMP_NUM_THREADS");
+  const std::string saved = before ? before : "";
+  for (bool random : {false, true}) {
+    const std::string file = fan_field(5, random);
+    nlohmann::json report[2];
+    for (int threads : {1, 2}) {
+      setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+      report[threads - 1] = check_json(file + " --one-ring --vertices all");
+      report[threads - 1]["one_ring"].erase("seconds");
+    }
+    EXPECT_GT(report[0]["one_ring"]["tested"].get<int>(), 50);
+    EXPECT_EQ(report[0], report[1]) << (random ? "random field" : "hex-induced field");
+    if (random) EXPECT_GT(report[0]["one_ring"]["failed"].get<int>(), 0);
+  }
+  if (before) setenv("OMP_NUM_THREADS", saved.c_str(), 1);
+  else unsetenv("OMP_NUM_THREADS");
 }

@@ -1,0 +1,16 @@
+// The `one_ring` object of the check and repair reports (docs/formats.md, "Check report"): the
+// one-ring seamless-map test (core/param/one_ring.h) at the vertices --vertices selects, and the
+// two verdicts side by side on those vertices: the table verdict of the local check
+// (core/repair/check/meshability.h) against the one-ring verdict.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/repair/check/meshability.h"
+
+namespace hexable::cli {
+
+nlohmann::ordered_json one_ring_report(const TetMesh& m, const OctField& f, const Meshability& table_verdict,
+                                       const std::string& which);
+
+}  // namespace hexable::cli
