@@ -59,6 +59,9 @@ def outcome(repair, check):
     checked = counts_in(check.get("report")) if check and check.get("status") == "ok" else None
     counts, source = (checked, "check") if checked else (reported, "repair report")
     agrees = None if checked is None or reported is None else all(checked[k] == reported[k] for k in COUNT_KEYS)
+    # The one-ring test of the written file (`check --one-ring`, docs/meshability.md): locally
+    # meshable at vertices when no edge is non-meshable and every tested vertex passed.
+    one_ring = (check.get("report") or {}).get("one_ring") if check and check.get("status") == "ok" else None
     return {
         "status": repair.get("status"),
         "check_status": check.get("status") if check else None,
@@ -67,6 +70,8 @@ def outcome(repair, check):
         "check_agrees": agrees,
         "edge_meshable": bool(counts) and counts["non_meshable_edges"] == 0,
         "vertex_meshable": bool(counts) and counts["non_meshable_edges"] == 0 and counts["non_meshable_vertices"] == 0,
+        "one_ring_meshable": None if one_ring is None or not counts else
+                             counts["non_meshable_edges"] == 0 and one_ring.get("failed") == 0,
         "seconds": repair.get("seconds"),
         "cpu_seconds": repair.get("cpu_seconds"),
     }
@@ -149,6 +154,7 @@ def evaluation(repairs, checks, field, meshes=(), pictures=()):
             "statuses": statuses,
             "edges": share(cases, "edge_meshable"),
             "vertices": share(cases, "vertex_meshable"),
+            "vertices_one_ring": share([c for c in cases if c["one_ring_meshable"] is not None], "one_ring_meshable"),
             "counts_from_check": sum(1 for c in cases if c["counts_from"] == "check"),
             "check_disagrees": sum(1 for c in cases if c["check_agrees"] is False),
             "seconds": time_stats([c["seconds"] for c in cases]),
@@ -189,15 +195,17 @@ def evaluation_md(s):
         lines += ["- %s: gmsh job %s: %s" % (f["mesh"], f["status"], f["why"] or "-") for f in g["failed"]]
         lines += [""] if g["failed"] else []
     lines += [
-             "| method | meshes | jobs ok | edges meshable | thesis | vertices meshable | thesis | counts from check | "
-             "check disagrees | wall total / p50 / max (s) | CPU total (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| method | meshes | jobs ok | edges meshable | thesis | vertices meshable | vertices meshable (one-ring) | "
+             "thesis | counts from check | check disagrees | wall total / p50 / max (s) | CPU total (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for m, r in s["methods"].items():
         t = r["seconds"] or {"total": 0, "p50": 0, "max": 0}
         cpu = "-" if not r.get("cpu_seconds") else "%.0f" % r["cpu_seconds"]["total"]
-        lines.append("| %s | %d | %d | %d (%s) | %s | %d (%s) | %s | %d | %d | %.0f / %.1f / %.1f | %s |" % (
+        one = r.get("vertices_one_ring") or {"meshable": 0, "of": 0, "share": None}
+        lines.append("| %s | %d | %d | %d (%s) | %s | %d (%s) | %d of %d (%s) | %s | %d | %d | %.0f / %.1f / %.1f | %s |" % (
             m, r["meshes"], r["statuses"].get("ok", 0), r["edges"]["meshable"], pct(r["edges"]["share"]),
-            thesis_cell("edges", m), r["vertices"]["meshable"], pct(r["vertices"]["share"]), thesis_cell("vertices", m),
+            thesis_cell("edges", m), r["vertices"]["meshable"], pct(r["vertices"]["share"]), one["meshable"],
+            one["of"], pct(one["share"]), thesis_cell("vertices", m),
             r["counts_from_check"], r["check_disagrees"], t["total"], t["p50"], t["max"], cpu))
     lines += ["", "## By category (variant c/u/b, model set s/n; Fig. 7.20's categories)", "",
               "| method | category | meshes | edges meshable | vertices meshable |", "|---|---|---|---|---|"]

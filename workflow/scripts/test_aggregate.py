@@ -71,6 +71,20 @@ class Aggregation(unittest.TestCase):
         self.assertEqual(s["per_mesh"][0]["counts_from"], "repair report")
         self.assertIsNone(s["per_mesh"][0]["check_agrees"])
 
+    def test_the_one_ring_column_counts_the_checks_that_ran_it(self):
+        reps = [self.write("r%d.json" % i, repair(m, "full", "ok", edges=0, vertices=0))
+                for i, m in enumerate(("s01b_cube", "s02u_prism", "n01c_cross"))]
+        chks = [self.write("c0.json", {"mesh": "s01b_cube", "method": "full", "status": "ok",
+                                       "report": {"counts": counts(0, 0), "one_ring": {"tested": 9, "failed": 0}}}),
+                self.write("c1.json", {"mesh": "s02u_prism", "method": "full", "status": "ok",
+                                       "report": {"counts": counts(0, 0), "one_ring": {"tested": 9, "failed": 2}}}),
+                self.write("c2.json", {"mesh": "n01c_cross", "method": "full", "status": "ok",
+                                       "report": {"counts": counts(0, 0)}})]
+        s = aggregate.evaluation(reps, chks, "aligned")
+        self.assertEqual(s["methods"]["full"]["vertices"]["meshable"], 3)  # the table verdict
+        self.assertEqual(s["methods"]["full"]["vertices_one_ring"], {"meshable": 1, "of": 2, "share": 0.5})
+        self.assertIn("| 1 of 2 (50.0%) | 188/189", aggregate.evaluation_md(s))
+
     def test_stress_keeps_every_failure_as_a_command_line(self):
         ok = repair("ball", "full", "ok")
         bad = repair("ball", "full", "ok", vertices=1)
