@@ -1,6 +1,6 @@
 // Benchmark of the one-ring seamless-map test (core/param/one_ring.h, docs/meshability.md) over
 // the singular and feature vertices (`--vertices singular`) of a hex-induced field of about 100k
-// tetrahedra: a 14x14x14 grid with 3 pillows (random_pillow, seed 5), split into 24 tetrahedra
+// tetrahedra: a 16x16x16 grid with 3 pillows (random_pillow, seed 5), split into 24 tetrahedra
 // per hexahedron. The target (docs/performance.md): under 30 s on one core. Threads: the
 // benchmark argument (OpenMP over vertices; results do not depend on it).
 #include <benchmark/benchmark.h>
@@ -26,7 +26,7 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture f = [] {
     Rng rng(5);
-    const HexMesh h = random_pillow(structured_grid(14, 14, 14), rng, 3);
+    const HexMesh h = random_pillow(structured_grid(16, 16, 16), rng, 3);
     Fixture x{split_hexes(h.points, h.hexes), {}, {}, {}};
     x.field = OctField{x.split.frames, x.split.matching};
     const FieldGraph g = field_singularity_graph(x.split.mesh, x.field);

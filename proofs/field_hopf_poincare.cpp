@@ -126,7 +126,7 @@ HEXABLE_CLAIM(field_hopf_poincare,
         v.check(n.cls != NodeClass::valid, name + ": " + vert_name(n.vertex) + " is outside the tables but valid");
         continue;
       }
-      if (n.cls != NodeClass::valid) {  // a lookup miss: counted, bounded below (docs/fields.md, "Findings")
+      if (n.cls != NodeClass::valid) {  // a lookup miss: counted, none allowed (docs/fields.md, "Findings")
         ++missed;
         v.note(name + ": " + vert_name(n.vertex) + " (hex type " + hex_type->id + ") is a " + node_class_name(n.cls) +
                " node: the lookup missed its type");
@@ -141,9 +141,8 @@ HEXABLE_CLAIM(field_hopf_poincare,
   }
   v.check(induced.defined >= 20, "only " + std::to_string(induced.defined) + " hex-induced fields checked");
   v.check(typed_nodes >= 500, "only " + std::to_string(typed_nodes) + " hex-induced nodes compared with their hex type");
-  // Boundary lookups that miss a node whose hex vertex is in the tables (4 of 1672 at seed 1, on
-  // tet splits of Delaunay meshes): a known gap of the configuration match, bounded at 1%.
-  v.check(100 * missed <= typed_nodes + missed,
+  // Every hex vertex in the tables is typed: no boundary lookup may miss one.
+  v.check(missed == 0,
           std::to_string(missed) + " of " + std::to_string(typed_nodes + missed) + " hex vertices in the tables not typed");
   v.note(tally_line("hex-induced", induced) + "; on the " + std::to_string(same) + " whose edge types are the hex "
          "mesh's, " + std::to_string(hex_type_found) + " of " + std::to_string(typed_nodes) +

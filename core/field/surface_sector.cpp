@@ -46,7 +46,6 @@ SurfaceSector walk_surface_sector(const TetMesh& m, const OctField& f, int v, in
   SurfaceSector s;
   s.faces.push_back(h0);
   const auto first = face_from_vertex(m, h0, v);
-  const Vec3 normal = m.half_face_normal(h0);
   double angle = angle_at(m, v, first[1], first[2]);
   Oct r = Oct::identity();
   int h = h0, x = first[2];
@@ -54,12 +53,16 @@ SurfaceSector walk_surface_sector(const TetMesh& m, const OctField& f, int v, in
   // surface face (-1 if none within 64 steps), the transport and the twists added to rr, aa.
   const auto around = [&](int from, Oct& rr, double& aa) {
     int t = from / 4, cur = from;
+    // Twists about the normal of the face the step starts from: about h0's normal throughout, a
+    // walk around a sharp corner (surface normals turning by a right angle and more) read the
+    // frames' turn that follows the surface as twist, a sector off by 4 quarter turns.
+    const Vec3 local = m.half_face_normal(from);
     for (int guard = 0; guard < 64; ++guard) {
       const int g = other_face(m, t, cur, v, x);
       if (is_surface_face(m, g, kind)) return g;
       const int o = m.opposite[g];
       rr = f.matching[g] * rr;
-      aa -= twist(f.frames[t], f.frames[o / 4], f.matching[o], normal);
+      aa -= twist(f.frames[t], f.frames[o / 4], f.matching[o], local);
       t = o / 4;
       cur = o;
     }
