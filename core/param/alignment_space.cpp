@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "core/param/jacobian_energy.h"
+
 namespace hexable {
 
 namespace {
@@ -32,13 +34,6 @@ std::vector<Eigen::MatrixXd> alignment_rows(const StarSystem& s) {
   return out;
 }
 
-Eigen::Matrix3d block(const Eigen::VectorXd& x, int i) {
-  Eigen::Matrix3d j;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) j(r, c) = x[9 * i + 3 * r + c];
-  return j;
-}
-
 }  // namespace
 
 AlignmentSpace hard_alignment(const StarSystem& s, Eigen::VectorXd& x, double min_det) {
@@ -59,9 +54,7 @@ AlignmentSpace hard_alignment(const StarSystem& s, Eigen::VectorXd& x, double mi
       Eigen::VectorXd xi = x.segment<9>(9 * i);
       const Eigen::MatrixXd range = v.leftCols(rank);
       xi -= range * (range.transpose() * xi);
-      Eigen::VectorXd y = x;
-      y.segment<9>(9 * i) = xi;
-      if (rank < 9 && block(y, i).determinant() > min_det) {
+      if (rank < 9 && unflatten(Vec9(xi)).determinant() > min_det) {
         x.segment<9>(9 * i) = xi;
         null = v.rightCols(9 - rank);
         ++out.hard_tets;

@@ -18,14 +18,18 @@ const char* star_constraint_name(StarConstraint c) {
   return "?";
 }
 
-namespace {
-
 Eigen::Matrix3d oct_matrix(Oct g) {
   Eigen::Matrix3d r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r(i, j) = g.matrix()[i][j];
   return r;
 }
+
+int star_local_index(const StarSystem& s, int t) {
+  return static_cast<int>(std::lower_bound(s.tets.begin(), s.tets.end(), t) - s.tets.begin());
+}
+
+namespace {
 
 // An orthonormal basis of the plane of the half-face h (through v).
 std::array<Eigen::Vector3d, 2> face_basis(const TetMesh& m, int h, int v) {
@@ -94,10 +98,6 @@ class RowBuilder {
   int rows_ = 0, first_ = 0, faces_ = 0;
 };
 
-int local_index(const StarSystem& s, int t) {
-  return static_cast<int>(std::lower_bound(s.tets.begin(), s.tets.end(), t) - s.tets.begin());
-}
-
 void add_face_constraints(const TetMesh& m, const OctField& f, StarSystem& s, RowBuilder& rows) {
   const int v = s.vertex;
   for (int i = 0; i < static_cast<int>(s.tets.size()); ++i) {
@@ -117,8 +117,8 @@ void add_face_constraints(const TetMesh& m, const OctField& f, StarSystem& s, Ro
       }
       if (o < 0 || o < h) continue;
       const Eigen::Matrix3d r = oct_matrix(f.matching[h]);
-      for (const auto& e : b) rows.integrability(i, local_index(s, m.half_face_tet(o)), r, e);
-      rows.smooth(i, local_index(s, m.half_face_tet(o)), r);
+      for (const auto& e : b) rows.integrability(i, star_local_index(s, m.half_face_tet(o)), r, e);
+      rows.smooth(i, star_local_index(s, m.half_face_tet(o)), r);
       rows.close_group(StarConstraint::integrability, h);
     }
   }
@@ -138,7 +138,7 @@ void add_edges(const TetMesh& m, const OctField& f, const std::vector<EdgeType>&
   for (int e : seen) {
     StarEdge se{e, m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0], m.edge_boundary[e] != 0,
                 types[e].kind, types[e].valence, {}};
-    for (int t : edge_fan(m, e).tets) se.fan.push_back(local_index(s, t));
+    for (int t : edge_fan(m, e).tets) se.fan.push_back(star_local_index(s, t));
     if (on_feature_curve(m, e)) {
       // The curve edge on the frame axis nearest it, in the first tetrahedron of its fan.
       const int i = se.fan.front();

@@ -68,6 +68,10 @@ struct StarSystem {
   Eigen::SparseMatrix<double> smoothness;
 };
 
+// The matrix of a group element, and the star-local index of mesh tetrahedron t (in s.tets).
+Eigen::Matrix3d oct_matrix(Oct g);
+int star_local_index(const StarSystem& s, int t);
+
 // `types` are edge_types(m, f) of the whole mesh.
 StarSystem build_star_system(const TetMesh& m, const OctField& f, const std::vector<EdgeType>& types, int v);
 
