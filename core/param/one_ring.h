@@ -1,15 +1,15 @@
 // The one-ring seamless-map test of local meshability at a vertex (thesis 7.6.1, "Vertex
 // Meshability": the seamless map construction of 7.5.1 restricted to the one-ring of a vertex).
-// On the star of v (star_system.h) the Jacobians start at J_i = F_i^-1, locally injective by
-// construction, and minimise
-//   E = sum_i w_i S_D(J_i) + mu |C x|^2
-// (eq. 7.1, volume weights w_i; C the rows of eq. 7.2 and the alignment rows) by projected
-// Newton (jacobian_energy.h) with a sparse LDL^T (Eigen's SimplicialLDLT), each step truncated so
-// that no tetrahedron passes through det J = 0, for mu = 1, 10, 100, ... until the residual
-// max |C x| is below `tolerance`. The smoothness term E_S of 7.5.1 is left out: the topology it
-// protects is checked explicitly below. The map is then projected onto C x = 0 (a least-squares
-// correction x - C^T y, (C C^T + eps I) y = C x, three times), which leaves a residual at round-off,
-// and v passes when that exactly conforming map has det J_i > 0 on every tetrahedron,
+// On the star of v (star_system.h) the Jacobians start locally injective (at J_i = F_i^-1, or
+// the other starts of OneRingStart) and minimise
+//   E = sum_i w_i S_D(J_i) + mu |C x|^2 + w_S E_S
+// (eq. 7.1, volume weights w_i; C the rows of eq. 7.2 and the alignment rows, the alignment rows
+// feasible at the start kept exactly (alignment_space.h); E_S the smoothness term of 7.5.1) by
+// projected Newton (jacobian_energy.h) with a sparse LDL^T (Eigen's SimplicialLDLT), each step
+// truncated so that no tetrahedron passes through det J = 0, for mu = 1, 10, 100, ... and w_S =
+// 1, 0.1, 0.01, ... until the residual max |C x| is below `tolerance`. The map is then projected
+// onto C x = 0 (a least-squares correction x - C^T y, (C C^T + eps I) y = C x, three times),
+// which leaves a residual at round-off, and v passes when that exactly conforming map has det J_i > 0 on every tetrahedron,
 // every aligned face keeps its tetrahedron on the inner side of its plane (star_system.h,
 // StarSide), and the image angle about every edge {v, a} is the field's valence * pi/2 (so the
 // index of every singular edge through v, and the sector count of every boundary edge, are
