@@ -1,15 +1,15 @@
 // The one-ring seamless-map test of local meshability at a vertex (thesis 7.6.1, "Vertex
 // Meshability": the seamless map construction of 7.5.1 restricted to the one-ring of a vertex).
-// On the star of v (star_system.h) the Jacobians start at J_i = F_i^-1, locally injective by
-// construction, and minimise
-//   E = sum_i w_i S_D(J_i) + mu |C x|^2
-// (eq. 7.1, volume weights w_i; C the rows of eq. 7.2 and the alignment rows) by projected
-// Newton (jacobian_energy.h) with a sparse LDL^T (Eigen's SimplicialLDLT), each step truncated so
-// that no tetrahedron passes through det J = 0, for mu = 1, 10, 100, ... until the residual
-// max |C x| is below `tolerance`. The smoothness term E_S of 7.5.1 is left out: the topology it
-// protects is checked explicitly below. The map is then projected onto C x = 0 (a least-squares
-// correction x - C^T y, (C C^T + eps I) y = C x, three times), which leaves a residual at round-off,
-// and v passes when that exactly conforming map has det J_i > 0 on every tetrahedron,
+// On the star of v (star_system.h) the Jacobians start locally injective (at J_i = F_i^-1, or
+// the other starts of OneRingStart) and minimise
+//   E = sum_i w_i S_D(J_i) + mu |C x|^2 + w_S E_S
+// (eq. 7.1, volume weights w_i; C the rows of eq. 7.2 and the alignment rows, the alignment rows
+// feasible at the start kept exactly (alignment_space.h); E_S the smoothness term of 7.5.1) by
+// projected Newton (jacobian_energy.h) with a sparse LDL^T (Eigen's SimplicialLDLT), each step
+// truncated so that no tetrahedron passes through det J = 0, for mu = 1, 10, 100, ... and w_S =
+// 1, 0.1, 0.01, ... until the residual max |C x| is below `tolerance`. The map is then projected
+// onto C x = 0 (a least-squares correction x - C^T y, (C C^T + eps I) y = C x, three times),
+// which leaves a residual at round-off, and v passes when that exactly conforming map has det J_i > 0 on every tetrahedron,
 // every aligned face keeps its tetrahedron on the inner side of its plane (star_system.h,
 // StarSide), and the image angle about every edge {v, a} is the field's valence * pi/2 (so the
 // index of every singular edge through v, and the sector count of every boundary edge, are
@@ -29,13 +29,23 @@
 
 namespace hexable {
 
+// Starts of the optimisation, tried in order until one gives a map that passes (every one that
+// passes is a certificate, so the verdict is "meshable" as soon as one does): J_i = F_i^T (the
+// frames), `conforming` the frames projected onto C x = 0 (the seamless map of [NRP11] in the
+// gauge of the frames; a start only when it inverts no tetrahedron), `charts` the frames
+// re-derived from one tetrahedron along the matchings (star_start.h).
+enum class OneRingStart : std::uint8_t { frames, conforming, charts };
+const char* one_ring_start_name(OneRingStart s);
+
 struct OneRingOptions {
   double penalty_start = 1, penalty_factor = 10, penalty_max = 1e11;
+  double smoothness_start = 1, smoothness_factor = 0.1;  // w_S of 7.5.1, decreased per stage
   int newton_per_stage = 30;
   double tolerance = 1e-7;    // max |C x| before the projection
   double min_det = 1e-8;      // det J_i after the projection (J of unit scale)
   double angle_tolerance = 1e-3;  // radians; image angles are multiples of pi/2 up to round-off
   bool exact_shortcut = true;
+  std::vector<OneRingStart> starts = {OneRingStart::frames, OneRingStart::conforming, OneRingStart::charts};
 };
 
 enum class OneRingFailure : std::uint8_t { none, compound_edge, integrability, alignment, inverted, wrong_side, edge_angle };
@@ -50,7 +60,8 @@ struct OneRingResult {
   double residual = 0;            // max |C x| when the continuation stopped
   double projected_residual = 0;  // after the projection
   double min_det = 0;             // min det J_i after the projection
-  int newton_steps = 0;
+  int newton_steps = 0;           // over all starts tried
+  OneRingStart start = OneRingStart::frames;  // the start that passed, or the first one tried
   std::string reason;             // for a failure: the constraint not met, naming the element
 };
 

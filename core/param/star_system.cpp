@@ -18,14 +18,18 @@ const char* star_constraint_name(StarConstraint c) {
   return "?";
 }
 
-namespace {
-
 Eigen::Matrix3d oct_matrix(Oct g) {
   Eigen::Matrix3d r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r(i, j) = g.matrix()[i][j];
   return r;
 }
+
+int star_local_index(const StarSystem& s, int t) {
+  return static_cast<int>(std::lower_bound(s.tets.begin(), s.tets.end(), t) - s.tets.begin());
+}
+
+namespace {
 
 // An orthonormal basis of the plane of the half-face h (through v).
 std::array<Eigen::Vector3d, 2> face_basis(const TetMesh& m, int h, int v) {
@@ -58,6 +62,21 @@ class RowBuilder {
     for (int c = 0; c < 3; ++c) add(9 * i + 3 * axis + c, b[c]);
     ++rows_;
   }
+  // Smoothness: the 9 rows of J_j - R J_i, accumulated into L as D^T D.
+  void smooth(int i, int j, const Eigen::Matrix3d& r) {
+    Eigen::Matrix<double, 9, 18> d = Eigen::Matrix<double, 9, 18>::Zero();
+    for (int row = 0; row < 3; ++row)
+      for (int c = 0; c < 3; ++c) {
+        d(3 * row + c, 9 + 3 * row + c) = 1;
+        for (int k = 0; k < 3; ++k) d(3 * row + c, 3 * k + c) = -r(row, k);
+      }
+    const Eigen::Matrix<double, 18, 18> l = d.transpose() * d;
+    const int base[2] = {9 * i, 9 * j};
+    for (int a = 0; a < 18; ++a)
+      for (int b = 0; b < 18; ++b)
+        if (l(a, b) != 0) l_.emplace_back(base[a / 9] + a % 9, base[b / 9] + b % 9, l(a, b));
+    ++faces_;
+  }
   void close_group(StarConstraint kind, int element) {
     s_.groups.push_back({kind, element, first_, rows_ - first_});
     first_ = rows_;
@@ -65,6 +84,9 @@ class RowBuilder {
   void finish(int cols) {
     s_.c.resize(rows_, cols);
     s_.c.setFromTriplets(t_.begin(), t_.end());
+    s_.smoothness.resize(cols, cols);
+    s_.smoothness.setFromTriplets(l_.begin(), l_.end());
+    if (faces_ > 0) s_.smoothness /= faces_;
   }
 
  private:
@@ -72,13 +94,9 @@ class RowBuilder {
     if (value != 0) t_.emplace_back(rows_, col, value);
   }
   StarSystem& s_;
-  std::vector<Eigen::Triplet<double>> t_;
-  int rows_ = 0, first_ = 0;
+  std::vector<Eigen::Triplet<double>> t_, l_;
+  int rows_ = 0, first_ = 0, faces_ = 0;
 };
-
-int local_index(const StarSystem& s, int t) {
-  return static_cast<int>(std::lower_bound(s.tets.begin(), s.tets.end(), t) - s.tets.begin());
-}
 
 void add_face_constraints(const TetMesh& m, const OctField& f, StarSystem& s, RowBuilder& rows) {
   const int v = s.vertex;
@@ -99,7 +117,8 @@ void add_face_constraints(const TetMesh& m, const OctField& f, StarSystem& s, Ro
       }
       if (o < 0 || o < h) continue;
       const Eigen::Matrix3d r = oct_matrix(f.matching[h]);
-      for (const auto& e : b) rows.integrability(i, local_index(s, m.half_face_tet(o)), r, e);
+      for (const auto& e : b) rows.integrability(i, star_local_index(s, m.half_face_tet(o)), r, e);
+      rows.smooth(i, star_local_index(s, m.half_face_tet(o)), r);
       rows.close_group(StarConstraint::integrability, h);
     }
   }
@@ -119,7 +138,7 @@ void add_edges(const TetMesh& m, const OctField& f, const std::vector<EdgeType>&
   for (int e : seen) {
     StarEdge se{e, m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0], m.edge_boundary[e] != 0,
                 types[e].kind, types[e].valence, {}};
-    for (int t : edge_fan(m, e).tets) se.fan.push_back(local_index(s, t));
+    for (int t : edge_fan(m, e).tets) se.fan.push_back(star_local_index(s, t));
     if (on_feature_curve(m, e)) {
       // The curve edge on the frame axis nearest it, in the first tetrahedron of its fan.
       const int i = se.fan.front();

@@ -62,7 +62,15 @@ struct StarSystem {
   std::vector<StarEdge> edges;
   std::vector<StarSide> sides;                      // per aligned face, from its own tetrahedron
   Eigen::VectorXd initial;                          // J_i = F_i^T, flattened row-major per tetrahedron
+  // The smoothness term E_S of 7.5.1 as the quadratic form x^T L x: over the star's interior
+  // faces, |J_j - R_ij J_i|_F^2 (the matched Jacobians' jump, the discrete |grad J|^2), divided
+  // by the number of faces so that it is of unit scale like the other terms.
+  Eigen::SparseMatrix<double> smoothness;
 };
+
+// The matrix of a group element, and the star-local index of mesh tetrahedron t (in s.tets).
+Eigen::Matrix3d oct_matrix(Oct g);
+int star_local_index(const StarSystem& s, int t);
 
 // `types` are edge_types(m, f) of the whole mesh.
 StarSystem build_star_system(const TetMesh& m, const OctField& f, const std::vector<EdgeType>& types, int v);
