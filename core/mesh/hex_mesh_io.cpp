@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/io/file_extension.h"
+#include "core/io/vtk_xml.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -22,7 +23,8 @@ HexMeshInput read_hex_mesh(const std::string& path) {
   if (ext == ".mesh") return hex_mesh_from_medit(io::read_medit(path), path);
   if (ext == ".vtk") return hex_mesh_from_vtk(io::read_vtk_legacy(path), path);
   if (ext == ".ovm") return hex_mesh_from_ovm(io::read_ovm(path), path);
-  throw Error(path + ": unknown hex mesh format (expected .mesh, .vtk or .ovm)");
+  if (ext == ".vtu") return hex_mesh_from_vtk(io::read_vtu(path), path);
+  throw Error(path + ": unknown hex mesh format (expected .mesh, .vtk, .vtu or .ovm)");
 }
 
 std::string hex_mesh_file_text(const HexMesh& mesh, const std::string& path) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/mesh/tet_orientation.h"
 #include "core/mesh/feature_tags.h"
 #include "core/util/error.h"
 
@@ -38,12 +39,10 @@ Draft draft_of(const TetMesh& m) {
 }
 
 TetEdit rebuild(const TetMesh& m, Draft d) {
-  std::vector<std::string> warnings;
   TetEdit out;
-  out.mesh = build_tet_mesh(std::move(d.points), std::move(d.tets), &warnings);
-  // The edits keep every tetrahedron positively oriented, so build_tet_mesh() reorders none and
-  // the local face indices of the provenance stay right.
-  if (!warnings.empty()) throw Error("tet edit: " + warnings.front());
+  // The edits keep every tetrahedron's orientation, so it is kept as listed and the local face
+  // indices of the provenance stay right (a degenerate tetrahedron of the input stays one).
+  out.mesh = build_tet_mesh_oriented(std::move(d.points), std::move(d.tets), nullptr, TetOrientation::kListed);
   TetMesh& n = out.mesh;
   out.tet_source = std::move(d.source);
   out.face_source.resize(n.num_half_faces());
@@ -336,7 +335,7 @@ std::vector<int> compact_unused_vertices(TetMesh& m) {
   for (int e = 0; e < m.num_edges(); ++e)
     if (m.tags.edge[e] >= 0) edge_tag[pair_of(map[m.edges[e][0]], map[m.edges[e][1]])] = m.tags.edge[e];
   const std::vector<int> face_tag = m.tags.half_face;
-  m = build_tet_mesh(std::move(points), std::move(tets));
+  m = build_tet_mesh_oriented(std::move(points), std::move(tets), nullptr, TetOrientation::kListed);
   m.tags.vertex = std::move(vertex_tag);
   m.tags.half_face = face_tag;  // tetrahedra keep their order and their vertex order
   for (int e = 0; e < m.num_edges(); ++e) {

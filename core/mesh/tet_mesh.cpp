@@ -5,6 +5,7 @@
 #include <functional>
 #include <numeric>
 
+#include "core/mesh/tet_orientation.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -34,16 +35,10 @@ std::array<int, 2> fan_sides(const std::array<int, 4>& tet, int a, int b) {
   return {c, d};
 }
 
-double length(const Vec3& a, const Vec3& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                   (a[2] - b[2]) * (a[2] - b[2]));
-}
-
-void check_ids_and_orientation(TetMesh& m, std::vector<std::string>* warnings) {
+void check_ids(const TetMesh& m) {
   const int nv = m.num_vertices();
-  int flipped = 0, first_flipped = -1;
   for (int t = 0; t < m.num_tets(); ++t) {
-    auto& tet = m.tets[t];
+    const auto& tet = m.tets[t];
     for (int i = 0; i < 4; ++i) {
       if (tet[i] < 0 || tet[i] >= nv)
         throw Error(tet_name(t) + ": vertex id " + std::to_string(tet[i]) + " out of range (" +
@@ -51,28 +46,11 @@ void check_ids_and_orientation(TetMesh& m, std::vector<std::string>* warnings) {
       for (int j = 0; j < i; ++j)
         if (tet[i] == tet[j])
           throw Error(tet_name(t) + ": repeated vertex " + vert_name(tet[i]));
-    }
-    const Vec3 &a = m.points[tet[0]], &b = m.points[tet[1]], &c = m.points[tet[2]],
-               &d = m.points[tet[3]];
-    for (const Vec3* p : {&a, &b, &c, &d})
-      for (double x : *p)
+      for (double x : m.points[tet[i]])
         if (!std::isfinite(x))
           throw Error(tet_name(t) + ": a vertex has non-finite coordinates");
-    const double vol = tet_signed_volume(a, b, c, d);
-    double l = 0;
-    for (const auto& e : kTetEdge) l = std::max(l, length(m.points[tet[e[0]]], m.points[tet[e[1]]]));
-    // Relative threshold: exactly coplanar input (e.g. on a grid) has |vol| ~ rounding error.
-    if (!(std::abs(vol) > 1e-14 * l * l * l))
-      throw Error(tet_name(t) + ": zero volume (vertices " + vert_name(tet[0]) + " " +
-                  vert_name(tet[1]) + " " + vert_name(tet[2]) + " " + vert_name(tet[3]) + ")");
-    if (vol < 0) {
-      std::swap(tet[2], tet[3]);
-      if (flipped++ == 0) first_flipped = t;
     }
   }
-  if (flipped > 0 && warnings)
-    warnings->push_back(std::to_string(flipped) + " negatively oriented tetrahedra reordered (first: " +
-                        tet_name(first_flipped) + ")");
 }
 
 void check_duplicates(const TetMesh& m) {
@@ -242,11 +220,17 @@ Vec3 TetMesh::half_face_normal(int h) const {
 
 TetMesh build_tet_mesh(std::vector<Vec3> points, std::vector<std::array<int, 4>> tets,
                        std::vector<std::string>* warnings) {
+  return build_tet_mesh_oriented(std::move(points), std::move(tets), warnings, TetOrientation::kGeometry);
+}
+
+TetMesh build_tet_mesh_oriented(std::vector<Vec3> points, std::vector<std::array<int, 4>> tets,
+                                std::vector<std::string>* warnings, TetOrientation how) {
   TetMesh m;
   m.points = std::move(points);
   m.tets = std::move(tets);
   if (m.tets.empty()) throw Error("empty tet mesh: no tetrahedra");
-  check_ids_and_orientation(m, warnings);
+  check_ids(m);
+  orient_tets(m.points, m.tets, how, warnings);
   check_duplicates(m);
   build_opposites(m);
   build_vertex_stars(m);
@@ -301,11 +285,6 @@ void validate(const TetMesh& m) {
     std::reverse(b.begin(), b.end());
     std::rotate(b.begin(), std::find(b.begin(), b.end(), a[0]), b.end());
     if (a != b) fail(half_face_name(h) + " and " + half_face_name(o) + " are not the same face reversed");
-  }
-  for (int t = 0; t < m.num_tets(); ++t) {
-    const auto& v = m.tets[t];
-    if (!(tet_signed_volume(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]) > 0))
-      fail(tet_name(t) + " is not positively oriented");
   }
   if (static_cast<int>(m.fan_offset.size()) != m.num_edges() + 1) fail("fan offsets size");
   for (int e = 0; e < m.num_edges(); ++e) {

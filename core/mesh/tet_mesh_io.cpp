@@ -4,8 +4,11 @@
 #include <cmath>
 
 #include "core/io/file_extension.h"
+#include "core/io/gmsh_msh.h"
+#include "core/io/vtk_xml.h"
 #include "core/io/vtk_legacy.h"
 #include "core/mesh/feature_tags.h"
+#include "core/mesh/tet_orientation.h"
 #include "core/util/error.h"
 
 namespace hexable {
@@ -25,36 +28,71 @@ std::vector<Vec3> finite_points(const std::vector<std::array<double, 3>>& p, con
 }
 
 // Some gmsh meshes repeat a node (two ids, identical coordinates), which cuts the tetrahedra
-// around it apart. Each repeated point maps to its first id; the copies stay, unused.
-std::vector<int> merge_repeated_points(const std::vector<Vec3>& p, const std::string& file,
-                                       std::vector<std::string>& warnings) {
+// around it apart. Each repeated point maps to its first id; the copies stay, unused. Points
+// that one tetrahedron joins are distinct vertices at one position (the crossing diagonals of a
+// flat tetrahedron split at their midpoints) and are kept apart.
+std::vector<int> merge_repeated_points(const std::vector<Vec3>& p, const std::vector<std::array<int, 4>>& tets,
+                                       const std::string& file, std::vector<std::string>& warnings) {
   std::vector<int> order(p.size()), to(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) order[i] = static_cast<int>(i), to[i] = static_cast<int>(i);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return p[a] != p[b] ? p[a] < p[b] : a < b; });
-  int merged = 0, first = -1;
   for (std::size_t k = 1; k < order.size(); ++k)
-    if (p[order[k]] == p[order[k - 1]]) {
-      to[order[k]] = to[order[k - 1]];
-      if (merged++ == 0) first = order[k];
+    if (p[order[k]] == p[order[k - 1]]) to[order[k]] = to[order[k - 1]];
+  std::vector<char> apart(p.size(), 0);  // per first id: its copies share a tetrahedron
+  for (const auto& t : tets)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < i; ++j)
+        if (t[i] != t[j] && to[t[i]] == to[t[j]]) apart[to[t[i]]] = 1;
+  int merged = 0, first = -1, kept = 0, first_kept = -1;
+  for (std::size_t x = 0; x < p.size(); ++x) {
+    if (to[x] == static_cast<int>(x)) continue;
+    if (apart[to[x]]) {
+      if (kept++ == 0) first_kept = static_cast<int>(x);
+      continue;
     }
+    if (merged++ == 0) first = static_cast<int>(x);
+  }
   if (merged > 0)
     warnings.push_back(file + ": " + std::to_string(merged) + " repeated points merged (first: " +
                        vert_name(first) + " = " + vert_name(to[first]) + ")");
+  if (kept > 0)
+    warnings.push_back(file + ": " + std::to_string(kept) + " points at the position of another kept apart, a "
+                       "tetrahedron joins them (first: " + vert_name(first_kept) + " at " + vert_name(to[first_kept]) + ")");
+  for (std::size_t x = 0; x < p.size(); ++x)
+    if (apart[to[x]]) to[x] = static_cast<int>(x);
   return to;
+}
+
+std::vector<std::array<int, 4>> renumbered(std::vector<std::array<int, 4>> tets, const std::vector<int>& to) {
+  for (auto& t : tets)
+    for (int& v : t) v = to[v];
+  return tets;
 }
 
 // build_tet_mesh() with the file name on its errors and warnings.
 TetMesh build_from_file(const std::vector<Vec3>& points, std::vector<std::array<int, 4>> tets,
-                        const std::string& file, std::vector<std::string>& warnings) {
+                        const std::string& file, std::vector<std::string>& warnings,
+                        TetOrientation how = TetOrientation::kFaces) {
   std::vector<std::string> w;
   TetMesh m;
   try {
-    m = build_tet_mesh(points, std::move(tets), &w);
+    m = build_tet_mesh_oriented(points, std::move(tets), &w, how);
   } catch (const Error& e) {
     throw Error(file + ": " + e.what());
   }
   for (const auto& s : w) warnings.push_back(file + ": " + s);
   return m;
+}
+
+// Whether the cycle f is one of the half-faces of an OpenVolumeMesh cell built from t: (v0 v1 v2),
+// (v0 v2 v3), (v0 v3 v1), (v1 v3 v2), up to rotation. The four of a polyhedron orient the sphere
+// of its boundary consistently exactly when each is one of them.
+bool kernel_half_face(const std::array<int, 4>& t, const std::vector<int>& f) {
+  static constexpr int kKernel[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+  for (const auto& k : kKernel)
+    for (int r = 0; r < 3; ++r)
+      if (f[0] == t[k[r]] && f[1] == t[k[(r + 1) % 3]] && f[2] == t[k[(r + 2) % 3]]) return true;
+  return false;
 }
 
 }  // namespace
@@ -65,7 +103,11 @@ TetMeshFile tet_mesh_from_vtk(const io::VtkLegacy& vtk, const std::string& file)
   std::vector<TaggedCell> features;
   const io::VtkArray* ids = vtk.find_cell_data("CellEntityIds");
   const std::vector<Vec3> points = finite_points(vtk.points, file);
-  const std::vector<int> to = merge_repeated_points(points, file, out.warnings);
+  for (int c = 0; c < vtk.num_cells(); ++c)
+    if (const auto cell = vtk.cell(c); vtk.cell_types[c] == 10 && cell.size() == 4)
+      tets.push_back({cell[0], cell[1], cell[2], cell[3]});
+  const std::vector<int> to = merge_repeated_points(points, tets, file, out.warnings);
+  tets = renumbered(std::move(tets), to);
   int skipped = 0, first_skipped = -1;
   auto where = [&](int c) {
     return file + ":" + std::to_string(vtk.cell_lines[c]) + ": cell " + std::to_string(c);
@@ -81,9 +123,7 @@ TetMeshFile tet_mesh_from_vtk(const io::VtkLegacy& vtk, const std::string& file)
     if (static_cast<int>(cell.size()) != want)
       throw Error(where(c) + ": VTK type " + std::to_string(type) + " with " +
                   std::to_string(cell.size()) + " vertices (expected " + std::to_string(want) + ")");
-    if (type == 10) {
-      tets.push_back({to[cell[0]], to[cell[1]], to[cell[2]], to[cell[3]]});
-    } else if (ids) {
+    if (type != 10 && ids) {
       const double tag = ids->values[static_cast<std::size_t>(c) * ids->components];
       if (!(std::abs(tag) < 1e9) || tag != std::floor(tag))
         throw Error(where(c) + ": CellEntityIds value is not an integer");
@@ -108,11 +148,12 @@ TetMeshFile tet_mesh_from_medit(const io::Medit& medit, const std::string& file)
   if (!tet || tet->size() == 0) throw Error(file + ": no Tetrahedra section");
   std::vector<std::array<int, 4>> tets;
   const std::vector<Vec3> points = finite_points(medit.vertices, file);
-  const std::vector<int> to = merge_repeated_points(points, file, out.warnings);
   for (int i = 0; i < tet->size(); ++i) {
     const auto e = tet->element(i);
-    tets.push_back({to[e[0]], to[e[1]], to[e[2]], to[e[3]]});
+    tets.push_back({e[0], e[1], e[2], e[3]});
   }
+  const std::vector<int> to = merge_repeated_points(points, tets, file, out.warnings);
+  tets = renumbered(std::move(tets), to);
   out.mesh = build_from_file(points, std::move(tets), file, out.warnings);
   int skipped = 0;
   std::vector<TaggedCell> features;
@@ -145,8 +186,9 @@ TetMeshFile tet_mesh_from_medit(const io::Medit& medit, const std::string& file)
 // the half-faces of a cell built from (v0 v1 v2 v3) as (v0 v1 v2), (v0 v2 v3), (v0 v3 v1),
 // (v1 v3 v2), so that order is the one the cell was built from (docs/formats.md). Orientation is
 // taken from the half-faces, not the rounded coordinates; the handedness of the file is that of
-// the majority of its cells: a file whose cells are all mirrored is accepted, a cell inverted
-// against the others, or a half-face used twice, is an error naming the polyhedron.
+// the majority of its cells: a file whose cells are all mirrored is accepted; a cell of zero
+// volume or inverted against the others by the coordinates is kept with a warning; a half-face
+// used twice is an error naming the polyhedron.
 TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
   TetMeshFile out;
   std::vector<std::array<int, 4>> tets;
@@ -175,20 +217,57 @@ TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
         if (v != t[0] && v != t[1] && v != t[2]) t[3] = v;
     }
     if (t[3] < 0) throw Error(where(c) + ": its faces do not span four vertices");
+    for (std::size_t k = 1; k < 4; ++k)
+      if (!kernel_half_face(t, ovm.halfface_vertices(hfs[k])))
+        throw Error(where(c) + ": half-face " + std::to_string(hfs[k]) + " is oriented against half-face " +
+                    std::to_string(hfs[0]) + " of the same polyhedron (inconsistent orientation)");
     volume.push_back(tet_signed_volume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]));
     tets.push_back(t);
   }
   if (tets.empty()) throw Error(file + ": no polyhedra");
   const long positive = std::count_if(volume.begin(), volume.end(), [](double x) { return x > 0; });
-  const bool mirrored = 2 * positive < static_cast<long>(volume.size());
-  for (std::size_t c = 0; c < tets.size(); ++c) {
-    if (mirrored) std::swap(tets[c][2], tets[c][3]);
-    if ((mirrored ? -volume[c] : volume[c]) < 0)
-      throw Error(where(static_cast<int>(c)) + ": inverted against its neighbours by the file's coordinates (its "
-                  "half-faces give signed volume " + std::to_string(mirrored ? -volume[c] : volume[c]) + ")");
+  if (2 * positive < static_cast<long>(volume.size())) {
+    for (auto& t : tets) std::swap(t[2], t[3]);
+    out.warnings.push_back(file + ": every polyhedron lists its half-faces mirrored (outward normals)");
   }
-  if (mirrored) out.warnings.push_back(file + ": every polyhedron lists its half-faces mirrored (outward normals)");
+  out.mesh = build_from_file(points, std::move(tets), file, out.warnings, TetOrientation::kListed);
+  return out;
+}
+
+// gmsh: tetrahedra (type 4) in file order; points (15), lines (1) and triangles (2) are feature
+// cells tagged by their physical tag, or by their elementary tag when their entity is in no
+// physical group; other types are skipped with one warning.
+TetMeshFile tet_mesh_from_msh(const io::Msh& msh, const std::string& file) {
+  TetMeshFile out;
+  const std::vector<Vec3> points = finite_points(msh.points, file);
+  std::vector<std::array<int, 4>> tets;
+  if (const io::MshElements* b = msh.find(4))
+    for (int i = 0; i < b->size(); ++i) tets.push_back({b->element(i)[0], b->element(i)[1], b->element(i)[2], b->element(i)[3]});
+  const std::vector<int> to = merge_repeated_points(points, tets, file, out.warnings);
+  tets = renumbered(std::move(tets), to);
+  std::vector<TaggedCell> features;
+  std::string skipped;
+  for (const io::MshElements& b : msh.types) {
+    if (b.type != 4 && b.type != 15 && b.type != 1 && b.type != 2) {
+      skipped += (skipped.empty() ? "" : ", ") + std::to_string(b.size()) + " of type " + std::to_string(b.type) +
+                 " (first on line " + std::to_string(b.lines[0]) + ")";
+      continue;
+    }
+    for (int i = 0; i < b.size(); ++i) {
+      if (b.type == 4) continue;
+      const auto e = b.element(i);
+      TaggedCell f{{}, b.physical[i] > 0 ? b.physical[i] : b.entity[i],
+                   file + ":" + std::to_string(b.lines[i]) + ": element of type " + std::to_string(b.type)};
+      for (int v : e) f.vertices.push_back(to[v]);
+      features.push_back(std::move(f));
+    }
+  }
+  if (!skipped.empty()) out.warnings.push_back(file + ": elements skipped: " + skipped);
+  if (tets.empty())
+    throw Error(file + ": no tetrahedra (gmsh element type 4" +
+                (msh.find(11) ? "; second-order tetrahedra (type 11) are not read: mesh with order 1)" : ")"));
   out.mesh = build_from_file(points, std::move(tets), file, out.warnings);
+  apply_feature_tags(out.mesh, features);
   return out;
 }
 
@@ -197,7 +276,9 @@ TetMeshFile read_tet_mesh(const std::string& path) {
   if (ext == ".vtk") return tet_mesh_from_vtk(io::read_vtk_legacy(path), path);
   if (ext == ".mesh") return tet_mesh_from_medit(io::read_medit(path), path);
   if (ext == ".ovm") return tet_mesh_from_ovm(io::read_ovm(path), path);
-  throw Error(path + ": unknown tet mesh format (expected .vtk, .mesh or .ovm)");
+  if (ext == ".msh") return tet_mesh_from_msh(io::read_msh(path), path);
+  if (ext == ".vtu") return tet_mesh_from_vtk(io::read_vtu(path), path);
+  throw Error(path + ": unknown tet mesh format (expected .vtk, .vtu, .mesh, .msh or .ovm)");
 }
 
 std::string write_tet_mesh_vtk(const TetMesh& m) {

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/mesh/feature_tags.h"
+#include "core/mesh/tet_orientation.h"
 #include "core/param/jacobian_energy.h"
 
 namespace hexable {
@@ -21,6 +22,7 @@ const char* one_ring_failure_name(OneRingFailure f) {
     case OneRingFailure::inverted: return "inverted";
     case OneRingFailure::wrong_side: return "wrong_side";
     case OneRingFailure::edge_angle: return "edge_angle";
+    case OneRingFailure::degenerate_tet: return "degenerate_tet";
   }
   return "?";
 }
@@ -177,6 +179,12 @@ OneRingResult one_ring_test(const TetMesh& m, const OctField& f, const std::vect
     r.min_det = 1;
     return r;
   }
+  for (int t : vertex_tets(m, v))
+    if (is_degenerate_tet(m.points, m.tets[t])) {
+      r.failure = OneRingFailure::degenerate_tet;
+      r.reason = tet_name(t) + " has zero or negative volume: the per-tetrahedron Jacobian of eq. 7.1 is not defined on it";
+      return r;
+    }
   const StarSystem s = build_star_system(m, f, types, v);
   for (const StarEdge& e : s.edges)
     if (e.kind == EdgeKind::compound) {

@@ -38,7 +38,9 @@ struct OneRingOptions {
   bool exact_shortcut = true;
 };
 
-enum class OneRingFailure : std::uint8_t { none, compound_edge, integrability, alignment, inverted, wrong_side, edge_angle };
+// degenerate_tet: a tetrahedron of the star has zero or negative volume (a file's sliver), on
+// which the Jacobian of eq. 7.1 is not defined.
+enum class OneRingFailure : std::uint8_t { none, compound_edge, integrability, alignment, inverted, wrong_side, edge_angle, degenerate_tet };
 const char* one_ring_failure_name(OneRingFailure f);
 
 struct OneRingResult {

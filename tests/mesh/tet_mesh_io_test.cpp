@@ -85,7 +85,7 @@ TEST(TetMeshIo, MeditAndOvmTets) {
   EXPECT_TRUE(m.warnings.empty());
   std::istringstream ovm(
       "OVM ASCII\nVertices\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\nEdges\n6\n0 1\n0 2\n0 3\n1 2\n1 3\n2 3\n"
-      "Faces\n4\n3 0 6 3\n3 2 10 5\n3 4 9 1\n3 6 10 9\nPolyhedra\n1\n4 0 2 4 6\n");
+      "Faces\n4\n3 0 6 3\n3 2 10 5\n3 4 9 1\n3 6 10 9\nPolyhedra\n1\n4 0 2 4 7\n");  // face 3 reversed: (1 3 2)
   const TetMeshFile o = tet_mesh_from_ovm(io::read_ovm(ovm, "t.ovm"), "t.ovm");
   validate(o.mesh);
   EXPECT_EQ(o.mesh.num_tets(), 1);
@@ -114,7 +114,7 @@ TEST(TetMeshIo, NonFinitePointsAreErrorsEvenWhenUnused) {
   EXPECT_EQ(hexable::testing::error_of([&] { tet_mesh_from_medit(io::read_medit(medit, "t.mesh"), "t.mesh"); }),
             "t.mesh: point v2 (counting from 0) has a coordinate that is not finite");
   std::istringstream ovm("OVM ASCII\nVertices\n5\n0 0 0\n1 0 0\n0 1 0\n0 0 1\ninf 0 0\nEdges\n6\n0 1\n0 2\n0 3\n1 2\n1 3\n2 3\n"
-                         "Faces\n4\n3 0 6 3\n3 2 10 5\n3 4 9 1\n3 6 10 9\nPolyhedra\n1\n4 0 2 4 6\n");
+                         "Faces\n4\n3 0 6 3\n3 2 10 5\n3 4 9 1\n3 6 10 9\nPolyhedra\n1\n4 0 2 4 7\n");  // face 3 reversed: (1 3 2)
   EXPECT_EQ(hexable::testing::error_of([&] { tet_mesh_from_ovm(io::read_ovm(ovm, "t.ovm"), "t.ovm"); }),
             "t.ovm: point v4 (counting from 0) has a coordinate that is not finite");
 }

@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "core/mesh/tet_orientation.h"
 #include "core/merge/problem/node_paths.h"
 #include "core/mesh/tet_edit.h"
 #include "core/util/error.h"
@@ -94,7 +95,8 @@ SplitResult split_for_merging(const SplitInput& in, int max_rounds) {
       out.split_edges.push_back({a, b, mid});
       ++out.splits;
     }
-    out.mesh = build_tet_mesh(std::move(points), std::move(tets));
+    // Splits replace a vertex by the midpoint: orientations are kept as listed.
+    out.mesh = build_tet_mesh_oriented(std::move(points), std::move(tets), nullptr, TetOrientation::kListed);
     out.index4.assign(out.mesh.num_edges(), 0);
     for (int e = 0; e < out.mesh.num_edges(); ++e) {
       const auto f = index.find(key(out.mesh.edges[e][0], out.mesh.edges[e][1]));

@@ -2,6 +2,7 @@
 
 #include <numeric>
 
+#include "core/mesh/tet_orientation.h"
 #include "core/util/error.h"
 #include "core/util/random.h"
 
@@ -34,12 +35,9 @@ MergeProblem renumber(const MergeProblem& p, std::uint64_t seed, Renumbering* ou
     }
   }
   MergeProblem q;
-  q.mesh = build_tet_mesh(m.points, tets);
-  // An even permutation keeps the orientation, but the rounding of the volume may not for a nearly
-  // flat tetrahedron; build_tet_mesh() would then swap two vertices and the half-face map be wrong.
-  for (int t = 0; t < nt; ++t)
-    if (q.mesh.tets[map.tet[t]] != tets[map.tet[t]])
-      throw Error("renumbering: " + tet_name(t) + " of the input is nearly flat: its orientation changed with its vertex order");
+  // An even permutation keeps the orientation: kept as listed, so that a nearly flat tetrahedron
+  // is not swapped by the rounding of its volume (the half-face map would then be wrong).
+  q.mesh = build_tet_mesh_oriented(m.points, tets, nullptr, TetOrientation::kListed);
   std::vector<int> edge(m.num_edges());
   for (int e = 0; e < m.num_edges(); ++e) edge[e] = find_edge(q.mesh, m.edges[e][0], m.edges[e][1]);
   q.index4.assign(q.mesh.num_edges(), 0);

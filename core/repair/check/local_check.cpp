@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "core/mesh/tet_orientation.h"
+
 namespace hexable {
 
 namespace {
@@ -30,7 +32,7 @@ LocalClass star_class(const TetMesh& m, const OctField& f, int v, const Signatur
   }
   std::vector<std::array<int, 4>> cells;
   for (int t : tets) cells.push_back({local[m.tets[t][0]], local[m.tets[t][1]], local[m.tets[t][2]], local[m.tets[t][3]]});
-  TetMesh sub = build_tet_mesh(std::move(points), std::move(cells));
+  TetMesh sub = build_tet_mesh_oriented(std::move(points), std::move(cells), nullptr, TetOrientation::kListed);
   OctField sf;
   sf.frames.resize(tets.size());
   sf.matching.assign(sub.num_half_faces(), Oct::identity());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mesh/tet_orientation.h"
 #include "core/field/edge_type.h"
 #include "core/mesh/feature_tags.h"
 #include "core/repair/check/meshability.h"
@@ -110,7 +111,7 @@ void validate_mesh_and_field(const TetMesh& m, const OctField& f) {
       fail(vert_name(v) + ": its link has Euler characteristic " + std::to_string(chi) +
            " (not a sphere or a disc: non-manifold vertex)");
   }
-  const TetMesh fresh = build_tet_mesh(m.points, m.tets);
+  const TetMesh fresh = build_tet_mesh_oriented(m.points, m.tets, nullptr, TetOrientation::kListed);
   if (fresh.opposite != m.opposite || fresh.edges != m.edges || fresh.fan_tets != m.fan_tets ||
       fresh.edge_boundary != m.edge_boundary || fresh.vertex_boundary != m.vertex_boundary)
     fail("the derived connectivity is out of date");
