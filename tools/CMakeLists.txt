@@ -9,3 +9,12 @@ add_dependencies(ctest_targets hexable)
 
 add_test(NAME cli.help COMMAND hexable --help)
 add_test(NAME cli.group_json COMMAND hexable group --json)
+
+# `cmake --install`: the executable and the vertex-type tables it reads by default, found
+# relative to the installed binary (PREFIX/share/hexable/vertex_types; tools/conventions.cpp).
+install(TARGETS hexable RUNTIME DESTINATION bin)
+install(FILES ${HEXABLE_DATA_DIR}/vertex_types/interior.json ${HEXABLE_DATA_DIR}/vertex_types/boundary.json
+        DESTINATION share/hexable/vertex_types)
+add_test(NAME cli.install
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/install-test
+                 -DMESH=${HEXABLE_DATA_DIR}/meshes/valence5_edge.ovm -P ${CMAKE_SOURCE_DIR}/tests/cli/install_test.cmake)

@@ -30,7 +30,22 @@ CLI::Option* add_output_option(CLI::App& sub, std::string& path, const std::stri
   return sub.add_option("-o,--output,--out", path, help);
 }
 
+namespace {
+// The tables installed beside the binary (PREFIX/bin/hexable reads PREFIX/share/hexable/
+// vertex_types, as `cmake --install` lays them out), else the source tree's (a build folder).
+std::string default_vertex_types() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "hexable" / "vertex_types";
+    if (std::filesystem::exists(installed / "interior.json", ec)) return installed.string();
+  }
+  return HEXABLE_DATA_DIR "/vertex_types";
+}
+}  // namespace
+
 CLI::Option* add_vertex_types_option(CLI::App& sub, std::string& path) {
+  path = default_vertex_types();
   return sub.add_option("--vertex-types,--types", path,
                         "Vertex type tables: their folder (interior.json, boundary.json) or interior.json in it "
                         "(--types is an older spelling)")

@@ -19,7 +19,8 @@ CLI::Validator choice_check(const std::vector<std::string>& names);
 CLI::Option* add_output_option(CLI::App& sub, std::string& path, const std::string& help);
 
 // `--vertex-types PATH`: the folder of interior.json and boundary.json, or interior.json in it
-// (`--types` kept as an alias). `path` starts as the data folder's tables.
+// (`--types` kept as an alias). `path` starts as the installed tables beside the binary
+// (../share/hexable/vertex_types) when they exist, else the source tree's data folder's.
 CLI::Option* add_vertex_types_option(CLI::App& sub, std::string& path);
 
 // The folder of the tables a --vertex-types value names.

@@ -30,11 +30,12 @@
 #include "tools/conventions.h"
 #include "tools/mesh_kind.h"
 #include "tools/outputs.h"
+#include "tools/qtn_out.h"
 
 namespace {
 
 struct Options {
-  std::string input, out, libscof_out, graph_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
+  std::string input, out, qtn_out, libscof_out, graph_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   bool from_hex = false, from_field = false, json = false, averaging = false, hint_source = false, force = false;
   bool no_geometric_order = false, no_star_zippering = false, no_patch_search = false;
   long max_branches = 200000;
@@ -196,6 +197,7 @@ void run(const Options& o) {
       .input(o.input)
       .input(graph_input ? graph_json_mesh(o.input) : "")
       .output(o.out, "-o")
+      .output(o.qtn_out, "--qtn-out")
       .output(o.libscof_out, "--write-libscof")
       .output(o.graph_out, "--write-graph")
       .output(o.graph_out.empty() ? "" : graph_mesh_path(o.graph_out), "the tet mesh of --write-graph", false)
@@ -274,6 +276,7 @@ void run(const Options& o) {
     same_class = gauge_equivalent(r.problem, r.field.matching, source) ? 1 : 0;
   // Files first, the report last: a run whose write fails prints no report.
   if (!o.out.empty() && r.feasible()) files.insert(files.begin(), {o.out, write_field_vtk(r.problem.mesh, r.field)});
+  if (!o.qtn_out.empty() && r.feasible()) files.push_back({o.qtn_out, write_qtn(r.field.frames)});
   for (const PendingFile& f : files) cli::write_output(f.path, f.text, {o.input});
   print_report(o, r, p.mesh.num_tets(), read_splits, hex.warnings, seconds_read, same_class);
 }
@@ -292,6 +295,7 @@ HEXABLE_COMMAND(merge, "Chart merging: an octahedral field with a prescribed sin
                "matchings; --write-graph needs it locally meshable (nodes typed from the tables)")
       ->excludes(hex);
   hexable::cli::add_output_option(sub, o->out, "Write the field (tet mesh, frames, matchings) as legacy VTK");
+  hexable::cli::add_qtn_out_option(sub, o->qtn_out);
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--force", o->force,
                "Replace files the command writes without their being named (the tet mesh beside --write-graph)");

@@ -25,11 +25,12 @@
 #include "tools/conventions.h"
 #include "tools/mesh_kind.h"
 #include "tools/outputs.h"
+#include "tools/qtn_out.h"
 
 namespace {
 
 struct Options {
-  std::string file, out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
+  std::string file, out, qtn_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   std::uint64_t random = 0, smooth = 0;
   int anneal = hexable::TighteningOptions{}.anneal_sweeps;
   std::uint64_t anneal_seed = 1;
@@ -80,7 +81,7 @@ void run(const Options& o) {
   if (o.rounds < 1) throw Error("--rounds must be at least 1");
   if (o.smoothing < 0) throw Error("--smoothing must not be negative");
   if (o.decompose < 0) throw Error("--decompose-candidates must not be negative");
-  cli::OutputPlan().input(o.file).output(o.out, "-o").check();
+  cli::OutputPlan().input(o.file).output(o.out, "-o").output(o.qtn_out, "--qtn-out").check();
   FieldFile in = cli::read_field_of(o.file, "repair");
   const int tets_input = in.mesh.num_tets();
   const bool random = o.random || o.smooth;
@@ -137,6 +138,7 @@ void run(const Options& o) {
                  frames.use_refit ? "recomputed" : "repair's");
   const MeshabilityCounts& after = frames.use_refit ? frames.refit_counts : frames.repair_counts;
   if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(in.mesh, f), {o.file});
+  if (!o.qtn_out.empty()) cli::write_output(o.qtn_out, write_qtn(f.frames), {o.file});
   nlohmann::ordered_json ops = nlohmann::ordered_json::object(), fails = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < r.operations.size(); ++i) ops[repair_op_name(r.operations.key(i))] = r.operations.n[i];
   for (std::size_t i = 0; i < r.failures.size(); ++i)
@@ -226,6 +228,7 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
       ->check(hexable::cli::choice_check({"full", "thesis", "llx12", "jhw14"}));
   hexable::cli::add_output_option(sub, o->out,
                                   "Write the repaired mesh and field (frames, matchings, feature cells) as legacy VTK");
+  hexable::cli::add_qtn_out_option(sub, o->qtn_out);
   sub.add_option("--rounds", o->rounds, "Maximum rounds of steps (1)-(5) (default 4)");
   sub.add_option("--smoothing", o->smoothing, "Algorithm 5 sweeps after the topological steps (default 0)");
   auto* decompose = sub.add_option("--decompose-candidates", o->decompose,

@@ -21,11 +21,12 @@
 #include "tools/conventions.h"
 #include "tools/mesh_kind.h"
 #include "tools/outputs.h"
+#include "tools/qtn_out.h"
 
 namespace {
 
 struct Options {
-  std::string file, out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
+  std::string file, out, qtn_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   double crease_deg = hexable::sh::ConstraintOptions{}.crease_deg;
   bool json = false, quiet = false;
 };
@@ -37,7 +38,7 @@ nlohmann::ordered_json alignment_json(const hexable::sh::AlignmentStats& s) {
 void run(const Options& o) {
   using namespace hexable;
   using Clock = std::chrono::steady_clock;
-  cli::OutputPlan().input(o.file).output(o.out, "-o").check();
+  cli::OutputPlan().input(o.file).output(o.out, "-o").output(o.qtn_out, "--qtn-out").check();
   const auto t0 = Clock::now();
   TetMeshFile in = cli::read_tet_mesh_of(o.file, "smooth");
   for (const auto& w : in.warnings)
@@ -56,6 +57,7 @@ void run(const Options& o) {
   const Meshability mesh_check = check_meshability(written, a.field, load_signature_tables(o.vertex_types));
   const double seconds_check = std::chrono::duration<double>(Clock::now() - t1).count();
   if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(written, a.field), {o.file});
+  if (!o.qtn_out.empty()) cli::write_output(o.qtn_out, write_qtn(a.field.frames), {o.file});
 
   const std::vector<EdgeType>& types = mesh_check.graph.types;
   const std::vector<int> singular = sh::singular_edges(written, types);
@@ -127,6 +129,7 @@ HEXABLE_COMMAND(smooth, "Smooth feature-aligned octahedral field ([RSL16]) with 
   sub.add_option("--crease-angle", o->crease_deg, "Feature triangles folding more than this (degrees) meet at a crease")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 89.0));
+  hexable::cli::add_qtn_out_option(sub, o->qtn_out);
   hexable::cli::add_vertex_types_option(sub, o->vertex_types);
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");

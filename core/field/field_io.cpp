@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/io/file_extension.h"
+#include "core/io/vtk_xml.h"
 #include "core/io/text_reader.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/util/error.h"
@@ -27,8 +28,10 @@ const io::VtkArray* four_component_array(const io::VtkLegacy& vtk, const char* n
 
 // The in-memory half-face of file half-face i of cell c (opposite the cell's vertex i). The mesh
 // builder may reorder a tetrahedron's vertices (negative orientation) and merges repeated
-// points, so the vertex is found by its coordinates, which are distinct within a tetrahedron.
+// points, so the vertex is found by its id or, where it was merged, by its coordinates.
 int half_face_of(const TetMesh& m, const io::VtkLegacy& vtk, int c, int t, int i) {
+  for (int j = 0; j < 4; ++j)
+    if (m.tets[t][j] == vtk.cell(c)[i]) return half_face(t, j);
   const auto& p = vtk.points[vtk.cell(c)[i]];
   for (int j = 0; j < 4; ++j)
     if (m.points[m.tets[t][j]] == Vec3{p[0], p[1], p[2]}) return half_face(t, j);
@@ -120,7 +123,9 @@ FieldFile field_from_vtk(const io::VtkLegacy& vtk, const std::string& file) {
 }
 
 FieldFile read_field(const std::string& path) {
-  if (io::file_extension(path) == ".vtk") return field_from_vtk(io::read_vtk_legacy(path), path);
+  const std::string ext = io::file_extension(path);
+  if (ext == ".vtk") return field_from_vtk(io::read_vtk_legacy(path), path);
+  if (ext == ".vtu") return field_from_vtk(io::read_vtu(path), path);
   TetMeshFile tf = read_tet_mesh(path);
   return {std::move(tf.mesh), {}, {}, 0, std::move(tf.warnings)};
 }
@@ -131,6 +136,9 @@ std::string write_field_vtk(const TetMesh& m, const OctField& f) {
   vtk.title = "hexable octahedral field";
   vtk.points.assign(m.points.begin(), m.points.end());
   io::VtkArray frames{"frame", 4, {}}, matching{"matching", 4, {}}, ids{"CellEntityIds", 1, {}};
+  // For pictures (docs/visualizing.md): the frame axes u, v, w (the columns of the rotation) as
+  // cell vectors to glyph, and `id`, the element's number (t12, v3, e7, f9 -> 12, 3, 7, 9).
+  io::VtkArray axis[3] = {{"axis_u", 3, {}}, {"axis_v", 3, {}}, {"axis_w", 3, {}}}, id{"id", 1, {}};
   frames.values.reserve(4 * f.frames.size());
   matching.values.reserve(4 * f.frames.size());
   for (int t = 0; t < m.num_tets(); ++t) {
@@ -138,26 +146,34 @@ std::string write_field_vtk(const TetMesh& m, const OctField& f) {
     frames.values.insert(frames.values.end(), f.frames[t].begin(), f.frames[t].end());
     for (int i = 0; i < 4; ++i) matching.values.push_back(f.matching[half_face(t, i)].id());
     ids.values.push_back(0);
+    const Mat3d r = quat_to_matrix(f.frames[t]);
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 3; ++k) axis[a].values.push_back(r[k][a]);
+    id.values.push_back(t);
   }
   // Feature cells (thesis 6.2), so that a repaired field keeps its constraints; their `frame`
   // and `matching` values are placeholders, ignored on reading.
-  auto feature = [&](int type, std::span<const int> v, int tag) {
+  auto feature = [&](int type, std::span<const int> v, int tag, int element) {
     vtk.add_cell(type, v);
     frames.values.insert(frames.values.end(), {1, 0, 0, 0});
     matching.values.insert(matching.values.end(), {0, 0, 0, 0});
     ids.values.push_back(tag);
+    for (auto& a : axis) a.values.insert(a.values.end(), {0, 0, 0});
+    id.values.push_back(element);
   };
   for (int v = 0; v < m.num_vertices(); ++v)
-    if (m.tags.vertex[v] >= 0) feature(1, std::array<int, 1>{v}, m.tags.vertex[v]);
+    if (m.tags.vertex[v] >= 0) feature(1, std::array<int, 1>{v}, m.tags.vertex[v], v);
   for (int e = 0; e < m.num_edges(); ++e)
-    if (m.tags.edge[e] >= 0) feature(3, m.edges[e], m.tags.edge[e]);
+    if (m.tags.edge[e] >= 0) feature(3, m.edges[e], m.tags.edge[e], e);
   for (int h = 0; h < m.num_half_faces(); ++h)
     if (m.tags.half_face[h] >= 0 && (m.opposite[h] < 0 || h < m.opposite[h]))
-      feature(5, m.half_face_vertices(h), m.tags.half_face[h]);
+      feature(5, m.half_face_vertices(h), m.tags.half_face[h], h);
   const bool has_features = vtk.num_cells() > m.num_tets();
   vtk.cell_data.push_back(std::move(frames));
   vtk.cell_data.push_back(std::move(matching));
   if (has_features) vtk.cell_data.push_back(std::move(ids));
+  for (auto& a : axis) vtk.cell_data.push_back(std::move(a));
+  vtk.cell_data.push_back(std::move(id));
   return io::write_vtk_legacy(vtk);
 }
 

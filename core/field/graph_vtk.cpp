@@ -3,40 +3,26 @@
 #include <string>
 
 #include "core/io/vtk_legacy.h"
+#include "core/mesh/graph_layout_vtk.h"
 
 namespace hexable {
 
 io::VtkLegacy graph_vtk(const TetMesh& m, const FieldGraph& g) {
-  io::VtkLegacy vtk;
-  vtk.title = "hexable field singularity graph";
-  vtk.points.assign(m.points.begin(), m.points.end());
-  io::VtkArray index{"index", 1, {}}, compound{"compound", 1, {}}, boundary{"boundary", 1, {}},
-      cls{"node_class", 1, {}}, type{"node_type", 1, {}};
   // The number of the node's table id (I03 -> 3, B017 -> 17; `boundary` tells the table).
   auto type_number = [&](const FieldNode& n) {
     if (n.type < 0 || !g.vertex_types) return -1;
     const auto& list = n.boundary ? g.vertex_types->boundary() : g.vertex_types->interior();
     return std::stoi(list.types[n.type].id.substr(1));
   };
+  std::vector<GraphArcCell> arcs;
   for (const SingularArc& a : g.arcs) {
-    vtk.add_cell(4, g.vertices(a));
-    index.values.push_back(a.index4 / 4.0);
-    compound.values.push_back(g.kind(a) == EdgeKind::compound);
-    boundary.values.push_back(a.boundary);
-    cls.values.push_back(-1);
-    type.values.push_back(-1);
+    const bool compound = g.kind(a) == EdgeKind::compound;
+    arcs.push_back({a.index4 / 4.0, compound, a.boundary, compound ? -1 : valence_of_index(a.index4, a.boundary)});
   }
-  for (const FieldNode& n : g.nodes) {
-    const int v[1] = {n.vertex};
-    vtk.add_cell(1, v);
-    index.values.push_back(0);
-    compound.values.push_back(n.cls == NodeClass::compound);
-    boundary.values.push_back(n.boundary);
-    cls.values.push_back(static_cast<int>(n.cls));
-    type.values.push_back(type_number(n));
-  }
-  for (auto* a : {&index, &compound, &boundary, &cls, &type}) vtk.cell_data.push_back(std::move(*a));
-  return vtk;
+  std::vector<GraphNodeCell> nodes;
+  for (const FieldNode& n : g.nodes)
+    nodes.push_back({n.vertex, n.cls == NodeClass::compound, n.boundary, static_cast<int>(n.cls), type_number(n), -1});
+  return graph_layout_vtk("hexable field singularity graph", m.points, g, arcs, nodes);
 }
 
 std::string write_graph_vtk(const TetMesh& m, const FieldGraph& g) { return io::write_vtk_legacy(graph_vtk(m, g)); }

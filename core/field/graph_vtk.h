@@ -1,8 +1,5 @@
-// The field's singularity graph as legacy VTK for ParaView: arcs as poly-lines (cell type 4)
-// with cell data `index` (the arc's index), `compound` (1 for compound arcs) and `boundary`;
-// nodes as vertex cells (type 1) with `node_class` (NodeClass as an integer: 0 valid, 1 zipper,
-// 2 turning point, 3 compound, 4 unmatched; -1 on arcs), `node_type` (the number of its vertex
-// type's table id, core/field/node_type.h; -1 on arcs and untyped nodes) and `index` 0.
+// The field's singularity graph in the one graph layout of core/mesh/graph_layout_vtk.h:
+// arcs as poly-lines, nodes as vertex cells, all mesh points.
 #pragma once
 #include <string>
 

@@ -1,5 +1,8 @@
 #include "core/mesh/hex_singularity_graph.h"
 
+#include "core/mesh/graph_layout_vtk.h"
+#include "core/topology/vertex_type_list.h"
+
 namespace hexable {
 
 SingularityGraph singularity_graph(const HexTopology& t, const std::vector<char>& nonmanifold) {
@@ -29,34 +32,17 @@ SingularityGraph singularity_graph(const HexTopology& t, const std::vector<char>
   return g;
 }
 
-io::VtkLegacy singularity_graph_vtk(const HexMesh& mesh, const HexTopology& t, const SingularityGraph& g) {
-  io::VtkLegacy vtk;
-  vtk.title = "hexable singularity graph";
-  std::vector<int> point_of(t.num_vertices, -1);
-  io::VtkArray valence{"valence", 1, {}}, index{"index", 1, {}}, arc{"arc", 1, {}}, boundary{"boundary", 1, {}};
-  io::VtkArray node{"node", 1, {}}, hex_valence{"hex_valence", 1, {}};
-  for (int e = 0; e < t.num_edges(); ++e) {
-    if (g.edge_arc[e] < 0) continue;
-    int ids[2];
-    for (int k = 0; k < 2; ++k) {
-      const int v = t.edge_vertices[e][k];
-      if (point_of[v] < 0) {
-        point_of[v] = static_cast<int>(vtk.points.size());
-        vtk.points.push_back(mesh.points[v]);
-        node.values.push_back(g.is_node[v]);
-        hex_valence.values.push_back(t.hex_valence(v));
-      }
-      ids[k] = point_of[v];
-    }
-    vtk.add_cell(3, ids);
-    valence.values.push_back(t.edge_valence[e]);
-    index.values.push_back(edge_index4(t, e) / 4.0);
-    arc.values.push_back(g.edge_arc[e]);
-    boundary.values.push_back(t.edge_boundary[e]);
+io::VtkLegacy singularity_graph_vtk(const HexMesh& mesh, const HexTopology& t, const SingularityGraph& g,
+                                    const std::vector<const VertexTypeEntry*>* types) {
+  std::vector<GraphArcCell> arcs;
+  for (const SingularArc& a : g.arcs)
+    arcs.push_back({a.index4 / 4.0, false, a.boundary, t.edge_valence[g.edges(a)[0]]});
+  std::vector<GraphNodeCell> nodes;
+  for (int v : g.nodes) {
+    const VertexTypeEntry* e = types ? (*types)[v] : nullptr;
+    nodes.push_back({v, false, t.vertex_boundary[v] != 0, 0, e ? std::stoi(e->id.substr(1)) : -1, t.hex_valence(v)});
   }
-  vtk.cell_data = {valence, index, arc, boundary};
-  vtk.point_data = {node, hex_valence};
-  return vtk;
+  return graph_layout_vtk("hexable hex singularity graph", mesh.points, g, arcs, nodes);
 }
 
 }  // namespace hexable

@@ -13,6 +13,8 @@
 
 namespace hexable {
 
+struct VertexTypeEntry;
+
 // 4 * idx(e), exact.
 inline int edge_index4(const HexTopology& t, int e) {
   return (t.edge_boundary[e] ? 2 : 4) - t.edge_valence[e];
@@ -28,9 +30,10 @@ struct SingularityGraph : SingularArcs {
 // whenever they touch a singular edge.
 SingularityGraph singularity_graph(const HexTopology& topo, const std::vector<char>& nonmanifold);
 
-// The graph as VTK lines (one per singular edge) with cell data `valence` (val_h), `index`
-// (idx(e) as a number), `arc` and `boundary` (0/1), and point data `node` (0/1) and
-// `hex_valence` (val_h of the vertex); only the vertices of singular edges are written.
-io::VtkLegacy singularity_graph_vtk(const HexMesh& mesh, const HexTopology& topo, const SingularityGraph& graph);
+// The graph in the one graph layout (core/mesh/graph_layout_vtk.h): arcs as poly-lines with
+// their edges' valence, nodes with their hex valence and, given `types` (per vertex, as
+// HexAnalysis::vertex_type), their vertex type.
+io::VtkLegacy singularity_graph_vtk(const HexMesh& mesh, const HexTopology& topo, const SingularityGraph& graph,
+                                    const std::vector<const VertexTypeEntry*>* types = nullptr);
 
 }  // namespace hexable

@@ -61,10 +61,19 @@ TEST(HexmeshCli, GraphOutIsReadableVtkAndNeverOverwritesTheInput) {
   std::filesystem::remove(graph);
   ASSERT_EQ(run(mesh("valence5_edge.ovm") + " --graph-out " + graph).status, 0);
   const auto g = hexable::io::read_vtk_legacy(graph);
-  EXPECT_EQ(g.num_cells(), 1 + 5 + 20);  // the inner edge, 5 vertical tip edges, 20 decagon edges
+  // The graph layout (docs/formats.md): 16 arcs as poly-lines (the inner edge, 5 vertical tip
+  // edges, the decagon between its nodes), then 12 nodes as vertex cells.
+  int arcs = 0, nodes = 0, edges = 0, negative = 0;
   ASSERT_NE(g.find_cell_data("index"), nullptr);
-  int negative = 0;
-  for (const double x : g.find_cell_data("index")->values) negative += x == -0.25;
+  for (int c = 0; c < g.num_cells(); ++c) {
+    arcs += g.cell_types[c] == 4;
+    nodes += g.cell_types[c] == 1;
+    if (g.cell_types[c] == 4) edges += static_cast<int>(g.cell(c).size()) - 1;
+    negative += g.find_cell_data("index")->values[c] == -0.25;
+  }
+  EXPECT_EQ(arcs, 16);
+  EXPECT_EQ(nodes, 12);
+  EXPECT_EQ(edges, 1 + 5 + 20);  // the inner edge, 5 vertical tip edges, 20 decagon edges
   EXPECT_EQ(negative, 1);
   const auto input = mesh("single_cube.mesh");
   EXPECT_NE(run(input + " --graph-out " + input).status, 0);
