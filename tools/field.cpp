@@ -172,7 +172,7 @@ void run(const Options& o) {
 
 HEXABLE_COMMAND(field, "Edge types and singularity graph of an octahedral field on a tet mesh") {
   auto o = std::make_shared<Options>();
-  sub.add_option("FILE", o->file, "Tet mesh (.vtk, .mesh, .ovm), with or without a 'frame' array")->required();
+  sub.add_option("FILE", o->file, "Tet mesh (.vtk, .vtu, .mesh, .msh, .ovm), with or without a 'frame' array")->required();
   auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)")
                 ->check(hexable::cli::seed_check());
   auto* s = sub.add_option("--smooth-random", o->smooth, "Smooth random field, low-frequency rotations (seed)")

@@ -20,7 +20,7 @@ HEXABLE_COMMAND(hexmesh, "Analyse a hex mesh (.mesh, .vtk, .ovm): singularity gr
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
-  sub.add_option("FILE", opt->file, "Hex mesh: MEDIT .mesh, legacy VTK .vtk or OpenVolumeMesh .ovm")->required();
+  sub.add_option("FILE", opt->file, "Hex mesh: MEDIT .mesh, legacy VTK .vtk, VTK XML .vtu or OpenVolumeMesh .ovm")->required();
   sub.add_flag("--json", opt->json, "Print the report as JSON");
   sub.add_option("--graph-out", opt->graph_out, "Write the singularity graph as legacy VTK lines to this file");
   sub.add_option("--cells-out", opt->cells_out,

@@ -211,7 +211,7 @@ void run(const Options& o) {
 
 HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field (thesis 7.4.1)") {
   auto o = std::make_shared<Options>();
-  sub.add_option("FILE", o->file, "Tet mesh (.vtk, .mesh, .ovm), with a 'frame' array unless a random field is asked")
+  sub.add_option("FILE", o->file, "Tet mesh (.vtk, .vtu, .mesh, .msh, .ovm), with a 'frame' array unless a random field is asked")
       ->required();
   auto* r = sub.add_option("--random", o->random, "Independent uniform random frame per tetrahedron (seed)")
                 ->check(hexable::cli::seed_check());

@@ -124,7 +124,7 @@ void run(const Options& o) {
 
 HEXABLE_COMMAND(smooth, "Smooth feature-aligned octahedral field ([RSL16]) with its matchings") {
   auto o = std::make_shared<Options>();
-  sub.add_option("MESH", o->file, "Tet mesh (.vtk, .mesh, .ovm); HexMe feature tags are used")->required();
+  sub.add_option("MESH", o->file, "Tet mesh (.vtk, .vtu, .mesh, .msh, .ovm); HexMe or gmsh feature tags are used")->required();
   hexable::cli::add_output_option(sub, o->out, "Write the (split) mesh and field: frames, matchings, feature cells (legacy VTK)");
   sub.add_option("--crease-angle", o->crease_deg, "Feature triangles folding more than this (degrees) meet at a crease")
       ->capture_default_str()

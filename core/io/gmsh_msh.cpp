@@ -42,9 +42,17 @@ struct Reader {
       ts.fail("element " + std::to_string(element) + ": node " + std::to_string(tag) + " is not in $Nodes");
     return it->second;
   }
-  // One element's node tags; the element type decides their number.
-  void element_nodes(MshElements& b, long long tag) {
+  // One element: its tags, then its node tags (the element type decides their number).
+  void element(MshElements& b, long long tag, int line, int physical, int entity) {
+    b.lines.push_back(line);
+    b.physical.push_back(physical);
+    b.entity.push_back(entity);
     for (int k = 0; k < b.nodes; ++k) b.ids.push_back(node(ts.integer("a node tag"), tag));
+  }
+  std::array<double, 3> point() {
+    std::array<double, 3> p{};
+    for (double& x : p) x = ts.real("a node coordinate");
+    return p;
   }
 
   void entities() {
@@ -76,8 +84,7 @@ struct Reader {
       std::vector<long long> tags;
       for (long long i = 0; i < n; ++i) tags.push_back(ts.integer("a node tag"));
       for (long long i = 0; i < n; ++i) {
-        std::array<double, 3> p{};
-        for (double& x : p) x = ts.real("a node coordinate");
+        const std::array<double, 3> p = point();
         for (long long k = 0; parametric && k < dim; ++k) ts.real("a parametric coordinate");
         add_node(tags[i], p);
       }
@@ -101,10 +108,7 @@ struct Reader {
       MshElements& blk = block(type);
       for (long long i = 0; i < n; ++i) {
         const long long tag = ts.integer("an element tag");
-        blk.lines.push_back(ts.line());
-        blk.physical.push_back(physical);
-        blk.entity.push_back(entity);
-        element_nodes(blk, tag);
+        element(blk, tag, ts.line(), physical, entity);
       }
     }
     expect("$EndElements");
@@ -113,9 +117,7 @@ struct Reader {
     const long long n = ts.count("the number of nodes");
     for (long long i = 0; i < n; ++i) {
       const long long tag = ts.integer("a node tag");
-      std::array<double, 3> p{};
-      for (double& x : p) x = ts.real("a node coordinate");
-      add_node(tag, p);
+      add_node(tag, point());
     }
     expect("$EndNodes");
   }
@@ -133,11 +135,7 @@ struct Reader {
         if (k == 0) physical = t;
         if (k == 1) entity = t;
       }
-      MshElements& blk = block(type);
-      blk.lines.push_back(line);
-      blk.physical.push_back(physical);
-      blk.entity.push_back(entity);
-      element_nodes(blk, tag);
+      element(block(type), tag, line, physical, entity);
     }
     expect("$EndElements");
   }

@@ -1,6 +1,6 @@
 # ctest cli.install: `cmake --install` into a fresh prefix, then the installed binary reads the
-# installed vertex-type tables by default (its --help names them) and answers a command that
-# needs them. Arguments: BUILD (the build folder), PREFIX (a scratch prefix), MESH (a hex mesh).
+# installed vertex-type tables by default (its --help names them) and types the vertices of a
+# hex mesh with them. Arguments: BUILD (the build folder), PREFIX (a scratch prefix), MESH (a hex mesh).
 file(REMOVE_RECURSE "${PREFIX}")
 execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${PREFIX}" RESULT_VARIABLE rc OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
@@ -17,8 +17,8 @@ if(NOT rc EQUAL 0 OR at EQUAL -1)
   message(FATAL_ERROR "the installed hexable does not default to its installed tables:\n${help}")
 endif()
 execute_process(COMMAND "${PREFIX}/bin/hexable" hexmesh "${MESH}" --json OUTPUT_VARIABLE out RESULT_VARIABLE rc)
-string(FIND "${out}" "\"I" typed)
-if(NOT rc EQUAL 0 OR typed EQUAL -1)
+string(REGEX MATCH "\"[IB][0-9]+\": [1-9]" typed "${out}")
+if(NOT rc EQUAL 0 OR NOT typed)
   message(FATAL_ERROR "the installed hexable failed on ${MESH} (${rc}):\n${out}")
 endif()
 file(REMOVE_RECURSE "${PREFIX}")
