@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hexable needs. Idempotent: quiet when all are present.
 # --hexme adds what the workflow needs to mesh a HexMe checkout (`--config hexme=DIR`): Debian's
-# gmsh 4.8.4 with its Python module, and PyYAML for the models' meta/*.yaml.
+# gmsh 4.8.4 with its Python module, and PyYAML for the models' meta/*.yaml. --fuzz adds what
+# scripts/fuzz.sh needs: clang 14 and its compiler-rt (the libFuzzer, ASan and UBSan runtimes).
 set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
@@ -12,7 +13,8 @@ PACKAGES=(
 for arg in "$@"; do
   case "$arg" in
     --hexme) PACKAGES+=(python3-gmsh python3-yaml) ;;
-    *) echo "install-deps: unknown option $arg (--hexme)" >&2; exit 2 ;;
+    --fuzz) PACKAGES+=(clang-14 libclang-rt-14-dev) ;;
+    *) echo "install-deps: unknown option $arg (--hexme, --fuzz)" >&2; exit 2 ;;
   esac
 done
 missing=()
