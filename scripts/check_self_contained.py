@@ -14,7 +14,7 @@ import sys
 
 FOLDERS = ("tests", "proofs", "fuzz", "tools", "enumerate", "core", "workflow", ".ci")
 FILES = ("CMakeLists.txt", "scripts/test.sh", "scripts/verify.sh", "scripts/build.sh", "scripts/install-deps.sh",
-         "scripts/fresh-seeds.sh")
+         "scripts/fresh-seeds.sh", "scripts/fuzz.sh", "scripts/sanitize.sh", "scripts/build-sanitized.sh")
 SUFFIXES = (".cpp", ".h", ".txt", ".py", ".sh", ".yaml", "Snakefile", "run")
 OUTSIDE = re.compile(r"\.\./shared|/work/shared|HEXABLE_DATA_DIR\s*\"/\.\.|\.\./\.\./")
 THIS = os.path.join("scripts", "check_self_contained.py")

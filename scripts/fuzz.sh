@@ -6,7 +6,6 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HEXABLE_FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
-CXX_FUZZ="${HEXABLE_FUZZ_CXX:-clang++-14}"
 SECONDS_EACH=60
 JOBS=1
 MAX_FILES=40
@@ -21,7 +20,8 @@ TARGET is a file name of fuzz/ without .cpp (classify_link, closest_element, gra
 hex_mesh, libscof, medit, ovm, qtn, repair_field, tet_mesh, vtk_legacy); `all` is every one.
 For each target, one after the other:
   1. build fuzz_TARGET in build-fuzz/ (or $HEXABLE_FUZZ_BUILD_DIR) with clang++-14 (or
-     $HEXABLE_FUZZ_CXX), -DHEXABLE_FUZZ=ON: -fsanitize=fuzzer,address,undefined;
+     $HEXABLE_FUZZ_CXX), -DHEXABLE_FUZZ=ON: -fsanitize=fuzzer,address,undefined
+     (scripts/build-sanitized.sh);
   2. run it for N seconds (default 60) of wall time in J parallel processes (default 1),
      starting from data/fuzz/TARGET/; after a crash it restarts for the time left (at most 5
      crashes per target);
@@ -62,15 +62,9 @@ done
 [ ${#targets[@]} -gt 0 ] || { echo "fuzz: name a target or 'all' (see --help)" >&2; exit 2; }
 
 if [ "$BUILD_FIRST" = 1 ]; then
-  command -v "$CXX_FUZZ" >/dev/null ||
-    { echo "fuzz: $CXX_FUZZ not found; scripts/install-deps.sh --fuzz installs clang 14" >&2; exit 1; }
-  launcher=()
-  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  CXX="$CXX_FUZZ" cmake -S "$ROOT" -B "$BUILD" "${launcher[@]}" -DHEXABLE_FUZZ=ON -DHEXABLE_BENCH=OFF \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
   build_targets=()
-  for t in "${targets[@]}"; do build_targets+=(--target "fuzz_$t"); done
-  cmake --build "$BUILD" -j "$JOBS" "${build_targets[@]}"
+  for t in "${targets[@]}"; do build_targets+=("fuzz_$t"); done
+  "$ROOT/scripts/build-sanitized.sh" "$JOBS" "${build_targets[@]}"
 fi
 
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/hexable-fuzz.XXXXXX")"

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Builds the unit and property tests, the hexable binary they run and the fuzz replays with
-# AddressSanitizer and UndefinedBehaviorSanitizer (g++, -DHEXABLE_SANITIZE=ON, in build-asan/)
-# and runs them: any report fails the run. docs/fuzzing.md, "Sanitizers".
+# Runs the unit and property tests and the fuzz replays built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (the clang build of scripts/build-sanitized.sh, shared with the
+# fuzzers): any report fails the run. docs/fuzzing.md, "Sanitizers".
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-BUILD="${HEXABLE_ASAN_BUILD_DIR:-$ROOT/build-asan}"
+BUILD="${HEXABLE_FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
 JOBS="$(nproc)"
 FILTER="*"
 BUILD_FIRST=1
@@ -12,11 +12,12 @@ usage() {
   cat <<'USAGE'
 usage: scripts/sanitize.sh [--jobs J] [--filter GTEST_FILTER] [--no-build]
 
-Configures build-asan/ (or $HEXABLE_ASAN_BUILD_DIR) with -DHEXABLE_SANITIZE=ON (ASan + UBSan,
-every UBSan report fatal), builds hexable, hexable_tests and the fuzz replays with J jobs
+Builds hexable, hexable_tests and the fuzz replays in build-fuzz/ (or $HEXABLE_FUZZ_BUILD_DIR)
+with clang 14, ASan and UBSan (every report fatal; scripts/build-sanitized.sh) with J jobs
 (default: all cores), then runs hexable_tests (only GTEST_FILTER's tests with --filter) with
-CI's rapidcheck seed and every fuzz replay over data/fuzz/. Exit status 0 when everything ran
-clean, 1 on a sanitizer report or a failing test, 2 on a usage error.
+CI's rapidcheck seed, and every fuzz replay over data/fuzz/. Exit status 0 when everything ran
+clean, 1 on a sanitizer report or a failing test, 2 on a usage error. Needs
+scripts/install-deps.sh --fuzz.
 USAGE
 }
 while [ $# -gt 0 ]; do
@@ -34,16 +35,7 @@ done
 
 replays=()
 for d in "$ROOT"/data/fuzz/*/; do replays+=("replay_$(basename "$d")"); done
-if [ "$BUILD_FIRST" = 1 ]; then
-  "$ROOT/scripts/install-deps.sh"
-  launcher=()
-  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  cmake -S "$ROOT" -B "$BUILD" "${launcher[@]}" -DHEXABLE_SANITIZE=ON -DHEXABLE_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
-  targets=(--target hexable --target hexable_tests)
-  for r in "${replays[@]}"; do targets+=(--target "$r"); done
-  cmake --build "$BUILD" -j "$JOBS" "${targets[@]}"
-fi
+[ "$BUILD_FIRST" = 0 ] || "$ROOT/scripts/build-sanitized.sh" "$JOBS" hexable hexable_tests "${replays[@]}"
 [ -x "$BUILD/tests/hexable_tests" ] || { echo "sanitize: $BUILD/tests/hexable_tests is missing (run without --no-build)" >&2; exit 1; }
 
 # halt_on_error: the first report ends the run with a failure; detect_leaks: leaks count too.
@@ -54,8 +46,7 @@ status=0
 echo "sanitize: hexable_tests --gtest_filter='$FILTER' (RC_PARAMS=$RC_PARAMS)"
 "$BUILD/tests/hexable_tests" --gtest_brief=1 --gtest_filter="$FILTER" || status=1
 for r in "${replays[@]}"; do
-  target="${r#replay_}"
-  "$BUILD/fuzz/$r" "$ROOT/data/fuzz/$target" >/dev/null || { echo "sanitize: $r failed" >&2; status=1; }
+  "$BUILD/fuzz/$r" "$ROOT/data/fuzz/${r#replay_}" >/dev/null || { echo "sanitize: $r failed" >&2; status=1; }
 done
 [ "$status" = 0 ] && echo "sanitize: clean" || echo "sanitize: FAILED" >&2
 exit $status
