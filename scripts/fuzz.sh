@@ -10,6 +10,7 @@ SECONDS_EACH=60
 JOBS=1
 MAX_FILES=40
 MAX_BYTES=4096
+MAX_LEN=8192  # inputs the fuzzers try; the corpus keeps those of at most MAX_BYTES
 BUILD_FIRST=1
 REPORT=""
 usage() {
@@ -80,7 +81,7 @@ fuzz_loop() {
     local left=$(( end - $(date +%s) ))
     [ "$left" -gt 0 ] || break
     run=$((run + 1))
-    "$bin" -max_total_time="$left" -timeout=25 -rss_limit_mb=2048 -max_len="$MAX_BYTES" -print_final_stats=1 \
+    "$bin" -max_total_time="$left" -timeout=25 -rss_limit_mb=2048 -max_len="$MAX_LEN" -print_final_stats=1 \
       -artifact_prefix="$dir/artifacts/" "$dir/new" "$corpus" >"$dir/log.$worker.$run" 2>&1 && break
   done
 }
@@ -106,7 +107,7 @@ for t in "${targets[@]}"; do
   find "$corpus" -maxdepth 1 -type f ! -name 'cov-*' -exec cp {} "$dir/seeds/" \;
   find "$corpus" -maxdepth 1 -type f -name 'cov-*' -exec cp {} "$dir/old/" \;
   ls "$dir/seeds" >"$dir/seed-names"
-  if ! "$bin" -merge=1 -max_len="$MAX_BYTES" -timeout=25 -rss_limit_mb=2048 "$dir/seeds" "$dir/old" "$dir/new" \
+  if ! "$bin" -merge=1 -max_len="$MAX_LEN" -timeout=25 -rss_limit_mb=2048 "$dir/seeds" "$dir/old" "$dir/new" \
        >"$dir/merge.log" 2>&1; then
     echo "fuzz: $t: merge failed, corpus left as it was: $(tail -1 "$dir/merge.log")" >&2
     status=1

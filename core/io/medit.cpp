@@ -63,6 +63,8 @@ Medit read_medit(std::istream& in, const std::string& file_name) {
   while (ts.next(key)) {
     if (key == "End") break;
     if (key == "Dimension") {
+      // The vertices read so far have the old dimension's coordinates.
+      if (have_vertices) ts.fail("Dimension after Vertices");
       const long long d = ts.integer("the dimension");
       if (d != 2 && d != 3) ts.fail("Dimension " + std::to_string(d) + " is neither 2 nor 3");
       m.dimension = static_cast<int>(d);
