@@ -1,7 +1,7 @@
 // Fuzz target: the legacy VTK reader on arbitrary bytes. Either it throws hexable::Error, or
-// writing what it read and reading that back gives the title, every point, every cell (type and
-// vertex ids) and every cell and point data array (name, components, values) unchanged, and the
-// same text again.
+// writing what it read and reading that back gives the title (an empty one is written as
+// "hexable", docs/formats.md), every point, every cell (type and vertex ids) and every cell and
+// point data array (name, components, values) unchanged, and the same text again.
 #include <cstdint>
 #include <sstream>
 #include <string>
@@ -22,7 +22,7 @@ bool same_arrays(const std::vector<hexable::io::VtkArray>& a, const std::vector<
 }
 
 bool same_grid(const hexable::io::VtkLegacy& a, const hexable::io::VtkLegacy& b) {
-  return a.title == b.title && hexable::fuzz::same_reals(a.points, b.points) && a.cell_offsets == b.cell_offsets &&
+  return (a.title.empty() ? "hexable" : a.title) == b.title && hexable::fuzz::same_reals(a.points, b.points) && a.cell_offsets == b.cell_offsets &&
          a.cell_vertices == b.cell_vertices && a.cell_types == b.cell_types && same_arrays(a.cell_data, b.cell_data) &&
          same_arrays(a.point_data, b.point_data);
 }
