@@ -102,6 +102,20 @@ for t in "${targets[@]}"; do
   cov="$(cat "$dir"/log.* | sed -n 's/.* cov: \([0-9]*\) ft: \([0-9]*\).*/\1 \2/p' | sort -n | tail -1)"
   cov="${cov:-0 0}"
 
+  crashes=0
+  for a in "$dir"/artifacts/*; do
+    [ -f "$a" ] || continue
+    kind="$(basename "$a" | cut -d- -f1)"
+    [ "$kind" = slow ] && continue
+    hash="$(sha1sum "$a" | cut -c1-12)"
+    crashes=$((crashes + 1))
+    if [ ! -e "$corpus/regress-$hash" ]; then
+      cp "$a" "$corpus/regress-$hash"
+      echo "fuzz: $t: $kind saved as data/fuzz/$t/regress-$hash (reproduce: $bin $corpus/regress-$hash)" >&2
+    fi
+  done
+  [ "$crashes" -eq 0 ] || status=1
+
   # Merge: the files that are not cov-* (seeds, regress-*) stay; the cov-* files and the new
   # inputs compete for what adds coverage to them, smallest first.
   find "$corpus" -maxdepth 1 -type f ! -name 'cov-*' -exec cp {} "$dir/seeds/" \;
@@ -123,20 +137,6 @@ for t in "${targets[@]}"; do
     added=$((added + 1))
   done < <(find "$dir/seeds" -maxdepth 1 -type f -size -$((MAX_BYTES + 1))c -printf '%s %f\n' | sort -n |
            while read -r _ name; do grep -qxF "$name" "$dir/seed-names" || echo "$dir/seeds/$name"; done)
-
-  crashes=0
-  for a in "$dir"/artifacts/*; do
-    [ -f "$a" ] || continue
-    kind="$(basename "$a" | cut -d- -f1)"
-    [ "$kind" = slow ] && continue
-    hash="$(sha1sum "$a" | cut -c1-12)"
-    crashes=$((crashes + 1))
-    if [ ! -e "$corpus/regress-$hash" ]; then
-      cp "$a" "$corpus/regress-$hash"
-      echo "fuzz: $t: $kind saved as data/fuzz/$t/regress-$hash (reproduce: $bin $corpus/regress-$hash)" >&2
-    fi
-  done
-  [ "$crashes" -eq 0 ] || status=1
   line="| \`$t\` | $SECONDS_EACH | $cpu | $execs | ${cov% *} | ${cov#* } | $added | $crashes |"
   echo "fuzz: $t: ${SECONDS_EACH} s, ${cpu} CPU s, $execs executions, cov: ${cov% *} ft: ${cov#* }, $added corpus files, $crashes crashes"
   [ -z "$REPORT" ] || echo "$line" >>"$REPORT"
