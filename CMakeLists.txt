@@ -14,7 +14,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options(-Wno-restrict)
 endif()
 
-option(HEXABLE_FUZZ "Build libFuzzer targets (needs clang++)" OFF)
+option(HEXABLE_FUZZ "Build libFuzzer targets, everything with ASan and UBSan (needs clang++)" OFF)
 option(HEXABLE_BENCH "Build Google Benchmark targets" ON)
 
 # Dependencies: Debian 12 packages only (scripts/install-deps.sh installs them).
@@ -51,8 +51,10 @@ include(GoogleTest)
 add_custom_target(ctest_targets)
 
 if(HEXABLE_FUZZ)
-  # The library itself is instrumented for coverage; only fuzz targets get the libFuzzer main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  # Everything is instrumented for coverage and the sanitizers; only the fuzz targets get the
+  # libFuzzer main, so the same objects serve the fuzzers (scripts/fuzz.sh) and the sanitized
+  # unit tests (scripts/sanitize.sh). UBSan findings abort: libFuzzer records them as crashes.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
