@@ -13,6 +13,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/field/frames/frame_report_json.h"
 #include "core/merge/inputs/field_graph_input.h"
 #include "core/merge/inputs/from_field.h"
 #include "core/merge/inputs/from_hex.h"
@@ -133,10 +134,11 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
   j["seconds"] = {{"read", seconds_read},        {"precheck", r.seconds.precheck}, {"splits", r.seconds.splits},
                   {"matchings", r.seconds.matchings}, {"frames", r.seconds.frames},     {"graph", r.seconds.graph}};
   if (feasible) {
-    j["frames"] = {{"method", o.averaging ? "averaging (Algorithm 5)" : "eigen (5.14)"},
+    j["frames"] = {{"method", o.averaging ? "averaging (Algorithm 5)" : "eigen (5.14) and L-BFGS"},
                    {"energy", r.frame_stats.energy},
                    {"cg_iterations", r.frame_stats.cg_iterations},
                    {"max_alignment_deg", r.graph.max_alignment_deg}};
+    j["frames"]["report"] = frame_report_json(frame_agreement(r.problem.mesh, r.field), r.frame_stats);
     nlohmann::ordered_json mismatches = nlohmann::ordered_json::array();
     for (const GraphMismatch& g : r.graph.mismatches) mismatches.push_back(mismatch_text(r.problem, g));
     j["graph_mismatches"] = mismatches;

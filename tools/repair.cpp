@@ -4,7 +4,7 @@
 // `--method` picks the method compared in thesis 7.6.1 (method_options, docs/repair.md).
 // Step (1) edits the mesh (collapses, splits), so `-o` writes the edited mesh with its field:
 // frames and matchings (core/field/field_io.h), the frames recomputed for the final matchings
-// (thesis 5.1.4) when that loses nothing; `after` is the check of the field as written.
+// (thesis 5.1.4, unless --keep-frames); `after` is the check of the field as written.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -14,9 +14,10 @@
 
 #include "core/field/field_hopf_poincare.h"
 #include "core/field/field_io.h"
+#include "core/field/frames/field_frames.h"
+#include "core/field/frames/frame_report_json.h"
 #include "core/field/random_field.h"
 #include "core/field/sh/aligned_field.h"
-#include "core/merge/frames/field_frames.h"
 #include "core/mesh/tet_edit.h"
 #include "core/repair/correction_driver.h"
 #include "core/repair/io/meshability_json.h"
@@ -40,12 +41,14 @@ struct Options {
   bool decompose_given = false;
 };
 
-// The frames to write: the fixed-matching frames of thesis 5.1.4 for the final matchings when
-// they miss fewer matchings than the repair's frames and the check (which reads frames for
-// boundary normals and valences by angle, meshability.h) finds no more non-meshable edges or
-// vertices with them; else the repair's frames, whose check is the repair's result.
+// The frames to write: the frames for the final matchings of thesis 5.1.4
+// (core/field/frames/field_frames.h), unless --keep-frames keeps the repair's own. Both are
+// checked (the check reads frames for boundary normals and valences by angle, meshability.h):
+// `after` is the check of the frames written, `after_repair_frames` that of the repair's.
 struct FrameChoice {
-  hexable::MatchedFrames refit;
+  hexable::FixedFrameStats stats;
+  hexable::FieldFrameInputs inputs;
+  int disagreeing_repair = 0, disagreeing_recomputed = 0;
   hexable::MeshabilityCounts repair_counts, refit_counts;
   std::optional<hexable::HexHopfPoincare> repair_hopf_poincare, refit_hopf_poincare;  // eq. 2.3 of each check
   bool use_refit = false;
@@ -58,18 +61,14 @@ FrameChoice choose_frames(const hexable::TetMesh& m, hexable::OctField& f, const
   const Meshability repair = check_meshability(m, f, table);
   c.repair_counts = repair.counts;
   c.repair_hopf_poincare = repair.hopf_poincare;
-  c.refit.disagreeing_before = c.refit.disagreeing_after = frame_disagreements(m, f);
-  c.refit.interior_faces = interior_face_count(m);
+  c.disagreeing_repair = c.disagreeing_recomputed = frame_disagreements(m, f);
   if (!recompute) return c;
-  OctField g = f;
-  c.refit = frames_for_matchings(m, g);
-  const Meshability refit = check_meshability(m, g, table);
+  c.stats = recompute_frames(m, f, {}, &c.inputs);
+  c.disagreeing_recomputed = frame_disagreements(m, f);
+  const Meshability refit = check_meshability(m, f, table);
   c.refit_counts = refit.counts;
   c.refit_hopf_poincare = refit.hopf_poincare;
-  c.use_refit = c.refit.disagreeing_after < c.refit.disagreeing_before &&
-                c.refit_counts.non_meshable_edges <= c.repair_counts.non_meshable_edges &&
-                c.refit_counts.non_meshable_vertices <= c.repair_counts.non_meshable_vertices;
-  if (c.use_refit) f.frames = std::move(g.frames);
+  c.use_refit = true;
   return c;
 }
 
@@ -133,7 +132,7 @@ void run(const Options& o) {
     std::fprintf(stderr,
                  "hexable repair: frames for the final matchings (5.1.4): %d of %d interior faces disagree (%d with the "
                  "repair's frames); writing the %s frames\n",
-                 frames.refit.disagreeing_after, frames.refit.interior_faces, frames.refit.disagreeing_before,
+                 frames.disagreeing_recomputed, frame_agreement(in.mesh, f).interior_faces, frames.disagreeing_repair,
                  frames.use_refit ? "recomputed" : "repair's");
   const MeshabilityCounts& after = frames.use_refit ? frames.refit_counts : frames.repair_counts;
   if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(in.mesh, f), {o.file});
@@ -169,14 +168,15 @@ void run(const Options& o) {
   j["after_repair_frames"] = meshability_counts_json(frames.repair_counts);
   j["frames_after"] = {{"recomputed", !o.keep_frames},
                        {"written", frames.use_refit ? "recomputed" : "repair"},
-                       {"interior_faces", frames.refit.interior_faces},
-                       {"disagreeing_repair_frames", frames.refit.disagreeing_before},
-                       {"disagreeing_recomputed_frames", frames.refit.disagreeing_after},
+                       {"interior_faces", frame_agreement(in.mesh, f).interior_faces},
+                       {"disagreeing_repair_frames", frames.disagreeing_repair},
+                       {"disagreeing_recomputed_frames", frames.disagreeing_recomputed},
                        {"disagreeing_written", frame_disagreements(in.mesh, f)},
                        {"after_recomputed_frames", o.keep_frames ? nlohmann::ordered_json() : meshability_counts_json(frames.refit_counts)},
-                       {"aligned_edge_tets", frames.refit.aligned_edge_tets},
-                       {"aligned_normal_tets", frames.refit.aligned_normal_tets},
-                       {"energy", frames.refit.energy}};
+                       {"aligned_edge_tets", frames.inputs.aligned_edge_tets},
+                       {"aligned_normal_tets", frames.inputs.aligned_normal_tets},
+                       {"energy", frames.stats.energy},
+                       {"report", frame_report_json(frame_agreement(in.mesh, f), frames.stats)}};
   j["operations"] = ops;
   j["failures"] = fails;
   j["failure_examples"] = r.first_reasons;

@@ -25,6 +25,7 @@ TEST(ConventionsCli, Every_json_report_has_format_version_and_file) {
                                    {"hexmesh", "hexmesh " + kHex + " --json", kHex},
                                    {"field", "field " + kTets + " --random 1 --json", kTets},
                                    {"check", "check " + kField + " --json", kField},
+                                   {"frames", "frames " + kField + " --json", kField},
                                    {"merge", "merge " + kHex + " --from-hex --json", kHex},
                                    {"repair", "repair " + kTets + " --random 1 --quiet --json", kTets},
                                    {"smooth", "smooth " + kTets + " --quiet --json", kTets},
@@ -43,7 +44,7 @@ TEST(ConventionsCli, Every_json_report_has_format_version_and_file) {
     EXPECT_FALSE(j.contains("input"));
     ++checked;
   }
-  EXPECT_EQ(checked, 8);
+  EXPECT_EQ(checked, 9);
 }
 
 TEST(ConventionsCli, Method_choices_are_listed_plainly_in_help_and_error) {

@@ -1,15 +1,16 @@
-// frames_for_matchings (core/merge/frames/field_frames.h): given the matchings of a hex-induced field in
+// recompute_frames (core/field/frames/field_frames.h): given the matchings of a hex-induced field in
 // arbitrary charts (a random gauge) and frames that no longer derive them (perturbed by up to
 // 40 degrees, so that closest() misses many faces, but each boundary normal keeps its axis),
 // the recomputed frames derive every matching again, the matchings are untouched and the edge
 // types (kind, index, valence: the field's topology) are those of the hex mesh.
-#include "core/merge/frames/field_frames.h"
+#include "core/field/frames/field_frames.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/field/edge_type.h"
+#include "core/field/frames/frame_report.h"
 #include "core/field/random_field.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
@@ -40,9 +41,10 @@ TEST(FieldFrames, RecomputedFramesDeriveTheMatchingsOfHexInducedFields) {
       const std::vector<Oct> matching = f.matching;
       const int before = frame_disagreements(m, f);
       missed += before > 0;
-      const MatchedFrames r = frames_for_matchings(m, f);
-      EXPECT_EQ(r.disagreeing_before, before);
-      EXPECT_EQ(r.disagreeing_after, 0);
+      recompute_frames(m, f);
+      const FrameAgreement a = frame_agreement(m, f);
+      EXPECT_EQ(a.disagreeing_faces.size(), 0u);
+      EXPECT_EQ(a.full_twist_edges.size(), 0u);
       EXPECT_EQ(frame_disagreements(m, f), 0);
       EXPECT_EQ(f.matching, matching);
       const std::vector<EdgeType> t0 = edge_types(m, exact), t1 = edge_types(m, f);

@@ -1,0 +1,363 @@
+#include "core/field/frames/fixed_matching_frames.h"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/Sparse>
+#include <LBFGS.h>
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "core/field/frame_smoothing.h"
+#include "core/field/frames/signed_lifts.h"
+#include "core/field/oct_field.h"
+
+namespace hexable {
+
+namespace {
+
+using Mat4 = std::array<std::array<double, 4>, 4>;
+
+// How far inside its Voronoi cell (in |<d, g>| - |d_0|) step 5 pushes each face's deviation.
+constexpr double kMatchingMargin = 0.02;
+
+// 4x4 matrix of q -> a * q (left) or q -> q * a (right).
+Mat4 mult_matrix(const Quat& a, bool left) {
+  Mat4 m{};
+  for (int c = 0; c < 4; ++c) {
+    Quat e{0, 0, 0, 0};
+    e[c] = 1;
+    const Quat r = left ? quat_mul(a, e) : quat_mul(e, a);
+    for (int k = 0; k < 4; ++k) m[k][c] = r[k];
+  }
+  return m;
+}
+
+// The relaxation of 5.14 (step 3), from the start frames `init`.
+std::vector<Quat> relaxed_frames(const TetMesh& m, const FrameConstraints& c, const std::vector<Quat>& lifts,
+                                 const std::vector<Quat>& init, const FixedFrameOptions& o, int& cg_iter) {
+  const int n = m.num_tets();
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(static_cast<std::size_t>(n) * 80);
+  auto block = [&](int bi, int bj, const Mat4& a, double s) {
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 4; ++k)
+        if (a[r][k] != 0) trip.emplace_back(4 * bi + r, 4 * bj + k, s * a[r][k]);
+  };
+  Mat4 id{};
+  for (int k = 0; k < 4; ++k) id[k][k] = 1;
+  for (int h = 0; h < m.num_half_faces(); ++h) {
+    const int op = m.opposite[h];
+    if (op < h) continue;
+    const Mat4 pm = mult_matrix(quat_conj(lifts[h]), false);  // q_i -> q_i L^*
+    Mat4 pt;
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 4; ++k) pt[r][k] = pm[k][r];
+    block(h / 4, h / 4, id, 1);
+    block(op / 4, op / 4, id, 1);
+    block(op / 4, h / 4, pm, -1);
+    block(h / 4, op / 4, pt, -1);
+  }
+  for (int t = 0; t < n; ++t)
+    for (const AxisConstraint& a : c.tets[t].span()) {
+      // q a - d q for unit q is F a - d (as pure quaternions, times q).
+      Quat ax{0, 0, 0, 0};
+      ax[1 + a.axis] = 1;
+      const Mat4 r = mult_matrix(ax, false), l = mult_matrix({0, a.direction[0], a.direction[1], a.direction[2]}, true);
+      Mat4 ata{};
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          for (int k = 0; k < 4; ++k) ata[i][j] += (r[k][i] - l[k][i]) * (r[k][j] - l[k][j]);
+      block(t, t, ata, o.alignment_weight);
+    }
+  for (int t = 0; t < n; ++t) block(t, t, id, 1e-9);
+  using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+  SpMat k(4 * n, 4 * n);
+  k.setFromTriplets(trip.begin(), trip.end());
+  Eigen::VectorXd x(4 * n);
+  for (int t = 0; t < n; ++t)
+    for (int j = 0; j < 4; ++j) x[4 * t + j] = init[t][j];
+  Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper> cg;
+  cg.setTolerance(1e-4);
+  cg.setMaxIterations(o.cg_iterations);
+  cg.compute(k);
+  for (int it = 0; it < o.eigen_iterations; ++it) {
+    Eigen::VectorXd y = cg.solveWithGuess(x, x);
+    cg_iter += static_cast<int>(cg.iterations());
+    x = y * (std::sqrt(static_cast<double>(n)) / y.norm());
+  }
+  std::vector<Quat> q(n);
+  for (int t = 0; t < n; ++t)
+    q[t] = project_rotation({x[4 * t], x[4 * t + 1], x[4 * t + 2], x[4 * t + 3]}, c.tets[t].span());
+  return q;
+}
+
+// Step 4: the energy over per-tetrahedron coordinates x_t in the span of B_t (orthonormal
+// columns), q_t = B_t x_t / |x_t|; weights per interior face (by lower half-face).
+class Refinement {
+ public:
+  Refinement(const TetMesh& m, const FrameConstraints& c, const std::vector<Quat>& lifts, const std::vector<Quat>& q)
+      : m_(m), lifts_(lifts), weight_(m.num_half_faces(), 1.0), basis_(m.num_tets()), offset_(m.num_tets() + 1, 0) {
+    for (int t = 0; t < m.num_tets(); ++t) {
+      const TetAlignment& a = c.tets[t];
+      if (a.count == 0) {
+        for (int k = 0; k < 4; ++k) {
+          Quat e{0, 0, 0, 0};
+          e[k] = 1;
+          basis_[t].push_back(e);
+        }
+      } else if (a.count == 1) {
+        // q0 (cos + sin e_k), q0 taking e_k onto d: eq. 5.15.
+        Vec3 ek{0, 0, 0};
+        ek[a.axes[0].axis] = 1;
+        const Quat q0 = shortest_arc(ek, a.axes[0].direction);
+        Quat pe{0, 0, 0, 0};
+        pe[1 + a.axes[0].axis] = 1;
+        basis_[t] = {q0, quat_mul(q0, pe)};
+      } else {
+        basis_[t] = {q[t]};  // fixed up to the sign, which the start chose
+      }
+      offset_[t + 1] = offset_[t] + (a.count == 2 ? 0 : static_cast<int>(basis_[t].size()));
+    }
+    fixed_.assign(q.begin(), q.end());
+    x_.resize(offset_.back());
+    set(q);
+  }
+  Eigen::VectorXd& x() { return x_; }
+  std::vector<double>& weights() { return weight_; }
+
+  void set(const std::vector<Quat>& q) {
+    for (int t = 0; t < m_.num_tets(); ++t)
+      for (int k = offset_[t]; k < offset_[t + 1]; ++k) x_[k] = quat_dot(basis_[t][k - offset_[t]], q[t]);
+  }
+  std::vector<Quat> frames(const Eigen::VectorXd& x) const {
+    std::vector<Quat> q(m_.num_tets());
+    for (int t = 0; t < m_.num_tets(); ++t) {
+      if (offset_[t] == offset_[t + 1]) {
+        q[t] = fixed_[t];
+        continue;
+      }
+      Quat y{0, 0, 0, 0};
+      for (int k = offset_[t]; k < offset_[t + 1]; ++k)
+        for (int j = 0; j < 4; ++j) y[j] += x[k] * basis_[t][k - offset_[t]][j];
+      q[t] = quat_normalised(y);
+    }
+    return q;
+  }
+  // The penalty weight of the matching constraint (step 5); 0: the energy (5.14) alone.
+  void set_penalty(double w) { penalty_ = w; }
+
+  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) {
+    const std::vector<Quat> q = frames(x);
+    std::vector<Quat> g(m_.num_tets(), Quat{0, 0, 0, 0});
+    double e = 0;
+    for (int h = 0; h < m_.num_half_faces(); ++h) {
+      const int o = m_.opposite[h];
+      if (o < h) continue;
+      const int i = h / 4, j = o / 4;
+      const Quat p = quat_mul(q[i], quat_conj(lifts_[h]));
+      Quat r;
+      for (int k = 0; k < 4; ++k) r[k] = p[k] - q[j][k];
+      const double w = weight_[h];
+      e += w * quat_dot(r, r);
+      const Quat gi = quat_mul(r, lifts_[h]);
+      for (int k = 0; k < 4; ++k) {
+        g[i][k] += 2 * w * gi[k];
+        g[j][k] -= 2 * w * r[k];
+      }
+      if (penalty_ > 0) e += matching_penalty(q[j], lifts_[h], p, g[i], g[j]);
+    }
+    grad.setZero(x.size());
+    for (int t = 0; t < m_.num_tets(); ++t) {
+      if (offset_[t] == offset_[t + 1]) continue;
+      double norm2 = 0;
+      for (int k = offset_[t]; k < offset_[t + 1]; ++k) norm2 += x[k] * x[k];
+      const double inv = 1 / std::sqrt(norm2), gq = quat_dot(g[t], q[t]);
+      Quat tg;  // (I - q q^T) g / |x|
+      for (int k = 0; k < 4; ++k) tg[k] = (g[t][k] - gq * q[t][k]) * inv;
+      for (int k = offset_[t]; k < offset_[t + 1]; ++k) grad[k] = quat_dot(basis_[t][k - offset_[t]], tg);
+    }
+    return e;
+  }
+
+ private:
+  const TetMesh& m_;
+  const std::vector<Quat>& lifts_;
+  std::vector<double> weight_;
+  std::vector<std::vector<Quat>> basis_;
+  std::vector<int> offset_;
+  std::vector<Quat> fixed_;
+  Eigen::VectorXd x_;
+  double penalty_ = 0;
+
+  // penalty * sum over the 23 other group elements g of max(0, |<d, g>| - |d_0| + margin)^2,
+  // d = q_j^* q_i L^* the face's deviation from its matching: zero exactly when closest() of the
+  // frames' relative rotation is the matching with the margin to spare (closest is right
+  // invariant, so closest(F_j^T F_i) = R_ij iff closest(R(d)) = identity). Adds its gradient
+  // with respect to q_i (q_j g_d L) and q_j (p g_d^*, p = q_i L^*) to gi, gj.
+  double matching_penalty(const Quat& qj, const Quat& lift, const Quat& p, Quat& gi, Quat& gj) const {
+    const Quat d = quat_mul(quat_conj(qj), p);
+    const double s0 = d[0] < 0 ? -1 : 1;
+    double e = 0;
+    Quat gd{0, 0, 0, 0};
+    for (int id = 1; id < Oct::order; ++id) {
+      const Quat& el = Oct::from_id(id).quaternion();
+      const double dg = quat_dot(d, el), sg = dg < 0 ? -1 : 1;
+      const double v = sg * dg - s0 * d[0] + kMatchingMargin;
+      if (v <= 0) continue;
+      e += penalty_ * v * v;
+      for (int k = 0; k < 4; ++k) gd[k] += 2 * penalty_ * v * sg * el[k];
+      gd[0] -= 2 * penalty_ * v * s0;
+    }
+    if (e == 0) return 0;
+    const Quat a = quat_mul(quat_mul(qj, gd), lift), b = quat_mul(p, quat_conj(gd));
+    for (int k = 0; k < 4; ++k) {
+      gi[k] += a[k];
+      gj[k] += b[k];
+    }
+    return e;
+  }
+};
+
+int disagreeing_faces(const TetMesh& m, const std::vector<Oct>& matching, const std::vector<Quat>& q) {
+  int n = 0;
+  for (int h = 0; h < m.num_half_faces(); ++h) {
+    const int op = m.opposite[h];
+    n += op > h && derived_matching(q[h / 4], q[op / 4]) != matching[h];
+  }
+  return n;
+}
+
+int refine(Refinement& r, int iterations) {
+  if (r.x().size() == 0) return 0;
+  LBFGSpp::LBFGSParam<double> param;
+  param.epsilon = 1e-8;
+  param.past = 10;
+  param.delta = 1e-7;
+  param.max_iterations = iterations;
+  LBFGSpp::LBFGSSolver<double> solver(param);
+  double fx = 0;
+  Eigen::VectorXd x = r.x();
+  int it = 0;
+  try {
+    it = solver.minimize(r, x, fx);
+  } catch (const std::exception&) {
+    // A failed line search ends the run where it stands (x is the last accepted point).
+  }
+  r.set(r.frames(x));  // back to unit coordinates
+  return it;
+}
+
+}  // namespace
+
+std::vector<Quat> averaged_frames(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
+                                  int iterations, const std::vector<Quat>& lifts) {
+  std::vector<Quat> q(m.num_tets(), kQuatIdentity);
+  const FrameProjection project = [&c](int t, const Quat& x) { return project_rotation(x, c.tets[t].span()); };
+  std::vector<char> seen(m.num_tets(), 0);
+  for (int s = 0; s < m.num_tets(); ++s) {
+    if (seen[s]) continue;
+    seen[s] = 1;
+    q[s] = project(s, q[s]);
+    std::deque<int> bfs{s};
+    while (!bfs.empty()) {
+      const int t = bfs.front();
+      bfs.pop_front();
+      for (int i = 0; i < 4; ++i) {
+        const int h = 4 * t + i, o = m.opposite[h];
+        if (o < 0 || seen[o / 4]) continue;
+        seen[o / 4] = 1;
+        q[o / 4] = project(o / 4, quat_mul(q[t], quat_conj(lifts.empty() ? matching[h].quaternion() : lifts[h])));
+        bfs.push_back(o / 4);
+      }
+    }
+  }
+  locally_aligned_smooth_field(m, matching, q, iterations, project, lifts);
+  return q;
+}
+
+namespace {
+
+// Steps 2-5 with the given lifts.
+std::vector<Quat> solve(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
+                        const std::vector<Quat>& lifts, const FixedFrameOptions& o, FixedFrameStats& st) {
+  const std::vector<Quat> init = averaged_frames(m, matching, c, o.smoothing_iterations, lifts);
+  std::vector<Quat> q = relaxed_frames(m, c, lifts, init, o, st.cg_iterations);
+  st.relaxed_energy = lifted_energy(m, lifts, q);
+  // The relaxation is not converged (a few inverse iterations) and lets |q_i| vary; sweeps of
+  // Algorithm 5 on unit frames with the lifts descend the same energy cheaply from there, and
+  // L-BFGS, which alone stalls far above it, finishes (measured: tests/field/frames/).
+  locally_aligned_smooth_field(
+      m, matching, q, o.refine_sweeps, [&c](int t, const Quat& x) { return project_rotation(x, c.tets[t].span()); },
+      lifts);
+  if (!o.refine) return q;
+  Refinement r(m, c, lifts, q);
+  st.lbfgs_iterations += refine(r, o.lbfgs_iterations);
+  // Step 5: continuation on the matching penalty while faces disagree.
+  double w = o.penalty_start;
+  for (int round = 0; round < o.penalty_rounds; ++round, w *= 10) {
+    q = r.frames(r.x());
+    if (disagreeing_faces(m, matching, q) == 0) break;
+    r.set_penalty(w);
+    ++st.penalty_rounds;
+    st.lbfgs_iterations += refine(r, o.lbfgs_iterations);
+  }
+  return r.frames(r.x());
+}
+
+}  // namespace
+
+std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector<Oct>& matching,
+                                             const FrameConstraints& c, const FixedFrameOptions& o,
+                                             FixedFrameStats* stats) {
+  FixedFrameStats st;
+  const std::vector<Quat> lifts = signed_lifts(m, matching, c);
+  std::vector<Quat> q = solve(m, matching, c, lifts, o, st);
+  int missed = disagreeing_faces(m, matching, q);
+  if (missed > 0 && o.retry) {
+    // A relaxation stopped after a few inverse iterations can start the refinement in a basin
+    // where the frames turn the wrong way around a singular edge (measured: a valence-3 fan in
+    // tests/field/frames/); the converged eigenvector does not. Kept if it disagrees less.
+    FixedFrameOptions converged = o;
+    converged.eigen_iterations = o.retry_eigen_iterations;
+    converged.cg_iterations = o.retry_cg_iterations;
+    FixedFrameStats second;
+    std::vector<Quat> p = solve(m, matching, c, lifts, converged, second);
+    const int missed2 = disagreeing_faces(m, matching, p);
+    second.retried = true;
+    if (missed2 < missed || (missed2 == missed && lifted_energy(m, lifts, p) < lifted_energy(m, lifts, q))) {
+      q = std::move(p);
+      second.cg_iterations += st.cg_iterations;
+      second.lbfgs_iterations += st.lbfgs_iterations;
+      st = second;
+    } else {
+      st.retried = true;
+    }
+  }
+  st.energy = lifted_energy(m, lifts, q);
+  st.max_alignment_deg = max_alignment_error_deg(c, q);
+  if (stats) *stats = st;
+  return q;
+}
+
+double lifted_energy(const TetMesh& m, const std::vector<Quat>& lifts, const std::vector<Quat>& q) {
+  double e = 0;
+  for (int h = 0; h < m.num_half_faces(); ++h) {
+    const int o = m.opposite[h];
+    if (o < h) continue;
+    e += 2 - 2 * quat_dot(quat_mul(q[h / 4], quat_conj(lifts[h])), q[o / 4]);
+  }
+  return e;
+}
+
+double max_alignment_error_deg(const FrameConstraints& c, const std::vector<Quat>& q) {
+  double worst = 0;
+  for (std::size_t t = 0; t < c.tets.size(); ++t)
+    for (const AxisConstraint& a : c.tets[t].span()) {
+      const Vec3 f = rotate_axis(q[t], a.axis);
+      const double s = norm(cross(f, a.direction)), co = dot(f, a.direction);
+      worst = std::max(worst, std::atan2(s, co) * 180 / M_PI);
+    }
+  return worst;
+}
+
+}  // namespace hexable
