@@ -1,7 +1,7 @@
 // Frames for fixed matchings (core/field/frames/fixed_matching_frames.h, thesis 5.1.4): the
 // matchings of hex-induced fields (hex_to_tet) in a random gauge with frames perturbed by 30
 // degrees, so the frames must be found again from the matchings and the geometry: a jittered
-// grid (no singular edge; about 100k tetrahedra at range 26, docs/performance.md, "Frames for
+// grid (no singular edge; 24 tetrahedra per hexahedron, 98k at range 16, docs/performance.md, "Frames for
 // fixed matchings": the target is < 2 s on one core), and a valence-5 edge fan with `range`
 // layers (a singular edge through the whole mesh).
 #include <benchmark/benchmark.h>
@@ -56,7 +56,7 @@ void BM_FramesGrid(benchmark::State& state) {
   if (!cache.count(n)) cache.emplace(n, perturbed(hexable::jittered_grid(n, n, n, 0.2, 5), 1));
   run(state, cache.at(n));
 }
-BENCHMARK(BM_FramesGrid)->Arg(10)->Arg(26)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FramesGrid)->Arg(10)->Arg(16)->Unit(benchmark::kMillisecond);
 
 void BM_FramesEdgeFan(benchmark::State& state) {
   static std::map<int, Input> cache;

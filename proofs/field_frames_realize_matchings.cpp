@@ -12,11 +12,14 @@
 // edge has a full twist (the frames' signed lifts multiply to +1 around it; computed here from
 // the frames and the matchings alone); the singularity graph of the frames alone (matchings
 // derived by closest()) equals the matchings' graph edge by edge (kind, index, valence) where
-// the frames agree everywhere; `check` of the file equals the producing run's counts.
+// the frames agree everywhere; `check` of the file equals the producing run's counts; on the
+// aligned HexMe fields the check with the repair's own frames equals the check with the
+// recomputed ones (on random balls it does not: noted, docs/fields.md).
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <unistd.h>
 
@@ -51,6 +54,7 @@ struct Produced {
   OctField field;
   MeshabilityCounts counts;  // the run's check of the field as written
   int reported_disagreeing = 0;
+  std::optional<MeshabilityCounts> repair_frames;  // repaired: the check with the repair's own frames
 };
 
 struct FrameTally {
@@ -110,10 +114,15 @@ void check_file(const Produced& p, const SignatureTable& table, FrameTally& tall
   v.check(check_meshability(file.mesh, f, table).counts == p.counts, where + ": check of the file differs from the run's");
 }
 
+std::string counts_line(const MeshabilityCounts& c) {
+  return std::to_string(c.non_meshable_edges) + " non-meshable edges, " + std::to_string(c.non_meshable_vertices) +
+         " vertices, " + std::to_string(c.zipper_nodes) + " zipper nodes";
+}
+
 Produced merged(const std::string& kind, const std::string& name, const MergeProblem& problem, const SignatureTable& table,
                 proofs::Verdict& v) {
   const MergeRun run = run_merge(problem);
-  Produced p{kind, name, {}, {}, {}, 0};
+  Produced p{kind, name, {}, {}, {}, 0, std::nullopt};
   if (!v.check(run.feasible(), kind + " " + name + ": not merged")) return p;
   p.mesh = run.problem.mesh;
   p.field = run.field;
@@ -126,8 +135,9 @@ Produced repaired(const std::string& kind, const std::string& name, TetMesh m, O
                   const SignatureTable& table) {
   correct_field(m, f, table, opt);
   compact_unused_vertices(m);
+  const MeshabilityCounts own = check_meshability(m, f, table).counts;
   recompute_frames(m, f);
-  Produced p{kind, name, m, f, check_meshability(m, f, table).counts, frame_disagreements(m, f)};
+  Produced p{kind, name, m, f, check_meshability(m, f, table).counts, frame_disagreements(m, f), own};
   return p;
 }
 
@@ -140,7 +150,7 @@ HEXABLE_CLAIM(field_frames_realize_matchings,
               "thesis 5.1.4, eq. 5.14, Algorithm 5; 4.2", true) {
   const SignatureTable table = load_signature_tables(ctx.data_dir + "/vertex_types/interior.json");
   FrameTally tally;
-  int per_kind[4] = {0, 0, 0, 0};
+  int per_kind[4] = {0, 0, 0, 0}, same_verdict = 0;
   auto run = [&](int kind, const Produced& p) {
     if (p.mesh.num_tets() == 0) return;
     check_file(p, table, tally, v);
@@ -162,18 +172,29 @@ HEXABLE_CLAIM(field_frames_realize_matchings,
   o.seed = 1;
   const TetSoup soup = mesh_simple_domain(SimpleDomain::ball, o);
   const TetMesh ball = build_tet_mesh(soup.points, soup.tets);
-  run(2, repaired("random ball", "h=0.3 seed " + std::to_string(ctx.seed), ball,
-                  field_from_frames(ball, uniform_random_frames(ball.num_tets(), ctx.seed)), CorrectionOptions{}, table));
+  const Produced rb = repaired("random ball", "h=0.3 seed " + std::to_string(ctx.seed), ball,
+                               field_from_frames(ball, uniform_random_frames(ball.num_tets(), ctx.seed)), CorrectionOptions{}, table);
+  // Not asserted: the repair's random frames disagree with most matchings, and the check's angle
+  // readings across those faces are no reading of the field (docs/fields.md, "What the check reads").
+  v.note("random ball: the check with the repair's frames " + counts_line(*rb.repair_frames) + ", with the recomputed " +
+         counts_line(rb.counts) + "; " + std::to_string(rb.reported_disagreeing) + " faces the recomputed frames cannot realize");
+  run(2, rb);
   for (const char* name : {"s02c_prism", "s01c_cube"}) {
     const std::string path = ctx.data_dir + "/hexme/" + name + ".vtk";
     if (!v.check(std::filesystem::exists(path), "missing " + path)) continue;
     sh::AlignedField a = sh::aligned_field(read_tet_mesh(path).mesh);
-    run(3, repaired("aligned HexMe", name, std::move(a.mesh), std::move(a.field), method_options(RepairMethod::full), table));
+    const Produced p = repaired("aligned HexMe", name, std::move(a.mesh), std::move(a.field), method_options(RepairMethod::full), table);
+    // Aligned fields' repaired frames realize nearly every matching: the verdict is the same with either frames.
+    same_verdict += v.check(*p.repair_frames == p.counts, std::string(name) + ": check with the repair's frames (" +
+                                                             counts_line(*p.repair_frames) + ") differs from the recomputed (" +
+                                                             counts_line(p.counts) + ")");
+    run(3, p);
   }
   v.floor(per_kind[0], 3, "fields merged from hex inputs");
   v.floor(per_kind[1], 2, "fields merged from field graphs");
   v.floor(per_kind[2], 1, "repaired random balls");
   v.floor(per_kind[3], 2, "repaired aligned HexMe fields");
+  v.floor(same_verdict, 2, "aligned HexMe fields whose check is the same with the repair's and the recomputed frames");
   v.floor(tally.exact, 7, "fields whose frames realize every matching");
   v.floor(tally.singular_fields, 3, "of those, fields with singular edges (graph compared edge by edge)");
   v.note(std::to_string(tally.fields) + " fields, " + std::to_string(tally.faces) + " interior faces, " +

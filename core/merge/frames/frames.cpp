@@ -12,10 +12,11 @@ FrameConstraints merge_frame_constraints(const MergeProblem& p) {
   c.tets.assign(m.num_tets(), {});
   for (int t = 0; t < m.num_tets(); ++t) {
     TetAlignment& a = c.tets[t];
-    // Only a singular edge in the tetrahedron's boundary face is aligned (a boundary arc): pulling
-    // +u onto the tet edges of an interior arc, which bend where the arc does, fights the
-    // matchings (measured: docs/performance.md, "Frames for fixed matchings").
-    if (p.tet_edge[t] >= 0 && p.tet_boundary[t] >= 0 && p.mesh.edge_boundary[p.tet_edge[t]]) {
+    // +u along the tetrahedron's singular edge, interior arcs included (5.1.4): without it the
+    // frame axis of an interior arc may tilt away from the arc, and whether it points along the
+    // arc (the sign of the index the check reads) changes along it (measured: the merged s06b
+    // of tests/merge/merge_cli_test.cpp then reads 5 zipper nodes).
+    if (p.tet_edge[t] >= 0) {
       const auto& e = m.edges[p.tet_edge[t]];
       const Vec3 &x = m.points[e[0]], &y = m.points[e[1]];
       a.axes[a.count++] = {dir_axis(kEdgeAxis), unit({y[0] - x[0], y[1] - x[1], y[2] - x[2]})};

@@ -1,9 +1,8 @@
 // Frames for the matchings chart merging determined (thesis 5.1.4), by the one implementation
 // of core/field/frames/fixed_matching_frames.h. What chart merging adds is the constraints, in
 // the coordinates of 5.1.2 (merge_problem.h):
-//  - alignment: +v along the tetrahedron's boundary normal, +u along its singular edge when that
-//    is a boundary edge (the splits of 5.1 leave at most one of each, and the edge in the
-//    boundary face); interior arcs are not aligned (5.1.4 aligns them; their tet edges bend);
+//  - alignment: +v along the tetrahedron's boundary normal, +u along its singular edge (the
+//    splits of 5.1 leave at most one of each);
 //  - lifted holonomies: every interior edge of index S winds (cos pi S, sin pi S u) in the chart
 //    of its first fan tetrahedron (the prescribed index, so a regular edge never gets a full
 //    turn). For |S| <= 1/4 this is the thesis's rule "positive first component"; for S = -1/2
