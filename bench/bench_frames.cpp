@@ -14,8 +14,6 @@
 #include "core/field/random_field.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
-#include "core/mesh/hex_to_tet.h"
-#include "core/util/random.h"
 
 namespace {
 
@@ -25,15 +23,8 @@ struct Input {
 };
 
 Input perturbed(const hexable::HexMesh& cells, std::uint64_t seed) {
-  using namespace hexable;
-  const HexSplit s = split_hexes(cells.points, cells.hexes);
-  const OctField exact = field_from_frames(s.mesh, s.frames);
-  Rng rng(seed);
-  std::vector<Oct> g(s.mesh.num_tets());
-  for (Oct& x : g) x = Oct::from_id(rng.below(Oct::order));
-  OctField f = change_gauge(s.mesh, exact, g);
-  f.frames = perturbed_frames(f.frames, 30 * M_PI / 180, rng.fork());
-  return {s.mesh, f};
+  hexable::PerturbedHexField p = hexable::perturbed_hex_field(cells, 30 * M_PI / 180, seed);
+  return {std::move(p.mesh), std::move(p.field)};
 }
 
 void run(benchmark::State& state, const Input& in) {

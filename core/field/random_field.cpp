@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mesh/hex_to_tet.h"
 #include "core/util/random.h"
 
 namespace hexable {
@@ -74,6 +75,17 @@ std::vector<Quat> perturbed_frames(std::vector<Quat> frames, double max_angle, s
     q = quat_mul(axis_angle_quat(axis, rng.uniform(0, max_angle)), q);
   }
   return frames;
+}
+
+PerturbedHexField perturbed_hex_field(const HexMesh& cells, double max_angle, std::uint64_t seed) {
+  const HexSplit s = split_hexes(cells.points, cells.hexes);
+  PerturbedHexField out{s.mesh, field_from_frames(s.mesh, s.frames), {}};
+  Rng rng(seed);
+  std::vector<Oct> g(s.mesh.num_tets());
+  for (Oct& x : g) x = Oct::from_id(rng.below(Oct::order));
+  out.field = change_gauge(s.mesh, out.exact, g);
+  out.field.frames = perturbed_frames(out.field.frames, max_angle, rng.fork());
+  return out;
 }
 
 }  // namespace hexable

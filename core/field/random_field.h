@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "core/group/octahedral.h"
+#include "core/field/oct_field.h"
+#include "core/mesh/hex_mesh.h"
 #include "core/mesh/tet_mesh.h"
 
 namespace hexable {
@@ -21,5 +23,15 @@ std::vector<Quat> smooth_random_frames(const TetMesh& m, std::uint64_t seed);
 std::vector<Quat> perturbed_frames(std::vector<Quat> frames, double max_angle, std::uint64_t seed);
 
 Vec3 tet_centroid(const TetMesh& m, int t);
+
+// The hex-induced field of `cells` (split_hexes, core/mesh/hex_to_tet.h) as `exact`, and the same
+// field in a random gauge (one group element per tetrahedron) with its frames perturbed by up to
+// max_angle as `field`: matchings the frames no longer derive everywhere, for tests and
+// benchmarks of frames for fixed matchings.
+struct PerturbedHexField {
+  TetMesh mesh;
+  OctField exact, field;
+};
+PerturbedHexField perturbed_hex_field(const HexMesh& cells, double max_angle, std::uint64_t seed);
 
 }  // namespace hexable

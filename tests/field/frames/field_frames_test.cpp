@@ -30,14 +30,10 @@ TEST(FieldFrames, RecomputedFramesDeriveTheMatchingsOfHexInducedFields) {
   for (const Shape& sh : shapes)
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       SCOPED_TRACE(std::string(sh.name) + ", seed " + std::to_string(seed));
-      const HexSplit s = split_hexes(sh.cells.points, sh.cells.hexes);
-      const TetMesh& m = s.mesh;
-      const OctField exact = field_from_frames(m, s.frames);
-      Rng rng(seed);
-      std::vector<Oct> g(m.num_tets());
-      for (Oct& x : g) x = Oct::from_id(rng.below(Oct::order));
-      OctField f = change_gauge(m, exact, g);
-      f.frames = perturbed_frames(f.frames, 40 * M_PI / 180, rng.fork());
+      const PerturbedHexField p = perturbed_hex_field(sh.cells, 40 * M_PI / 180, seed);
+      const TetMesh& m = p.mesh;
+      const OctField& exact = p.exact;
+      OctField f = p.field;
       const std::vector<Oct> matching = f.matching;
       const int before = frame_disagreements(m, f);
       missed += before > 0;

@@ -27,14 +27,8 @@ struct Case {
 
 // A hex-induced field in a random gauge with frames perturbed by up to 30 degrees.
 Case perturbed_hex_field(const HexMesh& cells, std::uint64_t seed) {
-  const HexSplit s = split_hexes(cells.points, cells.hexes);
-  const OctField exact = field_from_frames(s.mesh, s.frames);
-  Rng rng(seed);
-  std::vector<Oct> g(s.mesh.num_tets());
-  for (Oct& x : g) x = Oct::from_id(rng.below(Oct::order));
-  OctField f = change_gauge(s.mesh, exact, g);
-  f.frames = perturbed_frames(f.frames, 30 * M_PI / 180, rng.fork());
-  return {s.mesh, f};
+  PerturbedHexField p = hexable::perturbed_hex_field(cells, 30 * M_PI / 180, seed);
+  return {std::move(p.mesh), std::move(p.field)};
 }
 
 }  // namespace
