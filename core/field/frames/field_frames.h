@@ -19,7 +19,7 @@ namespace hexable {
 struct FieldFrameInputs {
   FrameConstraints constraints;
   int aligned_normal_tets = 0, aligned_edge_tets = 0;
-  int unaligned_faces = 0;  // constrained faces left out (second, non-orthogonal normal)
+  int unaligned_faces = 0;  // constrained faces left out (second, non-orthogonal normal; zero area)
   int free_edges = 0, flipped_edges = 0;  // winding_targets.h
   std::vector<int> unpaired_vertices;     // ... where no frames wind the targets
 };

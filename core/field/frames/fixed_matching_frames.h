@@ -8,8 +8,8 @@
 //  3. the relaxation of 5.14: the eigenvector of the smallest eigenvalue of
 //     sum over faces |q_i L_ij^* - q_j|^2 + omega_a sum |q_i a - d q_i|^2 with sum |q_i|^2 = n
 //     (inverse iteration, Eigen conjugate gradients), projected onto the alignment;
-//  4. 100 sweeps of Algorithm 5 on unit frames, then refinement on unit quaternions: L-BFGS (LBFGS++) on the same energy with q_t = B_t x_t /
-//     |x_t|, B_t an orthonormal basis of the quaternions meeting t's alignment (4 columns free,
+//  4. 100 sweeps of Algorithm 5 on unit frames, then refinement on unit quaternions: L-BFGS
+//     (LBFGS++) on the same energy with q_t = B_t x_t / |x_t|, B_t an orthonormal basis of the quaternions meeting t's alignment (4 columns free,
 //     2 with one aligned axis: eq. 5.15, none with two), so alignment is exact throughout;
 //  5. while faces still round to another matching (closest(F_j^T F_i) != R_ij), step 4 runs
 //     again with a penalty on every face whose deviation from its matching is not inside the
