@@ -1,15 +1,16 @@
-// frames_for_matchings (core/merge/frames/field_frames.h): given the matchings of a hex-induced field in
+// recompute_frames (core/field/frames/field_frames.h): given the matchings of a hex-induced field in
 // arbitrary charts (a random gauge) and frames that no longer derive them (perturbed by up to
 // 40 degrees, so that closest() misses many faces, but each boundary normal keeps its axis),
 // the recomputed frames derive every matching again, the matchings are untouched and the edge
 // types (kind, index, valence: the field's topology) are those of the hex mesh.
-#include "core/merge/frames/field_frames.h"
+#include "core/field/frames/field_frames.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/field/edge_type.h"
+#include "core/field/frames/frame_report.h"
 #include "core/field/random_field.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
@@ -29,20 +30,17 @@ TEST(FieldFrames, RecomputedFramesDeriveTheMatchingsOfHexInducedFields) {
   for (const Shape& sh : shapes)
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       SCOPED_TRACE(std::string(sh.name) + ", seed " + std::to_string(seed));
-      const HexSplit s = split_hexes(sh.cells.points, sh.cells.hexes);
-      const TetMesh& m = s.mesh;
-      const OctField exact = field_from_frames(m, s.frames);
-      Rng rng(seed);
-      std::vector<Oct> g(m.num_tets());
-      for (Oct& x : g) x = Oct::from_id(rng.below(Oct::order));
-      OctField f = change_gauge(m, exact, g);
-      f.frames = perturbed_frames(f.frames, 40 * M_PI / 180, rng.fork());
+      const PerturbedHexField p = perturbed_hex_field(sh.cells, 40 * M_PI / 180, seed);
+      const TetMesh& m = p.mesh;
+      const OctField& exact = p.exact;
+      OctField f = p.field;
       const std::vector<Oct> matching = f.matching;
       const int before = frame_disagreements(m, f);
       missed += before > 0;
-      const MatchedFrames r = frames_for_matchings(m, f);
-      EXPECT_EQ(r.disagreeing_before, before);
-      EXPECT_EQ(r.disagreeing_after, 0);
+      recompute_frames(m, f);
+      const FrameAgreement a = frame_agreement(m, f);
+      EXPECT_EQ(a.disagreeing_faces.size(), 0u);
+      EXPECT_EQ(a.full_twist_edges.size(), 0u);
       EXPECT_EQ(frame_disagreements(m, f), 0);
       EXPECT_EQ(f.matching, matching);
       const std::vector<EdgeType> t0 = edge_types(m, exact), t1 = edge_types(m, f);
