@@ -1,0 +1,115 @@
+// The seamless map on a whole mesh (core/param/seamless/, thesis 7.5.1): hex-induced fields
+// (meshable by construction: the hex mesh itself is a valid map) give a valid map whose edge
+// angles are the hex mesh's valences; fields with a defect hexable knows to be non-meshable (a
+// fundamental zipper node, compound edges) do not; the validity check catches a broken map;
+// results do not depend on the thread count.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "core/mesh/generate/distort.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/generate/grid.h"
+#include "core/mesh/generate/pillow.h"
+#include "core/mesh/hex_to_tet.h"
+#include "core/param/seamless/seamless_map.h"
+#include "tests/repair/fixtures/compound_disk.h"
+#include "tests/repair/fixtures/cut_fixture.h"
+#include "tests/repair/fixtures/feature_cube.h"
+
+namespace hexable {
+namespace {
+
+SeamlessMap map_of(const TetMesh& m, const OctField& f) {
+  return seamless_map(m, f, edge_types(m, f));
+}
+
+SeamlessMap expect_valid(const HexMesh& h, const std::string& what) {
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const OctField f{s.frames, s.matching};
+  SeamlessMap r = map_of(s.mesh, f);
+  EXPECT_TRUE(r.validity.valid) << what << ": " << r.validity.failure << " " << r.unmet;
+  EXPECT_LT(r.optimisation.projected_residual, 1e-10) << what;
+  return r;
+}
+
+TEST(SeamlessMap, Hex_induced_fields_give_valid_maps) {
+  int optimised = 0, singular = 0;
+  auto add = [&](const HexMesh& h, const std::string& what) {
+    const SeamlessMap r = expect_valid(h, what);
+    optimised += r.optimisation.initial_residual > 1e-6;
+    singular += r.validity.singular_edges_compared;
+  };
+  add(structured_grid(2, 2, 2), "grid");
+  add(jittered_grid(3, 2, 2, 0.2, 7), "jittered grid");
+  for (int valence : {3, 5, 6}) add(hex_edge_fan(valence, 1), "edge fan " + std::to_string(valence));
+  Rng rng(5);
+  add(random_pillow(structured_grid(2, 2, 2), rng, 3), "pillowed grid");
+  add(twisted(jittered_grid(2, 2, 2, 0.1, 2), 0.5), "twisted grid");
+  EXPECT_GE(optimised, 4);   // maps that were not conforming at the start
+  EXPECT_GE(singular, 100);
+}
+
+TEST(SeamlessMap, Feature_aligned_cube_gives_a_valid_map) {
+  const HexSplit s = test::feature_cube(3, 0.15, 1);
+  const SeamlessMap r = map_of(s.mesh, OctField{s.frames, s.matching});
+  EXPECT_TRUE(r.validity.valid) << r.validity.failure;
+  EXPECT_GT(r.system.curve_edges, 0);
+  EXPECT_GT(r.optimisation.initial_residual, 1e-6);
+}
+
+TEST(SeamlessMap, Fundamental_zipper_node_gives_no_valid_map) {
+  for (int q : {1, -1}) {
+    const test::CutField c = test::cut_field(1, {0, 0, 0}, 4, 1, q);
+    const SeamlessMap r = map_of(c.split.mesh, c.field);
+    EXPECT_FALSE(r.validity.valid) << "q " << q;
+    EXPECT_FALSE(r.validity.conforming && r.validity.topology_reproduced && r.validity.injective) << "q " << q;
+  }
+}
+
+TEST(SeamlessMap, Compound_edges_give_no_valid_map) {
+  const test::CompoundDisk d;
+  const SeamlessMap r = map_of(d.m, d.f);
+  EXPECT_FALSE(r.validity.valid);
+  int compound = 0;
+  for (const IndexChange& c : r.validity.index_changes) compound += c.kind == EdgeKind::compound;
+  // Either the map is not conforming, or it is and every compound edge reads as an index change.
+  EXPECT_TRUE(!r.validity.conforming || compound >= 4) << r.validity.failure;
+}
+
+// A valid map, then broken three ways: a corner moved (conformity), a tetrahedron reflected
+// (injectivity and the angles about its edges).
+TEST(SeamlessMap, Validity_catches_a_broken_map) {
+  const HexMesh h = jittered_grid(2, 2, 2, 0.1, 3);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const OctField f{s.frames, s.matching};
+  const auto types = edge_types(s.mesh, f);
+  SeamlessMap r = map_of(s.mesh, f);
+  ASSERT_TRUE(r.validity.valid) << r.validity.failure;
+  ParamMap moved = r.map;
+  moved.u[5][0] += Eigen::Vector3d(1e-3, 0, 0);
+  const MapValidity a = check_map(s.mesh, types, moved, face_transitions(s.mesh, f, moved));
+  EXPECT_FALSE(a.conforming);
+  EXPECT_FALSE(a.valid);
+  ParamMap reflected = r.map;
+  for (auto& u : reflected.u[7]) u[2] = -u[2];
+  const MapValidity b = check_map(s.mesh, types, reflected, face_transitions(s.mesh, f, reflected));
+  EXPECT_FALSE(b.injective);
+  EXPECT_EQ(b.flipped_tets.front(), 7);
+  EXPECT_FALSE(b.valid);
+}
+
+TEST(SeamlessMap, Results_do_not_depend_on_the_thread_count) {
+  const HexMesh h = jittered_grid(2, 2, 2, 0.2, 4);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const OctField f{s.frames, s.matching};
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const SeamlessMap one = map_of(s.mesh, f);
+  omp_set_num_threads(std::max(2, threads));
+  const SeamlessMap two = map_of(s.mesh, f);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one.optimisation.x, two.optimisation.x);
+}
+
+}  // namespace
+}  // namespace hexable
