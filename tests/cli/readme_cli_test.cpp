@@ -61,6 +61,7 @@ const std::vector<ReadmeCommand> kCommands = {
      "build/hexable check repaired.vtk --json --graph-out check_graph.vtk"},
     {"build/hexable check field.vtk --one-ring [--vertices all|nodes|singular] [--json]",
      "build/hexable check field.vtk --one-ring --vertices nodes --json"},
+    {"build/hexable param field.vtk -o map.vtk [--json]", "build/hexable param field.vtk -o map.vtk --json"},
     {"build/hexable repair ball.vtk --random 1 --method llx12", ""},
     {"snakemake -s workflow/Snakefile --cores 2 --config meshes=data/hexme out=results",
      "snakemake -n -s workflow/Snakefile --cores 2 --config meshes=hexme out=results"},

@@ -12,15 +12,35 @@
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/param/seamless/seamless_map.h"
-#include "tests/repair/fixtures/compound_disk.h"
+#include "core/repair/edits/disk_twist.h"
 #include "tests/repair/fixtures/cut_fixture.h"
 #include "tests/repair/fixtures/feature_cube.h"
 
 namespace hexable {
 namespace {
 
-SeamlessMap map_of(const TetMesh& m, const OctField& f) {
-  return seamless_map(m, f, edge_types(m, f));
+SeamlessMap map_of(const TetMesh& m, const OctField& f, const SeamlessMapOptions& o = {}) {
+  return seamless_map(m, f, edge_types(m, f), o);
+}
+
+// The compound disk of compound_disk.h on the 3x3x3 split grid (its hexahedron [1, 2]^3 is the
+// centre cell): the four edges of the disk boundary become compound.
+struct SmallCompoundDisk {
+  TetMesh m;
+  OctField f;
+};
+
+SmallCompoundDisk small_compound_disk() {
+  const HexMesh h = structured_grid(3, 3, 3);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  SmallCompoundDisk d{s.mesh, field_from_frames(s.mesh, s.frames)};
+  const int c = test::vertex_at(d.m, {1.5, 1.5, 1.5}), fz = test::vertex_at(d.m, {1.5, 1.5, 2}),
+            p = test::vertex_at(d.m, {2, 2, 2}), gx = test::vertex_at(d.m, {2, 1.5, 1.5});
+  const std::vector<int> disk = {oriented_half_face(d.m, c, fz, p), oriented_half_face(d.m, c, p, gx)};
+  const DiskSection sec = disk_section(d.m, d.f, disk, 0, Oct::from_id(12));
+  EXPECT_TRUE(sec.failure.empty()) << sec.failure;
+  apply_disk_section(d.m, d.f, sec);
+  return d;
 }
 
 SeamlessMap expect_valid(const HexMesh& h, const std::string& what) {
@@ -67,7 +87,10 @@ TEST(SeamlessMap, Fundamental_zipper_node_gives_no_valid_map) {
 }
 
 TEST(SeamlessMap, Compound_edges_give_no_valid_map) {
-  const test::CompoundDisk d;
+  const SmallCompoundDisk d = small_compound_disk();
+  int field_compound = 0;
+  for (const EdgeType& t : edge_types(d.m, d.f)) field_compound += t.kind == EdgeKind::compound;
+  ASSERT_EQ(field_compound, 4);
   const SeamlessMap r = map_of(d.m, d.f);
   EXPECT_FALSE(r.validity.valid);
   int compound = 0;
@@ -102,11 +125,13 @@ TEST(SeamlessMap, Results_do_not_depend_on_the_thread_count) {
   const HexMesh h = jittered_grid(2, 2, 2, 0.2, 4);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const OctField f{s.frames, s.matching};
+  SeamlessMapOptions parallel;
+  parallel.optimisation.parallel_min_tets = 0;  // the parallel loops even on this small mesh
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
-  const SeamlessMap one = map_of(s.mesh, f);
+  const SeamlessMap one = map_of(s.mesh, f, parallel);
   omp_set_num_threads(std::max(2, threads));
-  const SeamlessMap two = map_of(s.mesh, f);
+  const SeamlessMap two = map_of(s.mesh, f, parallel);
   omp_set_num_threads(threads);
   EXPECT_EQ(one.optimisation.x, two.optimisation.x);
 }

@@ -19,30 +19,30 @@ Eigen::Matrix3d jac(const Eigen::VectorXd& x, int t) {
 
 // Per-tetrahedron terms are computed in parallel into arrays and summed in order, so results
 // do not depend on the thread count.
-double deformation(const SeamlessSystem& s, const Eigen::VectorXd& x) {
+double deformation(const SeamlessSystem& s, const Eigen::VectorXd& x, bool parallel) {
   std::vector<double> e(s.tets);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel)
   for (int t = 0; t < s.tets; ++t) e[t] = s.weight[t] * symmetric_dirichlet(jac(x, t));
   return std::accumulate(e.begin(), e.end(), 0.0);
 }
 
-double energy(const SeamlessSystem& s, const Eigen::VectorXd& x, double mu) {
-  const double e = deformation(s, x);
+double energy(const SeamlessSystem& s, const Eigen::VectorXd& x, double mu, bool parallel) {
+  const double e = deformation(s, x, parallel);
   return std::isfinite(e) ? e + mu * (s.c * x).squaredNorm() : e;
 }
 
-double max_step(const SeamlessSystem& s, const Eigen::VectorXd& x, const Eigen::VectorXd& d) {
+double max_step(const SeamlessSystem& s, const Eigen::VectorXd& x, const Eigen::VectorXd& d, bool parallel) {
   std::vector<double> t(s.tets);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel)
   for (int i = 0; i < s.tets; ++i) t[i] = max_noninverting_step(jac(x, i), jac(d, i));
   return *std::min_element(t.begin(), t.end());
 }
 
 // The block diagonal of the projected deformation Hessians, and the gradient.
-SpMat deformation_hessian(const SeamlessSystem& s, const Eigen::VectorXd& x, Eigen::VectorXd& g) {
+SpMat deformation_hessian(const SeamlessSystem& s, const Eigen::VectorXd& x, Eigen::VectorXd& g, bool parallel) {
   std::vector<Eigen::Triplet<double>> trip(81 * static_cast<std::size_t>(s.tets));
   g.resize(x.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel)
   for (int t = 0; t < s.tets; ++t) {
     Vec9 gt;
     Mat9 ht;
@@ -58,27 +58,27 @@ SpMat deformation_hessian(const SeamlessSystem& s, const Eigen::VectorXd& x, Eig
 
 class Stage {
  public:
-  Stage(const SeamlessSystem& s, const SpMat& ctc, SpdSolver& solver)
-      : s_(s), ctc_(ctc), solver_(solver) {}
+  Stage(const SeamlessSystem& s, const SpMat& ctc, SpdSolver& solver, bool parallel)
+      : s_(s), ctc_(ctc), solver_(solver), parallel_(parallel) {}
 
   // Projected Newton at penalty mu; returns the steps taken.
   int run(Eigen::VectorXd& x, double mu, int max_steps) {
     int steps = 0;
     for (; steps < max_steps; ++steps) {
       Eigen::VectorXd g;
-      SpMat h = deformation_hessian(s_, x, g);
+      SpMat h = deformation_hessian(s_, x, g, parallel_);
       g += 2 * mu * (ctc_ * x);
       h += (2 * mu) * ctc_;
       if (!solver_.factorize(h)) break;
       const Eigen::VectorXd d = -solver_.solve(g);
       const double decrement = -g.dot(d);
       if (!(decrement > 1e-14 * s_.tets)) break;
-      double step = std::min(1.0, 0.8 * max_step(s_, x, d));
-      const double e0 = energy(s_, x, mu);
+      double step = std::min(1.0, 0.8 * max_step(s_, x, d, parallel_));
+      const double e0 = energy(s_, x, mu, parallel_);
       bool accepted = false;
       for (int k = 0; k < 40 && !accepted; ++k, step *= 0.5) {
         Eigen::VectorXd y = x + step * d;
-        if (energy(s_, y, mu) <= e0 - 1e-4 * step * decrement) {
+        if (energy(s_, y, mu, parallel_) <= e0 - 1e-4 * step * decrement) {
           x = std::move(y);
           accepted = true;
         }
@@ -96,6 +96,7 @@ class Stage {
   const SeamlessSystem& s_;
   const SpMat& ctc_;
   SpdSolver& solver_;
+  bool parallel_;
 };
 
 double max_abs(const Eigen::VectorXd& r) {
@@ -134,12 +135,23 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const IntegrableOpt
   SpdSolver solver;
   solver.analyze(pattern);
   r.initial_residual = r.residual = max_abs(s.c * r.x);
-  Stage stage(s, ctc, solver);
+  Stage stage(s, ctc, solver, s.tets >= o.parallel_min_tets);
+  std::vector<double> history;
   for (double mu = o.penalty_start; r.residual > o.tolerance && mu <= o.penalty_max; mu *= o.penalty_factor) {
     r.newton_steps += stage.run(r.x, mu, o.newton_per_stage);
     ++r.stages;
     r.residual = max_abs(s.c * r.x);
+    history.push_back(r.residual);
     if (progress) progress(mu, r.newton_steps, r.residual);
+    // A feasible penalty problem lowers the residual about mu-fold per stage once mu dominates
+    // (the first stages may raise it); one that three stages from the fifth on (a thousandfold
+    // mu) left above half has stalled: integrability is not met with det J > 0 (the zipper
+    // node of docs/meshability.md), and further stages only cost.
+    const std::size_t k = history.size();
+    if (k >= 5 && history[k - 1] > o.stall_ratio * history[k - 4]) {
+      r.stalled = true;
+      break;
+    }
   }
   r.converged = r.residual <= o.tolerance;
   if (!r.converged) {

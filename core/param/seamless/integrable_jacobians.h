@@ -2,10 +2,11 @@
 // (locally injective: det J_i = 1), minimise
 //   E = sum_i w_i S_D(J_i) + mu |C x|^2
 // (eq. 7.1 with volume weights w_i = vol_i / mean volume; C the rows of seamless_system.h) for
-// mu = 1, 10, 100, ... until max |C x| < tolerance, each stage by projected Newton
-// (jacobian_energy.h: per-tetrahedron Hessians projected onto the PSD cone) with a line search
-// first cut to 0.8 of the longest step that inverts no tetrahedron, then backtracked (Armijo), so
-// no iterate passes through det J = 0 (7.5.1, "Implementation Details"). The method of the
+// mu = 1, 10, 100, ... until max |C x| < tolerance (or the residual stalls), each stage by
+// projected Newton (jacobian_energy.h: per-tetrahedron Hessians projected onto the PSD cone)
+// with a line search first cut to 0.8 of the longest step that inverts no tetrahedron, then
+// backtracked (Armijo), so no iterate passes through det J = 0 (7.5.1, "Implementation
+// Details"). The method of the
 // one-ring test (one_ring.h) on every tetrahedron at once. All rows, alignment included, are
 // penalised: they are not feasible at the start when the frames are not aligned exactly. The
 // smoothness term E_S is left out; the topology it protects is checked on the map
@@ -25,6 +26,12 @@ struct IntegrableOptions {
   double penalty_start = 1, penalty_factor = 10, penalty_max = 1e11;
   int newton_per_stage = 30;
   double tolerance = 1e-7;  // max |C x| before the projection
+  // The per-tetrahedron loops run in parallel (OpenMP) from this many tetrahedra on: below, a
+  // parallel region costs more than the loop. Results are the same either way.
+  int parallel_min_tets = 4096;
+  // Stop when three stages (from the fifth on) left the residual above this fraction of what
+  // it was (a stall).
+  double stall_ratio = 0.5;
 };
 
 struct IntegrableResult {
@@ -35,6 +42,7 @@ struct IntegrableResult {
   double initial_residual = 0;
   int newton_steps = 0, stages = 0;
   int worst_group = -1;            // the group with the largest residual when not converged
+  bool stalled = false;            // stopped by the stall test (options)
 };
 
 // `progress(mu, newton_steps, residual)` after each stage, if given.

@@ -1,0 +1,35 @@
+// Benchmarks of the seamless map (docs/performance.md, "Seamless map"): the whole pipeline of
+// core/param/seamless/seamless_map.h (rows, integrable Jacobian optimisation, integration,
+// validity) on hex-induced fields of jittered pillowed grids (seed 7) of growing size, the
+// largest about 100k tetrahedra.
+#include <benchmark/benchmark.h>
+
+#include "core/mesh/generate/distort.h"
+#include "core/mesh/generate/grid.h"
+#include "core/mesh/generate/pillow.h"
+#include "core/mesh/hex_to_tet.h"
+#include "core/param/seamless/seamless_map.h"
+
+namespace {
+using namespace hexable;
+
+HexSplit field_of(int n) {
+  Rng rng(7);
+  const HexMesh h = jittered(random_pillow(structured_grid(n, n, n), rng, n), rng, 0.1);
+  return split_hexes(h.points, h.hexes);
+}
+
+void BM_SeamlessMap(benchmark::State& state) {
+  const HexSplit s = field_of(static_cast<int>(state.range(0)));
+  const OctField f{s.frames, s.matching};
+  const std::vector<EdgeType> types = edge_types(s.mesh, f);
+  SeamlessMap last;
+  for (auto _ : state) last = seamless_map(s.mesh, f, types);
+  state.counters["tets"] = s.mesh.num_tets();
+  state.counters["newton"] = last.optimisation.newton_steps;
+  state.counters["valid"] = last.validity.valid;
+}
+BENCHMARK(BM_SeamlessMap)->Arg(3)->Arg(6)->Arg(10)->Arg(16)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+}  // namespace
+
+BENCHMARK_MAIN();

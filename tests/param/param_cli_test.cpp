@@ -1,0 +1,96 @@
+// `hexable param FIELD -o map.vtk --json` (docs/formats.md, "Seamless map" and its report):
+// the seamless map of a hex-induced field is valid, and the written map file has per-corner
+// `u` (three components, one point per corner) whose tetrahedra are all positive; a field with a zipper node gives "valid": false with exit 0; a file that is not
+// a field exits 1, a bad option 2, and an output that is the input is refused before any work.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/field/field_io.h"
+#include "core/io/vtk_legacy.h"
+#include "core/mesh/generate/edge_fan.h"
+#include "core/mesh/hex_to_tet.h"
+#include "tests/repair/fixtures/cut_fixture.h"
+#include "tests/support/cli_run.h"
+
+using namespace hexable;
+
+namespace {
+
+std::string fan_field(int valence) {
+  const HexMesh h = hex_edge_fan(valence);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const std::string path = (test::scratch_dir() / ("fan" + std::to_string(valence) + ".vtk")).string();
+  std::ofstream(path) << write_field_vtk(s.mesh, OctField{s.frames, s.matching});
+  return path;
+}
+
+nlohmann::json param_json(const std::string& args) {
+  const auto r = test::run_hexable("param " + args + " --json");
+  EXPECT_EQ(r.status, 0) << args << "\n" << r.text();
+  const std::string out = (test::scratch_dir() / "report.json").string();
+  std::ofstream(out) << r.out;
+  std::ifstream in(out);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(ParamCli, HexInducedFieldGivesAValidMapFile) {
+  const std::string field = fan_field(5), map = (test::scratch_dir() / "map.vtk").string();
+  const nlohmann::json j = param_json(field + " -o " + map);
+  EXPECT_EQ(j["format"], "hexable-param");
+  EXPECT_EQ(j["file"], field);
+  EXPECT_TRUE(j["valid"]) << j.dump();
+  EXPECT_TRUE(j["injective"] && j["conforming"] && j["aligned"] && j["topology_reproduced"]);
+  EXPECT_EQ(j["flipped_tets"], 0);
+  EXPECT_TRUE(j["index_changes"].empty());
+  EXPECT_GT(j["singular_edges_compared"].get<int>(), 0);
+  EXPECT_GT(j["min_det"].get<double>(), 0);
+  EXPECT_LT(j["projected_residual"].get<double>(), 1e-10);
+  EXPECT_EQ(j["translations"]["tree_faces"].get<int>(), j["tetrahedra"].get<int>() - 1);
+  const io::VtkLegacy v = io::read_vtk_legacy(map);
+  ASSERT_EQ(v.num_cells(), j["tetrahedra"].get<int>());
+  ASSERT_EQ(static_cast<int>(v.points.size()), 4 * v.num_cells());
+  const io::VtkArray* u = v.find_point_data("u");
+  const io::VtkArray* vertex = v.find_point_data("vertex");
+  ASSERT_TRUE(u && vertex);
+  ASSERT_EQ(u->components, 3);
+  auto at = [&](int p) { return Eigen::Vector3d(u->values[3 * p], u->values[3 * p + 1], u->values[3 * p + 2]); };
+  int positive = 0;
+  for (int c = 0; c < v.num_cells(); ++c) {
+    const auto ids = v.cell(c);
+    Eigen::Matrix3d e;
+    for (int k = 0; k < 3; ++k) e.col(k) = at(ids[k + 1]) - at(ids[0]);
+    positive += e.determinant() > 0;
+  }
+  EXPECT_EQ(positive, v.num_cells());
+  // The edge fan's frames are one chart per hexahedron up to matchings: the map's parameter
+  // extent is the fan's (unit hexahedra), so the image of the whole mesh has a diameter near it.
+  double extent = 0;
+  for (int p = 0; p < static_cast<int>(v.points.size()); ++p) extent = std::max(extent, at(p).norm());
+  EXPECT_GT(extent, 0.5);
+}
+
+TEST(ParamCli, ZipperNodeGivesAnInvalidMapWithExitZero) {
+  const test::CutField c = test::cut_field(1, {0, 0, 0}, 4, 1, 1);
+  const std::string field = (test::scratch_dir() / "zipper.vtk").string();
+  std::ofstream(field) << write_field_vtk(c.split.mesh, c.field);
+  const nlohmann::json j = param_json(field + " --quiet");
+  EXPECT_FALSE(j["valid"]);
+  EXPECT_FALSE(j["integrable"] && j["conforming"] && j["injective"] && j["topology_reproduced"]);
+  EXPECT_FALSE(j["failure"].get<std::string>().empty());
+}
+
+TEST(ParamCli, BadInputAndUsage) {
+  const std::string field = fan_field(3);
+  const std::string junk = (test::scratch_dir() / "junk.vtk").string();
+  std::ofstream(junk) << "not a vtk file\n";
+  EXPECT_EQ(test::run_hexable("param " + junk).status, 1);
+  EXPECT_EQ(test::run_hexable("param " + field + " --no-such-option").status, 2);
+  const auto same = test::run_hexable("param " + field + " -o " + field);
+  EXPECT_NE(same.status, 0);
+  EXPECT_NE(same.err.find(field), std::string::npos) << same.err;
+}

@@ -1,0 +1,103 @@
+// `hexable param FIELD -o map.vtk [--json]`: the seamless map of a field file on its whole tet
+// mesh (thesis 7.5.1; core/param/seamless/): the integrable Jacobian optimisation, the map
+// integrated to per-corner coordinates (written to map.vtk, docs/formats.md "Seamless map"),
+// the translations of every interior face, and the map's validity (locally injective,
+// conforming and aligned, the field's edge indices reproduced). An invalid map is an answer
+// (exit 0, "valid": false); bad input is exit 1. Progress per penalty stage on stderr.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/field/field_io.h"
+#include "core/param/seamless/map_vtk.h"
+#include "core/param/seamless/seamless_map.h"
+#include "core/util/error.h"
+#include "tools/command.h"
+#include "tools/conventions.h"
+#include "tools/mesh_kind.h"
+#include "tools/outputs.h"
+
+namespace {
+
+struct Options {
+  std::string file, out;
+  bool json = false, quiet = false;
+};
+
+nlohmann::ordered_json param_report(const std::string& file, const hexable::TetMesh& m,
+                                    const hexable::SeamlessMap& s, double seconds) {
+  using namespace hexable;
+  const MapValidity& v = s.validity;
+  nlohmann::ordered_json j = cli::report_head("param");
+  j.update(nlohmann::ordered_json{{"file", file}, {"tetrahedra", m.num_tets()}, {"valid", v.valid},
+                                  {"injective", v.injective}, {"conforming", v.conforming}, {"aligned", v.aligned},
+                                  {"topology_reproduced", v.topology_reproduced}, {"flipped_tets", v.flipped},
+                                  {"flipped_first", v.flipped_tets}, {"min_det", v.min_det},
+                                  {"integrability_residual", s.optimisation.residual},
+                                  {"projected_residual", s.optimisation.projected_residual},
+                                  {"initial_residual", s.optimisation.initial_residual},
+                                  {"integrable", s.optimisation.converged}, {"stalled", s.optimisation.stalled},
+                                  {"unmet", s.unmet},
+                                  {"max_spread", v.max_spread}, {"conformity_tolerance", v.tolerance},
+                                  {"max_misalignment", v.max_misalignment}, {"misaligned", v.misaligned},
+                                  {"edges_compared", v.edges_compared},
+                                  {"singular_edges_compared", v.singular_edges_compared}});
+  nlohmann::ordered_json changes = nlohmann::ordered_json::array();
+  for (const IndexChange& c : v.index_changes)
+    changes.push_back({{"edge", c.edge}, {"boundary", c.boundary}, {"kind", edge_kind_name(c.kind)},
+                       {"field_valence", c.field_valence}, {"map_quarter_turns", c.map_quarter_turns}});
+  j["index_changes"] = changes;
+  j["iterations"] = s.optimisation.newton_steps;
+  j["stages"] = s.optimisation.stages;
+  j["seconds"] = seconds;
+  j["translations"] = {{"faces", s.translations.faces}, {"tree_faces", s.translations.tree_faces},
+                       {"nonzero", s.translations.nonzero}, {"max_norm", s.translations.max_norm}};
+  j["failure"] = v.failure;
+  return j;
+}
+
+void run(const Options& o) {
+  using namespace hexable;
+  cli::OutputPlan().input(o.file).output(o.out, "-o").check();
+  const FieldFile in = cli::read_field_of(o.file, "param");
+  const OctField f = in.field(o.file);
+  for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<EdgeType> types = edge_types(in.mesh, f);
+  IntegrableProgress progress;
+  if (!o.quiet)
+    progress = [](double mu, int steps, double residual) {
+      std::fprintf(stderr, "hexable: param: penalty %.0e, %d Newton steps, residual %.3g\n", mu, steps, residual);
+    };
+  const SeamlessMap s = seamless_map(in.mesh, f, types, {}, progress);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.out.empty()) cli::write_output(o.out, write_map_vtk(in.mesh, s.map), {o.file});
+  const nlohmann::ordered_json j = param_report(o.file, in.mesh, s, seconds);
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::printf("%s: %d tetrahedra: seamless map %s (%d Newton steps, %.2f s)\n", o.file.c_str(), in.mesh.num_tets(),
+              s.validity.valid ? "valid" : "not valid", s.optimisation.newton_steps, seconds);
+  std::printf("  integrability residual %.3g (projected %.3g), min det J %.3g, %d flipped, max spread %.3g\n",
+              s.optimisation.residual, s.optimisation.projected_residual, s.validity.min_det, s.validity.flipped,
+              s.validity.max_spread);
+  std::printf("  %d edges compared (%d singular or boundary-singular), %zu index changes; translations: %d of %d faces nonzero\n",
+              s.validity.edges_compared, s.validity.singular_edges_compared, s.validity.index_changes.size(),
+              s.translations.nonzero, s.translations.faces);
+  if (!s.validity.valid) std::printf("  %s\n", s.validity.failure.c_str());
+}
+
+}  // namespace
+
+HEXABLE_COMMAND(param, "Seamless map of a field file (thesis 7.5.1): per-corner parameter coordinates and their validity") {
+  auto o = std::make_shared<Options>();
+  sub.add_option("FIELD", o->file, "Field file (legacy VTK with 'frame' and, if written by hexable, 'matching')")
+      ->required();
+  hexable::cli::add_output_option(sub, o->out, "Write the map (legacy VTK, per-corner point data 'u')");
+  sub.add_flag("--json", o->json, "Print a JSON report");
+  sub.add_flag("--quiet", o->quiet, "No progress on stderr");
+  sub.callback([o] { run(*o); });
+}
