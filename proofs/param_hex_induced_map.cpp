@@ -138,8 +138,9 @@ HEXABLE_CLAIM(param_hex_induced_map,
   compare(random_pillow(structured_grid(2, 2, 2), rng, 3), "pillowed grid", c, v);
   compare(random_pillow(structured_grid(2, 2, 1), rng, 2), "pillowed slab", c, v);
   v.floor(c.meshes, 8, "hex meshes with a valid map");
-  v.floor(c.optimised, 4, "meshes whose map was optimised (not conforming at the start)");
-  v.floor(c.singular, 60, "singular hex edges compared");
-  v.floor(c.boundary_singular, 30, "boundary hex edges of valence other than 2 compared");
+  v.floor(c.optimised, 6, "meshes whose map was optimised (not conforming at the start)");
+  v.floor(c.singular, 200, "singular hex edges compared");
+  v.floor(c.singular - c.boundary_singular, 50, "interior singular hex edges compared");
+  v.floor(c.boundary_singular, 150, "boundary hex edges of valence other than 2 compared");
   v.note("hex edges compared: " + std::to_string(c.hex_edges) + ", tetrahedra: " + std::to_string(c.tets));
 }

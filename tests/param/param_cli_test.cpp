@@ -27,20 +27,11 @@ std::string fan_field(int valence) {
   return path;
 }
 
-nlohmann::json param_json(const std::string& args) {
-  const auto r = test::run_hexable("param " + args + " --json");
-  EXPECT_EQ(r.status, 0) << args << "\n" << r.text();
-  const std::string out = (test::scratch_dir() / "report.json").string();
-  std::ofstream(out) << r.out;
-  std::ifstream in(out);
-  return nlohmann::json::parse(in);
-}
-
 }  // namespace
 
 TEST(ParamCli, HexInducedFieldGivesAValidMapFile) {
   const std::string field = fan_field(5), map = (test::scratch_dir() / "map.vtk").string();
-  const nlohmann::json j = param_json(field + " -o " + map);
+  const nlohmann::json j = test::run_hexable_json("param " + field + " -o " + map);
   EXPECT_EQ(j["format"], "hexable-param");
   EXPECT_EQ(j["file"], field);
   EXPECT_TRUE(j["valid"]) << j.dump();
@@ -78,7 +69,7 @@ TEST(ParamCli, ZipperNodeGivesAnInvalidMapWithExitZero) {
   const test::CutField c = test::cut_field(1, {0, 0, 0}, 4, 1, 1);
   const std::string field = (test::scratch_dir() / "zipper.vtk").string();
   std::ofstream(field) << write_field_vtk(c.split.mesh, c.field);
-  const nlohmann::json j = param_json(field + " --quiet");
+  const nlohmann::json j = test::run_hexable_json("param " + field + " --quiet");
   EXPECT_FALSE(j["valid"]);
   EXPECT_FALSE(j["integrable"] && j["conforming"] && j["injective"] && j["topology_reproduced"]);
   EXPECT_FALSE(j["failure"].get<std::string>().empty());

@@ -41,6 +41,15 @@ std::filesystem::path scratch_dir(const std::string& tag) {
   return dir;
 }
 
+nlohmann::json run_hexable_json(const std::string& args) {
+  const CliRun r = run_hexable(args + " --json");
+  EXPECT_EQ(r.status, 0) << args << "\n" << r.text();
+  const std::filesystem::path out = scratch_dir() / "report.json";
+  std::ofstream(out) << r.out;
+  std::ifstream in(out);
+  return nlohmann::json::parse(in);
+}
+
 std::string slurp(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;

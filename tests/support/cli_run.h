@@ -2,6 +2,7 @@
 // processes never share.
 #pragma once
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace hexable::test {
@@ -21,5 +22,9 @@ CliRun run_hexable(const std::string& args);
 std::filesystem::path scratch_dir(const std::string& tag = "");
 
 std::string slurp(const std::filesystem::path& path);
+
+// Runs `hexable ARGS --json`, expects exit 0, writes its standard output to `report.json` in
+// the scratch folder and returns the report read back from that file.
+nlohmann::json run_hexable_json(const std::string& args);
 
 }  // namespace hexable::test
