@@ -3,7 +3,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <numbers>
+#include <span>
 
 #include "core/mesh/feature_tags.h"
 #include "core/util/rotation_eigen.h"
