@@ -138,6 +138,11 @@ void run(const Options& o) {
                  "repair's frames); writing the %s frames\n",
                  frames.disagreeing_recomputed, frame_agreement(in.mesh, f).interior_faces, frames.disagreeing_repair,
                  frames.use_refit ? "recomputed" : "repair's");
+  // The driver's "after" line read the repair's frames; with frames that realize the matchings the
+  // check may read otherwise (docs/fields.md, "What the check reads from the frames").
+  if (!o.quiet && frames.use_refit && frames.refit_counts != frames.repair_counts)
+    std::fprintf(stderr, "hexable repair: the check with the frames written: %s (with the repair's frames: %s)\n",
+                 meshability_counts_line(frames.refit_counts).c_str(), meshability_counts_line(frames.repair_counts).c_str());
   const MeshabilityCounts& after = frames.use_refit ? frames.refit_counts : frames.repair_counts;
   if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(in.mesh, f), {o.file});
   if (!o.qtn_out.empty()) cli::write_output(o.qtn_out, write_qtn(f.frames), {o.file});

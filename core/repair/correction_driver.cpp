@@ -19,6 +19,7 @@
 #include "core/repair/defects/zipper_selection.h"
 #include "core/repair/defects/zipper_unzip.h"
 #include "core/repair/defects/zipper_zip.h"
+#include "core/repair/io/meshability_json.h"
 
 namespace hexable {
 
@@ -42,12 +43,6 @@ struct CorrectionRun {
     report.steps.push_back({in_rounds ? report.rounds : 0, step, repaired, left, now.counts});
   }
 };
-
-std::string counts_line(const MeshabilityCounts& c) {
-  return std::to_string(c.non_meshable_edges) + " non-meshable edges, " + std::to_string(c.non_meshable_vertices) +
-         " non-meshable vertices, " + std::to_string(c.zipper_nodes) + " zipper nodes, " +
-         std::to_string(c.compound_edges) + " compound edges";
-}
 
 std::vector<int> edges_at(const TetMesh& m, int a, int b) {
   std::vector<int> out = vertex_edges(m, a), at_b = vertex_edges(m, b);
@@ -329,7 +324,7 @@ void tighten(const TetMesh& m, OctField& f, const SignatureTable& table, Meshabi
   run.say(std::string(repair_step_name(step)) + ": " + std::to_string(t.twists) + " disk twists in " +
           std::to_string(t.sweeps) + " greedy sweeps and " + std::to_string(t.anneals) +
           " annealing rounds tighten arcs, potential " + std::to_string(t.potential_before) + " -> " +
-          std::to_string(t.potential_after) + "; " + counts_line(now.counts));
+          std::to_string(t.potential_after) + "; " + meshability_counts_line(now.counts));
 }
 
 // Algorithm 5, one sweep at a time: a sweep that moves no frame is a fixed point, so the sweeps
@@ -379,7 +374,7 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
   Meshability now = check_meshability(m, f, table);
   r.before = now.counts;
   r.hopf_poincare_before = now.hopf_poincare;
-  run.say("before: " + counts_line(r.before));
+  run.say("before: " + meshability_counts_line(r.before));
   if (options.tighten) tighten(m, f, table, now, run, RepairStep::tighten);
   // Step (3) is the costly one: it is skipped in a round when nothing changed the field since it
   // last ran and repaired nothing (it would fail again, identically).
@@ -445,7 +440,7 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
     run.say("Algorithm 5: " + std::to_string(sweeps) + " sweeps");
   }
   r.after = now.counts;
-  run.say("after: " + counts_line(r.after));
+  run.say("after: " + meshability_counts_line(r.after));
   return r;
 }
 
