@@ -21,11 +21,14 @@ TEST(ConventionsCli, Every_json_report_has_format_version_and_file) {
     std::string command, args, input;
   };
   const std::string claims = work("claims.json");
+  const std::string hex_field = work("conventions_hex_field.vtk");  // hex-induced: its seamless map exists
+  ASSERT_EQ(run_hexable("hex2tet " + kHex + " -o " + hex_field).status, 0);
   const std::vector<Case> cases = {{"group", "group --json", ""},
                                    {"hexmesh", "hexmesh " + kHex + " --json", kHex},
                                    {"field", "field " + kTets + " --random 1 --json", kTets},
                                    {"check", "check " + kField + " --json", kField},
                                    {"frames", "frames " + kField + " --json", kField},
+                                   {"param", "param " + hex_field + " --json", hex_field},
                                    {"merge", "merge " + kHex + " --from-hex --json", kHex},
                                    {"repair", "repair " + kTets + " --random 1 --quiet --json", kTets},
                                    {"smooth", "smooth " + kTets + " --quiet --json", kTets},
@@ -44,7 +47,7 @@ TEST(ConventionsCli, Every_json_report_has_format_version_and_file) {
     EXPECT_FALSE(j.contains("input"));
     ++checked;
   }
-  EXPECT_EQ(checked, 9);
+  EXPECT_EQ(checked, 10);
 }
 
 TEST(ConventionsCli, Method_choices_are_listed_plainly_in_help_and_error) {

@@ -59,11 +59,15 @@ TEST(OutputsCli, Every_command_refuses_a_missing_folder_before_working) {
            {"hex2tet " + kHex + " -o " + missing + "t.vtk", "warning"},
            {"hex2tet " + kHex + " -o " + work("t.vtk") + " --qtn " + missing + "t.qtn", "warning"},
            {"hexmesh " + kHex + " --graph-out " + missing + "g.vtk", "warning"},
+           {"hexmesh " + kHex + " --cells-out " + missing + "c.vtk", "warning"},
+           {"frames " + kField + " -o " + missing + "f.vtk", "warning"},
+           {"param " + kField + " -o " + missing + "map.vtk", "hexable: param:"},
+           {"repair " + kTets + " --random 1 --qtn-out " + missing + "r.qtn", "hexable repair:"},
            {"verify --claim group_closure --json " + missing + "r.json", "claim"}}) {
     expect_refused(args, why, progress);
     ++cases;
   }
-  EXPECT_EQ(cases, 13);  // enumerate creates its folder: refused under a file, below
+  EXPECT_EQ(cases, 17);  // enumerate creates its folder: refused under a file, below
 }
 
 TEST(OutputsCli, A_folder_that_is_a_file_is_refused) {

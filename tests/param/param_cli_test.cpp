@@ -33,6 +33,7 @@ TEST(ParamCli, HexInducedFieldGivesAValidMapFile) {
   const std::string field = fan_field(5), map = (test::scratch_dir() / "map.vtk").string();
   const nlohmann::json j = test::run_hexable_json("param " + field + " -o " + map);
   EXPECT_EQ(j["format"], "hexable-param");
+  EXPECT_EQ(j["version"], 1);
   EXPECT_EQ(j["file"], field);
   EXPECT_TRUE(j["valid"]) << j.dump();
   EXPECT_TRUE(j["injective"] && j["conforming"] && j["aligned"] && j["topology_reproduced"]);
