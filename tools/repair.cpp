@@ -55,6 +55,8 @@ struct FrameChoice {
   int disagreeing_repair = 0, disagreeing_recomputed = 0;
   hexable::MeshabilityCounts repair_counts, refit_counts;
   std::optional<hexable::HexHopfPoincare> repair_hopf_poincare, refit_hopf_poincare;  // eq. 2.3 of each check
+  hexable::Meshability written;        // the check of the frames written
+  hexable::FrameAgreement agreement;   // of the frames written
   bool use_refit = false;
 };
 
@@ -62,16 +64,20 @@ FrameChoice choose_frames(const hexable::TetMesh& m, hexable::OctField& f, const
                           bool recompute) {
   using namespace hexable;
   FrameChoice c;
-  const Meshability repair = check_meshability(m, f, table);
-  c.repair_counts = repair.counts;
-  c.repair_hopf_poincare = repair.hopf_poincare;
+  c.written = check_meshability(m, f, table);
+  c.repair_counts = c.written.counts;
+  c.repair_hopf_poincare = c.written.hopf_poincare;
   c.disagreeing_repair = c.disagreeing_recomputed = frame_disagreements(m, f);
-  if (!recompute) return c;
+  if (!recompute) {
+    c.agreement = frame_agreement(m, f);
+    return c;
+  }
   c.stats = recompute_frames(m, f, {}, &c.inputs);
-  c.disagreeing_recomputed = frame_disagreements(m, f);
-  const Meshability refit = check_meshability(m, f, table);
-  c.refit_counts = refit.counts;
-  c.refit_hopf_poincare = refit.hopf_poincare;
+  c.agreement = frame_agreement(m, f);
+  c.disagreeing_recomputed = static_cast<int>(c.agreement.disagreeing_faces.size());
+  c.written = check_meshability(m, f, table);
+  c.refit_counts = c.written.counts;
+  c.refit_hopf_poincare = c.written.hopf_poincare;
   c.use_refit = true;
   return c;
 }
@@ -136,7 +142,7 @@ void run(const Options& o) {
     std::fprintf(stderr,
                  "hexable repair: frames for the final matchings (5.1.4): %d of %d interior faces disagree (%d with the "
                  "repair's frames); writing the %s frames\n",
-                 frames.disagreeing_recomputed, frame_agreement(in.mesh, f).interior_faces, frames.disagreeing_repair,
+                 frames.disagreeing_recomputed, frames.agreement.interior_faces, frames.disagreeing_repair,
                  frames.use_refit ? "recomputed" : "repair's");
   // The driver's "after" line read the repair's frames; with frames that realize the matchings the
   // check may read otherwise (docs/fields.md, "What the check reads from the frames").
@@ -178,15 +184,15 @@ void run(const Options& o) {
   j["after_repair_frames"] = meshability_counts_json(frames.repair_counts);
   j["frames_after"] = {{"recomputed", !o.keep_frames},
                        {"written", frames.use_refit ? "recomputed" : "repair"},
-                       {"interior_faces", frame_agreement(in.mesh, f).interior_faces},
+                       {"interior_faces", frames.agreement.interior_faces},
                        {"disagreeing_repair_frames", frames.disagreeing_repair},
                        {"disagreeing_recomputed_frames", frames.disagreeing_recomputed},
-                       {"disagreeing_written", frame_disagreements(in.mesh, f)},
+                       {"disagreeing_written", frames.agreement.disagreeing_faces.size()},
                        {"after_recomputed_frames", o.keep_frames ? nlohmann::ordered_json() : meshability_counts_json(frames.refit_counts)},
                        {"aligned_edge_tets", frames.inputs.aligned_edge_tets},
                        {"aligned_normal_tets", frames.inputs.aligned_normal_tets},
                        {"energy", frames.stats.energy},
-                       {"report", frame_report_json(frame_agreement(in.mesh, f), frames.stats)}};
+                       {"report", frame_report_json(frames.agreement, frames.stats)}};
   j["operations"] = ops;
   j["failures"] = fails;
   j["failure_examples"] = r.first_reasons;
@@ -198,7 +204,7 @@ void run(const Options& o) {
   j["steps"] = steps;
   j["seconds"] = seconds;
   // The one-ring test as the final vertex test, beside the table verdict of `after`.
-  if (o.one_ring) j["one_ring"] = cli::one_ring_report(in.mesh, f, check_meshability(in.mesh, f, table), o.vertices);
+  if (o.one_ring) j["one_ring"] = cli::one_ring_report(in.mesh, f, frames.written, o.vertices);
   if (o.json) {
     std::cout << j.dump() << "\n";
     return;
