@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/util/error.h"
+#include "core/util/wedge_angle.h"
 
 namespace hexable {
 
@@ -151,18 +152,10 @@ double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u) {
 
 // Interior angle of tetrahedron t at its edge {a, b}.
 double dihedral(const TetMesh& m, int t, int a, int b) {
-  const Vec3 e = unit(sub(m.points[b], m.points[a]));
-  Vec3 side[2];
-  int n = 0;
+  int o[2], n = 0;
   for (int v : m.tets[t])
-    if (v != a && v != b) {
-      Vec3 s = sub(m.points[v], m.points[a]);
-      const double d = dot(s, e);
-      for (int k = 0; k < 3; ++k) s[k] -= d * e[k];
-      side[n++] = s;
-    }
-  const Vec3 c = cross(side[0], side[1]);
-  return std::atan2(std::sqrt(dot(c, c)), dot(side[0], side[1]));
+    if (v != a && v != b) o[n++] = v;
+  return wedge_angle(m.points[a], m.points[b], m.points[o[0]], m.points[o[1]]);
 }
 
 // The valence v >= min_valence with v == residue (mod 4) nearest to angle / (pi/2).

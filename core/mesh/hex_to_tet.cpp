@@ -5,6 +5,7 @@
 
 #include "core/util/error.h"
 #include "core/util/rotation.h"
+#include "core/util/wedge_angle.h"
 
 namespace hexable {
 
@@ -60,17 +61,6 @@ Vec3 centre(const std::vector<Vec3>& p, const int* ids, int n) {
   return c;
 }
 
-// Angle at the edge a-b between the half-planes through p and q.
-double wedge(const Vec3& a, const Vec3& b, const Vec3& p, const Vec3& q) {
-  const Vec3 e = unit(sub(b, a));
-  Vec3 side[2] = {sub(p, a), sub(q, a)};
-  for (Vec3& x : side) {
-    const double d = dot(x, e);
-    for (int k = 0; k < 3; ++k) x[k] -= d * e[k];
-  }
-  return std::atan2(norm(cross(side[0], side[1])), dot(side[0], side[1]));
-}
-
 // The frames of the two tetrahedra of a hexahedron at one of its edges differ by a turn about
 // the edge of (wedge - 90 degrees); the twist sums of edge_type.h see turns of up to a half turn,
 // so the two faces of every hex edge must meet at less than 270 degrees. `tets` ends with the
@@ -79,7 +69,7 @@ void check_wedges(const std::vector<Vec3>& p, const std::vector<std::array<int, 
   std::array<std::pair<std::array<int, 2>, double>, 24> angle;
   for (int k = 0; k < 24; ++k) {
     const auto& t = tets[tets.size() - 24 + k];
-    angle[k] = {{std::min(t[0], t[1]), std::max(t[0], t[1])}, wedge(p[t[0]], p[t[1]], p[t[2]], p[t[3]])};
+    angle[k] = {{std::min(t[0], t[1]), std::max(t[0], t[1])}, wedge_angle(p[t[0]], p[t[1]], p[t[2]], p[t[3]])};
   }
   std::sort(angle.begin(), angle.end());
   for (int k = 0; k < 24; k += 2)

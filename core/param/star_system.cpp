@@ -5,6 +5,7 @@
 
 #include "core/mesh/feature_tags.h"
 #include "core/util/rotation_eigen.h"
+#include "core/util/wedge_angle.h"
 
 namespace hexable {
 
@@ -193,18 +194,16 @@ double image_edge_angle(const StarSystem& s, const Eigen::VectorXd& x, int k) {
     Eigen::Matrix3d j;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) j(r, c) = x[9 * i + 3 * r + c];
-    // The tetrahedron's vertices other than v: the edge's other end, and the two others.
-    Eigen::Vector3d a = Eigen::Vector3d::Zero(), w[2];
+    // The tetrahedron's vertices other than v (at the origin): the edge's other end, and the two others.
+    Vec3 a = {0, 0, 0}, w[2];
     int n = 0;
     for (int slot = 0; slot < 4; ++slot) {
       if (slot == s.vertex_slot[i]) continue;
       const Eigen::Vector3d p = j * s.offset[i].col(slot);
-      if (s.tet_vertices[i][slot] == se.other) a = p;
-      else w[n++] = p;
+      if (s.tet_vertices[i][slot] == se.other) a = from_eigen(p);
+      else w[n++] = from_eigen(p);
     }
-    const Eigen::Vector3d u = a.normalized();
-    const Eigen::Vector3d wb = w[0] - w[0].dot(u) * u, wc = w[1] - w[1].dot(u) * u;
-    angle += std::atan2(wb.cross(wc).norm(), wb.dot(wc));
+    angle += wedge_angle({0, 0, 0}, a, w[0], w[1]);
   }
   return angle;
 }

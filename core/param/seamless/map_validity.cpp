@@ -10,6 +10,7 @@
 
 #include "core/mesh/feature_tags.h"
 #include "core/util/rotation_eigen.h"
+#include "core/util/wedge_angle.h"
 
 namespace hexable {
 
@@ -72,17 +73,12 @@ void check_aligned(const TetMesh& m, const ParamMap& p, MapValidity& r) {
 
 // The dihedral angle of the image of tetrahedron t at its edge {a, b}.
 double image_dihedral(const TetMesh& m, const ParamMap& p, int t, int a, int b) {
-  const Eigen::Vector3d ua = p.u[t][slot_of(m, t, a)];
-  const Eigen::Vector3d d = (p.u[t][slot_of(m, t, b)] - ua).normalized();
-  Eigen::Vector3d w[2];
-  int n = 0;
-  for (int k = 0; k < 4; ++k) {
-    const int v = m.tets[t][k];
-    if (v == a || v == b) continue;
-    const Eigen::Vector3d x = p.u[t][k] - ua;
-    w[n++] = x - x.dot(d) * d;
-  }
-  return std::atan2(w[0].cross(w[1]).norm(), w[0].dot(w[1]));
+  int o[2], n = 0;
+  for (int k = 0; k < 4; ++k)
+    if (m.tets[t][k] != a && m.tets[t][k] != b) o[n++] = k;
+  const auto& u = p.u[t];
+  return wedge_angle(from_eigen(u[slot_of(m, t, a)]), from_eigen(u[slot_of(m, t, b)]), from_eigen(u[o[0]]),
+                     from_eigen(u[o[1]]));
 }
 
 void check_topology(const TetMesh& m, const std::vector<EdgeType>& types, const ParamMap& p,
