@@ -7,6 +7,15 @@
 #include "core/util/error.h"
 #include "core/util/wedge_angle.h"
 
+// The hot per-edge functions are also compiled for AVX2 where the CPU has it, chosen at load time
+// (GCC/Clang function multi-versioning): the same operations, without fused multiply-adds (FMA is
+// not part of the AVX2 target), so the same bits; the three-operand encoding spares register copies.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define HEXABLE_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HEXABLE_AVX2_CLONES
+#endif
+
 namespace hexable {
 
 namespace {
@@ -25,14 +34,18 @@ class TwistSum {
     const double inv = 1 / std::max(std::abs(re_), std::abs(im_));
     re_ *= inv, im_ *= inv;
   }
-  // The same product without the division: rescaled by 2^500 (exactly) when it gets small. Its
-  // angle differs from the reference's by rounding only (bounded in edge_valence below), unless
-  // a factor is tiny (no relative accuracy left) or the product ends on the negative real axis,
-  // where an atan2 of -0 and of +0 differ by 2 pi: then `trusted()` is false.
-  void add_fast(double w, double s) {
-    if (w == 0 && s == 0) return;
-    tiny_ |= std::max(std::abs(w), std::abs(s)) < 0x1p-60;
+  // The same product without the division. Its angle differs from the reference's by rounding
+  // only (bounded in edge_valence below), unless a factor is tiny (max-norm below 2^-60: no
+  // relative accuracy left, or (0, 0), which the reference skips) or the product ends on the
+  // negative real axis, where an atan2 of -0 and of +0 differ by 2 pi: then `trusted()` is false.
+  // The caller says which factors are tiny and calls rescale() after every two: two factors that
+  // are not tiny take a product of max-norm >= 2^-500 no lower than 2^-122 times that, still a
+  // normal number, so the exact rescaling by 2^500 can wait that long.
+  void add_fast(double w, double s, bool tiny) {
+    tiny_ |= tiny;
     multiply(w, s);
+  }
+  void rescale() {
     if (std::max(std::abs(re_), std::abs(im_)) < 0x1p-500) re_ *= 0x1p500, im_ *= 0x1p500;
   }
   bool trusted() const { return !tiny_ && !(re_ < 0 && std::abs(im_) <= 1e-9 * -re_); }
@@ -60,10 +73,9 @@ class TwistSum {
  private:
   void multiply(double w, double s) {
     const double re = re_ * w - im_ * s, im = re_ * s + im_ * w;
-    if (re < 0) {
-      if (im_ >= 0 && im < 0) ++turns_;
-      else if (im_ < 0 && im >= 0) --turns_;
-    }
+    // Without branches: the signs of a random field's products are unpredictable.
+    const int left = re < 0;
+    turns_ += (left & (im_ >= 0) & (im < 0)) - (left & (im_ < 0) & (im >= 0));
     re_ = re, im_ = im;
   }
   double re_ = 1, im_ = 0;
@@ -75,6 +87,10 @@ class TwistSum {
 // Each lane performs exactly the scalar operations, so both give the same bits.
 using Lanes = double __attribute__((vector_size(16)));
 using LaneMask = decltype(Lanes{} < Lanes{});  // 64-bit integer lanes
+
+inline Lanes abs(Lanes x) {
+  return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(x) & LaneMask{INT64_MAX, INT64_MAX});
+}
 
 // (w, s) -> (-w, -s) where w < 0 (not at w == -0, like the scalar test).
 inline void make_w_nonnegative(double& w, double& s) {
@@ -89,8 +105,9 @@ inline void make_w_nonnegative(Lanes& w, Lanes& s) {
 // The twist about the unit vector u of the residual rotation W = q_j (q_i r)^*, r = q(R_ji), the
 // turn of the frame of j relative to the matched frame of i, as the pair (w, s) of TwistSum
 // (w >= 0). T is double or Lanes; quaternions are given component by component.
+// Always inlined: out of line, the loop below passes its twelve lane vectors through the stack.
 template <class T>
-void twist_factor(const T* qi, const T* qj, const T* r, const Vec3& u, T& w, T& s) {
+[[gnu::always_inline]] inline void twist_factor(const T* qi, const T* qj, const T* r, const Vec3& u, T& w, T& s) {
   // a = q_i r (quat_mul), then only the scalar part of W and its vector part along u matter.
   const T a[4] = {qi[0] * r[0] - qi[1] * r[1] - qi[2] * r[2] - qi[3] * r[3],
                   qi[0] * r[1] + qi[1] * r[0] + qi[2] * r[3] - qi[3] * r[2],
@@ -169,19 +186,11 @@ int nearest_valence(double angle, int residue, int min_valence) {
 
 namespace {
 
-// The frame axis d of the chart with frame q, in world coordinates: a signed column of the
-// rotation matrix of q (cheaper than rotating a vector into the chart).
-Vec3 world_axis(const Quat& q, Dir d) {
-  Vec3 c = rotate_axis(q, dir_axis(d));
-  for (double& x : c) x *= dir_sign(d);
-  return c;
-}
-
 // The fast twist sum of the first `steps` steps of `fan`, with the same factors as
 // reference_twists, two steps at a time. The matching back through exit k, R_ji on the opposite
 // half-face, is read as the inverse of R_ij (the field's invariant, validate()), which spares a
 // random read of TetMesh::opposite per step.
-TwistSum fast_twists(const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps, const Vec3& u) {
+HEXABLE_AVX2_CLONES TwistSum fast_twists(const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps, const Vec3& u) {
   const int n = fan.size();
   const int* tets = fan.tets.data();
   const int* exits = fan.exits.data();
@@ -194,13 +203,16 @@ TwistSum fast_twists(const OctField& f, const GroupTables& g, const EdgeFan& fan
     Lanes qi[4], qj[4], r[4], w, s;
     for (int c = 0; c < 4; ++c) qi[c] = Lanes{q0[c], q1[c]}, qj[c] = Lanes{q1[c], q2[c]}, r[c] = Lanes{r0[c], r1[c]};
     twist_factor(qi, qj, r, u, w, s);
-    sum.add_fast(w[0], s[0]);
-    sum.add_fast(w[1], s[1]);
+    const LaneMask tiny = (abs(w) < 0x1p-60) & (abs(s) < 0x1p-60);  // both lanes at once
+    sum.add_fast(w[0], s[0], tiny[0]);
+    sum.add_fast(w[1], s[1], tiny[1]);
+    sum.rescale();
   }
   if (k < steps) {
     double w, s;
     twist_factor(f.frames[tets[k]].data(), f.frames[tets[k + 1 < n ? k + 1 : 0]].data(), matched(k).data(), u, w, s);
-    sum.add_fast(w, s);
+    sum.add_fast(w, s, std::abs(w) < 0x1p-60 && std::abs(s) < 0x1p-60);
+    sum.rescale();
   }
   return sum;
 }
@@ -231,7 +243,7 @@ int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u, doub
   return nearest_valence(base - reference_twists(m, f, e, u, steps), residue, min_valence);
 }
 
-EdgeType interior_type(const TetMesh& m, const OctField& f, const GroupTables& g, int e) {
+HEXABLE_AVX2_CLONES EdgeType interior_type(const TetMesh& m, const OctField& f, const GroupTables& g, int e) {
   EdgeType t;
   const EdgeFan fan = edge_fan(m, e);
   const int n = fan.size();
@@ -266,11 +278,14 @@ EdgeType interior_type(const TetMesh& m, const OctField& f, const GroupTables& g
   // Every axis is invariant under an identity holonomy: vote for the one nearest to the edge in
   // the first chart.
   Dir d = identity ? closest_dir(rotate_inverse(f.frames[t.axis_tet], ev)) : make_dir(t.holonomy.frame_axis(), 1);
+  // The component of ev along the frame axis d of tetrahedron tk: ev against a column of the
+  // rotation matrix of its frame (cheaper than rotating ev into the chart), the sign of d applied
+  // to the dot product (exact, so the same bits as a dot product with the signed column).
   double best = -1, aligned = 0;
   for (int k = 0; k < n; ++k) {
     const int tk = tets[k];
-    const double a = dot(ev, world_axis(f.frames[tk], d));
-    if (std::abs(a) > best) best = std::abs(a), aligned = a, t.axis_tet = tk, t.axis = d;
+    const double c = dot(ev, rotate_axis(f.frames[tk], dir_axis(d)));
+    if (std::abs(c) > best) best = std::abs(c), aligned = dir_sign(d) * c, t.axis_tet = tk, t.axis = d;
     d = g.action[f.matching[exits[k]].id()][static_cast<int>(d)];
   }
   const int sign = aligned >= 0 ? 1 : -1;

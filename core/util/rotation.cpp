@@ -16,15 +16,6 @@ Quat quat_normalised(const Quat& q) {
   return out;
 }
 
-Vec3 rotate_axis(const Quat& q, int axis) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  switch (axis) {
-    case 0: return {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
-    case 1: return {2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)};
-    default: return {2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)};
-  }
-}
-
 Mat3d quat_to_matrix(const Quat& q) {
   Mat3d m;
   for (int k = 0; k < 3; ++k) {

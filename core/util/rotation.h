@@ -48,8 +48,16 @@ Quat axis_angle_quat(const Vec3& unit_axis, double angle);
 
 Vec3 rotate(const Quat& q, const Vec3& v);          // world <- chart: F v = q v q*
 Vec3 rotate_inverse(const Quat& q, const Vec3& v);  // chart <- world: F^T v
-// F e_axis (axis 0, 1, 2 for x, y, z): a column of the matrix, cheaper than rotate().
-Vec3 rotate_axis(const Quat& q, int axis);
+// F e_axis (axis 0, 1, 2 for x, y, z): a column of the matrix, cheaper than rotate(). Inline:
+// the edge types call it once per fan tetrahedron of an admissible edge.
+inline Vec3 rotate_axis(const Quat& q, int axis) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  switch (axis) {
+    case 0: return {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
+    case 1: return {2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)};
+    default: return {2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)};
+  }
+}
 
 // The smallest rotation taking unit vector a onto unit vector b: (1 + a.b, a x b) normalised.
 // Opposite vectors (a.b <= -1 + 1e-12), where every axis orthogonal to a gives a smallest
