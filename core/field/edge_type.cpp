@@ -228,7 +228,7 @@ HEXABLE_AVX2_CLONES TwistSum fast_twists(const OctField& f, const GroupTables& g
 // a half-way point between valences, about once in 10^9 edges) the reference decides. For an
 // interior edge (base 2 pi) the fast sum's side of the nearest line where the valence changes
 // says the same without an atan2 (TwistSum::interior_valence, a margin of 2e-9 in the angle).
-int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u, double base, int steps,
+[[gnu::always_inline]] inline int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u, double base, int steps,
                  const TwistSum& fast, int residue, int min_valence) {
   constexpr double kTolerance = 1e-9;
   if (fast.trusted() && steps <= 10000) {

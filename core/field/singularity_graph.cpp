@@ -59,12 +59,10 @@ bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& 
                      std::span<const int> ev, std::span<const EdgeType> types, FieldNode& node) {
   const int n = static_cast<int>(ev.size());
   int compound = 0, plus = 0, minus = 0, other = 0, bnd = 0;
-  for (const EdgeType& t : types) {
-    if (t.kind == EdgeKind::compound) ++compound;
-    else if (t.boundary) ++bnd;
-    else if (t.index4 == 1) ++plus;
-    else if (t.index4 == -1) ++minus;
-    else ++other;
+  for (const EdgeType& t : types) {  // without branches: a random field's kinds are unpredictable
+    const int c = t.kind == EdgeKind::compound, b = !c & t.boundary, p = !c & !b & (t.index4 == 1),
+              q = !c & !b & (t.index4 == -1);
+    compound += c, bnd += b, plus += p, minus += q, other += !c & !b & !p & !q;
   }
   std::array<Dir, 3> out{};
   if (compound == 0 && (n == 2 || n == 3)) {
