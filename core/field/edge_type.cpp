@@ -8,8 +8,9 @@
 #include "core/util/wedge_angle.h"
 
 // The hot per-edge functions are also compiled for AVX2 where the CPU has it, chosen at load time
-// (GCC/Clang function multi-versioning): the same operations, without fused multiply-adds (FMA is
-// not part of the AVX2 target), so the same bits; the three-operand encoding spares register copies.
+// (GCC's function multi-versioning; elsewhere the one baseline build): the same operations,
+// without fused multiply-adds (FMA is not part of the AVX2 target), so the same bits; the
+// three-operand encoding spares register copies.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define HEXABLE_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #else
@@ -190,7 +191,8 @@ namespace {
 // reference_twists, two steps at a time. The matching back through exit k, R_ji on the opposite
 // half-face, is read as the inverse of R_ij (the field's invariant, validate()), which spares a
 // random read of TetMesh::opposite per step.
-HEXABLE_AVX2_CLONES TwistSum fast_twists(const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps, const Vec3& u) {
+HEXABLE_AVX2_CLONES TwistSum fast_twists(const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps,
+                                         const Vec3& u) {
   const int n = fan.size();
   const int* tets = fan.tets.data();
   const int* exits = fan.exits.data();
@@ -228,8 +230,9 @@ HEXABLE_AVX2_CLONES TwistSum fast_twists(const OctField& f, const GroupTables& g
 // a half-way point between valences, about once in 10^9 edges) the reference decides. For an
 // interior edge (base 2 pi) the fast sum's side of the nearest line where the valence changes
 // says the same without an atan2 (TwistSum::interior_valence, a margin of 2e-9 in the angle).
-[[gnu::always_inline]] inline int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u, double base, int steps,
-                 const TwistSum& fast, int residue, int min_valence) {
+[[gnu::always_inline]] inline int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u,
+                                               double base, int steps, const TwistSum& fast, int residue,
+                                               int min_valence) {
   constexpr double kTolerance = 1e-9;
   if (fast.trusted() && steps <= 10000) {
     if (base == 2 * M_PI) {
