@@ -51,6 +51,12 @@ nlohmann::ordered_json param_report(const std::string& file, const hexable::TetM
   j["index_changes"] = changes;
   j["iterations"] = s.optimisation.newton_steps;
   j["stages"] = s.optimisation.stages;
+  j["unknowns"] = s.optimisation.unknowns;
+  j["reduced"] = s.optimisation.reduced;
+  j["full_steps"] = s.optimisation.full_steps;
+  j["factorizations"] = s.optimisation.factorizations;
+  j["cg_iterations"] = s.optimisation.cg_iterations;
+  j["cut_faces"] = s.cut_faces;
   j["seconds"] = seconds;
   j["translations"] = {{"faces", s.translations.faces}, {"tree_faces", s.translations.tree_faces},
                        {"nonzero", s.translations.nonzero}, {"max_norm", s.translations.max_norm}};

@@ -53,10 +53,11 @@ SeamlessMap expect_valid(const HexMesh& h, const std::string& what) {
 }
 
 TEST(SeamlessMap, Hex_induced_fields_give_valid_maps) {
-  int optimised = 0, singular = 0;
+  int optimised = 0, singular = 0, reduced = 0;
   auto add = [&](const HexMesh& h, const std::string& what) {
     const SeamlessMap r = expect_valid(h, what);
     optimised += r.optimisation.initial_residual > 1e-6;
+    reduced += r.optimisation.reduced;
     singular += r.validity.singular_edges_compared;
   };
   add(structured_grid(2, 2, 2), "grid");
@@ -66,6 +67,7 @@ TEST(SeamlessMap, Hex_induced_fields_give_valid_maps) {
   add(random_pillow(structured_grid(2, 2, 2), rng, 3), "pillowed grid");
   add(twisted(jittered_grid(2, 2, 2, 0.1, 2), 0.5), "twisted grid");
   EXPECT_GE(optimised, 4);   // maps that were not conforming at the start
+  EXPECT_GE(reduced, 4);     // ... optimised on the corner classes of cut_space.h
   EXPECT_GE(singular, 100);
 }
 

@@ -2,22 +2,20 @@
 // (locally injective: det J_i = 1), minimise
 //   E = sum_i w_i S_D(J_i) + mu |C x|^2
 // (eq. 7.1 with volume weights w_i = vol_i / mean volume; C the rows of seamless_system.h) for
-// mu = 1, 10, 100, ... until max |C x| < tolerance (or the residual stalls), each stage by
-// projected Newton (jacobian_energy.h: per-tetrahedron Hessians projected onto the PSD cone)
-// with a line search first cut to 0.8 of the longest step that inverts no tetrahedron, then
-// backtracked (Armijo), so no iterate passes through det J = 0 (7.5.1, "Implementation
-// Details"). The method of the
-// one-ring test (one_ring.h) on every tetrahedron at once. All rows, alignment included, are
-// penalised: they are not feasible at the start when the frames are not aligned exactly. The
-// smoothness term E_S is left out; the topology it protects is checked on the map
-// (map_validity.h). The linear systems (the Hessian, 9 n unknowns, with the pattern of C^T C)
-// are solved by CHOLMOD's supernodal Cholesky (spd_solver.h), one symbolic analysis for the run.
-// Finally x is projected onto C x = 0: x -= (C^T C + eps I)^-1 C^T C x, three times, which
-// leaves a residual at round-off and moves J by about the residual before it.
+// mu = 1, 10, 100, ... until max |C x| < tolerance (or the residual stalls), each stage by the
+// projected Newton of projected_newton.h, no iterate passing through det J = 0. The unknowns are
+// the corner classes of cut_space.h (about 3 per vertex, the glued faces integrable exactly)
+// as soon as their least-squares fit to the current Jacobians is locally injective (for
+// fields near integrable, from the start); until then the 9 entries of every J_i. All rows left,
+// alignment included, are penalised: they are not feasible at the start when the frames are
+// not aligned exactly. The smoothness term E_S is left out; the topology it protects is checked
+// on the map (map_validity.h). Finally x is projected onto C x = 0 in the space of the last
+// stage, which leaves a residual at round-off and moves J by about the residual before it.
 #pragma once
 #include <Eigen/Core>
 #include <functional>
 
+#include "core/param/seamless/cut_space.h"
 #include "core/param/seamless/seamless_system.h"
 
 namespace hexable {
@@ -32,6 +30,8 @@ struct IntegrableOptions {
   // Stop when three stages (from the fifth on) left the residual above this fraction of what
   // it was (a stall).
   double stall_ratio = 0.5;
+  // The corner classes are used once their fit has every det J_i above this.
+  double reduce_min_det = 1e-8;
 };
 
 struct IntegrableResult {
@@ -43,12 +43,17 @@ struct IntegrableResult {
   int newton_steps = 0, stages = 0;
   int worst_group = -1;            // the group with the largest residual when not converged
   bool stalled = false;            // stopped by the stall test (options)
+  bool reduced = false;            // ended on the corner classes of cut_space.h
+  int full_steps = 0;              // Newton steps on the per-tetrahedron Jacobians
+  int unknowns = 0;                // of the last stage
+  int factorizations = 0, cg_iterations = 0;  // of the Newton steps (projected_newton.h)
 };
 
 // `progress(mu, newton_steps, residual)` after each stage, if given.
 using IntegrableProgress = std::function<void(double, int, double)>;
 
-IntegrableResult optimise_jacobians(const SeamlessSystem& s, const IntegrableOptions& o = {},
+// `cut` with no columns (a degenerate tetrahedron): the per-tetrahedron Jacobians throughout.
+IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut, const IntegrableOptions& o = {},
                                     const IntegrableProgress& progress = {});
 
 }  // namespace hexable

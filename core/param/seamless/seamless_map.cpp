@@ -6,7 +6,9 @@ SeamlessMap seamless_map(const TetMesh& m, const OctField& f, const std::vector<
                          const SeamlessMapOptions& o, const IntegrableProgress& progress) {
   SeamlessMap s;
   s.system = build_seamless_system(m, f);
-  s.optimisation = optimise_jacobians(s.system, o.optimisation, progress);
+  const CutSpace cut = cut_space(m, f);
+  s.cut_faces = cut.cut_faces;
+  s.optimisation = optimise_jacobians(s.system, cut, o.optimisation, progress);
   if (s.optimisation.worst_group >= 0) {
     const StarConstraintGroup& g = s.system.groups[s.optimisation.worst_group];
     s.unmet = std::string(star_constraint_name(g.kind)) + " of " +

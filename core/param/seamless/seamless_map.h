@@ -31,6 +31,7 @@ struct SeamlessMap {
   std::vector<FaceTransition> transitions;
   TranslationSummary translations;
   MapValidity validity;
+  int cut_faces = 0;      // interior faces left cut by cut_space.h
   std::string unmet;      // the group with the largest residual when not integrable, by name
 };
 

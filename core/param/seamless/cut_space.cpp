@@ -1,0 +1,163 @@
+#include "core/param/seamless/cut_space.h"
+
+#include <Eigen/Dense>
+#include <numeric>
+
+#include "core/mesh/tet_orientation.h"
+#include "core/param/seamless/seamless_system.h"
+#include "core/util/rotation_eigen.h"
+#include "core/util/union_find.h"
+
+namespace hexable {
+
+namespace {
+
+// The gauge g_t of every tetrahedron and the tree faces (both half-faces marked).
+void gauge_tree(const TetMesh& m, const OctField& f, std::vector<Oct>& g, std::vector<char>& tree,
+                std::vector<int>& roots) {
+  const int n = m.num_tets();
+  g.assign(n, Oct::identity());
+  tree.assign(m.num_half_faces(), 0);
+  std::vector<char> done(n, 0);
+  std::vector<int> queue;
+  queue.reserve(n);
+  for (int root = 0; root < n; ++root) {
+    if (done[root]) continue;
+    done[root] = 1;
+    roots.push_back(root);
+    queue.assign(1, root);
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const int i = queue[q];
+      for (int k = 0; k < 4; ++k) {
+        const int h = half_face(i, k), o = m.opposite[h];
+        if (o < 0) continue;
+        const int j = m.half_face_tet(o);
+        if (done[j]) continue;
+        done[j] = 1;
+        tree[h] = tree[o] = 1;
+        g[j] = g[i] * f.matching[h].inverse();
+        queue.push_back(j);
+      }
+    }
+  }
+}
+
+// The matching of half-face h in the gauged charts: g_j R_h g_i^-1.
+Oct gauged(const TetMesh& m, const OctField& f, const std::vector<Oct>& g, int h) {
+  return g[m.half_face_tet(m.opposite[h])] * f.matching[h] * g[m.half_face_tet(h)].inverse();
+}
+
+// The three edges of half-face h: those of its tetrahedron without the opposite vertex.
+std::array<int, 3> face_edges(const TetMesh& m, int h) {
+  const int t = m.half_face_tet(h), k = h % 4;
+  std::array<int, 3> out{};
+  int n = 0;
+  for (int e = 0; e < 6; ++e)
+    if (kTetEdge[e][0] != k && kTetEdge[e][1] != k) out[n++] = m.tet_edges[t][e];
+  return out;
+}
+
+// Cut flags (on the lower half-face of each interior face) after the shrink of cut_space.h.
+std::vector<char> shrunk_cut(const TetMesh& m, const OctField& f, const std::vector<Oct>& g,
+                             const std::vector<char>& tree) {
+  std::vector<char> cut(m.num_half_faces(), 0);
+  const int edges = static_cast<int>(m.edges.size());
+  std::vector<int> count(edges, 0);
+  for (int h = 0; h < m.num_half_faces(); ++h) {
+    const int o = m.opposite[h];
+    if (o < h || tree[h]) continue;
+    cut[h] = 1;
+    for (int e : face_edges(m, h)) ++count[e];
+  }
+  std::vector<int> queue;
+  for (int e = 0; e < edges; ++e)
+    if (count[e] == 1 && !m.edge_boundary[e]) queue.push_back(e);
+  while (!queue.empty()) {
+    const int e = queue.back();
+    queue.pop_back();
+    if (count[e] != 1 || m.edge_boundary[e]) continue;
+    int lone = -1;
+    for (int h : edge_fan(m, e).exits) {
+      const int lower = std::min(h, m.opposite[h]);
+      if (cut[lower]) lone = lower;
+    }
+    if (lone < 0 || !gauged(m, f, g, lone).is_identity()) continue;
+    cut[lone] = 0;
+    for (int e2 : face_edges(m, lone))
+      if (--count[e2] == 1 && !m.edge_boundary[e2]) queue.push_back(e2);
+  }
+  return cut;
+}
+
+int slot_of(const TetMesh& m, int t, int v) {
+  return static_cast<int>(std::find(m.tets[t].begin(), m.tets[t].end(), v) - m.tets[t].begin());
+}
+
+}  // namespace
+
+CutSpace cut_space(const TetMesh& m, const OctField& f) {
+  CutSpace s;
+  const int n = m.num_tets();
+  for (int t = 0; t < n; ++t)
+    if (is_degenerate_tet(m.points, m.tets[t])) return s;
+  std::vector<Oct> g;
+  std::vector<char> tree;
+  std::vector<int> roots;
+  gauge_tree(m, f, g, tree, roots);
+  const std::vector<char> cut = shrunk_cut(m, f, g, tree);
+  s.cut.assign(m.num_half_faces(), 0);
+  std::vector<int> parent(4 * static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int h = 0; h < m.num_half_faces(); ++h) {
+    const int o = m.opposite[h];
+    if (o < h) continue;
+    if (cut[h]) {
+      ++s.cut_faces;
+      s.cut[h] = s.cut[o] = 1;
+      continue;
+    }
+    ++s.glued_faces;
+    const int i = m.half_face_tet(h), j = m.half_face_tet(o);
+    for (int k = 0; k < 4; ++k) {
+      if (k == h % 4) continue;
+      const int a = find_root(parent, 4 * i + k), b = find_root(parent, 4 * j + slot_of(m, j, m.tets[i][k]));
+      parent[a] = b;
+    }
+  }
+  std::vector<int> cls(parent.size(), -1);
+  for (std::size_t c = 0; c < parent.size(); ++c) {
+    const int r = find_root(parent, static_cast<int>(c));
+    if (cls[r] < 0) cls[r] = s.classes++;
+    cls[c] = cls[r];
+  }
+  for (int t : roots)
+    for (int a = 0; a < 3; ++a) s.pinned.push_back(3 * cls[4 * t] + a);
+  // J_t(r, c) = sum_a gT(r, a) sum_k (u_k - u_0)[a] Einv(k - 1, c).
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(108 * static_cast<std::size_t>(n));
+  for (int t = 0; t < n; ++t) {
+    const auto& v = m.tets[t];
+    Eigen::Matrix3d e;
+    for (int k = 0; k < 3; ++k) e.col(k) = to_eigen(sub(m.points[v[k + 1]], m.points[v[0]]));
+    const Eigen::Matrix3d einv = e.inverse();
+    const Eigen::Matrix3d gt = matching_matrix(g[t]).transpose();
+    for (int r = 0; r < 3; ++r)
+      for (int a = 0; a < 3; ++a) {
+        if (gt(r, a) == 0) continue;
+        for (int c = 0; c < 3; ++c) {
+          const int row = 9 * t + 3 * r + c;
+          double first = 0;
+          for (int k = 0; k < 3; ++k) {
+            trip.emplace_back(row, 3 * cls[4 * t + k + 1] + a, gt(r, a) * einv(k, c));
+            first -= einv(k, c);
+          }
+          trip.emplace_back(row, 3 * cls[4 * t] + a, gt(r, a) * first);
+        }
+      }
+  }
+  s.basis.resize(9 * n, 3 * s.classes);
+  s.basis.setFromTriplets(trip.begin(), trip.end());
+  return s;
+}
+
+}  // namespace hexable
