@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <numeric>
 
+#include "core/mesh/dual_tree.h"
 #include "core/mesh/tet_orientation.h"
 #include "core/param/seamless/seamless_system.h"
 #include "core/util/rotation_eigen.h"
@@ -15,31 +16,12 @@ namespace {
 // The gauge g_t of every tetrahedron and the tree faces (both half-faces marked).
 void gauge_tree(const TetMesh& m, const OctField& f, std::vector<Oct>& g, std::vector<char>& tree,
                 std::vector<int>& roots) {
-  const int n = m.num_tets();
-  g.assign(n, Oct::identity());
+  g.assign(m.num_tets(), Oct::identity());
   tree.assign(m.num_half_faces(), 0);
-  std::vector<char> done(n, 0);
-  std::vector<int> queue;
-  queue.reserve(n);
-  for (int root = 0; root < n; ++root) {
-    if (done[root]) continue;
-    done[root] = 1;
-    roots.push_back(root);
-    queue.assign(1, root);
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      const int i = queue[q];
-      for (int k = 0; k < 4; ++k) {
-        const int h = half_face(i, k), o = m.opposite[h];
-        if (o < 0) continue;
-        const int j = m.half_face_tet(o);
-        if (done[j]) continue;
-        done[j] = 1;
-        tree[h] = tree[o] = 1;
-        g[j] = g[i] * f.matching[h].inverse();
-        queue.push_back(j);
-      }
-    }
-  }
+  walk_dual_tree(m, [&](int t) { roots.push_back(t); }, [&](int i, int h, int j) {
+    tree[h] = tree[m.opposite[h]] = 1;
+    g[j] = g[i] * f.matching[h].inverse();
+  });
 }
 
 // The matching of half-face h in the gauged charts: g_j R_h g_i^-1.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/mesh/dual_tree.h"
 #include "core/param/seamless/seamless_system.h"
 #include "core/util/rotation_eigen.h"
 
@@ -26,35 +27,18 @@ ParamMap integrate_map(const TetMesh& m, const OctField& f, const Eigen::VectorX
   ParamMap p;
   p.u.resize(n);
   p.tree_face.assign(m.num_half_faces(), 0);
-  std::vector<char> done(n, 0);
-  std::vector<int> queue;
-  queue.reserve(n);
   auto jac = [&](int t) {
     Eigen::Matrix3d j;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) j(r, c) = x[9 * t + 3 * r + c];
     return j;
   };
-  for (int root = 0; root < n; ++root) {
-    if (done[root]) continue;
-    done[root] = 1;
-    place(m, root, jac(root), m.tets[root][0], Eigen::Vector3d::Zero(), p);
-    queue.assign(1, root);
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      const int i = queue[q];
-      for (int k = 0; k < 4; ++k) {
-        const int h = half_face(i, k), o = m.opposite[h];
-        if (o < 0) continue;
-        const int j = m.half_face_tet(o);
-        if (done[j]) continue;
-        done[j] = 1;
-        p.tree_face[h] = p.tree_face[o] = 1;
-        const int a = m.tets[i][(k + 1) % 4];  // a vertex of the shared face
-        place(m, j, jac(j), a, matching_matrix(f.matching[h]) * p.u[i][(k + 1) % 4], p);
-        queue.push_back(j);
-      }
-    }
-  }
+  walk_dual_tree(m, [&](int t) { place(m, t, jac(t), m.tets[t][0], Eigen::Vector3d::Zero(), p); },
+                 [&](int i, int h, int j) {
+                   p.tree_face[h] = p.tree_face[m.opposite[h]] = 1;
+                   const int k = h % 4, a = m.tets[i][(k + 1) % 4];  // a vertex of the shared face
+                   place(m, j, jac(j), a, matching_matrix(f.matching[h]) * p.u[i][(k + 1) % 4], p);
+                 });
   return p;
 }
 
