@@ -18,6 +18,7 @@
 #include "tools/mesh_kind.h"
 #include "tools/one_ring_report.h"
 #include "tools/outputs.h"
+#include "tools/table_bounds.h"
 
 namespace {
 
@@ -25,6 +26,7 @@ struct Options {
   std::string file, graph_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   bool json = false, one_ring = false;
   std::string vertices = "singular";
+  hexable::cli::TableBoundOptions wider;
 };
 
 nlohmann::ordered_json check_report(const std::string& file, const hexable::FieldFile& in,
@@ -48,9 +50,12 @@ void run(const Options& o) {
   cli::OutputPlan().input(o.file).output(o.graph_out, "--graph-out").check();
   const FieldFile in = cli::read_field_of(o.file, "check");
   const OctField f = in.field(o.file);
-  const Meshability r = check_meshability(in.mesh, f, load_signature_tables(o.vertex_types));
+  const SignatureTable table = load_signature_tables(o.vertex_types);
+  const Meshability r = check_meshability(in.mesh, f, table);
   nlohmann::ordered_json j = check_report(o.file, in, r);
-  if (o.one_ring) j["one_ring"] = cli::one_ring_report(in.mesh, f, r, o.vertices);
+  std::vector<signed char> ring;
+  if (o.one_ring) j["one_ring"] = cli::one_ring_report(in.mesh, f, r, o.vertices, &ring);
+  if (o.wider.asked()) j["node_tables"] = cli::node_tables_report(in.mesh, f, r.graph, table, o.wider, ring);
   if (!o.graph_out.empty()) cli::write_output(o.graph_out, cli::write_check_graph_vtk(in.mesh, r), {o.file});
   if (o.json) {
     std::cout << j.dump() << "\n";
@@ -71,6 +76,7 @@ void run(const Options& o) {
     std::printf("  eq. 2.3: %s\n", j["counts"]["hopf_poincare"]["total"].get<std::string>().c_str());
   else
     std::printf("  eq. 2.3: not defined (a node is not typed from the tables, or an arc is compound)\n");
+  if (o.wider.asked()) cli::print_node_tables(j["node_tables"]);
   if (!o.one_ring) return;
   const auto& one = j["one_ring"];
   std::printf("  one-ring test (%s vertices): %d tested, %d passed (%d exact), %d failed, %.2f s\n",
@@ -94,5 +100,6 @@ HEXABLE_COMMAND(check, "Local meshability check of a field file (the counts of r
   sub.add_flag("--one-ring", o->one_ring, "Also run the one-ring seamless-map test (thesis 7.5.1/7.6.1, docs/meshability.md)");
   sub.add_option("--vertices", o->vertices, "Vertices for --one-ring: all, nodes or singular (default: singular and feature vertices)")
       ->check(CLI::IsMember({"all", "nodes", "singular"}));
+  hexable::cli::add_table_bound_options(sub, o->wider, hexable::cli::kNodeTablesHelp);
   sub.callback([o] { run(*o); });
 }

@@ -21,6 +21,7 @@
 #include "tools/conventions.h"
 #include "tools/mesh_kind.h"
 #include "tools/outputs.h"
+#include "tools/table_bounds.h"
 
 namespace {
 
@@ -28,6 +29,7 @@ struct Options {
   std::string file, qtn, graph_out, field_out, vertex_types = HEXABLE_DATA_DIR "/vertex_types";
   std::uint64_t random = 0, smooth = 0;
   bool json = false, aligned = false;
+  hexable::cli::TableBoundOptions wider;
 };
 
 // Every node with its class and vertex type; boundary nodes whose configuration several types
@@ -135,6 +137,7 @@ void run(const Options& o) {
   head["matchings"] = file_matchings ? "file" : "frames";
   head["frame_disagreements"] = file_matchings ? in.frame_disagreements : 0;
   head.update(j);
+  if (o.wider.asked()) head["node_tables"] = cli::node_tables_report(in.mesh, f, g, table, o.wider);
   head["warnings"] = in.warnings;
   std::vector<std::string> inputs = {o.file};
   if (!o.qtn.empty()) inputs.push_back(o.qtn);
@@ -166,6 +169,7 @@ void run(const Options& o) {
                 hp->total().str().c_str(), hp->total().is_zero() ? " (holds)" : " (does not vanish)");
   else
     std::printf("  eq. 2.3: not defined (a node is not valid or untyped, or an arc is compound)\n");
+  if (o.wider.asked()) cli::print_node_tables(head["node_tables"]);
 }
 
 }  // namespace
@@ -187,5 +191,6 @@ HEXABLE_COMMAND(field, "Edge types and singularity graph of an octahedral field 
   sub.add_option("--field-out", o->field_out, "Write the field (mesh, frames, matchings) as legacy VTK");
   hexable::cli::add_vertex_types_option(sub, o->vertex_types);
   sub.add_flag("--json", o->json, "Print a JSON report");
+  hexable::cli::add_table_bound_options(sub, o->wider, hexable::cli::kNodeTablesHelp);
   sub.callback([o] { run(*o); });
 }

@@ -5,12 +5,14 @@
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/repair/check/meshability.h"
 
 namespace hexable::cli {
 
+// `per_vertex`, when given, receives the verdict per vertex: -1 not tested, 0 failed, 1 passed.
 nlohmann::ordered_json one_ring_report(const TetMesh& m, const OctField& f, const Meshability& table_verdict,
-                                       const std::string& which);
+                                       const std::string& which, std::vector<signed char>* per_vertex = nullptr);
 
 }  // namespace hexable::cli

@@ -28,6 +28,7 @@
 #include "tools/mesh_kind.h"
 #include "tools/outputs.h"
 #include "tools/qtn_out.h"
+#include "tools/table_bounds.h"
 
 namespace {
 
@@ -43,6 +44,7 @@ struct Options {
   bool keep_frames = false;
   std::string method = "full";
   bool decompose_given = false;
+  hexable::cli::TableBoundOptions wider;
 };
 
 // The frames to write: the frames for the final matchings of thesis 5.1.4
@@ -204,7 +206,10 @@ void run(const Options& o) {
   j["steps"] = steps;
   j["seconds"] = seconds;
   // The one-ring test as the final vertex test, beside the table verdict of `after`.
-  if (o.one_ring) j["one_ring"] = cli::one_ring_report(in.mesh, f, frames.written, o.vertices);
+  std::vector<signed char> ring;
+  if (o.one_ring) j["one_ring"] = cli::one_ring_report(in.mesh, f, frames.written, o.vertices, &ring);
+  // The written field's nodes against a larger table too (the repair itself uses the standard one).
+  if (o.wider.asked()) j["node_tables"] = cli::node_tables_report(in.mesh, f, frames.written.graph, table, o.wider, ring);
   if (o.json) {
     std::cout << j.dump() << "\n";
     return;
@@ -223,6 +228,7 @@ void run(const Options& o) {
                 "one-ring failed at %d\n", o.vertices.c_str(), j["one_ring"]["tested"].get<int>(),
                 j["one_ring"]["passed"].get<int>(), j["one_ring"]["failed"].get<int>(),
                 j["one_ring"]["verdicts"]["table_only"].get<int>());
+  if (o.wider.asked()) cli::print_node_tables(j["node_tables"]);
   std::printf("  operations:");
   for (const auto& [k, v] : ops.items()) std::printf(" %s %d", k.c_str(), v.get<int>());
   std::printf("\n");
@@ -266,6 +272,7 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
                "Also run the one-ring seamless-map test on the repaired field (docs/meshability.md); both verdicts in the report");
   sub.add_option("--vertices", o->vertices, "Vertices for --one-ring: all, nodes or singular (default)")
       ->check(CLI::IsMember({"all", "nodes", "singular"}));
+  hexable::cli::add_table_bound_options(sub, o->wider, hexable::cli::kNodeTablesHelp);
   sub.add_flag("--no-tighten", o->no_tighten,
                "Skip step (0), arc tightening by greedy and annealed disk twists (not in the thesis): run steps "
                "(1)-(5) alone");

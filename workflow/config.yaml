@@ -20,6 +20,9 @@ methods: [full, thesis, llx12, jhw14]
 # Check of each written result read back from its file: `auto` runs `hexable check` when the
 # binary has it and otherwise takes the repair's own counts (recorded as such), `yes` requires it.
 check: auto
+# Further options of the check of each method's result, e.g. "--max-hexahedra 12": every node
+# typed against a larger vertex-type table too (docs/meshability.md, "Tables with other bounds").
+check_args: ""
 # Per job: wall-time limit (minutes) and memory limit (MiB); a job beyond them is recorded as
 # failed or timed out and the workflow goes on.
 limits:

@@ -119,15 +119,20 @@ bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& 
 std::vector<int> node_type_candidates(const TetMesh& m, const OctField& f, const SignatureTable& table,
                                       const FieldGraph& g, const FieldNode& n) {
   if (!n.boundary || n.cls != NodeClass::valid) return n.type >= 0 ? std::vector<int>{n.type} : std::vector<int>{};
-  std::vector<int> ev;  // the singular edges at the node, ascending as in the graph
-  for (int t : vertex_tets(m, n.vertex))
-    for (int e : m.tet_edges[t])
-      if ((m.edges[e][0] == n.vertex || m.edges[e][1] == n.vertex) && g.types[e].kind != EdgeKind::regular) ev.push_back(e);
-  std::sort(ev.begin(), ev.end());
-  ev.erase(std::unique(ev.begin(), ev.end()), ev.end());
+  const std::vector<int> ev = singular_edges_at(m, g, n.vertex);
   std::vector<EdgeType> types;
   for (int e : ev) types.push_back(g.types[e]);
   return boundary_node_types(m, f, table, n.vertex, ev, types);
+}
+
+std::vector<int> singular_edges_at(const TetMesh& m, const FieldGraph& g, int v) {
+  std::vector<int> ev;
+  for (int t : vertex_tets(m, v))
+    for (int e : m.tet_edges[t])
+      if ((m.edges[e][0] == v || m.edges[e][1] == v) && g.types[e].kind != EdgeKind::regular) ev.push_back(e);
+  std::sort(ev.begin(), ev.end());
+  ev.erase(std::unique(ev.begin(), ev.end()), ev.end());
+  return ev;
 }
 
 void field_singularity_graph(const TetMesh& m, const OctField& f, const SignatureTable& table, FieldGraph& g) {

@@ -67,6 +67,9 @@ void field_singularity_graph(const TetMesh& m, const OctField& f, const Signatur
 bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
                      std::span<const int> edges, std::span<const EdgeType> types, FieldNode& node);
 
+// The singular (not regular) edges at vertex v, ascending as in the graph's node pass.
+std::vector<int> singular_edges_at(const TetMesh& m, const FieldGraph& g, int v);
+
 // All types that fit node n (n.candidates of them, n.type the first), for reports.
 std::vector<int> node_type_candidates(const TetMesh& m, const OctField& f, const SignatureTable& table,
                                       const FieldGraph& g, const FieldNode& n);

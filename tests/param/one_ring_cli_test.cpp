@@ -107,3 +107,41 @@ TEST(OneRingCli, TheReportIsTheSameForOneAndTwoThreads) {
   if (before) setenv("OMP_NUM_THREADS", saved.c_str(), 1);
   else unsetenv("OMP_NUM_THREADS");
 }
+
+// `--interior-valences 3,4,5,6` (docs/meshability.md, "Tables with other bounds"): the two
+// boundary ends of the valence-6 edge of a fan, which the standard tables cannot type (no
+// boundary type there has an interior edge of index -1/2), are typed by the larger table only,
+// and the one-ring test passes them: they are vertices of a hex mesh. Bad bounds are usage
+// errors; without the options the report has no `node_tables`.
+TEST(OneRingCli, ALargerTableTypesTheEndsOfAValence6EdgeAndTheOneRingTestPassesThem) {
+  const std::string file = fan_field(6, false);
+  const nlohmann::json j = check_json(file + " --one-ring --interior-valences 3,4,5,6");
+  ASSERT_TRUE(j.contains("node_tables")) << j.dump();
+  const nlohmann::json& t = j["node_tables"];
+  EXPECT_EQ(t["bounds"]["interior_valences"], nlohmann::json::array({3, 4, 5, 6}));
+  EXPECT_EQ(t["bounds"]["max_hexahedra"], 8);
+  EXPECT_EQ(t["types"]["boundary"], 255);  // docs/vertex_types.md, "Wider bounds"
+  EXPECT_EQ(t["counts"]["wider_only"], 2);
+  EXPECT_EQ(t["counts"]["none"], 0);
+  int nodes = 0;
+  for (const auto& [k, v] : t["counts"].items()) nodes += v.get<int>();
+  ASSERT_EQ(t["nodes"].size(), static_cast<std::size_t>(nodes));
+  for (const auto& n : t["nodes"]) {
+    EXPECT_TRUE(n["one_ring"].get<bool>()) << n.dump();  // every node of a fan is singular: tested
+    if (n["class"] != "wider_only") continue;
+    EXPECT_TRUE(n["boundary"].get<bool>());
+    EXPECT_TRUE(n["type"].is_null());
+    EXPECT_TRUE(n["wider_type"].is_string());
+  }
+  EXPECT_EQ(t["one_ring"]["wider_only"]["passed"], 2);
+  EXPECT_EQ(t["one_ring"]["wider_only"]["failed"], 0);
+  // The standard verdict is unchanged by the option: the two ends stay non-meshable there.
+  EXPECT_GE(j["counts"]["non_meshable_vertices"].get<int>(), 2);
+  const nlohmann::json plain = check_json(file);
+  EXPECT_FALSE(plain.contains("node_tables"));
+  EXPECT_EQ(plain["counts"], j["counts"]);
+  for (const char* bad : {"--max-hexahedra 13", "--max-hexahedra x", "--interior-valences 2,3", "--boundary-valences 3,a"}) {
+    const auto r = test::run_hexable("check " + file + " " + bad);
+    EXPECT_EQ(r.status, 2) << bad << "\n" << r.text();
+  }
+}

@@ -74,7 +74,31 @@ def outcome(repair, check):
                              counts["non_meshable_edges"] == 0 and one_ring.get("failed") == 0,
         "seconds": repair.get("seconds"),
         "cpu_seconds": repair.get("cpu_seconds"),
+        "node_tables": node_tables_in(check),
     }
+
+
+def node_tables_in(check):
+    """With `check_args: --max-hexahedra N` (or valence options): the node classes against the larger
+    table, and the one-ring verdicts per class, without the per-node list."""
+    t = (check.get("report") or {}).get("node_tables") if check and check.get("status") == "ok" else None
+    return None if not t else {"bounds": t.get("bounds"), "counts": t.get("counts"), "one_ring": t.get("one_ring")}
+
+
+def node_tables_total(cases):
+    """The node classes summed over the cases that have them; None when none has."""
+    tables = [c["node_tables"] for c in cases if c.get("node_tables")]
+    if not tables:
+        return None
+    total = {"meshes": len(tables), "bounds": tables[0]["bounds"], "counts": {}, "one_ring": {}}
+    for t in tables:
+        for k, v in (t.get("counts") or {}).items():
+            total["counts"][k] = total["counts"].get(k, 0) + v
+        for k, v in (t.get("one_ring") or {}).items():
+            r = total["one_ring"].setdefault(k, {"passed": 0, "failed": 0})
+            r["passed"] += v.get("passed", 0)
+            r["failed"] += v.get("failed", 0)
+    return total
 
 
 def by_key(records, keys):
@@ -155,6 +179,7 @@ def evaluation(repairs, checks, field, meshes=(), pictures=()):
             "edges": share(cases, "edge_meshable"),
             "vertices": share(cases, "vertex_meshable"),
             "vertices_one_ring": share([c for c in cases if c["one_ring_meshable"] is not None], "one_ring_meshable"),
+            "node_tables": node_tables_total(cases),
             "counts_from_check": sum(1 for c in cases if c["counts_from"] == "check"),
             "check_disagrees": sum(1 for c in cases if c["check_agrees"] is False),
             "seconds": time_stats([c["seconds"] for c in cases]),
@@ -207,6 +232,20 @@ def evaluation_md(s):
             thesis_cell("edges", m), r["vertices"]["meshable"], pct(r["vertices"]["share"]), one["meshable"],
             one["of"], pct(one["share"]), thesis_cell("vertices", m),
             r["counts_from_check"], r["check_disagrees"], t["total"], t["p50"], t["max"], cpu))
+    tables = [(m, r["node_tables"]) for m, r in s["methods"].items() if r.get("node_tables")]
+    if tables:
+        lines += ["", "## Nodes against a larger vertex-type table (docs/meshability.md)", "",
+                  "Per method, summed over the checks: nodes typed by the standard tables, only by the larger table, by "
+                  "neither, and defect nodes (zipper, turning point, compound); the one-ring test's verdicts on the "
+                  "tested nodes of each class (passed / failed).", "",
+                  "| method | meshes | bounds (D; B; H) | standard | wider only | none | defect | one-ring: standard | "
+                  "wider only | none |", "|---|---|---|---|---|---|---|---|---|---|"]
+        for m, t in tables:
+            b, c, o = t["bounds"] or {}, t["counts"], t["one_ring"]
+            ring = ["%d / %d" % (o[k]["passed"], o[k]["failed"]) if k in o else "-" for k in ("standard", "wider_only", "none")]
+            lines.append("| %s | %d | %s; %s; %s | %d | %d | %d | %d | %s |" % (
+                m, t["meshes"], b.get("interior_valences"), b.get("boundary_valences"), b.get("max_hexahedra"),
+                c.get("standard", 0), c.get("wider_only", 0), c.get("none", 0), c.get("defect", 0), " | ".join(ring)))
     lines += ["", "## By category (variant c/u/b, model set s/n; Fig. 7.20's categories)", "",
               "| method | category | meshes | edges meshable | vertices meshable |", "|---|---|---|---|---|"]
     for m, groups in s["categories"].items():

@@ -85,6 +85,28 @@ class Aggregation(unittest.TestCase):
         self.assertEqual(s["methods"]["full"]["vertices_one_ring"], {"meshable": 1, "of": 2, "share": 0.5})
         self.assertIn("| 1 of 2 (50.0%) | 188/189", aggregate.evaluation_md(s))
 
+    def test_node_classes_against_a_larger_table_are_summed_over_the_checks(self):
+        reps = [self.write("r%d.json" % i, repair(m, "full", "ok")) for i, m in enumerate(("s01b_cube", "s02u_prism"))]
+        bounds = {"interior_valences": [3, 4, 5], "boundary_valences": [1, 2, 3, 4], "max_hexahedra": 12}
+
+        def tables(standard, none, passed, failed):
+            return {"bounds": bounds, "counts": {"standard": standard, "wider_only": 1, "none": none, "defect": 0},
+                    "one_ring": {"none": {"passed": passed, "failed": failed}}, "nodes": [{"vertex": 1}]}
+        chks = [self.write("c%d.json" % i, {"mesh": m, "method": "full", "status": "ok",
+                                            "report": {"counts": counts(0, 0), "node_tables": t}})
+                for i, (m, t) in enumerate((("s01b_cube", tables(5, 2, 1, 1)), ("s02u_prism", tables(7, 1, 0, 1))))]
+        s = aggregate.evaluation(reps, chks, "aligned")
+        t = s["methods"]["full"]["node_tables"]
+        self.assertEqual(t["meshes"], 2)
+        self.assertEqual(t["counts"], {"standard": 12, "wider_only": 2, "none": 3, "defect": 0})
+        self.assertEqual(t["one_ring"]["none"], {"passed": 1, "failed": 2})
+        self.assertNotIn("nodes", s["per_mesh"][0]["node_tables"])  # the per-node lists stay in the checks
+        self.assertIn("| full | 2 | [3, 4, 5]; [1, 2, 3, 4]; 12 | 12 | 2 | 3 | 0 | - | - | 1 / 2 |",
+                      aggregate.evaluation_md(s))
+        plain = aggregate.evaluation(reps, [], "aligned")
+        self.assertIsNone(plain["methods"]["full"]["node_tables"])
+        self.assertNotIn("larger vertex-type table", aggregate.evaluation_md(plain))
+
     def test_stress_keeps_every_failure_as_a_command_line(self):
         ok = repair("ball", "full", "ok")
         bad = repair("ball", "full", "ok", vertices=1)
