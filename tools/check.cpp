@@ -1,4 +1,4 @@
-// `hexable check FIELD [--json] [--one-ring [--vertices all|nodes|singular]]`: the local meshability check (core/repair/check/meshability.h)
+// `hexable check FIELD [--json] [--one-ring [--vertices all|nodes|singular]] [--max-hexahedra N ...]`: the local meshability check (core/repair/check/meshability.h)
 // of a field file as it stands, with the counts `hexable repair --json` reports as `after` for
 // the file it wrote (docs/formats.md, "Check report"). The matchings are the file's when it has
 // a `matching` array, else derived from the frames. One report object, built in steps, so that
