@@ -20,6 +20,7 @@
 #include "core/field/sh/aligned_field.h"
 #include "core/mesh/tet_edit.h"
 #include "core/repair/correction_driver.h"
+#include "core/repair/reframed_repair.h"
 #include "core/repair/io/meshability_json.h"
 #include "tools/one_ring_report.h"
 #include "core/util/error.h"
@@ -36,7 +37,7 @@ struct Options {
   std::uint64_t random = 0, smooth = 0;
   int anneal = hexable::TighteningOptions{}.anneal_sweeps;
   std::uint64_t anneal_seed = 1;
-  int rounds = 4, smoothing = 0, decompose = 4;
+  int rounds = 4, smoothing = 0, decompose = 4, frame_rounds = 4;
   bool one_ring = false;
   std::string vertices = "singular";
   bool json = false, quiet = false, aligned = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
@@ -45,39 +46,46 @@ struct Options {
   bool decompose_given = false;
 };
 
-// The frames to write: the frames for the final matchings of thesis 5.1.4
-// (core/field/frames/field_frames.h), unless --keep-frames keeps the repair's own. Both are
-// checked (the check reads frames for boundary normals and valences by angle, meshability.h):
-// `after` is the check of the frames written, `after_repair_frames` that of the repair's.
+// The frames to write: the frames for the final matchings of thesis 5.1.4, with repair rounds
+// from those frames until their check is clean (core/repair/reframed_repair.h), unless
+// --keep-frames keeps the repair's own. `after` is the check of the frames written,
+// `after_repair_frames` that of the kept field with the repair's own frames.
 struct FrameChoice {
+  hexable::CorrectionReport report;
   hexable::FixedFrameStats stats;
   hexable::FieldFrameInputs inputs;
-  int disagreeing_repair = 0, disagreeing_recomputed = 0;
-  hexable::MeshabilityCounts repair_counts, refit_counts;
-  std::optional<hexable::HexHopfPoincare> repair_hopf_poincare, refit_hopf_poincare;  // eq. 2.3 of each check
+  int disagreeing_repair = 0;
+  hexable::MeshabilityCounts repair_counts;
   hexable::Meshability written;        // the check of the frames written
   hexable::FrameAgreement agreement;   // of the frames written
+  std::vector<hexable::MeshabilityCounts> rounds;  // the check of each round's recomputed frames
+  int kept_round = 0;
   bool use_refit = false;
 };
 
-FrameChoice choose_frames(const hexable::TetMesh& m, hexable::OctField& f, const hexable::SignatureTable& table,
-                          bool recompute) {
+FrameChoice repair_and_frame(hexable::TetMesh& m, hexable::OctField& f, const hexable::SignatureTable& table,
+                             const hexable::CorrectionOptions& opt, bool recompute, int frame_rounds) {
   using namespace hexable;
   FrameChoice c;
-  c.written = check_meshability(m, f, table);
-  c.repair_counts = c.written.counts;
-  c.repair_hopf_poincare = c.written.hopf_poincare;
-  c.disagreeing_repair = c.disagreeing_recomputed = frame_disagreements(m, f);
   if (!recompute) {
+    c.report = correct_field(m, f, table, opt);
+    compact_unused_vertices(m);
+    c.written = check_meshability(m, f, table);
+    c.repair_counts = c.written.counts;
+    c.disagreeing_repair = frame_disagreements(m, f);
     c.agreement = frame_agreement(m, f);
     return c;
   }
-  c.stats = recompute_frames(m, f, {}, &c.inputs);
+  ReframedRepair r = correct_field_reframed(m, f, table, opt, frame_rounds);
+  c.report = std::move(r.report);
+  c.stats = r.stats;
+  c.inputs = std::move(r.inputs);
+  c.disagreeing_repair = r.disagreeing_repair_frames;
+  c.repair_counts = r.after_repair_frames;
+  c.written = std::move(r.written);
+  c.rounds = std::move(r.rounds);
+  c.kept_round = r.kept_round;
   c.agreement = frame_agreement(m, f);
-  c.disagreeing_recomputed = static_cast<int>(c.agreement.disagreeing_faces.size());
-  c.written = check_meshability(m, f, table);
-  c.refit_counts = c.written.counts;
-  c.refit_hopf_poincare = c.written.hopf_poincare;
   c.use_refit = true;
   return c;
 }
@@ -130,26 +138,30 @@ void run(const Options& o) {
   const int tets_before = in.mesh.num_tets();
   const SignatureTable table = load_signature_tables(o.vertex_types);
   const auto t0 = std::chrono::steady_clock::now();
-  const CorrectionReport r = correct_field(in.mesh, f, table, opt);
+  // The field as written: unused vertices (left by collapses) dropped, which keeps tetrahedra and
+  // half-faces, then frames that derive the repaired matchings where they can (5.1.4).
+  const FrameChoice frames = repair_and_frame(in.mesh, f, table, opt, !o.keep_frames, o.frame_rounds);
+  const CorrectionReport& r = frames.report;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   validate(in.mesh);
   validate(in.mesh, f);
-  // The field as written: unused vertices (left by collapses) dropped, which keeps tetrahedra and
-  // half-faces, then frames that derive the repaired matchings where they can (5.1.4).
-  compact_unused_vertices(in.mesh);
-  const FrameChoice frames = choose_frames(in.mesh, f, table, !o.keep_frames);
-  if (!o.quiet && !o.keep_frames)
+  if (!o.quiet && !o.keep_frames) {
+    std::string rounds;
+    for (const MeshabilityCounts& c : frames.rounds)
+      rounds += (rounds.empty() ? "" : ", ") + std::to_string(c.non_meshable_edges + c.non_meshable_vertices);
     std::fprintf(stderr,
-                 "hexable repair: frames for the final matchings (5.1.4): %d of %d interior faces disagree (%d with the "
-                 "repair's frames); writing the %s frames\n",
-                 frames.disagreeing_recomputed, frames.agreement.interior_faces, frames.disagreeing_repair,
-                 frames.use_refit ? "recomputed" : "repair's");
+                 "hexable repair: frames for the final matchings (5.1.4), %zu round%s (non-meshable edges plus "
+                 "vertices with the recomputed frames: %s), round %d kept: %zu of %d interior faces disagree (%d with "
+                 "the repair's frames)\n",
+                 frames.rounds.size(), frames.rounds.size() == 1 ? "" : "s", rounds.c_str(), frames.kept_round + 1,
+                 frames.agreement.disagreeing_faces.size(), frames.agreement.interior_faces, frames.disagreeing_repair);
+  }
   // The driver's "after" line read the repair's frames; with frames that realize the matchings the
   // check may read otherwise (docs/fields.md, "What the check reads from the frames").
-  if (!o.quiet && frames.use_refit && frames.refit_counts != frames.repair_counts)
+  const MeshabilityCounts& after = frames.written.counts;
+  if (!o.quiet && frames.use_refit && after != frames.repair_counts)
     std::fprintf(stderr, "hexable repair: the check with the frames written: %s (with the repair's frames: %s)\n",
-                 meshability_counts_line(frames.refit_counts).c_str(), meshability_counts_line(frames.repair_counts).c_str());
-  const MeshabilityCounts& after = frames.use_refit ? frames.refit_counts : frames.repair_counts;
+                 meshability_counts_line(after).c_str(), meshability_counts_line(frames.repair_counts).c_str());
   if (!o.out.empty()) cli::write_output(o.out, write_field_vtk(in.mesh, f), {o.file});
   if (!o.qtn_out.empty()) cli::write_output(o.qtn_out, write_qtn(f.frames), {o.file});
   nlohmann::ordered_json ops = nlohmann::ordered_json::object(), fails = nlohmann::ordered_json::object();
@@ -180,15 +192,19 @@ void run(const Options& o) {
   j["before"] = meshability_counts_json(r.before);
   j["before"]["hopf_poincare"] = hopf_poincare_json(r.hopf_poincare_before);
   j["after"] = meshability_counts_json(after);
-  j["after"]["hopf_poincare"] = hopf_poincare_json(frames.use_refit ? frames.refit_hopf_poincare : frames.repair_hopf_poincare);
+  j["after"]["hopf_poincare"] = hopf_poincare_json(frames.written.hopf_poincare);
   j["after_repair_frames"] = meshability_counts_json(frames.repair_counts);
+  nlohmann::ordered_json rounds_json = nlohmann::ordered_json::array();
+  for (const MeshabilityCounts& c : frames.rounds) rounds_json.push_back(meshability_counts_json(c));
   j["frames_after"] = {{"recomputed", !o.keep_frames},
                        {"written", frames.use_refit ? "recomputed" : "repair"},
                        {"interior_faces", frames.agreement.interior_faces},
                        {"disagreeing_repair_frames", frames.disagreeing_repair},
-                       {"disagreeing_recomputed_frames", frames.disagreeing_recomputed},
+                       {"disagreeing_recomputed_frames", frames.use_refit ? nlohmann::ordered_json(frames.agreement.disagreeing_faces.size()) : nlohmann::ordered_json()},
                        {"disagreeing_written", frames.agreement.disagreeing_faces.size()},
-                       {"after_recomputed_frames", o.keep_frames ? nlohmann::ordered_json() : meshability_counts_json(frames.refit_counts)},
+                       {"after_recomputed_frames", o.keep_frames ? nlohmann::ordered_json() : meshability_counts_json(after)},
+                       {"rounds", rounds_json},
+                       {"kept_round", frames.use_refit ? nlohmann::ordered_json(frames.kept_round + 1) : nlohmann::ordered_json()},
                        {"aligned_edge_tets", frames.inputs.aligned_edge_tets},
                        {"aligned_normal_tets", frames.inputs.aligned_normal_tets},
                        {"energy", frames.stats.energy},
@@ -261,6 +277,10 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
                "Step (5): only the zipper nodes thesis 7.4.1 selects (odd chains, long arcs), not all");
   sub.add_flag("--keep-frames", o->keep_frames,
                "Keep the repair's frames instead of recomputing frames for the final matchings (thesis 5.1.4)");
+  sub.add_option("--frame-rounds", o->frame_rounds,
+                 "Recomputations of the frames for the matchings (5.1.4), each not locally meshable one followed by "
+                 "a repair from those frames; the best is written (default 4; not with --keep-frames)")
+      ->check(CLI::PositiveNumber);
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--one-ring", o->one_ring,
                "Also run the one-ring seamless-map test on the repaired field (docs/meshability.md); both verdicts in the report");
