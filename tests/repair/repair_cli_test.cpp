@@ -148,3 +148,35 @@ TEST(RepairCli, StepZeroIsOnByDefaultAndReported) {
   EXPECT_EQ(on["before"], off["before"]);
   EXPECT_LE(on["after"]["non_meshable_vertices"].get<int>(), off["after"]["non_meshable_vertices"].get<int>());
 }
+
+// The report's `after` is the check of the file written (the frames recomputed for the final
+// matchings, core/repair/reframed_repair.h): `hexable check` of the -o file says the same, for
+// random fields where the first recomputation of the frames reads defects the repair's own
+// frames do not, and the rounds from recomputed frames clear them on some.
+TEST(RepairCli, ReportIsTheCheckOfTheWrittenFile) {
+  const std::string in = grid_file();
+  int reread = 0, cleared = 0;
+  for (int seed = 1; seed <= 4; ++seed) {
+    const std::string out_vtk = temp("reframed" + std::to_string(seed) + ".vtk");
+    std::remove(out_vtk.c_str());
+    std::string out, err;
+    ASSERT_EQ(hexable_run("repair " + in + " --random " + std::to_string(seed) + " --json --quiet -o " + out_vtk, out, err), 0) << err;
+    const auto j = nlohmann::json::parse(out);
+    ASSERT_EQ(hexable_run("check " + out_vtk + " --json", out, err), 0) << err;
+    const auto c = nlohmann::json::parse(out);
+    for (const char* k : {"non_meshable_edges", "non_meshable_vertices", "zipper_nodes", "compound_edges", "polar_wedges",
+                          "feature_polar_sectors"})
+      EXPECT_EQ(j["after"][k], c["counts"][k]) << "seed " << seed << ": " << k;
+    EXPECT_EQ(j["frames_after"]["disagreeing_written"], c["frame_disagreements"]) << "seed " << seed;
+    const auto& rounds = j["frames_after"]["rounds"];
+    ASSERT_GE(rounds.size(), 1u);
+    const auto& first = rounds[0];
+    const int first_defects = first["non_meshable_edges"].get<int>() + first["non_meshable_vertices"].get<int>();
+    const int written = c["counts"]["non_meshable_edges"].get<int>() + c["counts"]["non_meshable_vertices"].get<int>();
+    EXPECT_LE(written, first_defects) << "seed " << seed << ": the best round is kept";
+    reread += first_defects > 0 && rounds.size() > 1;
+    cleared += first_defects > 0 && written == 0;
+  }
+  EXPECT_GE(reread, 3) << "fields whose recomputed frames read defects and were repaired again";
+  EXPECT_GE(cleared, 2) << "of those, fields the rounds made locally meshable by the file's check";
+}
