@@ -4,7 +4,8 @@
 //  - merged from hex inputs (`merge --from-hex`: edge fans of valence 3 and 5, a jittered grid);
 //  - merged from field graphs (`merge --from-field` of the identity field on Delaunay boxes);
 //  - repaired random balls (`repair --random`: a uniform random field on a CGAL ball, steps
-//    (0)-(5), then the frames recomputed for the final matchings, as `repair -o` writes them);
+//    (0)-(5), then rounds of frames recomputed for the matchings and repairs from them, as
+//    `repair -o` writes them, reframed_repair.h);
 //  - repaired aligned HexMe fields (`repair --aligned --method full` on data/hexme meshes).
 // Checked on the file: every interior face's matching is closest() of its frames, except, for
 // repaired fields, the faces the producing run reported (a repaired random ball packs singular
@@ -27,7 +28,6 @@
 #include "core/cgal/domain_mesh.h"
 #include "core/field/edge_type.h"
 #include "core/field/field_io.h"
-#include "core/field/frames/field_frames.h"
 #include "core/field/random_field.h"
 #include "core/field/sh/aligned_field.h"
 #include "core/merge/inputs/field_graph_input.h"
@@ -36,10 +36,10 @@
 #include "core/merge/merge_pipeline.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
-#include "core/mesh/tet_edit.h"
 #include "core/mesh/tet_mesh_io.h"
 #include "core/repair/check/meshability.h"
 #include "core/repair/correction_driver.h"
+#include "core/repair/reframed_repair.h"
 #include "core/util/error.h"
 #include "proofs/harness/claim.h"
 
@@ -130,16 +130,17 @@ Produced merged(const std::string& kind, const std::string& name, const MergePro
   return p;
 }
 
-// As `repair -o` writes a field: unused vertices dropped, the frames recomputed for the matchings.
+// As `repair -o` writes a field: the rounds of frames recomputed for the matchings and repairs
+// from them (core/repair/reframed_repair.h), the best round's field with its recomputed frames.
 Produced repaired(const std::string& kind, const std::string& name, TetMesh m, OctField f, const CorrectionOptions& opt,
-                  const SignatureTable& table) {
-  correct_field(m, f, table, opt);
-  compact_unused_vertices(m);
-  const MeshabilityCounts own = check_meshability(m, f, table).counts;
-  recompute_frames(m, f);
-  Produced p{kind, name, m, f, check_meshability(m, f, table).counts, frame_disagreements(m, f), own};
+                  const SignatureTable& table, MeshabilityCounts* first_round = nullptr) {
+  const ReframedRepair r = correct_field_reframed(m, f, table, opt, 4);
+  if (first_round) *first_round = r.rounds.front();
+  Produced p{kind, name, m, f, r.report.after, frame_disagreements(m, f), r.after_repair_frames};
   return p;
 }
+
+int defects(const MeshabilityCounts& c) { return c.non_meshable_edges + c.non_meshable_vertices; }
 
 }  // namespace
 
@@ -172,12 +173,17 @@ HEXABLE_CLAIM(field_frames_realize_matchings,
   o.seed = 1;
   const TetSoup soup = mesh_simple_domain(SimpleDomain::ball, o);
   const TetMesh ball = build_tet_mesh(soup.points, soup.tets);
+  MeshabilityCounts first_round;
   const Produced rb = repaired("random ball", "h=0.3 seed " + std::to_string(ctx.seed), ball,
-                               field_from_frames(ball, uniform_random_frames(ball.num_tets(), ctx.seed)), CorrectionOptions{}, table);
-  // Not asserted: the repair's random frames disagree with most matchings, and the check's angle
-  // readings across those faces are no reading of the field (docs/fields.md, "What the check reads").
-  v.note("random ball: the check with the repair's frames " + counts_line(*rb.repair_frames) + ", with the recomputed " +
-         counts_line(rb.counts) + "; " + std::to_string(rb.reported_disagreeing) + " faces the recomputed frames cannot realize");
+                               field_from_frames(ball, uniform_random_frames(ball.num_tets(), ctx.seed)), CorrectionOptions{},
+                               table, &first_round);
+  // The repair's own reading (random frames the repair never moved, disagreeing with most
+  // matchings) is not asserted; the file's check is (check_file), and the rounds from recomputed
+  // frames must not leave more defects than the first recomputation read.
+  v.check(defects(rb.counts) <= defects(first_round), "random ball: the kept round has more defects than the first");
+  v.note("random ball: the check with the repair's frames " + counts_line(*rb.repair_frames) + "; with the first " +
+         "recomputed frames " + counts_line(first_round) + ", with the frames written " + counts_line(rb.counts) + "; " +
+         std::to_string(rb.reported_disagreeing) + " faces the recomputed frames cannot realize");
   run(2, rb);
   for (const char* name : {"s02c_prism", "s01c_cube"}) {
     const std::string path = ctx.data_dir + "/hexme/" + name + ".vtk";
