@@ -73,8 +73,11 @@ TEST(ReadersCli, Msh_and_vtu_read_by_every_command_as_their_legacy_twin) {
     EXPECT_EQ(s["constrained_vertices"], twin["constrained_vertices"]);
     EXPECT_EQ(json_of("field " + kGmsh + name + " --random 2 --json")["edges"],
               json_of("field " + kGmsh + "box.vtk --random 2 --json")["edges"]);
-    EXPECT_EQ(json_of("repair " + kGmsh + name + " --random 2 --quiet --json --rounds 1")["after"],
-              json_of("repair " + kGmsh + "box.vtk --random 2 --quiet --json --rounds 1")["after"]);
+    // One recomputation of the frames: the repairs from recomputed frames that follow it read the
+    // signs of arcs that are not flow aligned, and the ascii .vtu's 12-digit coordinates already
+    // move those (docs/fields.md, "What the check reads from the frames").
+    EXPECT_EQ(json_of("repair " + kGmsh + name + " --random 2 --quiet --json --rounds 1 --frame-rounds 1")["after"],
+              json_of("repair " + kGmsh + "box.vtk --random 2 --quiet --json --rounds 1 --frame-rounds 1")["after"]);
   }
   // A field in .vtu (meshio's base64): check reads its matchings.
   const nlohmann::json c = json_of("check " + kGmsh + "box_field.vtu --json");
