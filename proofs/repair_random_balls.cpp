@@ -1,24 +1,25 @@
 // The random-field stress test of thesis 7.4 (Fig. 7.19) on CGAL tet meshes of the unit ball
-// (three sizes; two random fields on the two coarser ones), each repaired as `repair -o` does
-// (core/repair/reframed_repair.h: the driver, then frames recomputed for the matchings, 5.1.4,
-// and on the smallest ball with step (0) up to three more repairs from those frames, the best
-// round kept), run twice per case:
+// (three sizes; two random fields on the two coarser ones), run twice per case. On the smallest
+// ball each run is repaired as `repair -o` does (core/repair/reframed_repair.h: the driver, then
+// frames recomputed for the matchings, 5.1.4, and with step (0) up to three more repairs from
+// those frames, the best round kept); on the larger ones as `repair -o --keep-frames` (the
+// repair's own frames written), to keep the claim within a minute of CPU.
 //  - with step (0), arc tightening (arc_tightening.h: greedy and annealed disk twists, our
 //    stand-in for the geometric clean-up of 7.4.2), then steps (1)-(5): the repair's own reading
 //    (with the frames it edited the matchings against) must be locally meshable; the reading
-//    of the field written (its recomputed frames) is the report, and it is not clean on these
-//    balls: the notes give it per round, a floor is on the defects the rounds remove
-//    (docs/fields.md, "What the check reads from the frames");
+//    of the recomputed frames is not clean on these balls: the notes give it per round, a floor
+//    is on the defects the rounds remove (docs/fields.md, "What the check reads from the frames");
 //  - with steps (1)-(5) of 7.4.1 alone, as the thesis orders them but without 7.4.2: checked is
 //    what they guarantee, on the field written (compound and non-meshable edges never grow,
 //    non-meshable vertices decrease); they do NOT reach zero, and the notes give the counts and
 //    the defects left by kind. Step (3), the costly one, runs there on the smallest ball and on
-//    the middle one's first field only, to keep the claim within a minute.
-// Both runs must leave a valid mesh and field (R_ji = R_ij^-1), final counts equal to the check
-// of the field written to a file and read back (recheck() below), and no more defects kept than
-// the first recomputation read. Every case must start with work to do (non-meshable edges), and
-// the floors are on the work done: the twists, splits and collapses, detachments and zips
-// applied over all cases, the frame recomputations. The annealing seed is the claim's seed.
+//    the middle one's first field only.
+// Both runs must leave a valid mesh and field (R_ji = R_ij^-1), final counts (the report's
+// `after`) equal to the check of the field written to a file and read back (recheck() below),
+// and no more defects kept than the first recomputation read. Every case must start with work
+// to do (non-meshable edges), and the floors are on the work done: the twists, splits and
+// collapses, detachments and zips applied over all cases, the frame recomputations. The
+// annealing seed is the claim's seed.
 #include <unistd.h>
 
 #include <chrono>
@@ -82,12 +83,24 @@ Meshability recheck(const TetMesh& m, const OctField& f, const SignatureTable& t
   return check_meshability(back.mesh, back.field(path), table);
 }
 
+// As `repair -o` on the smallest ball (frame_rounds > 0: reframed_repair.h), as `repair -o
+// --keep-frames` on the larger ones (frame_rounds == 0), whose recomputations would cost the
+// claim minutes (docs/fields.md gives the rounds measured on h = 0.20).
+ReframedRepair repair(TetMesh& m, OctField& f, const SignatureTable& table, const CorrectionOptions& opt, int frame_rounds) {
+  if (frame_rounds > 0) return correct_field_reframed(m, f, table, opt, frame_rounds);
+  ReframedRepair r;
+  r.report = correct_field(m, f, table, opt);
+  r.after_repair_frames = r.report.after;
+  return r;
+}
+
 }  // namespace
 
 HEXABLE_CLAIM(repair_random_balls,
               "Uniform random fields on tet meshes of a ball, repaired as `repair -o` writes them: the repair's own "
               "reading is locally meshable after arc tightening and steps (1)-(5), the report is the check of the "
-              "file written (frames recomputed for the matchings), and rounds of repairs from those frames lower it; "
+              "file written (on the smallest ball with frames recomputed for the matchings, and rounds of repairs "
+              "from those frames lower it); "
               "steps (1)-(5) alone keep mesh and matchings consistent, never increase the compound and non-meshable "
               "edges and lower the non-meshable vertices",
               "thesis 7.4.1, Fig. 7.19", true) {
@@ -116,10 +129,7 @@ HEXABLE_CLAIM(repair_random_balls,
         opt.tightening.seed = ctx.seed;
         opt.decompose_candidates = tighten || h > 0.25 || (h > 0.17 && k == 0) ? 4 : 0;
         const auto t0 = std::chrono::steady_clock::now();
-        // As `repair -o`: rounds of frames recomputed for the matchings and repairs from them
-        // (reframed_repair.h), four with step (0) on the smallest ball, one (the recomputation
-        // and its check) elsewhere to keep the claim within a minute.
-        const ReframedRepair rr = correct_field_reframed(mk, f, table, opt, tighten && h > 0.25 ? 4 : 1);
+        const ReframedRepair rr = repair(mk, f, table, opt, h > 0.25 ? (tighten ? 4 : 1) : 0);
         const CorrectionReport& r = rr.report;
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const std::string where = "ball h=" + std::to_string(h).substr(0, 4) + " (" + std::to_string(m.num_tets()) +
@@ -135,10 +145,12 @@ HEXABLE_CLAIM(repair_random_balls,
         v.check(invalid.empty(), where + ": mesh or field invalid after the repair: " + invalid);
         const Meshability fresh = recheck(mk, f, table, where);
         v.check(r.after == fresh.counts, where + ": final counts differ from the check of the file written and read back");
-        v.check(defects(r.after) <= defects(rr.rounds.front()), where + ": the kept round has more defects than the first");
-        first_defects += defects(rr.rounds.front());
-        written_defects += defects(r.after);
-        frame_rounds += static_cast<int>(rr.rounds.size());
+        if (!rr.rounds.empty()) {
+          v.check(defects(r.after) <= defects(rr.rounds.front()), where + ": the kept round has more defects than the first");
+          first_defects += defects(rr.rounds.front());
+          written_defects += defects(r.after);
+          frame_rounds += static_cast<int>(rr.rounds.size());
+        }
         v.check(r.before.non_meshable_edges > 0, where + ": the random field was locally meshable before the repair");
         for (std::size_t i = 0; i < OperationCounts::size(); ++i) done.n[i] += r.operations.n[i];
         if (tighten) {
@@ -146,7 +158,7 @@ HEXABLE_CLAIM(repair_random_balls,
           // file's check, with frames that realize the matchings, is what is reported and noted.
           v.check(defects(rr.after_repair_frames) == 0,
                   where + ": not locally meshable by the repair's own frames: " + line(rr.after_repair_frames));
-          meshable_files += defects(r.after) == 0;
+          meshable_files += !rr.rounds.empty() && defects(r.after) == 0;
         } else {
           v.check(r.after.compound_edges <= r.before.compound_edges, where + ": compound edges grew");
           v.check(r.after.non_meshable_edges <= r.before.non_meshable_edges, where + ": non-meshable edges grew");
@@ -158,8 +170,10 @@ HEXABLE_CLAIM(repair_random_balls,
         std::snprintf(time, sizeof time, "%.2f s", secs);
         std::string rounds;
         for (const MeshabilityCounts& c : rr.rounds) rounds += (rounds.empty() ? "" : ", ") + std::to_string(defects(c));
-        v.note(where + ": before " + line(r.before) + "; after (the file's check) " + line(r.after) + "; frame rounds " +
-               rounds + ", round " + std::to_string(rr.kept_round + 1) + " kept; " + time + "; " +
+        v.note(where + ": before " + line(r.before) + "; after (the file's check) " + line(r.after) + "; " +
+               (rr.rounds.empty() ? "the repair's frames written"
+                                  : "frame rounds " + rounds + ", round " + std::to_string(rr.kept_round + 1) + " kept") +
+               "; " + time + "; " +
                (tighten ? std::to_string(ops[RepairOp::tighten]) + " tightening twists in " +
                               std::to_string(r.tightening.anneals) + " annealing rounds, "
                         : std::string()) +
@@ -173,9 +187,9 @@ HEXABLE_CLAIM(repair_random_balls,
   }
   // The rounds from recomputed frames lower the defects the file's check reads (ball 0.3: 25 and
   // 24 on the first recomputation, 2 and 10 kept, docs/fields.md).
-  v.floor(frame_rounds, 12, "frame recomputations (5 cases of one, 2 of up to 4)");
+  v.floor(frame_rounds, 8, "frame recomputations (h = 0.30: 2 cases of one, 2 of up to 4)");
   v.floor(first_defects - written_defects, 20, "defects the rounds from recomputed frames removed (file's check)");
-  v.note(std::to_string(meshable_files) + " of the runs with step (0) locally meshable by the file's check; " +
+  v.note(std::to_string(meshable_files) + " of the runs with step (0) and frame rounds locally meshable by the file's check; " +
          std::to_string(first_defects) + " defects on the first recomputation, " + std::to_string(written_defects) + " written");
   v.floor(sum({RepairOp::tighten}), 100000, "tightening twists applied (step 0)");
   v.floor(sum({RepairOp::split, RepairOp::collapse, RepairOp::wedge_split}), 1000, "splits and collapses applied (step 1)");
