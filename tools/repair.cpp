@@ -4,7 +4,8 @@
 // `--method` picks the method compared in thesis 7.6.1 (method_options, docs/repair.md).
 // Step (1) edits the mesh (collapses, splits), so `-o` writes the edited mesh with its field:
 // frames and matchings (core/field/field_io.h), the frames recomputed for the final matchings
-// (thesis 5.1.4, unless --keep-frames); `after` is the check of the field as written.
+// after --frame-rounds of repairs from recomputed frames (thesis 5.1.4, reframed_repair.h; unless
+// --keep-frames); `after` is the check of the field as written.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
