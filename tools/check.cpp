@@ -10,6 +10,7 @@
 
 #include "core/field/field_hopf_poincare.h"
 #include "core/field/field_io.h"
+#include "core/repair/defect_categories.h"
 #include "core/repair/io/meshability_json.h"
 #include "core/util/error.h"
 #include "tools/check_graph.h"
@@ -27,7 +28,7 @@ struct Options {
   std::string vertices = "singular";
 };
 
-nlohmann::ordered_json check_report(const std::string& file, const hexable::FieldFile& in,
+nlohmann::ordered_json check_report(const std::string& file, const hexable::FieldFile& in, const hexable::OctField& f,
                                     const hexable::Meshability& r) {
   nlohmann::ordered_json j = hexable::cli::report_head("check");
   j.update(nlohmann::ordered_json{{"file", file},
@@ -39,6 +40,7 @@ nlohmann::ordered_json check_report(const std::string& file, const hexable::Fiel
   j["counts"] = hexable::meshability_counts_json(r.counts);
   // Eq. 2.3 of the field's graph (thesis 2.1.4), defined when every node is typed from the tables.
   j["counts"]["hopf_poincare"] = hexable::hopf_poincare_json(r.hopf_poincare);
+  j["categories"] = hexable::defect_categories_json(hexable::defect_categories(in.mesh, f, r));
   j["warnings"] = in.warnings;
   return j;
 }
@@ -49,7 +51,7 @@ void run(const Options& o) {
   const FieldFile in = cli::read_field_of(o.file, "check");
   const OctField f = in.field(o.file);
   const Meshability r = check_meshability(in.mesh, f, load_signature_tables(o.vertex_types));
-  nlohmann::ordered_json j = check_report(o.file, in, r);
+  nlohmann::ordered_json j = check_report(o.file, in, f, r);
   if (o.one_ring) j["one_ring"] = cli::one_ring_report(in.mesh, f, r, o.vertices);
   if (!o.graph_out.empty()) cli::write_output(o.graph_out, cli::write_check_graph_vtk(in.mesh, r), {o.file});
   if (o.json) {

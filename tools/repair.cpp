@@ -20,6 +20,7 @@
 #include "core/field/sh/aligned_field.h"
 #include "core/mesh/tet_edit.h"
 #include "core/repair/correction_driver.h"
+#include "core/repair/defect_categories.h"
 #include "core/repair/io/meshability_json.h"
 #include "tools/one_ring_report.h"
 #include "core/util/error.h"
@@ -40,7 +41,7 @@ struct Options {
   bool one_ring = false;
   std::string vertices = "singular";
   bool json = false, quiet = false, aligned = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
-  bool keep_frames = false;
+  bool keep_frames = false, no_boundary_arcs = false;
   std::string method = "full";
   bool decompose_given = false;
 };
@@ -122,6 +123,7 @@ void run(const Options& o) {
   opt.smoothing_iterations = o.smoothing;
   if (o.decompose_given) opt.decompose_candidates = o.decompose;  // else the method's (0 for the baselines)
   opt.polar_sector_repair = o.polar_sector_repair;
+  opt.boundary_arcs = opt.boundary_arcs && !o.no_boundary_arcs;
   opt.all_zipper_nodes = !o.selected_zippers;
   opt.tighten = opt.tighten && !o.no_tighten;
   opt.tightening.anneal_sweeps = o.anneal;
@@ -181,6 +183,8 @@ void run(const Options& o) {
   j["before"]["hopf_poincare"] = hopf_poincare_json(r.hopf_poincare_before);
   j["after"] = meshability_counts_json(after);
   j["after"]["hopf_poincare"] = hopf_poincare_json(frames.use_refit ? frames.refit_hopf_poincare : frames.repair_hopf_poincare);
+  j["before_categories"] = defect_categories_json(r.before_categories);
+  j["after_categories"] = defect_categories_json(defect_categories(in.mesh, f, frames.written));
   j["after_repair_frames"] = meshability_counts_json(frames.repair_counts);
   j["frames_after"] = {{"recomputed", !o.keep_frames},
                        {"written", frames.use_refit ? "recomputed" : "repair"},
@@ -257,6 +261,8 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   hexable::cli::add_vertex_types_option(sub, o->vertex_types);
   sub.add_flag("--polar-sector-repair", o->polar_sector_repair,
                "Step (5): try S3 (polar-sector repair) when S2 and S1 fail; it adds two zipper nodes");
+  sub.add_flag("--no-boundary-arcs", o->no_boundary_arcs,
+               "Step (3): do not move touching arcs or arcs with no partner off boundary vertices (thesis Fig. 7.10)");
   sub.add_flag("--selected-zippers-only", o->selected_zippers,
                "Step (5): only the zipper nodes thesis 7.4.1 selects (odd chains, long arcs), not all");
   sub.add_flag("--keep-frames", o->keep_frames,

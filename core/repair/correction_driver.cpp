@@ -7,6 +7,7 @@
 #include "core/mesh/tet_edit.h"
 #include "core/repair/arc_tightening.h"
 #include "core/repair/edits/compound_split.h"
+#include "core/repair/defects/boundary_arc_detach.h"
 #include "core/repair/defects/constrained_polar.h"
 #include "core/repair/edits/edge_collapse.h"
 #include "core/repair/check/edge_sectors.h"
@@ -197,7 +198,8 @@ std::vector<char> feature_vertices(const TetMesh& m) {
 // Step (3): non-meshable vertices other than zipper nodes. Off features in id order (the thesis
 // takes a random order); on features through a queue, fewer incident singular edges first, with
 // the neighbours a repair invalidates (Fig. 7.15) pushed back, each vertex tried at most twice.
-// Each vertex: detach an arc, else detach a zipper node (arcs take priority, 7.3.3).
+// Each vertex: detach an arc, else (at a boundary vertex) move a touching arc or an arc with no
+// partner off it, else detach a zipper node (arcs take priority, 7.3.3).
 int decompose_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, const Meshability& now, CorrectionRun& run) {
   std::vector<char> zipper(m.num_vertices(), 0);
   for (const FieldNode& n : now.graph.nodes) zipper[n.vertex] = n.cls == NodeClass::zipper;
@@ -213,6 +215,16 @@ int decompose_nodes(const TetMesh& m, OctField& f, const SignatureTable& table, 
     if (arc.repaired) {
       ++run.report.operations[RepairOp::decompose];
       return arc;
+    }
+    // At a boundary vertex: a touching arc or an arc with no partner, moved off it across a disk
+    // in its link (Fig. 7.10).
+    if (run.options.boundary_arcs && m.vertex_boundary[v]) {
+      const RepairOutcome end = detach_boundary_arc(m, f, v, table);
+      if (end.repaired) {
+        ++run.report.operations[RepairOp::boundary_arc];
+        return end;
+      }
+      run.failed(RepairAttempt::boundary_arc, end.reason);
     }
     const RepairOutcome zip = detach_zipper_node(m, f, v, table, d);
     if (zip.repaired) {
@@ -373,6 +385,7 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
   CorrectionRun run{r, options};
   Meshability now = check_meshability(m, f, table);
   r.before = now.counts;
+  r.before_categories = defect_categories(m, f, now);
   r.hopf_poincare_before = now.hopf_poincare;
   run.say("before: " + meshability_counts_line(r.before));
   if (options.tighten) tighten(m, f, table, now, run, RepairStep::tighten);

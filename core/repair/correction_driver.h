@@ -13,6 +13,7 @@
 //  (2) feature-feature polar sectors: opened by unzipping a -1/4 arc into them (feature_polar.h);
 //  (3) singular node decomposition (node_decomposition.h): arcs, else zipper nodes, detached
 //      with the cone-bounded dual-path search from non-meshable vertices other than zipper nodes;
+//      at boundary vertices also touching arcs and arcs with no partner (boundary_arc_detach.h);
 //      vertices off features in id order, those on features (or the boundary) through a queue,
 //      fewer incident singular edges first, re-queueing invalidated neighbours (Fig. 7.15);
 //  (4) constrained polar sectors (constrained_polar.h), type 1 first, at feature-curve vertices;
@@ -33,6 +34,7 @@
 
 #include "core/repair/arc_tightening.h"
 #include "core/repair/check/meshability.h"
+#include "core/repair/defect_categories.h"
 #include "core/repair/io/repair_report.h"
 
 namespace hexable {
@@ -48,6 +50,7 @@ struct CorrectionOptions {
   int max_rounds = 4;
   int smoothing_iterations = 0;  // Algorithm 5 sweeps after the topological steps
   int decompose_candidates = 4;  // step (3): disks twisted per vertex and kind; 0 skips the step
+  bool boundary_arcs = true;      // step (3): touching arcs and arcs with no partner moved off boundary vertices (boundary_arc_detach.h)
   bool tighten = true;            // step (0), not the thesis's: arc_tightening.h
   bool tighten_after = true;      // step (0) once more after the rounds, if defects are left
   TighteningOptions tightening;
@@ -72,6 +75,7 @@ CorrectionOptions method_options(RepairMethod m);
 
 struct CorrectionReport {
   MeshabilityCounts before, after;
+  DefectCategories before_categories;     // of the input field (defect_categories.h)
   std::optional<HexHopfPoincare> hopf_poincare_before;  // eq. 2.3 of the input field (meshability.h)
   OperationCounts operations;             // per operation, done (repair_report.h)
   FailureCounts failures;                 // per operation tried: attempts that reported a reason

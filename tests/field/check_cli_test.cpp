@@ -67,6 +67,13 @@ TEST(CheckCli, CheckOfTheRepairedFileIsTheRepairsAfter) {
     EXPECT_EQ(check["matchings"], "file");
     EXPECT_EQ(check["tetrahedra"], repair["tetrahedra_after"]);
     EXPECT_EQ(check["counts"], repair["after"]);
+    // What is left by category (defect_categories.h), read back from the file: the categories
+    // partition the non-meshable vertices.
+    EXPECT_EQ(check["categories"], repair["after_categories"]);
+    int parts = 0;
+    for (const auto& [k, n] : check["categories"].items())
+      if (k != "unmatched_arc_end" && k != "unmatched_boundary_arc" && k != "constrained_polar") parts += n.get<int>();
+    EXPECT_EQ(parts, check["counts"]["non_meshable_vertices"].get<int>());
     EXPECT_EQ(check["frame_disagreements"], repair["frames_after"]["disagreeing_written"]);
     EXPECT_EQ(check["locally_meshable"], repair["after"]["non_meshable_vertices"] == 0 &&
                                              repair["after"]["non_meshable_edges"] == 0 &&

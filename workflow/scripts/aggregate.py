@@ -72,9 +72,30 @@ def outcome(repair, check):
         "vertex_meshable": bool(counts) and counts["non_meshable_edges"] == 0 and counts["non_meshable_vertices"] == 0,
         "one_ring_meshable": None if one_ring is None or not counts else
                              counts["non_meshable_edges"] == 0 and one_ring.get("failed") == 0,
+        "left": left_in(check.get("report") if checked else None, report),
         "seconds": repair.get("seconds"),
         "cpu_seconds": repair.get("cpu_seconds"),
     }
+
+
+def left_in(check_report, repair_report):
+    """The non-meshable vertices left by category (core/repair/defect_categories.h): the check's
+    `categories`, else the repair report's `after_categories`; None when neither has them."""
+    for where in ((check_report or {}).get("categories"), (repair_report or {}).get("after_categories")):
+        if isinstance(where, dict):
+            return where
+    return None
+
+
+def left_totals(cases):
+    """Per category: the vertices left over all cases and the cases where some are left."""
+    out = {}
+    for c in cases:
+        for k, n in (c.get("left") or {}).items():
+            t = out.setdefault(k, {"vertices": 0, "meshes": 0})
+            t["vertices"] += n
+            t["meshes"] += n > 0
+    return out
 
 
 def by_key(records, keys):
@@ -159,6 +180,7 @@ def evaluation(repairs, checks, field, meshes=(), pictures=()):
             "check_disagrees": sum(1 for c in cases if c["check_agrees"] is False),
             "seconds": time_stats([c["seconds"] for c in cases]),
             "cpu_seconds": time_stats([c["cpu_seconds"] for c in cases]),
+            "left": left_totals(cases),
         }
         groups = {}
         for c in cases:
@@ -214,19 +236,31 @@ def evaluation_md(s):
             lines.append("| %s | %s | %d | %d (%s) | %d (%s) |" % (
                 m, g, r["edges"]["of"], r["edges"]["meshable"], pct(r["edges"]["share"]), r["vertices"]["meshable"],
                 pct(r["vertices"]["share"])))
+    keys = list(dict.fromkeys(k for r in s["methods"].values() for k in r.get("left") or {}))
+    if keys:
+        lines += ["", "## What is left, by category (core/repair/defect_categories.h)", "",
+                  "Non-meshable vertices left in all meshes (meshes with any); `unmatched_arc_end` and "
+                  "`unmatched_boundary_arc` are parts of the boundary unmatched ones, `constrained_polar` (vertices with a constrained polar sector) is not "
+                  "counted by the check.", "",
+                  "| method | " + " | ".join(keys) + " |", "|---|" + "---|" * len(keys)]
+        for m, r in s["methods"].items():
+            left = r.get("left") or {}
+            lines.append("| %s | " % m + " | ".join(
+                "%d (%d)" % (left[k]["vertices"], left[k]["meshes"]) if k in left else "-" for k in keys) + " |")
     failed = [c for c in s["per_mesh"] if c["status"] != "ok"]
     if failed:
         lines += ["", "## Jobs that did not succeed", ""]
         lines += ["- %s %s: %s" % (c["mesh"], c["method"], c["status"]) for c in failed]
     lines += ["", "## Per mesh", "", "Pictures: the singularity graph of the aligned field and after the method "
               "(thesis Fig. 7.18; -1/4 green, +1/4 blue, non-meshable black, invalid nodes red, features grey).", "",
-              "| mesh | method | status | edges / vertices left | wall s | CPU s | graph |",
-              "|---|---|---|---|---|---|---|"]
+              "| mesh | method | status | edges / vertices left | vertices left by category | wall s | CPU s | graph |",
+              "|---|---|---|---|---|---|---|---|"]
     for c in sorted(s["per_mesh"], key=lambda c: (c["mesh"], c["method"])):
         left = "-" if not c["counts"] else "%d / %d" % (c["counts"]["non_meshable_edges"],
                                                        c["counts"]["non_meshable_vertices"])
-        lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (
-            c["mesh"], c["method"], c["status"], left, "-" if c["seconds"] is None else "%.1f" % c["seconds"],
+        held = ", ".join("%s %d" % (k, n) for k, n in (c.get("left") or {}).items() if n) or "-"
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            c["mesh"], c["method"], c["status"], left, held, "-" if c["seconds"] is None else "%.1f" % c["seconds"],
             "-" if c.get("cpu_seconds") is None else "%.1f" % c["cpu_seconds"],
             "[before / after](%s)" % c["picture"] if c.get("picture") else "-"))
     return "\n".join(lines) + "\n"

@@ -13,6 +13,7 @@ const char* repair_op_name(RepairOp op) {
     case RepairOp::feature_polar: return "feature_polar";
     case RepairOp::decompose: return "decompose";
     case RepairOp::detach_zipper: return "detach_zipper";
+    case RepairOp::boundary_arc: return "boundary_arc";
     case RepairOp::constrained_polar: return "constrained_polar";
     case RepairOp::unzip: return "unzip";
     case RepairOp::zip: return "zip";
@@ -29,6 +30,7 @@ const char* repair_attempt_name(RepairAttempt a) {
     case RepairAttempt::polar_wedge: return "polar_wedge";
     case RepairAttempt::feature_polar: return "feature_polar";
     case RepairAttempt::decompose: return "decompose";
+    case RepairAttempt::boundary_arc: return "boundary_arc";
     case RepairAttempt::constrained_polar: return "constrained_polar";
     case RepairAttempt::zipper: return "zipper";
   }

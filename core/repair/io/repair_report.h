@@ -21,18 +21,21 @@ enum class RepairOp : std::uint8_t {
   feature_polar,      // step (2)
   decompose,          // step (3): arcs detached
   detach_zipper,      // step (3): zipper nodes detached
+  boundary_arc,       // step (3): touching arcs and arcs with no partner moved off boundary vertices
   constrained_polar,  // step (4)
   unzip,              // step (5): S2
   zip,                // step (5): S1
   polar_sector,       // step (5): S3
   smoothing_sweeps,   // Algorithm 5: sweeps done
 };
-inline constexpr std::size_t kRepairOps = 13;
+inline constexpr std::size_t kRepairOps = 14;
 
 // Attempts that failed with a reason, by the operation tried (step (5) counts a node once,
 // after all its strategies failed).
-enum class RepairAttempt : std::uint8_t { collapse, split, polar_wedge, feature_polar, decompose, constrained_polar, zipper };
-inline constexpr std::size_t kRepairAttempts = 7;
+enum class RepairAttempt : std::uint8_t {
+  collapse, split, polar_wedge, feature_polar, decompose, boundary_arc, constrained_polar, zipper
+};
+inline constexpr std::size_t kRepairAttempts = 8;
 
 const char* repair_op_name(RepairOp op);
 const char* repair_attempt_name(RepairAttempt a);
