@@ -71,6 +71,22 @@ class Aggregation(unittest.TestCase):
         self.assertEqual(s["per_mesh"][0]["counts_from"], "repair report")
         self.assertIsNone(s["per_mesh"][0]["check_agrees"])
 
+    def test_what_is_left_by_category_from_the_check_else_the_repair(self):
+        left = {"zipper": 2, "touching_arc": 1, "unmatched_curve": 0}
+        a = repair("s01b_cube", "full", "ok", vertices=3)
+        a["report"]["after_categories"] = {"zipper": 9, "touching_arc": 0, "unmatched_curve": 0}
+        b = repair("s02u_prism", "full", "ok", vertices=1)
+        b["report"]["after_categories"] = {"zipper": 0, "touching_arc": 0, "unmatched_curve": 1}
+        chk = self.write("c.json", {"mesh": "s01b_cube", "method": "full", "status": "ok",
+                                    "report": {"counts": counts(0, 3), "categories": left}})
+        s = aggregate.evaluation([self.write("a.json", a), self.write("b.json", b)], [chk], "aligned")
+        self.assertEqual(s["methods"]["full"]["left"], {"zipper": {"vertices": 2, "meshes": 1},
+                                                        "touching_arc": {"vertices": 1, "meshes": 1},
+                                                        "unmatched_curve": {"vertices": 1, "meshes": 1}})
+        md = aggregate.evaluation_md(s)
+        self.assertIn("| full | 2 (1) | 1 (1) | 1 (1) |", md)
+        self.assertIn("| s01b_cube | full | ok | 0 / 3 | zipper 2, touching_arc 1 |", md)
+
     def test_the_one_ring_column_counts_the_checks_that_ran_it(self):
         reps = [self.write("r%d.json" % i, repair(m, "full", "ok", edges=0, vertices=0))
                 for i, m in enumerate(("s01b_cube", "s02u_prism", "n01c_cross"))]
@@ -129,8 +145,8 @@ class Aggregation(unittest.TestCase):
         md = aggregate.evaluation_md(s)
         self.assertIn("by gmsh 4.8.4", md)
         self.assertIn("- n05c_x: gmsh job failed: hexme_mesh: n05c_x: boom", md)
-        self.assertIn("| s01c_cube | full | ok | 0 / 0 | 1.0 | - | [before / after](pictures/s01c_cube/full.png) |", md)
-        self.assertIn("| n05c_x | full | skipped | - | 1.0 | - | - |", md)
+        self.assertIn("| s01c_cube | full | ok | 0 / 0 | - | 1.0 | - | [before / after](pictures/s01c_cube/full.png) |", md)
+        self.assertIn("| n05c_x | full | skipped | - | - | 1.0 | - | - |", md)
 
     def test_percentiles_are_nearest_rank(self):
         self.assertEqual(aggregate.percentile([5, 1, 3, 2, 4], 50), 3)
