@@ -15,6 +15,7 @@
 #include "core/repair/correction_driver.h"
 #include "core/repair/defects/dual_path_search.h"
 #include "core/repair/defects/node_decomposition.h"
+#include "tests/repair/fixtures/single_step_options.h"
 #include "tests/repair/fixtures/strip_fixture.h"
 
 namespace {
@@ -28,19 +29,7 @@ HexSplit grid() {
   return split_hexes(h.points, h.hexes);
 }
 
-// Random fields after step (1) of the driver alone (compound edges split or collapsed, polar
-// wedges opened): the edge defects are gone, and what is left at the nodes is what step (3)
-// detaches. Straight from a uniform random field, every disk holds another singular edge and
-// no detachment applies.
-OctField after_step_one(TetMesh& m, std::uint64_t seed) {
-  OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
-  CorrectionOptions o = method_options(RepairMethod::thesis);
-  o.max_rounds = 1;
-  o.feature_polar = o.constrained_polar = o.zipper_nodes = false;
-  o.decompose_candidates = 0;
-  correct_field(m, f, kTable, o);
-  return f;
-}
+OctField after_step_one(TetMesh& m, std::uint64_t seed) { return test::random_field_after_step_one(m, seed, kTable); }
 
 // Each accepted detachment lowers the non-meshable vertex count and adds no non-meshable edge;
 // each refused one says why and leaves the field as it was. Returns the detachments made.
