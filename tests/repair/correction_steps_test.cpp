@@ -30,6 +30,16 @@ TEST(CorrectionSteps, RunsTheStepsInTheThesisOrderAndRepairsAZipperNode) {
   hexable::test::CutField c = hexable::test::cut_field(1, {0, 0, 0}, 5, 0, 1);
   CorrectionOptions o;
   o.tighten = false;  // the thesis's steps alone
+  // With the boundary arc detachment of step (3) (boundary_arc_detach.h) the zipper node is gone
+  // before step (5): an arc of the cut is moved off the boundary vertex where it ends.
+  {
+    hexable::test::CutField d = c;
+    const CorrectionReport r = correct_field(d.split.mesh, d.field, kTable, o);
+    validate(d.split.mesh, d.field);
+    EXPECT_GE(r.operations[RepairOp::boundary_arc], 1);
+    EXPECT_EQ(r.after.zipper_nodes, 0);
+  }
+  o.boundary_arcs = false;  // step (5) on its own
   const CorrectionReport r = correct_field(c.split.mesh, c.field, kTable, o);
   validate(c.split.mesh, c.field);
   EXPECT_EQ(r.before.zipper_nodes, 1);
