@@ -82,7 +82,7 @@ TEST(BoundaryArcDetach, EveryDetachmentLowersTheNonMeshableVertexCount) {
               cube.repaired, cube.refused, cube.arc_ends, cube.touching);
   RecordProperty("repaired_grid", grid.repaired);
   RecordProperty("repaired_cube", cube.repaired);
-  EXPECT_GE(grid.repaired, 4);  // measured 17 and 15 on seeds 1-4
+  EXPECT_GE(grid.repaired, 4);  // measured 7 and 6 on these seeds
   EXPECT_GE(cube.repaired, 4);
   EXPECT_GT(grid.refused + cube.refused, 0);
 }
