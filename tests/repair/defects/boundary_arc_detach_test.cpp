@@ -50,9 +50,11 @@ void detach_at_boundary(const TetMesh& m, OctField& f, Seen& t) {
       EXPECT_LE(next.counts.non_meshable_edges, now.counts.non_meshable_edges) << vert_name(v);
       EXPECT_FALSE(o.changed_edges.empty());
       // Only the disk's rim changed: every other edge keeps its type.
-      for (int e = 0; e < m.num_edges(); ++e)
-        if (std::find(o.changed_edges.begin(), o.changed_edges.end(), e) == o.changed_edges.end())
+      for (int e = 0; e < m.num_edges(); ++e) {
+        if (std::find(o.changed_edges.begin(), o.changed_edges.end(), e) == o.changed_edges.end()) {
           EXPECT_EQ(next.graph.types[e].kind, now.graph.types[e].kind) << edge_name(e);
+        }
+      }
     } else {
       ++t.refused;
       EXPECT_FALSE(o.reason.empty());
