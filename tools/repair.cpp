@@ -20,6 +20,7 @@
 #include "core/field/sh/aligned_field.h"
 #include "core/mesh/tet_edit.h"
 #include "core/repair/correction_driver.h"
+#include "core/repair/geometric/tet_quality.h"
 #include "core/repair/io/meshability_json.h"
 #include "tools/one_ring_report.h"
 #include "core/util/error.h"
@@ -37,6 +38,7 @@ struct Options {
   int anneal = hexable::TighteningOptions{}.anneal_sweeps;
   std::uint64_t anneal_seed = 1;
   int rounds = 4, smoothing = 0, decompose = 4;
+  int relocate = 0, improve = 0, improve_rings = 2, two_stage = 0, inner = 6;
   bool one_ring = false;
   std::string vertices = "singular";
   bool json = false, quiet = false, aligned = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
@@ -82,6 +84,37 @@ FrameChoice choose_frames(const hexable::TetMesh& m, hexable::OctField& f, const
   return c;
 }
 
+nlohmann::ordered_json tet_quality_json(const hexable::TetQuality& q) {
+  return {{"min_scaled_jacobian", q.min_scaled_jacobian}, {"mean_scaled_jacobian", q.mean_scaled_jacobian},
+          {"inverted", q.inverted}};
+}
+
+// What 7.4.2 did (core/repair/geometric/): the options, the moves, the energies and qualities.
+nlohmann::ordered_json align_report_json(const hexable::CorrectionOptions& opt, const hexable::CorrectionReport& r) {
+  const hexable::AlignReport& a = r.align;
+  nlohmann::ordered_json e_before, e_after;
+  const char* names[] = {"alignment", "shrink", "curvature", "deformation"};
+  for (int k = 0; k < 4; ++k) e_before[names[k]] = a.energy_before[k], e_after[names[k]] = a.energy_after[k];
+  return {{"enabled", opt.align.enabled()},
+          {"relocation_sweeps_per_call", opt.align.relocation_sweeps},
+          {"improvement_sweeps_per_call", opt.align.improvement_sweeps},
+          {"rings", opt.align.rings},
+          {"first_stage_rounds", opt.first_stage_rounds},
+          {"first_stage_rounds_run", r.first_stage_rounds},
+          {"inner", opt.inner_aligns},
+          {"calls", a.calls},
+          {"relocation_sweeps", a.relocation_sweeps},
+          {"relocation_moves", a.relocation_moves},
+          {"improvement_sweeps", a.improvement_sweeps},
+          {"improvement_moves", a.improvement_moves},
+          {"singular_vertices", a.singular_vertices},
+          {"movable_singular_vertices", a.movable_singular},
+          {"energy_before", e_before},
+          {"energy_after", e_after},
+          {"distortion_before", a.distortion_before},
+          {"distortion_after", a.distortion_after}};
+}
+
 void run(const Options& o) {
   using namespace hexable;
   if ((o.random != 0) + (o.smooth != 0) + o.aligned > 1)
@@ -89,6 +122,9 @@ void run(const Options& o) {
   if (o.rounds < 1) throw Error("--rounds must be at least 1");
   if (o.smoothing < 0) throw Error("--smoothing must not be negative");
   if (o.decompose < 0) throw Error("--decompose-candidates must not be negative");
+  if (o.relocate < 0 || o.improve < 0 || o.two_stage < 0 || o.inner < 1)
+    throw Error("--relocate, --improve and --two-stage must not be negative, --inner at least 1");
+  if (o.two_stage > 0 && o.relocate + o.improve == 0) throw Error("--two-stage needs --relocate or --improve");
   cli::OutputPlan().input(o.file).output(o.out, "-o").output(o.qtn_out, "--qtn-out").check();
   FieldFile in = cli::read_field_of(o.file, "repair");
   const int tets_input = in.mesh.num_tets();
@@ -126,9 +162,15 @@ void run(const Options& o) {
   opt.tighten = opt.tighten && !o.no_tighten;
   opt.tightening.anneal_sweeps = o.anneal;
   opt.tightening.seed = o.anneal_seed;
+  opt.align.relocation_sweeps = o.relocate;
+  opt.align.improvement_sweeps = o.improve;
+  opt.align.rings = o.improve_rings;
+  opt.first_stage_rounds = o.two_stage;
+  opt.inner_aligns = o.two_stage > 0 ? o.inner : 1;
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const int tets_before = in.mesh.num_tets();
   const SignatureTable table = load_signature_tables(o.vertex_types);
+  const TetQuality quality_before = tet_quality(in.mesh);
   const auto t0 = std::chrono::steady_clock::now();
   const CorrectionReport r = correct_field(in.mesh, f, table, opt);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -177,6 +219,8 @@ void run(const Options& o) {
                      {"proposals", r.tightening.proposals},
                      {"potential_before", r.tightening.potential_before},
                      {"potential_after", r.tightening.potential_after}};
+  j["geometric"] = align_report_json(opt, r);
+  j["tet_quality"] = {{"before", tet_quality_json(quality_before)}, {"after", tet_quality_json(tet_quality(in.mesh))}};
   j["before"] = meshability_counts_json(r.before);
   j["before"]["hopf_poincare"] = hopf_poincare_json(r.hopf_poincare_before);
   j["after"] = meshability_counts_json(after);
@@ -275,6 +319,16 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_option("--anneal-seed", o->anneal_seed, "Step (0): seed of the annealing")
       ->capture_default_str()
       ->check(hexable::cli::seed_check());
+  sub.add_option("--relocate", o->relocate,
+                 "7.4.2 after each round: sweeps of singular vertex relocation (E_a + E_s + E_c + E_d) per call (default 0)");
+  sub.add_option("--improve", o->improve,
+                 "7.4.2 after each round: sweeps of tet mesh improvement (vertex smoothing) per call (default 0)");
+  sub.add_option("--improve-rings", o->improve_rings,
+                 "7.4.2: the mesh improvement works on this ring of the singular vertices, -1 on all (default 2)");
+  sub.add_option("--two-stage", o->two_stage,
+                 "With --relocate or --improve: the two-stage scheme of 7.4.3, this many first-stage rounds "
+                 "(Algorithm 6, no step (5)) before the second stage (Algorithm 7); 0: one alignment per round (default)");
+  sub.add_option("--inner", o->inner, "With --two-stage: alignments after each second-stage round (N_inner, default 6)");
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");
   sub.callback([o, decompose] {
     o->decompose_given = decompose->count() > 0;

@@ -339,6 +339,27 @@ int smooth(const TetMesh& m, OctField& f, int sweeps) {
   return done;
 }
 
+// AlignSingularGraphToFrameField (7.4.3) up to `calls` times, stopping once the field is locally
+// meshable (Algorithm 7, lines 3-7); returns the vertex moves. The check is read again after
+// each call: it reads the geometry (sector and valence angles), which planar moves keep.
+int align(TetMesh& m, const OctField& f, const SignatureTable& table, Meshability& now, CorrectionRun& run, int calls) {
+  int moves = 0;
+  for (int c = 0; c < calls; ++c) {
+    if (c > 0 && now.counts.non_meshable_edges + now.counts.non_meshable_vertices == 0) break;
+    const AlignReport a = align_singular_graph(m, f, now, run.options.align);
+    run.report.align.add(a);
+    moves += a.relocation_moves + a.improvement_moves;
+    now = check_meshability(m, f, table);
+    if (a.relocation_moves + a.improvement_moves == 0) break;
+  }
+  run.record(RepairStep::align, moves, now.counts.non_meshable_edges + now.counts.non_meshable_vertices, now);
+  run.say("round " + std::to_string(run.report.rounds) + " 7.4.2: " + std::to_string(moves) +
+          " vertex moves (relocation and mesh improvement), scaled Jacobian min " +
+          std::to_string(run.report.align.quality_after.min_scaled_jacobian) + " mean " +
+          std::to_string(run.report.align.quality_after.mean_scaled_jacobian) + "; " + meshability_counts_line(now.counts));
+  return moves;
+}
+
 }  // namespace
 
 const char* repair_method_name(RepairMethod m) {
@@ -379,8 +400,11 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
   // Step (3) is the costly one: it is skipped in a round when nothing changed the field since it
   // last ran and repaired nothing (it would fail again, identically).
   bool decompose_stale = true;
+  bool first_stage = options.align.enabled() && options.first_stage_rounds > 0;
   for (r.rounds = 0; r.rounds < options.max_rounds;) {
     ++r.rounds;
+    if (first_stage && r.rounds > options.first_stage_rounds) first_stage = false;
+    r.first_stage_rounds += first_stage;
     const std::string round = "round " + std::to_string(r.rounds) + " ";
     const int collapsed = options.collapse ? collapse_compound_edges(m, f, table, now, run) : 0;
     const int wedge_splits = options.split_wedges ? split_single_tet_wedges(m, f, table, now, run) : 0;
@@ -421,14 +445,18 @@ CorrectionReport correct_field(TetMesh& m, OctField& f, const SignatureTable& ta
               std::to_string(left) + " left");
     }
     int zipped = 0;
-    if (options.zipper_nodes) {
+    if (options.zipper_nodes && !first_stage) {
       zipped = zipper_nodes(m, f, table, now, run);
       if (zipped) now = check_meshability(m, f, table);
       run.record(RepairStep::zipper, zipped, now.counts.non_meshable_edges + now.counts.non_meshable_vertices, now);
       run.say(round + "step (5): " + std::to_string(zipped) + " zipper nodes repaired");
     }
     if (opened + zipped > 0) decompose_stale = true;
-    if (collapsed + split + polar + decomposed + opened + zipped == 0) break;
+    const int moved = options.align.enabled() ? align(m, f, table, now, run, first_stage ? 1 : options.inner_aligns) : 0;
+    if (moved > 0) decompose_stale = true;  // the cones of step (3) read positions
+    if (collapsed + split + polar + decomposed + opened + zipped > 0) continue;
+    if (!first_stage) break;
+    first_stage = false;  // Algorithm 6 has nothing left to repair: on to Algorithm 7
   }
   if (options.tighten && options.tighten_after && now.counts.non_meshable_vertices + now.counts.non_meshable_edges > 0)
     tighten(m, f, table, now, run, RepairStep::tighten_again);

@@ -1,5 +1,7 @@
-// The frame field correction of thesis 7.4.1, steps (1)-(5) in that order, without the
-// geometric relocation and remeshing of 7.4.2, after an optional (on by default) step (0):
+// The frame field correction of thesis 7.4.1, steps (1)-(5) in that order, with the geometric
+// step of 7.4.2 after each round if asked (CorrectionOptions::align: singular vertex relocation
+// and vertex smoothing; not the thesis's remeshing passes), after an optional (on by default)
+// step (0):
 //  (0) arc tightening (arc_tightening.h): greedy and annealed small disk twists that simplify the
 //      singularity graph, our stand-in for 7.4.2's clean-up of noisy raw fields -- not the thesis's;
 //      run first and, when defects are left, once more after the rounds (tighten_after), as the
@@ -33,6 +35,7 @@
 
 #include "core/repair/arc_tightening.h"
 #include "core/repair/check/meshability.h"
+#include "core/repair/geometric/align_singular_graph.h"
 #include "core/repair/io/repair_report.h"
 
 namespace hexable {
@@ -59,6 +62,14 @@ struct CorrectionOptions {
   bool zipper_nodes = true;      // step (5)
   bool all_zipper_nodes = true;  // step (5): also the zipper nodes 7.4.1 does not select
   bool polar_sector_repair = false;  // step (5): S3 when S2 and S1 fail (adds two zipper nodes)
+  // The geometric step of 7.4.2 (align_singular_graph.h) after the steps of each round, when
+  // enabled. With first_stage_rounds = N1 > 0 the rounds follow the two-stage scheme of 7.4.3:
+  // Algorithm 6 (N1 rounds without step (5), one alignment each; a round that repairs nothing
+  // ends the stage), then Algorithm 7 (rounds with step (5), each followed by up to inner_aligns
+  // alignments, stopping once the field is locally meshable).
+  AlignOptions align;
+  int first_stage_rounds = 0;
+  int inner_aligns = 1;
   std::function<void(const std::string&)> progress;  // one line per step, may be empty
 };
 
@@ -80,6 +91,8 @@ struct CorrectionReport {
   int rounds = 0;
   int constrained_polar_left = 0;          // step (4): sectors detected after the last round
   TighteningReport tightening;             // step (0), when run
+  AlignReport align;                       // 7.4.2, when run
+  int first_stage_rounds = 0;              // rounds run as Algorithm 6
 };
 
 // The mesh is changed by step (1) (edge collapses and splits, core/mesh/tet_edit.h): `m` (with

@@ -45,6 +45,7 @@ const char* repair_step_name(RepairStep s) {
     case RepairStep::zipper: return "step (5)";
     case RepairStep::tighten_again: return "step (0) again";
     case RepairStep::smoothing: return "Algorithm 5";
+    case RepairStep::align: return "7.4.2 align";
   }
   return "?";
 }

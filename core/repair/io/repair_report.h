@@ -58,6 +58,7 @@ enum class RepairStep : std::uint8_t {
   zipper,             // step (5)
   tighten_again,      // step (0) once more after the rounds
   smoothing,          // Algorithm 5
+  align,              // 7.4.2: singular vertex relocation and mesh improvement (vertices moved)
 };
 const char* repair_step_name(RepairStep s);
 

@@ -1,0 +1,29 @@
+// Singular vertex relocation (thesis 7.4.2): the vertices on singular edges move to lower
+// E_a + E_s + E_c + E_d (relocation_energy.h), subject to the feature constraints (feature
+// points fixed, curve vertices along the curve, surface vertices in the surface:
+// vertex_freedom.h). The thesis solves the whole problem at once (TinyAD with CoMISo); here each
+// singular vertex in id order takes one descent step on the terms that contain it
+// (vertex_descent.h) per sweep, a block coordinate descent that lowers the energy at every step
+// and never inverts a tetrahedron. Only positions change: matchings, edge types and the
+// singularity graph stay as they are (mesh_smoothing.h says why the check's reading does too).
+#pragma once
+#include <array>
+
+#include "core/repair/geometric/relocation_energy.h"
+
+namespace hexable {
+
+struct RelocationReport {
+  int sweeps = 0, moves = 0;
+  int singular_vertices = 0, movable = 0;   // V_S, and those not fixed by features
+  int align_edges = 0, shrink_edges = 0, curvature_pairs = 0;
+  std::array<double, 4> energy_before{}, energy_after{};  // E_a, E_s, E_c, E_d
+  double total_before() const { return energy_before[0] + energy_before[1] + energy_before[2] + energy_before[3]; }
+  double total_after() const { return energy_after[0] + energy_after[1] + energy_after[2] + energy_after[3]; }
+};
+
+// Up to `sweeps` sweeps; stops after a sweep that moves no vertex.
+RelocationReport relocate_singular_vertices(TetMesh& m, const OctField& f, const Meshability& now, int sweeps,
+                                            const RelocationWeights& w = {});
+
+}  // namespace hexable

@@ -1,0 +1,151 @@
+// The geometric step of 7.4.2 (core/repair/geometric/) property-tested on jittered feature cubes
+// (tests/repair/fixtures/feature_cube.h) with random fields: after mesh smoothing and after
+// singular vertex relocation the mesh and field are valid (validate_mesh_and_field), no
+// tetrahedron is inverted, the connectivity and every matching are the ones before, every edge
+// keeps its type and the check its counts, feature points stay, curve vertices stay on their
+// cube edge and side vertices on their side (exactly: the coordinate), and the energy descended
+// did not rise. Floors: the operations moved vertices in most cases, and relocation found
+// alignment and shrink terms.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+
+#include "core/field/edge_type.h"
+#include "core/field/random_field.h"
+#include "core/repair/edits/edge_collapse.h"
+#include "core/repair/geometric/mesh_smoothing.h"
+#include "core/repair/geometric/singularity_relocation.h"
+#include "core/repair/geometric/tet_quality.h"
+#include "tests/repair/fixtures/cut_fixture.h"
+#include "tests/repair/fixtures/feature_cube.h"
+
+namespace {
+
+using namespace hexable;
+
+constexpr int kSide = 3;
+
+struct Case {
+  HexSplit s;
+  OctField f;
+};
+
+Case draw_case() {
+  const double jitter = *rc::gen::inRange(0, 30) / 100.0;
+  const int kind = *rc::gen::inRange(0, 3);
+  const std::uint64_t seed = *rc::gen::inRange<std::uint64_t>(1, 1u << 30);
+  Case c{test::feature_cube(kSide, jitter), {}};
+  const TetMesh& m = c.s.mesh;
+  c.f = kind == 0   ? field_from_frames(m, perturbed_frames(c.s.frames, 0.8, seed))
+        : kind == 1 ? field_from_frames(m, smooth_random_frames(m, seed))
+                    : field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+  return c;
+}
+
+bool same_type(const EdgeType& x, const EdgeType& y) {
+  return x.kind == y.kind && x.index4 == y.index4 && x.valence == y.valence && x.boundary == y.boundary &&
+         x.holonomy == y.holonomy;
+}
+
+// What a move may not change, checked against the mesh and field before it.
+void assert_kept(const TetMesh& before, const TetMesh& after, const OctField& f, const SignatureTable& table,
+                 const MeshabilityCounts& counts_before) {
+  validate_mesh_and_field(after, f);
+  RC_ASSERT(after.tets == before.tets);
+  RC_ASSERT(tet_quality(after).inverted == 0);
+  const std::vector<EdgeType> t0 = edge_types(before, f), t1 = edge_types(after, f);
+  for (int e = 0; e < after.num_edges(); ++e) RC_ASSERT(same_type(t0[e], t1[e]));
+  RC_ASSERT(check_meshability(after, f, table).counts == counts_before);
+  for (int v = 0; v < after.num_vertices(); ++v) {
+    const Vec3 &p = before.points[v], &x = after.points[v];
+    int sides = 0;
+    for (int a = 0; a < 3; ++a)
+      if (p[a] == 0 || p[a] == kSide) {
+        ++sides;
+        RC_ASSERT(x[a] == p[a]);  // the side's coordinate is kept exactly
+      }
+    if (is_feature_point(after, v)) RC_ASSERT(x == p);
+    if (sides == 3) RC_ASSERT(x == p);
+  }
+}
+
+RC_GTEST_PROP(GeometricImprovement, Smoothing_keeps_mesh_field_features_and_never_inverts, ()) {
+  static int cases = 0, moved = 0;
+  Case c = draw_case();
+  TetMesh& m = c.s.mesh;
+  const TetMesh before = m;
+  const SignatureTable table;
+  const MeshabilityCounts counts = check_meshability(m, c.f, table).counts;
+  const bool all = *rc::gen::arbitrary<bool>();
+  const std::vector<char> region = singular_region(m, edge_types(m, c.f), all ? -1 : 2);
+  const SmoothingReport r = smooth_tet_mesh(m, region, 3);
+  assert_kept(before, m, c.f, table, counts);
+  RC_ASSERT(r.energy_after <= r.energy_before);
+  if (r.moves > 0) RC_ASSERT(r.energy_after < r.energy_before);
+  ++cases;
+  moved += r.moves > 0;
+  RC_TAG(r.moves > 0 ? "moved" : "unmoved");
+  if (cases == 100) RC_ASSERT(moved >= 60);
+}
+
+RC_GTEST_PROP(GeometricImprovement, Relocation_lowers_its_energy_and_keeps_mesh_field_features, ()) {
+  static int cases = 0, moved = 0, aligned = 0, shrunk = 0;
+  Case c = draw_case();
+  TetMesh& m = c.s.mesh;
+  const TetMesh before = m;
+  const SignatureTable table;
+  const Meshability now = check_meshability(m, c.f, table);
+  const RelocationReport r = relocate_singular_vertices(m, c.f, now, 3);
+  assert_kept(before, m, c.f, table, now.counts);
+  RC_ASSERT(std::isfinite(r.total_before()));
+  RC_ASSERT(r.total_after() <= r.total_before() + 1e-12 * std::abs(r.total_before()));
+  if (r.moves > 0) RC_ASSERT(r.total_after() < r.total_before());
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (m.points[v] != before.points[v]) {
+      bool singular = false;
+      for (int e = 0; e < m.num_edges(); ++e)
+        singular = singular || (now.graph.types[e].kind != EdgeKind::regular && (m.edges[e][0] == v || m.edges[e][1] == v));
+      RC_ASSERT(singular);  // only singular vertices move
+    }
+  ++cases;
+  moved += r.moves > 0;
+  aligned += r.align_edges > 0;
+  shrunk += r.shrink_edges > 0;
+  RC_TAG(r.moves > 0 ? "moved" : "unmoved");
+  if (cases == 100) {
+    RC_ASSERT(moved >= 60);
+    RC_ASSERT(aligned >= 60);
+    RC_ASSERT(shrunk >= 30);
+  }
+}
+
+// A zipper node at a hex centre (tests/repair/fixtures/cut_fixture.h): the arc to the face
+// centre runs along its rotation axis (the face normal), the one to the corner does not. With
+// E_a alone (and the barrier E_d) the centre, the one singular vertex that may move (the face
+// centre keeps its side, the corner is fixed), moves and the alignment energy falls; with every
+// term the shrink of the zipper node's edges pulls it towards them.
+TEST(GeometricImprovement, RelocationAlignsTheArcsOfAZipperNode) {
+  test::CutField c = test::cut_field(1, {0, 0, 0}, 4, 1, 1);
+  TetMesh& m = c.split.mesh;
+  const Meshability now = check_meshability(m, c.field, SignatureTable{});
+  RelocationWeights only_alignment;
+  only_alignment.shrink = only_alignment.curvature = 0;
+  const Vec3 start = m.points[c.centre];
+  const RelocationReport r = relocate_singular_vertices(m, c.field, now, 20, only_alignment);
+  EXPECT_EQ(r.singular_vertices, 3);
+  EXPECT_EQ(r.align_edges, 2);
+  EXPECT_GT(r.moves, 0);
+  EXPECT_LT(r.energy_after[0], 0.5 * r.energy_before[0]);
+  EXPECT_NE(m.points[c.centre], start);
+  EXPECT_EQ(m.points[c.face_centre][2], 0.0);  // on its side z = 0
+  EXPECT_EQ(tet_quality(m).inverted, 0);
+
+  test::CutField d = test::cut_field(1, {0, 0, 0}, 4, 1, 1);
+  const RelocationReport all = relocate_singular_vertices(d.split.mesh, d.field, now, 20);
+  EXPECT_EQ(all.shrink_edges, 2);  // both edges at the zipper node
+  EXPECT_LT(all.energy_after[1], all.energy_before[1]);
+  validate_mesh_and_field(d.split.mesh, d.field);
+}
+
+}  // namespace
