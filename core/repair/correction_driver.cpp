@@ -340,13 +340,13 @@ int smooth(const TetMesh& m, OctField& f, int sweeps) {
 }
 
 // AlignSingularGraphToFrameField (7.4.3) up to `calls` times, stopping once the field is locally
-// meshable (Algorithm 7, lines 3-7); returns the vertex moves. The check is read again after
-// each call: it reads the geometry (sector and valence angles), which planar moves keep.
+// meshable (Algorithm 7, lines 3-7); returns the vertex moves. The guard of the moves keeps the
+// check's reading; it is read again after each call all the same (one pass over the mesh).
 int align(TetMesh& m, const OctField& f, const SignatureTable& table, Meshability& now, CorrectionRun& run, int calls) {
   int moves = 0;
   for (int c = 0; c < calls; ++c) {
     if (c > 0 && now.counts.non_meshable_edges + now.counts.non_meshable_vertices == 0) break;
-    const AlignReport a = align_singular_graph(m, f, now, run.options.align);
+    const AlignReport a = align_singular_graph(m, f, table, now, run.options.align);
     run.report.align.add(a);
     moves += a.relocation_moves + a.improvement_moves;
     now = check_meshability(m, f, table);

@@ -17,18 +17,19 @@ void AlignReport::add(const AlignReport& r) {
   quality_after = r.quality_after;
 }
 
-AlignReport align_singular_graph(TetMesh& m, const OctField& f, const Meshability& now, const AlignOptions& o) {
+AlignReport align_singular_graph(TetMesh& m, const OctField& f, const SignatureTable& table, const Meshability& now,
+                                 const AlignOptions& o) {
   AlignReport r;
   r.calls = 1;
   r.quality_before = tet_quality(m);
   if (o.relocation_sweeps > 0) {
-    const RelocationReport rel = relocate_singular_vertices(m, f, now, o.relocation_sweeps, o.weights);
+    const RelocationReport rel = relocate_singular_vertices(m, f, table, now, o.relocation_sweeps, o.weights);
     r.relocation_sweeps = rel.sweeps, r.relocation_moves = rel.moves;
     r.singular_vertices = rel.singular_vertices, r.movable_singular = rel.movable;
     r.energy_before = rel.energy_before, r.energy_after = rel.energy_after;
   }
   if (o.improvement_sweeps > 0) {
-    const SmoothingReport s = smooth_tet_mesh(m, singular_region(m, now.graph.types, o.rings), o.improvement_sweeps);
+    const SmoothingReport s = smooth_tet_mesh(m, f, table, singular_region(m, now.graph.types, o.rings), o.improvement_sweeps);
     r.improvement_sweeps = s.sweeps, r.improvement_moves = s.moves;
     r.distortion_before = s.energy_before, r.distortion_after = s.energy_after;
   }

@@ -33,6 +33,7 @@ struct AlignReport {
 };
 
 // One call on m with the field f as the check reads it now (now = check_meshability(m, f, ...)).
-AlignReport align_singular_graph(TetMesh& m, const OctField& f, const Meshability& now, const AlignOptions& o);
+AlignReport align_singular_graph(TetMesh& m, const OctField& f, const SignatureTable& table, const Meshability& now,
+                                 const AlignOptions& o);
 
 }  // namespace hexable

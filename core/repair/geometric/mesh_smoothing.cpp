@@ -50,8 +50,10 @@ double region_distortion(const TetMesh& m, const std::vector<char>& region) {
 
 }  // namespace
 
-SmoothingReport smooth_tet_mesh(TetMesh& m, const std::vector<char>& region, int sweeps) {
+SmoothingReport smooth_tet_mesh(TetMesh& m, const OctField& f, const SignatureTable& table,
+                                const std::vector<char>& region, int sweeps) {
   SmoothingReport r;
+  const GraphGuard guard(f, table);
   const std::vector<VertexFreedom> freedom = vertex_freedoms(m);
   for (int v = 0; v < m.num_vertices(); ++v) r.movable += region[v] && freedom[v].kind != Freedom::fixed;
   r.energy_before = r.energy_after = region_distortion(m, region);
@@ -60,7 +62,7 @@ SmoothingReport smooth_tet_mesh(TetMesh& m, const std::vector<char>& region, int
     int moved = 0;
     for (int v = 0; v < m.num_vertices(); ++v) {
       if (!region[v] || freedom[v].kind == Freedom::fixed) continue;
-      moved += descend_vertex(m, v, freedom[v], [&](const Vec3& x) { return star_distortion(m, v, x); }).moved;
+      moved += descend_vertex(m, v, freedom[v], [&](const Vec3& x) { return star_distortion(m, v, x); }, guard).moved;
     }
     r.moves += moved;
     if (moved == 0) break;

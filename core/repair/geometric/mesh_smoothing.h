@@ -5,11 +5,13 @@
 // the boundary and features stay exact, no tetrahedron is inverted, and the connectivity and
 // with it every matching of the field is untouched. Interior edge types cannot change either
 // (the dihedral angles about an interior edge of a valid mesh add up to 2 pi); boundary and
-// feature sectors keep their angles because surfaces move only within their planes.
+// feature sectors keep their angles because surfaces move only within their planes; the guard
+// (graph_guard.h) refuses the moves that would change how the check reads an edge or a node.
 #pragma once
 #include <vector>
 
 #include "core/field/edge_type.h"
+#include "core/repair/check/meshability.h"
 #include "core/mesh/tet_mesh.h"
 
 namespace hexable {
@@ -26,6 +28,7 @@ struct SmoothingReport {
 };
 
 // Up to `sweeps` sweeps over the region; stops after a sweep that moves no vertex.
-SmoothingReport smooth_tet_mesh(TetMesh& m, const std::vector<char>& region, int sweeps);
+SmoothingReport smooth_tet_mesh(TetMesh& m, const OctField& f, const SignatureTable& table,
+                                const std::vector<char>& region, int sweeps);
 
 }  // namespace hexable

@@ -5,9 +5,10 @@
 
 namespace hexable {
 
-RelocationReport relocate_singular_vertices(TetMesh& m, const OctField& f, const Meshability& now, int sweeps,
-                                            const RelocationWeights& w) {
+RelocationReport relocate_singular_vertices(TetMesh& m, const OctField& f, const SignatureTable& table,
+                                            const Meshability& now, int sweeps, const RelocationWeights& w) {
   RelocationReport r;
+  const GraphGuard guard(f, table);
   const RelocationEnergy energy = relocation_energy(m, f, now, w);
   const std::vector<VertexFreedom> freedom = vertex_freedoms(m);
   for (int v = 0; v < m.num_vertices(); ++v) {
@@ -22,7 +23,7 @@ RelocationReport relocate_singular_vertices(TetMesh& m, const OctField& f, const
     int moved = 0;
     for (int v = 0; v < m.num_vertices(); ++v) {
       if (!energy.singular[v] || freedom[v].kind == Freedom::fixed) continue;
-      moved += descend_vertex(m, v, freedom[v], [&](const Vec3& x) { return energy.local(m, v, x); }).moved;
+      moved += descend_vertex(m, v, freedom[v], [&](const Vec3& x) { return energy.local(m, v, x); }, guard).moved;
     }
     r.moves += moved;
     if (moved == 0) break;

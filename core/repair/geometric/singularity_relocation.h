@@ -4,8 +4,8 @@
 // vertex_freedom.h). The thesis solves the whole problem at once (TinyAD with CoMISo); here each
 // singular vertex in id order takes one descent step on the terms that contain it
 // (vertex_descent.h) per sweep, a block coordinate descent that lowers the energy at every step
-// and never inverts a tetrahedron. Only positions change: matchings, edge types and the
-// singularity graph stay as they are (mesh_smoothing.h says why the check's reading does too).
+// and never inverts a tetrahedron. Only positions change: matchings stay, and the guard
+// (graph_guard.h) keeps the edge types and the check's reading of the singularity graph.
 #pragma once
 #include <array>
 
@@ -23,7 +23,7 @@ struct RelocationReport {
 };
 
 // Up to `sweeps` sweeps; stops after a sweep that moves no vertex.
-RelocationReport relocate_singular_vertices(TetMesh& m, const OctField& f, const Meshability& now, int sweeps,
-                                            const RelocationWeights& w = {});
+RelocationReport relocate_singular_vertices(TetMesh& m, const OctField& f, const SignatureTable& table,
+                                            const Meshability& now, int sweeps, const RelocationWeights& w = {});
 
 }  // namespace hexable

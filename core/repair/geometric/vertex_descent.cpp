@@ -19,7 +19,8 @@ bool star_positive(const TetMesh& m, int v, const Vec3& x) {
   return true;
 }
 
-DescentStep descend_vertex(TetMesh& m, int v, const VertexFreedom& freedom, const LocalEnergy& energy) {
+DescentStep descend_vertex(TetMesh& m, int v, const VertexFreedom& freedom, const LocalEnergy& energy,
+                           const GraphGuard& guard) {
   DescentStep s;
   const Vec3 p = m.points[v];
   s.energy_before = s.energy_after = energy(p);
@@ -44,7 +45,9 @@ DescentStep descend_vertex(TetMesh& m, int v, const VertexFreedom& freedom, cons
     const Vec3 x = {p[0] + step * d[0], p[1] + step * d[1], p[2] + step * d[2]};
     if (!allowed_position(m, freedom, p, x) || !star_positive(m, v, x)) continue;
     const double e = energy(x);
-    if (!(e < s.energy_before - 1e-4 * step * slope * slope)) continue;
+    // Armijo, and more than rounding: the energies are positive sums of many terms.
+    if (!(e < s.energy_before - 1e-4 * step * slope * slope) || !(e < s.energy_before * (1 - 1e-12))) continue;
+    if (!guard.keeps(m, v, x)) return s;  // shorter steps would mostly fail the same way, at a cost
     m.points[v] = x;
     s.moved = true;
     s.energy_after = e;

@@ -70,7 +70,8 @@ TEST(TetQuality, MeshSummaryOfASplitCube) {
   EXPECT_EQ(q.inverted, 0);
   EXPECT_GT(q.min_scaled_jacobian, 0);
   EXPECT_LE(q.min_scaled_jacobian, q.mean_scaled_jacobian);
-  EXPECT_LT(q.mean_scaled_jacobian, 1);
+  EXPECT_NEAR(q.min_scaled_jacobian, 1 / std::sqrt(3.0), 1e-12);  // every tetrahedron (a, b, face centre, cell centre)
+  EXPECT_NEAR(q.mean_scaled_jacobian, 1 / std::sqrt(3.0), 1e-12);
 }
 
 }  // namespace
