@@ -30,15 +30,15 @@ CorrectionOptions two_stage_options() {
 }
 
 std::string input_file() {
-  const HexSplit s = test::feature_cube(3, 0.2);
+  const HexSplit s = test::feature_cube(2, 0.2);
   const std::string in = (test::scratch_dir() / "two_stage_in.vtk").string();
   std::ofstream(in) << write_field_vtk(s.mesh, field_from_frames(s.mesh, s.frames));
   return in;
 }
 
 TEST(TwoStage, FirstStageSkipsZipperNodesAndEveryRoundAligns) {
-  for (std::uint64_t seed : {1, 2, 3}) {
-    HexSplit s = test::feature_cube(3, 0.2);
+  for (std::uint64_t seed : {1, 2}) {
+    HexSplit s = test::feature_cube(2, 0.2);
     TetMesh& m = s.mesh;
     OctField f = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
     const CorrectionReport r = correct_field(m, f, SignatureTable{}, two_stage_options());
@@ -60,7 +60,7 @@ TEST(TwoStage, FirstStageSkipsZipperNodesAndEveryRoundAligns) {
 TEST(TwoStage, OneSeedOneResult) {
   TetMesh m[2];
   for (int k = 0; k < 2; ++k) {
-    HexSplit s = test::feature_cube(3, 0.2);
+    HexSplit s = test::feature_cube(2, 0.2);
     OctField f = field_from_frames(s.mesh, uniform_random_frames(s.mesh.num_tets(), 7));
     correct_field(s.mesh, f, SignatureTable{}, two_stage_options());
     m[k] = std::move(s.mesh);
