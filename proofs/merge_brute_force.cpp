@@ -22,8 +22,9 @@
 // (renumber.h), each also with one sector's angle changed at a time (as merge_infeasible_sectors
 // makes graphs without a field: eq. 2.3 still holds); both answers must agree on every case and
 // each answer must be seen often enough. The enumeration is exponential: a case past its budget
-// (in both orders) is counted, not compared. Corner constraints (5.8) belong to interior nodes,
-// whose smallest hex-induced inputs (a pillowed cube, 168 tetrahedra) are past the budget.
+// (in both orders) is counted, not compared. Corner constraints (5.8) belong to interior nodes:
+// a tetrahedron split into 4 hexahedra (96 tetrahedra) has one, and each of its corners is also
+// tried with the other handedness (a floor on those both answers call infeasible).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -39,6 +40,7 @@
 #include "core/merge/solver/chart_merging.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
+#include "core/mesh/generate/tet_split.h"
 #include "core/mesh/tet_mesh.h"
 #include "core/util/random.h"
 #include "proofs/harness/claim.h"
@@ -314,21 +316,44 @@ struct Base {
   int sector_odds;     // each other angle of each sector is tried with probability 1/sector_odds
 };
 
+// One tetrahedron split into 4 hexahedra: its centre is an interior node with 4 valence-3 edges,
+// any 3 of which are the edges of one hexahedron's corner (two corner constraints, eq. 5.8), in
+// 96 tetrahedra -- the smallest hex-induced input with corners found.
+hexable::HexMesh split_tetrahedron() {
+  return hexable::split_tets_into_hexes({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{{0, 1, 2, 3}}});
+}
+
 std::vector<Base> bases() {
   using namespace hexable;
   return {{"1x1x1 grid", merge_problem_from_hex(structured_grid(1, 1, 1)), 40, 6},
           {"2x1x1 grid", merge_problem_from_hex(structured_grid(2, 1, 1)), 10, 4},
           {"valence-3 edge fan", merge_problem_from_hex(hex_edge_fan(3, 1)), 6, 4},
           {"valence-4 edge fan", merge_problem_from_hex(hex_edge_fan(4, 1)), 8, 4},
-          {"two-layer valence-3 edge fan", merge_problem_from_hex(hex_edge_fan(3, 2)), 3, 8}};
+          {"two-layer valence-3 edge fan", merge_problem_from_hex(hex_edge_fan(3, 2)), 3, 8},
+          {"tetrahedron split into 4 hexahedra", merge_problem_from_hex(split_tetrahedron()), 8, 8}};
 }
 
-// The problem as given, then with each other angle of some of its sectors (eq. 5.9).
-void variants(const MergeProblem& p, const std::string& name, const Base& b, hexable::Rng& rng,
-              std::vector<MergeProblem>& cases, std::vector<std::string>& names) {
+struct Case {
+  MergeProblem problem;
+  std::string name;
+  bool corner_swapped = false;
+};
+
+// The problem as given, then with each corner of the other handedness (its first two edges
+// swapped, targets kept: [d1, d0, d2] -> [+x, +y, +z]; the enumeration reads the order, the
+// solver the targets), then with each other angle of some of its sectors (eq. 5.9).
+std::vector<Case> variants(const MergeProblem& p, const std::string& name, const Base& b, hexable::Rng& rng) {
   using namespace hexable;
-  cases.push_back(p);
-  names.push_back(name);
+  std::vector<Case> cases{{p, name}};
+  for (std::size_t c = 0; c < p.nodes.size(); ++c) {
+    if (p.nodes[c].kind != NodeKind::corner) continue;
+    MergeProblem q = p;
+    NodeConstraint& n = q.nodes[c];
+    std::swap(n.far[0], n.far[1]);
+    std::swap(n.elements[0], n.elements[1]);
+    std::swap(n.elements[0].target, n.elements[1].target);
+    cases.push_back({std::move(q), name + ", corner " + std::to_string(c) + " at " + vert_name(p.nodes[c].centre) + " swapped", true});
+  }
   for (std::size_t c = 0; c < p.nodes.size(); ++c) {
     const NodeConstraint& n = p.nodes[c];
     if (n.kind != NodeKind::sector) continue;
@@ -338,36 +363,33 @@ void variants(const MergeProblem& p, const std::string& name, const Base& b, hex
       // Canonical sector targets (docs/formats.md, libSCOF): d0 = rot(normal, -k) (+x).
       q.nodes[c].sector_quarters = quarters;
       q.nodes[c].elements[0].target = Oct::rot(2, -quarters).apply(Dir::PosX);
-      cases.push_back(std::move(q));
-      names.push_back(name + ", sector at " + vert_name(n.centre) + " of " + std::to_string(90 * quarters) + " degrees");
+      cases.push_back({std::move(q), name + ", sector at " + vert_name(n.centre) + " of " + std::to_string(90 * quarters) + " degrees"});
     }
   }
+  return cases;
 }
 
 }  // namespace
 
 HEXABLE_CLAIM(merge_brute_force,
-              "On small chart-merging inputs (hex-induced, and with one sector angle changed), an exhaustive enumeration of the matchings up to gauge against eqs. 5.6-5.9, sharing no code "
-              "with the solver, agrees with determine_matchings on whether a field exists",
+              "On small chart-merging inputs (hex-induced, with one corner of the other handedness, with one sector angle changed), an exhaustive enumeration of the matchings up to "
+              "gauge against eqs. 5.6-5.9, sharing no code with the solver, agrees with determine_matchings on whether a field exists",
               "thesis 5.1.2 (eqs. 5.6-5.9, Observation 1), 5.1.3", true) {
   using namespace hexable;
   constexpr long kBudget = 2'000'000;  // visited assignments per order
   Rng rng(ctx.seed);
-  long feasible = 0, infeasible = 0, undecided = 0, visited = 0;
+  long feasible = 0, infeasible = 0, undecided = 0, visited = 0, swapped[2] = {0, 0};
   double widest = 0;
   for (const Base& b : bases()) {
     BruteForce own(b.input.problem, false);
     v.check(own.satisfied(b.input.reference), b.name + ": the hex matchings violate the enumeration's constraints");
     for (int k = 0; k < b.numberings; ++k) {
       const std::uint64_t seed = rng.next();
-      std::vector<MergeProblem> cases;
-      std::vector<std::string> names;
-      variants(k == 0 ? b.input.problem : renumber(b.input.problem, seed),
-               b.name + (k == 0 ? "" : ", numbering " + std::to_string(seed)), b, rng, cases, names);
-      for (std::size_t c = 0; c < cases.size(); ++c) {
+      for (const Case& c : variants(k == 0 ? b.input.problem : renumber(b.input.problem, seed),
+                                    b.name + (k == 0 ? "" : ", numbering " + std::to_string(seed)), b, rng)) {
         std::optional<bool> exists;
         for (bool greedy : {false, true}) {
-          BruteForce brute(cases[c], greedy);
+          BruteForce brute(c.problem, greedy);
           widest = std::max(widest, brute.free_matchings());
           exists = brute.feasible(kBudget);
           visited += brute.visited();
@@ -377,18 +399,21 @@ HEXABLE_CLAIM(merge_brute_force,
           ++undecided;
           continue;
         }
-        const MergeResult r = determine_matchings(cases[c]);
-        if (!v.check(r.status != MergeStatus::search_limit, names[c] + ": the solver hit its limit")) continue;
+        const MergeResult r = determine_matchings(c.problem);
+        if (!v.check(r.status != MergeStatus::search_limit, c.name + ": the solver hit its limit")) continue;
         v.check((r.status == MergeStatus::feasible) == *exists,
-                names[c] + ": solver " + merge_status_name(r.status) + ", enumeration " + (*exists ? "feasible" : "infeasible"));
+                c.name + ": solver " + merge_status_name(r.status) + ", enumeration " + (*exists ? "feasible" : "infeasible"));
         if (r.status == MergeStatus::feasible)
-          v.check(BruteForce(cases[c], false).satisfied(r.matching), names[c] + ": the solver's matchings violate eqs. 5.6-5.9");
+          v.check(BruteForce(c.problem, false).satisfied(r.matching), c.name + ": the solver's matchings violate eqs. 5.6-5.9");
         ++(*exists ? feasible : infeasible);
+        if (c.corner_swapped) ++swapped[*exists];
       }
     }
   }
   v.note(std::to_string(visited) + " assignments visited, at most 24^" + std::to_string(widest).substr(0, 5) +
          " in one gauge-fixed space; " + std::to_string(undecided) + " cases past the enumeration budget");
+  v.note("corners of the other handedness: " + std::to_string(swapped[1]) + " feasible, " + std::to_string(swapped[0]) + " infeasible");
   v.floor(feasible, 60, "feasible cases, both answers");
   v.floor(infeasible, 600, "infeasible cases, both answers");
+  v.floor(swapped[0], 8, "infeasible cases with a corner of the other handedness, both answers");
 }

@@ -17,8 +17,9 @@ usage() {
   cat <<'USAGE'
 usage: scripts/fuzz.sh TARGET... | all [--seconds N] [--jobs J] [--max-files K] [--report FILE] [--no-build]
 
-TARGET is a file name of fuzz/ without .cpp (classify_link, closest_element, graph_json,
-hex_mesh, libscof, medit, ovm, qtn, repair_field, tet_mesh, vtk_legacy); `all` is every one.
+TARGET is a file name of fuzz/ without .cpp (classify_link, closest_element, gmsh_msh,
+graph_json, hex_mesh, libscof, medit, ovm, qtn, repair_field, tet_mesh, vtk_legacy, vtk_xml);
+`all` is every one.
 For each target, one after the other:
   1. build fuzz_TARGET in build-fuzz/ (or $HEXABLE_FUZZ_BUILD_DIR) with clang++-14 (or
      $HEXABLE_FUZZ_CXX), -DHEXABLE_FUZZ=ON: -fsanitize=fuzzer,address,undefined
