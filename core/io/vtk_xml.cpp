@@ -238,8 +238,13 @@ void VtuParser::cells(const std::map<std::string, ArrayText>& arrays, int line) 
   long long prev = 0;
   for (double o : offsets) {
     if (!(o >= static_cast<double>(prev)) || o > 1e9) x_.fail(arrays.at("offsets").tag.line, "offsets are not increasing");
+    if (o != static_cast<double>(static_cast<long long>(o))) x_.fail(arrays.at("offsets").tag.line, "offset " + std::to_string(o) + " is not an integer");
     prev = static_cast<long long>(o);
   }
+  // VTK cell types are unsigned chars; anything else would not convert to int safely.
+  for (double t : types)
+    if (!(t >= 0 && t <= 255) || t != static_cast<double>(static_cast<int>(t)))
+      x_.fail(arrays.at("types").tag.line, "cell type " + std::to_string(t) + " is not a VTK cell type (0..255)");
   const auto conn = values(arrays.at("connectivity"), static_cast<std::size_t>(prev));
   const int cline = arrays.at("connectivity").tag.line;
   for (double id : conn)

@@ -80,6 +80,13 @@ TEST(VtkXml, Malformed_input_names_file_and_line) {
   std::string far = grid(pts);
   far.replace(far.find("0 1 2 3"), 7, "0 1 2 4");
   EXPECT_EQ(error_of(far), "m.vtu:11: connectivity: point id 4.000000 is outside 0..3");
+  // Found by fuzz_vtk_xml: a type outside int was converted to int (undefined behaviour).
+  std::string huge = grid(pts);
+  huge.replace(huge.find(">10<") + 1, 2, "1e10");
+  EXPECT_EQ(error_of(huge), "m.vtu:13: cell type 10000000000.000000 is not a VTK cell type (0..255)");
+  std::string half = grid(pts);
+  half.replace(half.find(">4<") + 1, 1, "3.5");
+  EXPECT_EQ(error_of(half), "m.vtu:12: offset 3.500000 is not an integer");
   EXPECT_EQ(error_of("<VTKFile type=\"PolyData\">\n</VTKFile>"), "m.vtu:1: not an unstructured grid (VTKFile type 'PolyData')");
   EXPECT_EQ(error_of("<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"1\"></Piece>"),
             "m.vtu:1: <Piece> without NumberOfPoints and NumberOfCells");
