@@ -5,7 +5,8 @@
 // map file as `hexable param -o` writes it (per-corner `u`, docs/formats.md "Seamless map") with
 // the claim's own geometry: about every hex edge, the sum of the dihedral angles of the image
 // tetrahedra must be the hex valence times pi/2 (the number of hexahedra about the edge: a
-// quarter turn each), and every image tetrahedron must be positive. Inputs: edge fans of
+// quarter turn each), every image tetrahedron must be positive, and every boundary face must lie in
+// a plane u_k = const. Inputs: edge fans of
 // valence 3-6, jittered, twisted and pillowed grids and seeded random hex meshes, each field
 // written as a field file and read back.
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 
 #include "core/field/field_io.h"
@@ -33,7 +35,7 @@ namespace {
 using namespace hexable;
 
 struct Counts {
-  int meshes = 0, optimised = 0, hex_edges = 0, singular = 0, boundary_singular = 0, tets = 0;
+  int meshes = 0, optimised = 0, hex_edges = 0, singular = 0, boundary_singular = 0, tets = 0, boundary_faces = 0;
 };
 
 std::string temp_path(const std::string& what) {
@@ -85,6 +87,26 @@ double image_angle(const MapFile& f, const std::vector<int>& tets, int a, int b)
   return angle;
 }
 
+// Every boundary face of the map file in a plane u_k = const of its tetrahedron's chart.
+void check_boundary_planes(const TetMesh& m, const MapFile& mf, const std::string& what, Counts& c,
+                           hexable::proofs::Verdict& v) {
+  for (int h = 0; h < m.num_half_faces(); ++h) {
+    if (m.opposite[h] >= 0) continue;
+    const int t = m.half_face_tet(h);
+    double flattest = std::numeric_limits<double>::infinity(), scale = 1;
+    for (int a = 0; a < 3; ++a) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int x : m.half_face_vertices(h))
+        for (int k = 0; k < 4; ++k)
+          if (mf.vertex[t][k] == x) lo = std::min(lo, mf.u[t][k][a]), hi = std::max(hi, mf.u[t][k][a]);
+      flattest = std::min(flattest, hi - lo), scale = std::max({scale, std::abs(lo), std::abs(hi)});
+    }
+    ++c.boundary_faces;
+    v.check(flattest < 1e-9 * scale,
+            what + ": boundary " + half_face_name(h) + " is in no plane u_k = const in the map file");
+  }
+}
+
 void compare(const HexMesh& h, const std::string& what, Counts& c, hexable::proofs::Verdict& v) {
   const HexSplit split = split_hexes(h.points, h.hexes);
   const std::string field_path = temp_path("field"), map_path = temp_path("map");
@@ -103,6 +125,7 @@ void compare(const HexMesh& h, const std::string& what, Counts& c, hexable::proo
     for (int k = 0; k < 3; ++k) e.col(k) = mf.u[t][k + 1] - mf.u[t][0];
     v.check(e.determinant() > 0, what + ": " + tet_name(t) + " is not positive in the map file");
   }
+  check_boundary_planes(in.mesh, mf, what, c, v);
   std::vector<std::vector<int>> vertex_tets(in.mesh.num_vertices());
   for (int t = 0; t < static_cast<int>(mf.vertex.size()); ++t)
     for (int x : mf.vertex[t]) vertex_tets[x].push_back(t);
@@ -128,7 +151,7 @@ void compare(const HexMesh& h, const std::string& what, Counts& c, hexable::proo
 HEXABLE_CLAIM(param_hex_induced_map,
               "The seamless map of a hex-induced field is valid (locally injective, conforming, aligned, the "
               "field's indices reproduced), and the image angle about every hex edge, read from the written map "
-              "file, is its hex valence times pi/2",
+              "file, is its hex valence times pi/2, and every boundary face lies in a plane u_k = const there",
               "thesis 7.5.1 (eqs. 7.1-7.2), 7.6 (a valid seamless map), 4.3", true) {
   Counts c;
   for (int valence = 3; valence <= 6; ++valence) compare(hex_edge_fan(valence, 1), "edge fan " + std::to_string(valence), c, v);
@@ -141,6 +164,7 @@ HEXABLE_CLAIM(param_hex_induced_map,
   v.floor(c.optimised, 6, "meshes whose map was optimised (not conforming at the start)");
   v.floor(c.singular, 200, "singular hex edges compared");
   v.floor(c.singular - c.boundary_singular, 50, "interior singular hex edges compared");
+  v.floor(c.boundary_faces, 500, "boundary faces read from the map file in a plane u_k = const");
   v.floor(c.boundary_singular, 150, "boundary hex edges of valence other than 2 compared");
   v.note("hex edges compared: " + std::to_string(c.hex_edges) + ", tetrahedra: " + std::to_string(c.tets));
 }

@@ -1,7 +1,8 @@
 // The corner-class space of the seamless map (core/param/seamless/cut_space.h): its Jacobians
 // satisfy the integrability rows of every glued face for any u; a field without singular
 // edges is left with no cut; a singular edge keeps one; and no seamless map is lost: the
-// Jacobians of a valid map found on the per-tetrahedron unknowns lie in the space.
+// Jacobians of a valid map found on the per-tetrahedron unknowns lie in the space; and the
+// alignment of boundary, feature faces and feature curves holds for any u (hard, not penalised).
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -9,12 +10,15 @@
 #include "core/mesh/generate/distort.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
+#include "core/mesh/feature_tags.h"
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/param/projected_newton.h"
 #include "core/param/seamless/cut_space.h"
 #include "core/param/seamless/seamless_map.h"
 #include "core/util/random.h"
+#include "core/util/rotation_eigen.h"
+#include "tests/repair/fixtures/feature_cube.h"
 
 namespace hexable {
 namespace {
@@ -80,6 +84,69 @@ TEST(CutSpace, A_valid_map_found_per_tetrahedron_lies_in_the_space) {
     ++compared;
   }
   EXPECT_EQ(compared, 2);
+}
+
+// The chart coordinate k of J_t w, J_t read from x (column 9 t + 3 r + c is J_t(r, c)).
+double chart_component(const Eigen::VectorXd& x, int t, int k, const Vec3& w) {
+  return x[9 * t + 3 * k] * w[0] + x[9 * t + 3 * k + 1] * w[1] + x[9 * t + 3 * k + 2] * w[2];
+}
+
+// The chart axis of tetrahedron t nearest the world direction v, computed here from the frame.
+int nearest_axis(const OctField& f, int t, const Vec3& v) {
+  const Eigen::Vector3d c = to_eigen(quat_to_matrix(f.frames[t])).transpose() * to_eigen(v);
+  int best = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(c[a]) > std::abs(c[best])) best = a;
+  return best;
+}
+
+TEST(CutSpace, Boundary_feature_faces_and_curves_are_aligned_for_any_u) {
+  Rng rng(3);
+  int boundary = 0, feature = 0, curves = 0;
+  auto check = [&](const HexSplit& s, const std::string& what) {
+    const OctField f{s.frames, s.matching};
+    const TetMesh& m = s.mesh;
+    const CutSpace cs = cut_space(m, f);
+    ASSERT_GT(cs.basis.cols(), 0) << what;
+    Eigen::VectorXd u(cs.basis.cols());
+    for (int k = 0; k < u.size(); ++k) u[k] = rng.uniform(-1, 1);
+    const Eigen::VectorXd x = cs.basis * u;
+    const double tol = 1e-12 * x.cwiseAbs().maxCoeff();
+    for (int h = 0; h < m.num_half_faces(); ++h) {
+      const int o = m.opposite[h], t = m.half_face_tet(h);
+      if (o >= 0 && (o < h || !on_feature_surface(m, h))) continue;
+      const int a = nearest_axis(f, t, m.half_face_normal(h));
+      const auto v = m.half_face_vertices(h);
+      for (int k : {1, 2})
+        EXPECT_LT(std::abs(chart_component(x, t, a, sub(m.points[v[k]], m.points[v[0]]))), tol)
+            << what << " " << half_face_name(h);
+      ++(o < 0 ? boundary : feature);
+    }
+    for (int e = 0; e < static_cast<int>(m.edges.size()); ++e) {
+      if (!on_feature_curve(m, e)) continue;
+      const int t = edge_fan(m, e).tets.front();
+      const Vec3 d = sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]);
+      const int k = nearest_axis(f, t, d);
+      for (int c = 0; c < 3; ++c)
+        if (c != k) EXPECT_LT(std::abs(chart_component(x, t, c, d)), tol) << what << " edge " << e;
+      ++curves;
+    }
+  };
+  check(test::feature_cube(3, 0.15, 1), "feature cube");
+  check(split(random_pillow(structured_grid(2, 2, 2), rng, 3)), "pillowed grid");
+  check(split(hex_edge_fan(5, 1)), "edge fan 5");
+  EXPECT_GE(boundary, 300);
+  EXPECT_GE(feature, 15);
+  EXPECT_GE(curves, 30);
+}
+
+TEST(CutSpace, The_map_of_a_feature_cube_is_aligned_at_round_off) {
+  const HexSplit s = test::feature_cube(3, 0.15, 1);
+  const SeamlessMap r = seamless_map(s.mesh, OctField{s.frames, s.matching},
+                                     edge_types(s.mesh, OctField{s.frames, s.matching}));
+  ASSERT_TRUE(r.validity.valid) << r.validity.failure;
+  ASSERT_TRUE(r.optimisation.reduced);
+  EXPECT_LT(r.validity.max_misalignment, 1e-12);
 }
 
 }  // namespace

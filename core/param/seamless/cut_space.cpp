@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "core/mesh/dual_tree.h"
+#include "core/mesh/feature_tags.h"
 #include "core/mesh/tet_orientation.h"
 #include "core/param/seamless/seamless_system.h"
 #include "core/util/rotation_eigen.h"
@@ -75,6 +76,50 @@ int slot_of(const TetMesh& m, int t, int v) {
   return static_cast<int>(std::find(m.tets[t].begin(), m.tets[t].end(), v) - m.tets[t].begin());
 }
 
+// The gauged coordinate of chart axis k of tetrahedron t: g_t e_k = +-e_a.
+int gauged_axis(const std::vector<Oct>& g, int t, int k) {
+  const Eigen::Matrix3d r = matching_matrix(g[t]);
+  for (int a = 0; a < 3; ++a)
+    if (r(a, k) != 0) return a;
+  return k;
+}
+
+// The alignment rows of seamless_system.h made hard: a boundary or feature face in the plane
+// u_a = const has the coordinate a of its three corner classes merged; a feature-curve edge
+// along axis k, the two other coordinates of its end classes. Returns the column of each
+// (class, coordinate) after the merges, and sets `columns`.
+std::vector<int> merged_columns(const TetMesh& m, const OctField& f, const std::vector<Oct>& g,
+                                const std::vector<int>& cls, int classes, int& columns) {
+  std::vector<int> parent(3 * static_cast<std::size_t>(classes));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto join = [&](int t, int slot_a, int slot_b, int axis) {
+    const int a = find_root(parent, 3 * cls[4 * t + slot_a] + axis);
+    parent[a] = find_root(parent, 3 * cls[4 * t + slot_b] + axis);
+  };
+  for (int h = 0; h < m.num_half_faces(); ++h) {
+    const int o = m.opposite[h], t = m.half_face_tet(h);
+    if (o >= 0 && (o < h || !on_feature_surface(m, h))) continue;
+    const int a = gauged_axis(g, t, chart_axis(f, t, m.half_face_normal(h)));
+    const int k = h % 4, s0 = (k + 1) % 4;
+    for (int s1 : {(k + 2) % 4, (k + 3) % 4}) join(t, s0, s1, a);
+  }
+  for (int e = 0; e < static_cast<int>(m.edges.size()); ++e) {
+    if (!on_feature_curve(m, e)) continue;
+    const int t = edge_fan(m, e).tets.front();
+    const int k = chart_axis(f, t, sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]));
+    for (int c = 0; c < 3; ++c)
+      if (c != k) join(t, slot_of(m, t, m.edges[e][0]), slot_of(m, t, m.edges[e][1]), gauged_axis(g, t, c));
+  }
+  std::vector<int> col(parent.size(), -1);
+  columns = 0;
+  for (std::size_t c = 0; c < parent.size(); ++c) {
+    const int r = find_root(parent, static_cast<int>(c));
+    if (col[r] < 0) col[r] = columns++;
+    col[c] = col[r];
+  }
+  return col;
+}
+
 }  // namespace
 
 CutSpace cut_space(const TetMesh& m, const OctField& f) {
@@ -112,8 +157,10 @@ CutSpace cut_space(const TetMesh& m, const OctField& f) {
     if (cls[r] < 0) cls[r] = s.classes++;
     cls[c] = cls[r];
   }
+  int columns = 0;
+  const std::vector<int> col = merged_columns(m, f, g, cls, s.classes, columns);
   for (int t : roots)
-    for (int a = 0; a < 3; ++a) s.pinned.push_back(3 * cls[4 * t] + a);
+    for (int a = 0; a < 3; ++a) s.pinned.push_back(col[3 * cls[4 * t] + a]);
   // J_t(r, c) = sum_a gT(r, a) sum_k (u_k - u_0)[a] Einv(k - 1, c).
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(108 * static_cast<std::size_t>(n));
@@ -130,14 +177,14 @@ CutSpace cut_space(const TetMesh& m, const OctField& f) {
           const int row = 9 * t + 3 * r + c;
           double first = 0;
           for (int k = 0; k < 3; ++k) {
-            trip.emplace_back(row, 3 * cls[4 * t + k + 1] + a, gt(r, a) * einv(k, c));
+            trip.emplace_back(row, col[3 * cls[4 * t + k + 1] + a], gt(r, a) * einv(k, c));
             first -= einv(k, c);
           }
-          trip.emplace_back(row, 3 * cls[4 * t] + a, gt(r, a) * first);
+          trip.emplace_back(row, col[3 * cls[4 * t] + a], gt(r, a) * first);
         }
       }
   }
-  s.basis.resize(9 * n, 3 * s.classes);
+  s.basis.resize(9 * n, columns);
   s.basis.setFromTriplets(trip.begin(), trip.end());
   return s;
 }

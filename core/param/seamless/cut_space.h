@@ -12,8 +12,12 @@
 // - Corner classes: the corners of a vertex joined through glued faces share one u (3 values,
 //   in the gauged chart); J_i = g_i^-1 U_i E_i^-1, U_i the corner differences, E_i the edge
 //   vectors of tetrahedron i.
-// Every seamless map with the field's matchings is J = basis * u for some u (integrated along
-// the tree, its translations vanish on the tree and, by the shrink, on every glued face).
+// - Alignment, hard: a boundary or feature face in the plane u_a = const of its chart (a the
+//   axis nearest its normal, seamless_system.h) has coordinate a of its three corner classes
+//   merged into one column; a feature-curve edge along axis k, the two other coordinates of
+//   its end classes. Every J = basis * u is then aligned (the rows of those elements vanish).
+// Every aligned seamless map with the field's matchings is J = basis * u for some u (integrated
+// along the tree, its translations vanish on the tree and, by the shrink, on every glued face).
 #pragma once
 #include <Eigen/SparseCore>
 #include <vector>
@@ -23,7 +27,7 @@
 namespace hexable {
 
 struct CutSpace {
-  Eigen::SparseMatrix<double, Eigen::RowMajor> basis;  // 9 tets x 3 classes
+  Eigen::SparseMatrix<double, Eigen::RowMajor> basis;  // 9 tets x (3 classes less the merged coordinates)
   int classes = 0;
   // The 3 columns of one corner class per component of the mesh: u is defined up to a
   // translation per component, which these fix (projected_newton.h).

@@ -67,6 +67,10 @@ Eigen::Matrix3d matching_matrix(Oct g) {
   return r;
 }
 
+int chart_axis(const OctField& f, int t, const Vec3& v) {
+  return dir_axis(closest_dir(from_eigen(Eigen::Vector3d(frame_inverse(f.frames[t]) * to_eigen(v)))));
+}
+
 SeamlessSystem build_seamless_system(const TetMesh& m, const OctField& f) {
   SeamlessSystem s;
   s.tets = m.num_tets();
@@ -85,8 +89,7 @@ SeamlessSystem build_seamless_system(const TetMesh& m, const OctField& f) {
     if (o >= 0 && o < h) continue;  // each interior face once, from its lower half-face
     const auto b = plane_basis(m, h);
     if (o < 0 || on_feature_surface(m, h)) {
-      const Eigen::Vector3d n = frame_inverse(f.frames[t]) * to_eigen(m.half_face_normal(h));
-      const int axis = dir_axis(closest_dir(from_eigen(n)));
+      const int axis = chart_axis(f, t, m.half_face_normal(h));
       for (const auto& e : b) rows.axis_row(t, axis, e);
       rows.group(o < 0 ? StarConstraint::boundary_face : StarConstraint::feature_face, h);
       ++s.aligned_faces;
@@ -101,7 +104,7 @@ SeamlessSystem build_seamless_system(const TetMesh& m, const OctField& f) {
     if (!on_feature_curve(m, e)) continue;
     const int t = edge_fan(m, e).tets.front();
     const Eigen::Vector3d d = to_eigen(sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]])).normalized();
-    const int axis = dir_axis(closest_dir(from_eigen(Eigen::Vector3d(frame_inverse(f.frames[t]) * d))));
+    const int axis = chart_axis(f, t, from_eigen(d));
     for (int a = 0; a < 3; ++a)
       if (a != axis) rows.axis_row(t, a, d);
     rows.group(StarConstraint::feature_curve, e);

@@ -37,4 +37,8 @@ SeamlessSystem build_seamless_system(const TetMesh& m, const OctField& f);
 // The matrix of a group element (a matching R_ij), for the rows and the integration.
 Eigen::Matrix3d matching_matrix(Oct g);
 
+// The chart axis of tetrahedron t nearest the world direction v (F_t^T v): the axis a boundary
+// or feature face with normal v is aligned to, or a feature-curve edge along v runs along.
+int chart_axis(const OctField& f, int t, const Vec3& v);
+
 }  // namespace hexable
