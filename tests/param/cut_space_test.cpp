@@ -132,7 +132,8 @@ TEST(CutSpace, Boundary_feature_faces_and_curves_are_aligned_for_any_u) {
       ++curves;
     }
   };
-  check(test::feature_cube(3, 0.15, 1), "feature cube");
+  check(test::feature_cube(3, 0.15), "jittered feature cube");
+  check(test::feature_cube(3, 0, 1), "feature cube with an interior feature surface");
   check(split(random_pillow(structured_grid(2, 2, 2), rng, 3)), "pillowed grid");
   check(split(hex_edge_fan(5, 1)), "edge fan 5");
   EXPECT_GE(boundary, 300);
@@ -146,7 +147,7 @@ TEST(CutSpace, The_map_of_a_feature_cube_is_aligned_at_round_off) {
                                      edge_types(s.mesh, OctField{s.frames, s.matching}));
   ASSERT_TRUE(r.validity.valid) << r.validity.failure;
   ASSERT_TRUE(r.optimisation.reduced);
-  EXPECT_LT(r.validity.max_misalignment, 1e-12);
+  EXPECT_LT(r.validity.max_misalignment, 2e-15);  // 0 here; 9e-15 when the alignment is penalised
 }
 
 }  // namespace
