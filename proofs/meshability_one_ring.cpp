@@ -4,14 +4,16 @@
 // matchings), which are meshable by construction: every used vertex must pass the one-ring test,
 // and the claim counts, by node class, where the two verdicts agree and disagree (a disagreement
 // here is a miss of the table verdict, listed in the notes). Inputs: edge fans of valence 3-6,
-// jittered and twisted grids and pillowed grids, each field written as a field file and read
-// back. Random repaired fields are not in the claim: docs/meshability.md says why.
+// jittered and twisted grids, pillowed grids and tet splits of Delaunay meshes (cells far from
+// cubes), each field written as a field file and read back. Random repaired fields are not in the
+// claim: docs/meshability.md says why.
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
 
+#include "core/cgal/random_hex_mesh.h"
 #include "core/field/field_io.h"
 #include "core/mesh/generate/distort.h"
 #include "core/mesh/generate/edge_fan.h"
@@ -82,10 +84,14 @@ HEXABLE_CLAIM(meshability_one_ring,
   compare(twisted(jittered_grid(2, 2, 2, 0.1, ctx.seed + 1), 0.5), "twisted grid", table, c, v);
   Rng rng(ctx.seed);
   compare(random_pillow(structured_grid(2, 2, 2), rng, 3), "pillowed grid", table, c, v);
+  for (std::uint64_t seed : {ctx.seed, ctx.seed + 1}) {
+    Rng split_rng(seed);
+    compare(random_tet_split(split_rng, 7), "tet split " + std::to_string(seed), table, c, v);
+  }
   for (const auto& [cls, n] : c.by_class)
     v.note(cls + ": " + std::to_string(n[0]) + " agree, " + std::to_string(n[1]) + " disagree");
-  v.floor(c.tested, 300, "vertices tested");
-  v.floor(c.solved, 150, "vertices whose map was optimised (not conforming at the start)");
-  v.floor(c.boundary, 150, "boundary vertices");
-  v.floor(c.nodes, 20, "nodes of the singularity graph");
+  v.floor(c.tested, 700, "vertices tested");
+  v.floor(c.solved, 250, "vertices whose map was optimised (not conforming at the start)");
+  v.floor(c.boundary, 350, "boundary vertices");
+  v.floor(c.nodes, 100, "nodes of the singularity graph");
 }

@@ -38,7 +38,10 @@ enum class OneRingStart : std::uint8_t { frames, conforming, charts };
 const char* one_ring_start_name(OneRingStart s);
 
 struct OneRingOptions {
-  double penalty_start = 1, penalty_factor = 10, penalty_max = 1e11;
+  // The first stage already holds the star near conforming maps (mu = 1e3): with a loose penalty
+  // the symmetric Dirichlet energy, cheaper to open a fan than to close it by the same factor,
+  // can turn a valence-3 fan toward 5 quarter turns, whose conforming limit is degenerate.
+  double penalty_start = 1e3, penalty_factor = 10, penalty_max = 1e11;
   double smoothness_start = 1, smoothness_factor = 0.1;  // w_S of 7.5.1, decreased per stage
   int newton_per_stage = 30;
   double tolerance = 1e-7;    // max |C x| before the projection
