@@ -82,54 +82,91 @@ double energy(const StarSystem& s, const Eigen::VectorXd& x, double mu, double w
   return e + mu * (s.c * x).squaredNorm();
 }
 
-// One stage of the continuation at penalty mu: projected Newton with a non-inverting line
-// search. Returns the number of Newton steps taken.
-// Steps move in the span of `basis` (alignment_space.h), which keeps the hard alignment rows.
-int newton_stage(const StarSystem& s, const SpMat& ctc, const SpMat& basis, Eigen::VectorXd& x, double mu,
-                 double ws, const OneRingOptions& o) {
-  const int n = static_cast<int>(s.tets.size());
-  Eigen::SimplicialLDLT<SpMat> ldlt;
-  int steps = 0;
-  for (; steps < o.newton_per_stage; ++steps) {
-    Eigen::VectorXd g = 2 * mu * (ctc * x) + 2 * ws * (s.smoothness * x);
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(81 * n);
-    for (int i = 0; i < n; ++i) {
-      Vec9 gi;
-      Mat9 hi;
-      symmetric_dirichlet_derivatives(jacobian(x, i), gi, hi, true);
-      g.segment<9>(9 * i) += s.weight[i] * gi;
-      for (int r = 0; r < 9; ++r)
-        for (int c = 0; c < 9; ++c) t.emplace_back(9 * i + r, 9 * i + c, s.weight[i] * hi(r, c));
-    }
-    SpMat h(9 * n, 9 * n);
-    h.setFromTriplets(t.begin(), t.end());
-    h += (2 * mu) * ctc + (2 * ws) * s.smoothness;
-    ldlt.compute(SpMat(basis.transpose() * h * basis));
-    if (ldlt.info() != Eigen::Success) break;
-    const Eigen::VectorXd d = -(basis * ldlt.solve(basis.transpose() * g));
-    const double decrement = -g.dot(d);
-    if (!(decrement > 1e-14)) break;
-    double step = 1;
-    for (int i = 0; i < n; ++i)
-      step = std::min(step, 0.8 * max_noninverting_step(jacobian(x, i), unflatten(d.segment<9>(9 * i))));
-    const double e0 = energy(s, x, mu, ws);
-    bool accepted = false;
-    for (int k = 0; k < 40 && !accepted; ++k, step *= 0.5) {
-      const Eigen::VectorXd y = x + step * d;
-      if (energy(s, y, mu, ws) <= e0 - 1e-4 * step * decrement) {
-        x = y;
-        accepted = true;
+// The continuation's linear algebra in the coordinates z of the hard-alignment space
+// (x = x_start + N z, N block diagonal per tetrahedron: alignment_space.h). N^T C^T C N and
+// N^T L N are formed once per start, and the Hessian's pattern (the per-tetrahedron blocks plus
+// those two) is the same at every Newton step, so its symbolic analysis is done once per start
+// and each step only assembles the blocks and factors.
+class StarNewton {
+ public:
+  StarNewton(const StarSystem& s, const SpMat& basis) : s_(s), basis_(basis), basis_t_(basis.transpose()) {
+    const SpMat ctc = SpMat(s.c.transpose()) * SpMat(s.c);
+    ctc_ = SpMat(basis_t_ * ctc * basis_);
+    smooth_ = SpMat(basis_t_ * s.smoothness * basis_);
+    const int n = static_cast<int>(s.tets.size());
+    blocks_.assign(n, {0, 0});
+    // Block diagonal: the columns of tetrahedron i are contiguous, each nonzero in its 9 rows only.
+    for (int c = static_cast<int>(basis_.cols()) - 1; c >= 0; --c)
+      for (SpMat::InnerIterator it(basis_, c); it; ++it) {
+        auto& [first, count] = blocks_[it.row() / 9];
+        first = c, ++count;
+        break;
+      }
+    for (int i = 0; i < n; ++i) local_.emplace_back(basis_.block(9 * i, blocks_[i].first, 9, blocks_[i].second));
+  }
+
+  // One stage at penalty mu and smoothness weight ws: projected Newton with a non-inverting
+  // line search. Returns the number of Newton steps taken.
+  int stage(Eigen::VectorXd& x, double mu, double ws, const OneRingOptions& o) {
+    const int n = static_cast<int>(s_.tets.size());
+    const SpMat fixed = (2 * mu) * ctc_ + (2 * ws) * smooth_;
+    int steps = 0;
+    for (; steps < o.newton_per_stage; ++steps) {
+      Eigen::VectorXd g = basis_t_ * (2 * mu * (s_.c.transpose() * (s_.c * x)) + 2 * ws * (s_.smoothness * x));
+      std::vector<Eigen::Triplet<double>> t;
+      t.reserve(81 * n);
+      for (int i = 0; i < n; ++i) {
+        const auto [c0, k] = blocks_[i];
+        if (k == 0) continue;
+        Vec9 gi;
+        Mat9 hi;
+        symmetric_dirichlet_derivatives(jacobian(x, i), gi, hi, true);
+        const Eigen::MatrixXd& b = local_[i];
+        g.segment(c0, k) += s_.weight[i] * (b.transpose() * gi);
+        const Eigen::MatrixXd hr = s_.weight[i] * (b.transpose() * hi * b);
+        for (int r = 0; r < k; ++r)
+          for (int c = 0; c < k; ++c) t.emplace_back(c0 + r, c0 + c, hr(r, c));
+      }
+      SpMat h(basis_.cols(), basis_.cols());
+      h.setFromTriplets(t.begin(), t.end());
+      h += fixed;
+      if (!analyzed_) ldlt_.analyzePattern(h), analyzed_ = true;
+      ldlt_.factorize(h);
+      if (ldlt_.info() != Eigen::Success) break;
+      const Eigen::VectorXd z = ldlt_.solve(g);
+      const Eigen::VectorXd d = -(basis_ * z);
+      const double decrement = g.dot(z);
+      if (!(decrement > 1e-14)) break;
+      double step = 1;
+      for (int i = 0; i < n; ++i)
+        step = std::min(step, 0.8 * max_noninverting_step(jacobian(x, i), unflatten(d.segment<9>(9 * i))));
+      const double e0 = energy(s_, x, mu, ws);
+      bool accepted = false;
+      for (int k = 0; k < 40 && !accepted; ++k, step *= 0.5) {
+        const Eigen::VectorXd y = x + step * d;
+        if (energy(s_, y, mu, ws) <= e0 - 1e-4 * step * decrement) {
+          x = y;
+          accepted = true;
+        }
+      }
+      if (!accepted) break;
+      if (decrement < 1e-12) {
+        ++steps;
+        break;
       }
     }
-    if (!accepted) break;
-    if (decrement < 1e-12) {
-      ++steps;
-      break;
-    }
+    return steps;
   }
-  return steps;
-}
+
+ private:
+  const StarSystem& s_;
+  const SpMat& basis_;
+  SpMat basis_t_, ctc_, smooth_;
+  std::vector<std::pair<int, int>> blocks_;  // per tetrahedron: first column of N, column count
+  std::vector<Eigen::MatrixXd> local_;       // per tetrahedron: its 9 x k block of N
+  Eigen::SimplicialLDLT<SpMat> ldlt_;
+  bool analyzed_ = false;
+};
 
 // The least-squares correction onto C x = 0.
 void project(const StarSystem& s, Eigen::VectorXd& x) {
@@ -209,19 +246,39 @@ void verdict(const StarSystem& s, Eigen::VectorXd x, const OneRingOptions& o, On
   r.passed = true;
 }
 
+// Whether the continuation cannot reach the tolerance by penalty_max even at the best rate of
+// its last two stages: a penalty solution converging to a conforming map has residual about
+// lambda / mu (lambda the multipliers), falling by the penalty factor per stage; a stalled one
+// (no conforming injective map near the path) falls by a factor below 2 per stage.
+bool stalled(const std::vector<double>& history, double mu, const OneRingOptions& o) {
+  const std::size_t k = history.size();
+  if (o.stall_margin <= 0 || k < 3) return false;
+  const double rate = std::min(history[k - 1] / history[k - 2], history[k - 2] / history[k - 3]);
+  double predicted = history[k - 1];
+  for (double next = mu * o.penalty_factor; next <= o.penalty_max; next *= o.penalty_factor) predicted *= rate;
+  return predicted > o.stall_margin * o.tolerance;
+}
+
 // The continuation from the start x (det J_i > 0), then the verdict.
 void optimise(const TetMesh& m, const StarSystem& s, Eigen::VectorXd x, const OneRingOptions& o, OneRingResult& r) {
   const AlignmentSpace space = hard_alignment(s, x, o.min_det);
-  const SpMat ctc = SpMat(s.c.transpose()) * SpMat(s.c);
+  StarNewton newton(s, space.basis);
   r.residual = s.c.rows() ? (s.c * x).cwiseAbs().maxCoeff() : 0;
   double ws = o.smoothness_start;
+  std::vector<double> history;  // the residual after each stage
   for (double mu = o.penalty_start; r.residual > o.tolerance && mu <= o.penalty_max; mu *= o.penalty_factor) {
-    r.newton_steps += newton_stage(s, ctc, space.basis, x, mu, ws, o);
+    r.newton_steps += newton.stage(x, mu, ws, o);
     ws *= o.smoothness_factor;
     r.residual = (s.c * x).cwiseAbs().maxCoeff();
+    history.push_back(r.residual);
+    if (stalled(history, mu, o)) {
+      r.stalled = true;
+      break;
+    }
   }
   if (r.residual > o.tolerance) {
     describe_unmet(m, s, x, r);
+    if (r.stalled) r.reason += " (stalled: stopped at penalty " + fmt(o.penalty_start * std::pow(o.penalty_factor, static_cast<double>(history.size() - 1))) + ")";
     return;
   }
   verdict(s, x, o, r);

@@ -48,6 +48,9 @@ struct OneRingOptions {
   double min_det = 1e-8;      // det J_i after the projection (J of unit scale)
   double angle_tolerance = 1e-3;  // radians; image angles are multiples of pi/2 up to round-off
   bool exact_shortcut = true;
+  // A start stops once, at the best rate of residual decrease of its last two stages, it would
+  // still miss the tolerance by this factor at penalty_max (one_ring.cpp, `stalled`); 0: never.
+  double stall_margin = 100;
   std::vector<OneRingStart> starts = {OneRingStart::frames, OneRingStart::conforming, OneRingStart::charts};
 };
 
@@ -63,6 +66,7 @@ struct OneRingResult {
   bool exact = false;             // passed by the exact shortcut
   OneRingFailure failure = OneRingFailure::none;
   double residual = 0;            // max |C x| when the continuation stopped
+  bool stalled = false;           // the first start tried stopped early: its residual stalled
   double projected_residual = 0;  // after the projection
   double min_det = 0;             // min det J_i after the projection
   int newton_steps = 0;           // over all starts tried

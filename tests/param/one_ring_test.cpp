@@ -107,6 +107,15 @@ TEST(OneRing, Fundamental_zipper_node_fails) {
     EXPECT_FALSE(r.passed) << "q " << q;
     EXPECT_NE(r.failure, OneRingFailure::compound_edge);
     EXPECT_FALSE(r.reason.empty());
+    // Its residual stalls, so the continuation stops early, with fewer Newton steps than the
+    // full continuation and the same verdict.
+    EXPECT_TRUE(r.stalled) << r.reason;
+    OneRingOptions full;
+    full.stall_margin = 0;
+    const OneRingResult without = one_ring_test(c.split.mesh, c.field, types, c.centre, full);
+    EXPECT_FALSE(without.passed);
+    EXPECT_FALSE(without.stalled);
+    EXPECT_LT(r.newton_steps, without.newton_steps);
   }
 }
 
