@@ -28,7 +28,7 @@ check_args: ""
 limits:
   field: {minutes: 20, mem_mb: 4000}
   repair: {minutes: 20, mem_mb: 4000}
-  check: {minutes: 5, mem_mb: 4000}
+  check: {minutes: 20, mem_mb: 4000}        # with --one-ring: minutes on the largest shared meshes
   mesh: {minutes: 10, mem_mb: 4000}
   gmsh: {minutes: 30, mem_mb: 8000}
   picture: {minutes: 5, mem_mb: 4000}
