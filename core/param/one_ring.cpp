@@ -278,7 +278,8 @@ void optimise(const TetMesh& m, const StarSystem& s, Eigen::VectorXd x, const On
   }
   if (r.residual > o.tolerance) {
     describe_unmet(m, s, x, r);
-    if (r.stalled) r.reason += " (stalled: stopped at penalty " + fmt(o.penalty_start * std::pow(o.penalty_factor, static_cast<double>(history.size() - 1))) + ")";
+    const double last_mu = o.penalty_start * std::pow(o.penalty_factor, static_cast<double>(history.size() - 1));
+    if (r.stalled) r.reason += " (stalled: stopped at penalty " + fmt(last_mu) + ")";
     return;
   }
   verdict(s, x, o, r);

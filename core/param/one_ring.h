@@ -6,8 +6,9 @@
 // (eq. 7.1, volume weights w_i; C the rows of eq. 7.2 and the alignment rows, the alignment rows
 // feasible at the start kept exactly (alignment_space.h); E_S the smoothness term of 7.5.1) by
 // projected Newton (jacobian_energy.h) with a sparse LDL^T (Eigen's SimplicialLDLT), each step
-// truncated so that no tetrahedron passes through det J = 0, for mu = 1, 10, 100, ... and w_S =
-// 1, 0.1, 0.01, ... until the residual max |C x| is below `tolerance`. The map is then projected
+// truncated so that no tetrahedron passes through det J = 0, for mu = 1e3, 1e4, ... and w_S =
+// 1, 0.1, 0.01, ... until the residual max |C x| is below `tolerance` (a start whose residual
+// stalls stops early: OneRingOptions::stall_margin). The map is then projected
 // onto C x = 0 (a least-squares correction x - C^T y, (C C^T + eps I) y = C x, three times),
 // which leaves a residual at round-off, and v passes when that exactly conforming map has det J_i > 0 on every tetrahedron,
 // every aligned face keeps its tetrahedron on the inner side of its plane (star_system.h,
