@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/field/twist_lanes.h"
 #include "core/util/error.h"
 #include "core/util/wedge_angle.h"
 
@@ -17,91 +18,37 @@
 #define HEXABLE_AVX2_CLONES
 #endif
 
+// The lane helpers of twist_lanes.h are inlined here: no 32-byte vector crosses a call, so GCC's
+// ABI note on them in the baseline build does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace hexable {
 
 namespace {
 
+using namespace twist_lanes;
+
 // The product of the complex numbers w + i s of a fan's twists (each 2 atan2(s, w) with w >= 0),
-// with the turns it makes around the origin counted: each factor turns it by at most pi/2, so a
-// crossing of the negative real axis is a change of sign of the imaginary part while the real
-// part is negative. Its angle is the sum of the twists with a single atan2.
+// normalised after every factor (max-norm 1) so it never underflows, with the turns it makes
+// around the origin counted: each factor turns it by at most pi/2, so a crossing of the negative
+// real axis is a change of sign of the imaginary part while the real part is negative. Its angle
+// is the sum of the twists with a single atan2: the reference that decides the valence (below).
 class TwistSum {
  public:
-  // The reference: the product normalised after every factor (max-norm 1), so it never
-  // underflows. twist() and every decision the fast sum below cannot make use it.
   void add(double w, double s) {
     if (w == 0 && s == 0) return;  // no twist defined: counted as 0, like atan2(0, 0)
-    multiply(w, s);
-    const double inv = 1 / std::max(std::abs(re_), std::abs(im_));
-    re_ *= inv, im_ *= inv;
-  }
-  // The same product without the division. Its angle differs from the reference's by rounding
-  // only (bounded in edge_valence below), unless a factor is tiny (max-norm below 2^-60: no
-  // relative accuracy left, or (0, 0), which the reference skips) or the product ends on the
-  // negative real axis, where an atan2 of -0 and of +0 differ by 2 pi: then `trusted()` is false.
-  // The caller says which factors are tiny and calls rescale() after every two: two factors that
-  // are not tiny take a product of max-norm >= 2^-500 no lower than 2^-122 times that, still a
-  // normal number, so the exact rescaling by 2^500 can wait that long.
-  void add_fast(double w, double s, bool tiny) {
-    tiny_ |= tiny;
-    multiply(w, s);
-  }
-  void rescale() {
-    if (std::max(std::abs(re_), std::abs(im_)) < 0x1p-500) re_ *= 0x1p500, im_ *= 0x1p500;
-  }
-  bool trusted() const { return !tiny_ && !(re_ < 0 && std::abs(im_) <= 1e-9 * -re_); }
-  double angle() const { return 2 * (std::atan2(im_, re_) + 2 * M_PI * turns_); }
-  // nearest_valence(2 pi - angle(), residue, min_valence) without an atan2, or 0 when the product
-  // lies within 1e-9 (in angle/2) of a line where the valence changes. With phi = angle() / 2 =
-  // theta + 2 pi turns (theta = atan2(im, re) in (-pi, pi]) and x = (2 pi - 2 phi) / (pi/2), the
-  // valence of residue r (0..3) is the smallest r + 4j >= min_valence with x <= r + 4j + 2: it
-  // changes where phi = beta - k pi, beta = (2 - r) pi/4, i.e. on the line through the origin at
-  // angle beta. The side of that line (the sign of c = |z| sin(theta - beta)) and the quadrant of z
-  // give floor((theta - beta) / pi), so the valence, exactly; only a trusted() sum may ask.
-  int interior_valence(int residue, int min_valence) const {
-    static constexpr double kCos[4] = {0, M_SQRT1_2, 1, M_SQRT1_2}, kSin[4] = {1, M_SQRT1_2, 0, -M_SQRT1_2};
-    const int r = ((residue % 4) + 4) % 4;
-    const double c = im_ * kCos[r] - re_ * kSin[r];
-    if (!(std::abs(c) > 1e-9 * (std::abs(re_) + std::abs(im_)))) return 0;
-    // theta - beta lies in (-3 pi/2, 5 pi/4]: in (-2pi, -pi) or (0, pi) when c > 0, the first only
-    // for theta < -pi/2; in (-pi, 0) or (pi, 2 pi) when c < 0, the second only for theta > 3 pi/4.
-    const int floor_half_turns = c > 0 ? (re_ < 0 && im_ < 0 ? -2 : 0) : (re_ < 0 && im_ >= 0 ? 1 : -1);
-    int v = r;
-    while (v < min_valence) v += 4;
-    return std::max(v, r - 4 * (2 * turns_ + floor_half_turns));
-  }
-
- private:
-  void multiply(double w, double s) {
     const double re = re_ * w - im_ * s, im = re_ * s + im_ * w;
-    // Without branches: the signs of a random field's products are unpredictable.
     const int left = re < 0;
     turns_ += (left & (im_ >= 0) & (im < 0)) - (left & (im_ < 0) & (im >= 0));
-    re_ = re, im_ = im;
+    const double inv = 1 / std::max(std::abs(re), std::abs(im));
+    re_ = re * inv, im_ = im * inv;
   }
+  double angle() const { return 2 * (std::atan2(im_, re_) + 2 * M_PI * turns_); }
+
+ private:
   double re_ = 1, im_ = 0;
   int turns_ = 0;
-  bool tiny_ = false;
 };
-
-// Two fan steps at once, one in each lane: GCC and Clang vector extensions, SSE2 on x86-64.
-// Each lane performs exactly the scalar operations, so both give the same bits.
-using Lanes = double __attribute__((vector_size(16)));
-using LaneMask = decltype(Lanes{} < Lanes{});  // 64-bit integer lanes
-
-inline Lanes abs(Lanes x) {
-  return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(x) & LaneMask{INT64_MAX, INT64_MAX});
-}
-
-// (w, s) -> (-w, -s) where w < 0 (not at w == -0, like the scalar test).
-inline void make_w_nonnegative(double& w, double& s) {
-  if (w < 0) w = -w, s = -s;
-}
-inline void make_w_nonnegative(Lanes& w, Lanes& s) {
-  const LaneMask flip = (w < 0) & LaneMask{INT64_MIN, INT64_MIN};
-  w = reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(w) ^ flip);
-  s = reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(s) ^ flip);
-}
 
 // The twist about the unit vector u of the residual rotation W = q_j (q_i r)^*, r = q(R_ji), the
 // turn of the frame of j relative to the matched frame of i, as the pair (w, s) of TwistSum
@@ -187,58 +134,77 @@ int nearest_valence(double angle, int residue, int min_valence) {
 
 namespace {
 
-// The fast twist sum of the first `steps` steps of `fan`, with the same factors as
-// reference_twists, two steps at a time. The matching back through exit k, R_ji on the opposite
-// half-face, is read as the inverse of R_ij (the field's invariant, validate()), which spares a
-// random read of TetMesh::opposite per step.
-HEXABLE_AVX2_CLONES TwistSum fast_twists(const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps,
-                                         const Vec3& u) {
+// The sum of the half twists atan2(s, w) of the first `steps` steps of `fan`, with the factors
+// (w, s) of reference_twists (the same bits), four steps at a time and without a product: the
+// sum of the lanes' angles needs no count of turns. The matching back through exit k, R_ji on the
+// opposite half-face, is read as the inverse of R_ij (the field's invariant, validate()), which
+// spares a random read of TetMesh::opposite per step. `tiny`: a factor of max-norm below 2^-60
+// (or (0, 0), which the reference skips), where the reference decides.
+struct FastTwists {
+  double half_angle = 0;
+  bool tiny = false;
+};
+
+// Steps k .. k+3 of the fan (tets[n] read as tets[0]); past `steps` when `partial`, where the
+// lanes repeat step k and count 0.
+template <bool partial>
+[[gnu::always_inline]] inline void twist_chunk(const OctField& f, const GroupTables& g, const int* tets,
+                                               const int* exits, int n, int steps, int k, const Vec3& u, Lanes& sum,
+                                               LaneMask& tiny) {
+  const Quat *qi[4], *qj[4], *r[4];
+  for (int l = 0; l < 4; ++l) {
+    const int i = !partial || k + l < steps ? k + l : k;
+    qi[l] = &f.frames[tets[i]];
+    qj[l] = &f.frames[tets[(partial || l == 3) && i + 1 >= n ? 0 : i + 1]];
+    r[l] = &g.inverse_quat[f.matching[exits[i]].id()];
+  }
+  Lanes qil[4], qjl[4], rl[4], w, s;
+  transpose(qi, qil);
+  transpose(qj, qjl);
+  transpose(r, rl);
+  twist_factor(qil, qjl, rl, u, w, s);
+  const LaneMask small = (abs(w) < 0x1p-60) & (abs(s) < 0x1p-60);
+  if (partial) {
+    const LaneMask valid = LaneMask{0, 1, 2, 3} + k < steps;
+    tiny |= valid & small;
+    sum += select(valid, half_twist(w, s), Lanes{});
+  } else {
+    tiny |= small;
+    sum += half_twist(w, s);
+  }
+}
+
+HEXABLE_AVX2_CLONES FastTwists fast_twists(const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps,
+                                           const Vec3& u) {
   const int n = fan.size();
-  const int* tets = fan.tets.data();
-  const int* exits = fan.exits.data();
-  const auto matched = [&](int k) -> const Quat& { return g.inverse_quat[f.matching[exits[k]].id()]; };
-  TwistSum sum;
+  Lanes sum{};
+  LaneMask tiny{};
   int k = 0;
-  for (; k + 1 < steps; k += 2) {
-    const Quat &q0 = f.frames[tets[k]], &q1 = f.frames[tets[k + 1]], &q2 = f.frames[tets[k + 2 < n ? k + 2 : 0]];
-    const Quat &r0 = matched(k), &r1 = matched(k + 1);
-    Lanes qi[4], qj[4], r[4], w, s;
-    for (int c = 0; c < 4; ++c) qi[c] = Lanes{q0[c], q1[c]}, qj[c] = Lanes{q1[c], q2[c]}, r[c] = Lanes{r0[c], r1[c]};
-    twist_factor(qi, qj, r, u, w, s);
-    const LaneMask tiny = (abs(w) < 0x1p-60) & (abs(s) < 0x1p-60);  // both lanes at once
-    sum.add_fast(w[0], s[0], tiny[0]);
-    sum.add_fast(w[1], s[1], tiny[1]);
-    sum.rescale();
-  }
-  if (k < steps) {
-    double w, s;
-    twist_factor(f.frames[tets[k]].data(), f.frames[tets[k + 1 < n ? k + 1 : 0]].data(), matched(k).data(), u, w, s);
-    sum.add_fast(w, s, std::abs(w) < 0x1p-60 && std::abs(s) < 0x1p-60);
-    sum.rescale();
-  }
-  return sum;
+  for (; k + 4 <= steps; k += 4) twist_chunk<false>(f, g, fan.tets.data(), fan.exits.data(), n, steps, k, u, sum, tiny);
+  if (k < steps) twist_chunk<true>(f, g, fan.tets.data(), fan.exits.data(), n, steps, k, u, sum, tiny);
+  return {(sum[0] + sum[1]) + (sum[2] + sum[3]), (tiny[0] | tiny[1] | tiny[2] | tiny[3]) != 0};
 }
 
 // nearest_valence(base - the reference twist sum, ...), decided from the fast sum where that is
-// safe. Both sums multiply the same factors; a complex product in double precision (no fused
-// operations) is within sqrt(5) u of the exact one in relative norm (u = 2^-53), and the
-// reference's rescaling moves the angle of its product by at most u more, so the two angles
-// differ by less than 7 u per step plus a few rounding units of |angle| in the final sums:
-// below 1e-11 for fans of up to 10^4 tetrahedra, far inside kTolerance. nearest_valence is
-// monotone in the angle, so when the ends of [angle - kTolerance, angle + kTolerance] give the
-// same valence, the reference's angle gives it too. Else (a random field's angle that close to
-// a half-way point between valences, about once in 10^9 edges) the reference decides. For an
-// interior edge (base 2 pi) the fast sum's side of the nearest line where the valence changes
-// says the same without an atan2 (TwistSum::interior_valence, a margin of 2e-9 in the angle).
+// safe. Both sums take the same factors. The reference's complex product in double precision (no
+// fused operations) is within sqrt(5) u of the exact one in relative norm (u = 2^-53) per factor
+// and its rescaling moves the angle by at most u more, so its angle is within 7 u per step of
+// twice the exact sum of the half twists, unless its product ends on the negative real axis
+// (where an atan2 of -0 and of +0 differ by 2 pi; excluded below, 1e-9 in angle/2 from it). The
+// fast sum is within 1.2e-14 per step (half_twist) plus n u (n pi/2) of the lanes' sums, so for
+// fans of up to 256 tetrahedra twice it differs from the reference's angle by less than 2e-11,
+// far inside kTolerance. nearest_valence is monotone in the angle, so when the ends of
+// [angle - kTolerance, angle + kTolerance] give the same valence, the reference's angle gives it
+// too. Else (a random field's angle that close to a half-way point between valences, about once
+// in 10^9 edges) the reference decides.
 [[gnu::always_inline]] inline int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u,
-                                               double base, int steps, const TwistSum& fast, int residue,
+                                               double base, int steps, const FastTwists& fast, int residue,
                                                int min_valence) {
   constexpr double kTolerance = 1e-9;
-  if (fast.trusted() && steps <= 10000) {
-    if (base == 2 * M_PI) {
-      if (const int v = fast.interior_valence(residue, min_valence)) return v;
-    } else {
-      const double angle = base - fast.angle();
+  if (!fast.tiny && steps <= 256) {
+    const double half = fast.half_angle, off_axis = half - M_PI - 2 * M_PI * std::nearbyint((half - M_PI) / (2 * M_PI));
+    if (std::abs(off_axis) > kTolerance) {
+      const double angle = base - 2 * half;
       const int v = nearest_valence(angle - kTolerance, residue, min_valence);
       if (v == nearest_valence(angle + kTolerance, residue, min_valence)) return v;
     }
@@ -253,7 +219,9 @@ HEXABLE_AVX2_CLONES EdgeType interior_type(const TetMesh& m, const OctField& f, 
   const int* tets = fan.tets.data();
   const int* exits = fan.exits.data();
   t.axis_tet = tets[0];
-  for (int k = 0; k < n; ++k) t.holonomy = f.matching[exits[k]] * t.holonomy;  // holonomy(m, f, e)
+  Oct h;  // holonomy(m, f, e), in a register: a product chain through t would go through memory
+  for (int k = 0; k < n; ++k) h = f.matching[exits[k]] * h;
+  t.holonomy = h;
   t.valence = 4;
   const bool identity = t.holonomy.is_identity();
   if (!identity && !t.holonomy.admissible()) {
@@ -266,7 +234,7 @@ HEXABLE_AVX2_CLONES EdgeType interior_type(const TetMesh& m, const OctField& f, 
   // An identity holonomy is a whole number of full turns: valence 4, or 8 and more when the
   // angle defect is a full turn or more (thesis 4.2, "To detect edge types of high valence").
   const Vec3 u = unit(ev);
-  const TwistSum twists = fast_twists(f, g, fan, n, u);
+  const FastTwists twists = fast_twists(f, g, fan, n, u);
   if (identity) {
     t.valence = static_cast<std::int16_t>(edge_valence(m, f, e, u, 2 * M_PI, n, twists, 0, 4));
     if (t.valence == 4) return t;
@@ -326,7 +294,7 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, const GroupTables& g
   double angle = 0;
   for (int tk : fan.tets) angle += dihedral(m, tk, a, b);
   // The normals of a boundary edge of valence v differ by a turn of (v - 2) quarters.
-  const TwistSum twists = fast_twists(f, g, fan, n - 1, u);
+  const FastTwists twists = fast_twists(f, g, fan, n - 1, u);
   t.valence = static_cast<std::int16_t>(edge_valence(m, f, e, u, angle, n - 1, twists, 2 + quarter, 1));
   t.index4 = static_cast<std::int16_t>(2 - t.valence);
   if (t.index4 != 0) {

@@ -1,8 +1,8 @@
 // The edge types of edge_types() against a straightforward reading of docs/fields.md, "Edge
 // types", written here independently of core/field/edge_type.cpp (thesis 4.2): the holonomy as
 // the product of the matchings, the angle as 2 pi (or the dihedral angles) minus the sum of the
-// fan steps' twists, each 2 atan2(s, w) on its own (the code multiplies complex numbers and
-// decides from a fast product where that is safe), the valence by trying the candidates. Random
+// fan steps' twists, each 2 atan2(s, w) on its own (the code multiplies complex numbers, and
+// decides from a fast sum of series where that is safe), the valence by trying the candidates. Random
 // fields of the three kinds of random_field.h and hex-induced fields, on hex splits and on tet
 // grids with their boundaries, with floors on the edge classes exercised.
 #include <gtest/gtest.h>
