@@ -191,7 +191,7 @@ HEXABLE_AVX2_CLONES FastTwists fast_twists(const OctField& f, const GroupTables&
 // and its rescaling moves the angle by at most u more, so its angle is within 7 u per step of
 // twice the exact sum of the half twists, unless its product ends on the negative real axis
 // (where an atan2 of -0 and of +0 differ by 2 pi; excluded below, 1e-9 in angle/2 from it). The
-// fast sum is within 1.2e-14 per step (half_twist) plus n u (n pi/2) of the lanes' sums, so for
+// fast sum is within 1e-14 per step (half_twist) plus n u (n pi/2) of the lanes' sums, so for
 // fans of up to 256 tetrahedra twice it differs from the reference's angle by less than 2e-11,
 // far inside kTolerance. nearest_valence is monotone in the angle, so when the ends of
 // [angle - kTolerance, angle + kTolerance] give the same valence, the reference's angle gives it
