@@ -21,8 +21,8 @@ namespace hexable::twist_lanes {
 using Lanes = double __attribute__((vector_size(32)));
 using LaneMask = decltype(Lanes{} < Lanes{});  // 64-bit integer lanes
 
-inline Lanes abs(Lanes x) { return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(x) & INT64_MAX); }
-inline Lanes select(LaneMask m, Lanes a, Lanes b) {  // a where m, else b
+inline Lanes abs(const Lanes& x) { return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(x) & INT64_MAX); }
+inline Lanes select(const LaneMask& m, const Lanes& a, const Lanes& b) {  // a where m, else b
   return reinterpret_cast<Lanes>((m & reinterpret_cast<LaneMask>(a)) | (~m & reinterpret_cast<LaneMask>(b)));
 }
 
@@ -54,7 +54,7 @@ inline void make_w_nonnegative(Lanes& w, Lanes& s) {
 // so the truncation is below |y|^33 / 33 < 7.2e-15; the rounding of the quotient, of the series
 // (its terms' magnitudes sum to below 1.2, each partial sum rounded at most 6 times) and of the
 // reductions add a few units of 2^-53 (1.1e-16) each.
-[[gnu::always_inline]] inline Lanes half_twist(Lanes w, Lanes s) {
+[[gnu::always_inline]] inline Lanes half_twist(const Lanes& w, const Lanes& s) {
   constexpr double kTanPi8 = 0.41421356237309503;
   const Lanes a = abs(s);
   const LaneMask swap = a > w;
