@@ -23,6 +23,12 @@ check: auto
 # Further options of the check of each method's result, e.g. "--max-hexahedra 12": every node
 # typed against a larger vertex-type table too (docs/meshability.md, "Tables with other bounds").
 check_args: ""
+# The seamless map of each repaired field (`hexable param`, thesis 7.5.1), not attempted where the
+# check finds the field not locally meshable at edges; `no` leaves the jobs out. Its wall-time
+# limit per job in seconds (a job beyond it is recorded as `timeout`, counted as no valid map):
+# at 20 s the 91 shared meshes x 4 methods fit in about 30 minutes on 2 cores (docs/evaluation.md).
+param: yes
+param_seconds: 20
 # Per job: wall-time limit (minutes) and memory limit (MiB); a job beyond them is recorded as
 # failed or timed out and the workflow goes on.
 limits:
@@ -32,6 +38,7 @@ limits:
   mesh: {minutes: 10, mem_mb: 4000}
   gmsh: {minutes: 30, mem_mb: 8000}
   picture: {minutes: 5, mem_mb: 4000}
+  param: {mem_mb: 4000}                # its time limit is param_seconds
 # The `stress` target: uniform random fields (`hexable repair --random SEED`) on CGAL balls of
 # these cell sizes, seeds first .. first + count - 1 (thousands on a cluster).
 stress:

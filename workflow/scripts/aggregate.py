@@ -23,6 +23,8 @@ import re
 import shlex
 import sys
 
+import seamless_column
+
 COUNT_KEYS = ("non_meshable_edges", "non_meshable_vertices", "zipper_nodes", "compound_edges")
 
 # Thesis 7.6.1 (Fig. 7.17): models of the 189 HexMe meshes locally meshable at edges and vertices.
@@ -170,8 +172,9 @@ def last_line(text):
     return lines[-1] if lines else ""
 
 
-def evaluation(repairs, checks, field, meshes=(), pictures=()):
+def evaluation(repairs, checks, field, meshes=(), pictures=(), params=()):
     rep = by_key(repairs, ("mesh", "method"))
+    prm = by_key(params, ("mesh", "method"))
     chk = by_key(checks, ("mesh", "method"))
     pic = by_key(pictures, ("mesh", "method"))
     methods = list(dict.fromkeys(k[1] for k in rep))
@@ -184,6 +187,7 @@ def evaluation(repairs, checks, field, meshes=(), pictures=()):
             if r is None:
                 continue
             c = outcome(r, chk.get((mesh, method)))
+            c["param"] = seamless_column.outcome(prm.get((mesh, method)))
             p = pic.get((mesh, method))
             c.update({"mesh": mesh, "method": method, "tetrahedra": (r.get("report") or {}).get("tetrahedra"),
                       "picture": "pictures/%s/%s.png" % (mesh, method) if p and p.get("status") == "ok" else None})
@@ -204,6 +208,7 @@ def evaluation(repairs, checks, field, meshes=(), pictures=()):
             "seconds": time_stats([c["seconds"] for c in cases]),
             "cpu_seconds": time_stats([c["cpu_seconds"] for c in cases]),
             "left": left_totals(cases),
+            "seamless": seamless_column.summary(cases),
         }
         groups = {}
         for c in cases:
@@ -239,10 +244,11 @@ def evaluation_md(s):
                   (", ".join(g["gmsh"]) or "(no run succeeded)", g["meshed"], g["meshes"]), ""]
         lines += ["- %s: gmsh job %s: %s" % (f["mesh"], f["status"], f["why"] or "-") for f in g["failed"]]
         lines += [""] if g["failed"] else []
+    seam_head, seam_rule = seamless_column.header_cells()
     lines += [
              "| method | meshes | jobs ok | edges meshable | thesis | vertices meshable | vertices meshable (one-ring) | "
-             "thesis | counts from check | check disagrees | wall total / p50 / max (s) | CPU total (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "thesis | counts from check | check disagrees | wall total / p50 / max (s) | CPU total (s) |" + seam_head,
+             "|---|---|---|---|---|---|---|---|---|---|---|---|" + seam_rule]
     for m, r in s["methods"].items():
         t = r["seconds"] or {"total": 0, "p50": 0, "max": 0}
         cpu = "-" if not r.get("cpu_seconds") else "%.0f" % r["cpu_seconds"]["total"]
@@ -251,7 +257,9 @@ def evaluation_md(s):
             m, r["meshes"], r["statuses"].get("ok", 0), r["edges"]["meshable"], pct(r["edges"]["share"]),
             thesis_cell("edges", m), r["vertices"]["meshable"], pct(r["vertices"]["share"]), one["meshable"],
             one["of"], pct(one["share"]), thesis_cell("vertices", m),
-            r["counts_from_check"], r["check_disagrees"], t["total"], t["p50"], t["max"], cpu))
+            r["counts_from_check"], r["check_disagrees"], t["total"], t["p50"], t["max"], cpu) +
+            seamless_column.row_cells(r.get("seamless"), THESIS_METHOD.get(m), THESIS["models"]))
+    lines += seamless_column.section(s["methods"])
     tables = [(m, r["node_tables"]) for m, r in s["methods"].items() if r.get("node_tables")]
     if tables:
         lines += ["", "## Nodes against a larger vertex-type table (docs/meshability.md)", "",
@@ -290,8 +298,8 @@ def evaluation_md(s):
         lines += ["- %s %s: %s" % (c["mesh"], c["method"], c["status"]) for c in failed]
     lines += ["", "## Per mesh", "", "Pictures: the singularity graph of the aligned field and after the method "
               "(thesis Fig. 7.18; -1/4 green, +1/4 blue, non-meshable black, invalid nodes red, features grey).", "",
-              "| mesh | method | status | edges / vertices left | vertices left by category | wall s | CPU s | graph |",
-              "|---|---|---|---|---|---|---|---|"]
+              "| mesh | method | status | edges / vertices left | vertices left by category | wall s | CPU s | graph |"
+              " seamless map |", "|---|---|---|---|---|---|---|---|---|"]
     for c in sorted(s["per_mesh"], key=lambda c: (c["mesh"], c["method"])):
         left = "-" if not c["counts"] else "%d / %d" % (c["counts"]["non_meshable_edges"],
                                                        c["counts"]["non_meshable_vertices"])
@@ -299,7 +307,8 @@ def evaluation_md(s):
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
             c["mesh"], c["method"], c["status"], left, held, "-" if c["seconds"] is None else "%.1f" % c["seconds"],
             "-" if c.get("cpu_seconds") is None else "%.1f" % c["cpu_seconds"],
-            "[before / after](%s)" % c["picture"] if c.get("picture") else "-"))
+            "[before / after](%s)" % c["picture"] if c.get("picture") else "-") +
+            " %s |" % seamless_column.cell(c.get("param")))
     return "\n".join(lines) + "\n"
 
 
@@ -435,9 +444,10 @@ def main(argv):
     ap.add_argument("--checks", nargs="*", default=[])
     ap.add_argument("--meshes", nargs="*", default=[])
     ap.add_argument("--pictures", nargs="*", default=[])
+    ap.add_argument("--params", nargs="*", default=[])
     a = ap.parse_args(argv)
     if a.kind == "evaluation":
-        s = evaluation(a.repairs, a.checks, a.field, a.meshes, a.pictures)
+        s = evaluation(a.repairs, a.checks, a.field, a.meshes, a.pictures, a.params)
         write_summary(a.prefix, s, evaluation_md(s))
         if not a.no_plots:
             problems = evaluation_plots(s, a.prefix)

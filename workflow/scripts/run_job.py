@@ -6,10 +6,12 @@ on stdout, that report. The job itself always exits 0 once the record is written
 
 A job that depends on an earlier one (`--after RECORD.json`) is recorded as `skipped` when that
 one did not succeed; with `--probe 'CMD'`, as `unavailable` when the probe fails (the `check:
-auto` setting, for a hexable without `check`).
+auto` setting, for a hexable without `check`); with `--unless-nonzero RECORD.json:KEY.PATH`, as
+`not_attempted` when that record succeeded and its report has a nonzero value at the dotted path
+(the seamless map of a field its check finds not locally meshable at edges).
 
 Usage: run_job.py --out RECORD.json --timeout SECONDS --mem-mb MB [--meta KEY=VALUE ...]
-                  [--after RECORD.json ...] [--probe 'CMD'] -- CMD...
+                  [--after RECORD.json ...] [--probe 'CMD'] [--unless-nonzero RECORD.json:KEY.PATH ...] -- CMD...
 """
 import argparse
 import json
@@ -69,7 +71,25 @@ def record(cmd, status, exit_status, seconds, out, err, meta):
     return rec
 
 
-def precondition(after, probe):
+def nonzero_in(gate):
+    """The reason not to attempt the job of a gate RECORD.json:KEY.PATH, or None: the record
+    succeeded and its report holds a nonzero number there (an unreadable record, a failed job or a
+    missing key do not stop the job; `--after` is the rule for those)."""
+    path, _, keys = gate.rpartition(":")
+    try:
+        with open(path) as f:
+            rec = json.load(f)
+    except (OSError, json.JSONDecodeError):
+        return None
+    value = rec.get("report") if rec.get("status") == "ok" else None
+    for key in keys.split("."):
+        value = value.get(key) if isinstance(value, dict) else None
+    if isinstance(value, (int, float)) and not isinstance(value, bool) and value != 0:
+        return "run_job: %s reports %s = %s" % (path, keys, value)
+    return None
+
+
+def precondition(after, probe, unless_nonzero=()):
     """None when the job may run, else (status, reason)."""
     for path in after:
         try:
@@ -86,6 +106,10 @@ def precondition(after, probe):
             ok = False
         if not ok:
             return ("unavailable", "run_job: probe failed: " + probe)
+    for gate in unless_nonzero:
+        why = nonzero_in(gate)
+        if why:
+            return ("not_attempted", why)
     return None
 
 
@@ -97,13 +121,14 @@ def main(argv):
     ap.add_argument("--meta", action="append", default=[])
     ap.add_argument("--after", action="append", default=[])
     ap.add_argument("--probe", default="")
+    ap.add_argument("--unless-nonzero", action="append", default=[])
     ap.add_argument("cmd", nargs=argparse.REMAINDER)
     a = ap.parse_args(argv)
     cmd = a.cmd[1:] if a.cmd and a.cmd[0] == "--" else a.cmd
     if not cmd:
         ap.error("no command given")
     meta = dict(m.split("=", 1) for m in a.meta)
-    blocked = precondition(a.after, a.probe)
+    blocked = precondition(a.after, a.probe, a.unless_nonzero)
     if blocked:
         rec = record(cmd, blocked[0], None, 0.0, "", blocked[1], meta)
     else:

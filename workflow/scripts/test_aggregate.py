@@ -123,6 +123,32 @@ class Aggregation(unittest.TestCase):
         self.assertIsNone(plain["methods"]["full"]["node_tables"])
         self.assertNotIn("larger vertex-type table", aggregate.evaluation_md(plain))
 
+    def test_the_seamless_map_column_counts_valid_reports_and_tells_the_rest_apart(self):
+        meshes = ("s01b_cube", "s02u_prism", "n01c_cross", "n02c_x", "s03c_y")
+        reps = [self.write("r%d.json" % i, repair(m, "full", "ok")) for i, m in enumerate(meshes)]
+
+        def param(mesh, status, **report):
+            return self.write("p_%s.json" % mesh, {"mesh": mesh, "method": "full", "status": status, "cpu_seconds": 2.5,
+                                                   "report": report or None})
+        prms = [param("s01b_cube", "ok", valid=True, injective=True, conforming=True, topology_reproduced=True),
+                param("s02u_prism", "ok", valid=False, injective=True, conforming=False, topology_reproduced=False),
+                param("n01c_cross", "not_attempted"), param("n02c_x", "timeout")]
+        s = aggregate.evaluation(reps, [], "aligned", params=prms)  # s03c_y: no param record
+        seam = s["methods"]["full"]["seamless"]
+        self.assertEqual((seam["valid"], seam["of"]), (1, 5))  # of every mesh, as the thesis's 109/189
+        self.assertEqual(seam["statuses"], {"valid": 1, "invalid": 1, "not_attempted": 1, "timeout": 1})
+        self.assertEqual(seam["failed_tests"], {"conforming": 1, "topology_reproduced": 1})
+        self.assertEqual(seam["cpu_seconds_total"], 10.0)
+        md = aggregate.evaluation_md(s)
+        self.assertIn("| 1 of 5 (20.0%) | 109/189 (57.7%) |", md)
+        self.assertIn("| full | 1 | 1 | 1 | 1 | 0 | 0 | conforming 1, topology_reproduced 1 | 10 |", md)
+        self.assertIn("| s01b_cube | full | ok | 0 / 0 | - | 1.0 | - | - | valid |", md)
+        self.assertIn("| invalid (not conforming, not topology reproduced) |", md)
+        self.assertIn("| not attempted (not locally meshable) |", md)
+        llx = aggregate.evaluation([self.write("l.json", repair("s01b_cube", "llx12", "ok"))], [], "aligned")
+        self.assertIsNone(llx["methods"]["llx12"]["seamless"])  # a run without param jobs
+        self.assertIn("| - | 4/189 (2.1%) |", aggregate.evaluation_md(llx))
+
     def test_stress_keeps_every_failure_as_a_command_line(self):
         ok = repair("ball", "full", "ok")
         bad = repair("ball", "full", "ok", vertices=1)
@@ -199,6 +225,19 @@ class Jobs(unittest.TestCase):
             self.assertEqual(run_job.precondition([before], "")[0], "skipped")
             self.assertEqual(run_job.precondition([], "false")[0], "unavailable")
             self.assertIsNone(run_job.precondition([], "true"))
+
+    def test_a_job_gated_on_a_nonzero_count_is_not_attempted(self):
+        with tempfile.TemporaryDirectory() as d:
+            def gate(status, edges):
+                path = os.path.join(d, "check.json")
+                with open(path, "w") as f:
+                    json.dump({"status": status, "report": {"counts": {"non_meshable_edges": edges}}}, f)
+                return run_job.precondition([], "", [path + ":counts.non_meshable_edges"])
+            self.assertEqual(gate("ok", 3)[0], "not_attempted")
+            self.assertIn("counts.non_meshable_edges = 3", gate("ok", 3)[1])
+            self.assertIsNone(gate("ok", 0))
+            self.assertIsNone(gate("unavailable", 3))  # no verdict: the job runs
+            self.assertIsNone(run_job.precondition([], "", [os.path.join(d, "missing.json") + ":counts.x"]))
 
 
 if __name__ == "__main__":

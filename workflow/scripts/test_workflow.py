@@ -40,8 +40,9 @@ def setup(hexable, d, broken=False):
     with open(os.path.join(d, "test.yaml"), "w") as f:
         json.dump({"meshes": "meshes", "out": "out", "hexable": hexable, "field": "aligned",
                    "methods": METHODS, "check": "auto", "hexme": "", "select": "*", "pictures": True,
+                   "param": True, "param_seconds": 120,
                    "limits": {k: {"minutes": 5, "mem_mb": 4000}
-                              for k in ("field", "repair", "check", "mesh", "gmsh", "picture")},
+                              for k in ("field", "repair", "check", "mesh", "gmsh", "picture", "param")},
                    "stress": {"cell_sizes": [0.6], "seed_first": 1, "seed_count": 2, "method": "full"}}, f)
 
 
@@ -57,7 +58,7 @@ def load(d, path):
 def dry(d):
     out = snakemake(d, "-n", "all", "stress")
     # Per mesh and method one repair and one check job, one summary; per seed one of each, a ball.
-    for rule, n in (("repair", 8), ("check", 8), ("field_check", 2), ("picture", 8), ("summary", 1), ("ball", 1), ("stress_repair", 2),
+    for rule, n in (("repair", 8), ("check", 8), ("field_check", 2), ("picture", 8), ("param", 8), ("summary", 1), ("ball", 1), ("stress_repair", 2),
                     ("stress_check", 2), ("stress_summary", 1)):
         expect(("rule %s:" % rule) in out and out.count("rule %s:" % rule) == n,
                "dry run: expected %d jobs of rule %s\n%s" % (n, rule, out[-2000:]))
@@ -92,9 +93,33 @@ def evaluation(d):
             expect("[before / after](%s)" % png in md, "summary.md does not link " + png)
         graph = open(os.path.join(d, "out/check/%s/field.graph.vtk" % mesh)).read()
         expect("SCALARS part" in graph, "the field's graph file has no `part` array")
+    seamless(d, s, md)
     # Nothing is recomputed when nothing changed.
     again = snakemake(d, "-n", "all")
     expect("Nothing to be done" in again, "a second run would recompute:\n" + again[-1500:])
+
+
+def seamless(d, s, md):
+    """The param job of every repair: attempted exactly where the check of the file has no
+    non-meshable edge, its map file written, and the summary's column counting the valid reports."""
+    ran, valid = 0, {m: 0 for m in METHODS}
+    for mesh in ("s90u_ball", "n90b_torus"):
+        for m in METHODS:
+            rec = load(d, "out/param/%s/%s.json" % (mesh, m))
+            edges = load(d, "out/check/%s/%s.json" % (mesh, m))["report"]["counts"]["non_meshable_edges"]
+            expect(rec["status"] == ("not_attempted" if edges else "ok"), "param %s %s: %s (check: %d non-meshable edges)"
+                   % (mesh, m, rec["status"], edges))
+            if rec["status"] == "ok":
+                ran += 1
+                valid[m] += rec["report"]["valid"] is True
+                expect(rec["report"]["tetrahedra"] > 0, "param report of %s %s has no tetrahedra" % (mesh, m))
+                with open(os.path.join(d, "out/param/%s/%s.vtk" % (mesh, m))) as f:
+                    expect("u" in f.read().split(), "the map of %s %s has no u" % (mesh, m))
+    expect(ran >= 4, "only %d param jobs ran (floor 4)" % ran)
+    for m in METHODS:
+        expect(s["methods"][m]["seamless"]["valid"] == valid[m], "summary: %s valid maps %s, records %d"
+               % (m, s["methods"][m]["seamless"], valid[m]))
+    expect("valid seamless map" in md and "109/189" in md and "4/189" in md, "summary.md: no seamless-map column")
 
 
 def stress(d):
