@@ -81,7 +81,7 @@ def section(methods):
     for m, s in rows:
         st = s["statuses"]
         tests = ", ".join("%s %d" % (t, k) for t, k in sorted(s["failed_tests"].items())) or "-"
-        lines.append("| %s | %d | %d | %d | %d | %d | %d | %s | %.0f |" % (
+        lines.append("| %s | %d | %d | %d | %d | %d | %d | %s | %.1f |" % (
             m, st.get("valid", 0), st.get("invalid", 0), st.get("not_attempted", 0), st.get("timeout", 0),
             st.get("failed", 0), st.get("skipped", 0), tests, s["cpu_seconds_total"]))
     return lines
