@@ -26,9 +26,10 @@ check_args: ""
 # The seamless map of each repaired field (`hexable param`, thesis 7.5.1), not attempted where the
 # check finds the field not locally meshable at edges; `no` leaves the jobs out. Its wall-time
 # limit per job in seconds (a job beyond it is recorded as `timeout`, counted as no valid map):
-# at 20 s the 91 shared meshes x 4 methods fit in about 30 minutes on 2 cores (docs/evaluation.md).
+# at 15 s the param jobs of the 91 shared meshes x 4 methods take at most about 30 minutes on 2
+# cores (about 220 attempted, docs/evaluation.md "The seamless-map column").
 param: yes
-param_seconds: 20
+param_seconds: 15
 # Per job: wall-time limit (minutes) and memory limit (MiB); a job beyond them is recorded as
 # failed or timed out and the workflow goes on.
 limits:
