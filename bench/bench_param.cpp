@@ -27,6 +27,10 @@ void BM_SeamlessMap(benchmark::State& state) {
   for (auto _ : state) last = seamless_map(s.mesh, f, types);
   state.counters["tets"] = s.mesh.num_tets();
   state.counters["newton"] = last.optimisation.newton_steps;
+  state.counters["stages"] = last.optimisation.stages;
+  state.counters["refits"] = last.optimisation.refits;
+  state.counters["full_steps"] = last.optimisation.full_steps;
+  state.counters["factorizations"] = last.optimisation.factorizations;
   state.counters["valid"] = last.validity.valid;
 }
 BENCHMARK(BM_SeamlessMap)->Arg(3)->Arg(6)->Arg(10)->Arg(16)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();

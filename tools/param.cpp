@@ -24,6 +24,7 @@ namespace {
 struct Options {
   std::string file, out;
   bool json = false, quiet = false;
+  hexable::SeamlessMapOptions map;
 };
 
 nlohmann::ordered_json param_report(const std::string& file, const hexable::TetMesh& m,
@@ -56,6 +57,7 @@ nlohmann::ordered_json param_report(const std::string& file, const hexable::TetM
   j["full_steps"] = s.optimisation.full_steps;
   j["factorizations"] = s.optimisation.factorizations;
   j["cg_iterations"] = s.optimisation.cg_iterations;
+  j["refits"] = s.optimisation.refits;
   j["cut_faces"] = s.cut_faces;
   j["seconds"] = seconds;
   j["translations"] = {{"faces", s.translations.faces}, {"tree_faces", s.translations.tree_faces},
@@ -77,7 +79,7 @@ void run(const Options& o) {
     progress = [](double mu, int steps, double residual) {
       std::fprintf(stderr, "hexable: param: penalty %.0e, %d Newton steps, residual %.3g\n", mu, steps, residual);
     };
-  const SeamlessMap s = seamless_map(in.mesh, f, types, {}, progress);
+  const SeamlessMap s = seamless_map(in.mesh, f, types, o.map, progress);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.out.empty()) cli::write_output(o.out, write_map_vtk(in.mesh, s.map), {o.file});
   const nlohmann::ordered_json j = param_report(o.file, in.mesh, s, seconds);
@@ -105,5 +107,15 @@ HEXABLE_COMMAND(param, "Seamless map of a field file (thesis 7.5.1): per-corner 
   hexable::cli::add_output_option(sub, o->out, "Write the map (legacy VTK, per-corner point data 'u')");
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");
+  sub.add_option("--fit-reweightings", o->map.optimisation.fit_reweightings,
+                 "Refits of the start on the corner classes with inverted tetrahedra weighted tenfold")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 50));
+  sub.add_option("--penalty-start", o->map.optimisation.penalty_start, "First integrability penalty mu")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--penalty-factor", o->map.optimisation.penalty_factor, "Factor of mu between stages")
+      ->capture_default_str()
+      ->check(CLI::Range(1.5, 1e6));
   sub.callback([o] { run(*o); });
 }

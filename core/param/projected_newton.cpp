@@ -93,11 +93,18 @@ double ProjectedNewton::energy(const Eigen::VectorXd& z, double mu) const {
   return std::isfinite(d) ? d + mu * (cn_ * z).squaredNorm() : d;
 }
 
-double ProjectedNewton::min_det(const Eigen::VectorXd& z) const {
+std::vector<double> ProjectedNewton::dets(const Eigen::VectorXd& z) const {
   const Eigen::VectorXd x = basis_ * z;
-  double out = std::numeric_limits<double>::infinity();
-  for (std::size_t t = 0; t < weight_.size(); ++t) out = std::min(out, jac(x, static_cast<int>(t)).determinant());
+  const int n = static_cast<int>(weight_.size());
+  std::vector<double> out(n);
+#pragma omp parallel for schedule(static) if (parallel_)
+  for (int t = 0; t < n; ++t) out[t] = jac(x, t).determinant();
   return out;
+}
+
+double ProjectedNewton::min_det(const Eigen::VectorXd& z) const {
+  const std::vector<double> d = dets(z);
+  return d.empty() ? std::numeric_limits<double>::infinity() : *std::min_element(d.begin(), d.end());
 }
 
 int ProjectedNewton::stage(Eigen::VectorXd& z, double mu, int max_steps,
@@ -188,14 +195,16 @@ bool ProjectedNewton::conjugate_gradients(const SpMat& h, const Eigen::VectorXd&
   return false;
 }
 
-Eigen::VectorXd ProjectedNewton::fit(const Eigen::VectorXd& x) {
+Eigen::VectorXd ProjectedNewton::fit(const Eigen::VectorXd& x, const std::vector<double>& boost) {
   const int n = static_cast<int>(weight_.size());
   std::vector<Eigen::Matrix<double, 9, 9>> eye(n, Eigen::Matrix<double, 9, 9>::Identity());
+  if (!boost.empty())
+    for (int t = 0; t < n; ++t) eye[t] *= boost[t];
   SpMat a = local_sum(eye);
   add_pins(a);
   preconditioner_ = false;
   Eigen::VectorXd wx(x.size());
-  for (int t = 0; t < n; ++t) wx.segment<9>(9 * t) = weight_[t] * x.segment<9>(9 * t);
+  for (int t = 0; t < n; ++t) wx.segment<9>(9 * t) = weight_[t] * (boost.empty() ? 1.0 : boost[t]) * x.segment<9>(9 * t);
   if (!solver_.factorize(a)) return Eigen::VectorXd::Zero(dims());
   return solver_.solve(basis_.transpose() * wx);
 }

@@ -36,13 +36,14 @@ class ProjectedNewton {
   // Newton steps at penalty mu (at most max_steps, and none after `stop` returned true; it is
   // asked after every step); returns the steps taken.
   int stage(Eigen::VectorXd& z, double mu, int max_steps, const std::function<bool(const Eigen::VectorXd&)>& stop = {});
-  // argmin_z sum_t w_t |J_t(N z) - J_t(x)|^2 (with the pins).
-  Eigen::VectorXd fit(const Eigen::VectorXd& x);
+  // argmin_z sum_t b_t w_t |J_t(N z) - J_t(x)|^2 (with the pins), b_t = boost[t] (1 if empty).
+  Eigen::VectorXd fit(const Eigen::VectorXd& x, const std::vector<double>& boost = {});
   // The projection onto C N z = 0 in the metric of the Jacobians: three times
   // z -= (M + k (C N)^T (C N))^-1 k (C N)^T (C N) z, M = sum_t w_t N_t^T N_t, k = 1e10; each
   // pass divides the residual by about 1 + k lambda (lambda the row scale, about 1).
   void project(Eigen::VectorXd& z);
-  // min_t det J_t(N z).
+  // det J_t(N z) per tetrahedron, and their minimum.
+  std::vector<double> dets(const Eigen::VectorXd& z) const;
   double min_det(const Eigen::VectorXd& z) const;
   int factorizations() const { return factorizations_; }
   int cg_iterations() const { return cg_iterations_; }

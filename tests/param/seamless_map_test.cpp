@@ -123,6 +123,27 @@ TEST(SeamlessMap, Validity_catches_a_broken_map) {
   EXPECT_FALSE(b.valid);
 }
 
+// The jittered pillowed grid of `hexable hexgen --kind pillow --size 3 --seed 7 --jitter 0.03`:
+// the first least-squares fit on the corner classes inverts a tetrahedron. Refitting with the
+// inverted ones weighted up starts on the classes; without refits the run first takes Newton
+// steps on the per-tetrahedron Jacobians. Both reach a valid map.
+TEST(SeamlessMap, A_reweighted_fit_starts_on_the_corner_classes) {
+  Rng rng(7);
+  const HexMesh h = jittered(random_pillow(structured_grid(3, 3, 3), rng, 9), rng, 0.03);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const OctField f{s.frames, s.matching};
+  const SeamlessMap refit = map_of(s.mesh, f);
+  SeamlessMapOptions plain;
+  plain.optimisation.fit_reweightings = 0;
+  const SeamlessMap steps = map_of(s.mesh, f, plain);
+  EXPECT_TRUE(refit.validity.valid) << refit.validity.failure;
+  EXPECT_TRUE(steps.validity.valid) << steps.validity.failure;
+  EXPECT_GE(refit.optimisation.refits, 1);
+  EXPECT_EQ(refit.optimisation.full_steps, 0);
+  EXPECT_GE(steps.optimisation.full_steps, 1);  // the case the refits are for
+  EXPECT_TRUE(refit.optimisation.reduced);
+}
+
 TEST(SeamlessMap, Results_do_not_depend_on_the_thread_count) {
   const HexMesh h = jittered_grid(2, 2, 2, 0.2, 4);
   const HexSplit s = split_hexes(h.points, h.hexes);

@@ -36,10 +36,22 @@ class Continuation {
     if (cut.basis.cols() > 0) reduced_ = std::make_unique<ProjectedNewton>(cut.basis, s.c, s.weight, parallel_, cut.pinned);
   }
 
-  // Moves to the corner classes when their fit to x is locally injective.
-  bool try_reduce(const Eigen::VectorXd& x) {
+  // Moves to the corner classes when their fit to x is locally injective. A fit that inverts
+  // tetrahedra is refitted with their weights raised tenfold, up to `fit_reweightings` times:
+  // any injective point of the classes is a start, and refits cost one factorisation of the
+  // classes' space each, far less than Newton steps on the 9 n per-tetrahedron unknowns.
+  bool try_reduce(const Eigen::VectorXd& x, int reweightings = 0) {
     if (!reduced_ || in_reduced_) return in_reduced_;
     Eigen::VectorXd z = reduced_->fit(x);
+    std::vector<double> boost;
+    for (int k = 0; k < reweightings && !(reduced_->min_det(z) > o_.reduce_min_det); ++k) {
+      const std::vector<double> det = reduced_->dets(z);
+      boost.resize(det.size(), 1.0);
+      for (std::size_t t = 0; t < det.size(); ++t)
+        if (!(det[t] > o_.reduce_min_det)) boost[t] *= 10;
+      z = reduced_->fit(x, boost);
+      ++r_.refits;
+    }
     if (!(reduced_->min_det(z) > o_.reduce_min_det)) return false;
     z_ = std::move(z);
     in_reduced_ = true;
@@ -111,7 +123,7 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     return r;
   }
   Continuation run(s, cut, o, r);
-  run.try_reduce(r.x);
+  run.try_reduce(r.x, o.fit_reweightings);
   std::vector<double> history;
   for (double mu = o.penalty_start; r.residual > o.tolerance && mu <= o.penalty_max; mu *= o.penalty_factor) {
     run.stage(mu);
@@ -119,9 +131,9 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     r.residual = max_abs(s.c * r.x);
     history.push_back(r.residual);
     if (progress) progress(mu, r.newton_steps, r.residual);
-    // A feasible penalty problem lowers the residual about mu-fold per stage once mu dominates
-    // (the first stages may raise it); one that three stages from the fifth on (a thousandfold
-    // mu) left above half has stalled: integrability is not met with det J > 0 (the zipper
+    // A feasible penalty problem lowers the residual about as much as mu grows once mu dominates
+    // (the first stages may raise it); one that three stages from the fifth on left above half
+    // has stalled: integrability is not met with det J > 0 (the zipper
     // node of docs/meshability.md), and further stages only cost.
     const std::size_t k = history.size();
     if (k >= 5 && history[k - 1] > o.stall_ratio * history[k - 4]) {

@@ -2,7 +2,7 @@
 // (locally injective: det J_i = 1), minimise
 //   E = sum_i w_i S_D(J_i) + mu |C x|^2
 // (eq. 7.1 with volume weights w_i = vol_i / mean volume; C the rows of seamless_system.h) for
-// mu = 1, 10, 100, ... until max |C x| < tolerance (or the residual stalls), each stage by the
+// mu = 1e3, 1e5, ... (x100) until max |C x| < tolerance (or the residual stalls), each stage by the
 // projected Newton of projected_newton.h, no iterate passing through det J = 0. The unknowns are
 // the corner classes of cut_space.h (about 3 per vertex, the glued faces integrable exactly)
 // as soon as their least-squares fit to the current Jacobians is locally injective (for
@@ -21,17 +21,20 @@
 namespace hexable {
 
 struct IntegrableOptions {
-  double penalty_start = 1, penalty_factor = 10, penalty_max = 1e11;
+  // Four stages to 1e-7 on hex-induced fields where 1, 10, ... took ten (docs/performance.md).
+  double penalty_start = 1e3, penalty_factor = 100, penalty_max = 1e11;
   int newton_per_stage = 30;
   double tolerance = 1e-7;  // max |C x| before the projection
   // The per-tetrahedron loops run in parallel (OpenMP) from this many tetrahedra on: below, a
   // parallel region costs more than the loop. Results are the same either way.
   int parallel_min_tets = 4096;
   // Stop when three stages (from the fifth on) left the residual above this fraction of what
-  // it was (a stall).
+  // it was (a stall; with the defaults only the fifth stage, mu = 1e11, is tested).
   double stall_ratio = 0.5;
   // The corner classes are used once their fit has every det J_i above this.
   double reduce_min_det = 1e-8;
+  // Refits of the first fit with its inverted tetrahedra weighted tenfold (integrable_jacobians.cpp).
+  int fit_reweightings = 8;
 };
 
 struct IntegrableResult {
@@ -47,6 +50,7 @@ struct IntegrableResult {
   int full_steps = 0;              // Newton steps on the per-tetrahedron Jacobians
   int unknowns = 0;                // of the last stage
   int factorizations = 0, cg_iterations = 0;  // of the Newton steps (projected_newton.h)
+  int refits = 0;                  // reweighted fits of the start (fit_reweightings)
 };
 
 // `progress(mu, newton_steps, residual)` after each stage, if given.
