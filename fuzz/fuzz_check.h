@@ -10,10 +10,13 @@
 
 namespace hexable::fuzz {
 
-inline void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "fuzz check failed: %s\n", what);
+[[noreturn]] inline void fail(const char* what, const char* detail = "") {
+  std::fprintf(stderr, "fuzz check failed: %s%s%s\n", what, *detail ? ": " : "", detail);
   std::abort();
+}
+
+inline void require(bool ok, const char* what) {
+  if (!ok) fail(what);
 }
 
 // Equal doubles, with NaN equal to NaN: the readers accept "nan", and a written NaN reads back

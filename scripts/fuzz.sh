@@ -13,9 +13,10 @@ MAX_BYTES=4096
 MAX_LEN=8192  # inputs the fuzzers try; the corpus keeps those of at most MAX_BYTES
 BUILD_FIRST=1
 REPORT=""
+TOTALS=""
 usage() {
   cat <<'USAGE'
-usage: scripts/fuzz.sh TARGET... | all [--seconds N] [--jobs J] [--max-files K] [--report FILE] [--no-build]
+usage: scripts/fuzz.sh TARGET... | all [--seconds N] [--jobs J] [--max-files K] [--report FILE] [--totals FILE] [--no-build]
 
 TARGET is a file name of fuzz/ without .cpp (classify_link, closest_element, gmsh_msh,
 graph_json, hex_mesh, libscof, medit, ovm, qtn, repair_field, tet_mesh, vtk_legacy, vtk_xml);
@@ -33,7 +34,10 @@ For each target, one after the other:
      redundant cov-* files go;
   4. save every crash, leak, timeout or out-of-memory input as data/fuzz/TARGET/regress-<hash>.
 It prints per target: seconds, CPU seconds, executions, coverage (libFuzzer cov: and ft:),
-corpus files added and crashes; --report FILE appends the same as a Markdown table row.
+corpus files added and crashes; --report FILE appends the same as a Markdown table row;
+--totals FILE (a tab-separated table: target, wall s, CPU s, executions, cov, ft, crashes; e.g.
+docs/fuzz-totals.tsv) adds the run to the target's row: the seconds, executions and crashes
+summed over all runs, cov and ft the largest any run reached.
 Exit status 0 when no target crashed, 1 when one did (or the build failed), 2 on a usage
 error. Run it under `nice -n 19` on a shared machine. Needs scripts/install-deps.sh --fuzz.
 USAGE
@@ -53,6 +57,7 @@ while [ $# -gt 0 ]; do
     --jobs) [ $# -ge 2 ] || { echo "fuzz: --jobs needs a value" >&2; exit 2; }; positive --jobs "$2"; JOBS="$2"; shift ;;
     --max-files) [ $# -ge 2 ] || { echo "fuzz: --max-files needs a value" >&2; exit 2; }; positive --max-files "$2"; MAX_FILES="$2"; shift ;;
     --report) [ $# -ge 2 ] || { echo "fuzz: --report needs a file" >&2; exit 2; }; REPORT="$2"; shift ;;
+    --totals) [ $# -ge 2 ] || { echo "fuzz: --totals needs a file" >&2; exit 2; }; TOTALS="$2"; shift ;;
     --no-build) BUILD_FIRST=0 ;;
     all) targets+=("${known[@]}") ;;
     -*) echo "fuzz: unknown option '$1' (see --help)" >&2; exit 2 ;;
@@ -85,6 +90,21 @@ fuzz_loop() {
     "$bin" -max_total_time="$left" -timeout=25 -rss_limit_mb=2048 -max_len="$MAX_LEN" -print_final_stats=1 \
       -artifact_prefix="$dir/artifacts/" "$dir/new" "$corpus" >"$dir/log.$worker.$run" 2>&1 && break
   done
+}
+
+# Adds one run to the target's row of the totals file (under a lock: campaigns may run in parallel).
+add_totals() {
+  local file="$1"
+  shift
+  (
+    flock 9
+    [ -s "$file" ] || printf '# target\twall_s\tcpu_s\texecutions\tcov\tft\tcrashes\n' >"$file"
+    awk -F'\t' -v OFS='\t' -v t="$1" -v w="$2" -v c="$3" -v e="$4" -v cov="$5" -v ft="$6" -v k="$7" '
+      $1 == t { $2 += w; $3 += c; $4 += e; if (cov > $5) $5 = cov; if (ft > $6) $6 = ft; $7 += k; done = 1 }
+      { print }
+      END { if (!done) print t, w, c, e, cov, ft, k }' "$file" >"$file.tmp"
+    mv "$file.tmp" "$file"
+  ) 9>>"${TMPDIR:-/tmp}/hexable-fuzz-totals.lock"
 }
 
 status=0
@@ -141,5 +161,6 @@ for t in "${targets[@]}"; do
   line="| \`$t\` | $SECONDS_EACH | $cpu | $execs | ${cov% *} | ${cov#* } | $added | $crashes |"
   echo "fuzz: $t: ${SECONDS_EACH} s, ${cpu} CPU s, $execs executions, cov: ${cov% *} ft: ${cov#* }, $added corpus files, $crashes crashes"
   [ -z "$REPORT" ] || echo "$line" >>"$REPORT"
+  [ -z "$TOTALS" ] || add_totals "$TOTALS" "$t" "$SECONDS_EACH" "$cpu" "$execs" "${cov% *}" "${cov#* }" "$crashes"
 done
 exit $status

@@ -1,0 +1,29 @@
+// "Read back unchanged" for the legacy VTK struct, shared by the targets whose input ends up in
+// it (legacy VTK, VTK XML): the title, every point, every cell (type and vertex ids) and every
+// cell and point data array (name, components, values; NaN as NaN). The input lines are not
+// compared: a file written anew has its own.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/io/vtk_legacy.h"
+#include "fuzz/fuzz_check.h"
+
+namespace hexable::fuzz {
+
+inline bool same_arrays(const std::vector<io::VtkArray>& a, const std::vector<io::VtkArray>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].name != b[i].name || a[i].components != b[i].components || !same_reals(a[i].values, b[i].values))
+      return false;
+  return true;
+}
+
+// b has a's title, or `empty_title` where a's is empty.
+inline bool same_grid(const io::VtkLegacy& a, const io::VtkLegacy& b, const std::string& empty_title = "") {
+  return (a.title.empty() ? empty_title : a.title) == b.title && same_reals(a.points, b.points) &&
+         a.cell_offsets == b.cell_offsets && a.cell_vertices == b.cell_vertices && a.cell_types == b.cell_types &&
+         same_arrays(a.cell_data, b.cell_data) && same_arrays(a.point_data, b.point_data);
+}
+
+}  // namespace hexable::fuzz
