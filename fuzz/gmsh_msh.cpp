@@ -80,16 +80,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const Error& e) {
     fuzz::fail("the .msh written does not read back", e.what());
   }
-  TetMeshFile f;
-  try {
-    f = tet_mesh_from_msh(msh, "fuzz");
-  } catch (const Error&) {
-    return 0;
-  }
   std::vector<std::array<int, 4>> tets;
   if (const MshElements* b = msh.find(4))
     for (int i = 0; i < b->size(); ++i) tets.push_back({b->element(i)[0], b->element(i)[1], b->element(i)[2], b->element(i)[3]});
-  fuzz::require_file_tets(f.mesh, msh.points, tets);
-  fuzz::require_mesh_reads_back(f.mesh);
+  fuzz::check_built_mesh([&] { return tet_mesh_from_msh(msh, "fuzz").mesh; }, msh.points, tets);
   return 0;
 }

@@ -41,4 +41,19 @@ inline void require_mesh_reads_back(const TetMesh& m) {
   require(back.points == m.points && back.tets == m.tets, "the tet mesh read back differs from what was written");
 }
 
+// Both checks on the mesh that build() returns from the file's points and tetrahedra, unless
+// build() rejects the file with hexable::Error.
+template <class Build>
+void check_built_mesh(Build build, const std::vector<std::array<double, 3>>& points,
+                      const std::vector<std::array<int, 4>>& tets) {
+  TetMesh m;
+  try {
+    m = build();
+  } catch (const Error&) {
+    return;
+  }
+  require_file_tets(m, points, tets);
+  require_mesh_reads_back(m);
+}
+
 }  // namespace hexable::fuzz

@@ -99,16 +99,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::fail("the .vtu written does not read back", e.what());
   }
   check_legacy(v);
-  TetMeshFile f;
-  try {
-    f = tet_mesh_from_vtk(v, "fuzz");
-  } catch (const Error&) {
-    return 0;
-  }
   std::vector<std::array<int, 4>> tets;
   for (int c = 0; c < v.num_cells(); ++c)
     if (const auto cell = v.cell(c); v.cell_types[c] == 10 && cell.size() == 4) tets.push_back({cell[0], cell[1], cell[2], cell[3]});
-  fuzz::require_file_tets(f.mesh, v.points, tets);
-  fuzz::require_mesh_reads_back(f.mesh);
+  fuzz::check_built_mesh([&] { return tet_mesh_from_vtk(v, "fuzz").mesh; }, v.points, tets);
   return 0;
 }
