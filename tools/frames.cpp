@@ -2,6 +2,7 @@
 // matchings (thesis 5.1.4, core/field/frames/field_frames.h), written with the matchings
 // unchanged; the report says whether the frames realize the matchings (docs/formats.md,
 // "Frames report"). A file without a `matching` array gets matchings derived from its frames.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -52,6 +53,17 @@ void run(const Options& o) {
   for (int h : after.disagreeing_faces)
     between_aligned += inputs.constraints.tets[h / 4].count > 0 && inputs.constraints.tets[in.mesh.opposite[h] / 4].count > 0;
   j["disagreeing_between_aligned"] = between_aligned;
+  // Faces the local fix-up (step 7) left at a vertex whose windings no frames can meet
+  // (winding_targets.h): there the double cover forces a disagreement or a full twist.
+  int at_unpaired = 0;
+  for (int h : after.disagreeing_faces) {
+    bool at = false;
+    for (int v : in.mesh.half_face_vertices(h))
+      at = at || std::binary_search(inputs.unpaired_vertices.begin(), inputs.unpaired_vertices.end(), v);
+    at_unpaired += at;
+  }
+  j["disagreeing_at_unpaired_vertices"] = at_unpaired;
+  j["fixed_locally"] = stats.fixed_locally;
   j["frames"] = frame_report_json(after, stats);
   j["seconds"] = seconds;
   j["warnings"] = in.warnings;

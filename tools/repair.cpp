@@ -41,7 +41,7 @@ struct Options {
   std::uint64_t random = 0, smooth = 0;
   int anneal = hexable::TighteningOptions{}.anneal_sweeps;
   std::uint64_t anneal_seed = 1;
-  int rounds = 4, smoothing = 0, decompose = 4, frame_rounds = 4;
+  int rounds = 4, smoothing = 0, decompose = 4, frame_rounds = 4, follow_sweeps = 0;
   int relocate = 0, improve = 0, improve_rings = 2, two_stage = 0, inner = 6;
   bool one_ring = false;
   std::string vertices = "singular";
@@ -175,6 +175,7 @@ void run(const Options& o) {
   opt.tighten = opt.tighten && !o.no_tighten;
   opt.tightening.anneal_sweeps = o.anneal;
   opt.tightening.seed = o.anneal_seed;
+  opt.tightening.follow_sweeps = o.keep_frames ? 0 : o.follow_sweeps;
   opt.align.relocation_sweeps = o.relocate;
   opt.align.improvement_sweeps = o.improve;
   opt.align.rings = o.improve_rings;
@@ -338,6 +339,10 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
                  "Recomputations of the frames for the matchings (5.1.4), each not locally meshable one followed by "
                  "a repair from those frames; the best is written (default 4; not with --keep-frames)")
       ->check(CLI::PositiveNumber);
+  sub.add_option("--follow-sweeps", o->follow_sweeps,
+                 "Step (0): Algorithm 5 sweeps that keep the frames following each kept twist, so that the repair reads "
+                 "frames near its matchings (default 0: frames fixed; not with --keep-frames)")
+      ->check(CLI::NonNegativeNumber);
   sub.add_flag("--json", o->json, "Print a JSON report");
   sub.add_flag("--one-ring", o->one_ring,
                "Also run the one-ring seamless-map test on the repaired field (docs/meshability.md); both verdicts in the report");

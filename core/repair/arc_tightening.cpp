@@ -4,6 +4,7 @@
 #include <cmath>
 #include <span>
 
+#include "core/field/frame_smoothing.h"
 #include "core/mesh/feature_tags.h"
 #include "core/repair/edits/disk_twist.h"
 #include "core/repair/check/edge_sectors.h"
@@ -317,6 +318,63 @@ struct Twister {
   }
 };
 
+// Keeps the frames following the matchings the twists edit (`follow_frames`): the stars of a
+// twisted triangle's vertices are marked, and flush() runs Algorithm 5 sweeps (nearest signs,
+// the repair's projection: frame_smoothing.h) on the marked tetrahedra alone, the others held
+// fixed, then re-reads every edge of those tetrahedra and every vertex at them. A twist makes
+// its triangle's edges singular; the frames around them must then turn, and the check reads that
+// turn (an arc's index sign, an edge's valence by angle defect: docs/fields.md, "What the check
+// reads from the frames"). Without it the readings at edited faces are of frames that no
+// longer realize their matchings.
+struct FrameFollower {
+  const TetMesh& m;
+  OctField& f;
+  Potential& p;
+  int sweeps;
+  std::vector<char> marked;
+  std::vector<int> tets;
+
+  void mark(int h) {
+    if (sweeps <= 0) return;
+    for (int v : m.half_face_vertices(h))
+      for (int t : vertex_tets(m, v))
+        if (!marked[t]) marked[t] = 1, tets.push_back(t);
+  }
+
+  void flush() {
+    if (tets.empty()) return;
+    std::sort(tets.begin(), tets.end());
+    for (int it = 0; it < sweeps; ++it)
+      for (int t : tets) {
+        const Quat q = f.frames[t];
+        Quat sum = q;
+        for (int l = 0; l < 4; ++l) {
+          const int h = half_face(t, l), o = m.opposite[h];
+          if (o < 0) continue;
+          const Quat e = quat_mul(f.frames[o / 4], f.matching[h].quaternion());
+          const double s = quat_dot(e, q) < 0 ? -1 : 1;
+          for (int k = 0; k < 4; ++k) sum[k] += s * e[k];
+        }
+        if (quat_dot(sum, sum) > 1e-24) f.frames[t] = project_to_constrained_faces(m, t, quat_normalised(sum));
+      }
+    std::vector<int> edges, verts;
+    for (int t : tets) {
+      marked[t] = 0;
+      edges.insert(edges.end(), m.tet_edges[t].begin(), m.tet_edges[t].end());
+      verts.insert(verts.end(), m.tets[t].begin(), m.tets[t].end());
+    }
+    tets.clear();
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    for (int e : edges) p.edge[e] = edge_state(m, f, e);
+    const std::vector<int> none;
+    const std::vector<EdgeState> no_states;
+    for (int v : verts) p.vcost[v] = p.vertex_cost(v, none, no_states);
+  }
+};
+
 }  // namespace
 
 long tightening_potential(const TetMesh& m, const OctField& f, const SignatureTable& table,
@@ -330,6 +388,7 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
   Potential p(m, f, table, o);
   r.potential_before = p.total();
   Twister tw{m, f, p, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+  FrameFollower follow{m, f, p, o.follow_sweeps, std::vector<char>(m.num_tets(), 0), {}};
   auto dirty = [&](const std::array<int, 3>& tri) {
     for (int e : tri)
       if (p.edge[e].cost) return true;
@@ -345,7 +404,10 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
       changed = 0;
       for (int h : faces) {
         if (!dirty(half_face_edges(m, h))) continue;
-        if (tw.try_disk({h})) ++r.twists, changed = 1;
+        if (!tw.try_disk({h})) continue;
+        ++r.twists, changed = 1;
+        follow.mark(h);
+        follow.flush();
       }
       if (!two_triangles) continue;
       std::vector<int> ring, front, back;  // third vertices of the triangles around x, their faces
@@ -368,7 +430,10 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
             const int h0 = front[i], h1 = back[j];
             if (!twistable_face(m, h0) || !twistable_face(m, h1)) continue;
             if (!dirty(half_face_edges(m, h0)) && !dirty(half_face_edges(m, h1))) continue;
-            if (tw.try_disk({h0, h1})) ++r.twists, changed = 1;
+            if (!tw.try_disk({h0, h1})) continue;
+            ++r.twists, changed = 1;
+            follow.mark(h0), follow.mark(h1);
+            follow.flush();
           }
       }
     }
@@ -388,14 +453,15 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
     int defects;
     long potential;
     std::vector<Oct> matching;
+    std::vector<Quat> frames;
     std::vector<EdgeState> edge;
     std::vector<int> vcost;
-  } best{p.defects(), p.total(), f.matching, p.edge, p.vcost};
+  } best{p.defects(), p.total(), f.matching, f.frames, p.edge, p.vcost};
   auto keep_best = [&] {
     const int d = p.defects();
     const long t = p.total();
     if (d < best.defects || (d == best.defects && t < best.potential))
-      best = {d, t, f.matching, p.edge, p.vcost};
+      best = {d, t, f.matching, f.frames, p.edge, p.vcost};
   };
   const auto rounds_allowed = [&o](int defects) {
     return o.anneal_rounds + (o.anneal_rounds > 0 && defects <= o.anneal_few_defects ? o.anneal_extra_rounds : 0);
@@ -405,7 +471,9 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
     for (int k = 0; k < sweeps; ++k) {
       const double T = o.anneal_start * std::pow(o.anneal_end / o.anneal_start, k / std::max(1.0, sweeps - 1.0));
       if (k % 16 == 0) hot_faces = p.hot_faces(faces);
-      for (int h : hot_faces) r.twists += tw.try_random(h, T, rng);
+      for (int h : hot_faces)
+        if (tw.try_random(h, T, rng)) ++r.twists, follow.mark(h);
+      follow.flush();  // once per sweep: the sweep's proposals read the frames at its start
       r.proposals += static_cast<long>(hot_faces.size());
     }
     descend(o.two_triangle_disks);
@@ -425,6 +493,7 @@ TighteningReport tighten_arcs(const TetMesh& m, OctField& f, const SignatureTabl
   }
   if (p.defects() != best.defects || p.total() != best.potential) {
     f.matching = std::move(best.matching);
+    f.frames = std::move(best.frames);
     p.edge = std::move(best.edge);
     p.vcost = std::move(best.vcost);
   }

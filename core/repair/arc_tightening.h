@@ -47,6 +47,10 @@ struct TighteningOptions {
   int anneal_extra_rounds = 4;
   double anneal_start = 0.6, anneal_end = 0.05;  // temperatures, in potential units
   std::uint64_t seed = 1;
+  // > 0: the frames follow the twists (Algorithm 5 sweeps on the stars of each kept twist's
+  // triangle, after each greedy twist and each annealing sweep), so that the readings of the
+  // potential are of frames near the matchings; 0: frames fixed, as the thesis's steps keep them.
+  int follow_sweeps = 0;
   std::function<void(const std::string&)> progress;  // one line per annealing round, may be empty
 };
 

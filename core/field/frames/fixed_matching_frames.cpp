@@ -92,89 +92,89 @@ std::vector<Quat> relaxed_frames(const TetMesh& m, const FrameConstraints& c, co
 }
 
 // Step 4: the energy over per-tetrahedron coordinates x_t in the span of B_t (orthonormal
-// columns), q_t = B_t x_t / |x_t|; weights per interior face (by lower half-face).
+// columns), q_t = B_t x_t / |x_t|, for the free tetrahedra (`free_tets`; the others keep their
+// frames), over the interior faces `faces` (lower half-faces; weights per face).
 class Refinement {
  public:
-  Refinement(const TetMesh& m, const FrameConstraints& c, const std::vector<Quat>& lifts, const std::vector<Quat>& q)
-      : m_(m), lifts_(lifts), weight_(m.num_half_faces(), 1.0), basis_(m.num_tets()), offset_(m.num_tets() + 1, 0) {
-    for (int t = 0; t < m.num_tets(); ++t) {
+  Refinement(const TetMesh& m, const FrameConstraints& c, const std::vector<Quat>& lifts, const std::vector<Quat>& q,
+             const std::vector<int>& free_tets, std::vector<int> faces)
+      : m_(m), lifts_(lifts), faces_(std::move(faces)), weight_(faces_.size(), 1.0), q_(q) {
+    offset_.push_back(0);
+    for (int t : free_tets) {
       const TetAlignment& a = c.tets[t];
+      if (a.count == 2) continue;  // fixed up to the sign, which the start chose
+      std::vector<Quat> b;
       if (a.count == 0) {
         for (int k = 0; k < 4; ++k) {
           Quat e{0, 0, 0, 0};
           e[k] = 1;
-          basis_[t].push_back(e);
+          b.push_back(e);
         }
-      } else if (a.count == 1) {
+      } else {
         // q0 (cos + sin e_k), q0 taking e_k onto d: eq. 5.15.
         Vec3 ek{0, 0, 0};
         ek[a.axes[0].axis] = 1;
         const Quat q0 = shortest_arc(ek, a.axes[0].direction);
         Quat pe{0, 0, 0, 0};
         pe[1 + a.axes[0].axis] = 1;
-        basis_[t] = {q0, quat_mul(q0, pe)};
-      } else {
-        basis_[t] = {q[t]};  // fixed up to the sign, which the start chose
+        b = {q0, quat_mul(q0, pe)};
       }
-      offset_[t + 1] = offset_[t] + (a.count == 2 ? 0 : static_cast<int>(basis_[t].size()));
+      tets_.push_back(t);
+      offset_.push_back(offset_.back() + static_cast<int>(b.size()));
+      basis_.push_back(std::move(b));
     }
-    fixed_.assign(q.begin(), q.end());
     x_.resize(offset_.back());
     set(q);
   }
   Eigen::VectorXd& x() { return x_; }
-  std::vector<double>& weights() { return weight_; }
+  const std::vector<int>& faces() const { return faces_; }
 
   void set(const std::vector<Quat>& q) {
-    for (int t = 0; t < m_.num_tets(); ++t)
-      for (int k = offset_[t]; k < offset_[t + 1]; ++k) x_[k] = quat_dot(basis_[t][k - offset_[t]], q[t]);
+    for (std::size_t i = 0; i < tets_.size(); ++i)
+      for (int k = offset_[i]; k < offset_[i + 1]; ++k) x_[k] = quat_dot(basis_[i][k - offset_[i]], q[tets_[i]]);
   }
-  std::vector<Quat> frames(const Eigen::VectorXd& x) const {
-    std::vector<Quat> q(m_.num_tets());
-    for (int t = 0; t < m_.num_tets(); ++t) {
-      if (offset_[t] == offset_[t + 1]) {
-        q[t] = fixed_[t];
-        continue;
-      }
+  // All frames, the free ones from x.
+  const std::vector<Quat>& frames(const Eigen::VectorXd& x) {
+    for (std::size_t i = 0; i < tets_.size(); ++i) {
       Quat y{0, 0, 0, 0};
-      for (int k = offset_[t]; k < offset_[t + 1]; ++k)
-        for (int j = 0; j < 4; ++j) y[j] += x[k] * basis_[t][k - offset_[t]][j];
-      q[t] = quat_normalised(y);
+      for (int k = offset_[i]; k < offset_[i + 1]; ++k)
+        for (int j = 0; j < 4; ++j) y[j] += x[k] * basis_[i][k - offset_[i]][j];
+      q_[tets_[i]] = quat_normalised(y);
     }
-    return q;
+    return q_;
   }
   // The penalty weight of the matching constraint (step 5); 0: the energy (5.14) alone.
   void set_penalty(double w) { penalty_ = w; }
 
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) {
-    const std::vector<Quat> q = frames(x);
-    std::vector<Quat> g(m_.num_tets(), Quat{0, 0, 0, 0});
+    const std::vector<Quat>& q = frames(x);
+    for (int t : tets_) g_[t] = Quat{0, 0, 0, 0};
     double e = 0;
-    for (int h = 0; h < m_.num_half_faces(); ++h) {
-      const int o = m_.opposite[h];
-      if (o < h) continue;
-      const int i = h / 4, j = o / 4;
+    for (std::size_t fi = 0; fi < faces_.size(); ++fi) {
+      const int h = faces_[fi], i = h / 4, j = m_.opposite[h] / 4;
       const Quat p = quat_mul(q[i], quat_conj(lifts_[h]));
       Quat r;
       for (int k = 0; k < 4; ++k) r[k] = p[k] - q[j][k];
-      const double w = weight_[h];
+      const double w = weight_[fi];
       e += w * quat_dot(r, r);
       const Quat gi = quat_mul(r, lifts_[h]);
+      Quat& a = g_[i];
+      Quat& b = g_[j];
       for (int k = 0; k < 4; ++k) {
-        g[i][k] += 2 * w * gi[k];
-        g[j][k] -= 2 * w * r[k];
+        a[k] += 2 * w * gi[k];
+        b[k] -= 2 * w * r[k];
       }
-      if (penalty_ > 0) e += matching_penalty(q[j], lifts_[h], p, g[i], g[j]);
+      if (penalty_ > 0) e += matching_penalty(q[j], lifts_[h], p, a, b);
     }
     grad.setZero(x.size());
-    for (int t = 0; t < m_.num_tets(); ++t) {
-      if (offset_[t] == offset_[t + 1]) continue;
+    for (std::size_t ti = 0; ti < tets_.size(); ++ti) {
+      const int t = tets_[ti];
       double norm2 = 0;
-      for (int k = offset_[t]; k < offset_[t + 1]; ++k) norm2 += x[k] * x[k];
-      const double inv = 1 / std::sqrt(norm2), gq = quat_dot(g[t], q[t]);
+      for (int k = offset_[ti]; k < offset_[ti + 1]; ++k) norm2 += x[k] * x[k];
+      const double inv = 1 / std::sqrt(norm2), gq = quat_dot(g_[t], q[t]);
       Quat tg;  // (I - q q^T) g / |x|
-      for (int k = 0; k < 4; ++k) tg[k] = (g[t][k] - gq * q[t][k]) * inv;
-      for (int k = offset_[t]; k < offset_[t + 1]; ++k) grad[k] = quat_dot(basis_[t][k - offset_[t]], tg);
+      for (int k = 0; k < 4; ++k) tg[k] = (g_[t][k] - gq * q[t][k]) * inv;
+      for (int k = offset_[ti]; k < offset_[ti + 1]; ++k) grad[k] = quat_dot(basis_[ti][k - offset_[ti]], tg);
     }
     return e;
   }
@@ -182,10 +182,12 @@ class Refinement {
  private:
   const TetMesh& m_;
   const std::vector<Quat>& lifts_;
+  std::vector<int> faces_;
   std::vector<double> weight_;
+  std::vector<int> tets_, offset_;
   std::vector<std::vector<Quat>> basis_;
-  std::vector<int> offset_;
-  std::vector<Quat> fixed_;
+  std::vector<Quat> q_;
+  std::vector<Quat> g_ = std::vector<Quat>(q_.size());  // gradient per tetrahedron (free ones set)
   Eigen::VectorXd x_;
   double penalty_ = 0;
 
@@ -218,13 +220,22 @@ class Refinement {
   }
 };
 
-int disagreeing_faces(const TetMesh& m, const std::vector<Oct>& matching, const std::vector<Quat>& q) {
+int disagreeing_faces(const std::vector<int>& faces, const TetMesh& m, const std::vector<Oct>& matching,
+                      const std::vector<Quat>& q) {
   int n = 0;
-  for (int h = 0; h < m.num_half_faces(); ++h) {
-    const int op = m.opposite[h];
-    n += op > h && derived_matching(q[h / 4], q[op / 4]) != matching[h];
-  }
+  for (int h : faces) n += derived_matching(q[h / 4], q[m.opposite[h] / 4]) != matching[h];
   return n;
+}
+
+std::vector<int> interior_faces(const TetMesh& m) {
+  std::vector<int> out;
+  for (int h = 0; h < m.num_half_faces(); ++h)
+    if (m.opposite[h] > h) out.push_back(h);
+  return out;
+}
+
+int disagreeing_faces(const TetMesh& m, const std::vector<Oct>& matching, const std::vector<Quat>& q) {
+  return disagreeing_faces(interior_faces(m), m, matching, q);
 }
 
 int refine(Refinement& r, int iterations) {
@@ -244,6 +255,21 @@ int refine(Refinement& r, int iterations) {
     // A failed line search ends the run where it stands (x is the last accepted point).
   }
   r.set(r.frames(x));  // back to unit coordinates
+  return it;
+}
+
+// Step 5: L-BFGS runs with the matching penalty, its weight x10 per run, while faces of the
+// refinement disagree; returns the iterations.
+int penalty_continuation(Refinement& r, const TetMesh& m, const std::vector<Oct>& matching, double start, int rounds,
+                         int iterations, int& rounds_run) {
+  int it = 0;
+  double w = start;
+  for (int round = 0; round < rounds; ++round, w *= 10) {
+    if (disagreeing_faces(r.faces(), m, matching, r.frames(r.x())) == 0) break;
+    r.set_penalty(w);
+    ++rounds_run;
+    it += refine(r, iterations);
+  }
   return it;
 }
 
@@ -290,17 +316,12 @@ std::vector<Quat> solve(const TetMesh& m, const std::vector<Oct>& matching, cons
       m, matching, q, o.refine_sweeps, [&c](int t, const Quat& x) { return project_rotation(x, c.tets[t].span()); },
       lifts);
   if (!o.refine) return q;
-  Refinement r(m, c, lifts, q);
+  std::vector<int> all(m.num_tets());
+  for (int t = 0; t < m.num_tets(); ++t) all[t] = t;
+  Refinement r(m, c, lifts, q, all, interior_faces(m));
   st.lbfgs_iterations += refine(r, o.lbfgs_iterations);
-  // Step 5: continuation on the matching penalty while faces disagree.
-  double w = o.penalty_start;
-  for (int round = 0; round < o.penalty_rounds; ++round, w *= 10) {
-    q = r.frames(r.x());
-    if (disagreeing_faces(m, matching, q) == 0) break;
-    r.set_penalty(w);
-    ++st.penalty_rounds;
-    st.lbfgs_iterations += refine(r, o.lbfgs_iterations);
-  }
+  st.lbfgs_iterations += penalty_continuation(r, m, matching, o.penalty_start, o.penalty_rounds, o.lbfgs_iterations,
+                                              st.penalty_rounds);
   return r.frames(r.x());
 }
 
@@ -333,6 +354,11 @@ std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector
       st.retried = true;
     }
   }
+  if (missed > 0 && o.local_fixup) {
+    missed = disagreeing_faces(m, matching, q);
+    st.unrealized = realize_matchings_locally(m, matching, c, lifts, q);
+    st.fixed_locally = missed - static_cast<int>(st.unrealized.size());
+  }
   st.energy = lifted_energy(m, lifts, q);
   st.max_alignment_deg = max_alignment_error_deg(c, q);
   if (stats) *stats = st;
@@ -358,6 +384,144 @@ double max_alignment_error_deg(const FrameConstraints& c, const std::vector<Quat
       worst = std::max(worst, std::atan2(s, co) * 180 / M_PI);
     }
   return worst;
+}
+
+
+namespace {
+
+// The tetrahedra within `rings` face rings of `seeds`, ascending.
+std::vector<int> face_rings(const TetMesh& m, const std::vector<int>& seeds, int rings) {
+  std::vector<char> in(m.num_tets(), 0);
+  std::vector<int> front;
+  for (int t : seeds)
+    if (!in[t]) in[t] = 1, front.push_back(t);
+  for (int r = 0; r < rings; ++r) {
+    std::vector<int> next;
+    for (int t : front)
+      for (int i = 0; i < 4; ++i) {
+        const int o = m.opposite[4 * t + i];
+        if (o >= 0 && !in[o / 4]) in[o / 4] = 1, next.push_back(o / 4);
+      }
+    front = std::move(next);
+  }
+  std::vector<int> out;
+  for (int t = 0; t < m.num_tets(); ++t)
+    if (in[t]) out.push_back(t);
+  return out;
+}
+
+// Quaternion signs of the tetrahedra `tets` (the double cover's gauge) set along the lifts: each
+// reached from a neighbour i across face h takes the sign making q_i L_h^* nearest to it. The
+// energy (5.14) compares q_i L^* with q_j, so frames signed otherwise (a repair's, a field
+// file's) start at a distance no descent crosses. From the tetrahedra outside `tets` next to
+// them, or from the first of each component when none is.
+void sign_to_lifts(const TetMesh& m, const std::vector<Quat>& lifts, const std::vector<int>& tets, std::vector<Quat>& q) {
+  std::vector<char> todo(m.num_tets(), 0);
+  for (int t : tets) todo[t] = 1;
+  std::deque<int> bfs;
+  for (int t : tets)
+    for (int i = 0; i < 4; ++i) {
+      const int o = m.opposite[4 * t + i];
+      if (o >= 0 && !todo[o / 4]) bfs.push_back(o / 4);
+    }
+  auto grow = [&] {
+    while (!bfs.empty()) {
+      const int t = bfs.front();
+      bfs.pop_front();
+      for (int i = 0; i < 4; ++i) {
+        const int h = 4 * t + i, o = m.opposite[h];
+        if (o < 0 || !todo[o / 4]) continue;
+        todo[o / 4] = 0;
+        if (quat_dot(quat_mul(q[t], quat_conj(lifts[h])), q[o / 4]) < 0) q[o / 4] = quat_scale(q[o / 4], -1);
+        bfs.push_back(o / 4);
+      }
+    }
+  };
+  grow();
+  for (int t : tets)
+    if (todo[t]) todo[t] = 0, bfs.push_back(t), grow();
+}
+
+}  // namespace
+
+int refit_frame_patch(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
+                      const std::vector<Quat>& lifts, std::vector<Quat>& frames, const std::vector<int>& seeds,
+                      const PatchOptions& o) {
+  const std::vector<int> tets = face_rings(m, seeds, o.rings);
+  std::vector<char> in(m.num_tets(), 0);
+  for (int t : tets) in[t] = 1;
+  std::vector<int> faces;
+  for (int t : tets)
+    for (int i = 0; i < 4; ++i) {
+      const int h = 4 * t + i, op = m.opposite[h];
+      if (op < 0) continue;
+      if (op > h || !in[op / 4]) faces.push_back(std::min(h, op));  // each interior face once
+    }
+  std::sort(faces.begin(), faces.end());
+  const int before = disagreeing_faces(faces, m, matching, frames);
+  if (before == 0) return 0;
+  std::vector<Quat> start = frames;
+  for (int t : tets) start[t] = project_rotation(start[t], c.tets[t].span());
+  sign_to_lifts(m, lifts, tets, start);
+  Refinement r(m, c, lifts, start, tets, faces);
+  int rounds = 0;
+  refine(r, o.lbfgs_iterations);
+  penalty_continuation(r, m, matching, o.penalty_start, o.penalty_rounds, o.lbfgs_iterations, rounds);
+  const std::vector<Quat>& q = r.frames(r.x());
+  const int after = disagreeing_faces(faces, m, matching, q);
+  if (after >= before) return before;  // kept only when it realizes more of the patch's matchings
+  for (int t : tets) frames[t] = q[t];
+  return after;
+}
+
+std::vector<int> realize_matchings_locally(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
+                                           const std::vector<Quat>& lifts, std::vector<Quat>& frames) {
+  const std::vector<int> all = interior_faces(m);
+  auto left = [&] {
+    std::vector<int> out;
+    for (int h : all)
+      if (derived_matching(frames[h / 4], frames[m.opposite[h] / 4]) != matching[h]) out.push_back(h);
+    return out;
+  };
+  std::vector<int> bad = left();
+  for (int rings : {1, 2, 3, 5}) {
+    if (bad.empty()) break;
+    // One patch per disagreeing face, in face order, so that patches far apart do not share an
+    // L-BFGS run (whose line search one hard face would then end for all).
+    for (int h : bad) {
+      if (derived_matching(frames[h / 4], frames[m.opposite[h] / 4]) == matching[h]) continue;
+      PatchOptions po;
+      po.rings = rings;
+      refit_frame_patch(m, matching, c, lifts, frames, {h / 4, m.opposite[h] / 4}, po);
+    }
+    bad = left();
+  }
+  return bad;
+}
+
+std::vector<Quat> polished_frames(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
+                                  const std::vector<Quat>& start, const FixedFrameOptions& o, FixedFrameStats* stats) {
+  FixedFrameStats st;
+  const std::vector<Quat> lifts = signed_lifts(m, matching, c);
+  std::vector<Quat> q(m.num_tets());
+  for (int t = 0; t < m.num_tets(); ++t) q[t] = project_rotation(start[t], c.tets[t].span());
+  std::vector<int> all(m.num_tets());
+  for (int t = 0; t < m.num_tets(); ++t) all[t] = t;
+  sign_to_lifts(m, lifts, all, q);
+  Refinement r(m, c, lifts, q, all, interior_faces(m));
+  st.lbfgs_iterations += refine(r, o.lbfgs_iterations);
+  st.lbfgs_iterations += penalty_continuation(r, m, matching, o.penalty_start, o.penalty_rounds, o.lbfgs_iterations,
+                                              st.penalty_rounds);
+  q = r.frames(r.x());
+  const int missed = disagreeing_faces(m, matching, q);
+  if (missed > 0 && o.local_fixup) {
+    st.unrealized = realize_matchings_locally(m, matching, c, lifts, q);
+    st.fixed_locally = missed - static_cast<int>(st.unrealized.size());
+  }
+  st.energy = lifted_energy(m, lifts, q);
+  st.max_alignment_deg = max_alignment_error_deg(c, q);
+  if (stats) *stats = st;
+  return q;
 }
 
 }  // namespace hexable

@@ -17,7 +17,11 @@
 //     is the matching" made a smooth term), its weight x10 per round, at most `penalty_rounds`
 //     rounds: continuation from the smooth frames towards exactness;
 //  6. if faces still disagree, steps 2-5 once more from a converged relaxation (more inverse
-//     iterations), the result that disagrees less kept.
+//     iterations), the result that disagrees less kept;
+//  7. if faces still disagree, the local fix-up: around each such face a patch of 1, 2, 3, then
+//     5 face rings is re-solved (steps 4-5 on the patch's frames, the others held fixed, a
+//     stronger penalty), kept where it realizes more of the patch's matchings. A global run's
+//     line search ends for all faces at once; a patch's ends for its own.
 // Deterministic: every sum runs in a fixed order on one thread (the CG products on OpenMP
 // threads, row by row, give the same sums for any thread count).
 #pragma once
@@ -40,6 +44,7 @@ struct FixedFrameOptions {
   int refine_sweeps = 100;       // Algorithm 5 sweeps on unit frames after step 3
   bool refine = true;            // false: no L-BFGS (steps 1-3 and the sweeps)
   bool retry = true;             // step 6
+  bool local_fixup = true;       // step 7
   int retry_eigen_iterations = 10, retry_cg_iterations = 500;
 };
 
@@ -49,11 +54,38 @@ struct FixedFrameStats {
   double max_alignment_deg = 0;  // largest angle between an aligned axis and its direction
   int cg_iterations = 0, lbfgs_iterations = 0, penalty_rounds = 0;
   bool retried = false;          // step 6 ran
+  int fixed_locally = 0;         // faces step 7 made agree
+  std::vector<int> unrealized;   // lower half-faces still disagreeing, ascending
 };
+
+// The local variant (step 7, and the repair's patches): steps 4-5 on the frames of the
+// tetrahedra within `rings` face rings of `seeds`, from `frames`, the others held fixed, over the
+// interior faces at the patch, with the given lifts (signed_lifts of `matching`). The patch's
+// frames are replaced only when fewer of its faces disagree; returns how many disagree after.
+struct PatchOptions {
+  int rings = 2;
+  double penalty_start = 100;
+  int penalty_rounds = 4;
+  int lbfgs_iterations = 200;
+};
+int refit_frame_patch(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
+                      const std::vector<Quat>& lifts, std::vector<Quat>& frames, const std::vector<int>& seeds,
+                      const PatchOptions& o = {});
+
+// Step 7 on `frames`: returns the interior faces (lower half-faces) still disagreeing.
+std::vector<int> realize_matchings_locally(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
+                                           const std::vector<Quat>& lifts, std::vector<Quat>& frames);
 
 std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector<Oct>& matching,
                                              const FrameConstraints& c, const FixedFrameOptions& o = {},
                                              FixedFrameStats* stats = nullptr);
+
+// Steps 4, 5 and 7 from `start` (projected onto the alignment) instead of steps 2-3: the
+// frames nearest a field's own that realize its matchings. A repair whose frames followed its
+// edits (arc_tightening.h) keeps, this way, the windings and axis orientations it read.
+std::vector<Quat> polished_frames(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
+                                  const std::vector<Quat>& start, const FixedFrameOptions& o = {},
+                                  FixedFrameStats* stats = nullptr);
 
 // Step 2 alone: frames from a spanning forest and `iterations` sweeps of Algorithm 5; with empty
 // lifts each neighbour takes the nearest sign (the thesis's averaging, 7.3.2).

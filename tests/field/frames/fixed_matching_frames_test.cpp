@@ -8,6 +8,7 @@
 
 #include "core/field/frames/field_frames.h"
 #include "core/field/frames/frame_report.h"
+#include "core/field/frames/signed_lifts.h"
 #include "core/field/random_field.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/hex_to_tet.h"
@@ -110,4 +111,63 @@ TEST(FrameReport, Finds_a_full_turn_around_a_regular_edge) {
   // Constant frames have no twist.
   const OctField g = field_from_frames(m, std::vector<Quat>(n, kQuatIdentity));
   EXPECT_TRUE(frame_agreement(m, g).full_twist_edges.empty());
+}
+
+// The local variant and the polish (steps 4, 5, 7 from given frames): frames realizing their
+// matchings are turned by 40 degrees on a patch (one tetrahedron and its face neighbours), so
+// faces there disagree; re-solving a patch of two rings around it realizes every matching again
+// and moves no frame outside it, and polishing the turned frames returns the frames recomputed
+// for the matchings (up to gauge).
+TEST(FixedMatchingFrames, A_patch_resolve_and_the_polish_realize_the_matchings_again) {
+  int cases = 0, disturbed = 0;
+  for (int valence : {3, 5})
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      SCOPED_TRACE("valence " + std::to_string(valence) + ", seed " + std::to_string(seed));
+      Case c = perturbed_hex_field(hex_edge_fan(valence, 2), seed);
+      OctField f = c.field;
+      recompute_frames(c.mesh, f);
+      ASSERT_TRUE(frame_agreement(c.mesh, f).disagreeing_faces.empty());
+      const FieldFrameInputs in = field_frame_constraints(c.mesh, f);
+      Rng rng(seed + 10 * valence);
+      const int centre = static_cast<int>(rng.below(c.mesh.num_tets()));
+      std::vector<int> patch = {centre};
+      for (int i = 0; i < 4; ++i)
+        if (c.mesh.opposite[4 * centre + i] >= 0) patch.push_back(c.mesh.opposite[4 * centre + i] / 4);
+      OctField turned = f;
+      const Quat rot = axis_angle_quat(unit({rng.uniform(-1, 1), rng.uniform(-1, 1), 1}), 40 * M_PI / 180);
+      for (int t : patch) turned.frames[t] = quat_mul(rot, turned.frames[t]);
+      const int before = static_cast<int>(frame_agreement(c.mesh, turned).disagreeing_faces.size());
+      disturbed += before > 0;
+      std::vector<Quat> q = turned.frames;
+      const int after = refit_frame_patch(c.mesh, f.matching, in.constraints, signed_lifts(c.mesh, f.matching, in.constraints),
+                                          q, {centre}, PatchOptions{});
+      EXPECT_EQ(after, 0);
+      OctField refit = turned;
+      refit.frames = q;
+      EXPECT_TRUE(frame_agreement(c.mesh, refit).disagreeing_faces.empty());
+      // Outside two face rings of the centre nothing moved.
+      std::vector<char> near(c.mesh.num_tets(), 0);
+      std::vector<int> ring = {centre};
+      near[centre] = 1;
+      for (int r = 0; r < 2; ++r) {
+        std::vector<int> next;
+        for (int t : ring)
+          for (int i = 0; i < 4; ++i) {
+            const int o = c.mesh.opposite[4 * t + i];
+            if (o >= 0 && !near[o / 4]) near[o / 4] = 1, next.push_back(o / 4);
+          }
+        ring = next;
+      }
+      for (int t = 0; t < c.mesh.num_tets(); ++t)
+        if (!near[t]) EXPECT_EQ(q[t], turned.frames[t]) << "t" << t;
+      OctField polished = turned;
+      polish_frames(c.mesh, polished);
+      EXPECT_TRUE(frame_agreement(c.mesh, polished).disagreeing_faces.empty());
+      double worst = 0;
+      for (int t = 0; t < c.mesh.num_tets(); ++t) worst = std::max(worst, frame_angle(polished.frames[t], f.frames[t]));
+      EXPECT_LT(worst, 1e-2);
+      ++cases;
+    }
+  EXPECT_EQ(cases, 12);
+  EXPECT_GE(disturbed, 3);  // cases where the turn made faces disagree (a 50 degree turn is not recovered: see docs/fields.md)
 }
