@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "core/cgal/domain_mesh.h"
+#include "core/field/frame_smoothing.h"
 #include "core/field/random_field.h"
 #include "core/repair/arc_tightening.h"
 #include "core/repair/edits/disk_twist.h"
@@ -151,4 +152,35 @@ TEST(ArcTightening, Extra_rounds_with_few_defects_left_finish_the_annealing) {
   EXPECT_GT(a.anneals, 6);                 // measured 7
   EXPECT_EQ(ca.non_meshable_edges, 0);
   EXPECT_EQ(ca.non_meshable_vertices, 0);
+}
+
+// With the frames following the twists (follow_sweeps): the cached potential equals a fresh one
+// of the field returned (the re-reading at moved frames is complete), the frames stay on their
+// boundary and feature alignment, and the returned frames disagree with fewer matchings
+// than the fixed frames of the same run without it (floor: most seeds).
+TEST(ArcTightening, Frames_following_the_twists_are_read_where_they_move) {
+  const TetMesh& m = cube();
+  int cases = 0, fewer = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    const OctField start = field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
+    TighteningOptions o;
+    o.anneal_sweeps = 20;
+    o.anneal_rounds = 1;
+    o.seed = seed;
+    OctField fixed = start;
+    tighten_arcs(m, fixed, kTable, o);
+    o.follow_sweeps = 4;
+    OctField f = start;
+    const TighteningReport r = tighten_arcs(m, f, kTable, o);
+    validate(m, f);
+    EXPECT_EQ(r.potential_after, tightening_potential(m, f, kTable, o));
+    // Boundary and feature faces keep their matchings, so the frames there stay aligned.
+    for (int t = 0; t < m.num_tets(); ++t)
+      EXPECT_LT(std::abs(std::abs(quat_dot(project_to_constrained_faces(m, t, f.frames[t]), f.frames[t])) - 1), 1e-9);
+    fewer += frame_disagreements(m, f) < frame_disagreements(m, fixed);
+    ++cases;
+  }
+  EXPECT_EQ(cases, 6);
+  EXPECT_GE(fewer, 4);
 }
