@@ -327,6 +327,19 @@ std::vector<Quat> solve(const TetMesh& m, const std::vector<Oct>& matching, cons
 
 }  // namespace
 
+namespace {
+
+// Step 7 where faces disagree, its counts into st.
+void finish(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c, const std::vector<Quat>& lifts,
+            const FixedFrameOptions& o, std::vector<Quat>& q, FixedFrameStats& st) {
+  const int missed = disagreeing_faces(m, matching, q);
+  if (missed == 0 || !o.local_fixup) return;
+  st.unrealized = realize_matchings_locally(m, matching, c, lifts, q);
+  st.fixed_locally = missed - static_cast<int>(st.unrealized.size());
+}
+
+}  // namespace
+
 std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector<Oct>& matching,
                                              const FrameConstraints& c, const FixedFrameOptions& o,
                                              FixedFrameStats* stats) {
@@ -354,11 +367,7 @@ std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector
       st.retried = true;
     }
   }
-  if (missed > 0 && o.local_fixup) {
-    missed = disagreeing_faces(m, matching, q);
-    st.unrealized = realize_matchings_locally(m, matching, c, lifts, q);
-    st.fixed_locally = missed - static_cast<int>(st.unrealized.size());
-  }
+  if (missed > 0) finish(m, matching, c, lifts, o, q, st);
   st.energy = lifted_energy(m, lifts, q);
   st.max_alignment_deg = max_alignment_error_deg(c, q);
   if (stats) *stats = st;
@@ -513,11 +522,7 @@ std::vector<Quat> polished_frames(const TetMesh& m, const std::vector<Oct>& matc
   st.lbfgs_iterations += penalty_continuation(r, m, matching, o.penalty_start, o.penalty_rounds, o.lbfgs_iterations,
                                               st.penalty_rounds);
   q = r.frames(r.x());
-  const int missed = disagreeing_faces(m, matching, q);
-  if (missed > 0 && o.local_fixup) {
-    st.unrealized = realize_matchings_locally(m, matching, c, lifts, q);
-    st.fixed_locally = missed - static_cast<int>(st.unrealized.size());
-  }
+  finish(m, matching, c, lifts, o, q, st);
   st.energy = lifted_energy(m, lifts, q);
   st.max_alignment_deg = max_alignment_error_deg(c, q);
   if (stats) *stats = st;
