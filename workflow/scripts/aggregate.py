@@ -76,7 +76,19 @@ def outcome(repair, check):
         "seconds": repair.get("seconds"),
         "cpu_seconds": repair.get("cpu_seconds"),
         "node_tables": node_tables_in(check),
+        "scaled_jacobian": scaled_jacobian_in(report),
     }
+
+
+def scaled_jacobian_in(report):
+    """Min and mean scaled Jacobian of the repaired tet mesh (`tet_quality.after` of the repair
+    report, thesis Table 7.1), or None."""
+    q = ((report or {}).get("tet_quality") or {}).get("after")
+    return None if not q else {"min": q.get("min_scaled_jacobian"), "mean": q.get("mean_scaled_jacobian")}
+
+
+def scaled_jacobian_cell(q):
+    return "-" if not q else "%.2f / %.3f" % (q["min"], q["mean"])
 
 
 def node_tables_in(check):
@@ -290,15 +302,16 @@ def evaluation_md(s):
         lines += ["- %s %s: %s" % (c["mesh"], c["method"], c["status"]) for c in failed]
     lines += ["", "## Per mesh", "", "Pictures: the singularity graph of the aligned field and after the method "
               "(thesis Fig. 7.18; -1/4 green, +1/4 blue, non-meshable black, invalid nodes red, features grey).", "",
-              "| mesh | method | status | edges / vertices left | vertices left by category | wall s | CPU s | graph |",
-              "|---|---|---|---|---|---|---|---|"]
+              "| mesh | method | status | edges / vertices left | vertices left by category | wall s | CPU s | "
+              "scaled Jacobian min / mean (thesis Table 7.1: 0.04-0.31 / 0.93-0.98) | graph |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for c in sorted(s["per_mesh"], key=lambda c: (c["mesh"], c["method"])):
         left = "-" if not c["counts"] else "%d / %d" % (c["counts"]["non_meshable_edges"],
                                                        c["counts"]["non_meshable_vertices"])
         held = ", ".join("%s %d" % (k, n) for k, n in (c.get("left") or {}).items() if n) or "-"
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             c["mesh"], c["method"], c["status"], left, held, "-" if c["seconds"] is None else "%.1f" % c["seconds"],
-            "-" if c.get("cpu_seconds") is None else "%.1f" % c["cpu_seconds"],
+            "-" if c.get("cpu_seconds") is None else "%.1f" % c["cpu_seconds"], scaled_jacobian_cell(c.get("scaled_jacobian")),
             "[before / after](%s)" % c["picture"] if c.get("picture") else "-"))
     return "\n".join(lines) + "\n"
 

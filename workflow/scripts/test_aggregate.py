@@ -58,6 +58,18 @@ class Aggregation(unittest.TestCase):
         self.assertIn("14/189", md)  # [LLX+12] at vertices
         self.assertIn("n01c_cross full: timeout", md)
 
+    def test_the_scaled_jacobian_of_the_repaired_mesh_per_mesh(self):
+        r = repair("s01b_cube", "thesis", "ok")
+        r["report"]["tet_quality"] = {"after": {"min_scaled_jacobian": 0.1234, "mean_scaled_jacobian": 0.9567}}
+        s = aggregate.evaluation([self.write("q.json", r), self.write("p.json", repair("s02u_prism", "thesis", "ok"))],
+                                 [], "aligned")
+        q = {c["mesh"]: c["scaled_jacobian"] for c in s["per_mesh"]}
+        self.assertEqual(q["s01b_cube"], {"min": 0.1234, "mean": 0.9567})
+        self.assertIsNone(q["s02u_prism"])
+        md = aggregate.evaluation_md(s)
+        self.assertIn("| 0.12 / 0.957 |", md)
+        self.assertIn("thesis Table 7.1: 0.04-0.31 / 0.93-0.98", md)
+
     def test_counts_come_from_the_check_of_the_file_when_it_ran(self):
         rep = self.write("r.json", repair("s01b_cube", "full", "ok", edges=0, vertices=0))
         chk = self.write("c.json", {"mesh": "s01b_cube", "method": "full", "status": "ok",
@@ -167,7 +179,7 @@ class Aggregation(unittest.TestCase):
         md = aggregate.evaluation_md(s)
         self.assertIn("by gmsh 4.8.4", md)
         self.assertIn("- n05c_x: gmsh job failed: hexme_mesh: n05c_x: boom", md)
-        self.assertIn("| s01c_cube | full | ok | 0 / 0 | - | 1.0 | - | [before / after](pictures/s01c_cube/full.png) |", md)
+        self.assertIn("| s01c_cube | full | ok | 0 / 0 | - | 1.0 | - | - | [before / after](pictures/s01c_cube/full.png) |", md)
         self.assertIn("| n05c_x | full | skipped | - | - | 1.0 | - | - |", md)
 
     def test_percentiles_are_nearest_rank(self):
