@@ -42,11 +42,14 @@ struct Options {
   int anneal = hexable::TighteningOptions{}.anneal_sweeps;
   std::uint64_t anneal_seed = 1;
   int rounds = 4, smoothing = 0, decompose = 4, frame_rounds = 4;
-  int relocate = 0, improve = 0, improve_rings = 2, two_stage = 0, inner = 6;
+  int relocate = -1, improve = -1, improve_rings = 2, two_stage = -1, inner = -1;  // -1: the method's
   bool one_ring = false;
   std::string vertices = "singular";
   bool json = false, quiet = false, aligned = false, no_tighten = false, polar_sector_repair = false, selected_zippers = false;
-  bool keep_frames = false, no_boundary_arcs = false;
+  bool keep_frames = false, no_boundary_arcs = false, no_graph_guard = false, graph_guard = false, mesh_edits = false,
+       no_mesh_edits = false, with_geometric = false, with_tighten = false;
+  int max_splits = hexable::AlignOptions{}.max_splits;
+  double min_quality = -1;  // -1: the method's
   std::string method = "full";
   bool decompose_given = false;
   hexable::cli::TableBoundOptions wider;
@@ -105,12 +108,13 @@ nlohmann::ordered_json tet_quality_json(const hexable::TetQuality& q) {
 nlohmann::ordered_json align_report_json(const hexable::CorrectionOptions& opt, const hexable::CorrectionReport& r) {
   const hexable::AlignReport& a = r.align;
   nlohmann::ordered_json e_before, e_after;
-  const char* names[] = {"alignment", "shrink", "curvature", "deformation"};
-  for (int k = 0; k < 4; ++k) e_before[names[k]] = a.energy_before[k], e_after[names[k]] = a.energy_after[k];
+  const char* names[] = {"alignment", "shrink", "curvature", "deformation", "repulsion"};
+  for (int k = 0; k < 5; ++k) e_before[names[k]] = a.energy_before[k], e_after[names[k]] = a.energy_after[k];
   return {{"enabled", opt.align.enabled()},
           {"relocation_sweeps_per_call", opt.align.relocation_sweeps},
           {"improvement_sweeps_per_call", opt.align.improvement_sweeps},
           {"rings", opt.align.rings},
+          {"graph_guard", opt.align.guard},
           {"first_stage_rounds", opt.first_stage_rounds},
           {"first_stage_rounds_run", r.first_stage_rounds},
           {"inner", opt.inner_aligns},
@@ -119,12 +123,34 @@ nlohmann::ordered_json align_report_json(const hexable::CorrectionOptions& opt, 
           {"relocation_moves", a.relocation_moves},
           {"improvement_sweeps", a.improvement_sweeps},
           {"improvement_moves", a.improvement_moves},
+          {"mesh_edits", opt.align.mesh_edits},
+          {"splits", a.splits},
+          {"flips", a.flips},
+          {"repulsion_vertices", a.repulsion_vertices},
           {"singular_vertices", a.singular_vertices},
           {"movable_singular_vertices", a.movable_singular},
           {"energy_before", e_before},
           {"energy_after", e_after},
           {"distortion_before", a.distortion_before},
           {"distortion_after", a.distortion_after}};
+}
+
+// 7.4.2 and the two-stage scheme: the method's (method_options), changed by the options given.
+void set_geometric_options(const Options& o, hexable::CorrectionOptions& opt) {
+  if (o.with_geometric) opt.use_two_stage();
+  if (o.relocate >= 0) opt.align.relocation_sweeps = o.relocate;
+  if (o.improve >= 0) opt.align.improvement_sweeps = o.improve;
+  opt.align.rings = o.improve_rings;
+  if (o.no_graph_guard) opt.align.guard = false;
+  if (o.graph_guard) opt.align.guard = true;
+  if (o.mesh_edits) opt.align.mesh_edits = true;
+  if (o.no_mesh_edits) opt.align.mesh_edits = false;
+  opt.align.max_splits = o.max_splits;
+  if (o.min_quality >= 0) opt.align.weights.min_quality = o.min_quality;
+  if (o.two_stage >= 0) opt.first_stage_rounds = o.two_stage;
+  if (o.inner >= 0) opt.inner_aligns = o.inner;
+  if (opt.first_stage_rounds == 0 && o.inner < 0) opt.inner_aligns = 1;
+  if (o.with_tighten) opt.tighten = true;
 }
 
 void run(const Options& o) {
@@ -134,9 +160,8 @@ void run(const Options& o) {
   if (o.rounds < 1) throw Error("--rounds must be at least 1");
   if (o.smoothing < 0) throw Error("--smoothing must not be negative");
   if (o.decompose < 0) throw Error("--decompose-candidates must not be negative");
-  if (o.relocate < 0 || o.improve < 0 || o.two_stage < 0 || o.inner < 1)
+  if (o.relocate < -1 || o.improve < -1 || o.two_stage < -1 || o.inner == 0 || o.inner < -1)
     throw Error("--relocate, --improve and --two-stage must not be negative, --inner at least 1");
-  if (o.two_stage > 0 && o.relocate + o.improve == 0) throw Error("--two-stage needs --relocate or --improve");
   cli::OutputPlan().input(o.file).output(o.out, "-o").output(o.qtn_out, "--qtn-out").check();
   FieldFile in = cli::read_field_of(o.file, "repair");
   const int tets_input = in.mesh.num_tets();
@@ -175,11 +200,9 @@ void run(const Options& o) {
   opt.tighten = opt.tighten && !o.no_tighten;
   opt.tightening.anneal_sweeps = o.anneal;
   opt.tightening.seed = o.anneal_seed;
-  opt.align.relocation_sweeps = o.relocate;
-  opt.align.improvement_sweeps = o.improve;
-  opt.align.rings = o.improve_rings;
-  opt.first_stage_rounds = o.two_stage;
-  opt.inner_aligns = o.two_stage > 0 ? o.inner : 1;
+  set_geometric_options(o, opt);
+  if (opt.first_stage_rounds > 0 && !opt.align.enabled())
+    throw Error("--two-stage needs --relocate, --improve or --mesh-edits (or --method thesis)");
   if (!o.quiet) opt.progress = [](const std::string& s) { std::fprintf(stderr, "hexable repair: %s\n", s.c_str()); };
   const int tets_before = in.mesh.num_tets();
   const SignatureTable table = load_signature_tables(o.vertex_types);
@@ -315,8 +338,8 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   s->excludes(a);
   sub.add_option("--method", o->method,
                  "One of full, thesis, llx12, jhw14 (docs/repair.md, \"Methods\"). full: step (0) then steps (1)-(5) "
-                 "(the default); thesis: steps (1)-(5) alone (= --no-tighten); llx12: collapse of compound edges only; "
-                 "jhw14: split of compound edges only")
+                 "(the default); thesis: steps (1)-(5) with 7.4.2 between and after them in the two-stage scheme of "
+                 "7.4.3 (= --no-tighten); llx12: collapse of compound edges only; jhw14: split of compound edges only")
       ->check(hexable::cli::choice_check({"full", "thesis", "llx12", "jhw14"}));
   hexable::cli::add_output_option(sub, o->out,
                                   "Write the repaired mesh and field (frames, matchings, feature cells) as legacy VTK");
@@ -353,16 +376,30 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
   sub.add_option("--anneal-seed", o->anneal_seed, "Step (0): seed of the annealing")
       ->capture_default_str()
       ->check(hexable::cli::seed_check());
+  sub.add_flag("--with-tighten", o->with_tighten, "Add step (0), arc tightening, to the method (e.g. to thesis)");
+  sub.add_flag("--with-geometric", o->with_geometric,
+               "Add 7.4.2 in the two-stage scheme of 7.4.3 to the method, as --method thesis runs it (e.g. to full)");
   sub.add_option("--relocate", o->relocate,
-                 "7.4.2 after each round: sweeps of singular vertex relocation (E_a + E_s + E_c + E_d) per call (default 0)");
+                 "7.4.2: sweeps of singular vertex relocation (E_a + E_s + E_c + E_d + E_r) per call (thesis: 3, else 0)");
   sub.add_option("--improve", o->improve,
-                 "7.4.2 after each round: sweeps of tet mesh improvement (vertex smoothing) per call (default 0)");
+                 "7.4.2: sweeps of vertex smoothing in the tet mesh improvement per call (thesis: 2, else 0)");
   sub.add_option("--improve-rings", o->improve_rings,
                  "7.4.2: the mesh improvement works on this ring of the singular vertices, -1 on all (default 2)");
+  sub.add_flag("--mesh-edits", o->mesh_edits,
+               "7.4.2: the mesh improvement's edge splits and 3-2 swaps around the singularity graph (thesis: on)");
+  sub.add_flag("--no-mesh-edits", o->no_mesh_edits, "7.4.2: no edge splits or swaps");
+  sub.add_option("--min-quality", o->min_quality,
+                 "7.4.2: scaled Jacobian below which a relocation step may not take a tetrahedron (thesis: 0.1, else 0)");
+  sub.add_option("--max-splits", o->max_splits, "7.4.2: edge splits per alignment call (default 200)")
+      ->check(CLI::NonNegativeNumber);
+  auto* no_guard = sub.add_flag("--no-graph-guard", o->no_graph_guard,
+               "7.4.2: accept vertex moves that change how the check reads an edge or node (as the thesis; thesis's default)");
+  sub.add_flag("--graph-guard", o->graph_guard, "7.4.2: refuse vertex moves that change how the check reads an edge or node")
+      ->excludes(no_guard);
   sub.add_option("--two-stage", o->two_stage,
-                 "With --relocate or --improve: the two-stage scheme of 7.4.3, this many first-stage rounds "
-                 "(Algorithm 6, no step (5)) before the second stage (Algorithm 7); 0: one alignment per round (default)");
-  sub.add_option("--inner", o->inner, "With --two-stage: alignments after each second-stage round (N_inner, default 6)");
+                 "7.4.3: first-stage rounds (Algorithm 6, no step (5)) before the second stage (Algorithm 7); 0: one "
+                 "alignment per round (thesis: 2, else 0)");
+  sub.add_option("--inner", o->inner, "7.4.3: alignments after each second-stage round (N_inner; thesis: 6)");
   sub.add_flag("--quiet", o->quiet, "No progress on stderr");
   sub.callback([o, decompose] {
     o->decompose_given = decompose->count() > 0;

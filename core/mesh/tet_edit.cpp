@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "core/mesh/tet_orientation.h"
@@ -124,7 +125,105 @@ double longest_edge(const std::array<Vec3, 4>& p) {
   return l;
 }
 
+// The three ring vertices of a 3-fan and the two new tetrahedra of its flip, oriented as listed.
+struct Flip32 {
+  std::array<int, 3> fan{};
+  std::array<std::array<int, 4>, 2> tets{};
+};
+
+Flip32 flip_of(const TetMesh& m, int e) {
+  Flip32 f;
+  const int a = m.edges[e][0], b = m.edges[e][1];
+  const EdgeFan fan = edge_fan(m, e);
+  std::array<int, 3> c{};
+  for (int k = 0; k < 3; ++k) {
+    f.fan[k] = fan.tets[k];
+    // The vertex of the exit face of fan tet k other than a and b is shared with the next one.
+    for (int x : m.half_face_vertices(fan.exits[k]))
+      if (x != a && x != b) c[k] = x;
+  }
+  if (tet_signed_volume(m.points[c[0]], m.points[c[1]], m.points[c[2]], m.points[a]) < 0) std::swap(c[1], c[2]);
+  f.tets[0] = {c[0], c[1], c[2], a};
+  f.tets[1] = {c[0], c[2], c[1], b};
+  return f;
+}
+
+bool positive(const TetMesh& m, const std::array<int, 4>& t) {
+  const std::array<Vec3, 4> p = {m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]};
+  const double l = longest_edge(p);
+  return tet_signed_volume(p[0], p[1], p[2], p[3]) > 1e-12 * l * l * l;
+}
+
+Vec3 centroid(const TetMesh& m, const std::array<int, 4>& t) {
+  Vec3 c{};
+  for (int v : t)
+    for (int i = 0; i < 3; ++i) c[i] += m.points[v][i] / 4;
+  return c;
+}
+
 }  // namespace
+
+std::string flip_refusal(const TetMesh& m, int e) {
+  if (e < 0 || e >= m.num_edges()) return edge_name(e) + " out of range";
+  if (m.edge_boundary[e]) return edge_name(e) + " is on the boundary";
+  if (m.fan_size(e) != 3) return edge_name(e) + " has " + std::to_string(m.fan_size(e)) + " tetrahedra, not 3";
+  if (m.tags.edge[e] >= 0) return edge_name(e) + " is on a feature curve";
+  for (int h : edge_fan(m, e).exits)
+    if (m.tags.half_face[h] >= 0) return edge_name(e) + " has a face on a feature surface";
+  const Flip32 f = flip_of(m, e);
+  for (const auto& t : f.tets)
+    if (!positive(m, t)) return edge_name(e) + ": a new tetrahedron would be flat or inverted";
+  return {};
+}
+
+TetEdit flip_edges_3_2(const TetMesh& m, const std::vector<int>& edges) {
+  Draft d = draft_of(m);
+  std::vector<char> removed(m.num_tets(), 0);
+  for (int e : edges) {
+    const std::string why = flip_refusal(m, e);
+    if (!why.empty()) throw Error("3-2 flip: " + why);
+    const Flip32 f = flip_of(m, e);
+    for (int t : f.fan) {
+      if (removed[t]) throw Error("3-2 flip: " + edge_name(e) + " shares a tetrahedron with another flip");
+      removed[t] = 1;
+    }
+    const int a = m.edges[e][0], b = m.edges[e][1];
+    for (int k = 0; k < 2; ++k) {
+      const std::array<int, 4>& nt = f.tets[k];
+      const int slot = f.fan[k];
+      // Face i of the new tetrahedron (opposite nt[i], i < 3) is the face of the old tetrahedron
+      // holding its other three vertices, opposite the other end of e there.
+      const int other = k == 0 ? b : a;
+      std::array<FaceSource, 4> faces{};
+      for (int i = 0; i < 3; ++i)
+        for (int t : f.fan) {
+          const auto& ot = m.tets[t];
+          if (std::find(ot.begin(), ot.end(), nt[i]) != ot.end()) continue;
+          const int j = static_cast<int>(std::find(ot.begin(), ot.end(), other) - ot.begin());
+          faces[i] = {half_face(t, j), -1};
+        }
+      int nearest = f.fan[0];
+      double best = std::numeric_limits<double>::infinity();
+      for (int t : f.fan) {
+        const double dist = norm(sub(centroid(m, m.tets[t]), centroid(m, nt)));
+        if (dist < best) best = dist, nearest = t;
+      }
+      d.tets[slot] = nt;
+      d.source[slot] = nearest;
+      d.faces[slot] = faces;
+    }
+  }
+  // Drop the third tetrahedron of each fan, keeping the order of the others.
+  std::size_t w = 0;
+  for (std::size_t t = 0; t < d.tets.size(); ++t) {
+    const bool third = t < removed.size() && removed[t] && d.tets[t] == m.tets[t];
+    if (third) continue;
+    d.tets[w] = d.tets[t], d.source[w] = d.source[t], d.faces[w] = d.faces[t];
+    ++w;
+  }
+  d.tets.resize(w), d.source.resize(w), d.faces.resize(w);
+  return rebuild(m, std::move(d));
+}
 
 void split_tets_at_edge(std::vector<std::array<int, 4>>& tets, int a, int b, int mid, std::vector<int>* twin_of) {
   const std::size_t n = tets.size();

@@ -70,6 +70,17 @@ std::vector<int> collapse_region(const TetMesh& m, const Collapse& c);
 // otherwise, naming the edge).
 TetEdit collapse_edges(const TetMesh& m, const std::vector<Collapse>& collapses);
 
+// 3-2 flip of an interior edge e = {a, b} with three tetrahedra {a, b, c_k, c_k+1} (thesis 7.4.2,
+// "Edge swapping"): they are replaced by {c_0, c_1, c_2, a} and {c_0, c_1, c_2, b}, which fill the
+// same polyhedron. Refused (empty) unless e is interior, untagged, its three faces untagged, and
+// both new tetrahedra positively oriented (volume above 1e-12 l^3, l their longest edge). The
+// outer faces keep their half-face, tags and provenance; the new face {c_0, c_1, c_2} is inner
+// and untagged; a new tetrahedron's tet_source is the old one nearest its centroid.
+std::string flip_refusal(const TetMesh& m, int e);
+// Flips the given edges, each allowed on m and with pairwise disjoint fans (hexable::Error
+// otherwise, naming the edge). The removed tetrahedra's slots are refilled in order.
+TetEdit flip_edges_3_2(const TetMesh& m, const std::vector<int>& edges);
+
 // The edges at v, sorted (from its star).
 std::vector<int> vertex_edges(const TetMesh& m, int v);
 

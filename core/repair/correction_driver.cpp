@@ -352,21 +352,27 @@ int smooth(const TetMesh& m, OctField& f, int sweeps) {
 }
 
 // AlignSingularGraphToFrameField (7.4.3) up to `calls` times, stopping once the field is locally
-// meshable (Algorithm 7, lines 3-7); returns the vertex moves. The guard of the moves keeps the
-// check's reading; it is read again after each call all the same (one pass over the mesh).
-int align(TetMesh& m, const OctField& f, const SignatureTable& table, Meshability& now, CorrectionRun& run, int calls) {
+// meshable (Algorithm 7, lines 3-7; in Algorithm 6 too, where there is then nothing to align for)
+// or a call left as many defects as before;
+// returns the vertex moves, splits and swaps. The check is read again after each call: unguarded
+// moves (graph_guard.h) may flip an edge's index sign, as in the thesis.
+int align(TetMesh& m, OctField& f, const SignatureTable& table, Meshability& now, CorrectionRun& run, int calls) {
   int moves = 0;
   for (int c = 0; c < calls; ++c) {
-    if (c > 0 && now.counts.non_meshable_edges + now.counts.non_meshable_vertices == 0) break;
+    const int left = now.counts.non_meshable_edges + now.counts.non_meshable_vertices;
+    if (left == 0) break;
     const AlignReport a = align_singular_graph(m, f, table, now, run.options.align);
     run.report.align.add(a);
-    moves += a.relocation_moves + a.improvement_moves;
+    const int done = a.relocation_moves + a.improvement_moves + a.splits + a.flips;
+    moves += done;
     now = check_meshability(m, f, table);
-    if (a.relocation_moves + a.improvement_moves == 0) break;
+    // Unguarded descents always find some move: the next call is made only when this one
+    // lowered what is left (not the thesis's rule, which runs N_inner calls; for time).
+    if (done == 0 || now.counts.non_meshable_edges + now.counts.non_meshable_vertices >= left) break;
   }
   run.record(RepairStep::align, moves, now.counts.non_meshable_edges + now.counts.non_meshable_vertices, now);
   run.say("round " + std::to_string(run.report.rounds) + " 7.4.2: " + std::to_string(moves) +
-          " vertex moves (relocation and mesh improvement), scaled Jacobian min " +
+          " vertex moves, edge splits and swaps (relocation and mesh improvement), scaled Jacobian min " +
           std::to_string(run.report.align.quality_after.min_scaled_jacobian) + " mean " +
           std::to_string(run.report.align.quality_after.mean_scaled_jacobian) + "; " + meshability_counts_line(now.counts));
   return moves;
@@ -384,11 +390,20 @@ const char* repair_method_name(RepairMethod m) {
   return "?";
 }
 
+void CorrectionOptions::use_two_stage() {
+  align = thesis_align_options();
+  first_stage_rounds = 2;
+  inner_aligns = 6;
+}
+
 CorrectionOptions method_options(RepairMethod method) {
   CorrectionOptions o;
   if (method == RepairMethod::full) return o;
   o.tighten = false;
-  if (method == RepairMethod::thesis) return o;
+  if (method == RepairMethod::thesis) {
+    o.use_two_stage();
+    return o;
+  }
   // The baselines: step (1) reduced to one operation on compound edges, no later step.
   o.collapse = method == RepairMethod::llx12;
   o.splits = method == RepairMethod::jhw14 ? EdgeSplits::compound : EdgeSplits::none;

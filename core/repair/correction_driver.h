@@ -73,6 +73,8 @@ struct CorrectionOptions {
   AlignOptions align;
   int first_stage_rounds = 0;
   int inner_aligns = 1;
+  // The two-stage scheme as `--method thesis` runs it: thesis_align_options(), N1 = 2, N_inner = 6.
+  void use_two_stage();
   std::function<void(const std::string&)> progress;  // one line per step, may be empty
 };
 

@@ -62,7 +62,7 @@ TEST(RepairMethod, Jhw14OnlySplitsCompoundEdges) {
   for (RepairStep s : steps(r)) EXPECT_EQ(s, RepairStep::edges);
 }
 
-TEST(RepairMethod, ThesisRunsStepsOneToFiveAndFullAddsStepZero) {
+TEST(RepairMethod, ThesisRunsStepsOneToFiveWithTheGeometricStepAndFullAddsStepZero) {
   const HexMesh h = jittered_grid(2, 2, 2, 0.15, 4);
   const HexSplit s = split_hexes(h.points, h.hexes);
   for (RepairMethod method : {RepairMethod::thesis, RepairMethod::full}) {
@@ -76,8 +76,11 @@ TEST(RepairMethod, ThesisRunsStepsOneToFiveAndFullAddsStepZero) {
     std::vector<RepairStep> first;
     for (const StepRecord& x : r.steps)
       if (x.round == 1) first.push_back(x.step);
+    // thesis: Algorithm 6 first (no step (5)), each round followed by 7.4.2 (AlignSingularGraphToFrameField).
+    const RepairStep last = full ? RepairStep::zipper : RepairStep::align;
     EXPECT_EQ(first, (std::vector<RepairStep>{RepairStep::edges, RepairStep::feature_polar, RepairStep::decompose,
-                                               RepairStep::constrained_polar, RepairStep::zipper}));
+                                               RepairStep::constrained_polar, last}));
+    if (!full) EXPECT_GT(r.align.calls, 0);
   }
 }
 

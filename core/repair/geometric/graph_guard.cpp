@@ -16,6 +16,7 @@ bool same_reading(const EdgeType& x, const EdgeType& y) {
 }  // namespace
 
 bool GraphGuard::keeps(TetMesh& m, int v, const Vec3& x) const {
+  if (!enabled_) return true;
   const std::vector<int> edges = vertex_edges(m, v);
   std::vector<EdgeType> before;
   std::vector<int> nodes;

@@ -16,13 +16,17 @@ namespace hexable {
 
 class GraphGuard {
  public:
-  GraphGuard(const OctField& f, const SignatureTable& table) : f_(f), table_(table) {}
+  // enabled = false: every move is accepted, as in the thesis (the check is read again after
+  // each alignment; docs/repair.md, "The graph guard").
+  GraphGuard(const OctField& f, const SignatureTable& table, bool enabled = true)
+      : f_(f), table_(table), enabled_(enabled) {}
   // Whether moving v to x keeps the check's reading at v (m.points is restored before returning).
   bool keeps(TetMesh& m, int v, const Vec3& x) const;
 
  private:
   const OctField& f_;
   const SignatureTable& table_;
+  bool enabled_ = true;
 };
 
 }  // namespace hexable

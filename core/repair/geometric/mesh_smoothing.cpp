@@ -51,9 +51,9 @@ double region_distortion(const TetMesh& m, const std::vector<char>& region) {
 }  // namespace
 
 SmoothingReport smooth_tet_mesh(TetMesh& m, const OctField& f, const SignatureTable& table,
-                                const std::vector<char>& region, int sweeps) {
+                                const std::vector<char>& region, int sweeps, bool guard_moves) {
   SmoothingReport r;
-  const GraphGuard guard(f, table);
+  const GraphGuard guard(f, table, guard_moves);
   const std::vector<VertexFreedom> freedom = vertex_freedoms(m);
   for (int v = 0; v < m.num_vertices(); ++v) r.movable += region[v] && freedom[v].kind != Freedom::fixed;
   r.energy_before = r.energy_after = region_distortion(m, region);

@@ -29,6 +29,6 @@ struct SmoothingReport {
 
 // Up to `sweeps` sweeps over the region; stops after a sweep that moves no vertex.
 SmoothingReport smooth_tet_mesh(TetMesh& m, const OctField& f, const SignatureTable& table,
-                                const std::vector<char>& region, int sweeps);
+                                const std::vector<char>& region, int sweeps, bool guard = true);
 
 }  // namespace hexable

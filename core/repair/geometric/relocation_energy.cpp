@@ -26,6 +26,11 @@ double triple_energy(const RelocationEnergy::Triple& t, const Vec3& xi, const Ve
   return t.weight * dot(c, c);
 }
 
+double repulsion_energy(const RepulsionTerm& t, const Vec3& x) {
+  const Vec3 d = sub(x, t.target);
+  return t.weight * dot(d, d);
+}
+
 double tet_log_distortion(const std::array<Vec3, 4>& p) {
   const double q = shape_distortion(p[0], p[1], p[2], p[3]);
   return std::isfinite(q) ? std::log(q) : std::numeric_limits<double>::infinity();
@@ -81,6 +86,9 @@ RelocationEnergy relocation_energy(const TetMesh& m, const OctField& f, const Me
   r.tet_weight.assign(m.num_tets(), 0);
   for (int t = 0; t < m.num_tets(); ++t)
     for (int v : m.tets[t]) r.tet_weight[t] += r.singular[v];
+  r.repulsion = repulsion_terms(m, now.graph, r.scale, w.repulsion);
+  r.vertex_repulsion.assign(m.num_vertices(), {});
+  for (int p = 0; p < static_cast<int>(r.repulsion.size()); ++p) r.vertex_repulsion[r.repulsion[p].v].push_back(p);
   r.vertex_pairs.assign(m.num_vertices(), {});
   r.vertex_triples.assign(m.num_vertices(), {});
   for (int p = 0; p < static_cast<int>(r.pairs.size()); ++p)
@@ -97,6 +105,7 @@ double RelocationEnergy::local(const TetMesh& m, int v, const Vec3& x) const {
     const Triple& t = triples[p];
     e += triple_energy(t, at(m, t.i, v, x), at(m, t.j, v, x), at(m, t.k, v, x));
   }
+  for (int p : vertex_repulsion[v]) e += repulsion_energy(repulsion[p], x);
   for (int t : vertex_tets(m, v)) {
     const double q = tet_log_distortion(tet_points(m, t, v, x));
     if (!std::isfinite(q)) return std::numeric_limits<double>::infinity();
@@ -105,8 +114,9 @@ double RelocationEnergy::local(const TetMesh& m, int v, const Vec3& x) const {
   return e;
 }
 
-std::array<double, 4> RelocationEnergy::parts(const TetMesh& m) const {
-  std::array<double, 4> e{};
+std::array<double, 5> RelocationEnergy::parts(const TetMesh& m) const {
+  std::array<double, 5> e{};
+  for (const RepulsionTerm& t : repulsion) e[4] += repulsion_energy(t, m.points[t.v]);
   for (const Pair& p : pairs) e[p.align ? 0 : 1] += pair_energy(p, m.points[p.i], m.points[p.j]);
   for (const Triple& t : triples) e[2] += triple_energy(t, m.points[t.i], m.points[t.j], m.points[t.k]);
   for (int t = 0; t < m.num_tets(); ++t)

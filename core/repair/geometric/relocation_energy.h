@@ -1,6 +1,5 @@
-// The energy of the singular vertex relocation of thesis 7.4.2, E_a + E_s + E_c + E_d (E_r, the
-// repulsion between arcs after unzipping, is not built: docs/repair.md), with the thesis's
-// weights (w_a = w_s = w_c = 1, w_d = 0.001) and its scale s = 0.1 Vol^(1/3):
+// The energy of the singular vertex relocation of thesis 7.4.2, E_a + E_s + E_c + E_d + E_r, with
+// the thesis's weights (w_a = w_s = w_c = w_r = 1, w_d = 0.001) and its scale s = 0.1 Vol^(1/3):
 //  E_a = w_a/s sum_{e_ij in E_h} |(x_i - x_j) x d_ij|^2 / l_ij over the meshable interior
 //        singular edges, d_ij the mean over the fan of the edge's rotation axis in each chart;
 //  E_s = w_s/s sum_{e_ij in E_C} |x_i - x_j|^2 / l_ij over the compound edges and the singular
@@ -9,7 +8,8 @@
 //        e_ij, e_jk at a vertex j with exactly those two singular edges (an arc passing through);
 //  E_d = w_d sum_{v in V_S} sum_{t in T_v} log(tr(J_t^T J_t) / det(J_t)^(2/3)), the barrier that
 //        keeps the tetrahedra at singular vertices valid (the thesis's virtual boundary tets and
-//        surface term are not needed: surface vertices move within their planes only).
+//        surface term are not needed: surface vertices move within their planes only);
+//  E_r the repulsion between arcs (repulsion_energy.h).
 // The lengths l are those of the mesh when the terms are built (constants of the problem).
 #pragma once
 #include <array>
@@ -17,11 +17,16 @@
 
 #include "core/field/oct_field.h"
 #include "core/repair/check/meshability.h"
+#include "core/repair/geometric/repulsion_energy.h"
 
 namespace hexable {
 
 struct RelocationWeights {
-  double align = 1, shrink = 1, curvature = 1, deformation = 0.001;
+  double align = 1, shrink = 1, curvature = 1, deformation = 0.001, repulsion = 1;
+  // Not the thesis's: a relocation step may not take a tetrahedron of the star below this scaled
+  // Jacobian (or below the star's worst, if lower); 0: no floor. E_d alone (w_d = 0.001) let the
+  // repeated calls of the two-stage scheme flatten the stars at zipper nodes (docs/repair.md).
+  double min_quality = 0;
 };
 
 struct RelocationEnergy {
@@ -37,16 +42,17 @@ struct RelocationEnergy {
   };
   std::vector<Pair> pairs;
   std::vector<Triple> triples;
+  std::vector<RepulsionTerm> repulsion;  // E_r
   std::vector<int> tet_weight;          // per tetrahedron: its singular vertices (E_d multiplicity)
   std::vector<char> singular;           // V_S: vertices on singular edges
-  std::vector<std::vector<int>> vertex_pairs, vertex_triples;  // per vertex, the terms with it
+  std::vector<std::vector<int>> vertex_pairs, vertex_triples, vertex_repulsion;  // per vertex, the terms with it
   double deformation_weight = 0.001;
   double scale = 1;                     // s
 
   // The terms containing v, with v at x; +infinity when a tetrahedron at v is inverted.
   double local(const TetMesh& m, int v, const Vec3& x) const;
-  // The whole energy, by term (E_a, E_s, E_c, E_d).
-  std::array<double, 4> parts(const TetMesh& m) const;
+  // The whole energy, by term (E_a, E_s, E_c, E_d, E_r).
+  std::array<double, 5> parts(const TetMesh& m) const;
 };
 
 // The terms of the field's singularity graph as the check reads it (now = check_meshability).

@@ -20,37 +20,17 @@
 #include "core/repair/geometric/tet_quality.h"
 #include "core/util/random.h"
 #include "tests/repair/fixtures/cut_fixture.h"
-#include "tests/repair/fixtures/feature_cube.h"
+#include "tests/repair/geometric/geometric_cases.h"
 
 namespace {
 
 using namespace hexable;
 
-constexpr int kSide = 2;
-
-struct Case {
-  HexSplit s;
-  OctField f;
-};
-
+constexpr int kSide = test::kGeometricSide;
 constexpr int kCases = 30;
-
-Case draw_case(Rng& rng) {
-  const double jitter = rng.below(31) / 100.0;
-  const int kind = rng.below(3);
-  const std::uint64_t seed = 1 + rng.below(1 << 30);
-  Case c{test::feature_cube(kSide, jitter), {}};
-  const TetMesh& m = c.s.mesh;
-  c.f = kind == 0   ? field_from_frames(m, perturbed_frames(c.s.frames, 0.8, seed))
-        : kind == 1 ? field_from_frames(m, smooth_random_frames(m, seed))
-                    : field_from_frames(m, uniform_random_frames(m.num_tets(), seed));
-  return c;
-}
-
-bool same_type(const EdgeType& x, const EdgeType& y) {
-  return x.kind == y.kind && x.index4 == y.index4 && x.valence == y.valence && x.boundary == y.boundary &&
-         x.holonomy == y.holonomy;
-}
+using Case = test::GeometricCase;
+Case draw_case(Rng& rng) { return test::draw_geometric_case(rng); }
+bool same_type(const EdgeType& x, const EdgeType& y) { return test::same_edge_type(x, y); }
 
 // What a move may not change, checked against the mesh and field before it.
 void assert_kept(const TetMesh& before, const TetMesh& after, const OctField& f, const SignatureTable& table,

@@ -83,7 +83,7 @@ TEST(TwoStage, RepairJsonReportsMovesEnergiesAndTheWrittenMeshQuality) {
   EXPECT_GT(g["relocation_moves"].get<int>(), 0);
   EXPECT_GT(g["improvement_moves"].get<int>(), 0);
   EXPECT_GE(g["first_stage_rounds_run"].get<int>(), 1);
-  for (const char* k : {"alignment", "shrink", "curvature", "deformation"}) {
+  for (const char* k : {"alignment", "shrink", "curvature", "deformation", "repulsion"}) {
     EXPECT_TRUE(g["energy_before"].contains(k)) << k;
     EXPECT_TRUE(g["energy_after"].contains(k)) << k;
   }
@@ -93,6 +93,35 @@ TEST(TwoStage, RepairJsonReportsMovesEnergiesAndTheWrittenMeshQuality) {
   EXPECT_NEAR(q.min_scaled_jacobian, j["tet_quality"]["after"]["min_scaled_jacobian"].get<double>(), 1e-6);
   EXPECT_NEAR(q.mean_scaled_jacobian, j["tet_quality"]["after"]["mean_scaled_jacobian"].get<double>(), 1e-6);
   EXPECT_EQ(q.inverted, 0);
+}
+
+// `--method thesis` runs 7.4.2 in the two-stage scheme, unguarded, with splits and swaps; the
+// JSON counts them and the tet mesh written has as many tetrahedra as reported.
+TEST(TwoStage, ThesisMethodRunsTheGeometricStepWithMeshEdits) {
+  const std::string in = input_file();
+  const std::string out_vtk = (test::scratch_dir() / "two_stage_thesis.vtk").string();
+  std::remove(out_vtk.c_str());
+  int edits = 0;
+  for (const std::string seed : {"5", "6", "7"}) {
+    const auto r = test::run_hexable("repair " + in + " --random " + seed + " --method thesis --json --quiet -o " + out_vtk);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& g = j["geometric"];
+    EXPECT_TRUE(g["enabled"].get<bool>());
+    EXPECT_FALSE(g["graph_guard"].get<bool>());
+    EXPECT_TRUE(g["mesh_edits"].get<bool>());
+    EXPECT_EQ(g["first_stage_rounds"], 2);
+    EXPECT_EQ(g["inner"], 6);
+    EXPECT_GE(g["calls"].get<int>(), 1);
+    edits += g["splits"].get<int>() + g["flips"].get<int>();
+    const FieldFile written = read_field(out_vtk);
+    EXPECT_EQ(written.mesh.num_tets(), j["tetrahedra_after"].get<int>());
+    EXPECT_EQ(tet_quality(written.mesh).inverted, 0);
+  }
+  EXPECT_GT(edits, 0);
+  const auto guarded = test::run_hexable("repair " + in + " --random 5 --method thesis --graph-guard --json --quiet");
+  ASSERT_EQ(guarded.status, 0) << guarded.err;
+  EXPECT_TRUE(nlohmann::json::parse(guarded.out)["geometric"]["graph_guard"].get<bool>());
 }
 
 TEST(TwoStage, RepairRefusesTwoStageWithoutAGeometricStep) {
