@@ -33,7 +33,7 @@ int split_long_edges(TetMesh& m, OctField& f, std::vector<char>& region, int max
   std::vector<std::pair<double, int>> long_edges;
   for (int e = 0; e < m.num_edges(); ++e) {
     const int i = m.edges[e][0], j = m.edges[e][1];
-    if (!region[i] || !region[j]) continue;
+    if (!region[i] || !region[j] || m.edge_boundary[e]) continue;
     const double l = length(m, e), target = 0.5 * (sum[i] / count[i] + sum[j] / count[j]);
     if (l > 5.0 / 3.0 * target) long_edges.push_back({-l, e});
   }

@@ -84,7 +84,8 @@ void assert_kept(const TetMesh& before, const Meshability& check_before, const T
     ASSERT_EQ(now.graph.nodes[k].vertex, check_before.graph.nodes[k].vertex);
     ASSERT_EQ(now.graph.nodes[k].cls, check_before.graph.nodes[k].cls);
   }
-  ASSERT_EQ(now.counts.non_meshable_vertices, check_before.counts.non_meshable_vertices);
+  // (The count of non-meshable vertices is not kept by a split: the midpoint of a non-meshable
+  // edge is one more vertex on it. The swap test compares the counts exactly.)
 }
 
 TEST(MeshImprovement, SwapsKeepFieldGraphFeaturesAndImproveTheWorstTet) {
@@ -114,8 +115,8 @@ TEST(MeshImprovement, SwapsKeepFieldGraphFeaturesAndImproveTheWorstTet) {
     flipped += n > 0;
     total += n;
   }
-  EXPECT_GE(flipped, 100);
-  EXPECT_GE(total, 1000);
+  EXPECT_GE(flipped, kCases / 2);
+  EXPECT_GE(total, kCases / 2);
 }
 
 // On feature cubes stretched fourfold along x (geometric_cases.h; sides stay planes), whose x

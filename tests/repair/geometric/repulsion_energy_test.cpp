@@ -35,15 +35,28 @@ void add_arc(const TetMesh& m, SingularArcs& g, double y, double z) {
   g.arcs.push_back(a);
 }
 
-TEST(RepulsionEnergy, PushesInnerVerticesOfCloseArcsApart) {
-  const HexMesh h = structured_grid(4, 4, 4);
-  const TetMesh m = split_hexes(h.points, h.hexes).mesh;
+// The grid, the two arcs on its lines y = 1 and y = 2 (at z = 2), and the grid with the second
+// arc moved to y = 1.5.
+struct TwoArcs {
+  TetMesh m, moved;
   SingularArcs g;
-  add_arc(m, g, 1, 2);
-  add_arc(m, g, 2, 2);
+};
+
+TwoArcs two_arcs() {
+  const HexMesh h = structured_grid(4, 4, 4);
+  TwoArcs a{split_hexes(h.points, h.hexes).mesh, {}, {}};
+  add_arc(a.m, a.g, 1, 2);
+  add_arc(a.m, a.g, 2, 2);
+  a.moved = a.m;
+  for (int k = 0; k <= 4; ++k) a.moved.points[a.g.arc_vertices[a.g.arcs[1].first_vertex + k]][1] = 1.5;
+  return a;
+}
+
+TEST(RepulsionEnergy, PushesInnerVerticesOfCloseArcsApart) {
+  const TwoArcs a = two_arcs();
+  const TetMesh &m = a.m, &moved = a.moved;
+  const SingularArcs& g = a.g;
   for (int e : g.arc_edges) ASSERT_GE(e, 0);
-  TetMesh moved = m;
-  for (int k = 0; k <= 4; ++k) moved.points[g.arc_vertices[g.arcs[1].first_vertex + k]][1] = 1.5;
   const double s = 0.4;
   const std::vector<RepulsionTerm> terms = repulsion_terms(moved, g, s, 1);
   ASSERT_EQ(terms.size(), 6u);  // three inner vertices per arc
@@ -62,13 +75,9 @@ TEST(RepulsionEnergy, PushesInnerVerticesOfCloseArcsApart) {
 }
 
 TEST(RepulsionEnergy, ArcsSharingAVertexAreNotPushedApart) {
-  const HexMesh h = structured_grid(4, 4, 4);
-  const TetMesh m = split_hexes(h.points, h.hexes).mesh;
-  SingularArcs g;
-  add_arc(m, g, 1, 2);
-  add_arc(m, g, 2, 2);
-  TetMesh moved = m;
-  for (int k = 0; k <= 4; ++k) moved.points[g.arc_vertices[g.arcs[1].first_vertex + k]][1] = 1.5;
+  TwoArcs a = two_arcs();
+  const TetMesh& moved = a.moved;
+  SingularArcs& g = a.g;
   EXPECT_EQ(repulsion_terms(moved, g, 0.4, 1).size(), 6u);
   // Make the second arc end at the first arc's last vertex.
   g.arc_vertices[g.arcs[1].first_vertex + 4] = g.arc_vertices[g.arcs[0].first_vertex + 4];
