@@ -6,8 +6,8 @@
 // (2 pi) and the angles of surfaces moved within their planes do not change. The guard accepts
 // a move of v only when every edge at v keeps its type and the singular vertices among v and its
 // neighbours keep their local counts (local_check.h), so the field's singularity graph and the
-// check's verdict stay exactly as they were; the thesis instead lets the flips happen and repairs
-// them in the next round.
+// check's verdict stay exactly as they were. The thesis instead lets the flips happen and repairs
+// them in the next round; so does `--method thesis` (the guard is off there, docs/repair.md).
 #pragma once
 #include "core/field/oct_field.h"
 #include "core/repair/check/meshability.h"

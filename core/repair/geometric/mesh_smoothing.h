@@ -5,7 +5,7 @@
 // the boundary and features stay exact, no tetrahedron is inverted, and the connectivity and
 // with it every matching of the field is untouched. Interior edge types cannot change either
 // (the dihedral angles about an interior edge of a valid mesh add up to 2 pi); boundary and
-// feature sectors keep their angles because surfaces move only within their planes; the guard
+// feature sectors keep their angles because surfaces move only within their planes; the guard, when on,
 // (graph_guard.h) refuses the moves that would change how the check reads an edge or a node.
 #pragma once
 #include <vector>

@@ -5,7 +5,7 @@
 // singular vertex in id order takes one descent step on the terms that contain it
 // (vertex_descent.h) per sweep, a block coordinate descent that lowers the energy at every step
 // and never inverts a tetrahedron. Only positions change: matchings stay, and the guard
-// (graph_guard.h) keeps the edge types and the check's reading of the singularity graph.
+// (graph_guard.h), when on, keeps the edge types and the check's reading of the singularity graph.
 #pragma once
 #include <array>
 
