@@ -154,7 +154,7 @@ class Aggregation(unittest.TestCase):
         md = aggregate.evaluation_md(s)
         self.assertIn("| 1 of 5 (20.0%) | 109/189 (57.7%) |", md)
         self.assertIn("| full | 1 | 1 | 1 | 1 | 0 | 0 | conforming 1, topology_reproduced 1 | 10.0 |", md)
-        self.assertIn("| s01b_cube | full | ok | 0 / 0 | - | 1.0 | - | - | valid |", md)
+        self.assertIn("| s01b_cube | full | ok | 0 / 0 | - | 1.0 | - | - | - | valid |", md)
         self.assertIn("| invalid (not conforming, not topology reproduced) |", md)
         self.assertIn("| not attempted (not locally meshable) |", md)
         llx = aggregate.evaluation([self.write("l.json", repair("s01b_cube", "llx12", "ok"))], [], "aligned")
