@@ -7,7 +7,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
   libeigen3-dev libgtest-dev librapidcheck-dev libcgal-dev libgmp-dev libmpfr-dev
-  libnauty2-dev libomp-14-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev liblbfgspp-dev libsuitesparse-dev
+  libnauty2-dev libomp-14-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev liblbfgspp-dev libsuitesparse-dev libopenblas0-serial
   snakemake python3-matplotlib
 )
 for arg in "$@"; do
