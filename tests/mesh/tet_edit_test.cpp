@@ -134,7 +134,9 @@ TEST(TetEdit, CollapseAlongAFeatureCurveKeepsTheCurve) {
       OctField f = regular_field(s);
       const RepairOutcome o = collapse_mesh_edge(m, f, {e, x});
       ASSERT_FALSE(o.repaired) << edge_name(e);
-      if (s.mesh.tags.vertex[x] < 0) EXPECT_EQ(o.reason.find("feature"), std::string::npos) << o.reason;
+      if (s.mesh.tags.vertex[x] < 0) {
+        EXPECT_EQ(o.reason.find("feature"), std::string::npos) << o.reason;
+      }
     }
     TetMesh m = s.mesh;
     OctField f = regular_field(s);

@@ -80,7 +80,9 @@ TEST(RepairMethod, ThesisRunsStepsOneToFiveWithTheGeometricStepAndFullAddsStepZe
     const RepairStep last = full ? RepairStep::zipper : RepairStep::align;
     EXPECT_EQ(first, (std::vector<RepairStep>{RepairStep::edges, RepairStep::feature_polar, RepairStep::decompose,
                                                RepairStep::constrained_polar, last}));
-    if (!full) EXPECT_GT(r.align.calls, 0);
+    if (!full) {
+      EXPECT_GT(r.align.calls, 0);
+    }
   }
 }
 

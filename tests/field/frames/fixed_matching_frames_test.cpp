@@ -159,7 +159,9 @@ TEST(FixedMatchingFrames, A_patch_resolve_and_the_polish_realize_the_matchings_a
         ring = next;
       }
       for (int t = 0; t < c.mesh.num_tets(); ++t)
-        if (!near[t]) EXPECT_EQ(q[t], turned.frames[t]) << "t" << t;
+        if (!near[t]) {
+          EXPECT_EQ(q[t], turned.frames[t]) << "t" << t;
+        }
       OctField polished = turned;
       polish_frames(c.mesh, polished);
       EXPECT_TRUE(frame_agreement(c.mesh, polished).disagreeing_faces.empty());

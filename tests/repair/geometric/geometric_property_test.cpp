@@ -49,8 +49,12 @@ void assert_kept(const TetMesh& before, const TetMesh& after, const OctField& f,
         ++sides;
         ASSERT_TRUE(x[a] == p[a]);  // the side's coordinate is kept exactly
       }
-    if (is_feature_point(after, v)) ASSERT_TRUE(x == p);
-    if (sides == 3) ASSERT_TRUE(x == p);
+    if (is_feature_point(after, v)) {
+      ASSERT_TRUE(x == p);
+    }
+    if (sides == 3) {
+      ASSERT_TRUE(x == p);
+    }
   }
 }
 
@@ -67,7 +71,9 @@ TEST(GeometricImprovement, SmoothingKeepsMeshFieldFeaturesAndNeverInverts) {
     const SmoothingReport r = smooth_tet_mesh(m, c.f, table, region, 2);
     assert_kept(before, m, c.f, table, counts);
     ASSERT_TRUE(r.energy_after <= r.energy_before);
-    if (r.moves > 0) ASSERT_TRUE(r.energy_after < r.energy_before);
+    if (r.moves > 0) {
+      ASSERT_TRUE(r.energy_after < r.energy_before);
+    }
     moved += r.moves > 0;
   }
   EXPECT_GE(moved, 20);
@@ -86,7 +92,9 @@ TEST(GeometricImprovement, RelocationLowersItsEnergyAndKeepsMeshFieldFeatures) {
     assert_kept(before, m, c.f, table, now.counts);
     ASSERT_TRUE(std::isfinite(r.total_before()));
     ASSERT_TRUE(r.total_after() <= r.total_before());
-    if (r.moves > 0) ASSERT_TRUE(r.total_after() < r.total_before());
+    if (r.moves > 0) {
+      ASSERT_TRUE(r.total_after() < r.total_before());
+    }
     for (int v = 0; v < m.num_vertices(); ++v)
       if (m.points[v] != before.points[v]) {
         bool singular = false;

@@ -49,7 +49,9 @@ TEST(TwoStage, FirstStageSkipsZipperNodesAndEveryRoundAligns) {
     EXPECT_GT(r.align.relocation_moves + r.align.improvement_moves, 0) << seed;
     int aligned_rounds = 0;
     for (const StepRecord& x : r.steps) {
-      if (x.step == RepairStep::zipper) EXPECT_GT(x.round, r.first_stage_rounds) << seed;
+      if (x.step == RepairStep::zipper) {
+        EXPECT_GT(x.round, r.first_stage_rounds) << seed;
+      }
       aligned_rounds += x.step == RepairStep::align;
     }
     EXPECT_EQ(aligned_rounds, r.rounds) << seed;
