@@ -27,6 +27,11 @@ using FrameProjection = std::function<Quat(int t, const Quat& q)>;
 void locally_aligned_smooth_field(const TetMesh& m, const std::vector<Oct>& matching, std::vector<Quat>& frames,
                                   int iterations, const FrameProjection& project, const std::vector<Quat>& lifts = {});
 
+// The same sweeps (nearest signs) on the tetrahedra `tets` alone, in that order, the others held
+// fixed: frames following local edits of the matchings (arc_tightening.h).
+void locally_aligned_smooth_tets(const TetMesh& m, const std::vector<Oct>& matching, std::vector<Quat>& frames,
+                                 const std::vector<int>& tets, int iterations, const FrameProjection& project);
+
 // The repair driver's projection: for each boundary or feature face of the tetrahedron (in
 // half-face order), the smallest rotation taking the frame axis nearest to the face normal onto
 // the normal, i.e. the nearest frame with that axis on it (project_rotation, core/util/rotation.h;

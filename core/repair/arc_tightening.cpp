@@ -344,19 +344,8 @@ struct FrameFollower {
   void flush() {
     if (tets.empty()) return;
     std::sort(tets.begin(), tets.end());
-    for (int it = 0; it < sweeps; ++it)
-      for (int t : tets) {
-        const Quat q = f.frames[t];
-        Quat sum = q;
-        for (int l = 0; l < 4; ++l) {
-          const int h = half_face(t, l), o = m.opposite[h];
-          if (o < 0) continue;
-          const Quat e = quat_mul(f.frames[o / 4], f.matching[h].quaternion());
-          const double s = quat_dot(e, q) < 0 ? -1 : 1;
-          for (int k = 0; k < 4; ++k) sum[k] += s * e[k];
-        }
-        if (quat_dot(sum, sum) > 1e-24) f.frames[t] = project_to_constrained_faces(m, t, quat_normalised(sum));
-      }
+    locally_aligned_smooth_tets(m, f.matching, f.frames, tets, sweeps,
+                                [this](int t, const Quat& q) { return project_to_constrained_faces(m, t, q); });
     std::vector<int> edges, verts;
     for (int t : tets) {
       marked[t] = 0;
