@@ -6,6 +6,7 @@
 
 #include "core/repair/edits/edge_collapse.h"
 #include "core/repair/geometric/edge_flip.h"
+#include "core/repair/geometric/target_edge_length.h"
 #include "core/repair/geometric/tet_quality.h"
 
 namespace hexable {
@@ -24,17 +25,12 @@ double worst_distortion(const TetMesh& m, std::span<const std::array<int, 4>> te
 }  // namespace
 
 int split_long_edges(TetMesh& m, OctField& f, std::vector<char>& region, int max_splits) {
-  std::vector<double> sum(m.num_vertices(), 0);
-  std::vector<int> count(m.num_vertices(), 0);
-  for (int e = 0; e < m.num_edges(); ++e) {
-    const double l = length(m, e);
-    for (int v : m.edges[e]) sum[v] += l, ++count[v];
-  }
+  const std::vector<double> tl = target_edge_lengths(m);
   std::vector<std::pair<double, int>> long_edges;
   for (int e = 0; e < m.num_edges(); ++e) {
     const int i = m.edges[e][0], j = m.edges[e][1];
     if (!region[i] || !region[j] || m.edge_boundary[e]) continue;
-    const double l = length(m, e), target = 0.5 * (sum[i] / count[i] + sum[j] / count[j]);
+    const double l = length(m, e), target = 0.5 * (tl[i] + tl[j]);
     if (l > 5.0 / 3.0 * target) long_edges.push_back({-l, e});
   }
   std::sort(long_edges.begin(), long_edges.end());

@@ -1,7 +1,8 @@
 // The tet mesh improvement of thesis 7.4.2 ("Mesh Improving") on the region around the
 // singularity graph: edge splitting, edge swapping and vertex smoothing, each keeping the
 // field's matchings (so its singularity graph), the feature tags and the boundary exactly.
-//  - Splits: the target length tl_v of a vertex is the mean length of its edges; an interior edge
+//  - Splits: the target length tl_v of a vertex is the mean length of its edges
+//    (target_edge_length.h); an interior edge
 //    of the region with l > 5/3 (tl_i + tl_j)/2 is split at its midpoint, longest first (boundary
 //    edges are not: a new boundary vertex is read by the check against the boundary, which can
 //    change its counts and arcs under a field not aligned there; the thesis

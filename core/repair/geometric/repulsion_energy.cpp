@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/repair/geometric/target_edge_length.h"
+
 namespace hexable {
 
 Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -16,13 +18,7 @@ Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
 std::vector<RepulsionTerm> repulsion_terms(const TetMesh& m, const SingularArcs& g, double scale, double w_r) {
   std::vector<RepulsionTerm> out;
   if (!(w_r > 0)) return out;
-  // Target edge lengths: the mean length of the edges at each vertex.
-  std::vector<double> sum(m.num_vertices(), 0);
-  std::vector<int> count(m.num_vertices(), 0);
-  for (const auto& e : m.edges) {
-    const double l = norm(sub(m.points[e[0]], m.points[e[1]]));
-    sum[e[0]] += l, sum[e[1]] += l, ++count[e[0]], ++count[e[1]];
-  }
+  const std::vector<double> tl = target_edge_lengths(m);
   std::vector<int> interior;
   for (int a = 0; a < static_cast<int>(g.arcs.size()); ++a)
     if (!g.arcs[a].boundary) interior.push_back(a);
@@ -34,7 +30,8 @@ std::vector<RepulsionTerm> repulsion_terms(const TetMesh& m, const SingularArcs&
   for (int a : interior) {
     const auto verts = g.vertices(g.arcs[a]);
     double tl_min = std::numeric_limits<double>::infinity();
-    for (int v : verts) tl_min = std::min(tl_min, count[v] ? sum[v] / count[v] : tl_min);
+    for (int v : verts)
+      if (!std::isnan(tl[v])) tl_min = std::min(tl_min, tl[v]);
     std::vector<char> touches(g.arcs.size(), 0);
     for (int v : verts)
       for (int b : on[v]) touches[b] = 1;

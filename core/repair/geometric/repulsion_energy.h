@@ -1,7 +1,7 @@
 // The repulsion energy E_r of thesis 7.4.2, which keeps singular arcs from getting too close:
 // E_r = 0.1 w_r / s sum_{v_i in V_r} E_ri, E_ri = |x_i - p^_i|^2 / (2 d_i) when d_i <= tl_min,
 // with d_i the distance from p_i to the closest point p'_i of another arc, tl_min the smallest
-// target edge length (the mean length of the edges at a vertex, as the mesh improvement's) of
+// target edge length (target_edge_length.h, as the mesh improvement's) of
 // the vertices of v_i's arc, and p^_i = (p_i + p'_i)/2 + tl_min (p_i - p'_i)/|p_i - p'_i| the
 // point v_i is pushed to. The thesis's V_r holds the vertices of the arcs made by splitting
 // zipper nodes; the graph does not record which arcs those are, so V_r here holds the inner
