@@ -176,6 +176,8 @@ std::string flip_refusal(const TetMesh& m, int e) {
   return {};
 }
 
+std::array<std::array<int, 4>, 2> flip_3_2_tets(const TetMesh& m, int e) { return flip_of(m, e).tets; }
+
 TetEdit flip_edges_3_2(const TetMesh& m, const std::vector<int>& edges) {
   Draft d = draft_of(m);
   std::vector<char> removed(m.num_tets(), 0);

@@ -77,6 +77,9 @@ TetEdit collapse_edges(const TetMesh& m, const std::vector<Collapse>& collapses)
 // outer faces keep their half-face, tags and provenance; the new face {c_0, c_1, c_2} is inner
 // and untagged; a new tetrahedron's tet_source is the old one nearest its centroid.
 std::string flip_refusal(const TetMesh& m, int e);
+// The two tetrahedra of the 3-2 flip of e (an interior edge with three tetrahedra), ordered so
+// that the first is positive when the flip is allowed (flip_refusal empty).
+std::array<std::array<int, 4>, 2> flip_3_2_tets(const TetMesh& m, int e);
 // Flips the given edges, each allowed on m and with pairwise disjoint fans (hexable::Error
 // otherwise, naming the edge). The removed tetrahedra's slots are refilled in order.
 TetEdit flip_edges_3_2(const TetMesh& m, const std::vector<int>& edges);

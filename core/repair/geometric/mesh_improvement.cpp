@@ -54,16 +54,8 @@ int flip_edges_3_2_improving(TetMesh& m, OctField& f, const std::vector<char>& r
     ++tried;
     std::vector<std::array<int, 4>> old;
     for (int t : edge_fan(m, e).tets) old.push_back(m.tets[t]);
-    // The two new tetrahedra: the ring of the fan with each end of e.
-    std::array<int, 3> c{};
-    int n = 0;
-    for (const auto& t : old)
-      for (int x : t)
-        if (x != m.edges[e][0] && x != m.edges[e][1] && std::find(c.begin(), c.begin() + n, x) == c.begin() + n) c[n++] = x;
-    const std::array<std::array<int, 4>, 2> fresh = {{{c[0], c[1], c[2], m.edges[e][0]}, {c[0], c[2], c[1], m.edges[e][1]}}};
-    // shape_distortion is +infinity for a negative orientation, so try both orders of the ring.
-    const std::array<std::array<int, 4>, 2> other = {{{c[0], c[2], c[1], m.edges[e][0]}, {c[0], c[1], c[2], m.edges[e][1]}}};
-    const double after = std::min(worst_distortion(m, fresh), worst_distortion(m, other));
+    // The refusal above checked that both new tetrahedra are positive.
+    const double after = worst_distortion(m, flip_3_2_tets(m, e));
     const double before = worst_distortion(m, old);
     if (std::isfinite(after) && after < before) gains.push_back({after - before, e});
   }
