@@ -123,12 +123,4 @@ FixedFrameStats recompute_frames(const TetMesh& m, OctField& f, const FixedFrame
   return st;
 }
 
-FixedFrameStats polish_frames(const TetMesh& m, OctField& f, const FixedFrameOptions& o, FieldFrameInputs* inputs) {
-  FieldFrameInputs in = field_frame_constraints(m, f);
-  FixedFrameStats st;
-  f.frames = polished_frames(m, f.matching, in.constraints, f.frames, o, &st);
-  if (inputs) *inputs = std::move(in);
-  return st;
-}
-
 }  // namespace hexable

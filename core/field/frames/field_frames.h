@@ -30,8 +30,4 @@ FieldFrameInputs field_frame_constraints(const TetMesh& m, const OctField& f);
 FixedFrameStats recompute_frames(const TetMesh& m, OctField& f, const FixedFrameOptions& o = {},
                                  FieldFrameInputs* inputs = nullptr);
 
-// As recompute_frames, from f.frames (polished_frames).
-FixedFrameStats polish_frames(const TetMesh& m, OctField& f, const FixedFrameOptions& o = {},
-                              FieldFrameInputs* inputs = nullptr);
-
 }  // namespace hexable

@@ -327,19 +327,6 @@ std::vector<Quat> solve(const TetMesh& m, const std::vector<Oct>& matching, cons
 
 }  // namespace
 
-namespace {
-
-// Step 7 where faces disagree, its counts into st.
-void finish(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c, const std::vector<Quat>& lifts,
-            const FixedFrameOptions& o, std::vector<Quat>& q, FixedFrameStats& st) {
-  const int missed = disagreeing_faces(m, matching, q);
-  if (missed == 0 || !o.local_fixup) return;
-  st.unrealized = realize_matchings_locally(m, matching, c, lifts, q);
-  st.fixed_locally = missed - static_cast<int>(st.unrealized.size());
-}
-
-}  // namespace
-
 std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector<Oct>& matching,
                                              const FrameConstraints& c, const FixedFrameOptions& o,
                                              FixedFrameStats* stats) {
@@ -360,6 +347,7 @@ std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector
     second.retried = true;
     if (missed2 < missed || (missed2 == missed && lifted_energy(m, lifts, p) < lifted_energy(m, lifts, q))) {
       q = std::move(p);
+      missed = missed2;
       second.cg_iterations += st.cg_iterations;
       second.lbfgs_iterations += st.lbfgs_iterations;
       st = second;
@@ -367,7 +355,10 @@ std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector
       st.retried = true;
     }
   }
-  if (missed > 0) finish(m, matching, c, lifts, o, q, st);
+  if (missed > 0 && o.local_fixup) {  // step 7
+    st.unrealized = realize_matchings_locally(m, matching, c, lifts, q);
+    st.fixed_locally = missed - static_cast<int>(st.unrealized.size());
+  }
   st.energy = lifted_energy(m, lifts, q);
   st.max_alignment_deg = max_alignment_error_deg(c, q);
   if (stats) *stats = st;
@@ -506,27 +497,6 @@ std::vector<int> realize_matchings_locally(const TetMesh& m, const std::vector<O
     bad = left();
   }
   return bad;
-}
-
-std::vector<Quat> polished_frames(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
-                                  const std::vector<Quat>& start, const FixedFrameOptions& o, FixedFrameStats* stats) {
-  FixedFrameStats st;
-  const std::vector<Quat> lifts = signed_lifts(m, matching, c);
-  std::vector<Quat> q(m.num_tets());
-  for (int t = 0; t < m.num_tets(); ++t) q[t] = project_rotation(start[t], c.tets[t].span());
-  std::vector<int> all(m.num_tets());
-  for (int t = 0; t < m.num_tets(); ++t) all[t] = t;
-  sign_to_lifts(m, lifts, all, q);
-  Refinement r(m, c, lifts, q, all, interior_faces(m));
-  st.lbfgs_iterations += refine(r, o.lbfgs_iterations);
-  st.lbfgs_iterations += penalty_continuation(r, m, matching, o.penalty_start, o.penalty_rounds, o.lbfgs_iterations,
-                                              st.penalty_rounds);
-  q = r.frames(r.x());
-  finish(m, matching, c, lifts, o, q, st);
-  st.energy = lifted_energy(m, lifts, q);
-  st.max_alignment_deg = max_alignment_error_deg(c, q);
-  if (stats) *stats = st;
-  return q;
 }
 
 }  // namespace hexable

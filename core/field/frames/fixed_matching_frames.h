@@ -80,13 +80,6 @@ std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector
                                              const FrameConstraints& c, const FixedFrameOptions& o = {},
                                              FixedFrameStats* stats = nullptr);
 
-// Steps 4, 5 and 7 from `start` (projected onto the alignment) instead of steps 2-3: the
-// frames nearest a field's own that realize its matchings. A repair whose frames followed its
-// edits (arc_tightening.h) keeps, this way, the windings and axis orientations it read.
-std::vector<Quat> polished_frames(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
-                                  const std::vector<Quat>& start, const FixedFrameOptions& o = {},
-                                  FixedFrameStats* stats = nullptr);
-
 // Step 2 alone: frames from a spanning forest and `iterations` sweeps of Algorithm 5; with empty
 // lifts each neighbour takes the nearest sign (the thesis's averaging, 7.3.2).
 std::vector<Quat> averaged_frames(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,

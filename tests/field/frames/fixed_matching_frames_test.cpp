@@ -113,12 +113,11 @@ TEST(FrameReport, Finds_a_full_turn_around_a_regular_edge) {
   EXPECT_TRUE(frame_agreement(m, g).full_twist_edges.empty());
 }
 
-// The local variant and the polish (steps 4, 5, 7 from given frames): frames realizing their
+// The local variant (steps 4-5 on a patch, as step 7 runs them): frames realizing their
 // matchings are turned by 40 degrees on a patch (one tetrahedron and its face neighbours), so
 // faces there disagree; re-solving a patch of two rings around it realizes every matching again
-// and moves no frame outside it, and polishing the turned frames returns the frames recomputed
-// for the matchings (up to gauge).
-TEST(FixedMatchingFrames, A_patch_resolve_and_the_polish_realize_the_matchings_again) {
+// and moves no frame outside it.
+TEST(FixedMatchingFrames, A_patch_resolve_realizes_the_matchings_again) {
   int cases = 0, disturbed = 0;
   for (int valence : {3, 5})
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
@@ -162,12 +161,6 @@ TEST(FixedMatchingFrames, A_patch_resolve_and_the_polish_realize_the_matchings_a
         if (!near[t]) {
           EXPECT_EQ(q[t], turned.frames[t]) << "t" << t;
         }
-      OctField polished = turned;
-      polish_frames(c.mesh, polished);
-      EXPECT_TRUE(frame_agreement(c.mesh, polished).disagreeing_faces.empty());
-      double worst = 0;
-      for (int t = 0; t < c.mesh.num_tets(); ++t) worst = std::max(worst, frame_angle(polished.frames[t], f.frames[t]));
-      EXPECT_LT(worst, 1e-2);
       ++cases;
     }
   EXPECT_EQ(cases, 12);
