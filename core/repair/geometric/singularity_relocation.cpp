@@ -44,7 +44,7 @@ RelocationReport relocate_singular_vertices(TetMesh& m, const OctField& f, const
       if (!energy.singular[v] || freedom[v].kind == Freedom::fixed) continue;
       // The floor: no tetrahedron of the star below min_quality in scaled Jacobian, or below the
       // worst it has now when that is lower.
-      const double floor = std::min(w.min_quality, star_min_scaled_jacobian(m, v, m.points[v]));
+      const double floor = w.min_quality > 0 ? std::min(w.min_quality, star_min_scaled_jacobian(m, v, m.points[v])) : 0;
       const auto local = [&](const Vec3& x) {
         if (w.min_quality > 0 && star_min_scaled_jacobian(m, v, x) < floor) return std::numeric_limits<double>::infinity();
         return energy.local(m, v, x);
