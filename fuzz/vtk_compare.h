@@ -1,12 +1,14 @@
 // "Read back unchanged" for the legacy VTK struct, shared by the targets whose input ends up in
 // it (legacy VTK, VTK XML): the title, every point, every cell (type and vertex ids) and every
-// cell and point data array (name, components, values; NaN as NaN). The input lines are not
-// compared: a file written anew has its own.
+// cell and point data array (name, components, values; NaN as NaN), and the round trip through
+// the legacy writer and reader. The input lines are not compared: a file written anew has its own.
 #pragma once
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/io/vtk_legacy.h"
+#include "core/util/error.h"
 #include "fuzz/fuzz_check.h"
 
 namespace hexable::fuzz {
@@ -24,6 +26,26 @@ inline bool same_grid(const io::VtkLegacy& a, const io::VtkLegacy& b, const std:
   return (a.title.empty() ? empty_title : a.title) == b.title && same_reals(a.points, b.points) &&
          a.cell_offsets == b.cell_offsets && a.cell_vertices == b.cell_vertices && a.cell_types == b.cell_types &&
          same_arrays(a.cell_data, b.cell_data) && same_arrays(a.point_data, b.point_data);
+}
+
+// v written as legacy VTK reads back as v (same_grid, `empty_title` for an empty title) and the
+// text is stable; a v the writer refuses (hexable::Error) is left alone, a written text that does
+// not read back fails.
+inline void require_legacy_round_trip(const io::VtkLegacy& v, const std::string& empty_title = "") {
+  std::string text;
+  try {
+    text = io::write_vtk_legacy(v);
+  } catch (const Error&) {
+    return;
+  }
+  std::istringstream again(text);
+  try {
+    const io::VtkLegacy back = io::read_vtk_legacy(again, "fuzz-legacy");
+    require(same_grid(v, back, empty_title), "the legacy VTK read back differs from what was written");
+    require(io::write_vtk_legacy(back) == text, "the legacy VTK written twice differs");
+  } catch (const Error& e) {
+    fail("the legacy VTK written does not read back", e.what());
+  }
 }
 
 }  // namespace hexable::fuzz

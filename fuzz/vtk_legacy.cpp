@@ -1,7 +1,8 @@
 // Fuzz target: the legacy VTK reader on arbitrary bytes. Either it throws hexable::Error, or
 // writing what it read and reading that back gives the title (an empty one is written as
 // "hexable", docs/formats.md), every point, every cell (type and vertex ids) and every cell and
-// point data array (name, components, values) unchanged, and the same text again.
+// point data array (name, components, values) unchanged, and the same text again; a written
+// text that does not read back is a failure too.
 #include <cstdint>
 #include <sstream>
 #include <string>
@@ -13,14 +14,12 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hexable;
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+  io::VtkLegacy parsed;
   try {
-    const io::VtkLegacy parsed = io::read_vtk_legacy(in, "fuzz");
-    const std::string text = io::write_vtk_legacy(parsed);
-    std::istringstream again(text);
-    const io::VtkLegacy back = io::read_vtk_legacy(again, "fuzz-rewritten");
-    fuzz::require(fuzz::same_grid(parsed, back, "hexable"), "VTK read back differs from what was written");
-    fuzz::require(io::write_vtk_legacy(back) == text, "VTK written twice differs");
+    parsed = io::read_vtk_legacy(in, "fuzz");
   } catch (const Error&) {
+    return 0;
   }
+  fuzz::require_legacy_round_trip(parsed, "hexable");
   return 0;
 }

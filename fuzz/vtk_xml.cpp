@@ -66,23 +66,6 @@ std::string write_vtu(const VtkLegacy& g) {
   return s + arrays("CellData", g.cell_data) + arrays("PointData", g.point_data) + "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
-void check_legacy(const VtkLegacy& v) {
-  std::string text;
-  try {
-    text = hexable::io::write_vtk_legacy(v);
-  } catch (const hexable::Error&) {
-    return;
-  }
-  std::istringstream again(text);
-  try {
-    const VtkLegacy back = hexable::io::read_vtk_legacy(again, "fuzz-legacy");
-    hexable::fuzz::require(hexable::fuzz::same_grid(v, back), "the legacy VTK read back differs from what was written");
-    hexable::fuzz::require(hexable::io::write_vtk_legacy(back) == text, "the legacy VTK written twice differs");
-  } catch (const hexable::Error& e) {
-    hexable::fuzz::fail("the legacy VTK written does not read back", e.what());
-  }
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -98,7 +81,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const Error& e) {
     fuzz::fail("the .vtu written does not read back", e.what());
   }
-  check_legacy(v);
+  fuzz::require_legacy_round_trip(v);
   std::vector<std::array<int, 4>> tets;
   for (int c = 0; c < v.num_cells(); ++c)
     if (const auto cell = v.cell(c); v.cell_types[c] == 10 && cell.size() == 4) tets.push_back({cell[0], cell[1], cell[2], cell[3]});
