@@ -390,9 +390,9 @@ HEXABLE_COMMAND(repair, "Frame field correction toward a locally meshable field 
                  "7.4.2: sweeps of vertex smoothing in the tet mesh improvement per call (thesis: 2, else 0)");
   sub.add_option("--improve-rings", o->improve_rings,
                  "7.4.2: the mesh improvement works on this ring of the singular vertices, -1 on all (default 2)");
-  sub.add_flag("--mesh-edits", o->mesh_edits,
+  auto* edits = sub.add_flag("--mesh-edits", o->mesh_edits,
                "7.4.2: the mesh improvement's edge splits and 3-2 swaps around the singularity graph (thesis: on)");
-  sub.add_flag("--no-mesh-edits", o->no_mesh_edits, "7.4.2: no edge splits or swaps");
+  sub.add_flag("--no-mesh-edits", o->no_mesh_edits, "7.4.2: no edge splits or swaps")->excludes(edits);
   sub.add_option("--min-quality", o->min_quality,
                  "7.4.2: scaled Jacobian below which a relocation step may not take a tetrahedron (thesis: 0.1, else 0)");
   sub.add_option("--max-splits", o->max_splits, "7.4.2: edge splits per alignment call (default 200)")
