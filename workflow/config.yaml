@@ -26,10 +26,11 @@ check_args: ""
 # The seamless map of each repaired field (`hexable param`, thesis 7.5.1), not attempted where the
 # check finds the field not locally meshable at edges; `no` leaves the jobs out. Its wall-time
 # limit per job in seconds (a job beyond it is recorded as `timeout`, counted as no valid map):
-# at 15 s the param jobs of the 91 shared meshes x 4 methods take at most about 30 minutes on 2
-# cores (about 220 attempted, docs/evaluation.md "The seamless-map column").
+# 300 s lets the maps of meshes up to ~16k tetrahedra end with a verdict on a loaded 2-core
+# machine (2-170 s each); at 15 s, 18 of the 30 smallest shared meshes' maps timed out
+# (docs/evaluation.md, "The 30 smallest shared meshes"). Lower it for a quick pass.
 param: yes
-param_seconds: 15
+param_seconds: 300
 # Per job: wall-time limit (minutes) and memory limit (MiB); a job beyond them is recorded as
 # failed or timed out and the workflow goes on.
 limits:
