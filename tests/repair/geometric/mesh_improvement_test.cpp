@@ -5,7 +5,7 @@
 // (validate_mesh_and_field), no tetrahedron is inverted, the volume and the boundary area are
 // kept, old vertices stay where they were with their feature and boundary flags, the singularity graph
 // keeps its arcs, nodes and verdicts; a swap also keeps every edge that stays (by its ends) with
-// its kind, index and valence and the check's counts exactly, and lowers the worst distortion of what it replaces.
+// its kind, index and valence and the check's counts exactly, and never raises the mesh's worst distortion.
 // Floors on the cases where each operation applied.
 #include <gtest/gtest.h>
 
@@ -57,6 +57,17 @@ double volume(const TetMesh& m) {
   return v;
 }
 
+// The worst shape distortion over the mesh (each swap replaces three tetrahedra by two of lower
+// worst distortion, so this cannot rise).
+double worst_distortion(const TetMesh& m) {
+  double w = 0;
+  for (int t = 0; t < m.num_tets(); ++t) {
+    const auto p = tet_points(m, t);
+    w = std::max(w, shape_distortion(p[0], p[1], p[2], p[3]));
+  }
+  return w;
+}
+
 std::map<std::pair<int, int>, EdgeType> types_by_ends(const TetMesh& m, const OctField& f) {
   std::map<std::pair<int, int>, EdgeType> out;
   const std::vector<EdgeType> t = edge_types(m, f);
@@ -98,8 +109,10 @@ TEST(MeshImprovement, SwapsKeepFieldGraphFeaturesAndImproveTheWorstTet) {
     const Meshability check = check_meshability(m, c.f, SignatureTable{});
     const auto types = types_by_ends(m, c.f);
     const std::vector<char> region(m.num_vertices(), 1);
+    const double worst_before = worst_distortion(m);
     const int n = flip_edges_3_2_improving(m, c.f, region);
     assert_kept(before, check, m, c.f);
+    ASSERT_LE(worst_distortion(m), worst_before);
     ASSERT_EQ(m.num_tets(), before.num_tets() - n);
     ASSERT_TRUE(check_meshability(m, c.f, SignatureTable{}).counts == check.counts);
     int kept = 0;
