@@ -24,15 +24,17 @@ check: auto
 # typed against a larger vertex-type table too (docs/meshability.md, "Tables with other bounds").
 check_args: ""
 # The seamless map of each repaired field (`hexable param`, thesis 7.5.1), not attempted where the
-# check finds the field not locally meshable at edges; `no` leaves the jobs out. Its wall-time
+# check finds the field not locally meshable at edges; `no` leaves the jobs out. Its CPU-time
 # limit per job in seconds (a job beyond it is recorded as `timeout`, counted as no valid map):
-# 300 s lets the maps of meshes up to ~16k tetrahedra end with a verdict on a loaded 2-core
-# machine (2-170 s each); at 15 s, 18 of the 30 smallest shared meshes' maps timed out
-# (docs/evaluation.md, "The 30 smallest shared meshes"). Lower it for a quick pass.
+# 300 s lets the maps of meshes up to ~16k tetrahedra end with a verdict (2-200 s each on the
+# shared meshes); lower it for a quick pass.
 param: yes
 param_seconds: 300
-# Per job: wall-time limit (minutes) and memory limit (MiB); a job beyond them is recorded as
-# failed or timed out and the workflow goes on.
+# Per job: CPU-time limit (minutes) and memory limit (MiB); a job beyond them is recorded as
+# failed or timed out and the workflow goes on. CPU time, not wall time, so that which jobs time
+# out does not depend on what else runs on the machine; a job's wall time may reach wall_factor
+# times its limit (a safety net for a job that waits without computing).
+wall_factor: 10
 limits:
   field: {minutes: 20, mem_mb: 4000}
   repair: {minutes: 20, mem_mb: 4000}

@@ -10,14 +10,20 @@ auto` setting, for a hexable without `check`); with `--unless-nonzero RECORD.jso
 `not_attempted` when that record succeeded and its report has a nonzero value at the dotted path
 (the seamless map of a field its check finds not locally meshable at edges).
 
-Usage: run_job.py --out RECORD.json --timeout SECONDS --mem-mb MB [--meta KEY=VALUE ...]
+A job's time limit is CPU time (`--cpu-limit`, the kernel's RLIMIT_CPU on the command): the same
+job then times out or not whatever else shares the machine, and a verdict does not depend on
+the load. `--timeout` is a wall-time limit, a safety net for a job that waits without computing.
+
+Usage: run_job.py --out RECORD.json [--cpu-limit SECONDS] [--timeout SECONDS] --mem-mb MB [--meta KEY=VALUE ...]
                   [--after RECORD.json ...] [--probe 'CMD'] [--unless-nonzero RECORD.json:KEY.PATH ...] -- CMD...
 """
 import argparse
 import json
+import math
 import os
 import resource
 import shlex
+import signal
 import subprocess
 import sys
 import time
@@ -25,13 +31,29 @@ import time
 TAIL_CHARS = 2000
 
 
-def limit_memory(mem_mb):
-    """Address-space limit for the child (the local stand-in for the cluster's memory limit)."""
+# The hard CPU limit's margin over the soft one: SIGXCPU at the soft limit ends the command (its
+# default action), SIGKILL at the hard one ends a command that handles SIGXCPU.
+CPU_HARD_MARGIN = 5
+
+
+def limit_child(mem_mb, cpu_limit):
+    """Address-space limit (the local stand-in for the cluster's memory limit) and CPU-time limit
+    for the child."""
     def apply():
         if mem_mb > 0:
             limit = mem_mb * 1024 * 1024
             resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+        if cpu_limit > 0:
+            soft = max(1, int(math.ceil(cpu_limit)))
+            resource.setrlimit(resource.RLIMIT_CPU, (soft, soft + CPU_HARD_MARGIN))
     return apply
+
+
+def out_of_cpu(returncode, cpu_used, cpu_limit):
+    """Whether a command that ended with `returncode` was stopped by its CPU limit."""
+    if cpu_limit <= 0 or returncode is None or returncode >= 0:
+        return False
+    return -returncode == signal.SIGXCPU or (-returncode == signal.SIGKILL and cpu_used >= cpu_limit)
 
 
 def cpu_seconds():
@@ -39,15 +61,20 @@ def cpu_seconds():
     return r.ru_utime + r.ru_stime
 
 
-def run(cmd, timeout, mem_mb):
-    """The outcome of `cmd`: status ('ok', 'failed', 'timeout'), exit status, seconds, stdout, stderr."""
+def run(cmd, timeout, mem_mb, cpu_limit=0):
+    """The outcome of `cmd`: status ('ok', 'failed', 'timeout'), exit status, seconds, stdout, stderr.
+    `timeout` is wall seconds, `cpu_limit` CPU seconds (0: none)."""
     t0 = time.monotonic()
+    cpu0 = cpu_seconds()
     # One thread per job: jobs run side by side, and results are the same for any thread count.
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "1"))
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout if timeout > 0 else None,
-                           preexec_fn=limit_memory(mem_mb), env=env)
+                           preexec_fn=limit_child(mem_mb, cpu_limit), env=env)
         seconds = time.monotonic() - t0
+        if out_of_cpu(p.returncode, cpu_seconds() - cpu0, cpu_limit):
+            why = "run_job: stopped at its CPU-time limit of %g s" % cpu_limit
+            return ("timeout", None, seconds, "", (p.stderr + "\n" + why).lstrip("\n"))
         return ("ok" if p.returncode == 0 else "failed", p.returncode, seconds, p.stdout, p.stderr)
     except subprocess.TimeoutExpired as e:
         seconds = time.monotonic() - t0
@@ -117,6 +144,7 @@ def main(argv):
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", required=True)
     ap.add_argument("--timeout", type=float, default=0)
+    ap.add_argument("--cpu-limit", type=float, default=0)
     ap.add_argument("--mem-mb", type=int, default=0)
     ap.add_argument("--meta", action="append", default=[])
     ap.add_argument("--after", action="append", default=[])
@@ -133,7 +161,7 @@ def main(argv):
         rec = record(cmd, blocked[0], None, 0.0, "", blocked[1], meta)
     else:
         cpu0 = cpu_seconds()
-        rec = record(cmd, *run(cmd, a.timeout, a.mem_mb), meta)
+        rec = record(cmd, *run(cmd, a.timeout, a.mem_mb, a.cpu_limit), meta)
         # CPU time as well as wall time: on a shared machine the wall time measures the load.
         rec["cpu_seconds"] = round(cpu_seconds() - cpu0, 3)
     tmp = a.out + ".part"

@@ -225,6 +225,18 @@ class Jobs(unittest.TestCase):
         self.assertEqual(st[0], "timeout")
         self.assertLess(st[2], 4)
 
+    def test_a_command_beyond_its_cpu_limit_times_out(self):
+        st = run_job.run([sys.executable, "-c", "while True: pass"], 60, 0, cpu_limit=1)
+        self.assertEqual(st[0], "timeout")
+        self.assertIn("CPU-time limit", st[4])
+        self.assertLess(st[2], 30)
+
+    def test_waiting_does_not_count_against_the_cpu_limit(self):
+        # 1.5 s of wall time, almost no CPU: a load that slows a job must not time it out.
+        st = run_job.run([sys.executable, "-c", "import time; time.sleep(1.5); print('{}')"], 0, 0, cpu_limit=1)
+        self.assertEqual(st[0], "ok")
+        self.assertGreater(st[2], 1.4)
+
     def test_a_json_report_is_kept(self):
         st = run_job.run([sys.executable, "-c", "print('{\"a\": 1}')"], 0, 0)
         self.assertEqual(run_job.record(["x"], *st, {})["report"], {"a": 1})
