@@ -132,6 +132,29 @@ int nearest_valence(double angle, int residue, int min_valence) {
   return v;
 }
 
+// nearest_valence(angle, ...) is v0 + 4 k, v0 the first candidate and k the number of half-way
+// points v0 + 2 + 4 j (j >= 0) below x = angle / (pi/2) (its comparisons cannot err farther than
+// 1e-12 from them for |x| < 10^3, a fan of up to 256 steps). The margin in h is 4 m / pi in x; the
+// rounding of x adds below 1e-12. Inlined and without nearest_valence's loop: this runs for every
+// twisted edge.
+namespace {
+[[gnu::always_inline]] inline int valence_within_margin(double base, double half_sum, int residue, int min_valence) {
+  const double off_axis = half_sum - M_PI - 2 * M_PI * std::nearbyint((half_sum - M_PI) / (2 * M_PI));
+  if (!(std::abs(off_axis) > kFastTwistMargin)) return -1;
+  int v0 = ((residue % 4) + 4) % 4;
+  while (v0 < min_valence) v0 += 4;
+  constexpr double kMargin = 4 * kFastTwistMargin / M_PI + 1e-12;
+  const double d = (base - 2 * half_sum) / (M_PI / 2) - (v0 + 2);
+  if (d < -kMargin) return v0;
+  const double j = std::floor(d / 4), frac = d - 4 * j;
+  return frac > kMargin && frac < 4 - kMargin ? v0 + 4 * (static_cast<int>(j) + 1) : -1;
+}
+}  // namespace
+
+int margin_valence(double base, double half_sum, int residue, int min_valence) {
+  return valence_within_margin(base, half_sum, residue, min_valence);
+}
+
 namespace {
 
 // The sum of the half twists atan2(s, w) of the first `steps` steps of `fan`, with the factors
@@ -188,26 +211,21 @@ HEXABLE_AVX2_CLONES FastTwists fast_twists(const OctField& f, const GroupTables&
 // nearest_valence(base - the reference twist sum, ...), decided from the fast sum where that is
 // safe. Both sums take the same factors. The reference's complex product in double precision (no
 // fused operations) is within sqrt(5) u of the exact one in relative norm (u = 2^-53) per factor
-// and its rescaling moves the angle by at most u more, so its angle is within 7 u per step of
-// twice the exact sum of the half twists, unless its product ends on the negative real axis
-// (where an atan2 of -0 and of +0 differ by 2 pi; excluded below, 1e-9 in angle/2 from it). The
-// fast sum is within 1e-14 per step (half_twist) plus n u (n pi/2) of the lanes' sums, so for
-// fans of up to 256 tetrahedra twice it differs from the reference's angle by less than 2e-11,
-// far inside kTolerance. nearest_valence is monotone in the angle, so when the ends of
-// [angle - kTolerance, angle + kTolerance] give the same valence, the reference's angle gives it
-// too. Else (a random field's angle that close to a half-way point between valences, about once
-// in 10^9 edges) the reference decides.
+// and its rescaling moves the angle by at most u more, so half its angle is within 3.5 u per step
+// of the exact sum of the half twists, unless its product ends on the negative real axis (where
+// an atan2 of -0 and of +0 differ by 2 pi; excluded by margin_valence). The fast sum is within
+// kHalfTwistError (1.9e-8) per step plus n u (n pi/2) (the rounding of a sum of n terms of at
+// most pi/2) of the exact sum, so for fans of up to 256 steps it differs from half the
+// reference's angle by less than 256 * 1.9e-8 + 2e-11 < 4.9e-6, inside kFastTwistMargin (1e-5).
+// nearest_valence is monotone in the angle, so when both ends of the margin give the same
+// valence, the reference's angle gives it too. Else (a random field's angle within 2e-5 of a
+// half-way point between valences, a few edges in 10^5) the reference decides.
 [[gnu::always_inline]] inline int edge_valence(const TetMesh& m, const OctField& f, int e, const Vec3& u,
                                                double base, int steps, const FastTwists& fast, int residue,
                                                int min_valence) {
-  constexpr double kTolerance = 1e-9;
   if (!fast.tiny && steps <= 256) {
-    const double half = fast.half_angle, off_axis = half - M_PI - 2 * M_PI * std::nearbyint((half - M_PI) / (2 * M_PI));
-    if (std::abs(off_axis) > kTolerance) {
-      const double angle = base - 2 * half;
-      const int v = nearest_valence(angle - kTolerance, residue, min_valence);
-      if (v == nearest_valence(angle + kTolerance, residue, min_valence)) return v;
-    }
+    const int v = valence_within_margin(base, fast.half_angle, residue, min_valence);
+    if (v >= 0) return v;
   }
   return nearest_valence(base - reference_twists(m, f, e, u, steps), residue, min_valence);
 }

@@ -52,6 +52,14 @@ Dir closest_dir(const Vec3& v);
 double twist(const Quat& qi, const Quat& qj, Oct r_ji, const Vec3& u);
 double dihedral(const TetMesh& m, int t, int a, int b);
 int nearest_valence(double angle, int residue, int min_valence);
+// How the edge types decide a valence from their fast twist sum: the valence
+// nearest_valence(base - 2 h, residue, min_valence) that every half twist sum h within
+// kFastTwistMargin of `half_sum` gives, or -1 when they do not all give the same one or when
+// half_sum lies within the margin of an odd multiple of pi (where the reference's angle may jump
+// by 2 pi). The fast sum of a fan of up to 256 steps is within 4.8e-6 of the reference's
+// (edge_type.cpp), so a valence returned here is the reference's.
+inline constexpr double kFastTwistMargin = 1e-5;
+int margin_valence(double base, double half_sum, int residue, int min_valence);
 // The quarter turns (0, 1, 2 or -1) about the frame axis `about` that take `from` to `to`, both
 // orthogonal to it (boundary edges here, edge and surface sectors).
 int quarter_turns(Dir from, Dir to, Dir about);

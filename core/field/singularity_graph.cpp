@@ -174,8 +174,8 @@ void field_singularity_graph(const TetMesh& m, const OctField& f, const Signatur
     for (int v = 0; v < nv; ++v) {
       const std::span<const int> ev = inc.at(v);
       if (ev.empty()) continue;
-      local.clear();
-      for (int e : ev) local.push_back(g.types[e]);
+      local.resize(ev.size());
+      for (std::size_t k = 0; k < ev.size(); ++k) local[k] = g.types[ev[k]];
       FieldNode node;
       if (classify_vertex(m, f, table, v, ev, local, node)) {
         nodes.push_back(node);

@@ -47,13 +47,17 @@ inline void make_w_nonnegative(Lanes& w, Lanes& s) {
   s = reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(s) ^ flip);
 }
 
-// atan2(s, w) for w >= 0 (in [-pi/2, pi/2]) in each lane, within 1e-14 (not both zero). With
-// a = |s|, the quotient x = min(a, w) / max(a, w) in [0, 1] is reduced to |y| <= tan(pi/8) by
-// atan(x) = pi/4 + atan((x - 1) / (x + 1)) where x > tan(pi/8), one division either way; then
-// atan(y) = y (1 - y^2/3 + y^4/5 - ...) to 16 terms, an alternating series of decreasing terms,
-// so the truncation is below |y|^33 / 33 < 7.2e-15; the rounding of the quotient, of the series
-// (its terms' magnitudes sum to below 1.2, each partial sum rounded at most 6 times) and of the
-// reductions add a few units of 2^-53 (1.1e-16) each.
+// atan2(s, w) for w >= 0 (in [-pi/2, pi/2]) in each lane, within kHalfTwistError (not both
+// zero). With a = |s|, the quotient x = min(a, w) / max(a, w) in [0, 1] is reduced to
+// |y| <= tan(pi/8) by atan(x) = pi/4 + atan((x - 1) / (x + 1)) where x > tan(pi/8), one division
+// either way; then atan(y) = y (1 - y^2/3 + y^4/5 - ...) to 8 terms, an alternating series of
+// decreasing terms, so the truncation is below |y|^17 / 17 < 1.84e-8; the rounding of the
+// quotient, of the series (its terms' magnitudes sum to below 1.1, each partial sum rounded at
+// most 4 times) and of the reductions add a few units of 2^-53 (1.1e-16) each. The edge types
+// need the sum of a fan's half twists only to within about pi/2 (valences of one residue are
+// 2 pi apart in the angle), so 8 terms, not the 16 of a full double, with a margin of
+// kFastTwistMargin (edge_type.h) around their decisions.
+inline constexpr double kHalfTwistError = 1.9e-8;
 [[gnu::always_inline]] inline Lanes half_twist(const Lanes& w, const Lanes& s) {
   constexpr double kTanPi8 = 0.41421356237309503;
   const Lanes a = abs(s);
@@ -62,17 +66,16 @@ inline void make_w_nonnegative(Lanes& w, Lanes& s) {
   const LaneMask reduced = num > kTanPi8 * den;
   const Lanes y = select(reduced, num - den, num) / select(reduced, num + den, den);
   const Lanes t = y * y;
-  static constexpr std::array<double, 16> kTerm = [] {
-    std::array<double, 16> c{};
-    for (int k = 0; k < 16; ++k) c[k] = (k % 2 ? -1.0 : 1.0) / (2 * k + 1);
+  static constexpr std::array<double, 8> kTerm = [] {
+    std::array<double, 8> c{};
+    for (int k = 0; k < 8; ++k) c[k] = (k % 2 ? -1.0 : 1.0) / (2 * k + 1);
     return c;
   }();
-  // Estrin's scheme: a dependency chain of 8 operations instead of Horner's 32.
-  Lanes pair[8];
-  for (int k = 0; k < 8; ++k) pair[k] = kTerm[2 * k] + kTerm[2 * k + 1] * t;
-  const Lanes t2 = t * t, t4 = t2 * t2;
-  const Lanes quad[4] = {pair[0] + pair[1] * t2, pair[2] + pair[3] * t2, pair[4] + pair[5] * t2, pair[6] + pair[7] * t2};
-  const Lanes p = (quad[0] + quad[1] * t4) + (quad[2] + quad[3] * t4) * (t4 * t4);
+  // Estrin's scheme: a dependency chain of 4 operations instead of Horner's 16.
+  const Lanes t2 = t * t;
+  const Lanes pair[4] = {kTerm[0] + kTerm[1] * t, kTerm[2] + kTerm[3] * t, kTerm[4] + kTerm[5] * t,
+                         kTerm[6] + kTerm[7] * t};
+  const Lanes p = (pair[0] + pair[1] * t2) + (pair[2] + pair[3] * t2) * (t2 * t2);
   const Lanes base = select(reduced, Lanes{} + M_PI / 4, Lanes{}) + y * p;
   const Lanes mag = select(swap, M_PI / 2 - base, base);
   return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(mag) | (reinterpret_cast<LaneMask>(s) & INT64_MIN));

@@ -1,6 +1,6 @@
 // The half twists of the fast twist sum (core/field/twist_lanes.h: a reduction and a truncated
-// series instead of an atan2, four at a time) against std::atan2: the bound of 1e-14 that the
-// valence decision's margin relies on, at random angles and magnitudes and at the points where
+// series instead of an atan2, four at a time) against std::atan2: the bound kHalfTwistError that
+// the valence decision's margin relies on, at random angles and magnitudes and at the points where
 // the evaluation switches branch (s = 0, w = 0, |s| = w, |s| = tan(pi/8) w and its reciprocal).
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@
 namespace hexable {
 namespace {
 
-constexpr double kBound = 1e-14;
+constexpr double kBound = twist_lanes::kHalfTwistError;
 
 double fast_half_twist(double w, double s) {
   using twist_lanes::Lanes;
