@@ -8,7 +8,8 @@
 #include "core/util/error.h"
 #include "core/util/wedge_angle.h"
 
-// The hot per-edge functions are also compiled for AVX2 where the CPU has it, chosen at load time
+// The loop over the edges (type_range, with the per-edge functions inlined) is also compiled for
+// AVX2 where the CPU has it, chosen at load time
 // (GCC's function multi-versioning; elsewhere the one baseline build): the same operations,
 // without fused multiply-adds (FMA is not part of the AVX2 target), so the same bits; the
 // three-operand encoding spares register copies.
@@ -197,7 +198,7 @@ template <bool partial>
   }
 }
 
-HEXABLE_AVX2_CLONES FastTwists fast_twists(const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps,
+[[gnu::always_inline]] inline FastTwists fast_twists(const OctField& f, const GroupTables& g, const EdgeFan& fan, int steps,
                                            const Vec3& u) {
   const int n = fan.size();
   Lanes sum{};
@@ -230,7 +231,7 @@ HEXABLE_AVX2_CLONES FastTwists fast_twists(const OctField& f, const GroupTables&
   return nearest_valence(base - reference_twists(m, f, e, u, steps), residue, min_valence);
 }
 
-HEXABLE_AVX2_CLONES EdgeType interior_type(const TetMesh& m, const OctField& f, const GroupTables& g, int e) {
+[[gnu::always_inline]] inline EdgeType interior_type(const TetMesh& m, const OctField& f, const GroupTables& g, int e) {
   EdgeType t;
   const EdgeFan fan = edge_fan(m, e);
   const int n = fan.size();
@@ -322,9 +323,12 @@ EdgeType boundary_type(const TetMesh& m, const OctField& f, const GroupTables& g
   return t;
 }
 
-// The group's tables passed in: the guard of their function-local static is not free per edge.
-EdgeType type_of(const TetMesh& m, const OctField& f, const GroupTables& g, int e) {
-  return m.edge_boundary[e] ? boundary_type(m, f, g, e) : interior_type(m, f, g, e);
+// The types of edges e0 .. e1-1 into out[0 ..]. The one multi-versioned function: the per-edge
+// functions are inlined into it, so neither a clone's dispatch nor a call is paid per edge. The
+// group's tables are passed in: the guard of their function-local static is not free per edge.
+HEXABLE_AVX2_CLONES void type_range(const TetMesh& m, const OctField& f, const GroupTables& g, int e0, int e1,
+                                    EdgeType* out) {
+  for (int e = e0; e < e1; ++e) out[e - e0] = m.edge_boundary[e] ? boundary_type(m, f, g, e) : interior_type(m, f, g, e);
 }
 
 }  // namespace
@@ -370,14 +374,20 @@ Oct holonomy(const TetMesh& m, const OctField& f, int e, int start) {
   return fan_transport(m, f, e, start, start + n);
 }
 
-EdgeType edge_type(const TetMesh& m, const OctField& f, int e) { return type_of(m, f, group_tables(), e); }
+EdgeType edge_type(const TetMesh& m, const OctField& f, int e) {
+  EdgeType t;
+  type_range(m, f, group_tables(), e, e + 1, &t);
+  return t;
+}
 
 void edge_types(const TetMesh& m, const OctField& f, std::vector<EdgeType>& types) {
-  types.resize(m.num_edges());
+  const int ne = m.num_edges();
+  types.resize(ne);
   const GroupTables& g = group_tables();
+  constexpr int kBlock = 1024;
 #pragma omp parallel for schedule(static)
-  for (int e = 0; e < m.num_edges(); ++e)
-    types[e] = type_of(m, f, g, e);
+  for (int b = 0; b < (ne + kBlock - 1) / kBlock; ++b)
+    type_range(m, f, g, b * kBlock, std::min(ne, (b + 1) * kBlock), types.data() + b * kBlock);
 }
 
 std::vector<EdgeType> edge_types(const TetMesh& m, const OctField& f) {
