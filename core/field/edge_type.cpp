@@ -9,10 +9,9 @@
 #include "core/util/wedge_angle.h"
 
 // The loop over the edges (type_range, with the per-edge functions inlined) is also compiled for
-// AVX2 where the CPU has it, chosen at load time
-// (GCC's function multi-versioning; elsewhere the one baseline build): the same operations,
-// without fused multiply-adds (FMA is not part of the AVX2 target), so the same bits; the
-// three-operand encoding spares register copies.
+// AVX2 where the CPU has it, chosen at load time (GCC's function multi-versioning; elsewhere the
+// one baseline build): the same operations, without fused multiply-adds (FMA is not part of the
+// AVX2 target), so the same bits; the three-operand encoding spares register copies.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define HEXABLE_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #else
@@ -286,7 +285,7 @@ template <bool partial>
   return t;
 }
 
-EdgeType boundary_type(const TetMesh& m, const OctField& f, const GroupTables& g, int e) {
+[[gnu::always_inline]] inline EdgeType boundary_type(const TetMesh& m, const OctField& f, const GroupTables& g, int e) {
   EdgeType t;
   t.boundary = true;
   const EdgeFan fan = edge_fan(m, e);

@@ -56,7 +56,7 @@ int nearest_valence(double angle, int residue, int min_valence);
 // nearest_valence(base - 2 h, residue, min_valence) that every half twist sum h within
 // kFastTwistMargin of `half_sum` gives, or -1 when they do not all give the same one or when
 // half_sum lies within the margin of an odd multiple of pi (where the reference's angle may jump
-// by 2 pi). The fast sum of a fan of up to 256 steps is within 4.8e-6 of the reference's
+// by 2 pi). The fast sum of a fan of up to 256 steps is within 4.9e-6 of the reference's
 // (edge_type.cpp), so a valence returned here is the reference's.
 inline constexpr double kFastTwistMargin = 1e-5;
 int margin_valence(double base, double half_sum, int residue, int min_valence);
