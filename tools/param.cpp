@@ -58,6 +58,7 @@ nlohmann::ordered_json param_report(const std::string& file, const hexable::TetM
   j["factorizations"] = s.optimisation.factorizations;
   j["cg_iterations"] = s.optimisation.cg_iterations;
   j["refits"] = s.optimisation.refits;
+  j["forced_flat_tets"] = s.optimisation.flat_tets.size();
   j["cut_faces"] = s.cut_faces;
   j["seconds"] = seconds;
   j["translations"] = {{"faces", s.translations.faces}, {"tree_faces", s.translations.tree_faces},

@@ -42,41 +42,62 @@ ProjectedNewton::ProjectedNewton(const RowMat& basis, const RowMat& c, std::vect
         local_[t](r - 9 * t, static_cast<int>(std::lower_bound(cols.begin(), cols.end(), it.col()) - cols.begin())) +=
             it.value();
   }
-  id_.resize(dims(), dims());
-  id_.setIdentity();
-  std::vector<Eigen::Triplet<double>> pins;
-  for (int c : pinned) pins.emplace_back(c, c, 1.0);
-  pin_.resize(dims(), dims());
-  pin_.setFromTriplets(pins.begin(), pins.end());
+  offset_.assign(n + 1, 0);
+  for (int t = 0; t < n; ++t) offset_[t + 1] = offset_[t] + cols_[t].size() * cols_[t].size();
   // The pattern of every matrix factored: the local blocks (full) plus C^T C and the diagonal.
-  std::vector<Eigen::Matrix<double, 9, 9>> ones(n, Eigen::Matrix<double, 9, 9>::Ones());
-  SpMat pattern = local_sum(ones);
-  for (int k = 0; k < pattern.outerSize(); ++k)
-    for (SpMat::InnerIterator it(pattern, k); it; ++it) it.valueRef() = 1;
-  pattern += ctc_ + id_;
-  solver_.analyze(pattern);
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(offset_[n] + ctc_.nonZeros() + dims());
+  for (int t = 0; t < n; ++t)
+    for (int b : cols_[t])
+      for (int a : cols_[t]) trip.emplace_back(a, b, 0.0);
+  for (int k = 0; k < ctc_.outerSize(); ++k)
+    for (SpMat::InnerIterator it(ctc_, k); it; ++it) trip.emplace_back(static_cast<int>(it.row()), k, 0.0);
+  for (int c = 0; c < dims(); ++c) trip.emplace_back(c, c, 0.0);
+  pattern_.resize(dims(), dims());
+  pattern_.setFromTriplets(trip.begin(), trip.end());
+  pattern_.makeCompressed();
+  auto slot = [&](int r, int c) {
+    const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[c];
+    const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[c + 1];
+    return static_cast<int>(std::lower_bound(begin, end, r) - pattern_.innerIndexPtr());
+  };
+  slot_.resize(offset_[n]);
+  for (int t = 0; t < n; ++t) {
+    std::size_t i = offset_[t];
+    for (int b : cols_[t])
+      for (int a : cols_[t]) slot_[i++] = slot(a, b);
+  }
+  for (int k = 0; k < ctc_.outerSize(); ++k)
+    for (SpMat::InnerIterator it(ctc_, k); it; ++it) ctc_slot_.push_back(slot(static_cast<int>(it.row()), k));
+  for (int c : pinned) pin_slot_.push_back(slot(c, c));
+  solver_.analyze(pattern_);
 }
 
-ProjectedNewton::SpMat ProjectedNewton::local_sum(const std::vector<Eigen::Matrix<double, 9, 9>>& blocks) const {
+ProjectedNewton::SpMat ProjectedNewton::local_sum(const std::vector<Eigen::Matrix<double, 9, 9>>& blocks) {
   const int n = static_cast<int>(weight_.size());
-  std::vector<std::size_t> offset(n + 1, 0);
-  for (int t = 0; t < n; ++t) offset[t + 1] = offset[t] + cols_[t].size() * cols_[t].size();
-  std::vector<Eigen::Triplet<double>> trip(offset[n]);
+  products_.resize(offset_[n]);
 #pragma omp parallel for schedule(static) if (parallel_)
   for (int t = 0; t < n; ++t) {
-    const Eigen::MatrixXd h = local_[t].transpose() * (weight_[t] * blocks[t]) * local_[t];
-    const std::size_t k = cols_[t].size();
-    for (std::size_t a = 0; a < k; ++a)
-      for (std::size_t b = 0; b < k; ++b)
-        trip[offset[t] + a * k + b] = {cols_[t][a], cols_[t][b], h(static_cast<int>(a), static_cast<int>(b))};
+    const int k = static_cast<int>(cols_[t].size());
+    Eigen::Map<Eigen::MatrixXd>(products_.data() + offset_[t], k, k) =
+        local_[t].transpose() * (weight_[t] * blocks[t]) * local_[t];
   }
-  SpMat out(dims(), dims());
-  out.setFromTriplets(trip.begin(), trip.end());
+  SpMat out = pattern_;
+  double* v = out.valuePtr();
+  for (std::size_t i = 0; i < products_.size(); ++i) v[slot_[i]] += products_[i];
   return out;
 }
 
+void ProjectedNewton::add_ctc(SpMat& a, double s) const {
+  double* v = a.valuePtr();
+  const double* c = ctc_.valuePtr();
+  for (std::size_t i = 0; i < ctc_slot_.size(); ++i) v[ctc_slot_[i]] += s * c[i];
+}
+
 void ProjectedNewton::add_pins(SpMat& a) const {
-  if (pin_.nonZeros() > 0) a += a.diagonal().mean() * pin_;
+  if (pin_slot_.empty()) return;
+  const double mean = a.diagonal().mean();
+  for (int i : pin_slot_) a.valuePtr()[i] += mean;
 }
 
 double ProjectedNewton::residual(const Eigen::VectorXd& z) const {
@@ -123,7 +144,7 @@ int ProjectedNewton::stage(Eigen::VectorXd& z, double mu, int max_steps,
     }
     const Eigen::VectorXd g = basis_.transpose() * gx + 2 * mu * (ctc_ * z);
     SpMat h = local_sum(blocks);
-    h += (2 * mu) * ctc_;
+    add_ctc(h, 2 * mu);
     add_pins(h);
     Eigen::VectorXd d;
     if (!direction(h, g, d)) break;
@@ -212,11 +233,10 @@ Eigen::VectorXd ProjectedNewton::fit(const Eigen::VectorXd& x, const std::vector
 void ProjectedNewton::project(Eigen::VectorXd& z) {
   const int n = static_cast<int>(weight_.size());
   std::vector<Eigen::Matrix<double, 9, 9>> eye(n, Eigen::Matrix<double, 9, 9>::Identity());
-  const SpMat m = local_sum(eye);
   const double kappa = 1e10;
-  SpMat p = m;
+  SpMat p = local_sum(eye);
   add_pins(p);
-  p += kappa * ctc_;
+  add_ctc(p, kappa);
   preconditioner_ = false;
   if (solver_.factorize(p))
     for (int k = 0; k < 3; ++k) z -= solver_.solve(kappa * (ctc_ * z));

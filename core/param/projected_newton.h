@@ -51,8 +51,12 @@ class ProjectedNewton {
  private:
   using SpMat = Eigen::SparseMatrix<double>;
   using Local = Eigen::Matrix<double, 9, Eigen::Dynamic>;
-  // Sum over tetrahedra of N_t^T (w_t m_t(t)) N_t, where m_t is 9 x 9; gradient likewise.
-  SpMat local_sum(const std::vector<Eigen::Matrix<double, 9, 9>>& blocks) const;
+  // Sum over tetrahedra of N_t^T (w_t m_t(t)) N_t, where m_t is 9 x 9, on the pattern of every
+  // matrix factored (explicit zeros kept): the local products in parallel, then added into the
+  // values in tetrahedron order (the same sums for any thread count).
+  SpMat local_sum(const std::vector<Eigen::Matrix<double, 9, 9>>& blocks);
+  // `a` (on the pattern) += s (C N)^T (C N).
+  void add_ctc(SpMat& a, double s) const;
   double energy(const Eigen::VectorXd& x, double mu) const;
   void add_pins(SpMat& a) const;
   // The Newton direction d = -h^-1 g: conjugate gradients preconditioned with the last
@@ -68,11 +72,15 @@ class ProjectedNewton {
   RowMat basis_;
   RowMat cn_;       // C N
   SpMat ctc_;       // (C N)^T (C N)
-  SpMat id_;
-  SpMat pin_;       // 1 on the diagonal of the pinned columns
   std::vector<double> weight_;
   std::vector<std::vector<int>> cols_;  // per tetrahedron, the columns of N it touches
   std::vector<Local> local_;            // per tetrahedron, N restricted to them
+  SpMat pattern_;                       // the local blocks, C^T C and the diagonal (values 0)
+  std::vector<std::size_t> offset_;     // per tetrahedron, where its k x k block starts in slot_
+  std::vector<int> slot_;               // the value index in pattern_ of each local entry
+  std::vector<int> ctc_slot_;           // the value index in pattern_ of each entry of ctc_
+  std::vector<int> pin_slot_;           // the value index in pattern_ of each pinned diagonal
+  std::vector<double> products_;        // the local k x k products of local_sum
   bool parallel_;
   SpdSolver solver_;
   bool preconditioner_ = false;  // solver_ holds the factor of an earlier Hessian

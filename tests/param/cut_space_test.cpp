@@ -5,6 +5,7 @@
 // alignment of boundary, feature faces and feature curves holds for any u (hard, not penalised).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "core/mesh/generate/distort.h"
@@ -13,6 +14,7 @@
 #include "core/mesh/feature_tags.h"
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_to_tet.h"
+#include "core/param/jacobian_energy.h"
 #include "core/param/projected_newton.h"
 #include "core/param/seamless/cut_space.h"
 #include "core/param/seamless/seamless_map.h"
@@ -108,6 +110,7 @@ TEST(CutSpace, Boundary_feature_faces_and_curves_are_aligned_for_any_u) {
     const TetMesh& m = s.mesh;
     const CutSpace cs = cut_space(m, f);
     ASSERT_GT(cs.basis.cols(), 0) << what;
+    EXPECT_TRUE(cs.flat_tets.empty()) << what;  // hex-induced: the hex mesh is a valid map
     Eigen::VectorXd u(cs.basis.cols());
     for (int k = 0; k < u.size(); ++k) u[k] = rng.uniform(-1, 1);
     const Eigen::VectorXd x = cs.basis * u;
@@ -139,6 +142,25 @@ TEST(CutSpace, Boundary_feature_faces_and_curves_are_aligned_for_any_u) {
   EXPECT_GE(boundary, 300);
   EXPECT_GE(feature, 15);
   EXPECT_GE(curves, 30);
+}
+
+// A sliver on the plane z = 0 whose top face is nearest z too: both faces merge the z
+// coordinate of all four corners, so det J = 0 for every u, and the map stops before any
+// Newton step as not valid.
+TEST(CutSpace, A_tetrahedron_whose_aligned_faces_share_one_coordinate_is_forced_flat) {
+  const TetMesh m = build_tet_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0.2}}, {{0, 1, 2, 3}});
+  const OctField f{{kQuatIdentity}, std::vector<Oct>(4, Oct::identity())};
+  const CutSpace cs = cut_space(m, f);
+  ASSERT_EQ(cs.flat_tets, std::vector<int>{0});
+  Rng rng(5);
+  Eigen::VectorXd u(cs.basis.cols());
+  for (int k = 0; k < u.size(); ++k) u[k] = rng.uniform(-1, 1);
+  const Eigen::VectorXd x = cs.basis * u;
+  EXPECT_LT(std::abs(unflatten(x.segment<9>(0)).determinant()), 1e-12 * std::pow(x.norm(), 3));
+  const SeamlessMap r = seamless_map(m, f, edge_types(m, f));
+  EXPECT_FALSE(r.validity.valid);
+  EXPECT_EQ(r.optimisation.newton_steps, 0);
+  EXPECT_NE(r.unmet.find("forces t0 flat"), std::string::npos) << r.unmet;
 }
 
 TEST(CutSpace, The_map_of_a_feature_cube_is_aligned_at_round_off) {

@@ -1,6 +1,8 @@
 #include "core/param/seamless/cut_space.h"
 
 #include <Eigen/Dense>
+#include <array>
+#include <bit>
 #include <numeric>
 
 #include "core/mesh/dual_tree.h"
@@ -120,6 +122,31 @@ std::vector<int> merged_columns(const TetMesh& m, const OctField& f, const std::
   return col;
 }
 
+// Whether det U vanishes for every u, U the corner differences of a tetrahedron (row a: u_k[a] -
+// u_0[a], k = 1..3) when coordinate a of corner k is column cols[a][k]. Row a ranges over the
+// span of the indicator differences of its blocks of equal columns; the rows use disjoint
+// columns, so some u makes U invertible iff every set S of rows spans at least |S| dimensions
+// together (Rado's theorem for the three subspaces).
+bool forced_flat(const std::array<std::array<int, 4>, 3>& cols) {
+  std::array<std::vector<Eigen::Vector3d>, 3> span;
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Vector3d v;
+      for (int c = 1; c < 4; ++c) v[c - 1] = (cols[a][c] == cols[a][k]) - (cols[a][0] == cols[a][k]);
+      span[a].push_back(v);
+    }
+  for (int set = 1; set < 8; ++set) {
+    std::vector<Eigen::Vector3d> gen;
+    for (int a = 0; a < 3; ++a)
+      if (set >> a & 1) gen.insert(gen.end(), span[a].begin(), span[a].end());
+    Eigen::MatrixXd g(3, static_cast<int>(gen.size()));
+    for (std::size_t k = 0; k < gen.size(); ++k) g.col(static_cast<int>(k)) = gen[k];
+    // Small integer entries: the rank is exact.
+    if (Eigen::FullPivLU<Eigen::MatrixXd>(g).rank() < std::popcount(static_cast<unsigned>(set))) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 CutSpace cut_space(const TetMesh& m, const OctField& f) {
@@ -161,6 +188,12 @@ CutSpace cut_space(const TetMesh& m, const OctField& f) {
   const std::vector<int> col = merged_columns(m, f, g, cls, s.classes, columns);
   for (int t : roots)
     for (int a = 0; a < 3; ++a) s.pinned.push_back(col[3 * cls[4 * t] + a]);
+  for (int t = 0; t < n; ++t) {
+    std::array<std::array<int, 4>, 3> cols{};
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 4; ++k) cols[a][k] = col[3 * cls[4 * t + k] + a];
+    if (forced_flat(cols)) s.flat_tets.push_back(t);
+  }
   // J_t(r, c) = sum_a gT(r, a) sum_k (u_k - u_0)[a] Einv(k - 1, c).
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(108 * static_cast<std::size_t>(n));

@@ -35,6 +35,10 @@ struct CutSpace {
   std::vector<char> cut;  // per half-face: 1 on both half-faces of a face left cut
   int cut_faces = 0;     // interior faces left cut after the shrink
   int glued_faces = 0;   // interior faces glued (tree faces included)
+  // Tetrahedra with det J = 0 for every u (the merges force them flat, e.g. all four corners
+  // on boundary faces merged in one coordinate): then no aligned seamless map with the field's
+  // matchings is locally injective (every one is basis * u).
+  std::vector<int> flat_tets;
 };
 
 // Empty basis (0 columns) when a tetrahedron has zero or negative volume: E_i is not invertible.

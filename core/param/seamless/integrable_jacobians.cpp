@@ -1,5 +1,6 @@
 #include "core/param/seamless/integrable_jacobians.h"
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -122,6 +123,11 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     r.projected_residual = r.residual;
     return r;
   }
+  r.flat_tets = cut.flat_tets;
+  if (!r.flat_tets.empty()) {
+    r.worst_group = worst_group(s, r.x);
+    return r;
+  }
   Continuation run(s, cut, o, r);
   run.try_reduce(r.x, o.fit_reweightings);
   std::vector<double> history;
@@ -137,6 +143,15 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     // node of docs/meshability.md), and further stages only cost.
     const std::size_t k = history.size();
     if (k >= 5 && history[k - 1] > o.stall_ratio * history[k - 4]) {
+      r.stalled = true;
+      break;
+    }
+    // Out of reach: at that rate (the residual divided by the factor of mu per stage) the
+    // stages left cannot bring it to the tolerance, even with reach_margin to spare; the first
+    // stage, whose residual still falls from that of F^-1, is not judged.
+    int left = 0;
+    for (double m = mu * o.penalty_factor; m <= o.penalty_max; m *= o.penalty_factor) ++left;
+    if (k >= 2 && r.residual > o.reach_margin * o.tolerance * std::pow(o.penalty_factor, left)) {
       r.stalled = true;
       break;
     }

@@ -9,7 +9,11 @@ SeamlessMap seamless_map(const TetMesh& m, const OctField& f, const std::vector<
   const CutSpace cut = cut_space(m, f);
   s.cut_faces = cut.cut_faces;
   s.optimisation = optimise_jacobians(s.system, cut, o.optimisation, progress);
-  if (s.optimisation.worst_group >= 0) {
+  const std::vector<int>& flat = s.optimisation.flat_tets;
+  if (!flat.empty()) {
+    s.unmet = "injectivity: the alignment forces " + tet_name(flat.front()) + " flat (" + std::to_string(flat.size()) +
+              " tetrahedra; no aligned map is locally injective, the continuation was not run)";
+  } else if (s.optimisation.worst_group >= 0) {
     const StarConstraintGroup& g = s.system.groups[s.optimisation.worst_group];
     s.unmet = std::string(star_constraint_name(g.kind)) + " of " +
               (g.kind == StarConstraint::feature_curve ? edge_name(g.element) : half_face_name(g.element));
