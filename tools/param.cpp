@@ -54,6 +54,7 @@ nlohmann::ordered_json param_report(const std::string& file, const hexable::TetM
   j["stages"] = s.optimisation.stages;
   j["unknowns"] = s.optimisation.unknowns;
   j["reduced"] = s.optimisation.reduced;
+  j["early_projection"] = s.optimisation.early_projection;
   j["full_steps"] = s.optimisation.full_steps;
   j["factorizations"] = s.optimisation.factorizations;
   j["cg_iterations"] = s.optimisation.cg_iterations;

@@ -73,7 +73,7 @@ ProjectedNewton::ProjectedNewton(const RowMat& basis, const RowMat& c, std::vect
   solver_.analyze(pattern_);
 }
 
-ProjectedNewton::SpMat ProjectedNewton::local_sum(const std::vector<Eigen::Matrix<double, 9, 9>>& blocks) {
+ProjectedNewton::SpMat& ProjectedNewton::local_sum(const std::vector<Eigen::Matrix<double, 9, 9>>& blocks) {
   const int n = static_cast<int>(weight_.size());
   products_.resize(offset_[n]);
 #pragma omp parallel for schedule(static) if (parallel_)
@@ -82,10 +82,11 @@ ProjectedNewton::SpMat ProjectedNewton::local_sum(const std::vector<Eigen::Matri
     Eigen::Map<Eigen::MatrixXd>(products_.data() + offset_[t], k, k) =
         local_[t].transpose() * (weight_[t] * blocks[t]) * local_[t];
   }
-  SpMat out = pattern_;
-  double* v = out.valuePtr();
+  if (assembled_.nonZeros() != pattern_.nonZeros()) assembled_ = pattern_;
+  double* v = assembled_.valuePtr();
+  std::fill(v, v + assembled_.nonZeros(), 0.0);
   for (std::size_t i = 0; i < products_.size(); ++i) v[slot_[i]] += products_[i];
-  return out;
+  return assembled_;
 }
 
 void ProjectedNewton::add_ctc(SpMat& a, double s) const {
@@ -143,7 +144,7 @@ int ProjectedNewton::stage(Eigen::VectorXd& z, double mu, int max_steps,
       gx.segment<9>(9 * t) = weight_[t] * gt;
     }
     const Eigen::VectorXd g = basis_.transpose() * gx + 2 * mu * (ctc_ * z);
-    SpMat h = local_sum(blocks);
+    SpMat& h = local_sum(blocks);
     add_ctc(h, 2 * mu);
     add_pins(h);
     Eigen::VectorXd d;
@@ -221,7 +222,7 @@ Eigen::VectorXd ProjectedNewton::fit(const Eigen::VectorXd& x, const std::vector
   std::vector<Eigen::Matrix<double, 9, 9>> eye(n, Eigen::Matrix<double, 9, 9>::Identity());
   if (!boost.empty())
     for (int t = 0; t < n; ++t) eye[t] *= boost[t];
-  SpMat a = local_sum(eye);
+  SpMat& a = local_sum(eye);
   add_pins(a);
   preconditioner_ = false;
   Eigen::VectorXd wx(x.size());
@@ -234,7 +235,7 @@ void ProjectedNewton::project(Eigen::VectorXd& z) {
   const int n = static_cast<int>(weight_.size());
   std::vector<Eigen::Matrix<double, 9, 9>> eye(n, Eigen::Matrix<double, 9, 9>::Identity());
   const double kappa = 1e10;
-  SpMat p = local_sum(eye);
+  SpMat& p = local_sum(eye);
   add_pins(p);
   add_ctc(p, kappa);
   preconditioner_ = false;

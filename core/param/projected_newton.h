@@ -53,8 +53,9 @@ class ProjectedNewton {
   using Local = Eigen::Matrix<double, 9, Eigen::Dynamic>;
   // Sum over tetrahedra of N_t^T (w_t m_t(t)) N_t, where m_t is 9 x 9, on the pattern of every
   // matrix factored (explicit zeros kept): the local products in parallel, then added into the
-  // values in tetrahedron order (the same sums for any thread count).
-  SpMat local_sum(const std::vector<Eigen::Matrix<double, 9, 9>>& blocks);
+  // values in tetrahedron order (the same sums for any thread count). Returns one matrix
+  // reused by every call (no allocation per Newton step).
+  SpMat& local_sum(const std::vector<Eigen::Matrix<double, 9, 9>>& blocks);
   // `a` (on the pattern) += s (C N)^T (C N).
   void add_ctc(SpMat& a, double s) const;
   double energy(const Eigen::VectorXd& x, double mu) const;
@@ -81,6 +82,7 @@ class ProjectedNewton {
   std::vector<int> ctc_slot_;           // the value index in pattern_ of each entry of ctc_
   std::vector<int> pin_slot_;           // the value index in pattern_ of each pinned diagonal
   std::vector<double> products_;        // the local k x k products of local_sum
+  SpMat assembled_;                     // what local_sum returns
   bool parallel_;
   SpdSolver solver_;
   bool preconditioner_ = false;  // solver_ holds the factor of an earlier Hessian

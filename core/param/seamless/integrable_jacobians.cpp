@@ -65,7 +65,10 @@ class Continuation {
   void stage(double mu) {
     if (in_reduced_) {
       const int f0 = reduced_->factorizations(), c0 = reduced_->cg_iterations();
-      r_.newton_steps += reduced_->stage(z_, mu, o_.newton_per_stage);
+      // A stage ends once the residual is within the tolerance: the projection takes it from
+      // there (further steps would only lower the distortion energy).
+      r_.newton_steps += reduced_->stage(z_, mu, o_.newton_per_stage,
+                                         [&](const Eigen::VectorXd& z) { return reduced_->residual(z) <= o_.tolerance; });
       r_.factorizations += reduced_->factorizations() - f0;
       r_.cg_iterations += reduced_->cg_iterations() - c0;
       r_.x = reduced_->jacobians(z_);
@@ -89,6 +92,19 @@ class Continuation {
       full_.reset();  // not inside its own stage (try_reduce runs there)
     else
       r_.x = std::move(x);
+  }
+
+  // The projection of project() tried before the residual reaches the tolerance: kept when it
+  // leaves the rows at the tolerance and the smallest det J at least half what it was (J moves
+  // by about the residual, so a near-integrable injective map stays injective).
+  bool try_project() {
+    if (!in_reduced_) return false;
+    Eigen::VectorXd z = z_;
+    reduced_->project(z);
+    if (!(reduced_->residual(z) <= o_.tolerance) || !(reduced_->min_det(z) >= 0.5 * reduced_->min_det(z_))) return false;
+    z_ = std::move(z);
+    r_.x = reduced_->jacobians(z_);
+    return true;
   }
 
   void project() {
@@ -142,6 +158,11 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     // has stalled: integrability is not met with det J > 0 (the zipper
     // node of docs/meshability.md), and further stages only cost.
     const std::size_t k = history.size();
+    if (k >= 2 && r.residual > o.tolerance && r.residual <= o.project_from && run.try_project()) {
+      r.converged = r.early_projection = true;
+      r.projected_residual = max_abs(s.c * r.x);
+      return r;
+    }
     if (k >= 5 && history[k - 1] > o.stall_ratio * history[k - 4]) {
       r.stalled = true;
       break;

@@ -11,7 +11,9 @@
 // alignment included, are penalised: they are not feasible at the start when the frames are
 // not aligned exactly. The smoothness term E_S is left out; the topology it protects is checked
 // on the map (map_validity.h). Finally x is projected onto C x = 0 in the space of the last
-// stage, which leaves a residual at round-off and moves J by about the residual before it.
+// stage, which leaves a residual at round-off and moves J by about the residual before it; it is
+// tried from the second stage on once the residual is below project_from, and kept when the
+// map stays injective (the remaining stages then are not run).
 // When the hard alignment forces a tetrahedron flat (cut_space.h) no valid map exists and
 // nothing is optimised.
 #pragma once
@@ -39,6 +41,9 @@ struct IntegrableOptions {
   // penalty_factor^(stages left): a feasible problem's residual falls about as mu grows (1/mu
   // once mu dominates), so it could not reach the tolerance (docs/seamless_map.md).
   double reach_margin = 10;
+  // From the second stage on, a residual at most this (and above the tolerance) is projected
+  // at once when the projection keeps the map injective (integrable_jacobians.cpp); 0: never.
+  double project_from = 1e-3;
   // The corner classes are used once their fit has every det J_i above this.
   double reduce_min_det = 1e-8;
   // Refits of the first fit with its inverted tetrahedra weighted tenfold (integrable_jacobians.cpp).
@@ -47,7 +52,8 @@ struct IntegrableOptions {
 
 struct IntegrableResult {
   Eigen::VectorXd x;
-  bool converged = false;          // max |C x| < tolerance before the projection
+  bool converged = false;          // max |C x| < tolerance before the projection, or early_projection
+  bool early_projection = false;   // projected from a residual up to project_from (options)
   double residual = 0;             // max |C x| when the continuation stopped
   double projected_residual = 0;   // after the projection (only when converged)
   double initial_residual = 0;
