@@ -2,7 +2,8 @@
 // (meshable by construction: the hex mesh itself is a valid map) give a valid map whose edge
 // angles are the hex mesh's valences; fields with a defect hexable knows to be non-meshable (a
 // fundamental zipper node, compound edges) do not; the validity check catches a broken map;
-// results do not depend on the thread count.
+// the early projection gives a valid map in fewer steps; results do not depend on the thread
+// count.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -144,10 +145,39 @@ TEST(SeamlessMap, A_reweighted_fit_starts_on_the_corner_classes) {
   EXPECT_TRUE(refit.optimisation.reduced);
 }
 
-TEST(SeamlessMap, Results_do_not_depend_on_the_thread_count) {
-  const HexMesh h = jittered_grid(2, 2, 2, 0.2, 4);
+// The projection tried once the residual is below project_from (from the second stage on):
+// a valid map in fewer Newton steps than the continuation to the tolerance, the smallest
+// det J about the same. The infeasible zipper node stops before the last stage (out of reach).
+TEST(SeamlessMap, An_early_projection_gives_a_valid_map_in_fewer_steps) {
+  Rng rng(7);
+  const HexMesh h = jittered(random_pillow(structured_grid(4, 4, 4), rng, 4), rng, 0.02);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const OctField f{s.frames, s.matching};
+  const SeamlessMap early = map_of(s.mesh, f);
+  SeamlessMapOptions late_options;
+  late_options.optimisation.project_from = 0;
+  const SeamlessMap late = map_of(s.mesh, f, late_options);
+  ASSERT_TRUE(early.validity.valid) << early.validity.failure;
+  ASSERT_TRUE(late.validity.valid) << late.validity.failure;
+  ASSERT_GT(early.cut_faces, 0);
+  EXPECT_TRUE(early.optimisation.early_projection);
+  EXPECT_FALSE(late.optimisation.early_projection);
+  EXPECT_LT(early.optimisation.newton_steps, late.optimisation.newton_steps);
+  EXPECT_LT(early.optimisation.stages, late.optimisation.stages);
+  EXPECT_GT(early.validity.min_det, 0.5 * late.validity.min_det);
+  const test::CutField c = test::cut_field(1, {0, 0, 0}, 4, 1, 1);
+  const SeamlessMap zipper = map_of(c.split.mesh, c.field);
+  EXPECT_FALSE(zipper.validity.valid);
+  EXPECT_TRUE(zipper.optimisation.stalled);
+  EXPECT_LT(zipper.optimisation.stages, 5);
+}
+
+TEST(SeamlessMap, Results_do_not_depend_on_the_thread_count) {
+  Rng rng(3);
+  const HexMesh h = jittered(random_pillow(structured_grid(2, 2, 2), rng, 3), rng, 0.1);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const OctField f{s.frames, s.matching};
+  ASSERT_GT(cut_space(s.mesh, f).cut_faces, 0);  // singular edges: stages of Newton steps
   SeamlessMapOptions parallel;
   parallel.optimisation.parallel_min_tets = 0;  // the parallel loops even on this small mesh
   const int threads = omp_get_max_threads();
