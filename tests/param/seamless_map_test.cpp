@@ -124,21 +124,32 @@ TEST(SeamlessMap, Validity_catches_a_broken_map) {
   EXPECT_FALSE(b.valid);
 }
 
+// The maps of a jittered pillowed grid (seed 7, as `hexable hexgen --kind pillow`) with the
+// default options and with `changed`; both valid.
+struct TwoMaps {
+  SeamlessMap standard, changed;
+};
+
+TwoMaps two_maps(int n, int max_size, double jitter, const SeamlessMapOptions& changed) {
+  Rng rng(7);
+  const HexMesh h = jittered(random_pillow(structured_grid(n, n, n), rng, max_size), rng, jitter);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  const OctField f{s.frames, s.matching};
+  TwoMaps out{map_of(s.mesh, f), map_of(s.mesh, f, changed)};
+  EXPECT_TRUE(out.standard.validity.valid) << out.standard.validity.failure;
+  EXPECT_TRUE(out.changed.validity.valid) << out.changed.validity.failure;
+  return out;
+}
+
 // The jittered pillowed grid of `hexable hexgen --kind pillow --size 3 --seed 7 --jitter 0.03`:
 // the first least-squares fit on the corner classes inverts a tetrahedron. Refitting with the
 // inverted ones weighted up starts on the classes; without refits the run first takes Newton
 // steps on the per-tetrahedron Jacobians. Both reach a valid map.
 TEST(SeamlessMap, A_reweighted_fit_starts_on_the_corner_classes) {
-  Rng rng(7);
-  const HexMesh h = jittered(random_pillow(structured_grid(3, 3, 3), rng, 9), rng, 0.03);
-  const HexSplit s = split_hexes(h.points, h.hexes);
-  const OctField f{s.frames, s.matching};
-  const SeamlessMap refit = map_of(s.mesh, f);
   SeamlessMapOptions plain;
   plain.optimisation.fit_reweightings = 0;
-  const SeamlessMap steps = map_of(s.mesh, f, plain);
-  EXPECT_TRUE(refit.validity.valid) << refit.validity.failure;
-  EXPECT_TRUE(steps.validity.valid) << steps.validity.failure;
+  const TwoMaps maps = two_maps(3, 9, 0.03, plain);
+  const SeamlessMap &refit = maps.standard, &steps = maps.changed;
   EXPECT_GE(refit.optimisation.refits, 1);
   EXPECT_EQ(refit.optimisation.full_steps, 0);
   EXPECT_GE(steps.optimisation.full_steps, 1);  // the case the refits are for
@@ -149,16 +160,10 @@ TEST(SeamlessMap, A_reweighted_fit_starts_on_the_corner_classes) {
 // a valid map in fewer Newton steps than the continuation to the tolerance, the smallest
 // det J about the same. The infeasible zipper node stops before the last stage (out of reach).
 TEST(SeamlessMap, An_early_projection_gives_a_valid_map_in_fewer_steps) {
-  Rng rng(7);
-  const HexMesh h = jittered(random_pillow(structured_grid(4, 4, 4), rng, 4), rng, 0.02);
-  const HexSplit s = split_hexes(h.points, h.hexes);
-  const OctField f{s.frames, s.matching};
-  const SeamlessMap early = map_of(s.mesh, f);
   SeamlessMapOptions late_options;
   late_options.optimisation.project_from = 0;
-  const SeamlessMap late = map_of(s.mesh, f, late_options);
-  ASSERT_TRUE(early.validity.valid) << early.validity.failure;
-  ASSERT_TRUE(late.validity.valid) << late.validity.failure;
+  const TwoMaps maps = two_maps(4, 4, 0.02, late_options);
+  const SeamlessMap &early = maps.standard, &late = maps.changed;
   ASSERT_GT(early.cut_faces, 0);
   EXPECT_TRUE(early.optimisation.early_projection);
   EXPECT_FALSE(late.optimisation.early_projection);
