@@ -153,16 +153,18 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     r.residual = max_abs(s.c * r.x);
     history.push_back(r.residual);
     if (progress) progress(mu, r.newton_steps, r.residual);
-    // A feasible penalty problem lowers the residual about as much as mu grows once mu dominates
-    // (the first stages may raise it); one that three stages from the fifth on left above half
-    // has stalled: integrability is not met with det J > 0 (the zipper
-    // node of docs/meshability.md), and further stages only cost.
     const std::size_t k = history.size();
+    // Near integrable: the projection may already give an injective map (the stages left would
+    // only lower the residual toward the tolerance).
     if (k >= 2 && r.residual > o.tolerance && r.residual <= o.project_from && run.try_project()) {
       r.converged = r.early_projection = true;
       r.projected_residual = max_abs(s.c * r.x);
       return r;
     }
+    // A feasible penalty problem lowers the residual about as much as mu grows once mu dominates
+    // (the first stages may raise it); one that three stages from the fifth on left above half
+    // has stalled: integrability is not met with det J > 0 (the zipper
+    // node of docs/meshability.md), and further stages only cost.
     if (k >= 5 && history[k - 1] > o.stall_ratio * history[k - 4]) {
       r.stalled = true;
       break;
