@@ -3,7 +3,8 @@
 // integrated to per-corner coordinates (written to map.vtk, docs/formats.md "Seamless map"),
 // the translations of every interior face, and the map's validity (locally injective,
 // conforming and aligned, the field's edge indices reproduced). An invalid map is an answer
-// (exit 0, "valid": false); bad input is exit 1. Progress per penalty stage on stderr.
+// (exit 0, "valid": false); bad input is exit 1. Progress per Newton step and per penalty stage
+// on stderr.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -78,8 +79,9 @@ void run(const Options& o) {
   const std::vector<EdgeType> types = edge_types(in.mesh, f);
   IntegrableProgress progress;
   if (!o.quiet)
-    progress = [](double mu, int steps, double residual) {
-      std::fprintf(stderr, "hexable: param: penalty %.0e, %d Newton steps, residual %.3g\n", mu, steps, residual);
+    progress = [](double mu, int steps, double residual, bool stage_end) {
+      std::fprintf(stderr, "hexable: param: penalty %.0e%s, %d Newton steps, residual %.3g\n", mu,
+                   stage_end ? " done" : "", steps, residual);
     };
   const SeamlessMap s = seamless_map(in.mesh, f, types, o.map, progress);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -32,8 +32,9 @@ int worst_group(const SeamlessSystem& s, const Eigen::VectorXd& x) {
 // (N = I) until then.
 class Continuation {
  public:
-  Continuation(const SeamlessSystem& s, const CutSpace& cut, const IntegrableOptions& o, IntegrableResult& r)
-      : s_(s), o_(o), r_(r), parallel_(s.tets >= o.parallel_min_tets) {
+  Continuation(const SeamlessSystem& s, const CutSpace& cut, const IntegrableOptions& o, IntegrableResult& r,
+               const IntegrableProgress& progress)
+      : s_(s), o_(o), r_(r), progress_(progress), parallel_(s.tets >= o.parallel_min_tets) {
     if (cut.basis.cols() > 0) reduced_ = std::make_unique<ProjectedNewton>(cut.basis, s.c, s.weight, parallel_, cut.pinned);
   }
 
@@ -67,8 +68,12 @@ class Continuation {
       const int f0 = reduced_->factorizations(), c0 = reduced_->cg_iterations();
       // A stage ends once the residual is within the tolerance: the projection takes it from
       // there (further steps would only lower the distortion energy).
-      r_.newton_steps += reduced_->stage(z_, mu, o_.newton_per_stage,
-                                         [&](const Eigen::VectorXd& z) { return reduced_->residual(z) <= o_.tolerance; });
+      int taken = 0;
+      r_.newton_steps += reduced_->stage(z_, mu, o_.newton_per_stage, [&](const Eigen::VectorXd& z) {
+        const double residual = reduced_->residual(z);
+        if (progress_) progress_(mu, r_.newton_steps + ++taken, residual, false);
+        return residual <= o_.tolerance;
+      });
       r_.factorizations += reduced_->factorizations() - f0;
       r_.cg_iterations += reduced_->cg_iterations() - c0;
       r_.x = reduced_->jacobians(z_);
@@ -120,6 +125,7 @@ class Continuation {
   const SeamlessSystem& s_;
   const IntegrableOptions& o_;
   IntegrableResult& r_;
+  const IntegrableProgress& progress_;
   bool parallel_;
   std::unique_ptr<ProjectedNewton> reduced_, full_;
   bool in_reduced_ = false;
@@ -144,7 +150,7 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     r.worst_group = worst_group(s, r.x);
     return r;
   }
-  Continuation run(s, cut, o, r);
+  Continuation run(s, cut, o, r, progress);
   run.try_reduce(r.x, o.fit_reweightings);
   std::vector<double> history;
   for (double mu = o.penalty_start; r.residual > o.tolerance && mu <= o.penalty_max; mu *= o.penalty_factor) {
@@ -152,7 +158,7 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     ++r.stages;
     r.residual = max_abs(s.c * r.x);
     history.push_back(r.residual);
-    if (progress) progress(mu, r.newton_steps, r.residual);
+    if (progress) progress(mu, r.newton_steps, r.residual, true);
     const std::size_t k = history.size();
     // Near integrable: the projection may already give an injective map (the stages left would
     // only lower the residual toward the tolerance).

@@ -70,8 +70,9 @@ struct IntegrableResult {
   std::vector<int> flat_tets;
 };
 
-// `progress(mu, newton_steps, residual)` after each stage, if given.
-using IntegrableProgress = std::function<void(double, int, double)>;
+// `progress(mu, newton_steps, residual, stage_end)` after each Newton step on the corner classes
+// (stage_end false) and after each stage (true), if given.
+using IntegrableProgress = std::function<void(double, int, double, bool)>;
 
 // `cut` with no columns (a degenerate tetrahedron): the per-tetrahedron Jacobians throughout.
 IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut, const IntegrableOptions& o = {},
