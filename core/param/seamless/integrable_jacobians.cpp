@@ -1,5 +1,6 @@
 #include "core/param/seamless/integrable_jacobians.h"
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -31,8 +32,9 @@ int worst_group(const SeamlessSystem& s, const Eigen::VectorXd& x) {
 // (N = I) until then.
 class Continuation {
  public:
-  Continuation(const SeamlessSystem& s, const CutSpace& cut, const IntegrableOptions& o, IntegrableResult& r)
-      : s_(s), o_(o), r_(r), parallel_(s.tets >= o.parallel_min_tets) {
+  Continuation(const SeamlessSystem& s, const CutSpace& cut, const IntegrableOptions& o, IntegrableResult& r,
+               const IntegrableProgress& progress)
+      : s_(s), o_(o), r_(r), progress_(progress), parallel_(s.tets >= o.parallel_min_tets) {
     if (cut.basis.cols() > 0) reduced_ = std::make_unique<ProjectedNewton>(cut.basis, s.c, s.weight, parallel_, cut.pinned);
   }
 
@@ -64,7 +66,14 @@ class Continuation {
   void stage(double mu) {
     if (in_reduced_) {
       const int f0 = reduced_->factorizations(), c0 = reduced_->cg_iterations();
-      r_.newton_steps += reduced_->stage(z_, mu, o_.newton_per_stage);
+      // A stage ends once the residual is within the tolerance: the projection takes it from
+      // there (further steps would only lower the distortion energy).
+      int taken = 0;
+      r_.newton_steps += reduced_->stage(z_, mu, o_.newton_per_stage, [&](const Eigen::VectorXd& z) {
+        const double residual = reduced_->residual(z);
+        if (progress_) progress_(mu, r_.newton_steps + ++taken, residual, false);
+        return residual <= o_.tolerance;
+      });
       r_.factorizations += reduced_->factorizations() - f0;
       r_.cg_iterations += reduced_->cg_iterations() - c0;
       r_.x = reduced_->jacobians(z_);
@@ -90,6 +99,19 @@ class Continuation {
       r_.x = std::move(x);
   }
 
+  // The projection of project() tried before the residual reaches the tolerance: kept when it
+  // leaves the rows at the tolerance and the smallest det J at least half what it was (J moves
+  // by about the residual, so a near-integrable injective map stays injective).
+  bool try_project() {
+    if (!in_reduced_) return false;
+    Eigen::VectorXd z = z_;
+    reduced_->project(z);
+    if (!(reduced_->residual(z) <= o_.tolerance) || !(reduced_->min_det(z) >= 0.5 * reduced_->min_det(z_))) return false;
+    z_ = std::move(z);
+    r_.x = reduced_->jacobians(z_);
+    return true;
+  }
+
   void project() {
     if (in_reduced_) {
       reduced_->project(z_);
@@ -103,6 +125,7 @@ class Continuation {
   const SeamlessSystem& s_;
   const IntegrableOptions& o_;
   IntegrableResult& r_;
+  const IntegrableProgress& progress_;
   bool parallel_;
   std::unique_ptr<ProjectedNewton> reduced_, full_;
   bool in_reduced_ = false;
@@ -122,7 +145,12 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     r.projected_residual = r.residual;
     return r;
   }
-  Continuation run(s, cut, o, r);
+  r.flat_tets = cut.flat_tets;
+  if (!r.flat_tets.empty()) {
+    r.worst_group = worst_group(s, r.x);
+    return r;
+  }
+  Continuation run(s, cut, o, r, progress);
   run.try_reduce(r.x, o.fit_reweightings);
   std::vector<double> history;
   for (double mu = o.penalty_start; r.residual > o.tolerance && mu <= o.penalty_max; mu *= o.penalty_factor) {
@@ -130,13 +158,29 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     ++r.stages;
     r.residual = max_abs(s.c * r.x);
     history.push_back(r.residual);
-    if (progress) progress(mu, r.newton_steps, r.residual);
+    if (progress) progress(mu, r.newton_steps, r.residual, true);
+    const std::size_t k = history.size();
+    // Near integrable: the projection may already give an injective map (the stages left would
+    // only lower the residual toward the tolerance).
+    if (k >= 2 && r.residual > o.tolerance && r.residual <= o.project_from && run.try_project()) {
+      r.converged = r.early_projection = true;
+      r.projected_residual = max_abs(s.c * r.x);
+      return r;
+    }
     // A feasible penalty problem lowers the residual about as much as mu grows once mu dominates
     // (the first stages may raise it); one that three stages from the fifth on left above half
     // has stalled: integrability is not met with det J > 0 (the zipper
     // node of docs/meshability.md), and further stages only cost.
-    const std::size_t k = history.size();
     if (k >= 5 && history[k - 1] > o.stall_ratio * history[k - 4]) {
+      r.stalled = true;
+      break;
+    }
+    // Out of reach: at that rate (the residual divided by the factor of mu per stage) the
+    // stages left cannot bring it to the tolerance, even with reach_margin to spare; the first
+    // stage, whose residual still falls from that of F^-1, is not judged.
+    int left = 0;
+    for (double m = mu * o.penalty_factor; m <= o.penalty_max; m *= o.penalty_factor) ++left;
+    if (k >= 2 && r.residual > o.reach_margin * o.tolerance * std::pow(o.penalty_factor, left)) {
       r.stalled = true;
       break;
     }
