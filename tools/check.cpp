@@ -87,6 +87,10 @@ void run(const Options& o) {
   for (const auto& x : one["failures"])
     std::printf("    v%d (%s): %s\n", x["vertex"].get<int>(), x["class"].get<std::string>().c_str(),
                 x["reason"].get<std::string>().c_str());
+  for (const auto& x : one["one_ring_only"])
+    std::printf("    v%d (%s) passes; the tables reject it%s%s\n", x["vertex"].get<int>(), x["class"].get<std::string>().c_str(),
+                x.contains("miss") ? ": " : "", x.contains("miss") ? (x["miss"]["reason"].get<std::string>() + ", " +
+                                                                       x["miss"]["detail"].get<std::string>()).c_str() : "");
 }
 
 }  // namespace

@@ -1,11 +1,41 @@
 #include "tools/one_ring_report.h"
 
 #include <chrono>
+#include <unordered_map>
 
+#include "core/field/node_type_miss.h"
 #include "core/param/one_ring_json.h"
 #include "core/param/one_ring_vertices.h"
+#include "tools/table_bounds.h"
 
 namespace hexable::cli {
+namespace {
+
+// The vertices the one-ring test passes and the table verdict rejects, each with why the tables
+// reject it: its node class and, for an unmatched node, why no type fits (node_type_miss.h).
+nlohmann::ordered_json one_ring_only(const TetMesh& m, const OctField& f, const Meshability& r,
+                                     const std::vector<OneRingResult>& results) {
+  std::unordered_map<int, const FieldNode*> node;
+  for (const FieldNode& n : r.graph.nodes) node[n.vertex] = &n;
+  const SignatureTable table = r.graph.vertex_types ? index_vertex_types(r.graph.vertex_types) : SignatureTable{};
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const OneRingResult& x : results) {
+    if (!x.passed || r.vertex_ok[x.vertex]) continue;
+    const auto it = node.find(x.vertex);
+    nlohmann::ordered_json e = {{"vertex", x.vertex}, {"boundary", x.boundary},
+                                {"class", it == node.end() ? "not_a_node" : node_class_name(it->second->cls)}};
+    if (it != node.end() && it->second->cls == NodeClass::unmatched && !table.empty()) {
+      const std::vector<int> ev = singular_edges_at(m, r.graph, x.vertex);
+      std::vector<EdgeType> types;
+      for (int k : ev) types.push_back(r.graph.types[k]);
+      e["miss"] = miss_json(node_type_miss(m, f, table, x.vertex, ev, types));
+    }
+    out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace
 
 nlohmann::ordered_json one_ring_report(const TetMesh& m, const OctField& f, const Meshability& r,
                                        const std::string& which, std::vector<signed char>* per_vertex) {
@@ -23,6 +53,7 @@ nlohmann::ordered_json one_ring_report(const TetMesh& m, const OctField& f, cons
     for (const OneRingResult& x : results) (*per_vertex)[x.vertex] = x.passed ? 1 : 0;
   }
   j["verdicts"] = {{"both_meshable", n[1][1]}, {"table_only", n[1][0]}, {"one_ring_only", n[0][1]}, {"neither", n[0][0]}};
+  j["one_ring_only"] = one_ring_only(m, f, r, results);
   return j;
 }
 

@@ -102,6 +102,14 @@ nlohmann::ordered_json type_id(const SignatureTable& t, bool boundary, int type)
   return type < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(node_type_id(t, boundary, type));
 }
 
+}  // namespace
+
+nlohmann::ordered_json miss_json(const NodeTypeMiss& m) {
+  return {{"reason", type_miss_name(m.miss)}, {"hexahedra", m.hexahedra}, {"detail", m.detail}};
+}
+
+namespace {
+
 WiderTable wider_table(const TableBoundOptions& o) {
   WiderTable w;
   w.bounds = o.bounds();
@@ -125,16 +133,29 @@ nlohmann::ordered_json node_tables_json(const std::vector<NodeTableVerdict>& v, 
   constexpr NodeTableClass kClasses[] = {NodeTableClass::standard, NodeTableClass::wider_only, NodeTableClass::none,
                                          NodeTableClass::defect};
   int count[4] = {0, 0, 0, 0}, ring[4][2] = {};
-  nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
+  nlohmann::ordered_json nodes = nlohmann::ordered_json::array(), by_miss = nlohmann::ordered_json::object();
   for (const NodeTableVerdict& x : v) {
     const int c = static_cast<int>(x.cls);
     ++count[c];
     nlohmann::ordered_json n = {{"vertex", x.vertex}, {"boundary", x.boundary}, {"class", node_table_class_name(x.cls)},
                                 {"type", type_id(standard, x.boundary, x.type)},
                                 {"wider_type", type_id(wider.table, x.boundary, x.wider_type)}};
-    if (!one_ring.empty() && one_ring[x.vertex] >= 0) {
-      n["one_ring"] = one_ring[x.vertex] == 1;
-      ++ring[c][one_ring[x.vertex]];
+    if (x.miss.miss != TypeMiss::typed) n["miss"] = miss_json(x.miss);
+    if (x.wider_miss.miss != TypeMiss::typed) n["wider_miss"] = miss_json(x.wider_miss);
+    const int tested = one_ring.empty() ? -1 : one_ring[x.vertex];
+    if (tested >= 0) {
+      n["one_ring"] = tested == 1;
+      ++ring[c][tested];
+    }
+    if (x.cls == NodeTableClass::none) {
+      // The untyped nodes by why the larger table misses them, against the one-ring test.
+      auto& r = by_miss[type_miss_name(x.wider_miss.miss)];
+      if (r.is_null()) r = {{"nodes", 0}, {"one_ring_passed", 0}, {"one_ring_failed", 0}};
+      r["nodes"] = r["nodes"].get<int>() + 1;
+      if (tested >= 0) {
+        const char* k = tested == 1 ? "one_ring_passed" : "one_ring_failed";
+        r[k] = r[k].get<int>() + 1;
+      }
     }
     nodes.push_back(n);
   }
@@ -146,6 +167,7 @@ nlohmann::ordered_json node_tables_json(const std::vector<NodeTableVerdict>& v, 
       j["one_ring"][node_table_class_name(c)] = {{"passed", ring[static_cast<int>(c)][1]},
                                                  {"failed", ring[static_cast<int>(c)][0]}};
   }
+  j["none_by_miss"] = by_miss;
   j["nodes"] = nodes;
   return j;
 }
@@ -156,7 +178,7 @@ nlohmann::ordered_json node_tables_report(const TetMesh& m, const OctField& f, c
                                           const SignatureTable& standard, const TableBoundOptions& o,
                                           const std::vector<signed char>& one_ring) {
   const WiderTable wider = wider_table(o);
-  return node_tables_json(node_table_classes(m, f, g, wider.table), standard, wider, one_ring);
+  return node_tables_json(node_table_classes(m, f, g, standard, wider.table), standard, wider, one_ring);
 }
 
 void print_node_tables(const nlohmann::ordered_json& j) {
@@ -169,9 +191,11 @@ void print_node_tables(const nlohmann::ordered_json& j) {
   for (const auto& n : j["nodes"]) {
     const std::string cls = n["class"].get<std::string>();
     if (cls != "wider_only" && cls != "none") continue;
-    std::printf("    v%d (%s): %s%s%s\n", n["vertex"].get<int>(), n["boundary"].get<bool>() ? "boundary" : "interior",
+    const auto& why = cls == "wider_only" ? n["miss"] : n["wider_miss"];
+    std::printf("    v%d (%s): %s%s%s; %s: %s\n", n["vertex"].get<int>(), n["boundary"].get<bool>() ? "boundary" : "interior",
                 cls.c_str(), cls == "wider_only" ? ", " : "",
-                cls == "wider_only" ? n["wider_type"].get<std::string>().c_str() : "");
+                cls == "wider_only" ? n["wider_type"].get<std::string>().c_str() : "",
+                why["reason"].get<std::string>().c_str(), why["detail"].get<std::string>().c_str());
   }
   if (!j.contains("one_ring")) return;
   std::printf("    one-ring test by class:");

@@ -36,6 +36,8 @@ inline constexpr const char* kNodeTablesHelp =
 nlohmann::ordered_json node_tables_report(const TetMesh& m, const OctField& f, const FieldGraph& g,
                                           const SignatureTable& standard, const TableBoundOptions& o,
                                           const std::vector<signed char>& one_ring = {});
+// {reason, hexahedra, detail} of a node's type miss (node_type_miss.h).
+nlohmann::ordered_json miss_json(const NodeTypeMiss& m);
 // The same for people: the counts, the nodes not of the standard table, the one-ring counts.
 void print_node_tables(const nlohmann::ordered_json& j);
 

@@ -15,7 +15,7 @@ const char* node_table_class_name(NodeTableClass c) {
 }
 
 std::vector<NodeTableVerdict> node_table_classes(const TetMesh& m, const OctField& f, const FieldGraph& standard,
-                                                 const SignatureTable& wider) {
+                                                 const SignatureTable& table, const SignatureTable& wider) {
   if (wider.empty()) throw Error("node_table_classes: the larger table is empty");
   std::vector<NodeTableVerdict> out;
   out.reserve(standard.nodes.size());
@@ -31,6 +31,8 @@ std::vector<NodeTableVerdict> node_table_classes(const TetMesh& m, const OctFiel
       FieldNode w;
       classify_vertex(m, f, wider, n.vertex, ev, types, w);
       if (w.cls == NodeClass::valid) x.wider_type = w.type;
+      if (n.cls != NodeClass::valid && !table.empty()) x.miss = node_type_miss(m, f, table, n.vertex, ev, types);
+      if (w.cls != NodeClass::valid) x.wider_miss = node_type_miss(m, f, wider, n.vertex, ev, types);
       x.cls = n.cls == NodeClass::valid         ? NodeTableClass::standard
               : w.cls == NodeClass::valid ? NodeTableClass::wider_only
                                           : NodeTableClass::none;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/field/node_type_miss.h"
 #include "core/field/singularity_graph.h"
 
 namespace hexable {
@@ -25,11 +26,14 @@ struct NodeTableVerdict {
   NodeTableClass cls = NodeTableClass::defect;
   int type = -1;        // entry in the standard table (-1: none)
   int wider_type = -1;  // entry in the larger table (-1: none)
+  // Why the standard table, and why the larger one, has no type for it (node_type_miss.h);
+  // `typed` where it has one, and for defect nodes.
+  NodeTypeMiss miss, wider_miss;
 };
 
-// One verdict per node of `standard` (the graph typed with the standard table), in its node
-// order; `wider` is the larger table (not empty).
+// One verdict per node of `standard` (the graph typed with the standard table `table`), in its
+// node order; `wider` is the larger table (not empty).
 std::vector<NodeTableVerdict> node_table_classes(const TetMesh& m, const OctField& f, const FieldGraph& standard,
-                                                 const SignatureTable& wider);
+                                                 const SignatureTable& table, const SignatureTable& wider);
 
 }  // namespace hexable

@@ -46,9 +46,9 @@ int face_after(const TetMesh& m, int v, int x) {
   return -1;
 }
 
-// The boundary ring of v: its boundary singular edges counter-clockwise with the sector angles
-// between them; false when a sector is not aligned or the walk does not close.
-bool visible_ring(const TetMesh& m, const OctField& f, int v, const std::vector<VisibleEdge>& edges, VisibleRing& ring) {
+}  // namespace
+
+bool boundary_ring(const TetMesh& m, const OctField& f, int v, const std::vector<VisibleEdge>& edges, VisibleRing& ring) {
   std::vector<int> cuts;
   for (const VisibleEdge& s : edges)
     if (s.boundary) cuts.push_back(s.far);
@@ -84,20 +84,23 @@ bool visible_ring(const TetMesh& m, const OctField& f, int v, const std::vector<
   return x == ring.fars[0];
 }
 
-}  // namespace
-
-std::vector<int> boundary_node_types(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
-                                     std::span<const int> ev, std::span<const EdgeType> types) {
-  if (table.empty()) return {};
+std::vector<VisibleEdge> visible_edges(const TetMesh& m, int v, std::span<const int> ev, std::span<const EdgeType> types) {
   std::vector<VisibleEdge> edges;
   for (std::size_t k = 0; k < ev.size(); ++k) {
     const int e = ev[k], far = m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0];
     edges.push_back({far, types[k].boundary, types[k].index4, unit(sub(m.points[far], m.points[v]))});
   }
+  return edges;
+}
+
+std::vector<int> boundary_node_types(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
+                                     std::span<const int> ev, std::span<const EdgeType> types) {
+  if (table.empty()) return {};
+  const std::vector<VisibleEdge> edges = visible_edges(m, v, ev, types);
   const auto it = table.boundary.find(class_key(edges));
   if (it == table.boundary.end()) return {};
   VisibleRing ring;
-  if (!visible_ring(m, f, v, edges, ring)) return {};
+  if (!boundary_ring(m, f, v, edges, ring)) return {};
   std::vector<int> out;
   for (int i : it->second) {
     const VertexTypeEntry& t = table.types->boundary().types[i];

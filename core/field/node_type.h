@@ -41,6 +41,13 @@ SignatureTable index_vertex_types(std::shared_ptr<const VertexTypeTable> types);
 // The entry of the interior type with i = plus, k = minus; -1 when it is not in the table.
 int interior_node_type(const SignatureTable& table, int plus, int minus);
 
+// The singular edges `ev` (of types `types`) at vertex v as seen from there (type_match.h).
+std::vector<VisibleEdge> visible_edges(const TetMesh& m, int v, std::span<const int> ev, std::span<const EdgeType> types);
+// The boundary ring of boundary vertex v as the frames read it: its boundary singular edges
+// counter-clockwise with the sector angles between them (or the full turn when there is none);
+// false when a sector is not aligned or the walk does not close.
+bool boundary_ring(const TetMesh& m, const OctField& f, int v, const std::vector<VisibleEdge>& edges, VisibleRing& ring);
+
 // The entries of the boundary types that fit boundary vertex v with singular edges `edges` of
 // types `types` (ascending; empty when none fits or the table is empty).
 std::vector<int> boundary_node_types(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,

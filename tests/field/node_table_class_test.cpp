@@ -28,7 +28,7 @@ std::vector<NodeTableVerdict> classes_of_fan(int valence, const SignatureTable& 
   const HexMesh h = hex_edge_fan(valence);
   const HexSplit s = split_hexes(h.points, h.hexes);
   const OctField f = field_from_frames(s.mesh, s.frames);
-  return node_table_classes(s.mesh, f, field_singularity_graph(s.mesh, f, kStandard), wider);
+  return node_table_classes(s.mesh, f, field_singularity_graph(s.mesh, f, kStandard), kStandard, wider);
 }
 
 int count(const std::vector<NodeTableVerdict>& v, NodeTableClass c) {
@@ -52,11 +52,20 @@ TEST(NodeTableClass, TheEndsOfAValence6EdgeAreTypedOnlyByTheTableWithValence6) {
     EXPECT_TRUE(x.boundary);
     EXPECT_EQ(x.type, -1);
     EXPECT_GE(x.wider_type, 0);
+    // The standard table says why: the valence, read off the edges alone.
+    EXPECT_EQ(x.miss.miss, TypeMiss::beyond_bounds);
+    EXPECT_NE(x.miss.detail.find("interior edge of valence 6"), std::string::npos) << x.miss.detail;
+    EXPECT_EQ(x.miss.hexahedra, 6);  // 4 - (-2), Euler on the link
+    EXPECT_EQ(x.wider_miss.miss, TypeMiss::typed);
   }
   // A larger H alone does not help: the valence is what is out of bounds.
   const auto h12 = classes_of_fan(6, enumerated({3, 4, 5}, {1, 2, 3, 4}, 12));
   EXPECT_EQ(count(h12, NodeTableClass::none), 2);
   EXPECT_EQ(count(h12, NodeTableClass::wider_only), 0);
+  for (const NodeTableVerdict& x : h12)
+    if (x.cls == NodeTableClass::none) {
+      EXPECT_EQ(x.wider_miss.miss, TypeMiss::beyond_bounds);
+    }
 }
 
 // Bounds containing the standard ones type every node the standard tables type (the larger
@@ -79,7 +88,13 @@ TEST(NodeTableClass, LargerBoundsKeepEveryStandardNodeAndSmallerOnesMayNot) {
   int lost = 0;
   for (const NodeTableVerdict& x : small) {
     EXPECT_EQ(x.cls, NodeTableClass::standard);
+    EXPECT_EQ(x.miss.miss, TypeMiss::typed);
     lost += x.wider_type < 0;
+    if (x.wider_type < 0) {
+      EXPECT_EQ(x.wider_miss.miss, TypeMiss::beyond_bounds);
+      EXPECT_EQ(x.wider_miss.hexahedra, 3);
+      EXPECT_NE(x.wider_miss.detail.find("3 hexahedra"), std::string::npos) << x.wider_miss.detail;
+    }
   }
   EXPECT_EQ(lost, 2);
 }
