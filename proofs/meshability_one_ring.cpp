@@ -3,7 +3,8 @@
 // (core/repair/check/meshability.h) on hex-induced fields (core/mesh/hex_to_tet.h, exact
 // matchings), which are meshable by construction: every used vertex must pass the one-ring test,
 // and the claim counts, by node class, where the two verdicts agree and disagree (a disagreement
-// here is a miss of the table verdict, listed in the notes). Inputs: edge fans of valence 3-6,
+// here is a miss of the table verdict, listed in the notes, and must be a vertex beyond the
+// tables' bounds: core/field/node_type_miss.h), with floors per class. Inputs: edge fans of valence 3-6,
 // jittered and twisted grids, pillowed grids and tet splits of Delaunay meshes (cells far from
 // cubes), each field written as a field file and read back. Random repaired fields are not in the
 // claim: docs/meshability.md says why.
@@ -15,6 +16,7 @@
 
 #include "core/cgal/random_hex_mesh.h"
 #include "core/field/field_io.h"
+#include "core/field/node_type_miss.h"
 #include "core/mesh/generate/distort.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
@@ -31,8 +33,21 @@ using namespace hexable;
 
 struct Counts {
   std::map<std::string, std::array<int, 2>> by_class;  // agree, disagree
+  std::map<std::string, int> disagreement;              // by why the tables reject (node_type_miss.h)
   int tested = 0, solved = 0, boundary = 0, nodes = 0;
 };
+
+// Why the table verdict rejects vertex r.vertex: the type miss of its unmatched node, else its
+// node class (the claim's fields have no non-meshable edge or polar sector).
+std::string rejection(const FieldFile& in, const OctField& f, const Meshability& t, const SignatureTable& table,
+                      const FieldNode* n) {
+  if (n == nullptr) return "not a node";
+  if (n->cls != NodeClass::unmatched) return node_class_name(n->cls);
+  const std::vector<int> ev = singular_edges_at(in.mesh, t.graph, n->vertex);
+  std::vector<EdgeType> types;
+  for (int e : ev) types.push_back(t.graph.types[e]);
+  return type_miss_name(node_type_miss(in.mesh, f, table, n->vertex, ev, types).miss);
+}
 
 // The field as a file, read back: the claim checks what `hexable check --one-ring` reads.
 FieldFile round_trip(const HexSplit& s) {
@@ -62,9 +77,17 @@ void compare(const HexMesh& h, const std::string& what, const SignatureTable& ta
                             (it == node.end() ? "not a node" : node_class_name(it->second->cls));
     const bool agree = (table_verdict.vertex_ok[r.vertex] != 0) == r.passed;
     c.by_class[cls][agree ? 0 : 1]++;
-    if (!agree)
+    if (!agree) {
+      // Every vertex passes the one-ring test here, so the tables rejected it: the one
+      // disagreement a hex-induced field may show is a vertex beyond the tables' bounds
+      // (docs/meshability.md, "Why a node has no type"); any other is a miss of the tables.
+      const std::string why = rejection(in, f, table_verdict, table, it == node.end() ? nullptr : it->second);
+      c.disagreement[why]++;
+      v.check(why == "beyond_bounds", what + ": " + vert_name(r.vertex) + " (" + cls + ") passes the one-ring test, the tables reject it: " + why);
       v.note("disagreement: " + what + " " + vert_name(r.vertex) + " (" + cls + "): table " +
-             (table_verdict.vertex_ok[r.vertex] ? "meshable" : "not meshable") + ", one-ring " + (r.passed ? "pass" : "fail"));
+             (table_verdict.vertex_ok[r.vertex] ? "meshable" : "not meshable") + " (" + why + "), one-ring " +
+             (r.passed ? "pass" : "fail"));
+    }
     c.tested++, c.solved += r.passed && !r.exact && r.newton_steps > 0, c.boundary += r.boundary;
     c.nodes += it != node.end();
   }
@@ -94,4 +117,11 @@ HEXABLE_CLAIM(meshability_one_ring,
   v.floor(c.solved, 250, "vertices whose map was optimised (not conforming at the start)");
   v.floor(c.boundary, 350, "boundary vertices");
   v.floor(c.nodes, 100, "nodes of the singularity graph");
+  // Both verdicts compared on each class the inputs exercise (seed 1: 316, 96, 363, 27 agree).
+  v.floor(c.by_class["boundary not a node"][0], 250, "boundary vertices off the graph, both verdicts meshable");
+  v.floor(c.by_class["boundary valid"][0], 70, "typed boundary nodes, both verdicts meshable");
+  v.floor(c.by_class["interior not a node"][0], 280, "interior vertices off the graph, both verdicts meshable");
+  v.floor(c.by_class["interior valid"][0], 15, "typed interior nodes, both verdicts meshable");
+  // The ends of the valence-6 fan's edge: an interior edge of valence 6 at a boundary node.
+  v.floor(c.disagreement["beyond_bounds"], 2, "vertices beyond the tables' bounds that the one-ring test passes");
 }
