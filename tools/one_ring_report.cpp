@@ -54,6 +54,8 @@ nlohmann::ordered_json one_ring_report(const TetMesh& m, const OctField& f, cons
   }
   j["verdicts"] = {{"both_meshable", n[1][1]}, {"table_only", n[1][0]}, {"one_ring_only", n[0][1]}, {"neither", n[0][0]}};
   j["one_ring_only"] = one_ring_only(m, f, r, results);
+  // The table verdict beside each failure: `table_meshable` true is a vertex of `table_only`.
+  for (auto& x : j["failures"]) x["table_meshable"] = r.vertex_ok[x["vertex"].get<int>()] != 0;
   return j;
 }
 

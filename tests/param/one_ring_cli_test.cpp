@@ -53,6 +53,7 @@ TEST(OneRingCli, EveryVertexOfAHexInducedFieldPasses) {
     EXPECT_EQ(o["passed"], o["tested"]);
     EXPECT_EQ(o["failed"], 0);
     EXPECT_TRUE(o["failures"].empty());
+    EXPECT_TRUE(o["one_ring_only"].empty());  // the 3- and 5-fans are within the tables' bounds
     EXPECT_LE(o["exact"].get<int>(), o["passed"].get<int>());
     // The singular vertices of the fan's axis are solved, not passed by the exact shortcut.
     EXPECT_LT(o["exact"].get<int>(), o["passed"].get<int>());
@@ -68,12 +69,18 @@ TEST(OneRingCli, VerticesOfCompoundEdgesFailByName) {
   EXPECT_EQ(o["passed"].get<int>() + o["failed"].get<int>(), o["tested"].get<int>());
   ASSERT_GT(o["failed"].get<int>(), 0);
   ASSERT_EQ(o["failures"].size(), o["failed"].get<std::size_t>());
-  int compound = 0;
+  int compound = 0, table_meshable = 0;
   for (const auto& f : o["failures"]) {
     EXPECT_TRUE(f.contains("vertex") && f.contains("reason") && f.contains("class")) << f.dump();
     compound += f["failure"] == "compound_edge";
+    table_meshable += f["table_meshable"].get<bool>();
+    if (f["failure"] == "compound_edge") {
+      EXPECT_FALSE(f["table_meshable"].get<bool>()) << f.dump();
+    }
   }
   EXPECT_GT(compound, 0);
+  // The failures the tables accept are the `table_only` vertices.
+  EXPECT_EQ(table_meshable, o["verdicts"]["table_only"].get<int>());
 }
 
 TEST(OneRingCli, WithoutTheOptionTheReportIsUnchangedAndBadSelectionsAreUsageErrors) {
@@ -132,8 +139,21 @@ TEST(OneRingCli, ALargerTableTypesTheEndsOfAValence6EdgeAndTheOneRingTestPassesT
     EXPECT_TRUE(n["boundary"].get<bool>());
     EXPECT_TRUE(n["type"].is_null());
     EXPECT_TRUE(n["wider_type"].is_string());
+    EXPECT_EQ(n["miss"]["reason"], "beyond_bounds") << n.dump();  // why the standard table misses it
+    EXPECT_FALSE(n.contains("wider_miss")) << n.dump();
   }
+  EXPECT_TRUE(t["none_by_miss"].empty());
   EXPECT_EQ(t["one_ring"]["wider_only"]["passed"], 2);
+  // The check says that the tables reject two vertices the one-ring map accepts, and why.
+  const nlohmann::json& only = j["one_ring"]["one_ring_only"];
+  ASSERT_EQ(only.size(), 2u) << only.dump();
+  EXPECT_EQ(j["one_ring"]["verdicts"]["one_ring_only"], 2);
+  for (const auto& x : only) {
+    EXPECT_EQ(x["class"], "unmatched");
+    EXPECT_EQ(x["miss"]["reason"], "beyond_bounds");
+    EXPECT_EQ(x["miss"]["hexahedra"], 6);
+    EXPECT_NE(x["miss"]["detail"].get<std::string>().find("interior edge of valence 6"), std::string::npos) << x.dump();
+  }
   EXPECT_EQ(t["one_ring"]["wider_only"]["failed"], 0);
   // The standard verdict is unchanged by the option: the two ends stay non-meshable there.
   EXPECT_GE(j["counts"]["non_meshable_vertices"].get<int>(), 2);
