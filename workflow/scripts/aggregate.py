@@ -97,7 +97,8 @@ def node_tables_in(check):
     """With `check_args: --max-hexahedra N` (or valence options): the node classes against the larger
     table, and the one-ring verdicts per class, without the per-node list."""
     t = (check.get("report") or {}).get("node_tables") if check and check.get("status") == "ok" else None
-    return None if not t else {"bounds": t.get("bounds"), "counts": t.get("counts"), "one_ring": t.get("one_ring")}
+    return None if not t else {"bounds": t.get("bounds"), "counts": t.get("counts"), "one_ring": t.get("one_ring"),
+                               "none_by_miss": t.get("none_by_miss")}
 
 
 def node_tables_total(cases):
@@ -105,8 +106,12 @@ def node_tables_total(cases):
     tables = [c["node_tables"] for c in cases if c.get("node_tables")]
     if not tables:
         return None
-    total = {"meshes": len(tables), "bounds": tables[0]["bounds"], "counts": {}, "one_ring": {}}
+    total = {"meshes": len(tables), "bounds": tables[0]["bounds"], "counts": {}, "one_ring": {}, "none_by_miss": {}}
     for t in tables:
+        for k, v in (t.get("none_by_miss") or {}).items():
+            r = total["none_by_miss"].setdefault(k, {"nodes": 0, "one_ring_passed": 0, "one_ring_failed": 0})
+            for field in r:
+                r[field] += v.get(field, 0)
         for k, v in (t.get("counts") or {}).items():
             total["counts"][k] = total["counts"].get(k, 0) + v
         for k, v in (t.get("one_ring") or {}).items():
@@ -286,6 +291,14 @@ def evaluation_md(s):
             lines.append("| %s | %d | %s; %s; %s | %d | %d | %d | %d | %s |" % (
                 m, t["meshes"], b.get("interior_valences"), b.get("boundary_valences"), b.get("max_hexahedra"),
                 c.get("standard", 0), c.get("wider_only", 0), c.get("none", 0), c.get("defect", 0), " | ".join(ring)))
+        for m, t in tables:
+            why = t.get("none_by_miss") or {}
+            if why:
+                lines.append("")
+                lines.append("%s, the `none` nodes by why the larger table has no type (docs/meshability.md, \"Why a node "
+                             "has no type\"; nodes, one-ring passed / failed): " % m + "; ".join(
+                                 "%s %d (%d / %d)" % (k, v["nodes"], v["one_ring_passed"], v["one_ring_failed"])
+                                 for k, v in sorted(why.items())) + ".")
     lines += ["", "## By category (variant c/u/b, model set s/n; Fig. 7.20's categories)", "",
               "| method | category | meshes | edges meshable | vertices meshable |", "|---|---|---|---|---|"]
     for m, groups in s["categories"].items():

@@ -119,7 +119,8 @@ class Aggregation(unittest.TestCase):
 
         def tables(standard, none, passed, failed):
             return {"bounds": bounds, "counts": {"standard": standard, "wider_only": 1, "none": none, "defect": 0},
-                    "one_ring": {"none": {"passed": passed, "failed": failed}}, "nodes": [{"vertex": 1}]}
+                    "one_ring": {"none": {"passed": passed, "failed": failed}}, "nodes": [{"vertex": 1}],
+                    "none_by_miss": {"beyond_bounds": {"nodes": none, "one_ring_passed": passed, "one_ring_failed": failed}}}
         chks = [self.write("c%d.json" % i, {"mesh": m, "method": "full", "status": "ok",
                                             "report": {"counts": counts(0, 0), "node_tables": t}})
                 for i, (m, t) in enumerate((("s01b_cube", tables(5, 2, 1, 1)), ("s02u_prism", tables(7, 1, 0, 1))))]
@@ -128,6 +129,9 @@ class Aggregation(unittest.TestCase):
         self.assertEqual(t["meshes"], 2)
         self.assertEqual(t["counts"], {"standard": 12, "wider_only": 2, "none": 3, "defect": 0})
         self.assertEqual(t["one_ring"]["none"], {"passed": 1, "failed": 2})
+        self.assertEqual(t["none_by_miss"], {"beyond_bounds": {"nodes": 3, "one_ring_passed": 1, "one_ring_failed": 2}})
+        self.assertIn("full, the `none` nodes by why the larger table has no type", aggregate.evaluation_md(s))
+        self.assertIn("beyond_bounds 3 (1 / 2)", aggregate.evaluation_md(s))
         self.assertNotIn("nodes", s["per_mesh"][0]["node_tables"])  # the per-node lists stay in the checks
         self.assertIn("| full | 2 | [3, 4, 5]; [1, 2, 3, 4]; 12 | 12 | 2 | 3 | 0 | - | - | 1 / 2 |",
                       aggregate.evaluation_md(s))
