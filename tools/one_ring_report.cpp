@@ -24,6 +24,7 @@ nlohmann::ordered_json one_ring_only(const TetMesh& m, const OctField& f, const 
     const auto it = node.find(x.vertex);
     nlohmann::ordered_json e = {{"vertex", x.vertex}, {"boundary", x.boundary},
                                 {"class", it == node.end() ? "not_a_node" : node_class_name(it->second->cls)}};
+    if (x.boundary) e["map_boundary_turn"] = x.boundary_turn;
     if (it != node.end() && it->second->cls == NodeClass::unmatched && !table.empty()) {
       const std::vector<int> ev = singular_edges_at(m, r.graph, x.vertex);
       std::vector<EdgeType> types;

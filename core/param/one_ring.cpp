@@ -212,9 +212,24 @@ std::pair<double, int> min_det(const StarSystem& s, const Eigen::VectorXd& x) {
   return out;
 }
 
+// The boundary's turn about v in the map x: the image angles at v of the boundary faces, in
+// quarter turns.
+double image_boundary_turn(const TetMesh& m, const StarSystem& s, const Eigen::VectorXd& x) {
+  double turn = 0;
+  for (const StarSide& side : s.sides) {
+    if (m.opposite[side.half_face] >= 0) continue;  // a feature face, not the boundary
+    const int i = side.tet;
+    Eigen::Vector3d u[2];
+    for (int k = 0, n = 0; k < 4; ++k)
+      if (k != side.slot && k != s.vertex_slot[i]) u[n++] = jacobian(x, i) * s.offset[i].col(k);
+    turn += std::atan2(u[0].cross(u[1]).norm(), u[0].dot(u[1]));
+  }
+  return turn / (std::numbers::pi / 2);
+}
+
 // The verdict on the map x once the continuation has met the tolerance: projected onto C x = 0,
 // injective, every aligned face on its inner side, every edge angle the field's.
-void verdict(const StarSystem& s, Eigen::VectorXd x, const OneRingOptions& o, OneRingResult& r) {
+void verdict(const TetMesh& m, const StarSystem& s, Eigen::VectorXd x, const OneRingOptions& o, OneRingResult& r) {
   project(s, x);
   r.projected_residual = s.c.rows() ? (s.c * x).cwiseAbs().maxCoeff() : 0;
   const auto [det, worst] = min_det(s, x);
@@ -244,6 +259,7 @@ void verdict(const StarSystem& s, Eigen::VectorXd x, const OneRingOptions& o, On
   }
   r.failure = OneRingFailure::none;
   r.passed = true;
+  if (r.boundary) r.boundary_turn = image_boundary_turn(m, s, x);
 }
 
 // Whether the continuation cannot reach the tolerance by penalty_max even at the best rate of
@@ -282,7 +298,7 @@ void optimise(const TetMesh& m, const StarSystem& s, Eigen::VectorXd x, const On
     if (r.stalled) r.reason += " (stalled: stopped at penalty " + fmt(last_mu) + ")";
     return;
   }
-  verdict(s, x, o, r);
+  verdict(m, s, x, o, r);
 }
 
 }  // namespace

@@ -72,6 +72,11 @@ struct OneRingResult {
   double min_det = 0;             // min det J_i after the projection
   int newton_steps = 0;           // over all starts tried
   OneRingStart start = OneRingStart::frames;  // the start that passed, or the first one tried
+  // After a pass at a boundary vertex: the turn of the boundary about v in the map, in quarter
+  // turns (the sum of the image angles at v of its boundary faces; an integer up to round-off,
+  // since the faces lie in coordinate planes): the boundary's full turn of the hex vertex the map
+  // induces, which the frames' reading of it (node_type.h) need not be. -1 otherwise.
+  double boundary_turn = -1;
   std::string reason;             // for a failure: the constraint not met, naming the element
 };
 

@@ -152,6 +152,7 @@ TEST(OneRingCli, ALargerTableTypesTheEndsOfAValence6EdgeAndTheOneRingTestPassesT
     EXPECT_EQ(x["class"], "unmatched");
     EXPECT_EQ(x["miss"]["reason"], "beyond_bounds");
     EXPECT_EQ(x["miss"]["hexahedra"], 6);
+    EXPECT_NEAR(x["map_boundary_turn"].get<double>(), 6, 1e-6);  // the wheel of 6 hexahedra the map induces
     EXPECT_NE(x["miss"]["detail"].get<std::string>().find("interior edge of valence 6"), std::string::npos) << x.dump();
   }
   EXPECT_EQ(t["one_ring"]["wider_only"]["failed"], 0);

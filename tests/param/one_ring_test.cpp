@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/mesh/generate/distort.h"
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
+#include "core/field/node_type.h"
 #include "core/param/one_ring.h"
 #include "tests/repair/fixtures/compound_disk.h"
 #include "tests/repair/fixtures/cut_fixture.h"
@@ -51,8 +53,26 @@ TEST(OneRing, Matching_convention_makes_grid_frames_conforming_in_any_gauge) {
 }
 
 struct Tally {
-  int passed = 0, exact = 0, solved = 0, boundary = 0;
+  int passed = 0, exact = 0, solved = 0, boundary = 0, turns = 0;
 };
+
+// The frames' reading of the boundary's turn about boundary vertex v (node_type.h): the sum of
+// its sectors, or the full turn; -1 when it cannot be read.
+int frames_boundary_turn(const TetMesh& m, const OctField& f, const std::vector<EdgeType>& types, int v) {
+  std::vector<int> ev;
+  std::vector<EdgeType> et;
+  for (int t : vertex_tets(m, v))
+    for (int e : m.tet_edges[t])
+      if ((m.edges[e][0] == v || m.edges[e][1] == v) && types[e].kind != EdgeKind::regular &&
+          std::find(ev.begin(), ev.end(), e) == ev.end())
+        ev.push_back(e), et.push_back(types[e]);
+  VisibleRing ring;
+  if (!boundary_ring(m, f, v, visible_edges(m, v, ev, et), ring)) return -1;
+  if (ring.fars.empty()) return ring.full_turn;
+  int sum = 0;
+  for (int k : ring.sectors) sum += k;
+  return sum;
+}
 
 Tally expect_all_pass(const TetMesh& m, const OctField& f, const std::string& what) {
   std::vector<int> all(m.num_vertices());
@@ -67,6 +87,11 @@ Tally expect_all_pass(const TetMesh& m, const OctField& f, const std::string& wh
       EXPECT_LT(r.projected_residual, 1e-10);
       EXPECT_GT(r.min_det, 0);
     }
+    // The boundary's turn in the map is that of the hex vertex, which exact frames read too.
+    if (r.passed && r.boundary) {
+      EXPECT_NEAR(r.boundary_turn, frames_boundary_turn(m, f, types, r.vertex), 1e-6) << what << ": " << vert_name(r.vertex);
+      ++t.turns;
+    }
   }
   return t;
 }
@@ -77,6 +102,7 @@ TEST(OneRing, Every_vertex_of_hex_induced_fields_passes) {
     const HexSplit s = split_hexes(h.points, h.hexes);
     const Tally t = expect_all_pass(s.mesh, OctField{s.frames, s.matching}, what);
     total.passed += t.passed, total.exact += t.exact, total.solved += t.solved, total.boundary += t.boundary;
+    total.turns += t.turns;
   };
   add(jittered_grid(3, 3, 2, 0.2, 7), "jittered grid");
   for (int valence : {3, 5, 6}) add(hex_edge_fan(valence, 2), "edge fan " + std::to_string(valence));
@@ -89,6 +115,7 @@ TEST(OneRing, Every_vertex_of_hex_induced_fields_passes) {
   EXPECT_GE(total.solved, 200);  // vertices where the map had to be optimised
   EXPECT_GE(total.exact, 50);
   EXPECT_GE(total.boundary, 200);
+  EXPECT_GE(total.turns, 200);  // boundary turns of the map compared with the frames'
 }
 
 TEST(OneRing, Feature_aligned_hex_induced_cube_passes_with_curves_and_an_interior_surface) {
