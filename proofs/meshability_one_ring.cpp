@@ -43,10 +43,7 @@ std::string rejection(const FieldFile& in, const OctField& f, const Meshability&
                       const FieldNode* n) {
   if (n == nullptr) return "not a node";
   if (n->cls != NodeClass::unmatched) return node_class_name(n->cls);
-  const std::vector<int> ev = singular_edges_at(in.mesh, t.graph, n->vertex);
-  std::vector<EdgeType> types;
-  for (int e : ev) types.push_back(t.graph.types[e]);
-  return type_miss_name(node_type_miss(in.mesh, f, table, n->vertex, ev, types).miss);
+  return type_miss_name(node_type_miss(in.mesh, f, table, t.graph, n->vertex).miss);
 }
 
 // The field as a file, read back: the claim checks what `hexable check --one-ring` reads.

@@ -25,12 +25,8 @@ nlohmann::ordered_json one_ring_only(const TetMesh& m, const OctField& f, const 
     nlohmann::ordered_json e = {{"vertex", x.vertex}, {"boundary", x.boundary},
                                 {"class", it == node.end() ? "not_a_node" : node_class_name(it->second->cls)}};
     if (x.boundary) e["map_boundary_turn"] = x.boundary_turn;
-    if (it != node.end() && it->second->cls == NodeClass::unmatched && !table.empty()) {
-      const std::vector<int> ev = singular_edges_at(m, r.graph, x.vertex);
-      std::vector<EdgeType> types;
-      for (int k : ev) types.push_back(r.graph.types[k]);
-      e["miss"] = miss_json(node_type_miss(m, f, table, x.vertex, ev, types));
-    }
+    if (it != node.end() && it->second->cls == NodeClass::unmatched && !table.empty())
+      e["miss"] = miss_json(node_type_miss(m, f, table, r.graph, x.vertex));
     out.push_back(e);
   }
   return out;

@@ -1,6 +1,7 @@
 #include "core/field/node_type_miss.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "core/util/error.h"
 
@@ -38,6 +39,12 @@ std::string valence_beyond(const VertexTypeConvention& c, const std::vector<Visi
   return "";
 }
 
+// H above the table's bound, as a detail; "" when within it (or when the table has none).
+std::string hexahedra_beyond(const VertexTypeConvention& c, int hexahedra) {
+  if (!c.max_hexahedra || hexahedra <= *c.max_hexahedra) return "";
+  return std::to_string(hexahedra) + " hexahedra (the table's H: at most " + std::to_string(*c.max_hexahedra) + ")";
+}
+
 // The sectors of type t as the match of `m` places it on the ring (counter-clockwise from
 // ring.fars[0]), or its full turn when the ring has no boundary singular edge.
 std::vector<int> type_sectors(const VertexTypeEntry& t, const TypeMatcher& m, const std::vector<VisibleEdge>& edges,
@@ -63,8 +70,7 @@ NodeTypeMiss interior_miss(const SignatureTable& table, const std::vector<Visibl
   const VertexTypeConvention& c = table.types->interior().convention;
   out.detail = valence_beyond(c, edges);
   const int max_d = c.interior_valences.empty() ? 0 : c.interior_valences.back();
-  if (out.detail.empty() && max_d > 5 && c.max_hexahedra && out.hexahedra > *c.max_hexahedra)
-    out.detail = std::to_string(out.hexahedra) + " hexahedra (the table's H: at most " + std::to_string(*c.max_hexahedra) + ")";
+  if (out.detail.empty() && max_d > 5) out.detail = hexahedra_beyond(c, out.hexahedra);
   if (!out.detail.empty()) {
     out.miss = TypeMiss::beyond_bounds;
     return out;
@@ -95,8 +101,7 @@ NodeTypeMiss type_miss(const SignatureTable& table, bool boundary, const std::ve
   if (!boundary) return interior_miss(table, edges, out);
   const VertexTypeConvention& c = table.types->boundary().convention;
   out.detail = valence_beyond(c, edges);
-  if (out.detail.empty() && c.max_hexahedra && out.hexahedra > *c.max_hexahedra)
-    out.detail = std::to_string(out.hexahedra) + " hexahedra (the table's H: at most " + std::to_string(*c.max_hexahedra) + ")";
+  if (out.detail.empty()) out.detail = hexahedra_beyond(c, out.hexahedra);
   if (!out.detail.empty()) {
     out.miss = TypeMiss::beyond_bounds;
     return out;
@@ -148,6 +153,13 @@ NodeTypeMiss node_type_miss(const TetMesh& m, const OctField& f, const Signature
   VisibleRing ring;
   const bool read = boundary && boundary_ring(m, f, v, edges, ring);
   return type_miss(table, boundary, edges, read ? &ring : nullptr);
+}
+
+NodeTypeMiss node_type_miss(const TetMesh& m, const OctField& f, const SignatureTable& table, const FieldGraph& g, int v) {
+  const std::vector<int> ev = singular_edges_at(m, g, v);
+  std::vector<EdgeType> types;
+  for (int e : ev) types.push_back(g.types[e]);
+  return node_type_miss(m, f, table, v, ev, types);
 }
 
 }  // namespace hexable

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "core/field/node_type.h"
+#include "core/field/singularity_graph.h"
 
 namespace hexable {
 
@@ -51,5 +52,7 @@ NodeTypeMiss type_miss(const SignatureTable& table, bool boundary, const std::ve
 // are all admissible: not compound, not a zipper or turning point).
 NodeTypeMiss node_type_miss(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
                             std::span<const int> ev, std::span<const EdgeType> types);
+// ... for node vertex v of graph g, its singular edges and their types read from g.
+NodeTypeMiss node_type_miss(const TetMesh& m, const OctField& f, const SignatureTable& table, const FieldGraph& g, int v);
 
 }  // namespace hexable
