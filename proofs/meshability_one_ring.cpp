@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <map>
 
 #include "core/cgal/random_hex_mesh.h"
@@ -34,8 +35,19 @@ using namespace hexable;
 struct Counts {
   std::map<std::string, std::array<int, 2>> by_class;  // agree, disagree
   std::map<std::string, int> disagreement;              // by why the tables reject (node_type_miss.h)
-  int tested = 0, solved = 0, boundary = 0, nodes = 0;
+  int tested = 0, solved = 0, boundary = 0, nodes = 0, turns = 0;
 };
+
+// Whether a boundary edge of even valence other than 2 (the boundary folding back onto its own
+// plane: valence 4 is a slit) ends at v. The one-ring test does not put such an edge on a frame
+// axis (its two faces lie in one plane, which fixes no direction in it), so the map's sector
+// lengths on either side of it need not be quarter turns, and only the edge angles are compared
+// there (docs/meshability.md, "Limits").
+bool at_slit(const TetMesh& m, const FieldGraph& g, int v) {
+  for (int e : singular_edges_at(m, g, v))
+    if (g.types[e].boundary && g.types[e].valence % 2 == 0 && g.types[e].valence != 2) return true;
+  return false;
+}
 
 // Why the table verdict rejects vertex r.vertex: the type miss of its unmatched node, else its
 // node class (the claim's fields have no non-meshable edge or polar sector).
@@ -69,6 +81,14 @@ void compare(const HexMesh& h, const std::string& what, const SignatureTable& ta
   const auto results = one_ring_tests(in.mesh, f, table_verdict.graph.types, all);
   for (const OneRingResult& r : results) {
     v.check(r.passed, what + ": " + vert_name(r.vertex) + " fails the one-ring test: " + r.reason);
+    if (r.passed && r.boundary && !at_slit(in.mesh, table_verdict.graph, r.vertex)) {
+      // The boundary's turn in the map is the hex vertex's, which the frames of a hex-induced
+      // field read exactly.
+      const int read = frames_boundary_turn(in.mesh, f, table_verdict.graph.types, r.vertex);
+      c.turns += v.check(std::abs(r.boundary_turn - read) < 1e-6, what + ": " + vert_name(r.vertex) + " boundary turn " +
+                                                                     std::to_string(r.boundary_turn) + " in the map, " +
+                                                                     std::to_string(read) + " by the frames");
+    }
     const auto it = node.find(r.vertex);
     const std::string cls = std::string(r.boundary ? "boundary " : "interior ") +
                             (it == node.end() ? "not a node" : node_class_name(it->second->cls));
@@ -113,6 +133,7 @@ HEXABLE_CLAIM(meshability_one_ring,
   v.floor(c.tested, 700, "vertices tested");
   v.floor(c.solved, 250, "vertices whose map was optimised (not conforming at the start)");
   v.floor(c.boundary, 350, "boundary vertices");
+  v.floor(c.turns, 350, "boundary vertices whose turn in the map is the frames'");
   v.floor(c.nodes, 100, "nodes of the singularity graph");
   // Both verdicts compared on each class the inputs exercise (seed 1: 316, 96, 363, 27 agree).
   v.floor(c.by_class["boundary not a node"][0], 250, "boundary vertices off the graph, both verdicts meshable");

@@ -24,7 +24,10 @@ nlohmann::ordered_json one_ring_only(const TetMesh& m, const OctField& f, const 
     const auto it = node.find(x.vertex);
     nlohmann::ordered_json e = {{"vertex", x.vertex}, {"boundary", x.boundary},
                                 {"class", it == node.end() ? "not_a_node" : node_class_name(it->second->cls)}};
-    if (x.boundary) e["map_boundary_turn"] = x.boundary_turn;
+    if (x.boundary) {
+      e["map_boundary_turn"] = x.boundary_turn;
+      e["frames_boundary_turn"] = frames_boundary_turn(m, f, r.graph.types, x.vertex);
+    }
     if (it != node.end() && it->second->cls == NodeClass::unmatched && !table.empty())
       e["miss"] = miss_json(node_type_miss(m, f, table, r.graph, x.vertex));
     out.push_back(e);

@@ -93,6 +93,28 @@ std::vector<VisibleEdge> visible_edges(const TetMesh& m, int v, std::span<const 
   return edges;
 }
 
+std::vector<int> singular_edges_at(const TetMesh& m, std::span<const EdgeType> types, int v) {
+  std::vector<int> ev;
+  for (int t : vertex_tets(m, v))
+    for (int e : m.tet_edges[t])
+      if ((m.edges[e][0] == v || m.edges[e][1] == v) && types[e].kind != EdgeKind::regular) ev.push_back(e);
+  std::sort(ev.begin(), ev.end());
+  ev.erase(std::unique(ev.begin(), ev.end()), ev.end());
+  return ev;
+}
+
+int frames_boundary_turn(const TetMesh& m, const OctField& f, std::span<const EdgeType> types, int v) {
+  const std::vector<int> ev = singular_edges_at(m, types, v);
+  std::vector<EdgeType> et;
+  for (int e : ev) et.push_back(types[e]);
+  VisibleRing ring;
+  if (!boundary_ring(m, f, v, visible_edges(m, v, ev, et), ring)) return -1;
+  if (ring.fars.empty()) return ring.full_turn;
+  int sum = 0;
+  for (int k : ring.sectors) sum += k;
+  return sum;
+}
+
 std::vector<int> boundary_node_types(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
                                      std::span<const int> ev, std::span<const EdgeType> types) {
   if (table.empty()) return {};

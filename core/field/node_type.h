@@ -48,6 +48,14 @@ std::vector<VisibleEdge> visible_edges(const TetMesh& m, int v, std::span<const 
 // false when a sector is not aligned or the walk does not close.
 bool boundary_ring(const TetMesh& m, const OctField& f, int v, const std::vector<VisibleEdge>& edges, VisibleRing& ring);
 
+// The singular (not regular) edges at vertex v by the mesh's edge types, ascending.
+std::vector<int> singular_edges_at(const TetMesh& m, std::span<const EdgeType> types, int v);
+
+// The frames' reading of the boundary's turn about boundary vertex v in quarter turns: the sum
+// of the sectors of boundary_ring on v's singular edges (of the mesh's edge types `types`), or
+// its full turn; -1 when the ring cannot be read.
+int frames_boundary_turn(const TetMesh& m, const OctField& f, std::span<const EdgeType> types, int v);
+
 // The entries of the boundary types that fit boundary vertex v with singular edges `edges` of
 // types `types` (ascending; empty when none fits or the table is empty).
 std::vector<int> boundary_node_types(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,

@@ -124,13 +124,7 @@ std::vector<int> node_type_candidates(const TetMesh& m, const OctField& f, const
 }
 
 std::vector<int> singular_edges_at(const TetMesh& m, const FieldGraph& g, int v) {
-  std::vector<int> ev;
-  for (int t : vertex_tets(m, v))
-    for (int e : m.tet_edges[t])
-      if ((m.edges[e][0] == v || m.edges[e][1] == v) && g.types[e].kind != EdgeKind::regular) ev.push_back(e);
-  std::sort(ev.begin(), ev.end());
-  ev.erase(std::unique(ev.begin(), ev.end()), ev.end());
-  return ev;
+  return singular_edges_at(m, std::span<const EdgeType>(g.types), v);
 }
 
 void field_singularity_graph(const TetMesh& m, const OctField& f, const SignatureTable& table, FieldGraph& g) {

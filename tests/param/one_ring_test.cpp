@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <algorithm>
 #include <cstdio>
 
 #include "core/mesh/generate/distort.h"
@@ -55,24 +54,6 @@ TEST(OneRing, Matching_convention_makes_grid_frames_conforming_in_any_gauge) {
 struct Tally {
   int passed = 0, exact = 0, solved = 0, boundary = 0, turns = 0;
 };
-
-// The frames' reading of the boundary's turn about boundary vertex v (node_type.h): the sum of
-// its sectors, or the full turn; -1 when it cannot be read.
-int frames_boundary_turn(const TetMesh& m, const OctField& f, const std::vector<EdgeType>& types, int v) {
-  std::vector<int> ev;
-  std::vector<EdgeType> et;
-  for (int t : vertex_tets(m, v))
-    for (int e : m.tet_edges[t])
-      if ((m.edges[e][0] == v || m.edges[e][1] == v) && types[e].kind != EdgeKind::regular &&
-          std::find(ev.begin(), ev.end(), e) == ev.end())
-        ev.push_back(e), et.push_back(types[e]);
-  VisibleRing ring;
-  if (!boundary_ring(m, f, v, visible_edges(m, v, ev, et), ring)) return -1;
-  if (ring.fars.empty()) return ring.full_turn;
-  int sum = 0;
-  for (int k : ring.sectors) sum += k;
-  return sum;
-}
 
 Tally expect_all_pass(const TetMesh& m, const OctField& f, const std::string& what) {
   std::vector<int> all(m.num_vertices());
