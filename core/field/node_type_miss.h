@@ -9,7 +9,8 @@
 // singular edges at the vertex, the regular ones adding 0. A table enumerated under bounds
 // (D, B, H) holds every type within them, so a node whose edges and H are within the bounds and
 // whose singular edges (indices and boundary classes) no type of the table shows is not the
-// configuration of any hex-mesh vertex. The reasons, first that applies:
+// configuration of any hex-mesh vertex (when D holds 4 and B holds 2, as every table here does:
+// a hex vertex's regular edges are then within the bounds too). The reasons, first that applies:
 //  - beyond_bounds: an edge valence outside D (interior edges) or B (boundary edges), or H above
 //    the table's bound (or, inside, where only D > 5 needs it) -- combinatorial, exact;
 //  - no_hex_vertex: within the bounds, no type has these singular edges (H < 1, an interior
