@@ -12,6 +12,7 @@
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/generate/edge_fan.h"
 #include "core/mesh/generate/grid.h"
+#include "core/field/node_type.h"
 #include "core/param/one_ring.h"
 #include "tests/repair/fixtures/compound_disk.h"
 #include "tests/repair/fixtures/cut_fixture.h"
@@ -51,7 +52,7 @@ TEST(OneRing, Matching_convention_makes_grid_frames_conforming_in_any_gauge) {
 }
 
 struct Tally {
-  int passed = 0, exact = 0, solved = 0, boundary = 0;
+  int passed = 0, exact = 0, solved = 0, boundary = 0, turns = 0;
 };
 
 Tally expect_all_pass(const TetMesh& m, const OctField& f, const std::string& what) {
@@ -67,6 +68,11 @@ Tally expect_all_pass(const TetMesh& m, const OctField& f, const std::string& wh
       EXPECT_LT(r.projected_residual, 1e-10);
       EXPECT_GT(r.min_det, 0);
     }
+    // The boundary's turn in the map is that of the hex vertex, which exact frames read too.
+    if (r.passed && r.boundary) {
+      EXPECT_NEAR(r.boundary_turn, frames_boundary_turn(m, f, types, r.vertex), 1e-6) << what << ": " << vert_name(r.vertex);
+      ++t.turns;
+    }
   }
   return t;
 }
@@ -77,6 +83,7 @@ TEST(OneRing, Every_vertex_of_hex_induced_fields_passes) {
     const HexSplit s = split_hexes(h.points, h.hexes);
     const Tally t = expect_all_pass(s.mesh, OctField{s.frames, s.matching}, what);
     total.passed += t.passed, total.exact += t.exact, total.solved += t.solved, total.boundary += t.boundary;
+    total.turns += t.turns;
   };
   add(jittered_grid(3, 3, 2, 0.2, 7), "jittered grid");
   for (int valence : {3, 5, 6}) add(hex_edge_fan(valence, 2), "edge fan " + std::to_string(valence));
@@ -89,6 +96,7 @@ TEST(OneRing, Every_vertex_of_hex_induced_fields_passes) {
   EXPECT_GE(total.solved, 200);  // vertices where the map had to be optimised
   EXPECT_GE(total.exact, 50);
   EXPECT_GE(total.boundary, 200);
+  EXPECT_GE(total.turns, 200);  // boundary turns of the map compared with the frames'
 }
 
 TEST(OneRing, Feature_aligned_hex_induced_cube_passes_with_curves_and_an_interior_surface) {
