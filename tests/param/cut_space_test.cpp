@@ -130,8 +130,11 @@ TEST(CutSpace, Boundary_feature_faces_and_curves_are_aligned_for_any_u) {
       const int t = edge_fan(m, e).tets.front();
       const Vec3 d = sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]);
       const int k = nearest_axis(f, t, d);
-      for (int c = 0; c < 3; ++c)
-        if (c != k) EXPECT_LT(std::abs(chart_component(x, t, c, d)), tol) << what << " edge " << e;
+      for (int c = 0; c < 3; ++c) {
+        if (c != k) {
+          EXPECT_LT(std::abs(chart_component(x, t, c, d)), tol) << what << " edge " << e;
+        }
+      }
       ++curves;
     }
   };
