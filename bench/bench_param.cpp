@@ -13,9 +13,13 @@
 namespace {
 using namespace hexable;
 
+// The jitter of the rows of docs/performance.md ("Seamless map") for each size: at 16 pillow
+// layers the cells are thin enough that a jitter of 0.1 inverts hexahedra.
+double jitter_of(int n) { return n <= 3 ? 0.03 : n <= 6 ? 0.1 : n <= 10 ? 0.02 : 0.01; }
+
 HexSplit field_of(int n) {
   Rng rng(7);
-  const HexMesh h = jittered(random_pillow(structured_grid(n, n, n), rng, n), rng, 0.1);
+  const HexMesh h = jittered(random_pillow(structured_grid(n, n, n), rng, n), rng, jitter_of(n));
   return split_hexes(h.points, h.hexes);
 }
 
