@@ -270,13 +270,26 @@ template <bool partial>
   // The component of ev along the frame axis d of tetrahedron tk: ev against a column of the
   // rotation matrix of its frame (cheaper than rotating ev into the chart), the sign of d applied
   // to the dot product (exact, so the same bits as a dot product with the signed column).
+  // Without branches, which a random field's edges would mispredict (the axis changes from chart
+  // to chart, and so would a switch on it): the components along all three axes are computed and
+  // the one of d's axis taken by index; the first maximum wins, as with a strict comparison.
   double best = -1, aligned = 0;
+  int best_tet = t.axis_tet;
+  Dir best_dir = d;
   for (int k = 0; k < n; ++k) {
     const int tk = tets[k];
-    const double c = dot(ev, rotate_axis(f.frames[tk], dir_axis(d)));
-    if (std::abs(c) > best) best = std::abs(c), aligned = dir_sign(d) * c, t.axis_tet = tk, t.axis = d;
+    const Quat& q = f.frames[tk];
+    const double cs[3] = {dot(ev, rotate_axis(q, 0)), dot(ev, rotate_axis(q, 1)), dot(ev, rotate_axis(q, 2))};
+    const double c = cs[dir_axis(d)], ac = std::abs(c);
+    const bool better = ac > best;
+    best = better ? ac : best;
+    aligned = better ? dir_sign(d) * c : aligned;
+    best_tet = better ? tk : best_tet;
+    best_dir = better ? d : best_dir;
     d = g.action[f.matching[exits[k]].id()][static_cast<int>(d)];
   }
+  t.axis_tet = best_tet;
+  t.axis = best_dir;
   const int sign = aligned >= 0 ? 1 : -1;
   if (sign < 0) t.axis = make_dir(dir_axis(t.axis), -dir_sign(t.axis));
   // rot(axis, q) is a turn of sign*q quarters about a -> b, i.e. index4 == sign*q (mod 4).
