@@ -2,8 +2,8 @@
 // (meshable by construction: the hex mesh itself is a valid map) give a valid map whose edge
 // angles are the hex mesh's valences; fields with a defect hexable knows to be non-meshable (a
 // fundamental zipper node, compound edges) do not; the validity check catches a broken map;
-// the early projection gives a valid map in fewer steps; results do not depend on the thread
-// count.
+// the early projection gives a valid map in fewer steps, a start within the tolerance is
+// projected too; results do not depend on the thread count.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -13,6 +13,8 @@
 #include "core/mesh/generate/pillow.h"
 #include "core/mesh/hex_to_tet.h"
 #include "core/param/seamless/seamless_map.h"
+#include "core/util/random.h"
+#include "core/util/rotation.h"
 #include "core/repair/edits/disk_twist.h"
 #include "tests/repair/fixtures/cut_fixture.h"
 #include "tests/repair/fixtures/feature_cube.h"
@@ -175,6 +177,27 @@ TEST(SeamlessMap, An_early_projection_gives_a_valid_map_in_fewer_steps) {
   EXPECT_FALSE(zipper.validity.valid);
   EXPECT_TRUE(zipper.optimisation.stalled);
   EXPECT_LT(zipper.optimisation.stages, 5);
+}
+
+// Frames integrable within the continuation's tolerance (1e-7) but not to round-off: such a
+// start is projected like the end of a continuation, so the map is conforming to round-off and
+// not only to the tolerance (the shared HexMe s01c_cube's repaired field was such a start).
+TEST(SeamlessMap, A_start_within_the_tolerance_is_projected) {
+  const HexMesh h = structured_grid(3, 3, 2);
+  const HexSplit s = split_hexes(h.points, h.hexes);
+  OctField f{s.frames, s.matching};
+  Rng rng(11);
+  for (Quat& q : f.frames) {
+    const Quat r = random_unit_quaternion(rng);
+    q = quat_mul(axis_angle_quat(unit({r[1], r[2], r[3]}), 2e-8), q);
+  }
+  const SeamlessMap r = map_of(s.mesh, f);
+  ASSERT_GT(r.optimisation.initial_residual, 1e-8);
+  ASSERT_LE(r.optimisation.initial_residual, 1e-7);
+  EXPECT_EQ(r.optimisation.stages, 0);
+  EXPECT_LT(r.optimisation.projected_residual, 1e-12);
+  EXPECT_TRUE(r.validity.valid) << r.validity.failure;
+  EXPECT_LT(r.validity.max_spread, 1e-12);
 }
 
 TEST(SeamlessMap, Results_do_not_depend_on_the_thread_count) {

@@ -140,18 +140,23 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
   r.x = s.initial;
   r.unknowns = 9 * s.tets;
   r.initial_residual = r.residual = max_abs(s.c * r.x);
-  if (r.residual <= o.tolerance) {
-    r.converged = true;
-    r.projected_residual = r.residual;
-    return r;
-  }
-  r.flat_tets = cut.flat_tets;
+  const bool integrable = r.residual <= o.tolerance;
+  if (!integrable) r.flat_tets = cut.flat_tets;
   if (!r.flat_tets.empty()) {
     r.worst_group = worst_group(s, r.x);
     return r;
   }
   Continuation run(s, cut, o, r, progress);
   run.try_reduce(r.x, o.fit_reweightings);
+  // A start already within the tolerance (frames integrable to 1e-7 but not to round-off) is
+  // projected like the end of a continuation: the map's conformity test (map_validity.h) asks
+  // for the residual at round-off, not at the tolerance.
+  if (integrable) {
+    r.converged = true;
+    run.project();
+    r.projected_residual = max_abs(s.c * r.x);
+    return r;
+  }
   std::vector<double> history;
   for (double mu = o.penalty_start; r.residual > o.tolerance && mu <= o.penalty_max; mu *= o.penalty_factor) {
     run.stage(mu);
