@@ -121,5 +121,15 @@ HEXABLE_COMMAND(param, "Seamless map of a field file (thesis 7.5.1): per-corner 
   sub.add_option("--penalty-factor", o->map.optimisation.penalty_factor, "Factor of mu between stages")
       ->capture_default_str()
       ->check(CLI::Range(1.5, 1e6));
+  sub.add_option("--penalty-max", o->map.optimisation.penalty_max, "Largest penalty mu (the last stage)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--newton-per-stage", o->map.optimisation.newton_per_stage, "Newton steps at most per stage")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  sub.add_option("--reach-margin", o->map.optimisation.reach_margin,
+                 "Stop once the residual is above this x the tolerance x factor^(stages left); 0: never")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   sub.callback([o] { run(*o); });
 }

@@ -1,6 +1,6 @@
 // `hexable param FIELD -o map.vtk --json` (docs/formats.md, "Seamless map" and its report):
 // the seamless map of a hex-induced field is valid, and the written map file has per-corner
-// `u` (three components, one point per corner) whose tetrahedra are all positive; a field with a zipper node gives "valid": false with exit 0; a file that is not
+// `u` (three components, one point per corner) whose tetrahedra are all positive; a field with a zipper node gives "valid": false with exit 0, and the continuation's options bound its stages and steps; a file that is not
 // a field exits 1, a bad option 2, and an output that is the input is refused before any work.
 #include <gtest/gtest.h>
 
@@ -74,6 +74,25 @@ TEST(ParamCli, ZipperNodeGivesAnInvalidMapWithExitZero) {
   EXPECT_FALSE(j["valid"]);
   EXPECT_FALSE(j["integrable"] && j["conforming"] && j["injective"] && j["topology_reproduced"]);
   EXPECT_FALSE(j["failure"].get<std::string>().empty());
+}
+
+// The continuation's options: without the out-of-reach stop (--reach-margin 0) the infeasible
+// zipper node runs every stage up to --penalty-max (1e3, 1e5, 1e7), each of at most
+// --newton-per-stage Newton steps; by default it stops before its last stage.
+TEST(ParamCli, SolverOptionsBoundTheContinuation) {
+  const test::CutField c = test::cut_field(1, {0, 0, 0}, 4, 1, 1);
+  const std::string field = (test::scratch_dir() / "zipper_options.vtk").string();
+  std::ofstream(field) << write_field_vtk(c.split.mesh, c.field);
+  const nlohmann::json standard = test::run_hexable_json("param " + field + " --quiet --penalty-max 1e7");
+  EXPECT_LT(standard["stages"].get<int>(), 3);
+  const nlohmann::json j =
+      test::run_hexable_json("param " + field + " --quiet --reach-margin 0 --penalty-max 1e7 --newton-per-stage 3");
+  EXPECT_EQ(j["stages"], 3);
+  EXPECT_GT(j["iterations"].get<int>(), 3);
+  EXPECT_LE(j["iterations"].get<int>(), 9);
+  EXPECT_FALSE(j["valid"]);
+  EXPECT_EQ(test::run_hexable("param " + field + " --newton-per-stage 0").status, 2);
+  EXPECT_EQ(test::run_hexable("param " + field + " --reach-margin -1").status, 2);
 }
 
 TEST(ParamCli, BadInputAndUsage) {

@@ -185,7 +185,7 @@ IntegrableResult optimise_jacobians(const SeamlessSystem& s, const CutSpace& cut
     // stage, whose residual still falls from that of F^-1, is not judged.
     int left = 0;
     for (double m = mu * o.penalty_factor; m <= o.penalty_max; m *= o.penalty_factor) ++left;
-    if (k >= 2 && r.residual > o.reach_margin * o.tolerance * std::pow(o.penalty_factor, left)) {
+    if (k >= 2 && o.reach_margin > 0 && r.residual > o.reach_margin * o.tolerance * std::pow(o.penalty_factor, left)) {
       r.stalled = true;
       break;
     }

@@ -39,7 +39,7 @@ struct IntegrableOptions {
   double stall_ratio = 0.5;
   // Stop when, from the second stage on, the residual is above reach_margin * tolerance *
   // penalty_factor^(stages left): a feasible problem's residual falls about as mu grows (1/mu
-  // once mu dominates), so it could not reach the tolerance (docs/seamless_map.md).
+  // once mu dominates), so it could not reach the tolerance (docs/seamless_map.md). 0: never.
   double reach_margin = 10;
   // From the second stage on, a residual at most this (and above the tolerance) is projected
   // at once when the projection keeps the map injective (integrable_jacobians.cpp); 0: never.
