@@ -13,7 +13,7 @@
 
 #include "core/field/field_io.h"
 #include "core/param/seamless/map_vtk.h"
-#include "core/param/seamless/seamless_map.h"
+#include "core/param/seamless/refined_map.h"
 #include "core/util/error.h"
 #include "tools/command.h"
 #include "tools/conventions.h"
@@ -26,11 +26,14 @@ struct Options {
   std::string file, out;
   bool json = false, quiet = false;
   hexable::SeamlessMapOptions map;
+  hexable::RefinementOptions refine;
 };
 
-nlohmann::ordered_json param_report(const std::string& file, const hexable::TetMesh& m,
-                                    const hexable::SeamlessMap& s, double seconds) {
+nlohmann::ordered_json param_report(const std::string& file, int input_tets, const hexable::RefinedMap& r,
+                                    double seconds) {
   using namespace hexable;
+  const TetMesh& m = r.mesh;
+  const SeamlessMap& s = r.map;
   const MapValidity& v = s.validity;
   nlohmann::ordered_json j = cli::report_head("param");
   j.update(nlohmann::ordered_json{{"file", file}, {"tetrahedra", m.num_tets()}, {"valid", v.valid},
@@ -66,6 +69,12 @@ nlohmann::ordered_json param_report(const std::string& file, const hexable::TetM
   j["translations"] = {{"faces", s.translations.faces}, {"tree_faces", s.translations.tree_faces},
                        {"nonzero", s.translations.nonzero}, {"max_norm", s.translations.max_norm}};
   j["failure"] = v.failure;
+  j["input_tetrahedra"] = input_tets;
+  j["refinements"] = r.refinements;
+  nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
+  for (const MapAttempt& a : r.attempts)
+    attempts.push_back({{"tetrahedra", a.tetrahedra}, {"valid", a.valid}, {"seconds", a.seconds}, {"failure", a.failure}});
+  j["attempts"] = attempts;
   return j;
 }
 
@@ -76,23 +85,26 @@ void run(const Options& o) {
   const OctField f = in.field(o.file);
   for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<EdgeType> types = edge_types(in.mesh, f);
   IntegrableProgress progress;
   if (!o.quiet)
     progress = [](double mu, int steps, double residual, bool stage_end) {
       std::fprintf(stderr, "hexable: param: penalty %.0e%s, %d Newton steps, residual %.3g\n", mu,
                    stage_end ? " done" : "", steps, residual);
     };
-  const SeamlessMap s = seamless_map(in.mesh, f, types, o.map, progress);
+  const RefinedMap r = refined_seamless_map(in.mesh, f, o.refine, o.map, progress);
+  const SeamlessMap& s = r.map;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!o.out.empty()) cli::write_output(o.out, write_map_vtk(in.mesh, s.map), {o.file});
-  const nlohmann::ordered_json j = param_report(o.file, in.mesh, s, seconds);
+  if (!o.out.empty()) cli::write_output(o.out, write_map_vtk(r.mesh, s.map), {o.file});
+  const nlohmann::ordered_json j = param_report(o.file, in.mesh.num_tets(), r, seconds);
   if (o.json) {
     std::cout << j.dump() << "\n";
     return;
   }
   std::printf("%s: %d tetrahedra: seamless map %s (%d Newton steps, %.2f s)\n", o.file.c_str(), in.mesh.num_tets(),
               s.validity.valid ? "valid" : "not valid", s.optimisation.newton_steps, seconds);
+  if (r.refinements > 0)
+    std::printf("  on the mesh refined %d time%s (%d tetrahedra; %zu attempts)\n", r.refinements,
+                r.refinements > 1 ? "s" : "", r.mesh.num_tets(), r.attempts.size());
   std::printf("  integrability residual %.3g (projected %.3g), min det J %.3g, %d flipped, max spread %.3g\n",
               s.optimisation.residual, s.optimisation.projected_residual, s.validity.min_det, s.validity.flipped,
               s.validity.max_spread);
@@ -131,5 +143,12 @@ HEXABLE_COMMAND(param, "Seamless map of a field file (thesis 7.5.1): per-corner 
                  "Stop once the residual is above this x the tolerance x factor^(stages left); 0: never")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  sub.add_option("--refine", o->refine.max_refinements,
+                 "While the map is not valid, split every edge and try again, at most this many times")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 3));
+  sub.add_option("--refine-max-tets", o->refine.max_tets, "No refinement past this many tetrahedra")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub.callback([o] { run(*o); });
 }

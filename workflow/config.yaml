@@ -30,6 +30,11 @@ check_args: ""
 # shared meshes); lower it for a quick pass.
 param: yes
 param_seconds: 300
+# Options of `hexable param`: where the map of the repaired mesh is not valid, one red refinement
+# of the mesh carrying the same field and a second attempt (thesis 7.4.3 refines the final tet
+# mesh before the parametrization; docs/seamless_map.md, "Refinement"), when the refined mesh has
+# at most 100,000 tetrahedra (larger ones would pass param_seconds); "" for the mesh as given.
+param_args: "--refine 1 --refine-max-tets 100000"
 # Per job: CPU-time limit (minutes) and memory limit (MiB); a job beyond them is recorded as
 # failed or timed out and the workflow goes on. CPU time, not wall time, so that which jobs time
 # out does not depend on what else runs on the machine; a job's wall time may reach wall_factor

@@ -446,4 +446,117 @@ std::vector<int> compact_unused_vertices(TetMesh& m) {
   return map;
 }
 
+
+namespace {
+
+// The inner octahedron of a red refinement split around one of its three diagonals, a pair of
+// opposite midpoints (local edges of kTetEdge with no common vertex): the other four midpoints
+// in cyclic order, and per tetrahedron {p, q, ring[k], ring[k+1]} whether to swap its last two
+// vertices so that it has its parent's orientation. An affine map keeps orientations, so the
+// signs are read once on a reference tetrahedron and hold for every parent, degenerate or not.
+struct OctaSplit {
+  int p = 0, q = 0;
+  std::array<int, 4> ring{};
+  std::array<bool, 4> swap{};
+};
+
+const std::array<OctaSplit, 3>& octa_splits() {
+  static const std::array<OctaSplit, 3> splits = [] {
+    const Vec3 v[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    Vec3 mid[6];
+    for (int k = 0; k < 6; ++k)
+      for (int c = 0; c < 3; ++c) mid[k][c] = (v[kTetEdge[k][0]][c] + v[kTetEdge[k][1]][c]) / 2;
+    auto shares = [](int a, int b) {
+      for (int x : kTetEdge[a])
+        for (int y : kTetEdge[b])
+          if (x == y) return true;
+      return false;
+    };
+    const double parent = tet_signed_volume(v[0], v[1], v[2], v[3]);
+    std::array<OctaSplit, 3> out;
+    for (int d = 0; d < 3; ++d) {
+      OctaSplit& o = out[d];
+      o.p = d, o.q = 5 - d;  // kTetEdge pairs 01-23, 02-13, 03-12
+      std::vector<int> rest;
+      for (int k = 0; k < 6; ++k)
+        if (k != o.p && k != o.q) rest.push_back(k);
+      o.ring[0] = rest[0];
+      for (int i = 1; i < 4; ++i)
+        for (int k : rest)
+          if (shares(o.ring[i - 1], k) && k != o.ring[i - 1] && (i < 2 || k != o.ring[i - 2])) {
+            o.ring[i] = k;
+            break;
+          }
+      for (int i = 0; i < 4; ++i)
+        o.swap[i] = tet_signed_volume(mid[o.p], mid[o.q], mid[o.ring[i]], mid[o.ring[(i + 1) % 4]]) * parent < 0;
+    }
+    return out;
+  }();
+  return splits;
+}
+
+}  // namespace
+
+TetEdit refine_tets(const TetMesh& m) {
+  const int nv = m.num_vertices();
+  Draft d;
+  d.points = m.points;
+  d.points.reserve(nv + m.num_edges());
+  for (const auto& e : m.edges) {
+    const Vec3 &a = m.points[e[0]], &b = m.points[e[1]];
+    d.points.push_back({(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2});
+  }
+  d.vertex_tag = m.tags.vertex;
+  for (int e = 0; e < m.num_edges(); ++e)
+    if (m.tags.edge[e] >= 0) {
+      d.edge_tag[pair_of(m.edges[e][0], nv + e)] = m.tags.edge[e];
+      d.edge_tag[pair_of(nv + e, m.edges[e][1])] = m.tags.edge[e];
+    }
+  d.tets.reserve(8 * m.num_tets());
+  for (int t = 0; t < m.num_tets(); ++t) {
+    // Local vertices 0-3 are the corners, 4 + k the midpoint of local edge k; supports are the
+    // corners each lies on, as bit masks: a child face lies in the old face of the three corners
+    // its vertices' supports cover, or inside the old tetrahedron when they cover all four.
+    int id[10], support[10];
+    for (int i = 0; i < 4; ++i) id[i] = m.tets[t][i], support[i] = 1 << i;
+    for (int k = 0; k < 6; ++k)
+      id[4 + k] = nv + m.tet_edges[t][k], support[4 + k] = (1 << kTetEdge[k][0]) | (1 << kTetEdge[k][1]);
+    auto add = [&](std::array<int, 4> local) {
+      std::array<int, 4> tet;
+      std::array<FaceSource, 4> faces;
+      for (int i = 0; i < 4; ++i) {
+        tet[i] = id[local[i]];
+        int covered = 0;
+        for (int j = 0; j < 4; ++j)
+          if (j != i) covered |= support[local[j]];
+        const int missing = 15 & ~covered;
+        faces[i] = {missing ? half_face(t, __builtin_ctz(missing)) : -1, -1};
+      }
+      d.tets.push_back(tet);
+      d.source.push_back(t);
+      d.faces.push_back(faces);
+    };
+    // The corner tetrahedra, images of t by the homotheties of ratio 1/2 at its corners (local
+    // edges 0-5: 01, 02, 03, 12, 13, 23).
+    add({0, 4, 5, 6});
+    add({4, 1, 7, 8});
+    add({5, 7, 2, 9});
+    add({6, 8, 9, 3});
+    // The octahedron around its shortest diagonal (the better-shaped four; ties to the first).
+    int best = 0;
+    double shortest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const double l = norm(sub(d.points[id[4 + k]], d.points[id[9 - k]]));
+      if (l < shortest) shortest = l, best = k;
+    }
+    const OctaSplit& o = octa_splits()[best];
+    for (int i = 0; i < 4; ++i) {
+      std::array<int, 4> local = {4 + o.p, 4 + o.q, 4 + o.ring[i], 4 + o.ring[(i + 1) % 4]};
+      if (o.swap[i]) std::swap(local[2], local[3]);
+      add(local);
+    }
+  }
+  return rebuild(m, std::move(d));
+}
+
 }  // namespace hexable

@@ -84,6 +84,16 @@ std::array<std::array<int, 4>, 2> flip_3_2_tets(const TetMesh& m, int e);
 // otherwise, naming the edge). The removed tetrahedra's slots are refilled in order.
 TetEdit flip_edges_3_2(const TetMesh& m, const std::vector<int>& edges);
 
+// Red refinement (Bey's regular refinement; the thesis refines the final tet mesh before the
+// parametrization, 7.4.3): every edge split at its midpoint, vertex num_vertices() + e of the new
+// mesh (old vertices keep their ids), every tetrahedron cut into the four at its corners and the
+// four around the shortest diagonal of the inner octahedron, all oriented as the old one (by the
+// combinatorics, so a degenerate old tetrahedron gives degenerate children). Tags: the halves of
+// a curve edge keep its tag, the quarters of a tagged half-face its tag; the midpoints and the
+// inner faces and edges are untagged. face_source: the old half-face a new one lies in (-1
+// inside an old tetrahedron).
+TetEdit refine_tets(const TetMesh& m);
+
 // The edges at v, sorted (from its star).
 std::vector<int> vertex_edges(const TetMesh& m, int v);
 

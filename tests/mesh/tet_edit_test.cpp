@@ -1,8 +1,10 @@
-// Edge split and collapse on tet meshes with feature tags (core/mesh/tet_edit.h): each collapse
-// condition refuses the case it is for, with a reason naming it; allowed edits rebuild a valid
-// mesh; the raw split is the one chart merging uses (core/merge/inputs/mesh_split.cpp).
+// Edge split, red refinement and collapse on tet meshes with feature tags (core/mesh/tet_edit.h):
+// each collapse condition refuses the case it is for, with a reason naming it; allowed edits
+// rebuild a valid mesh; the raw split is the one chart merging uses
+// (core/merge/inputs/mesh_split.cpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/field/oct_field.h"
@@ -64,6 +66,67 @@ TEST(TetEdit, SplitKeepsTagsOnHalvesAndLeavesInnerFacesUntagged) {
     if (n.opposite[h] < 0) {
       EXPECT_GT(n.tags.half_face[h], 0) << half_face_name(h);
     }
+  }
+}
+
+// Red refinement: eight positive children per tetrahedron, inside it (barycentric coordinates of
+// their corners in [0, 1]) and filling it (volumes summing to its own); the midpoint of edge e is
+// vertex num_vertices() + e; tags on the halves of curve edges and the quarters of tagged faces
+// only; every boundary or tagged half-face comes from one of its parent with the same tag.
+TEST(TetEdit, RefinementCutsEachTetrahedronIntoEightInsideItAndKeepsTags) {
+  for (double jitter : {0.0, 0.25}) {
+    const HexSplit s = feature_cube(2, jitter);
+    const TetMesh& m = s.mesh;
+    const TetEdit r = refine_tets(m);
+    const TetMesh& n = r.mesh;
+    validate(n);
+    ASSERT_EQ(n.num_tets(), 8 * m.num_tets());
+    ASSERT_EQ(n.num_vertices(), m.num_vertices() + m.num_edges());
+    for (int e = 0; e < m.num_edges(); ++e) {
+      const Vec3& x = n.points[m.num_vertices() + e];
+      const Vec3 &a = m.points[m.edges[e][0]], &b = m.points[m.edges[e][1]];
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(x[c], (a[c] + b[c]) / 2, 1e-15);
+    }
+    std::vector<double> filled(m.num_tets(), 0);
+    for (int t = 0; t < n.num_tets(); ++t) {
+      const auto& c = n.tets[t];
+      const auto& p = m.tets[r.tet_source[t]];
+      const double v = tet_signed_volume(n.points[c[0]], n.points[c[1]], n.points[c[2]], n.points[c[3]]);
+      EXPECT_GT(v, 0) << tet_name(t);
+      filled[r.tet_source[t]] += v;
+      const double whole = tet_signed_volume(m.points[p[0]], m.points[p[1]], m.points[p[2]], m.points[p[3]]);
+      for (int x : c)
+        for (int i = 0; i < 4; ++i) {
+          std::array<Vec3, 4> q = {m.points[p[0]], m.points[p[1]], m.points[p[2]], m.points[p[3]]};
+          q[i] = n.points[x];
+          EXPECT_GE(tet_signed_volume(q[0], q[1], q[2], q[3]) / whole, -1e-12) << tet_name(t);
+        }
+    }
+    for (int t = 0; t < m.num_tets(); ++t) {
+      const auto& p = m.tets[t];
+      const double whole = tet_signed_volume(m.points[p[0]], m.points[p[1]], m.points[p[2]], m.points[p[3]]);
+      EXPECT_NEAR(filled[t], whole, 1e-12 * whole);
+    }
+    auto tagged = [](const std::vector<int>& tags) { return std::count_if(tags.begin(), tags.end(), [](int x) { return x >= 0; }); };
+    EXPECT_EQ(tagged(n.tags.edge), 2 * tagged(m.tags.edge));
+    EXPECT_EQ(tagged(n.tags.half_face), 4 * tagged(m.tags.half_face));
+    EXPECT_EQ(tagged(n.tags.vertex), tagged(m.tags.vertex));
+    for (int v = 0; v < m.num_vertices(); ++v) EXPECT_EQ(n.tags.vertex[v], m.tags.vertex[v]);
+    int boundary = 0;
+    for (int h = 0; h < n.num_half_faces(); ++h) {
+      const int from = r.face_source[h].half_face;
+      if (n.opposite[h] < 0) {
+        ++boundary;
+        ASSERT_GE(from, 0) << half_face_name(h);
+        EXPECT_LT(m.opposite[from], 0);
+        EXPECT_EQ(from / 4, r.tet_source[h / 4]);
+      }
+      const int expected = from >= 0 ? m.tags.half_face[from] : -1;
+      EXPECT_EQ(n.tags.half_face[h], expected) << half_face_name(h);
+    }
+    int old_boundary = 0;
+    for (int h = 0; h < m.num_half_faces(); ++h) old_boundary += m.opposite[h] < 0;
+    EXPECT_EQ(boundary, 4 * old_boundary);
   }
 }
 

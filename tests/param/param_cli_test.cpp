@@ -95,6 +95,44 @@ TEST(ParamCli, SolverOptionsBoundTheContinuation) {
   EXPECT_EQ(test::run_hexable("param " + field + " --reach-margin -1").status, 2);
 }
 
+// --refine: the shared HexMe s06c_dodecahedron after `repair --method full` (data/fields) has no
+// valid map on its 1,343 tetrahedra (the continuation stalls) and a valid one on the refined mesh
+// of the same field; the written map is the refined mesh's, every tetrahedron positive. Past
+// --refine-max-tets no refinement is made.
+TEST(ParamCli, RefinementGivesAValidMapWhereTheCoarseMeshHasNone) {
+  const std::string field = HEXABLE_DATA_DIR "/fields/s06c_dodecahedron_repaired.vtk";
+  const std::string map = (test::scratch_dir() / "s06c_map.vtk").string();
+  const nlohmann::json j = test::run_hexable_json("param " + field + " --refine 1 --quiet -o " + map);
+  ASSERT_EQ(j["attempts"].size(), 2u) << j.dump();
+  EXPECT_FALSE(j["attempts"][0]["valid"]);
+  EXPECT_EQ(j["attempts"][0]["tetrahedra"], j["input_tetrahedra"]);
+  EXPECT_TRUE(j["valid"]) << j["failure"];
+  EXPECT_TRUE(j["attempts"][1]["valid"]);
+  EXPECT_EQ(j["refinements"], 1);
+  EXPECT_EQ(j["tetrahedra"].get<int>(), 8 * j["input_tetrahedra"].get<int>());
+  EXPECT_TRUE(j["index_changes"].empty());
+  const io::VtkLegacy v = io::read_vtk_legacy(map);
+  ASSERT_EQ(v.num_cells(), j["tetrahedra"].get<int>());
+  const io::VtkArray* u = v.find_point_data("u");
+  ASSERT_TRUE(u);
+  int positive = 0;
+  for (int c = 0; c < v.num_cells(); ++c) {
+    const auto ids = v.cell(c);
+    Eigen::Matrix3d e;
+    for (int k = 0; k < 3; ++k)
+      for (int x = 0; x < 3; ++x) e(x, k) = u->values[3 * ids[k + 1] + x] - u->values[3 * ids[0] + x];
+    positive += e.determinant() > 0;
+  }
+  EXPECT_EQ(positive, v.num_cells());
+  const test::CutField z = test::cut_field(1, {0, 0, 0}, 4, 1, 1);
+  const std::string zipper = (test::scratch_dir() / "zipper_refine.vtk").string();
+  std::ofstream(zipper) << write_field_vtk(z.split.mesh, z.field);
+  const nlohmann::json capped = test::run_hexable_json("param " + zipper + " --quiet --refine 2 --refine-max-tets 100");
+  EXPECT_FALSE(capped["valid"]);
+  EXPECT_EQ(capped["refinements"], 0);
+  EXPECT_EQ(capped["attempts"].size(), 1u);
+}
+
 TEST(ParamCli, BadInputAndUsage) {
   const std::string field = fan_field(3);
   const std::string junk = (test::scratch_dir() / "junk.vtk").string();

@@ -7,6 +7,8 @@ Every other outcome counts as not valid, and is told apart: `not_attempted` (the
 repaired file found it not locally meshable at edges: a valid seamless map induces a hex mesh
 about every edge, so such a field has none), `timeout` (the `param_seconds` limit), `failed`,
 `skipped` (the repair did not succeed), and, of the maps computed, which validity test failed.
+A map found only on a red refinement of the repaired mesh (`--refine`, thesis 7.4.3) is valid and
+counted apart too.
 """
 
 # Thesis 7.6.1 (Fig. 7.17; lines 1487, 1497): valid seamless maps of the 189 HexMe models; the
@@ -26,6 +28,7 @@ def outcome(record):
     if status == "ok":
         out["status"] = "valid" if report.get("valid") is True else "invalid"
         out["failed_tests"] = [t for t in TESTS if report.get(t) is False]
+        out["refinements"] = report.get("refinements", 0)
     return out
 
 
@@ -36,15 +39,16 @@ def summary(cases):
     if not params:
         return None
     n = len(cases)
-    statuses, failed = {}, {}
+    statuses, failed, refined = {}, {}, 0
     for p in params:
         statuses[p["status"]] = statuses.get(p["status"], 0) + 1
+        refined += p["status"] == "valid" and p.get("refinements", 0) > 0
         for t in p.get("failed_tests") or []:
             failed[t] = failed.get(t, 0) + 1
     valid = statuses.get("valid", 0)
     cpu = [p["cpu_seconds"] for p in params if p.get("cpu_seconds") is not None]
     return {"valid": valid, "of": n, "share": round(valid / n, 4) if n else None, "statuses": statuses,
-            "failed_tests": failed, "cpu_seconds_total": round(sum(cpu), 2)}
+            "valid_refined": refined, "failed_tests": failed, "cpu_seconds_total": round(sum(cpu), 2)}
 
 
 def pct(x):
@@ -75,15 +79,16 @@ def section(methods):
     lines = ["", "## Seamless map (`hexable param`, thesis 7.5.1; docs/seamless_map.md)", "",
              "Valid: locally injective, conforming, aligned, every edge index reproduced. Not attempted: the check "
              "found the repaired field not locally meshable at edges (a valid seamless map induces a hex mesh "
-             "about every edge, so there is none); counted as not valid, as are time-outs (`param_seconds`).", "",
-             "| method | valid | invalid | not attempted (not locally meshable) | timeout | failed | skipped | "
-             "invalid by test | param CPU total (s) |", "|---|---|---|---|---|---|---|---|---|"]
+             "about every edge, so there is none); counted as not valid, as are time-outs (`param_seconds`). "
+             "Valid after refinement: valid only on the red refinement of the repaired mesh (`param_args`).", "",
+             "| method | valid | of them after refinement | invalid | not attempted (not locally meshable) | timeout | "
+             "failed | skipped | invalid by test | param CPU total (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
     for m, s in rows:
         st = s["statuses"]
         tests = ", ".join("%s %d" % (t, k) for t, k in sorted(s["failed_tests"].items())) or "-"
-        lines.append("| %s | %d | %d | %d | %d | %d | %d | %s | %.1f |" % (
-            m, st.get("valid", 0), st.get("invalid", 0), st.get("not_attempted", 0), st.get("timeout", 0),
-            st.get("failed", 0), st.get("skipped", 0), tests, s["cpu_seconds_total"]))
+        lines.append("| %s | %d | %d | %d | %d | %d | %d | %d | %s | %.1f |" % (
+            m, st.get("valid", 0), s.get("valid_refined", 0), st.get("invalid", 0), st.get("not_attempted", 0),
+            st.get("timeout", 0), st.get("failed", 0), st.get("skipped", 0), tests, s["cpu_seconds_total"]))
     return lines
 
 
@@ -95,4 +100,6 @@ def cell(p):
         return "invalid (%s)" % (", ".join("not " + t.replace("_", " ") for t in p["failed_tests"]) or "?")
     if p["status"] == "not_attempted":
         return "not attempted (not locally meshable)"
+    if p["status"] == "valid" and p.get("refinements", 0) > 0:
+        return "valid (mesh refined %d x)" % p["refinements"]
     return p["status"]

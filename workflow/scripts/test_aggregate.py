@@ -140,7 +140,7 @@ class Aggregation(unittest.TestCase):
         self.assertNotIn("larger vertex-type table", aggregate.evaluation_md(plain))
 
     def test_the_seamless_map_column_counts_valid_reports_and_tells_the_rest_apart(self):
-        meshes = ("s01b_cube", "s02u_prism", "n01c_cross", "n02c_x", "s03c_y")
+        meshes = ("s01b_cube", "s02u_prism", "n01c_cross", "n02c_x", "s03c_y", "s04c_w")
         reps = [self.write("r%d.json" % i, repair(m, "full", "ok")) for i, m in enumerate(meshes)]
 
         def param(mesh, status, **report):
@@ -148,16 +148,19 @@ class Aggregation(unittest.TestCase):
                                                    "report": report or None})
         prms = [param("s01b_cube", "ok", valid=True, injective=True, conforming=True, topology_reproduced=True),
                 param("s02u_prism", "ok", valid=False, injective=True, conforming=False, topology_reproduced=False),
-                param("n01c_cross", "not_attempted"), param("n02c_x", "timeout")]
+                param("n01c_cross", "not_attempted"), param("n02c_x", "timeout"),
+                param("s04c_w", "ok", valid=True, injective=True, conforming=True, topology_reproduced=True, refinements=1)]
         s = aggregate.evaluation(reps, [], "aligned", params=prms)  # s03c_y: no param record
         seam = s["methods"]["full"]["seamless"]
-        self.assertEqual((seam["valid"], seam["of"]), (1, 5))  # of every mesh, as the thesis's 109/189
-        self.assertEqual(seam["statuses"], {"valid": 1, "invalid": 1, "not_attempted": 1, "timeout": 1})
+        self.assertEqual((seam["valid"], seam["of"]), (2, 6))  # of every mesh, as the thesis's 109/189
+        self.assertEqual(seam["statuses"], {"valid": 2, "invalid": 1, "not_attempted": 1, "timeout": 1})
+        self.assertEqual(seam["valid_refined"], 1)
         self.assertEqual(seam["failed_tests"], {"conforming": 1, "topology_reproduced": 1})
-        self.assertEqual(seam["cpu_seconds_total"], 10.0)
+        self.assertEqual(seam["cpu_seconds_total"], 12.5)
         md = aggregate.evaluation_md(s)
-        self.assertIn("| 1 of 5 (20.0%) | 109/189 (57.7%) |", md)
-        self.assertIn("| full | 1 | 1 | 1 | 1 | 0 | 0 | conforming 1, topology_reproduced 1 | 10.0 |", md)
+        self.assertIn("| 2 of 6 (33.3%) | 109/189 (57.7%) |", md)
+        self.assertIn("| full | 2 | 1 | 1 | 1 | 1 | 0 | 0 | conforming 1, topology_reproduced 1 | 12.5 |", md)
+        self.assertIn("| valid (mesh refined 1 x) |", md)
         self.assertIn("| s01b_cube | full | ok | 0 / 0 | - | 1.0 | - | - | - | valid |", md)
         self.assertIn("| invalid (not conforming, not topology reproduced) |", md)
         self.assertIn("| not attempted (not locally meshable) |", md)

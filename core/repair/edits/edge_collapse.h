@@ -1,7 +1,8 @@
 // Edge split and edge collapse of a tet mesh carrying an octahedral field and feature tags
 // (thesis 7.3.2 "Repair Compound Singular Edge": splitting [JHW+14], collapsing [LLX+12]; 7.4.1
-// step 1). The mesh operations and their mesh and feature conditions are core/mesh/tet_edit.h;
-// this is the field transfer and the field's own condition.
+// step 1). The mesh operations and their mesh and feature conditions are core/mesh/tet_edit.h,
+// the transfer of the field core/field/field_transfer.h; this is what each edit keeps of the
+// field and the field's own condition.
 //
 // Split: both halves of a tetrahedron keep its frame, the new inner faces get the identity, the
 // other half-faces (halves of old faces) their old matching. Every edge keeps its type, the two
@@ -21,14 +22,12 @@
 #include <string>
 #include <vector>
 
+#include "core/field/field_transfer.h"
 #include "core/field/oct_field.h"
 #include "core/mesh/tet_edit.h"
 #include "core/repair/edits/repair_outcome.h"
 
 namespace hexable {
-
-// The field on the edited mesh (frames by tet_source, matchings by face_source).
-OctField transfer_field(const OctField& f, const TetEdit& edit);
 
 // Splits e at its midpoint (never refused for an edge in range). changed_edges: the edges at
 // the new vertex.
