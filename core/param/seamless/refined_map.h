@@ -26,7 +26,7 @@ struct MapAttempt {
   int tetrahedra = 0;
   bool valid = false;
   double seconds = 0;
-  std::string failure;  // MapValidity::failure (empty when valid)
+  std::string failure;  // MapValidity::failure (empty when valid), or why it was not computed
 };
 
 struct RefinedMap {
@@ -39,7 +39,9 @@ struct RefinedMap {
 };
 
 // seamless_map() on m, then while the map is not valid, rounds are left and the refined mesh
-// stays within max_tets, on refine_tets() of the last mesh with the field carried.
+// stays within max_tets, on refine_tets() of the last mesh with the field carried. A refined
+// attempt that throws hexable::Error (CHOLMOD out of memory) is listed, with "not computed: "
+// and the error as its failure, and ends the rounds: the result is the last map computed.
 RefinedMap refined_seamless_map(const TetMesh& m, const OctField& f, const RefinementOptions& r,
                                 const SeamlessMapOptions& o = {}, const IntegrableProgress& progress = {});
 

@@ -15,6 +15,7 @@ class SpdSolver {
   ~SpdSolver();
   SpdSolver(const SpdSolver&) = delete;
   SpdSolver& operator=(const SpdSolver&) = delete;
+  // Both throw hexable::Error when CHOLMOD runs out of memory.
   void analyze(const Eigen::SparseMatrix<double>& pattern);
   // False when the matrix is not (numerically) positive definite.
   bool factorize(const Eigen::SparseMatrix<double>& a);
