@@ -55,15 +55,57 @@ const char* node_class_name(NodeClass c) {
   return "?";
 }
 
-bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
-                     std::span<const int> ev, std::span<const EdgeType> types, FieldNode& node) {
+namespace {
+
+// The kinds of the singular edges at a vertex, as the node classes read them.
+struct KindCounts {
+  int compound = 0, boundary = 0, plus = 0, minus = 0, other = 0;
+};
+
+// The kind of a singular edge as a slot 0-4 (compound, boundary, +1/4, -1/4, other), without
+// branches: a random field's kinds are unpredictable.
+int kind_slot(const EdgeType& t) {
+  const int c = t.kind == EdgeKind::compound, b = !c & t.boundary, p = !c & !b & (t.index4 == 1),
+            q = !c & !b & (t.index4 == -1);
+  return b + 2 * p + 3 * q + 4 * (!c & !b & !p & !q);
+}
+
+KindCounts count_kinds(std::span<const EdgeType> types) {
+  int n[5] = {};
+  for (const EdgeType& t : types) ++n[kind_slot(t)];
+  return {n[0], n[1], n[2], n[3], n[4]};
+}
+
+// The counts packed into one word for the graph's node pass, 16 bits per slot 0-3; `other` is
+// the edge count less the rest (the pass packs only vertices of fewer than 2^16 singular edges).
+using PackedKinds = std::uint64_t;
+constexpr int kPackedBits = 16;
+constexpr int kPackedLimit = 1 << kPackedBits;
+
+PackedKinds packed_kind(const EdgeType& t) {
+  const int slot = kind_slot(t);
+  return slot < 4 ? PackedKinds{1} << kPackedBits * slot : 0;
+}
+
+KindCounts unpack_kinds(PackedKinds w, int n) {
+  const auto field = [&](int slot) { return static_cast<int>(w >> kPackedBits * slot & (kPackedLimit - 1)); };
+  KindCounts k{field(0), field(1), field(2), field(3), 0};
+  k.other = n - k.compound - k.boundary - k.plus - k.minus;
+  return k;
+}
+
+// Whether the class of a vertex with these n singular edges depends on more of its edges' types
+// than their kinds: the axes of two or three arcs (continuation, zippers, turning points) or the
+// boundary tables' local configuration.
+bool needs_edge_types(const KindCounts& k, int n, bool boundary_vertex, const SignatureTable& table) {
+  return n <= 3 || (k.compound == 0 && boundary_vertex && !table.empty());
+}
+
+// classify_vertex with the kinds counted; `types` may be empty where needs_edge_types is false.
+bool classify_counted(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
+                      std::span<const int> ev, std::span<const EdgeType> types, const KindCounts& k, FieldNode& node) {
   const int n = static_cast<int>(ev.size());
-  int compound = 0, plus = 0, minus = 0, other = 0, bnd = 0;
-  for (const EdgeType& t : types) {  // without branches: a random field's kinds are unpredictable
-    const int c = t.kind == EdgeKind::compound, b = !c & t.boundary, p = !c & !b & (t.index4 == 1),
-              q = !c & !b & (t.index4 == -1);
-    compound += c, bnd += b, plus += p, minus += q, other += !c & !b & !p & !q;
-  }
+  const int compound = k.compound, plus = k.plus, minus = k.minus, other = k.other, bnd = k.boundary;
   std::array<Dir, 3> out{};
   if (compound == 0 && (n == 2 || n == 3)) {
     thread_local StarCharts s;
@@ -72,21 +114,22 @@ bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& 
     star_charts(m, f, v, {targets.data(), static_cast<std::size_t>(n)}, s);
     for (int k = 0; k < n; ++k) out[k] = outward_axis(m, s, types[k], ev[k], v);
   }
-  const EdgeType *t0 = &types[0], *t1 = n > 1 ? &types[1] : nullptr;
+  // The first two edges, read only for a pair (n == 2).
+  const EdgeType& t0 = n == 2 ? types[0] : EdgeType{};
+  const EdgeType& t1 = n == 2 ? types[1] : EdgeType{};
   // An interior arc through a boundary vertex touches the boundary there: a node, as in the hex
   // graph (2.1.2), typed by the boundary tables like any boundary node.
-  const bool touches_boundary = m.vertex_boundary[v] && !t0->boundary;
-  if (n == 2 && same_kind(*t0, *t1) && !touches_boundary &&
-      (t0->kind == EdgeKind::compound || out[0] == opposite_dir(out[1])))
+  if (n == 2 && same_kind(t0, t1) && !(m.vertex_boundary[v] && !t0.boundary) &&
+      (t0.kind == EdgeKind::compound || out[0] == opposite_dir(out[1])))
     return false;
   node = FieldNode{};
   node.vertex = v;
   node.boundary = m.vertex_boundary[v];
   node.plus = plus, node.minus = minus, node.other = other + compound, node.boundary_edges = bnd;
-  const bool interior_pair = n == 2 && !t0->boundary && !t1->boundary;
+  const bool interior_pair = n == 2 && !t0.boundary && !t1.boundary;
   if (compound > 0) {
     node.cls = NodeClass::compound;
-  } else if (interior_pair && t0->index4 == -t1->index4 && std::abs(t0->index4) == 1 && out[0] == out[1]) {
+  } else if (interior_pair && t0.index4 == -t1.index4 && std::abs(t0.index4) == 1 && out[0] == out[1]) {
     node.cls = NodeClass::zipper;
   } else if (n == 3 && bnd == 0 && [&] {
                for (int z = 0; z < 3; ++z) {
@@ -98,7 +141,7 @@ bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& 
                return false;
              }()) {
     node.cls = NodeClass::zipper;
-  } else if (interior_pair && t0->index4 == t1->index4) {
+  } else if (interior_pair && t0.index4 == t1.index4) {
     node.cls = NodeClass::turning_point;
   } else if (!node.boundary) {
     node.type = other == 0 ? interior_node_type(table, plus, minus) : -1;
@@ -112,6 +155,13 @@ bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& 
     node.cls = fit.empty() ? NodeClass::unmatched : NodeClass::valid;
   }
   return true;
+}
+
+}  // namespace
+
+bool classify_vertex(const TetMesh& m, const OctField& f, const SignatureTable& table, int v,
+                     std::span<const int> ev, std::span<const EdgeType> types, FieldNode& node) {
+  return classify_counted(m, f, table, v, ev, types, count_kinds(types), node);
 }
 
 std::vector<int> node_type_candidates(const TetMesh& m, const OctField& f, const SignatureTable& table,
@@ -139,17 +189,26 @@ void field_singularity_graph(const TetMesh& m, const OctField& f, const Signatur
     std::vector<EdgeIndex> index;
     SingularIncidence inc;
     std::vector<char> is_node;
+    std::vector<PackedKinds> kinds;
     std::vector<std::vector<FieldNode>> blocks;
   };
   thread_local Buffers buffers;
   std::vector<EdgeIndex>& index = buffers.index;
   SingularIncidence& inc = buffers.inc;
   std::vector<char>& is_node = buffers.is_node;
+  std::vector<PackedKinds>& kinds = buffers.kinds;
   std::vector<std::vector<FieldNode>>& blocks = buffers.blocks;
   index.resize(ne);
+  // The kinds at each vertex counted here, while the types stream by in edge order: the node
+  // pass then reads the types of a vertex's edges (scattered over the edge array) only where
+  // their kinds do not decide its class (needs_edge_types).
+  kinds.assign(nv, 0);
   for (int e = 0; e < ne; ++e) {
     const EdgeType& t = g.types[e];
-    index[e] = {t.index4, t.kind != EdgeKind::regular, t.boundary};
+    const bool singular = t.kind != EdgeKind::regular;
+    index[e] = {t.index4, singular, t.boundary};
+    const PackedKinds w = singular ? packed_kind(t) : 0;
+    kinds[m.edges[e][0]] += w, kinds[m.edges[e][1]] += w;
   }
   singular_incidence(nv, m.edges, index, inc);
   // Nodes, in parallel over contiguous blocks of vertices; the blocks' nodes are joined in block
@@ -167,11 +226,16 @@ void field_singularity_graph(const TetMesh& m, const OctField& f, const Signatur
 #pragma omp for schedule(static)
     for (int v = 0; v < nv; ++v) {
       const std::span<const int> ev = inc.at(v);
-      if (ev.empty()) continue;
-      local.resize(ev.size());
-      for (std::size_t k = 0; k < ev.size(); ++k) local[k] = g.types[ev[k]];
+      const int n = static_cast<int>(ev.size());
+      if (n == 0) continue;
+      // A vertex of 2^16 or more singular edges overflows its packed counts: counted from its types.
+      const bool packed = n < kPackedLimit;
+      const KindCounts k = packed ? unpack_kinds(kinds[v], n) : KindCounts{};
+      local.clear();
+      if (!packed || needs_edge_types(k, n, m.vertex_boundary[v], table))
+        for (int e : ev) local.push_back(g.types[e]);
       FieldNode node;
-      if (classify_vertex(m, f, table, v, ev, local, node)) {
+      if (classify_counted(m, f, table, v, ev, local, packed ? k : count_kinds(local), node)) {
         nodes.push_back(node);
         is_node[v] = 1;
       }
