@@ -91,7 +91,13 @@ void run(const Options& o) {
       std::fprintf(stderr, "hexable: param: penalty %.0e%s, %d Newton steps, residual %.3g\n", mu,
                    stage_end ? " done" : "", steps, residual);
     };
-  const RefinedMap r = refined_seamless_map(in.mesh, f, o.refine, o.map, progress);
+  RefineProgress on_refine;
+  if (!o.quiet)
+    on_refine = [](const MapAttempt& last, int next) {
+      std::fprintf(stderr, "hexable: param: the map on %d tetrahedra is not valid (%s); again on the refinement, %d tetrahedra\n",
+                   last.tetrahedra, last.failure.c_str(), next);
+    };
+  const RefinedMap r = refined_seamless_map(in.mesh, f, o.refine, o.map, progress, on_refine);
   const SeamlessMap& s = r.map;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.out.empty()) cli::write_output(o.out, write_map_vtk(r.mesh, s.map), {o.file});

@@ -131,6 +131,16 @@ TEST(ParamCli, RefinementGivesAValidMapWhereTheCoarseMeshHasNone) {
   EXPECT_FALSE(capped["valid"]);
   EXPECT_EQ(capped["refinements"], 0);
   EXPECT_EQ(capped["attempts"].size(), 1u);
+  // Without --quiet, the progress says when and why the refined attempt starts.
+  const auto refined = test::run_hexable("param " + zipper + " --json --refine 1");
+  ASSERT_EQ(refined.status, 0) << refined.err;
+  const nlohmann::json r = nlohmann::json::parse(refined.out);
+  ASSERT_EQ(r["attempts"].size(), 2u);
+  const std::string announced = "the map on " + std::to_string(r["input_tetrahedra"].get<int>()) +
+                                " tetrahedra is not valid (" + r["attempts"][0]["failure"].get<std::string>() +
+                                "); again on the refinement, " + std::to_string(r["attempts"][1]["tetrahedra"].get<int>()) +
+                                " tetrahedra";
+  EXPECT_NE(refined.err.find(announced), std::string::npos) << refined.err;
 }
 
 TEST(ParamCli, BadInputAndUsage) {

@@ -15,15 +15,17 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 }  // namespace
 
 RefinedMap refined_seamless_map(const TetMesh& m, const OctField& f, const RefinementOptions& r,
-                                const SeamlessMapOptions& o, const IntegrableProgress& progress) {
+                                const SeamlessMapOptions& o, const IntegrableProgress& progress,
+                                const RefineProgress& on_refine) {
   RefinedMap out;
   out.mesh = m;
   out.field = f;
+  const auto start = std::chrono::steady_clock::now();  // an attempt's seconds include its edge types
   out.types = edge_types(m, f);
-  const auto start = std::chrono::steady_clock::now();
   out.map = seamless_map(m, f, out.types, o, progress);
   out.attempts.push_back({m.num_tets(), out.map.validity.valid, seconds_since(start), out.map.validity.failure});
   while (!out.map.validity.valid && out.refinements < r.max_refinements && 8.0 * out.mesh.num_tets() <= r.max_tets) {
+    if (on_refine) on_refine(out.attempts.back(), 8 * out.mesh.num_tets());
     const auto t0 = std::chrono::steady_clock::now();
     TetEdit edit = refine_tets(out.mesh);
     OctField field = transfer_field(out.field, edit);

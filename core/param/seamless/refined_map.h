@@ -9,6 +9,7 @@
 // mesh has one (the shared HexMe s06c_dodecahedron after `repair --method full`:
 // docs/seamless_map.md).
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,11 +39,16 @@ struct RefinedMap {
   std::vector<MapAttempt> attempts;
 };
 
+// Called before each refined attempt with the attempt that was not valid and the tetrahedra of
+// the next mesh (progress reports).
+using RefineProgress = std::function<void(const MapAttempt& last, int next_tetrahedra)>;
+
 // seamless_map() on m, then while the map is not valid, rounds are left and the refined mesh
 // stays within max_tets, on refine_tets() of the last mesh with the field carried. A refined
 // attempt that throws hexable::Error (CHOLMOD out of memory) is listed, with "not computed: "
 // and the error as its failure, and ends the rounds: the result is the last map computed.
 RefinedMap refined_seamless_map(const TetMesh& m, const OctField& f, const RefinementOptions& r,
-                                const SeamlessMapOptions& o = {}, const IntegrableProgress& progress = {});
+                                const SeamlessMapOptions& o = {}, const IntegrableProgress& progress = {},
+                                const RefineProgress& on_refine = {});
 
 }  // namespace hexable
