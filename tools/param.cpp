@@ -6,6 +6,7 @@
 // (exit 0, "valid": false); bad input is exit 1. Progress per Newton step and per penalty stage
 // on stderr.
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -28,6 +29,22 @@ struct Options {
   hexable::SeamlessMapOptions map;
   hexable::RefinementOptions refine;
 };
+
+// SIGXCPU, the soft CPU-time limit (the workflow's job limit, RLIMIT_CPU): during a refined
+// attempt the attempt is abandoned at its next Newton step and the map before it stands, so a
+// limit reached while refining does not cost the verdict already computed. During the first
+// attempt the signal takes its default action (the process ends, as it would without this).
+volatile std::sig_atomic_t g_cpu_limit_reached = 0;
+extern "C" void on_cpu_limit(int) { g_cpu_limit_reached = 1; }
+
+void stop_at_cpu_limit(bool refining) {
+  if (!g_cpu_limit_reached) return;
+  if (!refining) {
+    std::signal(SIGXCPU, SIG_DFL);
+    std::raise(SIGXCPU);
+  }
+  throw hexable::Error("stopped by the CPU time limit (SIGXCPU)");
+}
 
 nlohmann::ordered_json param_report(const std::string& file, int input_tets, const hexable::RefinedMap& r,
                                     double seconds) {
@@ -85,18 +102,20 @@ void run(const Options& o) {
   const OctField f = in.field(o.file);
   for (const auto& w : in.warnings) std::fprintf(stderr, "hexable: warning: %s\n", w.c_str());
   const auto start = std::chrono::steady_clock::now();
-  IntegrableProgress progress;
-  if (!o.quiet)
-    progress = [](double mu, int steps, double residual, bool stage_end) {
+  bool refining = false;
+  std::signal(SIGXCPU, on_cpu_limit);
+  const IntegrableProgress progress = [&](double mu, int steps, double residual, bool stage_end) {
+    stop_at_cpu_limit(refining);
+    if (!o.quiet)
       std::fprintf(stderr, "hexable: param: penalty %.0e%s, %d Newton steps, residual %.3g\n", mu,
                    stage_end ? " done" : "", steps, residual);
-    };
-  RefineProgress on_refine;
-  if (!o.quiet)
-    on_refine = [](const MapAttempt& last, int next) {
+  };
+  const RefineProgress on_refine = [&](const MapAttempt& last, int next) {
+    refining = true;
+    if (!o.quiet)
       std::fprintf(stderr, "hexable: param: the map on %d tetrahedra is not valid (%s); again on the refinement, %d tetrahedra\n",
                    last.tetrahedra, last.failure.c_str(), next);
-    };
+  };
   const RefinedMap r = refined_seamless_map(in.mesh, f, o.refine, o.map, progress, on_refine);
   const SeamlessMap& s = r.map;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <csignal>
 #include <fstream>
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "core/field/field_io.h"
@@ -141,6 +143,41 @@ TEST(ParamCli, RefinementGivesAValidMapWhereTheCoarseMeshHasNone) {
                                 "); again on the refinement, " + std::to_string(r["attempts"][1]["tetrahedra"].get<int>()) +
                                 " tetrahedra";
   EXPECT_NE(refined.err.find(announced), std::string::npos) << refined.err;
+}
+
+// The workflow's CPU-time limit (SIGXCPU) while a refined attempt runs: the attempt is listed
+// as not computed and the map before it stands (exit 0, the report of the mesh as given); during
+// the first attempt the signal ends the process as it would without param's handler.
+TEST(ParamCli, TheCpuLimitDuringARefinedAttemptKeepsTheMapBeforeIt) {
+  const std::string field = HEXABLE_DATA_DIR "/fields/s06c_dodecahedron_repaired.vtk";
+  const std::filesystem::path dir = test::scratch_dir();
+  const std::string map = (dir / "map.vtk").string();
+  // Starts param, waits until stderr shows `mark`, sends SIGXCPU, writes the exit status.
+  const auto signalled = [&](const std::string& mark, const std::string& tag) {
+    const std::string out = (dir / (tag + ".out")).string(), err = (dir / (tag + ".err")).string(),
+                      status = (dir / (tag + ".status")).string();
+    const std::string script = std::string(HEXABLE_BINARY) + " param " + field + " --refine 1 --json -o " + map +
+                               " >" + out + " 2>" + err + " </dev/null & pid=$!; for i in $(seq 1200); do grep -q '" +
+                               mark + "' " + err + " && break; sleep 0.05; done; kill -XCPU $pid; wait $pid; echo $? >" +
+                               status;
+    const std::string file = (dir / (tag + ".sh")).string();
+    std::ofstream(file) << script << "\n";
+    EXPECT_EQ(std::system(("bash " + file + " 2>/dev/null").c_str()), 0);  // bash reports the killed job
+    return std::tuple{test::slurp(out), test::slurp(err), std::stoi(test::slurp(status))};
+  };
+  const auto [out, err, status] = signalled("again on the refinement", "refined");
+  ASSERT_EQ(status, 0) << err;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  ASSERT_EQ(j["attempts"].size(), 2u) << j.dump();
+  EXPECT_FALSE(j["attempts"][0]["valid"]);
+  EXPECT_EQ(j["attempts"][1]["failure"], "not computed: stopped by the CPU time limit (SIGXCPU)");
+  EXPECT_EQ(j["refinements"], 0);
+  EXPECT_EQ(j["tetrahedra"], j["input_tetrahedra"]);
+  EXPECT_FALSE(j["valid"]);
+  EXPECT_EQ(io::read_vtk_legacy(map).num_cells(), j["input_tetrahedra"].get<int>());
+  const auto [out1, err1, status1] = signalled("Newton steps", "first");
+  EXPECT_EQ(status1, 128 + SIGXCPU) << err1;
+  EXPECT_TRUE(out1.empty()) << out1;
 }
 
 TEST(ParamCli, BadInputAndUsage) {

@@ -33,7 +33,7 @@ TAIL_CHARS = 2000
 
 # The hard CPU limit's margin over the soft one: SIGXCPU at the soft limit ends the command (its
 # default action), SIGKILL at the hard one ends a command that handles SIGXCPU.
-CPU_HARD_MARGIN = 5
+CPU_HARD_MARGIN = 30
 
 
 def limit_child(mem_mb, cpu_limit):
