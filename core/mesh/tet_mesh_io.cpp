@@ -186,7 +186,8 @@ TetMeshFile tet_mesh_from_medit(const io::Medit& medit, const std::string& file)
 // the half-faces of a cell built from (v0 v1 v2 v3) as (v0 v1 v2), (v0 v2 v3), (v0 v3 v1),
 // (v1 v3 v2), so that order is the one the cell was built from (docs/formats.md). Orientation is
 // taken from the half-faces, not the rounded coordinates; the handedness of the file is that of
-// the majority of its cells: a file whose cells are all mirrored is accepted; a cell of zero
+// the majority of its cells of nonzero volume (as listed on a tie): a file whose cells are all
+// mirrored is accepted; a cell of zero
 // volume or inverted against the others by the coordinates is kept with a warning; a half-face
 // used twice is an error naming the polyhedron.
 TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
@@ -197,7 +198,7 @@ TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
   auto where = [&](int c) {
     return file + ":" + std::to_string(ovm.polyhedra.lines[c]) + ": polyhedron " + std::to_string(c);
   };
-  std::vector<double> volume;
+  int positive = 0, negative = 0;  // cells of clearly positive and clearly negative volume as listed
   for (int c = 0; c < ovm.polyhedra.size(); ++c) {
     const auto hfs = ovm.polyhedra[c];
     if (hfs.size() != 4) throw Error(where(c) + ": " + std::to_string(hfs.size()) + " faces (not a tetrahedron)");
@@ -221,12 +222,15 @@ TetMeshFile tet_mesh_from_ovm(const io::Ovm& ovm, const std::string& file) {
       if (!kernel_half_face(t, ovm.halfface_vertices(hfs[k])))
         throw Error(where(c) + ": half-face " + std::to_string(hfs[k]) + " is oriented against half-face " +
                     std::to_string(hfs[0]) + " of the same polyhedron (inconsistent orientation)");
-    volume.push_back(tet_signed_volume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]));
+    const std::array<int, 4> mirrored = {t[0], t[1], t[3], t[2]};
+    positive += !is_degenerate_tet(points, t);
+    negative += !is_degenerate_tet(points, mirrored);
     tets.push_back(t);
   }
   if (tets.empty()) throw Error(file + ": no polyhedra");
-  const long positive = std::count_if(volume.begin(), volume.end(), [](double x) { return x > 0; });
-  if (2 * positive < static_cast<long>(volume.size())) {
+  // Cells of zero volume vote for neither handedness, and a tie keeps the cells as listed: so the
+  // cells written back (mirrored or not) are read the same way again.
+  if (negative > positive) {
     for (auto& t : tets) std::swap(t[2], t[3]);
     out.warnings.push_back(file + ": every polyhedron lists its half-faces mirrored (outward normals)");
   }

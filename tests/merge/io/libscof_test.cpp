@@ -181,6 +181,28 @@ TEST(Libscof, Mirrored_cells_read_and_a_cell_against_its_neighbours_is_named) {
   EXPECT_NE(w.find("polyhedron"), std::string::npos) << w;
 }
 
+// Cells of zero volume vote for neither handedness: the Kuhn cube with three corners moved onto
+// one point has four flat cells and two clear ones, listed negative, so the file reads mirrored,
+// and what is written from it reads back with the same vertex order (fuzzing found the read-back
+// mirrored again: the flat cells outvoted the clear ones; data/fuzz/libscof/regress-4271aa8abfd0).
+TEST(Libscof, Flat_cells_do_not_decide_the_handedness_and_a_written_file_reads_back_the_same) {
+  std::string text = kuhn_text();
+  const std::string head = "Vertices\n8\n";
+  const std::size_t from = text.find(head) + head.size(), to = text.find("Edges");
+  text.replace(from, to - from, "0 0 0\n1 1 0\n0 1 0\n1 0 1\n0 0 1\n1 0 1\n0 1 1\n1 0 1\n");
+  const MergeProblem p = read_libscof_text(text, "collapsed.ovm");
+  int flat = 0, positive = 0;
+  for (const auto& t : p.mesh.tets) {
+    const double v = tet_signed_volume(p.mesh.points[t[0]], p.mesh.points[t[1]], p.mesh.points[t[2]], p.mesh.points[t[3]]);
+    flat += v == 0, positive += v > 0;
+  }
+  EXPECT_EQ(flat, 4);
+  EXPECT_EQ(positive, 2);
+  const MergeProblem q = read_libscof_text(write_libscof(p), "written.ovm");
+  EXPECT_EQ(q.mesh.tets, p.mesh.tets);
+  EXPECT_EQ(q.index4, p.index4);
+}
+
 // A path may list the half-face of the tetrahedron it leaves (OVM's walk) or of the one it
 // enters; a path that is neither names the entry and the step.
 TEST(Libscof, Dual_paths_read_from_either_side_and_bad_steps_are_named) {
