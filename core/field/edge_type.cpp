@@ -9,11 +9,13 @@
 #include "core/util/wedge_angle.h"
 
 // The loop over the edges (type_range, with the per-edge functions inlined) is also compiled for
-// AVX2 where the CPU has it, chosen at load time (GCC's function multi-versioning; elsewhere the
-// one baseline build): the same operations, without fused multiply-adds (FMA is not part of the
-// AVX2 target), so the same bits; the three-operand encoding spares register copies.
+// AVX2 and for x86-64-v4 (AVX-512) where the CPU has them, chosen at load time (GCC's function
+// multi-versioning; elsewhere the one baseline build): the same operations, without fused
+// multiply-adds (not in the AVX2 target; this file is compiled with -ffp-contract=off for the
+// v4 one, core/CMakeLists.txt), so the same bits; the three-operand encoding spares register
+// copies, and AVX-512's 32 vector registers spills.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define HEXABLE_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#define HEXABLE_AVX2_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define HEXABLE_AVX2_CLONES
 #endif

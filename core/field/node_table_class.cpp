@@ -21,7 +21,8 @@ std::vector<NodeTableVerdict> node_table_classes(const TetMesh& m, const OctFiel
   out.reserve(standard.nodes.size());
   std::vector<EdgeType> types;
   for (const FieldNode& n : standard.nodes) {
-    NodeTableVerdict x{n.vertex, n.boundary, NodeTableClass::defect, n.type, -1};
+    NodeTableVerdict x;
+    x.vertex = n.vertex, x.boundary = n.boundary, x.type = n.type;
     if (n.cls == NodeClass::valid || n.cls == NodeClass::unmatched) {
       // The node pass of the graph again, on the same edges, with the larger table: the classes
       // before `unmatched` do not read the table, so only the type can change.

@@ -190,6 +190,7 @@ void field_singularity_graph(const TetMesh& m, const OctField& f, const Signatur
     SingularIncidence inc;
     std::vector<char> is_node;
     std::vector<PackedKinds> kinds;
+    std::vector<int> count;  // singular edges per vertex
     std::vector<std::vector<FieldNode>> blocks;
   };
   thread_local Buffers buffers;
@@ -197,20 +198,24 @@ void field_singularity_graph(const TetMesh& m, const OctField& f, const Signatur
   SingularIncidence& inc = buffers.inc;
   std::vector<char>& is_node = buffers.is_node;
   std::vector<PackedKinds>& kinds = buffers.kinds;
+  std::vector<int>& count = buffers.count;
   std::vector<std::vector<FieldNode>>& blocks = buffers.blocks;
   index.resize(ne);
   // The kinds at each vertex counted here, while the types stream by in edge order: the node
   // pass then reads the types of a vertex's edges (scattered over the edge array) only where
   // their kinds do not decide its class (needs_edge_types).
   kinds.assign(nv, 0);
+  count.assign(nv, 0);
   for (int e = 0; e < ne; ++e) {
     const EdgeType& t = g.types[e];
     const bool singular = t.kind != EdgeKind::regular;
     index[e] = {t.index4, singular, t.boundary};
     const PackedKinds w = singular ? packed_kind(t) : 0;
-    kinds[m.edges[e][0]] += w, kinds[m.edges[e][1]] += w;
+    const int a = m.edges[e][0], b = m.edges[e][1];
+    kinds[a] += w, kinds[b] += w;
+    count[a] += singular, count[b] += singular;
   }
-  singular_incidence(nv, m.edges, index, inc);
+  singular_incidence(count, m.edges, index, inc);
   // Nodes, in parallel over contiguous blocks of vertices; the blocks' nodes are joined in block
   // order, so the node list is in vertex order for any number of threads.
   is_node.assign(nv, 0);

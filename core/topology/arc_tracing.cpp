@@ -4,20 +4,39 @@
 
 namespace hexable {
 
-void singular_incidence(int num_vertices, std::span<const std::array<int, 2>> ends, std::span<const EdgeIndex> index,
-                        SingularIncidence& inc) {
-  // Counts in offset[v + 2], so that after the prefix sums offset[v + 1] is where the edges of v
-  // start and can serve as the write position; after the fill it is where they end.
-  inc.offset.assign(num_vertices + 2, 0);
+namespace {
+
+// The fill, given the counts in offset[v + 2]: after the prefix sums offset[v + 1] is where the
+// edges of v start and serves as the write position; after the fill it is where they end.
+void fill_incidence(int num_vertices, std::span<const std::array<int, 2>> ends, std::span<const EdgeIndex> index,
+                    SingularIncidence& inc) {
   const int ne = static_cast<int>(ends.size());
-  for (int e = 0; e < ne; ++e)
-    if (index[e].singular) ++inc.offset[ends[e][0] + 2], ++inc.offset[ends[e][1] + 2];
   for (int v = 0; v < num_vertices; ++v) inc.offset[v + 2] += inc.offset[v + 1];
   inc.edges.resize(inc.offset[num_vertices + 1]);
   int* fill = inc.offset.data() + 1;
   for (int e = 0; e < ne; ++e)
     if (index[e].singular) inc.edges[fill[ends[e][0]]++] = e, inc.edges[fill[ends[e][1]]++] = e;
   inc.offset.pop_back();
+}
+
+}  // namespace
+
+void singular_incidence(int num_vertices, std::span<const std::array<int, 2>> ends, std::span<const EdgeIndex> index,
+                        SingularIncidence& inc) {
+  inc.offset.assign(num_vertices + 2, 0);
+  const int ne = static_cast<int>(ends.size());
+  for (int e = 0; e < ne; ++e)
+    if (index[e].singular) ++inc.offset[ends[e][0] + 2], ++inc.offset[ends[e][1] + 2];
+  fill_incidence(num_vertices, ends, index, inc);
+}
+
+void singular_incidence(std::span<const int> count, std::span<const std::array<int, 2>> ends,
+                        std::span<const EdgeIndex> index, SingularIncidence& inc) {
+  const int nv = static_cast<int>(count.size());
+  inc.offset.resize(nv + 2);
+  inc.offset[0] = inc.offset[1] = 0;
+  std::copy(count.begin(), count.end(), inc.offset.begin() + 2);
+  fill_incidence(nv, ends, index, inc);
 }
 
 SingularIncidence singular_incidence(int num_vertices, std::span<const std::array<int, 2>> ends,

@@ -42,6 +42,10 @@ SingularIncidence singular_incidence(int num_vertices, std::span<const std::arra
 // The same into `inc`, reusing its arrays (callers that trace repeatedly keep one).
 void singular_incidence(int num_vertices, std::span<const std::array<int, 2>> ends, std::span<const EdgeIndex> index,
                         SingularIncidence& inc);
+// The same from the number of singular edges at each vertex (count[v], num_vertices entries),
+// which a caller that fills `index` can count on the way: one pass over the edges instead of two.
+void singular_incidence(std::span<const int> count, std::span<const std::array<int, 2>> ends,
+                        std::span<const EdgeIndex> index, SingularIncidence& inc);
 
 struct SingularArc {
   int first_edge = 0, num_edges = 0;  // SingularArcs::arc_edges[first_edge ..], in order along the arc
