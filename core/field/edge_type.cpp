@@ -137,18 +137,21 @@ int nearest_valence(double angle, int residue, int min_valence) {
 // nearest_valence(angle, ...) is v0 + 4 k, v0 the first candidate and k the number of half-way
 // points v0 + 2 + 4 j (j >= 0) below x = angle / (pi/2) (its comparisons cannot err farther than
 // 1e-12 from them for |x| < 10^3, a fan of up to 256 steps). The margin in h is 4 m / pi in x; the
-// rounding of x adds below 1e-12. Inlined and without nearest_valence's loop: this runs for every
-// twisted edge.
+// rounding of x adds below 1e-12 (x is a product with the rounded 2 / pi: a few units of 2^-53
+// relative, 1e-13 at |x| = 10^3). Inlined, without nearest_valence's loop and without divisions:
+// this runs for every twisted edge.
 namespace {
 [[gnu::always_inline]] inline int valence_within_margin(double base, double half_sum, int residue, int min_valence) {
-  const double off_axis = half_sum - M_PI - 2 * M_PI * std::nearbyint((half_sum - M_PI) / (2 * M_PI));
+  constexpr double kInvTwoPi = 1 / (2 * M_PI), kTwoOverPi = 2 / M_PI;
+  // Only |off_axis| against the margin matters; at a rounding tie of the turn count it is near pi.
+  const double off_axis = half_sum - M_PI - 2 * M_PI * std::nearbyint((half_sum - M_PI) * kInvTwoPi);
   if (!(std::abs(off_axis) > kFastTwistMargin)) return -1;
   int v0 = ((residue % 4) + 4) % 4;
   while (v0 < min_valence) v0 += 4;
   constexpr double kMargin = 4 * kFastTwistMargin / M_PI + 1e-12;
-  const double d = (base - 2 * half_sum) / (M_PI / 2) - (v0 + 2);
+  const double d = (base - 2 * half_sum) * kTwoOverPi - (v0 + 2);
   if (d < -kMargin) return v0;
-  const double j = std::floor(d / 4), frac = d - 4 * j;
+  const double j = std::floor(d * 0.25), frac = d - 4 * j;
   return frac > kMargin && frac < 4 - kMargin ? v0 + 4 * (static_cast<int>(j) + 1) : -1;
 }
 }  // namespace
@@ -239,6 +242,10 @@ template <bool partial>
   const int* tets = fan.tets.data();
   const int* exits = fan.exits.data();
   t.axis_tet = tets[0];
+  // The edge and its direction first: the square root and divisions then run beside the
+  // holonomy chain instead of after it (a compound edge does not use them).
+  const Vec3 ev = sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]);
+  const Vec3 u = unit(ev);
   Oct h;  // holonomy(m, f, e), in a register: a product chain through t would go through memory
   for (int k = 0; k < n; ++k) h = f.matching[exits[k]] * h;
   t.holonomy = h;
@@ -249,11 +256,9 @@ template <bool partial>
     t.valence = 0;
     return t;
   }
-  const Vec3 ev = sub(m.points[m.edges[e][1]], m.points[m.edges[e][0]]);
   // Accumulated angle about the edge: 2 pi minus the residual twists between fan neighbours.
   // An identity holonomy is a whole number of full turns: valence 4, or 8 and more when the
   // angle defect is a full turn or more (thesis 4.2, "To detect edge types of high valence").
-  const Vec3 u = unit(ev);
   const FastTwists twists = fast_twists(f, g, fan, n, u);
   if (identity) {
     t.valence = static_cast<std::int16_t>(edge_valence(m, f, e, u, 2 * M_PI, n, twists, 0, 4));
@@ -275,7 +280,7 @@ template <bool partial>
   // Without branches, which a random field's edges would mispredict (the axis changes from chart
   // to chart, and so would a switch on it): the components along all three axes are computed and
   // the one of d's axis taken by index; the first maximum wins, as with a strict comparison.
-  double best = -1, aligned = 0;
+  double best = -1, best_c = 0;
   int best_tet = t.axis_tet;
   Dir best_dir = d;
   for (int k = 0; k < n; ++k) {
@@ -285,13 +290,14 @@ template <bool partial>
     const double c = cs[dir_axis(d)], ac = std::abs(c);
     const bool better = ac > best;
     best = better ? ac : best;
-    aligned = better ? dir_sign(d) * c : aligned;
+    best_c = better ? c : best_c;
     best_tet = better ? tk : best_tet;
     best_dir = better ? d : best_dir;
     d = g.action[f.matching[exits[k]].id()][static_cast<int>(d)];
   }
   t.axis_tet = best_tet;
   t.axis = best_dir;
+  const double aligned = dir_sign(best_dir) * best_c;  // the component along the direction
   const int sign = aligned >= 0 ? 1 : -1;
   if (sign < 0) t.axis = make_dir(dir_axis(t.axis), -dir_sign(t.axis));
   // rot(axis, q) is a turn of sign*q quarters about a -> b, i.e. index4 == sign*q (mod 4).
