@@ -11,6 +11,7 @@
 
 #include "core/field/field_io.h"
 #include "core/field/frames/field_frames.h"
+#include "core/field/frames/forced_disagreements.h"
 #include "core/field/frames/frame_report_json.h"
 #include "core/util/error.h"
 #include "tools/command.h"
@@ -64,7 +65,7 @@ void run(const Options& o) {
   }
   j["disagreeing_at_unpaired_vertices"] = at_unpaired;
   j["fixed_locally"] = stats.fixed_locally;
-  j["frames"] = frame_report_json(after, stats);
+  j["frames"] = frame_report_json(after, stats, forced_disagreements(in.mesh, f.matching, inputs.constraints));
   j["seconds"] = seconds;
   j["warnings"] = in.warnings;
   if (o.json) {

@@ -13,7 +13,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/field/frames/forced_disagreements.h"
 #include "core/field/frames/frame_report_json.h"
+#include "core/merge/frames/frames.h"
 #include "core/merge/inputs/field_graph_input.h"
 #include "core/merge/inputs/from_field.h"
 #include "core/merge/inputs/from_hex.h"
@@ -139,7 +141,9 @@ void print_report(const Options& o, const hexable::MergeRun& r, int input_tets, 
                    {"energy", r.frame_stats.energy},
                    {"cg_iterations", r.frame_stats.cg_iterations},
                    {"max_alignment_deg", r.graph.max_alignment_deg}};
-    j["frames"]["report"] = frame_report_json(frame_agreement(r.problem.mesh, r.field), r.frame_stats);
+    j["frames"]["report"] =
+        frame_report_json(frame_agreement(r.problem.mesh, r.field), r.frame_stats,
+                          forced_disagreements(r.problem.mesh, r.field.matching, merge_frame_constraints(r.problem)));
     nlohmann::ordered_json mismatches = nlohmann::ordered_json::array();
     for (const GraphMismatch& g : r.graph.mismatches) mismatches.push_back(mismatch_text(r.problem, g));
     j["graph_mismatches"] = mismatches;

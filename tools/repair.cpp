@@ -16,6 +16,7 @@
 #include "core/field/field_hopf_poincare.h"
 #include "core/field/field_io.h"
 #include "core/field/frames/field_frames.h"
+#include "core/field/frames/forced_disagreements.h"
 #include "core/field/frames/frame_report_json.h"
 #include "core/field/random_field.h"
 #include "core/field/sh/aligned_field.h"
@@ -283,7 +284,8 @@ void run(const Options& o) {
                        {"aligned_edge_tets", frames.inputs.aligned_edge_tets},
                        {"aligned_normal_tets", frames.inputs.aligned_normal_tets},
                        {"energy", frames.stats.energy},
-                       {"report", frame_report_json(frames.agreement, frames.stats)}};
+                       {"report", frame_report_json(frames.agreement, frames.stats,
+                                                    forced_disagreements(in.mesh, f.matching, frames.inputs.constraints))}};
   j["operations"] = ops;
   j["failures"] = fails;
   j["failure_examples"] = r.first_reasons;

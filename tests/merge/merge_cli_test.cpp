@@ -176,6 +176,15 @@ TEST(MergeCli, Patch_search_is_reported_and_can_be_turned_off) {
   EXPECT_LT(pa["patches"].get<long>(), pa["faces"].get<long>()) << ja;
   EXPECT_EQ(ja["branches"].get<long>(), pa["branches"].get<long>()) << ja;  // no face search after it
   EXPECT_EQ(ja["probes"].get<long>(), 0) << ja;
+  // The frames, aligned to the interior arcs (5.1.4), disagree with the matchings where two
+  // neighbouring tetrahedra are aligned to arcs meeting at a sharp angle: those faces are forced
+  // (forced_disagreements.h: no aligned frames realize them), and every forced face is among the
+  // disagreeing ones (31 of 47 when measured).
+  const auto& fr = ja["frames"]["report"];
+  EXPECT_GE(fr["forced_disagreements"].get<int>(), 20) << fr;
+  EXPECT_EQ(fr["forced_disagreements"].get<int>() + fr["unexplained_disagreements"].get<int>(),
+            fr["disagreeing_faces"].get<int>())
+      << fr;
   const CliRun check = run("check " + out + " --json"), field = run("field " + out + " --json");
   const CliRun source = run("field " + std::string(HEXABLE_DATA_DIR) + "/fields/s06b_dodecahedron_repaired.vtk --json");
   ASSERT_EQ(check.status, 0) << check.text();
