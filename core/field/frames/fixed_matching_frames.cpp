@@ -8,6 +8,7 @@
 #include <deque>
 
 #include "core/field/frame_smoothing.h"
+#include "core/field/frames/forced_disagreements.h"
 #include "core/field/frames/signed_lifts.h"
 #include "core/field/oct_field.h"
 
@@ -98,7 +99,7 @@ class Refinement {
  public:
   Refinement(const TetMesh& m, const FrameConstraints& c, const std::vector<Quat>& lifts, const std::vector<Quat>& q,
              const std::vector<int>& free_tets, std::vector<int> faces)
-      : m_(m), lifts_(lifts), faces_(std::move(faces)), weight_(faces_.size(), 1.0), q_(q) {
+      : m_(m), lifts_(lifts), faces_(std::move(faces)), weight_(faces_.size(), 1.0), penalised_(faces_.size(), 1), q_(q) {
     offset_.push_back(0);
     for (int t : free_tets) {
       const TetAlignment& a = c.tets[t];
@@ -145,6 +146,17 @@ class Refinement {
   }
   // The penalty weight of the matching constraint (step 5); 0: the energy (5.14) alone.
   void set_penalty(double w) { penalty_ = w; }
+  // Faces no aligned frames can realize (forced_disagreements.h) are left out of the penalty:
+  // pushing them toward their cells only pulls their neighbours out of theirs.
+  void exempt_forced(const std::vector<Oct>& matching, const FrameConstraints& c) {
+    for (std::size_t fi = 0; fi < faces_.size(); ++fi) penalised_[fi] = !forced_face(m_, matching, c, faces_[fi]);
+  }
+  std::vector<int> penalised_faces() const {
+    std::vector<int> out;
+    for (std::size_t fi = 0; fi < faces_.size(); ++fi)
+      if (penalised_[fi]) out.push_back(faces_[fi]);
+    return out;
+  }
 
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) {
     const std::vector<Quat>& q = frames(x);
@@ -164,7 +176,7 @@ class Refinement {
         a[k] += 2 * w * gi[k];
         b[k] -= 2 * w * r[k];
       }
-      if (penalty_ > 0) e += matching_penalty(q[j], lifts_[h], p, a, b);
+      if (penalty_ > 0 && penalised_[fi]) e += matching_penalty(q[j], lifts_[h], p, a, b);
     }
     grad.setZero(x.size());
     for (std::size_t ti = 0; ti < tets_.size(); ++ti) {
@@ -184,6 +196,7 @@ class Refinement {
   const std::vector<Quat>& lifts_;
   std::vector<int> faces_;
   std::vector<double> weight_;
+  std::vector<char> penalised_;  // per face: in the matching penalty
   std::vector<int> tets_, offset_;
   std::vector<std::vector<Quat>> basis_;
   std::vector<Quat> q_;
@@ -234,10 +247,6 @@ std::vector<int> interior_faces(const TetMesh& m) {
   return out;
 }
 
-int disagreeing_faces(const TetMesh& m, const std::vector<Oct>& matching, const std::vector<Quat>& q) {
-  return disagreeing_faces(interior_faces(m), m, matching, q);
-}
-
 int refine(Refinement& r, int iterations) {
   if (r.x().size() == 0) return 0;
   LBFGSpp::LBFGSParam<double> param;
@@ -265,7 +274,7 @@ int penalty_continuation(Refinement& r, const TetMesh& m, const std::vector<Oct>
   int it = 0;
   double w = start;
   for (int round = 0; round < rounds; ++round, w *= 10) {
-    if (disagreeing_faces(r.faces(), m, matching, r.frames(r.x())) == 0) break;
+    if (disagreeing_faces(r.penalised_faces(), m, matching, r.frames(r.x())) == 0) break;
     r.set_penalty(w);
     ++rounds_run;
     it += refine(r, iterations);
@@ -319,6 +328,7 @@ std::vector<Quat> solve(const TetMesh& m, const std::vector<Oct>& matching, cons
   std::vector<int> all(m.num_tets());
   for (int t = 0; t < m.num_tets(); ++t) all[t] = t;
   Refinement r(m, c, lifts, q, all, interior_faces(m));
+  r.exempt_forced(matching, c);
   st.lbfgs_iterations += refine(r, o.lbfgs_iterations);
   st.lbfgs_iterations += penalty_continuation(r, m, matching, o.penalty_start, o.penalty_rounds, o.lbfgs_iterations,
                                               st.penalty_rounds);
@@ -333,7 +343,11 @@ std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector
   FixedFrameStats st;
   const std::vector<Quat> lifts = signed_lifts(m, matching, c);
   std::vector<Quat> q = solve(m, matching, c, lifts, o, st);
-  int missed = disagreeing_faces(m, matching, q);
+  // Forced faces disagree for any frames meeting the alignments: they decide nothing below.
+  std::vector<int> unforced;
+  for (int h : interior_faces(m))
+    if (!forced_face(m, matching, c, h)) unforced.push_back(h);
+  int missed = disagreeing_faces(unforced, m, matching, q);
   if (missed > 0 && o.retry) {
     // A relaxation stopped after a few inverse iterations can start the refinement in a basin
     // where the frames turn the wrong way around a singular edge (measured: a valence-3 fan in
@@ -343,7 +357,7 @@ std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector
     converged.cg_iterations = o.retry_cg_iterations;
     FixedFrameStats second;
     std::vector<Quat> p = solve(m, matching, c, lifts, converged, second);
-    const int missed2 = disagreeing_faces(m, matching, p);
+    const int missed2 = disagreeing_faces(unforced, m, matching, p);
     second.retried = true;
     if (missed2 < missed || (missed2 == missed && lifted_energy(m, lifts, p) < lifted_energy(m, lifts, q))) {
       q = std::move(p);
@@ -458,17 +472,21 @@ int refit_frame_patch(const TetMesh& m, const std::vector<Oct>& matching, const 
       if (op > h || !in[op / 4]) faces.push_back(std::min(h, op));  // each interior face once
     }
   std::sort(faces.begin(), faces.end());
-  const int before = disagreeing_faces(faces, m, matching, frames);
+  std::vector<int> unforced;
+  for (int h : faces)
+    if (!forced_face(m, matching, c, h)) unforced.push_back(h);
+  const int before = disagreeing_faces(unforced, m, matching, frames);
   if (before == 0) return 0;
   std::vector<Quat> start = frames;
   for (int t : tets) start[t] = project_rotation(start[t], c.tets[t].span());
   sign_to_lifts(m, lifts, tets, start);
   Refinement r(m, c, lifts, start, tets, faces);
+  r.exempt_forced(matching, c);
   int rounds = 0;
   refine(r, o.lbfgs_iterations);
   penalty_continuation(r, m, matching, o.penalty_start, o.penalty_rounds, o.lbfgs_iterations, rounds);
   const std::vector<Quat>& q = r.frames(r.x());
-  const int after = disagreeing_faces(faces, m, matching, q);
+  const int after = disagreeing_faces(unforced, m, matching, q);
   if (after >= before) return before;  // kept only when it realizes more of the patch's matchings
   for (int t : tets) frames[t] = q[t];
   return after;
@@ -476,7 +494,9 @@ int refit_frame_patch(const TetMesh& m, const std::vector<Oct>& matching, const 
 
 std::vector<int> realize_matchings_locally(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
                                            const std::vector<Quat>& lifts, std::vector<Quat>& frames) {
-  const std::vector<int> all = interior_faces(m);
+  std::vector<int> all;  // the faces that aligned frames can realize
+  for (int h : interior_faces(m))
+    if (!forced_face(m, matching, c, h)) all.push_back(h);
   auto left = [&] {
     std::vector<int> out;
     for (int h : all)

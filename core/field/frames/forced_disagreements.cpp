@@ -38,14 +38,14 @@ std::vector<int> forced_disagreements(const TetMesh& m, const std::vector<Oct>& 
   if (static_cast<int>(c.tets.size()) != m.num_tets())
     throw Error("forced_disagreements: alignments of " + std::to_string(c.tets.size()) + " tetrahedra for a mesh of " +
                 std::to_string(m.num_tets()));
-  for (int h = 0; h < m.num_half_faces(); ++h) {
-    const int o = m.opposite[h];
-    if (o < h) continue;
-    const TetAlignment &i = c.tets[h / 4], &j = c.tets[o / 4];
-    if (i.count == 0 || j.count == 0) continue;
-    if (forced_angle_deg(i, j, matching[h]) > kCellCircumradiusDeg + kForcedMarginDeg) out.push_back(h);
-  }
+  for (int h = 0; h < m.num_half_faces(); ++h)
+    if (m.opposite[h] > h && forced_face(m, matching, c, h)) out.push_back(h);
   return out;
+}
+
+bool forced_face(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c, int h) {
+  const TetAlignment &i = c.tets[h / 4], &j = c.tets[m.opposite[h] / 4];
+  return i.count > 0 && j.count > 0 && forced_angle_deg(i, j, matching[h]) > kCellCircumradiusDeg + kForcedMarginDeg;
 }
 
 }  // namespace hexable

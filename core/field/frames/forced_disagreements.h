@@ -37,6 +37,9 @@ inline constexpr double kForcedMarginDeg = 1e-6;
 // merge_frame_constraints); empty `c.tets` gives none.
 std::vector<int> forced_disagreements(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c);
 
+// Whether interior face h (either half-face) is forced; `c.tets` must cover the mesh.
+bool forced_face(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c, int h);
+
 // The smallest angle, in degrees, that the residual of a face turns by for any frames meeting
 // the alignments of its two tetrahedra (0 when they bound nothing): the bound above, for tests.
 double forced_angle_deg(const TetAlignment& i, const TetAlignment& j, Oct r);
