@@ -179,9 +179,11 @@ TEST(MergeCli, Patch_search_is_reported_and_can_be_turned_off) {
   // The frames, aligned to the interior arcs (5.1.4), disagree with the matchings where two
   // neighbouring tetrahedra are aligned to arcs meeting at a sharp angle: those faces are forced
   // (forced_disagreements.h: no aligned frames realize them), and every forced face is among the
-  // disagreeing ones (31 of 47 when measured).
+  // disagreeing ones (31 of 41 when measured). The solver leaves forced faces out of its matching
+  // penalty; with them in it, 16 faces were unexplained instead of 10.
   const auto& fr = ja["frames"]["report"];
   EXPECT_GE(fr["forced_disagreements"].get<int>(), 20) << fr;
+  EXPECT_LE(fr["unexplained_disagreements"].get<int>(), 12) << fr;
   EXPECT_EQ(fr["forced_disagreements"].get<int>() + fr["unexplained_disagreements"].get<int>(),
             fr["disagreeing_faces"].get<int>())
       << fr;
