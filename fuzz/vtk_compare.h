@@ -3,6 +3,7 @@
 // cell and point data array (name, components, values; NaN as NaN), and the round trip through
 // the legacy writer and reader. The input lines are not compared: a file written anew has its own.
 #pragma once
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -28,9 +29,17 @@ inline bool same_grid(const io::VtkLegacy& a, const io::VtkLegacy& b, const std:
          same_arrays(a.cell_data, b.cell_data) && same_arrays(a.point_data, b.point_data);
 }
 
-// v written as legacy VTK reads back as v (same_grid, `empty_title` for an empty title) and the
-// text is stable; a v the writer refuses (hexable::Error) is left alone, a written text that does
-// not read back fails.
+// v with its data arrays in the order the legacy writer puts them: those of 1 to 4 components
+// (SCALARS) in their order, then the others (one FIELD block) in theirs (docs/formats.md).
+inline io::VtkLegacy in_written_order(io::VtkLegacy v) {
+  for (auto* arrays : {&v.point_data, &v.cell_data})
+    std::stable_partition(arrays->begin(), arrays->end(), [](const io::VtkArray& a) { return a.components <= 4; });
+  return v;
+}
+
+// v written as legacy VTK reads back as v (same_grid, `empty_title` for an empty title; its arrays
+// in the writer's order) and the text is stable; a v the writer refuses (hexable::Error) is left
+// alone, a written text that does not read back fails.
 inline void require_legacy_round_trip(const io::VtkLegacy& v, const std::string& empty_title = "") {
   std::string text;
   try {
@@ -41,7 +50,7 @@ inline void require_legacy_round_trip(const io::VtkLegacy& v, const std::string&
   std::istringstream again(text);
   try {
     const io::VtkLegacy back = io::read_vtk_legacy(again, "fuzz-legacy");
-    require(same_grid(v, back, empty_title), "the legacy VTK read back differs from what was written");
+    require(same_grid(in_written_order(v), back, empty_title), "the legacy VTK read back differs from what was written");
     require(io::write_vtk_legacy(back) == text, "the legacy VTK written twice differs");
   } catch (const Error& e) {
     fail("the legacy VTK written does not read back", e.what());
