@@ -24,8 +24,15 @@ void analyze_topology(const HexMesh& mesh, const HexTopology& t, const VertexTyp
   if (table) a.vertex_types.emplace();
   std::vector<std::pair<const VertexTypeEntry*, int>> found;  // few distinct types per mesh
   VertexLink link;
+  const std::vector<int> misglued = misglued_link_vertices(t);
   for (int v = 0; v < t.num_vertices; ++v) {
     if (!t.vertex_used[v]) continue;
+    if (std::binary_search(misglued.begin(), misglued.end(), v)) {
+      a.nonmanifold[v] = 1;  // a link glued across no common quad: its shape is no test
+      a.nonmanifold_vertices.push_back(v);
+      if (table) ++a.vertex_types->outside;
+      continue;
+    }
     vertex_link(mesh, t, v, link);
     // A table type is an oriented sphere or disc, so a hit settles the link's shape too; only
     // links outside the tables need the general test.

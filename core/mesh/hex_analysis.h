@@ -25,7 +25,7 @@ struct HexAnalysis {
   HexTopology topo;
   std::map<int, int> interior_edge_valence, boundary_edge_valence;  // valence -> edge count
   std::vector<LinkShape> link_shapes;    // per vertex (unused vertices: other)
-  std::vector<char> nonmanifold;          // per used vertex: link neither sphere nor disc
+  std::vector<char> nonmanifold;          // per used vertex: link neither sphere nor disc, or misglued (vertex_links.h)
   std::vector<int> nonmanifold_vertices;  // their ids, ascending
   SingularityGraph graph;
   HexHopfPoincare hopf_poincare;

@@ -74,7 +74,7 @@ std::string hex_report_text(const HexAnalysis& a) {
       << ", Euler characteristic " << c.euler_characteristic << (c.sum == Rational(c.euler_characteristic) ? "" : " (differs)")
       << "\n";
   if (!a.nonmanifold_vertices.empty()) {
-    s << a.nonmanifold_vertices.size() << " non-manifold vertices (link neither sphere nor disc):";
+    s << a.nonmanifold_vertices.size() << " non-manifold vertices (link neither sphere nor disc, or glued across no common quad):";
     const std::size_t shown = std::min<std::size_t>(a.nonmanifold_vertices.size(), 20);
     for (std::size_t i = 0; i < shown; ++i) s << " v" << a.nonmanifold_vertices[i];
     if (shown < a.nonmanifold_vertices.size()) s << " ...";

@@ -6,6 +6,8 @@
 // the sphere (interior) or disc (boundary) are excluded from the vertex types and counted as
 // non-manifold.
 #pragma once
+#include <vector>
+
 #include "core/mesh/hex_mesh.h"
 #include "core/topology/link_shape.h"
 #include "core/topology/vertex_link.h"
@@ -14,5 +16,12 @@ namespace hexable {
 
 // Fills `link` (reusing its storage) with the link of vertex v; v must be used by a hexahedron.
 void vertex_link(const HexMesh& mesh, const HexTopology& topo, int v, VertexLink& link);
+
+// The link glues two triangles along the link edge {a, b} (edges v-a, v-b) wherever both
+// hexahedra have those two edges, which is their common quad in a conforming mesh. Where two
+// different quads both have v with a and b as its neighbours (hexahedra that share three
+// vertices of a face but not the face), the link is glued across no common face and its shape
+// says nothing: such vertices, ascending (marked non-manifold by the analysis).
+std::vector<int> misglued_link_vertices(const HexTopology& topo);
 
 }  // namespace hexable

@@ -48,7 +48,9 @@ TEST(HexmeshCli, JsonHasTheIssueKeys) {
 TEST(HexmeshCli, SummaryListsNonManifoldVertices) {
   const auto r = run(mesh("pinched_vertex.vtk"));
   ASSERT_EQ(r.status, 0) << r.text();
-  EXPECT_NE(r.text().find("1 non-manifold vertices (link neither sphere nor disc): v6"), std::string::npos) << r.text();
+  EXPECT_NE(r.text().find("1 non-manifold vertices (link neither sphere nor disc, or glued across no common quad): v6"),
+            std::string::npos)
+      << r.text();
   EXPECT_NE(r.text().find("total -1/2 (does not vanish)"), std::string::npos) << r.text();
   EXPECT_NE(r.text().find("need not vanish"), std::string::npos) << r.text();
   EXPECT_NE(r.text().find("outside the tables 1"), std::string::npos) << r.text();
