@@ -247,6 +247,15 @@ std::vector<int> interior_faces(const TetMesh& m) {
   return out;
 }
 
+// The faces of `faces` that frames meeting the alignments can realize (not forced_face).
+std::vector<int> unforced_faces(const std::vector<int>& faces, const TetMesh& m, const std::vector<Oct>& matching,
+                                const FrameConstraints& c) {
+  std::vector<int> out;
+  for (int h : faces)
+    if (!forced_face(m, matching, c, h)) out.push_back(h);
+  return out;
+}
+
 int refine(Refinement& r, int iterations) {
   if (r.x().size() == 0) return 0;
   LBFGSpp::LBFGSParam<double> param;
@@ -344,9 +353,7 @@ std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector
   const std::vector<Quat> lifts = signed_lifts(m, matching, c);
   std::vector<Quat> q = solve(m, matching, c, lifts, o, st);
   // Forced faces disagree for any frames meeting the alignments: they decide nothing below.
-  std::vector<int> unforced;
-  for (int h : interior_faces(m))
-    if (!forced_face(m, matching, c, h)) unforced.push_back(h);
+  const std::vector<int> unforced = unforced_faces(interior_faces(m), m, matching, c);
   int missed = disagreeing_faces(unforced, m, matching, q);
   if (missed > 0 && o.retry) {
     // A relaxation stopped after a few inverse iterations can start the refinement in a basin
@@ -472,9 +479,7 @@ int refit_frame_patch(const TetMesh& m, const std::vector<Oct>& matching, const 
       if (op > h || !in[op / 4]) faces.push_back(std::min(h, op));  // each interior face once
     }
   std::sort(faces.begin(), faces.end());
-  std::vector<int> unforced;
-  for (int h : faces)
-    if (!forced_face(m, matching, c, h)) unforced.push_back(h);
+  const std::vector<int> unforced = unforced_faces(faces, m, matching, c);
   const int before = disagreeing_faces(unforced, m, matching, frames);
   if (before == 0) return 0;
   std::vector<Quat> start = frames;
@@ -494,9 +499,7 @@ int refit_frame_patch(const TetMesh& m, const std::vector<Oct>& matching, const 
 
 std::vector<int> realize_matchings_locally(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
                                            const std::vector<Quat>& lifts, std::vector<Quat>& frames) {
-  std::vector<int> all;  // the faces that aligned frames can realize
-  for (int h : interior_faces(m))
-    if (!forced_face(m, matching, c, h)) all.push_back(h);
+  const std::vector<int> all = unforced_faces(interior_faces(m), m, matching, c);
   auto left = [&] {
     std::vector<int> out;
     for (int h : all)
