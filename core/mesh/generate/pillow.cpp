@@ -15,7 +15,10 @@ int corner_of(const std::array<int, 8>& hex, int v) {
   return static_cast<int>(std::find(hex.begin(), hex.end(), v) - hex.begin());
 }
 
+// The manifold rule of the hex analysis (docs/hexmesh.md): every link a sphere or a disc, and none
+// glued across a corner that two different quads share.
 bool manifold_links(const HexMesh& mesh, const HexTopology& t) {
+  if (!misglued_link_vertices(t).empty()) return false;
   VertexLink link;
   for (int v = 0; v < t.num_vertices; ++v) {
     if (!t.vertex_used[v]) continue;
