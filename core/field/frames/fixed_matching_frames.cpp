@@ -146,10 +146,12 @@ class Refinement {
   }
   // The penalty weight of the matching constraint (step 5); 0: the energy (5.14) alone.
   void set_penalty(double w) { penalty_ = w; }
-  // Faces no aligned frames can realize (forced_disagreements.h) are left out of the penalty:
-  // pushing them toward their cells only pulls their neighbours out of theirs.
-  void exempt_forced(const std::vector<Oct>& matching, const FrameConstraints& c) {
-    for (std::size_t fi = 0; fi < faces_.size(); ++fi) penalised_[fi] = !forced_face(m_, matching, c, faces_[fi]);
+  // The penalty only on the faces of `penalised` (ascending; unforced_faces): faces no aligned
+  // frames can realize (forced_disagreements.h) are left out, since pushing them toward their
+  // cells only pulls their neighbours out of theirs.
+  void penalise_only(const std::vector<int>& penalised) {
+    for (std::size_t fi = 0; fi < faces_.size(); ++fi)
+      penalised_[fi] = std::binary_search(penalised.begin(), penalised.end(), faces_[fi]);
   }
   std::vector<int> penalised_faces() const {
     std::vector<int> out;
@@ -321,9 +323,10 @@ std::vector<Quat> averaged_frames(const TetMesh& m, const std::vector<Oct>& matc
 
 namespace {
 
-// Steps 2-5 with the given lifts.
+// Steps 2-5 with the given lifts; the matching penalty on the faces of `unforced`.
 std::vector<Quat> solve(const TetMesh& m, const std::vector<Oct>& matching, const FrameConstraints& c,
-                        const std::vector<Quat>& lifts, const FixedFrameOptions& o, FixedFrameStats& st) {
+                        const std::vector<Quat>& lifts, const std::vector<int>& unforced, const FixedFrameOptions& o,
+                        FixedFrameStats& st) {
   const std::vector<Quat> init = averaged_frames(m, matching, c, o.smoothing_iterations, lifts);
   std::vector<Quat> q = relaxed_frames(m, c, lifts, init, o, st.cg_iterations);
   st.relaxed_energy = lifted_energy(m, lifts, q);
@@ -337,7 +340,7 @@ std::vector<Quat> solve(const TetMesh& m, const std::vector<Oct>& matching, cons
   std::vector<int> all(m.num_tets());
   for (int t = 0; t < m.num_tets(); ++t) all[t] = t;
   Refinement r(m, c, lifts, q, all, interior_faces(m));
-  r.exempt_forced(matching, c);
+  r.penalise_only(unforced);
   st.lbfgs_iterations += refine(r, o.lbfgs_iterations);
   st.lbfgs_iterations += penalty_continuation(r, m, matching, o.penalty_start, o.penalty_rounds, o.lbfgs_iterations,
                                               st.penalty_rounds);
@@ -351,9 +354,10 @@ std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector
                                              FixedFrameStats* stats) {
   FixedFrameStats st;
   const std::vector<Quat> lifts = signed_lifts(m, matching, c);
-  std::vector<Quat> q = solve(m, matching, c, lifts, o, st);
-  // Forced faces disagree for any frames meeting the alignments: they decide nothing below.
+  // Forced faces disagree for any frames meeting the alignments: they are not penalised and
+  // decide nothing below.
   const std::vector<int> unforced = unforced_faces(interior_faces(m), m, matching, c);
+  std::vector<Quat> q = solve(m, matching, c, lifts, unforced, o, st);
   int missed = disagreeing_faces(unforced, m, matching, q);
   if (missed > 0 && o.retry) {
     // A relaxation stopped after a few inverse iterations can start the refinement in a basin
@@ -363,7 +367,7 @@ std::vector<Quat> frames_for_fixed_matchings(const TetMesh& m, const std::vector
     converged.eigen_iterations = o.retry_eigen_iterations;
     converged.cg_iterations = o.retry_cg_iterations;
     FixedFrameStats second;
-    std::vector<Quat> p = solve(m, matching, c, lifts, converged, second);
+    std::vector<Quat> p = solve(m, matching, c, lifts, unforced, converged, second);
     const int missed2 = disagreeing_faces(unforced, m, matching, p);
     second.retried = true;
     if (missed2 < missed || (missed2 == missed && lifted_energy(m, lifts, p) < lifted_energy(m, lifts, q))) {
@@ -486,7 +490,7 @@ int refit_frame_patch(const TetMesh& m, const std::vector<Oct>& matching, const 
   for (int t : tets) start[t] = project_rotation(start[t], c.tets[t].span());
   sign_to_lifts(m, lifts, tets, start);
   Refinement r(m, c, lifts, start, tets, faces);
-  r.exempt_forced(matching, c);
+  r.penalise_only(unforced);
   int rounds = 0;
   refine(r, o.lbfgs_iterations);
   penalty_continuation(r, m, matching, o.penalty_start, o.penalty_rounds, o.lbfgs_iterations, rounds);
