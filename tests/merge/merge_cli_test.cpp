@@ -193,6 +193,8 @@ TEST(MergeCli, Patch_search_is_reported_and_can_be_turned_off) {
   ASSERT_EQ(field.status, 0) << field.text();
   ASSERT_EQ(source.status, 0) << source.text();
   EXPECT_TRUE(nlohmann::json::parse(check.out)["locally_meshable"].get<bool>()) << check.out;
+  // The frames written are the ones reported: check of the file finds the same disagreeing faces.
+  EXPECT_EQ(nlohmann::json::parse(check.out)["frame_disagreements"], fr["disagreeing_faces"]) << check.out;
   const auto types = nlohmann::json::parse(field.out)["node_types"];
   EXPECT_FALSE(types.empty()) << field.out;
   EXPECT_EQ(types, nlohmann::json::parse(source.out)["node_types"]) << field.out;
